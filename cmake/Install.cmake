@@ -1,0 +1,26 @@
+# Install rules, the exported package (find_package(antumbra CONFIG) links
+# antumbra::antumbra) and a pkg-config file.
+include(CMakePackageConfigHelpers)
+
+install(TARGETS antumbra EXPORT antumbraTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/antumbra DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT antumbraTargets
+    NAMESPACE antumbra::
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/antumbra)
+
+configure_package_config_file(cmake/antumbraConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/antumbraConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/antumbra
+    PATH_VARS ANTUMBRA_INSTALL_PLUGIN_DIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/antumbraConfigVersion.cmake
+    VERSION ${PROJECT_VERSION}
+    COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/antumbraConfig.cmake ${PROJECT_BINARY_DIR}/antumbraConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/antumbra)
+
+configure_file(cmake/antumbra.pc.in ${PROJECT_BINARY_DIR}/antumbra.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/antumbra.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

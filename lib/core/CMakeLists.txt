@@ -1,0 +1,27 @@
+# libantumbra: the library a host links. Loads plugins, negotiates their interface
+# version, holds scenes and derives mesh topology once, checks every call's input before a
+# plugin sees it. Exports the antumbra_* C functions and nothing else.
+add_library(antumbra SHARED
+    context.cpp
+    plugin_loader.cpp
+    plugin_validation.cpp
+    scene.cpp
+    mesh_topology.cpp
+    technique.cpp
+    frame_validation.cpp
+    status.cpp)
+add_library(antumbra::antumbra ALIAS antumbra)
+target_compile_definitions(antumbra PRIVATE ANTUMBRA_BUILDING_LIBRARY
+    ANTUMBRA_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${ANTUMBRA_INSTALL_PLUGIN_DIR}")
+target_include_directories(antumbra PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(antumbra PRIVATE antumbra_gl antumbra_warnings ${CMAKE_DL_LIBS} glm::glm)
+set_target_properties(antumbra PROPERTIES
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON
+    EXPORT_NAME antumbra)
+target_link_options(antumbra PRIVATE "LINKER:--no-undefined"
+    "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/antumbra.map")

@@ -1,0 +1,127 @@
+// The library's own view of the objects behind the opaque handles of antumbra.h.
+#pragma once
+
+#include <antumbra/antumbra.h>
+#include <antumbra/plugin.h>
+#include <glad/gl.h>
+
+#include "gl/objects.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+struct antumbra_plugin {
+    antumbra_context* context = nullptr;
+    void* library = nullptr;          // dlopen handle
+    std::string path;                 // canonical path it was loaded from
+    antumbra_plugin_api api{};
+};
+
+struct antumbra_context {
+    GladGLContext gl{};
+    uint32_t flags = 0;
+    antumbra_get_proc_address_fn get_proc_address = nullptr;
+    void* get_proc_address_user = nullptr;
+    antumbra_log_fn log_fn = nullptr;
+    void* log_user = nullptr;
+    std::string error;
+    std::vector<std::unique_ptr<antumbra_plugin>> plugins;
+    std::vector<antumbra_technique*> techniques;
+    std::vector<antumbra_scene*> scenes;
+
+    // Records the message of a failing call (and logs it) and returns the status.
+    antumbra_status fail(antumbra_status status, const std::string& message);
+    void log(antumbra_log_level level, const std::string& message) const;
+};
+
+namespace antumbra::core {
+
+// What a registered mesh keeps: CPU copies (for topology and for plugins that need them),
+// the GL buffers, and the plugin-facing description that points at both.
+struct Mesh {
+    std::string label;
+    std::vector<float> positions;       // xyz
+    std::vector<uint32_t> indices;      // triangle list
+    std::vector<uint32_t> edges;        // 4 per edge
+    std::vector<uint32_t> edge_faces;   // face references
+    gl::Buffer position_buffer, index_buffer, edge_buffer, edge_face_buffer;
+    antumbra_mesh_data data{};
+    uint32_t users = 0;                 // instances referring to it
+    uint64_t gpu_bytes = 0;
+};
+
+struct Instance {
+    antumbra_instance_data data{};
+    uint32_t mesh_id = 0;
+    bool hidden = false;
+};
+
+struct Light {
+    antumbra_light_data data{};
+};
+
+}  // namespace antumbra::core
+
+struct antumbra_scene {
+    antumbra_context* context = nullptr;
+    uint64_t uid = 0;
+    uint64_t geometry_generation = 1;
+    uint32_t next_id = 1;
+    std::map<uint32_t, std::unique_ptr<antumbra::core::Mesh>> meshes;
+    std::map<uint32_t, antumbra::core::Instance> instances;
+    std::map<uint32_t, antumbra::core::Light> lights;
+
+    // The plugin-facing arrays, rebuilt when geometry changed since the last build.
+    uint64_t built_generation = 0;
+    std::vector<antumbra_mesh_data> mesh_array;
+    std::vector<antumbra_instance_data> instance_array;
+    antumbra_scene_data data{};
+
+    const antumbra_scene_data& plugin_view();
+};
+
+struct antumbra_technique {
+    antumbra_context* context = nullptr;
+    antumbra_plugin* plugin = nullptr;
+    void* instance = nullptr;
+    antumbra_host host{};
+    std::vector<double> params;        // by parameter index
+    bool recreate_pending = false;
+    std::string plugin_error;          // set through antumbra_host::set_error
+};
+
+namespace antumbra::core {
+
+// Checks a caller's struct_size against the sizes this library knows for a struct.
+inline bool struct_size_ok(uint32_t size, size_t first_published, size_t current) {
+    return size >= first_published && size <= current;
+}
+
+inline bool all_finite(const double* v, size_t n) {
+    for (size_t i = 0; i < n; ++i)
+        if (!std::isfinite(v[i])) return false;
+    return true;
+}
+
+// Determinant of a column-major 4x4 matrix.
+double determinant4(const double m[16]);
+
+// Checks a frame against the technique's declared needs and the host's GL objects.
+antumbra_status validate_frame(antumbra_context& ctx, const antumbra_plugin_api& api,
+                               const antumbra_frame_desc* frame);
+
+// Checks the table a plugin returned at negotiation; returns an empty string when sound.
+std::string validate_plugin_api(const antumbra_plugin_api& api, uint32_t min_version,
+                                uint32_t max_version);
+
+// dlcloses a plugin's library (after every technique made from it is destroyed).
+void unload_plugin(antumbra_plugin* plugin);
+
+// Derives edge adjacency with multiplicities and the topology flags of `mesh`.
+void build_topology(Mesh& mesh);
+
+}  // namespace antumbra::core

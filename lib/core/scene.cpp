@@ -1,0 +1,454 @@
+// Scenes: meshes registered once, instances, lights, and the read-only arrays plugins see.
+#include "core/internal.hpp"
+
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <limits>
+
+using antumbra::core::Instance;
+using antumbra::core::Light;
+using antumbra::core::Mesh;
+
+namespace {
+
+std::atomic<uint64_t> g_next_scene_uid{1};
+
+constexpr double kPi = 3.14159265358979323846;
+
+double length3(const double v[3]) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+void transform_bounds(const double m[16], const float lo[3], const float hi[3], double out_lo[3],
+                      double out_hi[3]) {
+    for (int k = 0; k < 3; ++k) {
+        out_lo[k] = std::numeric_limits<double>::infinity();
+        out_hi[k] = -std::numeric_limits<double>::infinity();
+    }
+    for (int c = 0; c < 8; ++c) {
+        const double p[3] = {(c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1], (c & 4) ? hi[2] : lo[2]};
+        for (int k = 0; k < 3; ++k) {
+            const double w = m[k] * p[0] + m[4 + k] * p[1] + m[8 + k] * p[2] + m[12 + k];
+            out_lo[k] = std::min(out_lo[k], w);
+            out_hi[k] = std::max(out_hi[k], w);
+        }
+    }
+}
+
+uint64_t upload(const GladGLContext& gl, antumbra::gl::Buffer& buffer, const void* data, size_t bytes) {
+    buffer = antumbra::gl::make_buffer(gl);
+    // Immutable storage; at least 4 bytes so an empty edge list is still a valid buffer.
+    gl.NamedBufferStorage(buffer.get(), static_cast<GLsizeiptr>(bytes ? bytes : 4), bytes ? data : nullptr, 0);
+    return bytes ? bytes : 4;
+}
+
+bool read_host_buffer(antumbra_context& ctx, GLuint name, uint64_t offset, uint64_t bytes,
+                      void* out, const char* what, std::string& error) {
+    const GladGLContext& gl = ctx.gl;
+    if (name == 0 || !gl.IsBuffer(name)) {
+        error = std::string(what) + " " + std::to_string(name) + " is not a GL buffer";
+        return false;
+    }
+    GLint64 size = 0;
+    gl.GetNamedBufferParameteri64v(name, GL_BUFFER_SIZE, &size);
+    if (offset + bytes > static_cast<uint64_t>(size)) {
+        error = std::string(what) + " holds " + std::to_string(size) + " bytes, the layout needs " +
+                std::to_string(offset + bytes);
+        return false;
+    }
+    GLint mapped = 0;
+    gl.GetNamedBufferParameteriv(name, GL_BUFFER_MAPPED, &mapped);
+    if (mapped) {
+        error = std::string(what) + " is mapped; unmap it before registering the mesh";
+        return false;
+    }
+    gl.GetNamedBufferSubData(name, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), out);
+    return true;
+}
+
+antumbra_status check_instance_desc(antumbra_scene& s, const antumbra_instance_desc* d, const char* fn) {
+    antumbra_context& ctx = *s.context;
+    if (!d) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": desc is NULL");
+    if (!antumbra::core::struct_size_ok(d->struct_size, sizeof(antumbra_instance_desc),
+                                        sizeof(antumbra_instance_desc)))
+        return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, std::string(fn) + ": desc->struct_size is " +
+                                                        std::to_string(d->struct_size) + ", expected " +
+                                                        std::to_string(sizeof(antumbra_instance_desc)));
+    const uint32_t known = ANTUMBRA_INSTANCE_NO_CAST | ANTUMBRA_INSTANCE_NO_RECEIVE | ANTUMBRA_INSTANCE_HIDDEN;
+    if (d->flags & ~known)
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": unknown bits in flags");
+    if (!s.meshes.count(d->mesh.id))
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_HANDLE,
+                        std::string(fn) + ": mesh " + std::to_string(d->mesh.id) + " is not a mesh of this scene");
+    if (!antumbra::core::all_finite(d->model, 16))
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": model matrix has NaN or Inf");
+    bool all_zero = true;
+    for (double v : d->model) all_zero = all_zero && v == 0.0;
+    if (!all_zero && antumbra::core::determinant4(d->model) == 0.0)
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": model matrix is singular");
+    return ANTUMBRA_OK;
+}
+
+void fill_instance(antumbra_scene& s, Instance& inst, uint32_t id, const antumbra_instance_desc& d) {
+    inst.mesh_id = d.mesh.id;
+    inst.hidden = (d.flags & ANTUMBRA_INSTANCE_HIDDEN) != 0;
+    antumbra_instance_data& data = inst.data;
+    data.id = id;
+    data.flags = d.flags;
+    bool all_zero = true;
+    for (double v : d.model) all_zero = all_zero && v == 0.0;
+    for (int i = 0; i < 16; ++i) data.model[i] = all_zero ? ((i % 5 == 0) ? 1.0 : 0.0) : d.model[i];
+    const Mesh& mesh = *s.meshes.at(d.mesh.id);
+    transform_bounds(data.model, mesh.data.bounds_min, mesh.data.bounds_max, data.world_min, data.world_max);
+}
+
+antumbra_status check_light_desc(antumbra_context& ctx, const antumbra_light_desc* d, const char* fn,
+                                 antumbra_light_desc& out) {
+    if (!d) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": desc is NULL");
+    if (!antumbra::core::struct_size_ok(d->struct_size, sizeof(antumbra_light_desc), sizeof(antumbra_light_desc)))
+        return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, std::string(fn) + ": desc->struct_size is " +
+                                                        std::to_string(d->struct_size) + ", expected " +
+                                                        std::to_string(sizeof(antumbra_light_desc)));
+    const std::string who = std::string(fn) + ": ";
+    if (d->type == ANTUMBRA_LIGHT_NONE || d->type >= ANTUMBRA_LIGHT_TYPE_COUNT)
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "unknown light type " + std::to_string(d->type));
+    if (d->flags & ~uint32_t(ANTUMBRA_LIGHT_NO_SHADOWS))
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "unknown bits in flags");
+    if (d->reserved != 0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "reserved must be 0");
+    if (!antumbra::core::all_finite(d->position, 3) || !antumbra::core::all_finite(d->direction, 3) ||
+        !antumbra::core::all_finite(d->up, 3) || !std::isfinite(d->range) || !std::isfinite(d->spot_angle) ||
+        !antumbra::core::all_finite(d->size, 2))
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "a light field is NaN or Inf");
+    out = *d;
+    out.struct_size = sizeof(antumbra_light_desc);
+    const bool uses_direction = d->type == ANTUMBRA_LIGHT_DIRECTIONAL || d->type == ANTUMBRA_LIGHT_SPOT ||
+                                d->type == ANTUMBRA_LIGHT_AREA_RECT || d->type == ANTUMBRA_LIGHT_AREA_DISC;
+    const double len = length3(d->direction);
+    if (uses_direction) {
+        if (!(len > 0.0)) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "direction is zero");
+        for (int k = 0; k < 3; ++k) out.direction[k] = d->direction[k] / len;
+    }
+    if (d->range < 0.0) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "range is negative");
+    if (d->type == ANTUMBRA_LIGHT_SPOT && !(d->spot_angle > 0.0 && d->spot_angle < kPi / 2))
+        return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE,
+                        who + "spot_angle " + std::to_string(d->spot_angle) + " is not in (0, pi/2)");
+    const bool area = d->type >= ANTUMBRA_LIGHT_AREA_RECT;
+    if (area && !(d->size[0] > 0.0))
+        return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "an area light needs size[0] > 0");
+    if (d->type == ANTUMBRA_LIGHT_AREA_RECT) {
+        if (!(d->size[1] > 0.0)) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "a rect light needs size[1] > 0");
+        double up[3] = {d->up[0], d->up[1], d->up[2]};
+        if (length3(up) == 0.0) {
+            // The fixed rule: world +Y, or +Z when the light faces along Y.
+            const bool along_y = std::fabs(out.direction[1]) > 0.9;
+            up[0] = 0.0;
+            up[1] = along_y ? 0.0 : 1.0;
+            up[2] = along_y ? 1.0 : 0.0;
+        }
+        const double dot = up[0] * out.direction[0] + up[1] * out.direction[1] + up[2] * out.direction[2];
+        for (int k = 0; k < 3; ++k) up[k] -= dot * out.direction[k];
+        const double ul = length3(up);
+        if (!(ul > 1e-12)) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "up is parallel to direction");
+        for (int k = 0; k < 3; ++k) out.up[k] = up[k] / ul;
+    }
+    return ANTUMBRA_OK;
+}
+
+}  // namespace
+
+namespace antumbra::core {
+
+double determinant4(const double m[16]) {
+    glm::dmat4 g = glm::make_mat4(m);
+    return glm::determinant(g);
+}
+
+}  // namespace antumbra::core
+
+const antumbra_scene_data& antumbra_scene::plugin_view() {
+    if (built_generation == geometry_generation) return data;
+    mesh_array.clear();
+    instance_array.clear();
+    std::map<uint32_t, uint32_t> mesh_index;
+    for (auto& [id, mesh] : meshes) {
+        mesh_index[id] = static_cast<uint32_t>(mesh_array.size());
+        mesh_array.push_back(mesh->data);
+    }
+    double inf = std::numeric_limits<double>::infinity();
+    double wlo[3] = {inf, inf, inf}, whi[3] = {-inf, -inf, -inf};
+    double clo[3] = {inf, inf, inf}, chi[3] = {-inf, -inf, -inf};
+    for (auto& [id, inst] : instances) {
+        if (inst.hidden) continue;
+        antumbra_instance_data d = inst.data;
+        d.mesh_index = mesh_index.at(inst.mesh_id);
+        instance_array.push_back(d);
+        for (int k = 0; k < 3; ++k) {
+            wlo[k] = std::min(wlo[k], d.world_min[k]);
+            whi[k] = std::max(whi[k], d.world_max[k]);
+            if (!(d.flags & ANTUMBRA_INSTANCE_NO_CAST)) {
+                clo[k] = std::min(clo[k], d.world_min[k]);
+                chi[k] = std::max(chi[k], d.world_max[k]);
+            }
+        }
+    }
+    data = antumbra_scene_data{};
+    data.uid = uid;
+    data.geometry_generation = geometry_generation;
+    data.mesh_count = static_cast<uint32_t>(mesh_array.size());
+    data.instance_count = static_cast<uint32_t>(instance_array.size());
+    data.meshes = mesh_array.data();
+    data.instances = instance_array.data();
+    for (int k = 0; k < 3; ++k) {
+        // An empty set has empty bounds: min > max, which plugins test for.
+        data.world_min[k] = wlo[k] <= whi[k] ? wlo[k] : 0.0;
+        data.world_max[k] = wlo[k] <= whi[k] ? whi[k] : -1.0;
+        data.caster_min[k] = clo[k] <= chi[k] ? clo[k] : 0.0;
+        data.caster_max[k] = clo[k] <= chi[k] ? chi[k] : -1.0;
+    }
+    built_generation = geometry_generation;
+    return data;
+}
+
+extern "C" {
+
+ANTUMBRA_API antumbra_status antumbra_scene_create(antumbra_context* context, antumbra_scene** out_scene) {
+    if (!context) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!out_scene) return context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_scene_create: out_scene is NULL");
+    auto* s = new antumbra_scene();
+    s->context = context;
+    s->uid = g_next_scene_uid++;
+    context->scenes.push_back(s);
+    *out_scene = s;
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API void antumbra_scene_destroy(antumbra_scene* scene) {
+    if (!scene) return;
+    auto& list = scene->context->scenes;
+    list.erase(std::remove(list.begin(), list.end(), scene), list.end());
+    delete scene;  // the meshes' GL buffers go with it
+}
+
+ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const antumbra_mesh_desc* desc,
+                                                  antumbra_mesh* out_mesh) {
+    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    antumbra_context& ctx = *scene->context;
+    if (!desc || !out_mesh)
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_mesh_create: desc and out_mesh must not be NULL");
+    if (!antumbra::core::struct_size_ok(desc->struct_size, sizeof(antumbra_mesh_desc), sizeof(antumbra_mesh_desc)))
+        return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, "antumbra_mesh_create: desc->struct_size is " +
+                                                        std::to_string(desc->struct_size) + ", expected " +
+                                                        std::to_string(sizeof(antumbra_mesh_desc)));
+    const std::string who = std::string("antumbra_mesh_create") + (desc->label ? std::string(" '") + desc->label + "'" : "") + ": ";
+    if (desc->vertex_count == 0) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "vertex_count is 0");
+    if (desc->index_count % 3 != 0)
+        return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE,
+                        who + "index_count " + std::to_string(desc->index_count) + " is not a multiple of 3");
+    if (desc->index_count == 0 && desc->vertex_count % 3 != 0)
+        return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE,
+                        who + "a non-indexed mesh needs a vertex_count that is a multiple of 3");
+
+    auto mesh = std::make_unique<Mesh>();
+    mesh->label = desc->label ? desc->label : "";
+    const size_t nv = desc->vertex_count;
+    mesh->positions.resize(nv * 3);
+    const bool indexed_cpu = desc->positions && desc->indices;
+    if (desc->positions) {
+        const size_t stride = desc->position_stride ? desc->position_stride : 12;
+        if (stride < 12) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "position_stride is below 12 bytes");
+        const auto* base = reinterpret_cast<const unsigned char*>(desc->positions);
+        for (size_t v = 0; v < nv; ++v) std::memcpy(&mesh->positions[3 * v], base + v * stride, 12);
+        if (desc->index_count > 0 && !desc->indices)
+            return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "index_count > 0 but indices is NULL");
+        if (indexed_cpu) mesh->indices.assign(desc->indices, desc->indices + desc->index_count);
+    } else {
+        if (desc->gl_position_buffer == 0)
+            return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "neither positions nor gl_position_buffer given");
+        const size_t stride = desc->gl_position_stride ? desc->gl_position_stride : 12;
+        if (stride < 12) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "gl_position_stride is below 12 bytes");
+        std::vector<unsigned char> raw((nv - 1) * stride + 12);
+        std::string error;
+        if (!read_host_buffer(ctx, desc->gl_position_buffer, desc->gl_position_offset, raw.size(), raw.data(),
+                              "gl_position_buffer", error))
+            return ctx.fail(ANTUMBRA_ERROR_GL, who + error);
+        for (size_t v = 0; v < nv; ++v) std::memcpy(&mesh->positions[3 * v], raw.data() + v * stride, 12);
+        if (desc->gl_index_buffer != 0) {
+            if (desc->index_count == 0)
+                return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "gl_index_buffer given with index_count 0");
+            const GLenum type = desc->gl_index_type ? desc->gl_index_type : GL_UNSIGNED_INT;
+            const size_t size = type == GL_UNSIGNED_INT ? 4 : type == GL_UNSIGNED_SHORT ? 2 : type == GL_UNSIGNED_BYTE ? 1 : 0;
+            if (size == 0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "gl_index_type is not an unsigned GL type");
+            std::vector<unsigned char> idx(desc->index_count * size);
+            if (!read_host_buffer(ctx, desc->gl_index_buffer, desc->gl_index_offset, idx.size(), idx.data(),
+                                  "gl_index_buffer", error))
+                return ctx.fail(ANTUMBRA_ERROR_GL, who + error);
+            mesh->indices.resize(desc->index_count);
+            for (size_t i = 0; i < desc->index_count; ++i) {
+                if (size == 4) std::memcpy(&mesh->indices[i], &idx[4 * i], 4);
+                else if (size == 2) { uint16_t s; std::memcpy(&s, &idx[2 * i], 2); mesh->indices[i] = s; }
+                else mesh->indices[i] = idx[i];
+            }
+        }
+    }
+    if (mesh->indices.empty()) {
+        if (desc->index_count > 0)
+            return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "index_count > 0 but no index source");
+        mesh->indices.resize(nv);
+        for (size_t i = 0; i < nv; ++i) mesh->indices[i] = static_cast<uint32_t>(i);
+    }
+    for (size_t i = 0; i < mesh->indices.size(); ++i)
+        if (mesh->indices[i] >= nv)
+            return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "index " + std::to_string(i) + " is " +
+                                                                 std::to_string(mesh->indices[i]) +
+                                                                 ", vertex_count is " + std::to_string(nv));
+    float lo[3] = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
+                   std::numeric_limits<float>::infinity()};
+    float hi[3] = {-lo[0], -lo[1], -lo[2]};
+    for (size_t v = 0; v < nv; ++v) {
+        for (int k = 0; k < 3; ++k) {
+            const float x = mesh->positions[3 * v + k];
+            if (!std::isfinite(x))
+                return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "position of vertex " + std::to_string(v) + " is NaN or Inf");
+            lo[k] = std::min(lo[k], x);
+            hi[k] = std::max(hi[k], x);
+        }
+    }
+
+    antumbra::core::build_topology(*mesh);
+
+    const GladGLContext& gl = ctx.gl;
+    uint64_t bytes = 0;
+    bytes += upload(gl, mesh->position_buffer, mesh->positions.data(), mesh->positions.size() * 4);
+    bytes += upload(gl, mesh->index_buffer, mesh->indices.data(), mesh->indices.size() * 4);
+    bytes += upload(gl, mesh->edge_buffer, mesh->edges.data(), mesh->edges.size() * 4);
+    bytes += upload(gl, mesh->edge_face_buffer, mesh->edge_faces.data(), mesh->edge_faces.size() * 4);
+    mesh->gpu_bytes = bytes;
+
+    const uint32_t id = scene->next_id++;
+    antumbra_mesh_data& d = mesh->data;
+    d.id = id;
+    d.vertex_count = static_cast<uint32_t>(nv);
+    d.triangle_count = static_cast<uint32_t>(mesh->indices.size() / 3);
+    d.position_buffer = mesh->position_buffer.get();
+    d.index_buffer = mesh->index_buffer.get();
+    d.edge_buffer = mesh->edge_buffer.get();
+    d.edge_face_buffer = mesh->edge_face_buffer.get();
+    for (int k = 0; k < 3; ++k) {
+        d.bounds_min[k] = lo[k];
+        d.bounds_max[k] = hi[k];
+    }
+    d.positions = mesh->positions.data();
+    d.indices = mesh->indices.data();
+    d.edges = mesh->edges.data();
+    d.edge_faces = mesh->edge_faces.data();
+    scene->meshes.emplace(id, std::move(mesh));
+    scene->geometry_generation++;
+    out_mesh->id = id;
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumbra_mesh mesh) {
+    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    auto it = scene->meshes.find(mesh.id);
+    if (it == scene->meshes.end())
+        return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
+                                    "antumbra_mesh_destroy: mesh " + std::to_string(mesh.id) + " is not a mesh of this scene");
+    if (it->second->users > 0)
+        return scene->context->fail(ANTUMBRA_ERROR_INVALID_STATE,
+                                    "antumbra_mesh_destroy: " + std::to_string(it->second->users) +
+                                        " instance(s) still use mesh " + std::to_string(mesh.id));
+    scene->meshes.erase(it);
+    scene->geometry_generation++;
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API antumbra_status antumbra_instance_create(antumbra_scene* scene, const antumbra_instance_desc* desc,
+                                                      antumbra_instance* out_instance) {
+    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!out_instance)
+        return scene->context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_instance_create: out_instance is NULL");
+    if (antumbra_status st = check_instance_desc(*scene, desc, "antumbra_instance_create")) return st;
+    const uint32_t id = scene->next_id++;
+    Instance inst;
+    fill_instance(*scene, inst, id, *desc);
+    scene->meshes.at(desc->mesh.id)->users++;
+    scene->instances.emplace(id, inst);
+    scene->geometry_generation++;
+    out_instance->id = id;
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API antumbra_status antumbra_instance_update(antumbra_scene* scene, antumbra_instance instance,
+                                                      const antumbra_instance_desc* desc) {
+    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    auto it = scene->instances.find(instance.id);
+    if (it == scene->instances.end())
+        return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
+                                    "antumbra_instance_update: instance " + std::to_string(instance.id) + " is not in this scene");
+    if (antumbra_status st = check_instance_desc(*scene, desc, "antumbra_instance_update")) return st;
+    scene->meshes.at(it->second.mesh_id)->users--;
+    fill_instance(*scene, it->second, instance.id, *desc);
+    scene->meshes.at(desc->mesh.id)->users++;
+    scene->geometry_generation++;
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API antumbra_status antumbra_instance_destroy(antumbra_scene* scene, antumbra_instance instance) {
+    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    auto it = scene->instances.find(instance.id);
+    if (it == scene->instances.end())
+        return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
+                                    "antumbra_instance_destroy: instance " + std::to_string(instance.id) + " is not in this scene");
+    scene->meshes.at(it->second.mesh_id)->users--;
+    scene->instances.erase(it);
+    scene->geometry_generation++;
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API antumbra_status antumbra_light_create(antumbra_scene* scene, const antumbra_light_desc* desc,
+                                                   antumbra_light* out_light) {
+    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!out_light) return scene->context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_light_create: out_light is NULL");
+    antumbra_light_desc normalized{};
+    if (antumbra_status st = check_light_desc(*scene->context, desc, "antumbra_light_create", normalized)) return st;
+    const uint32_t id = scene->next_id++;
+    Light light;
+    light.data.desc = normalized;
+    light.data.id = id;
+    light.data.generation = 1;
+    scene->lights.emplace(id, light);
+    out_light->id = id;
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API antumbra_status antumbra_light_update(antumbra_scene* scene, antumbra_light light,
+                                                   const antumbra_light_desc* desc) {
+    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    auto it = scene->lights.find(light.id);
+    if (it == scene->lights.end())
+        return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
+                                    "antumbra_light_update: light " + std::to_string(light.id) + " is not in this scene");
+    antumbra_light_desc normalized{};
+    if (antumbra_status st = check_light_desc(*scene->context, desc, "antumbra_light_update", normalized)) return st;
+    it->second.data.desc = normalized;
+    it->second.data.generation++;
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API antumbra_status antumbra_light_destroy(antumbra_scene* scene, antumbra_light light) {
+    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene->lights.erase(light.id))
+        return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
+                                    "antumbra_light_destroy: light " + std::to_string(light.id) + " is not in this scene");
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API uint64_t antumbra_scene_gpu_memory(const antumbra_scene* scene) {
+    if (!scene) return 0;
+    uint64_t total = 0;
+    for (const auto& [id, mesh] : scene->meshes) total += mesh->gpu_bytes;
+    return total;
+}
+
+}  // extern "C"

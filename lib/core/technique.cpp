@@ -1,0 +1,227 @@
+// Technique instances: parameters checked against their declared ranges, and prepare/render
+// calls validated before the plugin runs (so every plugin answers bad input the same way).
+#include "core/internal.hpp"
+
+#include "gl/debug_capture.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace {
+
+void host_log(const antumbra_host* host, antumbra_log_level level, const char* message) {
+    if (!host || !message) return;
+    const auto* t = static_cast<const antumbra_technique*>(host->host_data);
+    t->context->log(level, std::string(t->plugin->api.name) + ": " + message);
+}
+
+void host_set_error(const antumbra_host* host, const char* message) {
+    if (!host || !message) return;
+    auto* t = static_cast<antumbra_technique*>(host->host_data);
+    t->plugin_error = message;
+}
+
+antumbra_status create_instance(antumbra_technique& t) {
+    t.plugin_error.clear();
+    void* instance = nullptr;
+    const antumbra_status st = t.plugin->api.create(&t.host, &instance);
+    if (st != ANTUMBRA_OK || !instance) {
+        const std::string why = t.plugin_error.empty() ? antumbra_status_name(st) : t.plugin_error;
+        return t.context->fail(st != ANTUMBRA_OK ? st : antumbra_status(ANTUMBRA_ERROR_PLUGIN),
+                               std::string("technique '") + t.plugin->api.name + "' could not be created: " + why);
+    }
+    t.instance = instance;
+    // A fresh instance starts at the defaults; tell it about every value that differs.
+    const antumbra_plugin_api& api = t.plugin->api;
+    for (uint32_t i = 0; i < api.param_count; ++i)
+        if (t.params[i] != api.params[i].default_value) api.set_param(t.instance, api.params[i].id, t.params[i]);
+    return ANTUMBRA_OK;
+}
+
+int find_param_index(const antumbra_plugin_api& api, uint32_t id) {
+    for (uint32_t i = 0; i < api.param_count; ++i)
+        if (api.params[i].id == id) return static_cast<int>(i);
+    return -1;
+}
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, antumbra_light light,
+                         const antumbra_frame_desc* frame, antumbra_stats* stats, bool render) {
+    if (!technique) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    antumbra_context& ctx = *technique->context;
+    const char* fn = render ? "antumbra_technique_render" : "antumbra_technique_prepare";
+    if (!scene) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": scene is NULL");
+    if (scene->context != &ctx)
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_STATE, std::string(fn) + ": scene belongs to another context");
+    const antumbra_plugin_api& api = technique->plugin->api;
+    if (stats && !antumbra::core::struct_size_ok(stats->struct_size, sizeof(antumbra_stats), sizeof(antumbra_stats)))
+        return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, std::string(fn) + ": stats->struct_size is " +
+                                                        std::to_string(stats->struct_size) + ", expected " +
+                                                        std::to_string(sizeof(antumbra_stats)));
+    if (stats && (stats->flags & ~uint32_t(ANTUMBRA_STATS_GPU_TIME | ANTUMBRA_STATS_SAMPLES)))
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": unknown bits in stats->flags");
+
+    const antumbra_light_data* light_data = nullptr;
+    if (light.id == 0) {
+        if (!(api.light_types & ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_NONE)))
+            return ctx.fail(ANTUMBRA_ERROR_INVALID_HANDLE,
+                            std::string(fn) + ": technique '" + api.name + "' needs a light (light.id is 0)");
+    } else {
+        auto it = scene->lights.find(light.id);
+        if (it == scene->lights.end())
+            return ctx.fail(ANTUMBRA_ERROR_INVALID_HANDLE,
+                            std::string(fn) + ": light " + std::to_string(light.id) + " is not in this scene");
+        light_data = &it->second.data;
+        if (!(api.light_types & ANTUMBRA_LIGHT_BIT(light_data->desc.type)))
+            return ctx.fail(ANTUMBRA_ERROR_UNSUPPORTED, std::string(fn) + ": technique '" + api.name +
+                                                            "' does not handle light type " +
+                                                            std::to_string(light_data->desc.type));
+    }
+    if (antumbra_status st = antumbra::core::validate_frame(ctx, api, frame)) {
+        ctx.error = std::string(fn) + ": " + ctx.error;
+        return st;
+    }
+
+    if (technique->recreate_pending) {
+        api.destroy(technique->instance);
+        technique->instance = nullptr;
+        technique->recreate_pending = false;
+        if (antumbra_status st = create_instance(*technique)) return st;
+    }
+
+    if (stats) {
+        const uint32_t flags = stats->flags;
+        std::memset(stats, 0, sizeof *stats);
+        stats->struct_size = sizeof *stats;
+        stats->flags = flags;
+    }
+    antumbra_call call{};
+    call.scene = &scene->plugin_view();
+    call.light = light_data;
+    call.frame = frame;
+    call.stats = stats;
+    call.params = technique->params.data();
+
+    technique->plugin_error.clear();
+    antumbra_status st;
+    {
+        antumbra::gl::DebugCapture capture(
+            ctx.gl, (ctx.flags & ANTUMBRA_CONTEXT_CAPTURE_GL_DEBUG) != 0,
+            [&ctx, &api](GLenum, GLenum type, GLenum, const char* message) {
+                ctx.log(type == GL_DEBUG_TYPE_ERROR ? ANTUMBRA_LOG_ERROR : ANTUMBRA_LOG_DEBUG,
+                        std::string("GL debug (") + api.name + "): " + message);
+            });
+        st = render ? api.render(technique->instance, &call) : api.prepare(technique->instance, &call);
+    }
+    if (st != ANTUMBRA_OK) {
+        const std::string why = technique->plugin_error.empty() ? antumbra_status_name(st) : technique->plugin_error;
+        return ctx.fail(st, std::string(fn) + ": technique '" + api.name + "': " + why);
+    }
+    return ANTUMBRA_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+ANTUMBRA_API antumbra_status antumbra_technique_create(antumbra_context* context, antumbra_plugin* plugin,
+                                                       antumbra_technique** out_technique) {
+    if (!context) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!plugin || !out_technique)
+        return context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,
+                             "antumbra_technique_create: plugin and out_technique must not be NULL");
+    if (plugin->context != context)
+        return context->fail(ANTUMBRA_ERROR_INVALID_STATE, "antumbra_technique_create: plugin belongs to another context");
+    auto t = std::make_unique<antumbra_technique>();
+    t->context = context;
+    t->plugin = plugin;
+    t->host.struct_size = sizeof t->host;
+    t->host.host_data = t.get();
+    t->host.get_proc_address = context->get_proc_address;
+    t->host.get_proc_address_user = context->get_proc_address_user;
+    t->host.log = host_log;
+    t->host.set_error = host_set_error;
+    const antumbra_plugin_api& api = plugin->api;
+    t->params.resize(api.param_count);
+    for (uint32_t i = 0; i < api.param_count; ++i) t->params[i] = api.params[i].default_value;
+    if (antumbra_status st = create_instance(*t)) return st;
+    context->techniques.push_back(t.get());
+    *out_technique = t.release();
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API void antumbra_technique_destroy(antumbra_technique* technique) {
+    if (!technique) return;
+    if (technique->instance) technique->plugin->api.destroy(technique->instance);
+    auto& list = technique->context->techniques;
+    list.erase(std::remove(list.begin(), list.end(), technique), list.end());
+    delete technique;
+}
+
+ANTUMBRA_API antumbra_plugin* antumbra_technique_plugin(const antumbra_technique* technique) {
+    return technique ? technique->plugin : nullptr;
+}
+
+ANTUMBRA_API antumbra_status antumbra_technique_get_param(const antumbra_technique* technique, uint32_t id,
+                                                          double* out_value) {
+    if (!technique) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    antumbra_context& ctx = *technique->context;
+    if (!out_value) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_technique_get_param: out_value is NULL");
+    const int i = find_param_index(technique->plugin->api, id);
+    if (i < 0)
+        return ctx.fail(ANTUMBRA_ERROR_NOT_FOUND, std::string("technique '") + technique->plugin->api.name +
+                                                      "' has no parameter id " + std::to_string(id));
+    *out_value = technique->params[i];
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API antumbra_status antumbra_technique_set_param(antumbra_technique* technique, uint32_t id, double value) {
+    if (!technique) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    antumbra_context& ctx = *technique->context;
+    const antumbra_plugin_api& api = technique->plugin->api;
+    const int i = find_param_index(api, id);
+    if (i < 0)
+        return ctx.fail(ANTUMBRA_ERROR_NOT_FOUND,
+                        std::string("technique '") + api.name + "' has no parameter id " + std::to_string(id));
+    const antumbra_param_info& p = api.params[i];
+    const std::string who = std::string(api.name) + "." + p.name + ": ";
+    if (!std::isfinite(value)) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "value is NaN or Inf");
+    if (p.type != ANTUMBRA_PARAM_FLOAT && std::floor(value) != value)
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + number(value) + " is not a whole number");
+    if (value < p.min_value || value > p.max_value) {
+        std::string range = "[" + number(p.min_value) + ", " + number(p.max_value) + "]";
+        if (p.type == ANTUMBRA_PARAM_ENUM) {
+            range += " (";
+            for (uint32_t k = 0; k < p.enum_count; ++k) range += (k ? ", " : "") + std::to_string(k) + " = " + p.enum_labels[k];
+            range += ")";
+        }
+        return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + number(value) + " is outside " + range);
+    }
+    technique->plugin_error.clear();
+    if (antumbra_status st = api.set_param(technique->instance, id, value)) {
+        const std::string why = technique->plugin_error.empty() ? antumbra_status_name(st) : technique->plugin_error;
+        return ctx.fail(st, who + "refused by the plugin: " + why);
+    }
+    technique->params[i] = value;
+    if (p.flags & ANTUMBRA_PARAM_NEEDS_RECREATE) technique->recreate_pending = true;
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API antumbra_status antumbra_technique_prepare(antumbra_technique* technique, antumbra_scene* scene,
+                                                        antumbra_light light, const antumbra_frame_desc* frame,
+                                                        antumbra_stats* stats) {
+    return run_call(technique, scene, light, frame, stats, false);
+}
+
+ANTUMBRA_API antumbra_status antumbra_technique_render(antumbra_technique* technique, antumbra_scene* scene,
+                                                       antumbra_light light, const antumbra_frame_desc* frame,
+                                                       antumbra_stats* stats) {
+    return run_call(technique, scene, light, frame, stats, true);
+}
+
+}  // extern "C"

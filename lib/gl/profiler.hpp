@@ -1,0 +1,38 @@
+// Per-pass statistics for antumbra_stats: GPU time (GL_TIME_ELAPSED), fragments
+// (GL_SAMPLES_PASSED), draw calls and primitives. Does nothing when the host passed no
+// stats, so the timed path of a benchmark carries no query overhead.
+#pragma once
+
+#include "gl/objects.hpp"
+
+#include <antumbra/antumbra.h>
+
+#include <vector>
+
+namespace antumbra::gl {
+
+class PassProfiler {
+public:
+    // Starts collecting into `stats` (may be NULL: then every call below is a no-op).
+    void begin(const GladGLContext& gl, antumbra_stats* stats);
+    void begin_pass(const char* name);
+    // Counts a draw or dispatch call of the current pass.
+    void count_draw(uint64_t primitives = 0);
+    void end_pass();
+    // Waits for the queries, fills in the totals and the memory figure.
+    void end(uint64_t gpu_memory_bytes);
+
+    bool active() const { return stats_ != nullptr; }
+
+private:
+    const GladGLContext* gl_ = nullptr;
+    antumbra_stats* stats_ = nullptr;
+    bool timing_ = false;
+    bool sampling_ = false;
+    bool in_pass_ = false;
+    std::vector<Query> time_queries_;
+    std::vector<Query> sample_queries_;
+    uint32_t pass_ = 0;
+};
+
+}  // namespace antumbra::gl

@@ -1,0 +1,154 @@
+// The base every technique plugin builds on: it loads the plugin's own GL entry points,
+// wraps each prepare/render in a capture/restore of the host's GL state, binds the
+// host's output texture in a framebuffer of the plugin's own, collects statistics, and
+// turns C++ exceptions into status codes before they could cross the C boundary.
+#pragma once
+
+#include "gl/objects.hpp"
+#include "gl/profiler.hpp"
+#include "gl/state.hpp"
+
+#include <antumbra/plugin.h>
+
+#include <memory>
+#include <new>
+#include <string>
+
+namespace antumbra::plugin {
+
+class Technique {
+public:
+    explicit Technique(const antumbra_host& host) : host_(host) {}
+    virtual ~Technique() = default;
+    Technique(const Technique&) = delete;
+    Technique& operator=(const Technique&) = delete;
+
+    // Loads GL through the host's get_proc_address; called once with the context current.
+    antumbra_status init();
+
+    // Parameter values live in the library and reach prepare/render as call.params; this
+    // hook is for techniques that must react at once (the default accepts every value).
+    virtual antumbra_status set_param(uint32_t /*id*/, double /*value*/) { return ANTUMBRA_OK; }
+
+    // One prepare or render, inside the state guard and the statistics scope.
+    antumbra_status run(const antumbra_call& call, bool render);
+
+protected:
+    virtual antumbra_status prepare(const antumbra_call& call) = 0;
+    virtual antumbra_status render(const antumbra_call& call) = 0;
+    // GPU memory the technique holds now (reported in the statistics).
+    virtual uint64_t gpu_memory() const { return 0; }
+    // Texture units, image units and buffer slots the technique binds; the guard saves
+    // and restores these (the defaults cover a technique using units 0..7).
+    virtual gl::StateScope state_scope() const { return gl::StateScope{}; }
+
+    const GladGLContext& gl() const { return gl_; }
+    gl::PassProfiler& profiler() { return profiler_; }
+
+    // Reports a failure to the host (the message is what antumbra_get_error_message
+    // will say) and returns the status.
+    antumbra_status fail(antumbra_status status, const std::string& message) const;
+    void log(antumbra_log_level level, const std::string& message) const;
+
+    // Binds a framebuffer of the plugin's own whose colour attachment 0 is the host's
+    // output texture (and, when asked, whose depth-stencil attachment is the host's
+    // depth-stencil image); sets viewport 0 and the scissor to the frame's viewport with
+    // the scissor test on, and writes to red only. Re-attaches every call, because the host
+    // may have deleted and re-made a texture under the same name.
+    antumbra_status bind_output(const antumbra_frame_desc& frame, bool with_depth_stencil);
+
+private:
+    const antumbra_host& host_;
+    GladGLContext gl_{};
+    gl::PassProfiler profiler_;
+    gl::Framebuffer output_fbo_;
+};
+
+// The C function table for technique class T (constructible from const antumbra_host&).
+template <class T>
+struct Callbacks {
+    static antumbra_status create(const antumbra_host* host, void** out) {
+        if (!host || !out) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+        try {
+            auto t = std::make_unique<T>(*host);
+            if (antumbra_status st = t->init()) return st;
+            *out = static_cast<Technique*>(t.release());
+            return ANTUMBRA_OK;
+        } catch (const std::bad_alloc&) {
+            return ANTUMBRA_ERROR_OUT_OF_MEMORY;
+        } catch (...) {
+            return ANTUMBRA_ERROR_PLUGIN;
+        }
+    }
+    static void destroy(void* p) { delete static_cast<Technique*>(p); }
+    static antumbra_status set_param(void* p, uint32_t id, double value) {
+        try {
+            return static_cast<Technique*>(p)->set_param(id, value);
+        } catch (...) {
+            return ANTUMBRA_ERROR_PLUGIN;
+        }
+    }
+    static antumbra_status prepare(void* p, const antumbra_call* call) {
+        return static_cast<Technique*>(p)->run(*call, false);
+    }
+    static antumbra_status render(void* p, const antumbra_call* call) {
+        return static_cast<Technique*>(p)->run(*call, true);
+    }
+};
+
+// What a plugin says about itself; make_table() turns it into the negotiated table.
+struct Description {
+    const char* name;
+    const char* description;
+    const char* version;
+    uint32_t light_types;
+    antumbra_output_kind output;
+    uint32_t flags;
+    const antumbra_param_info* params;
+    uint32_t param_count;
+};
+
+template <class T>
+antumbra_plugin_api make_table(const Description& d) {
+    antumbra_plugin_api api{};
+    api.struct_size = sizeof api;
+    api.interface_version = ANTUMBRA_PLUGIN_INTERFACE_CURRENT;
+    api.name = d.name;
+    api.description = d.description;
+    api.version = d.version;
+    api.light_types = d.light_types;
+    api.output = d.output;
+    api.flags = d.flags;
+    api.param_count = d.param_count;
+    api.params = d.params;
+    api.create = &Callbacks<T>::create;
+    api.destroy = &Callbacks<T>::destroy;
+    api.set_param = &Callbacks<T>::set_param;
+    api.prepare = &Callbacks<T>::prepare;
+    api.render = &Callbacks<T>::render;
+    return api;
+}
+
+// Parameter descriptions, so a plugin's table reads as a list.
+antumbra_param_info param_bool(uint32_t id, const char* name, const char* description, bool default_value,
+                               uint32_t flags = 0);
+antumbra_param_info param_int(uint32_t id, const char* name, const char* description, int min_value,
+                              int max_value, int default_value, uint32_t flags = 0,
+                              const double* sweep = nullptr, uint32_t sweep_count = 0);
+antumbra_param_info param_float(uint32_t id, const char* name, const char* description, double min_value,
+                                double max_value, double default_value, uint32_t flags = 0,
+                                const double* sweep = nullptr, uint32_t sweep_count = 0);
+antumbra_param_info param_enum(uint32_t id, const char* name, const char* description,
+                               const char* const* labels, uint32_t label_count, uint32_t default_value,
+                               uint32_t flags = 0, const double* sweep = nullptr, uint32_t sweep_count = 0);
+
+}  // namespace antumbra::plugin
+
+// Defines the plugin's one exported symbol from a Description and a technique class.
+#define ANTUMBRA_PLUGIN(TechniqueClass, description_expr)                                         \
+    extern "C" ANTUMBRA_PLUGIN_EXPORT antumbra_status antumbra_plugin_entry(                       \
+        const antumbra_loader_info* loader, antumbra_plugin_api* api) {                            \
+        static const antumbra_plugin_api table =                                                   \
+            antumbra::plugin::make_table<TechniqueClass>(description_expr);                        \
+        return antumbra::plugin::negotiate(loader, api, table);                                    \
+    }

@@ -1,0 +1,1 @@
+antumbra_add_plugin(none SOURCES none.cpp)
