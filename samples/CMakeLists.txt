@@ -1,1 +1,4 @@
-# samples: filled in below
+# samples/: host programs. host/ is the headless host library the samples and tests share.
+add_subdirectory(host)
+add_subdirectory(c_host)
+add_subdirectory(render)

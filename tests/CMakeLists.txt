@@ -14,6 +14,9 @@ function(antumbra_add_test name)
     add_test(NAME ${name} COMMAND ${name} ${T_ARGS})
 endfunction()
 
+add_subdirectory(abi)
+add_subdirectory(conformance)
+
 foreach(dir IN ITEMS reference)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})

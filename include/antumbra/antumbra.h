@@ -335,6 +335,36 @@ typedef struct antumbra_mesh_desc {
 ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene,
                                                   const antumbra_mesh_desc* desc,
                                                   antumbra_mesh* out_mesh);
+/* antumbra_mesh_info.flags: the topology found once when the mesh was registered. */
+enum {
+    ANTUMBRA_MESH_CLOSED = 1u << 0,               /* every edge has exactly two triangles
+                                                     traversing it in opposite directions */
+    ANTUMBRA_MESH_HAS_BOUNDARY = 1u << 1,         /* some edge has one triangle */
+    ANTUMBRA_MESH_NON_MANIFOLD = 1u << 2,         /* some edge has three or more triangles */
+    ANTUMBRA_MESH_INCONSISTENT_WINDING = 1u << 3, /* two triangles traverse an edge the same way */
+    ANTUMBRA_MESH_HAS_DEGENERATE = 1u << 4        /* some triangle has zero area */
+};
+
+typedef struct antumbra_mesh_info {
+    uint32_t struct_size;
+    uint32_t flags;                  /* ANTUMBRA_MESH_* */
+    uint32_t vertex_count;
+    uint32_t triangle_count;
+    uint32_t edge_count;             /* unique edges after welding vertices by position */
+    uint32_t boundary_edge_count;
+    uint32_t nonmanifold_edge_count;
+    uint32_t degenerate_triangle_count;
+    float bounds_min[3];             /* object space */
+    float bounds_max[3];
+    uint64_t gpu_memory_bytes;
+} antumbra_mesh_info;
+
+/* What the library derived from a registered mesh (a host can tell, e.g., whether an
+ * exact shadow-volume technique sees it as closed). [no-gl]
+ * Errors: INVALID_ARGUMENT, STRUCT_SIZE, INVALID_HANDLE. */
+ANTUMBRA_API antumbra_status antumbra_mesh_get_info(const antumbra_scene* scene, antumbra_mesh mesh,
+                                                    antumbra_mesh_info* out_info);
+
 /* Destroys a mesh; fails with INVALID_STATE while an instance still uses it. [gl] */
 ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumbra_mesh mesh);
 

@@ -47,27 +47,19 @@ typedef struct antumbra_loader_info {
 /* Scene data the library hands to plugins (read-only for them)                          */
 /* ------------------------------------------------------------------------------------ */
 
-/* antumbra_mesh_data.flags: topology found once when the mesh was registered. */
-enum {
-    ANTUMBRA_MESH_CLOSED = 1u << 0,               /* every edge has exactly two triangles
-                                                     traversing it in opposite directions */
-    ANTUMBRA_MESH_HAS_BOUNDARY = 1u << 1,         /* some edge has one triangle */
-    ANTUMBRA_MESH_NON_MANIFOLD = 1u << 2,         /* some edge has three or more triangles */
-    ANTUMBRA_MESH_INCONSISTENT_WINDING = 1u << 3, /* two triangles traverse an edge the same way */
-    ANTUMBRA_MESH_HAS_DEGENERATE = 1u << 4        /* some triangle has zero area */
-};
-
 /* A registered mesh. GL buffers belong to the library; plugins read them (bind them as
  * vertex/index/storage buffers) and never write or delete them.
  * Edge adjacency with multiplicities: every unique undirected edge {a, b} (a < b) lists
- * the non-degenerate triangles that contain it. A triangle's reference is
+ * the non-degenerate triangles that contain it. Vertices at the same position are welded
+ * first (a and b are the lowest vertex index at their position), so meshes split along
+ * normal or UV seams are still seen as closed. A triangle's reference is
  * (triangle_index << 1) | reversed, where reversed is 1 when the triangle runs b -> a.
  * This serves closed, open (boundary), non-manifold and inconsistently wound meshes alike:
  * a silhouette technique sums, per edge, +1 for each light-facing reference that runs
  * a -> b and -1 for each that runs b -> a (the opposite for back-facing ones). */
 typedef struct antumbra_mesh_data {
     uint32_t id;                     /* the antumbra_mesh handle's id */
-    uint32_t flags;                  /* ANTUMBRA_MESH_* */
+    uint32_t flags;                  /* ANTUMBRA_MESH_* (antumbra.h) */
     uint32_t vertex_count;
     uint32_t triangle_count;
     uint32_t edge_count;

@@ -348,6 +348,38 @@ ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const a
     return ANTUMBRA_OK;
 }
 
+ANTUMBRA_API antumbra_status antumbra_mesh_get_info(const antumbra_scene* scene, antumbra_mesh mesh,
+                                                    antumbra_mesh_info* out_info) {
+    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    antumbra_context& ctx = *scene->context;
+    if (!out_info) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_mesh_get_info: out_info is NULL");
+    if (!antumbra::core::struct_size_ok(out_info->struct_size, sizeof(antumbra_mesh_info), sizeof(antumbra_mesh_info)))
+        return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, "antumbra_mesh_get_info: out_info->struct_size is " +
+                                                        std::to_string(out_info->struct_size) + ", expected " +
+                                                        std::to_string(sizeof(antumbra_mesh_info)));
+    auto it = scene->meshes.find(mesh.id);
+    if (it == scene->meshes.end())
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_HANDLE,
+                        "antumbra_mesh_get_info: mesh " + std::to_string(mesh.id) + " is not a mesh of this scene");
+    const antumbra_mesh_data& d = it->second->data;
+    antumbra_mesh_info info{};
+    info.struct_size = sizeof info;
+    info.flags = d.flags;
+    info.vertex_count = d.vertex_count;
+    info.triangle_count = d.triangle_count;
+    info.edge_count = d.edge_count;
+    info.boundary_edge_count = d.boundary_edge_count;
+    info.nonmanifold_edge_count = d.nonmanifold_edge_count;
+    info.degenerate_triangle_count = d.degenerate_triangle_count;
+    for (int k = 0; k < 3; ++k) {
+        info.bounds_min[k] = d.bounds_min[k];
+        info.bounds_max[k] = d.bounds_max[k];
+    }
+    info.gpu_memory_bytes = it->second->gpu_bytes;
+    *out_info = info;
+    return ANTUMBRA_OK;
+}
+
 ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumbra_mesh mesh) {
     if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
     auto it = scene->meshes.find(mesh.id);

@@ -618,7 +618,11 @@ std::vector<std::string> StateSnapshot::differences(const StateSnapshot& after) 
 }
 
 void set_default_render_state(const GladGLContext& gl) {
-    const GLenum off[] = {GL_BLEND, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_CULL_FACE,
+    // Blending and the scissor test are per draw buffer / viewport: switch them off for the
+    // indices a plugin uses, leaving the host's others (which restore() does not cover) alone.
+    for (GLuint i = 0; i < 8; ++i) gl.Disablei(GL_BLEND, i);
+    gl.Disablei(GL_SCISSOR_TEST, 0);
+    const GLenum off[] = {GL_STENCIL_TEST, GL_CULL_FACE,
                           GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT,
                           GL_DEPTH_CLAMP, GL_RASTERIZER_DISCARD, GL_DEPTH_TEST,
                           GL_PRIMITIVE_RESTART, GL_PRIMITIVE_RESTART_FIXED_INDEX,
@@ -626,7 +630,7 @@ void set_default_render_state(const GladGLContext& gl) {
                           GL_SAMPLE_SHADING, GL_SAMPLE_MASK, GL_COLOR_LOGIC_OP, GL_FRAMEBUFFER_SRGB,
                           GL_CLIP_DISTANCE0, GL_CLIP_DISTANCE1, GL_CLIP_DISTANCE2,
                           GL_CLIP_DISTANCE3, GL_POLYGON_SMOOTH, GL_LINE_SMOOTH};
-    for (GLenum e : off) gl.Disable(e);  // glDisable of an indexed cap clears every index
+    for (GLenum e : off) gl.Disable(e);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl.DepthMask(GL_TRUE);
     gl.DepthFunc(GL_LESS);

@@ -1,0 +1,174 @@
+#include "host/gltf_loader.hpp"
+
+#include <tiny_gltf.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <stdexcept>
+
+namespace antumbra::host {
+
+namespace {
+
+// Reads accessor `index` as `components` floats per element.
+std::vector<float> read_floats(const tinygltf::Model& model, int index, int components) {
+    const tinygltf::Accessor& acc = model.accessors.at(size_t(index));
+    if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+        throw std::runtime_error("accessor " + std::to_string(index) + " is not float");
+    const tinygltf::BufferView& view = model.bufferViews.at(size_t(acc.bufferView));
+    const tinygltf::Buffer& buf = model.buffers.at(size_t(view.buffer));
+    const size_t stride = view.byteStride ? view.byteStride : size_t(components) * 4;
+    const size_t start = view.byteOffset + acc.byteOffset;
+    if (start + (acc.count ? (acc.count - 1) * stride + size_t(components) * 4 : 0) > buf.data.size())
+        throw std::runtime_error("accessor " + std::to_string(index) + " runs past its buffer");
+    std::vector<float> out(acc.count * size_t(components));
+    for (size_t i = 0; i < acc.count; ++i)
+        std::memcpy(&out[i * size_t(components)], &buf.data[start + i * stride], size_t(components) * 4);
+    return out;
+}
+
+std::vector<uint32_t> read_indices(const tinygltf::Model& model, int index) {
+    const tinygltf::Accessor& acc = model.accessors.at(size_t(index));
+    const tinygltf::BufferView& view = model.bufferViews.at(size_t(acc.bufferView));
+    const tinygltf::Buffer& buf = model.buffers.at(size_t(view.buffer));
+    const size_t size = acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT     ? 4
+                        : acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+                        : acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE  ? 1
+                                                                                      : 0;
+    if (size == 0) throw std::runtime_error("index accessor " + std::to_string(index) + " has an unsigned type");
+    const size_t stride = view.byteStride ? view.byteStride : size;
+    const size_t start = view.byteOffset + acc.byteOffset;
+    if (start + (acc.count ? (acc.count - 1) * stride + size : 0) > buf.data.size())
+        throw std::runtime_error("index accessor " + std::to_string(index) + " runs past its buffer");
+    std::vector<uint32_t> out(acc.count);
+    for (size_t i = 0; i < acc.count; ++i) {
+        const unsigned char* p = &buf.data[start + i * stride];
+        if (size == 4) std::memcpy(&out[i], p, 4);
+        else if (size == 2) { uint16_t v; std::memcpy(&v, p, 2); out[i] = v; }
+        else out[i] = *p;
+    }
+    return out;
+}
+
+glm::dmat4 node_matrix(const tinygltf::Node& node) {
+    if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
+    glm::dmat4 m(1.0);
+    if (node.translation.size() == 3)
+        m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+    if (node.rotation.size() == 4)
+        m *= glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+    if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
+    return m;
+}
+
+struct Loader {
+    const tinygltf::Model& model;
+    Scene& scene;
+    std::map<std::pair<int, int>, uint32_t> primitive_mesh;  // (mesh, primitive) -> host mesh
+
+    uint32_t mesh_for(int mesh_index, int prim_index) {
+        auto key = std::make_pair(mesh_index, prim_index);
+        if (auto it = primitive_mesh.find(key); it != primitive_mesh.end()) return it->second;
+        const tinygltf::Mesh& gm = model.meshes.at(size_t(mesh_index));
+        const tinygltf::Primitive& prim = gm.primitives.at(size_t(prim_index));
+        Mesh m;
+        m.name = gm.name.empty() ? "mesh" + std::to_string(mesh_index) : gm.name;
+        if (gm.primitives.size() > 1) m.name += "." + std::to_string(prim_index);
+        auto pos = prim.attributes.find("POSITION");
+        if (pos == prim.attributes.end()) throw std::runtime_error("primitive without POSITION in mesh '" + m.name + "'");
+        m.positions = read_floats(model, pos->second, 3);
+        if (auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end())
+            m.normals = read_floats(model, nrm->second, 3);
+        if (prim.indices >= 0) {
+            m.indices = read_indices(model, prim.indices);
+        } else {
+            m.indices.resize(m.positions.size() / 3);
+            for (size_t i = 0; i < m.indices.size(); ++i) m.indices[i] = uint32_t(i);
+        }
+        const uint32_t id = scene.add_mesh(std::move(m));  // computes normals when absent
+        primitive_mesh[key] = id;
+        return id;
+    }
+
+    void visit(int node_index, const glm::dmat4& parent) {
+        const tinygltf::Node& node = model.nodes.at(size_t(node_index));
+        const glm::dmat4 world = parent * node_matrix(node);
+        if (node.mesh >= 0) {
+            const tinygltf::Mesh& gm = model.meshes.at(size_t(node.mesh));
+            for (size_t p = 0; p < gm.primitives.size(); ++p) {
+                const int mode = gm.primitives[p].mode;
+                if (mode != -1 && mode != TINYGLTF_MODE_TRIANGLES) continue;  // lines, points, strips: not casters
+                const uint32_t mesh = mesh_for(node.mesh, int(p));
+                scene.add_instance(mesh, world, glm::vec3(0.8f), node.name.empty() ? scene.meshes[mesh].name : node.name);
+            }
+        }
+        if (auto ext = node.extensions.find("KHR_lights_punctual"); ext != node.extensions.end()) {
+            const tinygltf::Value& v = ext->second.Get("light");
+            if (v.IsInt()) add_light(v.Get<int>(), world);
+        }
+        for (int child : node.children) visit(child, world);
+    }
+
+    void add_light(int index, const glm::dmat4& world) {
+        if (index < 0 || size_t(index) >= model.lights.size()) return;
+        const tinygltf::Light& gl = model.lights[size_t(index)];
+        antumbra_light_desc d{};
+        d.struct_size = sizeof d;
+        // glTF lights shine along the node's local -Z.
+        const glm::dvec3 dir = glm::normalize(glm::dvec3(world * glm::dvec4(0, 0, -1, 0)));
+        const glm::dvec3 pos(world[3]);
+        for (int k = 0; k < 3; ++k) {
+            d.position[k] = pos[k];
+            d.direction[k] = dir[k];
+        }
+        d.range = gl.range > 0.0 ? gl.range : 0.0;
+        if (gl.type == "directional") {
+            d.type = ANTUMBRA_LIGHT_DIRECTIONAL;
+        } else if (gl.type == "spot") {
+            d.type = ANTUMBRA_LIGHT_SPOT;
+            d.spot_angle = gl.spot.outerConeAngle > 0.0 ? gl.spot.outerConeAngle : 0.7853981633974483;
+        } else if (gl.type == "point") {
+            d.type = ANTUMBRA_LIGHT_POINT;
+        } else {
+            return;
+        }
+        scene.lights.push_back(d);
+    }
+};
+
+}  // namespace
+
+void load_gltf(const std::string& path, Scene& scene) {
+    tinygltf::TinyGLTF gltf;
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
+    const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
+                           : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (!ok) throw std::runtime_error("cannot load glTF '" + path + "': " + (err.empty() ? "unknown error" : err));
+    try {
+        Loader loader{model, scene, {}};
+        const int si = model.defaultScene >= 0 ? model.defaultScene : 0;
+        if (model.scenes.empty()) {
+            for (size_t n = 0; n < model.nodes.size(); ++n) loader.visit(int(n), glm::dmat4(1.0));
+        } else {
+            for (int n : model.scenes.at(size_t(si)).nodes) loader.visit(n, glm::dmat4(1.0));
+        }
+    } catch (const std::out_of_range&) {
+        throw std::runtime_error("glTF '" + path + "' refers to a missing accessor, view, node or mesh");
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error("glTF '" + path + "': " + e.what());
+    }
+    if (scene.name.empty()) {
+        const size_t slash = path.find_last_of('/');
+        std::string base = path.substr(slash == std::string::npos ? 0 : slash + 1);
+        scene.name = base.substr(0, base.find_last_of('.'));
+    }
+}
+
+}  // namespace antumbra::host

@@ -1,0 +1,75 @@
+// The host's own scene: what a glTF file or a procedural generator gives, before it is
+// registered with antumbra (antumbra_bridge.hpp) or handed to the reference tracer.
+#pragma once
+
+#include <antumbra/antumbra.h>
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+namespace antumbra::host {
+
+struct Mesh {
+    std::string name;
+    std::vector<float> positions;  // xyz
+    std::vector<float> normals;    // xyz per vertex, unit length
+    std::vector<uint32_t> indices; // triangle list
+    size_t triangle_count() const { return indices.size() / 3; }
+};
+
+struct Instance {
+    std::string name;
+    uint32_t mesh = 0;
+    glm::dmat4 model{1.0};
+    uint32_t flags = 0;                 // ANTUMBRA_INSTANCE_*
+    glm::vec3 color{0.8f, 0.8f, 0.8f};  // diffuse albedo for the host's shading
+};
+
+struct Bounds {
+    glm::dvec3 min{0.0}, max{-1.0};
+    bool empty() const { return min.x > max.x; }
+    glm::dvec3 center() const { return (min + max) * 0.5; }
+    double radius() const { return empty() ? 0.0 : glm::length(max - min) * 0.5; }
+    void add(const glm::dvec3& p);
+};
+
+struct Scene {
+    std::string name;
+    std::vector<Mesh> meshes;
+    std::vector<Instance> instances;
+    std::vector<antumbra_light_desc> lights;  // from KHR_lights_punctual, or placed by the caller
+
+    Bounds bounds() const;
+    size_t triangle_count() const;
+    uint32_t add_mesh(Mesh mesh);
+    void add_instance(uint32_t mesh, const glm::dmat4& model, glm::vec3 color, std::string name = {},
+                      uint32_t flags = 0);
+    // Moves every instance and light by `offset` (the large-coordinate hard case).
+    void translate(const glm::dvec3& offset);
+};
+
+// Smooth, area-weighted vertex normals, with vertices at the same position sharing a
+// normal so split seams do not show as creases.
+void compute_normals(Mesh& mesh);
+
+// Procedural meshes (all closed except the plane), with normals.
+Mesh make_plane(double half_size, int subdivisions = 1);  // y = 0, facing +y
+Mesh make_box(const glm::dvec3& half_extent);
+Mesh make_uv_sphere(double radius, int rings, int segments);
+// A sphere of about `triangles` triangles (the --scaling benchmark's workload).
+Mesh make_sphere_with_triangles(double radius, size_t triangles);
+
+// Lights placed from the scene's bounds so that shadows fall inside the view.
+antumbra_light_desc directional_light_for(const Bounds& b);
+antumbra_light_desc point_light_for(const Bounds& b);
+antumbra_light_desc spot_light_for(const Bounds& b);
+antumbra_light_desc area_light_for(const Bounds& b, antumbra_light_type type);
+
+// "directional", "spot", "point", "rect", "disc", "sphere" (or "area" = rect) -> type;
+// ANTUMBRA_LIGHT_NONE when unknown.
+antumbra_light_type light_type_from_name(const std::string& name);
+const char* light_type_name(antumbra_light_type type);
+
+}  // namespace antumbra::host

@@ -1,0 +1,34 @@
+# The public headers compile warning-free as C99/C11 and C++11..20 (a build failure if not).
+foreach(std IN ITEMS 99 11)
+    add_library(header_check_c${std} OBJECT header_check.c)
+    target_link_libraries(header_check_c${std} PRIVATE antumbra_headers)
+    set_target_properties(header_check_c${std} PROPERTIES C_STANDARD ${std} C_EXTENSIONS OFF)
+    target_compile_options(header_check_c${std} PRIVATE -Wall -Wextra -pedantic -Werror)
+endforeach()
+foreach(std IN ITEMS 11 14 17 20)
+    add_library(header_check_cxx${std} OBJECT header_check.cpp)
+    target_link_libraries(header_check_cxx${std} PRIVATE antumbra_headers)
+    set_target_properties(header_check_cxx${std} PROPERTIES CXX_STANDARD ${std} CXX_EXTENSIONS OFF)
+    target_compile_options(header_check_cxx${std} PRIVATE -Wall -Wextra -pedantic -Werror)
+endforeach()
+
+antumbra_add_test(antumbra-abi-tests
+    SOURCES test_context_and_plugins.cpp test_scene.cpp test_technique.cpp
+    LIBRARIES antumbra_host)
+set_tests_properties(antumbra-abi-tests PROPERTIES
+    ENVIRONMENT "ANTUMBRA_TEST_PLUGIN_DIR=${ANTUMBRA_TEST_PLUGIN_DIR};ANTUMBRA_BUILD_PLUGIN_DIR=${ANTUMBRA_PLUGIN_DIR}")
+
+# A host in C loads `none` and renders (the ABI is usable from C).
+add_test(NAME c_host COMMAND antumbra-c-host)
+
+# `nm -D --defined-only` on every plugin shows one symbol, the entry point.
+get_property(plugins GLOBAL PROPERTY ANTUMBRA_PLUGINS)
+foreach(p IN LISTS plugins)
+    add_test(NAME exports.${p}
+             COMMAND ${CMAKE_COMMAND} -DPLUGIN=$<TARGET_FILE:${p}> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
+endforeach()
+
+# Test-only plugins for the library's own tests (never installed).
+antumbra_add_plugin(probe TEST_ONLY SOURCES plugins/probe.cpp)
+antumbra_add_plugin(bad_table TEST_ONLY SOURCES plugins/bad_table.cpp)
+add_dependencies(antumbra-abi-tests probe bad_table broken_version broken_nan none)

@@ -1,0 +1,12 @@
+# Passes when `nm -D --defined-only PLUGIN` lists exactly antumbra_plugin_entry.
+find_program(NM nm REQUIRED)
+execute_process(COMMAND ${NM} -D --defined-only ${PLUGIN} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "nm failed on ${PLUGIN}")
+endif()
+string(REGEX MATCHALL "[^\n]+" lines "${out}")
+list(LENGTH lines n)
+if(NOT n EQUAL 1 OR NOT out MATCHES " T antumbra_plugin_entry\n")
+    message(FATAL_ERROR "${PLUGIN} exports ${n} symbol(s), expected only antumbra_plugin_entry:\n${out}")
+endif()
+message(STATUS "${PLUGIN}: ${out}")

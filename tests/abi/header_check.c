@@ -1,0 +1,12 @@
+/* Compiled as C99 and C11 with -Wall -Wextra -pedantic -Werror: the public headers are C. */
+#include <antumbra/antumbra.h>
+#include <antumbra/plugin.h>
+
+int antumbra_header_check_c(void);
+int antumbra_header_check_c(void) {
+    antumbra_frame_desc frame = {0};
+    antumbra_plugin_api api = {0};
+    frame.struct_size = sizeof frame;
+    api.struct_size = sizeof api;
+    return (int)(frame.struct_size + api.struct_size + ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_SPOT));
+}
