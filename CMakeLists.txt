@@ -36,6 +36,10 @@ set(ANTUMBRA_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_LIBDIR}/antumbra/plugins)
 
 find_package(glm REQUIRED CONFIG)
 find_package(Threads REQUIRED)
+if(ANTUMBRA_BUILD_SAMPLES OR ANTUMBRA_BUILD_TESTS)
+    # The report step and the Python tests; the Makefile passes Debian's /usr/bin/python3.
+    find_package(Python3 REQUIRED COMPONENTS Interpreter)
+endif()
 
 include(cmake/Glad.cmake)
 include(cmake/Warnings.cmake)

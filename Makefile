@@ -25,7 +25,7 @@ test: build
 	@ctest --test-dir $(BUILD) --output-on-failure
 
 demo: build
-	@$(BUILD)/bin/antumbra-demo
+	@$(BUILD)/bin/antumbra-bench
 
 install: build
 	@cmake --install $(BUILD)

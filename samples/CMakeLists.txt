@@ -2,3 +2,6 @@
 add_subdirectory(host)
 add_subdirectory(c_host)
 add_subdirectory(render)
+if(TARGET antumbra_reference)
+    add_subdirectory(bench)
+endif()

@@ -16,6 +16,7 @@ endfunction()
 
 add_subdirectory(abi)
 add_subdirectory(conformance)
+add_subdirectory(install)
 
 foreach(dir IN ITEMS reference)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -23,3 +23,10 @@ target_compile_definitions(antumbra_host PRIVATE
 target_link_libraries(antumbra_host
     PUBLIC antumbra antumbra_gl glm::glm
     PRIVATE antumbra_warnings OpenGL::EGL TinyGLTF::TinyGLTF PkgConfig::STB)
+
+# The host's scene and G-buffer ids as the ray-traced reference takes them (for the
+# benchmark and the accuracy tests).
+if(TARGET antumbra_reference)
+    add_library(antumbra_host_reference STATIC reference_bridge.cpp)
+    target_link_libraries(antumbra_host_reference PUBLIC antumbra_host antumbra_reference PRIVATE antumbra_warnings)
+endif()

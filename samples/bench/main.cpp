@@ -1,0 +1,242 @@
+// antumbra-bench: what accuracy costs in time. Loads every plugin found, sweeps each one's
+// parameters from the plugin's own descriptions, and measures per configuration, in one
+// run: frame time, its ratio to the `none` frame, per-pass GPU time, fragments, passes,
+// draw calls, GPU memory, and the error against the ray-traced reference. Writes a table,
+// results.json, results.csv and a report (plot, contact sheet, report.md).
+#include "accuracy.hpp"
+#include "measure.hpp"
+#include "options.hpp"
+#include "progress.hpp"
+#include "results.hpp"
+#include "scaling.hpp"
+#include "sweep.hpp"
+
+#include "host/antumbra_bridge.hpp"
+#include "host/default_scene.hpp"
+#include "host/egl_context.hpp"
+#include "host/gltf_loader.hpp"
+#include "host/image_io.hpp"
+#include "host/reference_bridge.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+using namespace antumbra::host;
+
+namespace bench {
+namespace {
+
+struct Technique {
+    antumbra_plugin* plugin;
+    antumbra_technique_info info;
+    std::vector<Configuration> configurations;
+};
+
+std::vector<Technique> find_techniques(const Library& lib, const Options& o) {
+    std::vector<Technique> out;
+    for (antumbra_plugin* p : lib.plugins()) {
+        Technique t{p, {}, {}};
+        t.info.struct_size = sizeof t.info;
+        check(antumbra_plugin_get_info(p, &t.info), lib.get(), "antumbra_plugin_get_info");
+        const std::string name = t.info.name;
+        const bool wanted = o.techniques.empty() || name == "none" ||
+                            std::find(o.techniques.begin(), o.techniques.end(), name) != o.techniques.end();
+        if (!wanted) continue;
+        t.configurations = configurations(
+            p, o.quick ? SweepMode::Quick : o.full_sweep ? SweepMode::Full : SweepMode::OneAtATime);
+        out.push_back(std::move(t));
+    }
+    // `none` first: every ratio of a view and light is taken against its frame time.
+    std::stable_sort(out.begin(), out.end(), [](const Technique& a, const Technique& b) {
+        return std::string(a.info.name) == "none" && std::string(b.info.name) != "none";
+    });
+    if (out.empty() || std::string(out.front().info.name) != "none")
+        throw std::runtime_error("the `none` plugin was not found: it is the control of every cost ratio");
+    return out;
+}
+
+std::vector<antumbra_light_desc> lights_for(const Scene& scene, const Options& o) {
+    const Bounds b = scene.bounds();
+    std::vector<antumbra_light_desc> out;
+    for (const std::string& name : o.lights) {
+        const antumbra_light_type t = light_type_from_name(name);
+        if (t == ANTUMBRA_LIGHT_NONE) throw std::runtime_error("unknown light type '" + name + "'");
+        out.push_back(t == ANTUMBRA_LIGHT_DIRECTIONAL ? directional_light_for(b)
+                      : t == ANTUMBRA_LIGHT_POINT     ? point_light_for(b)
+                      : t == ANTUMBRA_LIGHT_SPOT      ? spot_light_for(b)
+                                                      : area_light_for(b, t));
+    }
+    if (out.empty()) out = scene.lights;
+    if (out.empty()) out = {directional_light_for(b), point_light_for(b)};
+    return out;
+}
+
+void apply(antumbra_technique* t, const Configuration& c, antumbra_context* ctx) {
+    for (const ParamValue& p : c.params)
+        check(antumbra_technique_set_param(t, p.id, p.value), ctx, "set " + c.technique + "." + p.name);
+}
+
+std::string safe(std::string s) {
+    for (char& c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return s;
+}
+
+void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<Technique>& techniques,
+               const EglContext& egl, std::vector<Record>& records) {
+    const GladGLContext& gl = egl.gl();
+    const std::vector<antumbra_light_desc> lights = lights_for(scene, o);
+    Scene with_lights = scene;
+    with_lights.lights = lights;
+    RegisteredScene registered(lib.get(), with_lights);
+    SceneRenderer renderer(gl, with_lights);
+    GBuffer gbuffer(gl, o.width, o.height);
+    Shader shader(gl);
+    // Ambient occlusion counts occluders within a tenth of the scene's radius.
+    Accuracy accuracy(with_lights, o.area_samples, o.ao_samples, 0.1 * with_lights.bounds().radius());
+    std::vector<Camera> views = standard_views(with_lights.bounds(), o.width, o.height);
+    views.resize(std::min<size_t>(views.size(), size_t(o.views)));
+    const FrameSetup setup{lib.get(), registered, renderer, gbuffer, shader, gl};
+    const std::string images_dir = o.report + "/images";
+    std::filesystem::create_directories(images_dir);
+
+    size_t steps = 0;
+    for (const Technique& t : techniques) {
+        const bool ao = t.info.output == ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION;
+        size_t lights_handled = 0;
+        for (const auto& l : lights) lights_handled += (t.info.light_types & ANTUMBRA_LIGHT_BIT(l.type)) ? 1 : 0;
+        steps += views.size() * (ao ? 1 : lights_handled) * t.configurations.size();
+    }
+    Progress progress(steps);
+
+    for (const Camera& view : views) {
+        renderer.draw_gbuffer(gbuffer, view);
+        const antumbra::reference::RasterSurfaces raster = raster_surfaces(gl, gbuffer);
+        double first_none_ms = 0.0;
+        // Each light in turn, then "no light" (index -1) for ambient-occlusion techniques,
+        // whose ratio is taken against the view's `none` frame with its first light.
+        std::vector<int> light_order;
+        for (int li = 0; li < int(lights.size()); ++li) light_order.push_back(li);
+        light_order.push_back(-1);
+        for (int li : light_order) {
+            const antumbra_light_desc* light = li >= 0 ? &lights[size_t(li)] : nullptr;
+            const std::string light_name = light ? light_type_name(light->type) : "none";
+            double none_ms = li >= 0 ? 0.0 : first_none_ms;
+            for (Technique& t : techniques) {
+                const bool ao = t.info.output == ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION;
+                if (light ? ao || !(t.info.light_types & ANTUMBRA_LIGHT_BIT(light->type)) : !ao) continue;
+                for (const Configuration& c : t.configurations) {
+                    progress.step(scene.name + " " + view.name + " " + light_name + " " + t.info.name + " " + c.label());
+                    antumbra_technique* tech = nullptr;
+                    check(antumbra_technique_create(lib.get(), t.plugin, &tech), lib.get(), "antumbra_technique_create");
+                    apply(tech, c, lib.get());
+                    const Measurement m = measure(setup, tech, view, li, light, ao, o.warmup, o.frames);
+                    antumbra_technique_destroy(tech);
+                    if (m.status != ANTUMBRA_OK) {
+                        std::fprintf(stderr, "\nskipped %s (%s) on %s/%s/%s: %s\n", t.info.name, c.label().c_str(),
+                                     scene.name.c_str(), view.name.c_str(), light_name.c_str(), m.error.c_str());
+                        continue;
+                    }
+                    if (std::string(t.info.name) == "none" && c.is_default) {
+                        none_ms = m.frame.median_ms;
+                        if (first_none_ms == 0.0) first_none_ms = none_ms;
+                    }
+                    Record r;
+                    r.scene = scene.name;
+                    r.view = view.name;
+                    r.light = light_name;
+                    r.technique = t.info.name;
+                    r.label = c.label();
+                    r.params = c.params;
+                    r.is_default = c.is_default;
+                    r.ambient_occlusion = ao;
+                    r.frame_median = m.frame.median_ms;
+                    r.frame_min = m.frame.min_ms;
+                    r.frame_max = m.frame.max_ms;
+                    r.ratio_to_none = none_ms > 0.0 ? m.frame.median_ms / none_ms : 0.0;
+                    r.samples_passed = m.stats.samples_passed;
+                    r.passes = m.stats.pass_count;
+                    r.draw_calls = m.stats.draw_calls;
+                    r.gpu_memory_bytes = m.stats.gpu_memory_bytes;
+                    for (uint32_t p = 0; p < std::min<uint32_t>(m.stats.pass_count, ANTUMBRA_MAX_PASSES); ++p)
+                        r.gpu_ms.emplace_back(m.stats.passes[p].name, m.stats.passes[p].gpu_ms);
+                    r.renderer = egl.renderer();
+                    r.triangles = scene.triangle_count();
+                    r.width = o.width;
+                    r.height = o.height;
+                    // Images of the default configurations only: the contact sheet shows one per technique.
+                    if (c.is_default) {
+                        const std::string stem = safe(scene.name + "_" + view.name + "_" + light_name + "_" + t.info.name);
+                        r.image = "images/" + stem + ".png";
+                        r.error_image = "images/" + stem + "_error.png";
+                        write_png(o.report + "/" + r.image, o.width, o.height, 4,
+                                  read_rgba8(gl, gbuffer.color(), o.width, o.height).data());
+                    }
+                    r.error = accuracy.evaluate(view.name + "/" + light_name, view, light, m.visibility, raster,
+                                                c.is_default ? o.report + "/" + r.error_image : std::string());
+                    records.push_back(std::move(r));
+                }
+            }
+        }
+    }
+    const auto& traced = accuracy.traced();
+    if (traced.rays() > 0)
+        std::fprintf(stderr, "reference: %.1f M rays in %.1f s (%.2f M rays/s), %zu image(s) from the cache\n",
+                     double(traced.rays()) * 1e-6, traced.seconds, traced.rays_per_second() * 1e-6,
+                     accuracy.from_cache());
+}
+
+int run(const Options& o) {
+    EglContext egl(false);
+    Library lib;
+    lib.scan_plugins(o.plugin_folder.empty() ? nullptr : o.plugin_folder.c_str());
+    std::vector<Technique> techniques = find_techniques(lib, o);
+    std::printf("antumbra-bench on %s\n", egl.renderer().c_str());
+    for (const Technique& t : techniques)
+        std::printf("  %-12s %zu configuration(s)\n", t.info.name, t.configurations.size());
+
+    if (o.scaling) return run_scaling(o, lib, egl);
+
+    std::vector<Scene> scenes;
+    if (o.scenes.empty()) {
+        scenes.push_back(default_scene());
+    } else {
+        for (const std::string& f : o.scenes) {
+            Scene s;
+            load_gltf(f, s);
+            scenes.push_back(std::move(s));
+        }
+    }
+    std::vector<Record> records;
+    for (const Scene& s : scenes) run_scene(s, o, lib, techniques, egl, records);
+
+    print_table(records);
+    write_json(o.json, records, egl.renderer(), o.quick ? "quick" : o.full_sweep ? "full" : "default");
+    write_csv(o.csv, records);
+    std::printf("\nresults: %s, %s\n", o.json.c_str(), o.csv.c_str());
+    if (!o.no_report) {
+        const std::string cmd = std::string(ANTUMBRA_PYTHON) + " " + ANTUMBRA_REPORT_SCRIPT + " --json '" + o.json +
+                                "' --out '" + o.report + "'";
+        if (std::system(cmd.c_str()) != 0) {
+            std::fprintf(stderr, "the report step failed: %s\n", cmd.c_str());
+            return 1;
+        }
+        std::printf("report: %s/report.md\n", o.report.c_str());
+    }
+    return 0;
+}
+
+}  // namespace
+}  // namespace bench
+
+int main(int argc, char** argv) {
+    try {
+        return bench::run(bench::parse_options(argc, argv));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "antumbra-bench: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,98 @@
+#include "options.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace bench {
+
+namespace {
+const char* kUsage =
+    "usage: antumbra-bench [options]\n"
+    "  --scene FILE.glb         a scene to measure (repeatable; default: the built-in scene)\n"
+    "  --technique NAME         only this technique (repeatable; `none` is always measured)\n"
+    "  --light TYPE             directional|spot|point|area|rect|disc|sphere: replaces the\n"
+    "                           scene's lights (repeatable); a scene without lights gets a\n"
+    "                           directional and a point light placed from its bounds\n"
+    "  --resolution WxH         frame size (default 640x360)\n"
+    "  --frames N               timed frames per configuration (default 9)\n"
+    "  --views N                camera views per scene (default 2, at most 4)\n"
+    "  --area-samples N         reference samples per pixel for area lights (default 64)\n"
+    "  --json FILE  --csv FILE  where the records go (default out/report/results.*)\n"
+    "  --report DIR             report folder (default out/report)\n"
+    "  --plugins DIR            plugin folder (default: the library's)\n"
+    "  --full-sweep             every combination of swept values (default: one at a time)\n"
+    "  --quick                  a tiny sweep that runs in seconds (for CI)\n"
+    "  --scaling                how cost grows with triangles, lights and resolution\n"
+    "  --no-report              write JSON and CSV only\n";
+
+[[noreturn]] void usage(int code) {
+    std::fputs(kUsage, code ? stderr : stdout);
+    std::exit(code);
+}
+
+int to_int(const std::string& flag, const std::string& v, int lo, int hi) {
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (!end || *end || n < lo || n > hi) {
+        std::fprintf(stderr, "%s takes a whole number in [%d, %d], not '%s'\n", flag.c_str(), lo, hi, v.c_str());
+        std::exit(2);
+    }
+    return int(n);
+}
+}  // namespace
+
+Options parse_options(int argc, char** argv) {
+    Options o;
+    bool frames_given = false, resolution_given = false, views_given = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto next = [&]() -> std::string {
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "%s needs a value\n", a.c_str());
+                usage(2);
+            }
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h") usage(0);
+        else if (a == "--scene") o.scenes.push_back(next());
+        else if (a == "--technique") o.techniques.push_back(next());
+        else if (a == "--light") o.lights.push_back(next());
+        else if (a == "--resolution") {
+            const std::string v = next();
+            if (std::sscanf(v.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 8 || o.height < 8 ||
+                o.width > 8192 || o.height > 8192) {
+                std::fprintf(stderr, "--resolution takes WxH between 8x8 and 8192x8192, not '%s'\n", v.c_str());
+                std::exit(2);
+            }
+            resolution_given = true;
+        } else if (a == "--frames") { o.frames = to_int(a, next(), 1, 10000); frames_given = true; }
+        else if (a == "--views") { o.views = to_int(a, next(), 1, 4); views_given = true; }
+        else if (a == "--area-samples") o.area_samples = to_int(a, next(), 1, 65536);
+        else if (a == "--json") o.json = next();
+        else if (a == "--csv") o.csv = next();
+        else if (a == "--report") o.report = next();
+        else if (a == "--plugins") o.plugin_folder = next();
+        else if (a == "--full-sweep") o.full_sweep = true;
+        else if (a == "--quick") o.quick = true;
+        else if (a == "--scaling") o.scaling = true;
+        else if (a == "--no-report") o.no_report = true;
+        else {
+            std::fprintf(stderr, "unknown option '%s'\n", a.c_str());
+            usage(2);
+        }
+    }
+    if (o.quick) {
+        // Seconds, not minutes: one small view, few frames, coarse reference, defaults plus
+        // the first and last swept value of each parameter.
+        if (!resolution_given) { o.width = 160; o.height = 96; }
+        if (!frames_given) o.frames = 2;
+        if (!views_given) o.views = 1;
+        o.warmup = 1;
+        o.area_samples = 16;
+        o.ao_samples = 16;
+    }
+    return o;
+}
+
+}  // namespace bench

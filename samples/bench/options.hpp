@@ -1,0 +1,32 @@
+// The benchmark's command line.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace bench {
+
+struct Options {
+    std::vector<std::string> scenes;      // glTF files; empty = the built-in default scene
+    std::vector<std::string> techniques;  // filter by name; empty = every plugin found
+    std::vector<std::string> lights;      // override or supply lights: directional, spot, point, rect, disc, sphere
+    int width = 640, height = 360;
+    int frames = 9;                       // timed frames per configuration (median, min, max)
+    int warmup = 2;
+    int views = 2;                        // camera views per scene (of host::standard_views)
+    int area_samples = 64;                // reference Monte Carlo samples per pixel for area lights
+    int ao_samples = 64;
+    std::string json = "out/report/results.json";
+    std::string csv = "out/report/results.csv";
+    std::string report = "out/report";
+    std::string plugin_folder;            // empty = the library's default / $ANTUMBRA_PLUGIN_PATH
+    bool quick = false;
+    bool scaling = false;
+    bool full_sweep = false;              // every combination of swept values, not one at a time
+    bool no_report = false;               // skip the Python report step
+};
+
+// Parses argv; prints usage and exits on --help or a malformed option.
+Options parse_options(int argc, char** argv);
+
+}  // namespace bench

@@ -1,0 +1,38 @@
+# Installs the build into a scratch prefix, builds a consumer with find_package(antumbra
+# CONFIG) against it, runs it, and checks the pkg-config file and the installed plugins.
+set(prefix ${WORK}/prefix)
+file(REMOVE_RECURSE ${WORK})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "cmake --install failed")
+endif()
+foreach(f include/antumbra/antumbra.h include/antumbra/plugin.h lib/libantumbra.so lib/antumbra/plugins/none.so
+        lib/cmake/antumbra/antumbraConfig.cmake lib/pkgconfig/antumbra.pc)
+    if(NOT EXISTS ${prefix}/${f})
+        message(FATAL_ERROR "not installed: ${f}")
+    endif()
+endforeach()
+file(GLOB test_plugins ${prefix}/lib/antumbra/plugins/broken_* ${prefix}/lib/antumbra/plugins/probe*)
+if(test_plugins)
+    message(FATAL_ERROR "test-only plugins were installed: ${test_plugins}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/consumer -G Ninja -DCMAKE_PREFIX_PATH=${prefix}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "configuring the consumer failed:\n${out}${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/consumer RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "building the consumer failed:\n${out}${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${prefix}/lib ${WORK}/consumer/consumer
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+message(STATUS "${out}")
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the consumer did not find the installed plugins:\n${out}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${prefix}/lib/pkgconfig pkg-config --cflags --libs antumbra
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "-lantumbra")
+    message(FATAL_ERROR "pkg-config antumbra failed: ${out}")
+endif()
