@@ -1,0 +1,283 @@
+#include "shaders.hpp"
+
+namespace antumbra::volumes::shaders {
+
+const char* const kVolumeCommon = R"(
+layout(std430, binding = 0) readonly buffer MeshPositions { float mesh_positions[]; };
+layout(location = 0) uniform mat4 u_model_view;
+layout(location = 1) uniform mat4 u_projection;
+layout(location = 2) uniform vec4 u_light;
+layout(location = 3) uniform float u_cap_nudge;
+layout(location = 4) uniform uint u_all_faces;
+layout(location = 5) uniform uint u_vertices_per_record;
+layout(location = 6) uniform float u_extrusion;
+layout(location = 7) uniform uint u_count;
+layout(location = 8) uniform uint u_with_caps;
+
+vec3 mesh_position(uint v) {
+    return vec3(mesh_positions[3u * v], mesh_positions[3u * v + 1u], mesh_positions[3u * v + 2u]);
+}
+
+// The host's own order of operations (camera-relative model-view first), so volume depths
+// match the host depth of the same surfaces as closely as float allows.
+vec4 to_clip(vec4 p) { return u_projection * (u_model_view * p); }
+
+bool light_is_directional() { return u_light.w == 0.0; }
+// Directional light and infinite extrusion: every vertex goes to the same point at infinity,
+// side quads collapse to one triangle and far caps to nothing.
+bool extrudes_to_one_point() { return light_is_directional() && u_extrusion == 0.0; }
+
+// A vertex pushed away from the light: the point at infinity in that direction (w = 0), or
+// for hosts without a perspective projection a point beyond the whole scene.
+vec4 extruded(vec3 p) {
+    vec3 away = light_is_directional() ? u_light.xyz : p - u_light.xyz;
+    if (u_extrusion > 0.0) return vec4(p + normalize(away) * u_extrusion, 1.0);
+    return vec4(away, 0.0);
+}
+
+bool faces_light(vec3 a, vec3 b, vec3 c) {
+    vec3 to_light = light_is_directional() ? -u_light.xyz : u_light.xyz - a;
+    return dot(cross(b - a, c - a), to_light) > 0.0;
+}
+
+// Near caps are pushed a little away from the camera: a visible point never lies behind a
+// caster's own surface (the caster is in the host depth), so the push can only decide ties
+// between a cap and the surface it was made from, and it decides them for "lit".
+vec4 near_cap(vec4 clip) {
+    clip.z += u_cap_nudge * clip.w;
+    return clip;
+}
+
+// Corners of the side quad over an edge lo -> hi (kForward) or hi -> lo (kReverse), as
+// 0 = lo, 1 = hi, 2 = lo extruded, 3 = hi extruded. Both directions split the quad along the
+// same diagonal (hi, lo extruded), so opposite quads of one edge are the same two triangles
+// with opposite winding and cancel pixel for pixel.
+const uint kForward[6] = uint[6](1u, 0u, 2u, 1u, 2u, 3u);
+const uint kReverse[6] = uint[6](0u, 1u, 2u, 2u, 1u, 3u);
+)";
+
+const char* const kComputeCommon = R"(
+layout(local_size_x = 64) in;
+// Dispatches wider than the 65535-group limit are spread over y.
+uint invocation_index() {
+    return gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * gl_NumWorkGroups.x * 64u;
+}
+)";
+
+const char* const kClassifyCompute = R"(
+layout(std430, binding = 1) readonly buffer MeshIndices { uint mesh_indices[]; };
+layout(std430, binding = 2) readonly buffer Triangles { uint triangles[]; };
+layout(std430, binding = 3) writeonly buffer Facing { uint facing[]; };
+
+// Once per triangle and light, so every edge and every cap sees the same answer.
+void main() {
+    uint j = invocation_index();
+    if (j >= u_count) return;
+    uint t = triangles[j];
+    vec3 a = mesh_position(mesh_indices[3u * t]);
+    vec3 b = mesh_position(mesh_indices[3u * t + 1u]);
+    vec3 c = mesh_position(mesh_indices[3u * t + 2u]);
+    facing[t] = faces_light(a, b, c) ? 1u : 0u;
+}
+)";
+
+const char* const kSilhouetteCompute = R"(
+layout(std430, binding = 3) readonly buffer Facing { uint facing[]; };
+layout(std430, binding = 4) readonly buffer MeshEdges { uvec4 mesh_edges[]; };
+layout(std430, binding = 5) readonly buffer MeshEdgeFaces { uint mesh_edge_faces[]; };
+// Two DrawArraysIndirectCommand over the same records: 6 and 3 vertices per record.
+layout(std430, binding = 6) buffer Commands {
+    uint six_vertex_count;
+    uint six_instance_count;
+    uint six_first_vertex;
+    uint six_base_instance;
+    uint three_vertex_count;
+    uint three_instance_count;
+    uint three_first_vertex;
+    uint three_base_instance;
+};
+layout(std430, binding = 7) writeonly buffer Records { uint records[]; };
+
+// The multiplicity of an edge is how many times the volumes' boundary runs over it once
+// the side quads of neighbouring triangles have cancelled: the sum over the triangles on
+// it of +1 when the (light-oriented) triangle runs a -> b and -1 when it runs b -> a.
+void main() {
+    uint e = invocation_index();
+    if (e >= u_count) return;
+    uvec4 edge = mesh_edges[e];
+    int multiplicity = 0;
+    for (uint k = 0u; k < edge.w; ++k) {
+        uint ref = mesh_edge_faces[edge.z + k];
+        int along = (ref & 1u) != 0u ? -1 : 1;
+        bool lit = facing[ref >> 1u] != 0u;
+        if (u_all_faces != 0u)
+            multiplicity += lit ? along : -along;  // back-facing triangles cast reversed
+        else if (lit)
+            multiplicity += along;
+    }
+    if (multiplicity == 0) return;
+    uint copies = uint(abs(multiplicity));
+    uint first = atomicAdd(six_vertex_count, copies * 6u) / 6u;
+    atomicAdd(three_vertex_count, copies * 3u);
+    uint record = (e << 1u) | (multiplicity < 0 ? 1u : 0u);
+    for (uint i = 0u; i < copies; ++i) records[first + i] = record;
+}
+)";
+
+const char* const kSidesVertex = R"(
+layout(std430, binding = 4) readonly buffer MeshEdges { uvec4 mesh_edges[]; };
+layout(std430, binding = 7) readonly buffer Records { uint records[]; };
+invariant gl_Position;
+
+void main() {
+    uint v = uint(gl_VertexID);
+    uint record = records[v / u_vertices_per_record];
+    uint corner = v % u_vertices_per_record;
+    uvec4 edge = mesh_edges[record >> 1u];
+    uint which = (record & 1u) != 0u ? kReverse[corner] : kForward[corner];
+    vec3 p = mesh_position((which & 1u) != 0u ? edge.y : edge.x);
+    gl_Position = to_clip(which >= 2u ? extruded(p) : vec4(p, 1.0));
+}
+)";
+
+const char* const kCapsVertex = R"(
+layout(std430, binding = 1) readonly buffer MeshIndices { uint mesh_indices[]; };
+layout(std430, binding = 2) readonly buffer Triangles { uint triangles[]; };
+layout(std430, binding = 3) readonly buffer Facing { uint facing[]; };
+invariant gl_Position;
+
+void main() {
+    uint v = uint(gl_VertexID);
+    uint t = triangles[v / 3u];
+    uint k = v % 3u;
+    bool lit = facing[t] != 0u;
+    if (!lit && u_all_faces == 0u) {
+        gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // the same point for all three corners: no area
+        return;
+    }
+    // A triangle's volume is capped by the triangle facing the light (near) and by its
+    // extrusion facing away (far): swap two corners where the stored winding is the other one.
+    bool far_cap = gl_InstanceID == 1;
+    if (lit == far_cap && k != 0u) k = 3u - k;
+    vec3 p = mesh_position(mesh_indices[3u * t + k]);
+    gl_Position = far_cap ? to_clip(extruded(p)) : near_cap(to_clip(vec4(p, 1.0)));
+}
+)";
+
+const char* const kTriangleVertex = R"(
+layout(std430, binding = 1) readonly buffer MeshIndices { uint mesh_indices[]; };
+layout(std430, binding = 2) readonly buffer Triangles { uint triangles[]; };
+out vec3 v_object;
+
+void main() {
+    uint v = uint(gl_VertexID);
+    v_object = mesh_position(mesh_indices[3u * triangles[v / 3u] + v % 3u]);
+}
+)";
+
+const char* const kTriangleGeometry = R"(
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 18) out;  // 3 side quads of 4 + near and far cap of 3
+in vec3 v_object[];
+invariant gl_Position;
+
+void emit(vec4 p) {
+    gl_Position = p;
+    EmitVertex();
+}
+
+// Lexicographic order of positions: the same on both triangles of a shared edge, so both
+// split its side quad along the same diagonal (see kForward in the common code).
+bool before(vec3 a, vec3 b) {
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    return a.z < b.z;
+}
+
+// The side quad over the directed edge x -> y of a light-oriented triangle.
+void side(vec3 x, vec4 x_clip, vec4 x_far, vec3 y, vec4 y_clip, vec4 y_far) {
+    bool forward = before(x, y);
+    vec4 lo = forward ? x_clip : y_clip, hi = forward ? y_clip : x_clip;
+    vec4 lo_far = forward ? x_far : y_far, hi_far = forward ? y_far : x_far;
+    if (extrudes_to_one_point()) {
+        if (forward) { emit(hi); emit(lo); emit(lo_far); }
+        else { emit(lo); emit(hi); emit(lo_far); }
+    } else if (forward) {
+        emit(lo); emit(lo_far); emit(hi); emit(hi_far);  // (lo, lo_far, hi), (hi, lo_far, hi_far)
+    } else {
+        emit(lo); emit(hi); emit(lo_far); emit(hi_far);  // (lo, hi, lo_far), (lo_far, hi, hi_far)
+    }
+    EndPrimitive();
+}
+
+void main() {
+    vec3 p0 = v_object[0], p1 = v_object[1], p2 = v_object[2];
+    bool lit = faces_light(p0, p1, p2);
+    if (!lit && u_all_faces == 0u) return;
+    if (!lit) { vec3 s = p1; p1 = p2; p2 = s; }  // back-facing triangles cast reversed
+    // Each position is transformed once, so every primitive emitted from it shares it exactly.
+    vec4 c0 = to_clip(vec4(p0, 1.0)), c1 = to_clip(vec4(p1, 1.0)), c2 = to_clip(vec4(p2, 1.0));
+    vec4 f0 = to_clip(extruded(p0)), f1 = to_clip(extruded(p1)), f2 = to_clip(extruded(p2));
+    side(p0, c0, f0, p1, c1, f1);
+    side(p1, c1, f1, p2, c2, f2);
+    side(p2, c2, f2, p0, c0, f0);
+    if (u_with_caps == 0u) return;
+    emit(near_cap(c0)); emit(near_cap(c1)); emit(near_cap(c2));
+    EndPrimitive();
+    if (!extrudes_to_one_point()) {
+        emit(f0); emit(f2); emit(f1);
+        EndPrimitive();
+    }
+}
+)";
+
+const char* const kEmptyFragment = R"(
+void main() {}
+)";
+
+const char* const kLightFragment = R"(
+layout(binding = 0) uniform sampler2D u_depth;
+layout(location = 0) uniform mat4 u_clip_to_view;
+layout(location = 1) uniform vec4 u_viewport;
+layout(location = 2) uniform vec2 u_depth_to_ndc;
+layout(location = 3) uniform float u_background;
+layout(location = 4) uniform vec3 u_light_view;
+layout(location = 5) uniform vec3 u_spot_axis;
+layout(location = 6) uniform float u_cos_spot;
+layout(location = 7) uniform float u_range;
+layout(location = 0) out vec4 o_visibility;
+
+// Where the light reaches at all (range, spot cone); the volumes decide the rest.
+void main() {
+    float depth = texelFetch(u_depth, ivec2(gl_FragCoord.xy), 0).r;
+    if (depth == u_background) {
+        o_visibility = vec4(1.0);
+        return;
+    }
+    vec2 ndc = (gl_FragCoord.xy - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0;
+    vec4 view = u_clip_to_view * vec4(ndc, depth * u_depth_to_ndc.x + u_depth_to_ndc.y, 1.0);
+    vec3 from_light = view.xyz / view.w - u_light_view;
+    float lit = 1.0;
+    if (u_range > 0.0 && dot(from_light, from_light) > u_range * u_range) lit = 0.0;
+    if (u_cos_spot >= -1.0 && dot(from_light, u_spot_axis) < u_cos_spot * length(from_light)) lit = 0.0;
+    o_visibility = vec4(lit);
+}
+)";
+
+const char* const kResolveVertex = R"(
+layout(location = 8) uniform float u_far_ndc;
+
+// The full-screen triangle on the far plane: with the depth test it reaches exactly the
+// pixels where the host drew something (background pixels keep visibility 1).
+void main() {
+    vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);
+    gl_Position = vec4(p, u_far_ndc, 1.0);
+}
+)";
+
+const char* const kResolveFragment = R"(
+layout(location = 0) out vec4 o_visibility;
+void main() { o_visibility = vec4(0.0); }
+)";
+
+}  // namespace antumbra::volumes::shaders

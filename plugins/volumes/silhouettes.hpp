@@ -1,0 +1,59 @@
+// Silhouette extraction on the GPU, once per light and scene state: for each casting
+// instance, one compute pass classifies every triangle as facing the light or not, and one
+// pass over the mesh's unique edges sums each edge's multiplicity from its face references
+// and appends |multiplicity| side-quad records. The results (facing for the caps, records and
+// indirect draw commands for the sides) stay in per-instance buffers until the light or the
+// geometry changes, so rendering more views of the same light costs only the draws.
+#pragma once
+
+#include "cast_triangles.hpp"
+#include "programs.hpp"
+
+#include "gl/objects.hpp"
+#include "gl/profiler.hpp"
+
+#include <antumbra/plugin.h>
+
+#include <cstdint>
+#include <map>
+
+namespace antumbra::volumes {
+
+// Byte offsets of the two indirect commands in a volume's command buffer: the same records
+// drawn as two triangles each (quads to two points at infinity, or a finite extrusion) or as
+// one (a directional light extruded to infinity, where both far corners are one point).
+constexpr GLintptr kSixVerticesCommand = 0;
+constexpr GLintptr kThreeVerticesCommand = 16;
+
+class Silhouettes {
+public:
+    struct Volume {
+        gl::Buffer facing;    // uint per triangle: 1 = faces the light
+        gl::Buffer records;   // uint per side quad: edge << 1 | (1 when it runs b -> a)
+        gl::Buffer commands;  // two DrawArraysIndirectCommand (see the offsets above)
+        uint32_t triangle_capacity = 0;
+        uint32_t record_capacity = 0;
+        bool all_faces = false;  // every triangle casts (open or non-manifold mesh, light inside its box)
+        uint64_t bytes = 0;
+    };
+
+    // Extracts the volumes of every casting instance of the call's scene for its light.
+    void extract(const GladGLContext& gl, gl::PassProfiler& profiler, const Programs& programs,
+                 CastTriangles& lists, const antumbra_call& call);
+    const Volume* find(uint32_t instance_id) const;
+    uint64_t gpu_bytes() const;
+
+private:
+    Volume& volume_for(const GladGLContext& gl, uint32_t instance_id, const antumbra_mesh_data& mesh);
+    std::map<uint32_t, Volume> volumes_;
+};
+
+// Whether every triangle of an instance casts (each oriented toward the light) rather than
+// only its light-facing ones: needed unless the mesh is closed and the light outside it.
+bool casts_with_all_faces(const antumbra_mesh_data& mesh, const antumbra_instance_data& instance,
+                          const antumbra_light_desc& light);
+
+// Work groups for `items` invocations of 64, spread over y past the 65535 limit of x.
+void dispatch_for(const GladGLContext& gl, uint32_t items);
+
+}  // namespace antumbra::volumes
