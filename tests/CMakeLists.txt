@@ -18,7 +18,7 @@ add_subdirectory(abi)
 add_subdirectory(conformance)
 add_subdirectory(install)
 
-foreach(dir IN ITEMS reference)
+foreach(dir IN ITEMS reference volumes)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

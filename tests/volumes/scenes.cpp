@@ -1,0 +1,88 @@
+#include "scenes.hpp"
+
+#include "host/default_scene.hpp"
+#include "host/gltf_loader.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+
+using namespace antumbra::host;
+
+namespace volumes_test {
+
+namespace {
+antumbra_light_desc blank(antumbra_light_type type) {
+    antumbra_light_desc d{};
+    d.struct_size = sizeof d;
+    d.type = type;
+    return d;
+}
+void set3(double* out, const glm::dvec3& v) {
+    for (int k = 0; k < 3; ++k) out[k] = v[k];
+}
+}  // namespace
+
+antumbra_light_desc point_light(const glm::dvec3& position, double range) {
+    antumbra_light_desc d = blank(ANTUMBRA_LIGHT_POINT);
+    set3(d.position, position);
+    d.range = range;
+    return d;
+}
+
+antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& target, double half_angle) {
+    antumbra_light_desc d = blank(ANTUMBRA_LIGHT_SPOT);
+    set3(d.position, position);
+    set3(d.direction, glm::normalize(target - position));
+    d.spot_angle = half_angle;
+    return d;
+}
+
+antumbra_light_desc directional_light(const glm::dvec3& direction) {
+    antumbra_light_desc d = blank(ANTUMBRA_LIGHT_DIRECTIONAL);
+    set3(d.direction, glm::normalize(direction));
+    return d;
+}
+
+Scene blocks_scene() {
+    Scene s;
+    s.name = "blocks";
+    const uint32_t ground = s.add_mesh(make_plane(3.0, 4));
+    s.add_instance(ground, glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    const uint32_t box = s.add_mesh(make_box(glm::dvec3(0.4, 0.5, 0.3)));
+    s.add_instance(box, glm::translate(glm::dmat4(1.0), glm::dvec3(-0.7, 0.5, 0.1)), glm::vec3(0.7f), "box");
+    const uint32_t sphere = s.add_mesh(make_uv_sphere(0.4, 12, 24));
+    s.add_instance(sphere, glm::translate(glm::dmat4(1.0), glm::dvec3(0.6, 1.1, -0.2)), glm::vec3(0.7f), "sphere");
+    s.lights.push_back(point_light({0.4, 3.2, 0.9}));
+    return s;
+}
+
+Scene model_on_ground(const std::string& relative, antumbra_light_type light) {
+    Scene model;
+    load_gltf(asset_path(relative), model);
+    const Bounds b = model.bounds();
+    const double scale = 1.0 / std::max(b.radius(), 1e-6);
+    // Centred over the origin, standing on y = 0.
+    const glm::dvec3 c = b.center();
+    glm::dmat4 place = glm::scale(glm::dmat4(1.0), glm::dvec3(scale));
+    place = glm::translate(place, glm::dvec3(-c.x, -b.min.y, -c.z));
+
+    Scene s;
+    s.name = relative;
+    const uint32_t ground = s.add_mesh(make_plane(2.5, 4));
+    s.add_instance(ground, glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    for (const Mesh& m : model.meshes) s.add_mesh(m);
+    for (const Instance& inst : model.instances)
+        s.add_instance(inst.mesh + 1, place * inst.model, inst.color, inst.name, inst.flags);
+    const Bounds sb = s.bounds();
+    s.lights.push_back(light == ANTUMBRA_LIGHT_DIRECTIONAL ? directional_light_for(sb)
+                       : light == ANTUMBRA_LIGHT_SPOT      ? spot_light_for(sb)
+                                                           : point_light_for(sb));
+    return s;
+}
+
+Camera front_view(const Scene& scene, int width, int height) {
+    return standard_views(scene.bounds(), width, height).front();
+}
+
+}  // namespace volumes_test

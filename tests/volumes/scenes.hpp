@@ -1,0 +1,26 @@
+// The scenes the volumes tests render: small procedural ones whose shadows are easy to
+// reason about, the project's models standing on a ground plane, and the hard cases.
+#pragma once
+
+#include "host/camera.hpp"
+#include "host/scene.hpp"
+
+#include <string>
+
+namespace volumes_test {
+
+antumbra_light_desc point_light(const glm::dvec3& position, double range = 0.0);
+antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& target, double half_angle);
+antumbra_light_desc directional_light(const glm::dvec3& direction);
+
+// A ground plane, a box standing on it and a sphere floating above it; one point light.
+antumbra::host::Scene blocks_scene();
+
+// A model (assets/models/<relative>) scaled to a radius of about 1, standing on a ground
+// plane, with a light placed from the bounds by the host's helpers.
+antumbra::host::Scene model_on_ground(const std::string& relative, antumbra_light_type light);
+
+// The scene's first standard view (the benchmark's "front"), at width x height.
+antumbra::host::Camera front_view(const antumbra::host::Scene& scene, int width, int height);
+
+}  // namespace volumes_test
