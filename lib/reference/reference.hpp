@@ -1,10 +1,13 @@
-// The ray-traced reference of antumbra in one include.
+// The ray-traced reference of antumbra in one include: the tracer, the metrics that
+// compare a technique with it and the error images.
 // Definitions: docs/accuracy.md.
 #ifndef ANTUMBRA_REFERENCE_REFERENCE_HPP
 #define ANTUMBRA_REFERENCE_REFERENCE_HPP
 
 #include "reference/camera.hpp"
+#include "reference/error_images.hpp"
 #include "reference/images.hpp"
+#include "reference/metrics.hpp"
 #include "reference/scene.hpp"
 #include "reference/settings.hpp"
 #include "reference/tracer.hpp"

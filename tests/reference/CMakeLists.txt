@@ -1,4 +1,5 @@
-# Tests of the ray-traced reference against answers known in closed form.
+# Tests of the ray-traced reference against answers known in closed form, and of the
+# metrics and error images built on it.
 antumbra_add_test(antumbra-reference-tests
     SOURCES
         test_scenes.cpp
@@ -7,4 +8,6 @@ antumbra_add_test(antumbra-reference-tests
         test_area_lights.cpp
         test_ambient_occlusion.cpp
         test_large_offset.cpp
-    LIBRARIES antumbra_reference glm::glm)
+        test_metrics.cpp
+        test_error_images.cpp
+    LIBRARIES antumbra_reference glm::glm PkgConfig::STB)
