@@ -22,7 +22,8 @@ add_library(antumbra_reference STATIC
     tracer.cpp
     metrics.cpp
     error_images.cpp
-    content_hash.cpp)
+    content_hash.cpp
+    result_cache.cpp)
 add_library(antumbra::reference ALIAS antumbra_reference)
 target_include_directories(antumbra_reference PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(antumbra_reference

@@ -1,5 +1,5 @@
 # Tests of the ray-traced reference against answers known in closed form, and of the
-# metrics and error images built on it.
+# metrics, error images and result cache built on it.
 antumbra_add_test(antumbra-reference-tests
     SOURCES
         test_scenes.cpp
@@ -10,4 +10,5 @@ antumbra_add_test(antumbra-reference-tests
         test_large_offset.cpp
         test_metrics.cpp
         test_error_images.cpp
+        test_result_cache.cpp
     LIBRARIES antumbra_reference glm::glm PkgConfig::STB)
