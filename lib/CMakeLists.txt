@@ -3,6 +3,6 @@
 add_subdirectory(gl)
 add_subdirectory(core)
 add_subdirectory(plugin)
-if(ANTUMBRA_BUILD_REFERENCE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reference/CMakeLists.txt)
+if(ANTUMBRA_BUILD_REFERENCE)
     add_subdirectory(reference)
 endif()

@@ -17,6 +17,7 @@ endfunction()
 add_subdirectory(abi)
 add_subdirectory(conformance)
 add_subdirectory(install)
+add_subdirectory(bench)
 
 foreach(dir IN ITEMS reference)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -18,7 +18,7 @@ const char* kUsage =
     "  --frames N               timed frames per configuration (default 9)\n"
     "  --views N                camera views per scene (default 2, at most 4)\n"
     "  --area-samples N         reference samples per pixel for area lights (default 64)\n"
-    "  --json FILE  --csv FILE  where the records go (default out/report/results.*)\n"
+    "  --json FILE  --csv FILE  where the records go (default REPORT_DIR/results.*)\n"
     "  --report DIR             report folder (default out/report)\n"
     "  --plugins DIR            plugin folder (default: the library's)\n"
     "  --full-sweep             every combination of swept values (default: one at a time)\n"
@@ -82,6 +82,8 @@ Options parse_options(int argc, char** argv) {
             usage(2);
         }
     }
+    if (o.json.empty()) o.json = o.report + "/results.json";
+    if (o.csv.empty()) o.csv = o.report + "/results.csv";
     if (o.quick) {
         // Seconds, not minutes: one small view, few frames, coarse reference, defaults plus
         // the first and last swept value of each parameter.

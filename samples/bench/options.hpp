@@ -16,8 +16,8 @@ struct Options {
     int views = 2;                        // camera views per scene (of host::standard_views)
     int area_samples = 64;                // reference Monte Carlo samples per pixel for area lights
     int ao_samples = 64;
-    std::string json = "out/report/results.json";
-    std::string csv = "out/report/results.csv";
+    std::string json;                     // default: <report>/results.json
+    std::string csv;                      // default: <report>/results.csv
     std::string report = "out/report";
     std::string plugin_folder;            // empty = the library's default / $ANTUMBRA_PLUGIN_PATH
     bool quick = false;

@@ -126,7 +126,7 @@ def contact_sheet(records, out_dir, path):
                 ax.imshow(mpimg.imread(file))
             title = f"{r['technique']} ({r['scene']}, {r['view']}, {r['light']})" if j == 0 else "error vs reference"
             ax.set_title(title, fontsize=9)
-    fig.text(0.5, 0.003, "error images: grey = agrees (light/dark = lit/shadowed), red = missed shadow, "
+    fig.text(0.5, 0.003, "error images: grey = agrees (light/dark = lit/shadowed), red = missed shadow,\n"
              "blue = false shadow, amber = raster/ray see different surfaces, green = light behind surface",
              ha="center", fontsize=7)
     fig.tight_layout()

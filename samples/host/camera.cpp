@@ -48,7 +48,7 @@ Camera orbit_camera(const Bounds& b, double azimuth, double elevation, int width
     c.height = height;
     const double r = std::max(b.radius(), 1e-3);
     const double fovy = 0.8;
-    const double distance = distance_scale * r / std::sin(fovy * 0.5) * 0.85;
+    const double distance = distance_scale * r / std::sin(fovy * 0.5) * 0.62;
     const glm::dvec3 dir(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
                          std::cos(elevation) * std::cos(azimuth));
     const glm::dvec3 target = b.center();

@@ -28,14 +28,14 @@ std::string asset_path(const std::string& relative) {
 Scene default_scene() {
     Scene scene;
     scene.name = "default";
-    const uint32_t plane = scene.add_mesh(make_plane(3.2, 8));
+    const uint32_t plane = scene.add_mesh(make_plane(2.6, 8));
     scene.add_instance(plane, glm::dmat4(1.0), glm::vec3(0.75f, 0.74f, 0.7f), "ground");
 
     Scene cow;
     load_gltf(asset_path("spot/spot.glb"), cow);
     const uint32_t cow_mesh = scene.add_mesh(cow.meshes.at(0));
     glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(-0.9, 0.7368, 0.1));
-    m = glm::rotate(m, 0.6, glm::dvec3(0, 1, 0));
+    m = glm::rotate(m, 2.4, glm::dvec3(0, 1, 0));  // facing the front view
     scene.add_instance(cow_mesh, m, glm::vec3(0.85f, 0.55f, 0.45f), "spot");
 
     Scene torus;
