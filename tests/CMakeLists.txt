@@ -18,6 +18,7 @@ add_subdirectory(abi)
 add_subdirectory(conformance)
 add_subdirectory(install)
 add_subdirectory(bench)
+add_subdirectory(accuracy)
 
 foreach(dir IN ITEMS reference)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
