@@ -51,6 +51,20 @@ ANTUMBRA_API antumbra_status antumbra_context_create(const antumbra_context_desc
     ctx->get_proc_address_user = desc->get_proc_address_user;
     ctx->log_fn = desc->log;
     ctx->log_user = desc->log_user;
+    // Optional extensions are probed at run time (glad sets a flag per extension); say which
+    // this context has, since techniques pick faster paths with them.
+    const GladGLContext& gl = ctx->gl;
+    const auto* renderer = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
+    std::string line = std::string("OpenGL ") + reinterpret_cast<const char*>(gl.GetString(GL_VERSION)) + " on " +
+                       (renderer ? renderer : "?") + "; optional extensions:";
+    const std::pair<const char*, int> optional[] = {
+        {"GL_ARB_shader_viewport_layer_array", gl.ARB_shader_viewport_layer_array},
+        {"GL_ARB_polygon_offset_clamp", gl.ARB_polygon_offset_clamp},
+        {"GL_EXT_depth_bounds_test", gl.EXT_depth_bounds_test},
+        {"GL_ARB_bindless_texture", gl.ARB_bindless_texture},
+        {"GL_EXT_texture_filter_anisotropic", gl.EXT_texture_filter_anisotropic}};
+    for (const auto& [name, present] : optional) line += std::string(" ") + name + (present ? "=yes" : "=no");
+    ctx->log(ANTUMBRA_LOG_INFO, line);
     *out_context = ctx.release();
     return ANTUMBRA_OK;
 }

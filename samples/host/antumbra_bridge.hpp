@@ -22,6 +22,10 @@ public:
 // Throws AntumbraError with `what` and the context's message unless status is ANTUMBRA_OK.
 void check(antumbra_status status, const antumbra_context* context, const std::string& what);
 
+// A log level above every real one: collect messages without echoing them (tests that
+// provoke errors on purpose).
+constexpr antumbra_log_level kLogSilent = 0x7FFFFFFE;
+
 // An antumbra context on the GL context current on this thread; log messages at or above
 // `min_level` go to stderr.
 class Library {

@@ -49,7 +49,7 @@ TEST_CASE("a context needs a current GL 4.5 context", "[context]") {
 TEST_CASE("plugins load by path, by folder scan and through ANTUMBRA_PLUGIN_PATH", "[plugins]") {
     test_gl();
     {
-        Library lib;
+        Library lib{0, kLogSilent};
         antumbra_plugin* p = nullptr;
         const std::string path = build_plugin_dir() + "/none.so";
         REQUIRE(antumbra_plugin_load(lib.get(), path.c_str(), &p) == ANTUMBRA_OK);
@@ -66,7 +66,7 @@ TEST_CASE("plugins load by path, by folder scan and through ANTUMBRA_PLUGIN_PATH
         CHECK(antumbra_plugin_get_info(p, &info) == ANTUMBRA_ERROR_STRUCT_SIZE);
     }
     {
-        Library lib;
+        Library lib{0, kLogSilent};
         uint32_t n = 0;
         REQUIRE(antumbra_plugin_scan(lib.get(), build_plugin_dir().c_str(), &n) == ANTUMBRA_OK);
         CHECK(n >= 1);
@@ -78,7 +78,7 @@ TEST_CASE("plugins load by path, by folder scan and through ANTUMBRA_PLUGIN_PATH
     }
     {
         // The default folder is found from the library's own location (build/lib -> build/plugins).
-        Library lib;
+        Library lib{0, kLogSilent};
         CHECK(std::string(antumbra_default_plugin_folder()).find("plugins") != std::string::npos);
         ::unsetenv("ANTUMBRA_PLUGIN_PATH");
         uint32_t n = 0;
@@ -87,7 +87,7 @@ TEST_CASE("plugins load by path, by folder scan and through ANTUMBRA_PLUGIN_PATH
     }
     {
         // ANTUMBRA_PLUGIN_PATH overrides the default folder; missing folders are reported.
-        Library lib;
+        Library lib{0, kLogSilent};
         ::setenv("ANTUMBRA_PLUGIN_PATH", "/nonexistent/a:/nonexistent/b", 1);
         uint32_t n = 0;
         CHECK(antumbra_plugin_scan(lib.get(), nullptr, &n) == ANTUMBRA_ERROR_NOT_FOUND);
@@ -102,7 +102,7 @@ TEST_CASE("plugins load by path, by folder scan and through ANTUMBRA_PLUGIN_PATH
 
 TEST_CASE("plugins that cannot be loaded are refused with a reason", "[plugins]") {
     test_gl();
-    Library lib;
+    Library lib{0, kLogSilent};
     antumbra_plugin* p = nullptr;
     CHECK(antumbra_plugin_load(lib.get(), "/nonexistent/plugin.so", &p) == ANTUMBRA_ERROR_NOT_FOUND);
     CHECK(antumbra_plugin_load(lib.get(), nullptr, &p) == ANTUMBRA_ERROR_INVALID_ARGUMENT);

@@ -34,7 +34,7 @@ struct SceneFixture {
         return antumbra_mesh_create(scene, &d, out);
     }
     EglContext& gl = test_gl();
-    Library lib;
+    Library lib{0, kLogSilent};
     antumbra_scene* scene = nullptr;
 };
 

@@ -38,7 +38,7 @@ struct ProbeFixture {
                                     [](const std::string& s) { return s.find("probe created") != std::string::npos; }));
     }
     EglContext& egl = test_gl();
-    Library lib{0, ANTUMBRA_LOG_ERROR};
+    Library lib{0, kLogSilent};
     antumbra_plugin* plugin = nullptr;
     antumbra_technique* tech = nullptr;
     Scene scene;
@@ -91,7 +91,7 @@ TEST_CASE("a light type the technique does not declare is refused", "[technique]
 
 TEST_CASE("objects of another context are refused", "[technique]") {
     ProbeFixture f;
-    Library other;
+    Library other{0, kLogSilent};
     antumbra_scene* foreign = nullptr;
     REQUIRE(antumbra_scene_create(other.get(), &foreign) == ANTUMBRA_OK);
     antumbra_frame_desc frame = f.gbuffer.frame(f.camera);
@@ -103,7 +103,7 @@ TEST_CASE("objects of another context are refused", "[technique]") {
 
 TEST_CASE("a plugin with a malformed parameter table is refused at load", "[technique]") {
     test_gl();
-    Library lib;
+    Library lib{0, kLogSilent};
     antumbra_plugin* p = nullptr;
     const std::string path = test_plugin_dir() + "/bad_table.so";
     CHECK(antumbra_plugin_load(lib.get(), path.c_str(), &p) == ANTUMBRA_ERROR_PLUGIN);

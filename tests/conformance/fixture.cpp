@@ -45,7 +45,7 @@ Fixture::Fixture() {
     g.Enable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
     g.DebugMessageCallback(&Fixture::on_debug, this);
 
-    library_ = std::make_unique<Library>(0, ANTUMBRA_LOG_ERROR);
+    library_ = std::make_unique<Library>(0, kLogSilent);
     check(antumbra_plugin_load(library_->get(), g_plugin_path.c_str(), &plugin_), library_->get(),
           "antumbra_plugin_load('" + g_plugin_path + "')");
     info_.struct_size = sizeof info_;
