@@ -2,6 +2,7 @@
 add_subdirectory(host)
 add_subdirectory(c_host)
 add_subdirectory(render)
+add_subdirectory(viewer)
 if(TARGET antumbra_reference)
     add_subdirectory(bench)
 endif()

@@ -19,6 +19,7 @@ add_subdirectory(conformance)
 add_subdirectory(install)
 add_subdirectory(bench)
 add_subdirectory(accuracy)
+add_subdirectory(samples)
 
 foreach(dir IN ITEMS reference)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
