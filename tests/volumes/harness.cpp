@@ -2,6 +2,8 @@
 
 #include "host/image_io.hpp"
 
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 using namespace antumbra::host;
@@ -70,6 +72,10 @@ Frame SceneUnderTest::render(const Camera& camera, const RenderOptions& o) {
     f.depth = read_depth(gl, gbuffer_->depth_stencil(), width_, height_);
     read_ids(gl, gbuffer_->ids(), width_, height_, f.instance, f.primitive);
     return f;
+}
+
+void report(const std::string& line) {
+    if (const char* v = std::getenv("VOLUMES_TEST_VERBOSE"); v && *v) std::printf("%s\n", line.c_str());
 }
 
 Camera camera_at(const glm::dvec3& eye, const glm::dvec3& target, int width, int height, double near_plane,

@@ -82,6 +82,9 @@ private:
     std::unique_ptr<antumbra::host::GBuffer> gbuffer_;
 };
 
+// Prints one line to stdout when VOLUMES_TEST_VERBOSE is set (figures for the docs).
+void report(const std::string& line);
+
 // A camera at `eye` looking at `target`, with the host's perspective conventions.
 antumbra::host::Camera camera_at(const glm::dvec3& eye, const glm::dvec3& target, int width, int height,
                                  double near_plane, double far_plane,

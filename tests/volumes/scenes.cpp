@@ -74,10 +74,10 @@ Scene model_on_ground(const std::string& relative, antumbra_light_type light) {
     for (const Mesh& m : model.meshes) s.add_mesh(m);
     for (const Instance& inst : model.instances)
         s.add_instance(inst.mesh + 1, place * inst.model, inst.color, inst.name, inst.flags);
-    const Bounds sb = s.bounds();
-    s.lights.push_back(light == ANTUMBRA_LIGHT_DIRECTIONAL ? directional_light_for(sb)
-                       : light == ANTUMBRA_LIGHT_SPOT      ? spot_light_for(sb)
-                                                           : point_light_for(sb));
+    // Lights from the side, low enough for long shadows across the ground and the model.
+    s.lights.push_back(light == ANTUMBRA_LIGHT_DIRECTIONAL ? directional_light({0.75, -0.6, -0.3})
+                       : light == ANTUMBRA_LIGHT_SPOT      ? spot_light({-1.7, 1.7, 0.6}, {0.4, 0.0, -0.2}, 0.75)
+                                                           : point_light({-1.6, 1.5, 0.7}));
     return s;
 }
 

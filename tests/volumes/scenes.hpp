@@ -16,8 +16,8 @@ antumbra_light_desc directional_light(const glm::dvec3& direction);
 // A ground plane, a box standing on it and a sphere floating above it; one point light.
 antumbra::host::Scene blocks_scene();
 
-// A model (assets/models/<relative>) scaled to a radius of about 1, standing on a ground
-// plane, with a light placed from the bounds by the host's helpers.
+// A model (assets/models/<relative>) scaled to a radius of 1, standing on a ground plane
+// centred under it, lit from the side by a light of the given type.
 antumbra::host::Scene model_on_ground(const std::string& relative, antumbra_light_type light);
 
 // The scene's first standard view (the benchmark's "front"), at width x height.

@@ -1,28 +1,18 @@
-// The hard cases against the CPU oracle: every exact variant (z-fail and automatic, for
-// both constructions) misclassifies at most 0.05% of the compared pixels; z-pass is held to
+// The hard cases against the ray-traced reference: every exact variant (z-fail and
+// automatic, for both constructions) misclassifies at most 0.05% of the compared pixels
+// (silhouette and back-facing pixels counted apart, docs/accuracy.md); z-pass is held to
 // the same bound where the eye is outside every volume, and shown to fail where it is not.
 #include <catch2/catch.hpp>
 
-#include "cpu_visibility.hpp"
 #include "hard_cases.hpp"
 #include "harness.hpp"
-
-#include <cstdlib>
+#include "reference_check.hpp"
 
 using namespace volumes_test;
 
 namespace {
 
 constexpr int kSize = 128;
-
-void dump(const std::string& name, const std::vector<PixelTruth>& truth, const Frame& f) {
-    if (const char* dir = std::getenv("VOLUMES_TEST_IMAGES"); dir && *dir) {
-        std::string file = name;
-        for (char& ch : file)
-            if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-        write_comparison_png(std::string(dir) + "/" + file + ".png", truth, f);
-    }
-}
 
 antumbra::host::GBufferOptions options_for(const HardCase& c) {
     antumbra::host::GBufferOptions o;
@@ -37,7 +27,7 @@ TEST_CASE("hard cases: every exact variant matches the oracle", "[hard]") {
         SceneUnderTest sut(hc.scene, kSize, kSize, options_for(hc));
         const Frame first = sut.render(hc.camera);
         REQUIRE(first.status == ANTUMBRA_OK);
-        const std::vector<PixelTruth> truth = cpu_visibility(sut.scene(), hc.camera, sut.scene().lights[0], first);
+        const ReferenceImage reference(sut.scene(), hc.camera, sut.scene().lights[0], first);
         for (int construction : {kPerTriangle, kSilhouette}) {
             for (int counting : {kZPass, kZFail, kAutomatic}) {
                 if (counting == kZPass && hc.eye_in_shadow) continue;  // the next test
@@ -47,13 +37,18 @@ TEST_CASE("hard cases: every exact variant matches the oracle", "[hard]") {
                 o.counting = counting;
                 const Frame f = sut.render(hc.camera, o);
                 REQUIRE(f.status == ANTUMBRA_OK);
-                const Comparison c = compare(truth, f);
-                dump(hc.name + "_" + construction_name(construction) + "_" + counting_name(counting), truth, f);
-                INFO("compared " << c.compared << ", shadowed " << c.shadowed << ", misclassified "
-                                 << c.misclassified);
-                CHECK(c.compared > size_t(kSize * kSize / 8));
-                CHECK(c.shadowed > c.compared / 50);
-                CHECK(c.misclassified_fraction() <= 0.0005);
+                const antumbra::reference::HardMetrics m = reference.compare(f);
+                reference.dump(hc.name + "_" + construction_name(construction) + "_" + counting_name(counting), f);
+                INFO("compared " << m.compared << ", reference shadowed " << m.reference_shadowed
+                                 << ", misclassified " << m.misclassified << " (missed " << m.missed_shadow
+                                 << ", false " << m.false_shadow << "), silhouette " << m.silhouette);
+                report(std::string(hc.name) + " | " + construction_name(construction) + " " + counting_name(counting) +
+                       " | compared " + std::to_string(m.compared) + " shadowed " + std::to_string(m.reference_shadowed) +
+                       " misclassified " + std::to_string(m.misclassified) + " (missed " + std::to_string(m.missed_shadow) +
+                       ", false " + std::to_string(m.false_shadow) + ") silhouette " + std::to_string(m.silhouette));
+                CHECK(m.compared > uint64_t(kSize * kSize / 8));
+                CHECK(m.reference_shadowed > m.compared / 50);
+                CHECK(m.misclassified_fraction <= 0.0005);
             }
         }
     }
@@ -64,7 +59,7 @@ TEST_CASE("with the eye inside a volume z-pass fails and automatic is right", "[
         HardCase hc = camera_inside_volume(kSize, kSize, directional);
         SceneUnderTest sut(hc.scene, kSize, kSize);
         const Frame first = sut.render(hc.camera);
-        const std::vector<PixelTruth> truth = cpu_visibility(sut.scene(), hc.camera, sut.scene().lights[0], first);
+        const ReferenceImage reference(sut.scene(), hc.camera, sut.scene().lights[0], first);
         for (int construction : {kPerTriangle, kSilhouette}) {
             INFO(hc.name << ", " << construction_name(construction));
             RenderOptions o;
@@ -73,13 +68,13 @@ TEST_CASE("with the eye inside a volume z-pass fails and automatic is right", "[
             const Frame zpass = sut.render(hc.camera, o);
             o.counting = kAutomatic;
             const Frame automatic = sut.render(hc.camera, o);
-            const Comparison wrong = compare(truth, zpass), right = compare(truth, automatic);
-            dump(hc.name + "_" + construction_name(construction) + "_z_pass", truth, zpass);
+            const antumbra::reference::HardMetrics wrong = reference.compare(zpass), right = reference.compare(automatic);
+            reference.dump(hc.name + "_" + construction_name(construction) + "_z_pass", zpass);
             INFO("z-pass misclassifies " << wrong.misclassified << " of " << wrong.compared << ", automatic "
                                          << right.misclassified);
             // The eye's own count is off by one everywhere: most pixels flip.
-            CHECK(wrong.misclassified_fraction() > 0.25);
-            CHECK(right.misclassified_fraction() <= 0.0005);
+            CHECK(wrong.misclassified_fraction > 0.25);
+            CHECK(right.misclassified_fraction <= 0.0005);
         }
     }
 }

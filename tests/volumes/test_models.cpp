@@ -1,0 +1,84 @@
+// The project's models against the ray-traced reference: the default scene, spot, bunny
+// (144k triangles), cube_no_bottom (open), teapot (open, 3 components), plane_holes (an
+// open sheet with holes) and suzanne (open, one non-manifold edge), each standing on a
+// ground plane. Every variant that claims exactness misclassifies at most 0.05% of the
+// compared pixels; z-pass is held to it too, the eye being outside every volume here.
+#include <catch2/catch.hpp>
+
+#include "harness.hpp"
+#include "reference_check.hpp"
+#include "scenes.hpp"
+
+#include "host/default_scene.hpp"
+
+using namespace volumes_test;
+using antumbra::host::Camera;
+using antumbra::host::Scene;
+
+namespace {
+
+constexpr int kWidth = 160, kHeight = 128;
+
+struct Model {
+    const char* name;
+    Scene scene;
+};
+
+std::vector<Model> models() {
+    std::vector<Model> out;
+    out.push_back({"default scene", antumbra::host::default_scene()});
+    out.push_back({"spot", model_on_ground("spot/spot.glb", ANTUMBRA_LIGHT_SPOT)});
+    out.push_back({"bunny", model_on_ground("bunny_closed_144k/bunny_closed_144k.glb", ANTUMBRA_LIGHT_POINT)});
+    out.push_back({"cube_no_bottom", model_on_ground("simple/cube_no_bottom.glb", ANTUMBRA_LIGHT_POINT)});
+    out.push_back({"teapot", model_on_ground("simple/teapot.glb", ANTUMBRA_LIGHT_DIRECTIONAL)});
+    out.push_back({"plane_holes", model_on_ground("plane_holes/plane_holes.glb", ANTUMBRA_LIGHT_SPOT)});
+    out.push_back({"suzanne", model_on_ground("simple/suzanne.glb", ANTUMBRA_LIGHT_DIRECTIONAL)});
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("models: every variant matches the reference", "[models]") {
+    for (Model& model : models()) {
+        SceneUnderTest sut(std::move(model.scene), kWidth, kHeight);
+        // Framing the model rather than the whole ground, so self-shadowing fills the frame.
+        antumbra::host::Bounds framed;
+        for (size_t i = 1; i < sut.scene().instances.size(); ++i) {
+            const auto& inst = sut.scene().instances[i];
+            const auto& mesh = sut.scene().meshes[inst.mesh];
+            for (size_t v = 0; v + 2 < mesh.positions.size(); v += 3)
+                framed.add(glm::dvec3(inst.model * glm::dvec4(mesh.positions[v], mesh.positions[v + 1], mesh.positions[v + 2], 1.0)));
+        }
+        const Camera camera = antumbra::host::orbit_camera(framed, 0.5, 0.55, kWidth, kHeight, 1.4);
+        const Frame first = sut.render(camera);
+        REQUIRE(first.status == ANTUMBRA_OK);
+        const antumbra_light_desc& light = sut.scene().lights[0];
+        const ReferenceImage reference(sut.scene(), camera, light, first);
+        for (int construction : {kPerTriangle, kSilhouette}) {
+            for (int counting : {kZPass, kZFail, kAutomatic}) {
+                INFO(model.name << " (" << antumbra::host::light_type_name(light.type) << " light): "
+                                << construction_name(construction) << " " << counting_name(counting));
+                RenderOptions o;
+                o.construction = construction;
+                o.counting = counting;
+                const Frame f = sut.render(camera, o);
+                REQUIRE(f.status == ANTUMBRA_OK);
+                const antumbra::reference::HardMetrics m = reference.compare(f);
+                reference.dump(std::string(model.name) + "_" + construction_name(construction) + "_" +
+                                   counting_name(counting),
+                               f);
+                INFO("compared " << m.compared << ", reference shadowed " << m.reference_shadowed
+                                 << ", misclassified " << m.misclassified << " (missed " << m.missed_shadow
+                                 << ", false " << m.false_shadow << "), silhouette " << m.silhouette
+                                 << ", back-facing " << m.back_facing);
+                report(std::string(model.name) + " | " + construction_name(construction) + " " + counting_name(counting) +
+                       " | compared " + std::to_string(m.compared) + " shadowed " + std::to_string(m.reference_shadowed) +
+                       " misclassified " + std::to_string(m.misclassified) + " (missed " + std::to_string(m.missed_shadow) +
+                       ", false " + std::to_string(m.false_shadow) + ") silhouette " + std::to_string(m.silhouette));
+                CHECK(m.compared > uint64_t(kWidth * kHeight / 5));
+                CHECK(m.reference_shadowed > m.compared / 50);
+                CHECK(m.misclassified_fraction <= 0.0005);
+            }
+        }
+    }
+}
