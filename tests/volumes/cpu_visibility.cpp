@@ -52,9 +52,10 @@ glm::dvec3 light_direction(const antumbra_light_desc& l) {
     return glm::normalize(glm::dvec3(l.direction[0], l.direction[1], l.direction[2]));
 }
 
-// Möller-Trumbore on the segment o + t d, t in (t_min, t_max). 0 = miss, 1 = hit, 2 = too
-// close to an edge or an end to call.
-int crosses(const Triangle& tri, const glm::dvec3& o, const glm::dvec3& d, double t_min, double t_max) {
+// Möller-Trumbore on the segment o + t d, t in (t_min, t_max). 0 = miss, 1 = hit, 2 = within
+// edge_tol (barycentric) of an edge or too close to an end to call.
+int crosses(const Triangle& tri, const glm::dvec3& o, const glm::dvec3& d, double t_min, double t_max,
+            double edge_tol = 1e-7) {
     const glm::dvec3 e1 = tri.b - tri.a, e2 = tri.c - tri.a;
     const glm::dvec3 p = glm::cross(d, e2);
     const double det = glm::dot(e1, p);
@@ -66,7 +67,6 @@ int crosses(const Triangle& tri, const glm::dvec3& o, const glm::dvec3& d, doubl
     const double v = glm::dot(d, q) * inv;
     const double t = glm::dot(e2, q) * inv;
     const double w = 1.0 - u - v;
-    const double edge_tol = 1e-7;
     if (u < -edge_tol || v < -edge_tol || w < -edge_tol) return 0;
     if (t <= t_min * 0.5 || t >= t_max * (1.0 + 1e-9)) return 0;
     if (u < edge_tol || v < edge_tol || w < edge_tol || t < t_min || t > t_max * (1.0 - 1e-9)) return 2;
@@ -82,15 +82,23 @@ std::vector<PixelTruth> cpu_visibility(const Scene& scene, const Camera& camera,
     const glm::dvec3 ld = light_direction(light);
 
     std::vector<Caster> casters;
+    std::vector<Triangle> visible;  // every triangle the camera can see, casters or not
     std::vector<bool> mesh_closed;
     for (const auto& m : scene.meshes) mesh_closed.push_back(is_closed(m));
     for (const auto& inst : scene.instances) {
         Caster c;
+        const auto& m = scene.meshes[inst.mesh];
+        if (!(inst.flags & ANTUMBRA_INSTANCE_HIDDEN))
+            for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+                auto at = [&](uint32_t v) {
+                    return glm::dvec3(inst.model * glm::dvec4(m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2], 1.0));
+                };
+                visible.push_back({at(m.indices[t]), at(m.indices[t + 1]), at(m.indices[t + 2]), false});
+            }
         if (inst.flags & (ANTUMBRA_INSTANCE_NO_CAST | ANTUMBRA_INSTANCE_HIDDEN)) {
             casters.push_back(c);
             continue;
         }
-        const auto& m = scene.meshes[inst.mesh];
         const double det_sign = glm::determinant(glm::dmat3(inst.model)) < 0 ? -1.0 : 1.0;
         auto world = [&](uint32_t v) {
             return glm::dvec3(inst.model * glm::dvec4(m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2], 1.0));
@@ -144,6 +152,22 @@ std::vector<PixelTruth> cpu_visibility(const Scene& scene, const Camera& camera,
                 continue;
             }
             const glm::dvec3 p = r0 + (r1 - r0) * (glm::dot(n, a - r0) / denom);
+            // Where the pixel-centre ray misses the triangle the rasterizer put here (sub-pixel
+            // snapping at a silhouette), or the rasterizer kept a surface that another one
+            // hides within depth precision (a box standing on the ground), or the ray reaches
+            // it only past another triangle's edge, the pixel is the reference's "silhouette".
+            const glm::dvec3 m0 = glm::cross(b - a, p - a), m1 = glm::cross(c - b, p - b), m2 = glm::cross(a - c, p - c);
+            const glm::dvec3 area = glm::cross(b - a, c - a);
+            bool hidden = glm::dot(m0, area) < 0.0 || glm::dot(m1, area) < 0.0 || glm::dot(m2, area) < 0.0;
+            for (size_t k = 0; k < visible.size() && !hidden; ++k)
+                if (crosses(visible[k], r0, p - r0, 1e-9, 1.0 - 1e-7, 2e-3) != 0) {
+                    hidden = true;
+                    break;
+                }
+            if (hidden) {
+                px.kind = PixelTruth::kAmbiguous;
+                continue;
+            }
             if (glm::dot(n, eye - p) < 0.0) n = -n;
             const glm::dvec3 to_light = directional ? -ld : lp - p;
             const double facing = glm::dot(n, glm::normalize(to_light));
@@ -173,7 +197,7 @@ std::vector<PixelTruth> cpu_visibility(const Scene& scene, const Camera& camera,
             }
             if (unsure) px.kind = PixelTruth::kAmbiguous;
             px.count = count;
-            px.lit = reaches && !hit;
+            px.lit = reaches && (!hit || (light.flags & ANTUMBRA_LIGHT_NO_SHADOWS));
         }
     }
     return out;

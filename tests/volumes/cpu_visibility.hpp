@@ -5,7 +5,9 @@
 // the exact count the stencil must hold: per casting instance, the triangles the segment
 // crosses (light-facing ones only for a closed mesh with the light outside its box).
 // Pixels where the answer hangs on a tie (a crossing through an edge, a surface edge-on to
-// the light) are marked ambiguous and left out. O(pixels x triangles): small scenes only.
+// the light, a rasterized surface that another one hides within depth precision: the
+// reference's silhouette pixels) are marked ambiguous and left out.
+// O(pixels x triangles): small scenes only.
 #pragma once
 
 #include "harness.hpp"

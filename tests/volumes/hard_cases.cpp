@@ -106,6 +106,23 @@ std::vector<HardCase> hard_cases(int width, int height) {
         out.push_back(std::move(c));
     }
     {
+        // A parallel projection: no eye point, so volumes are extruded a finite length past
+        // the scene and counted by z-fail.
+        HardCase c;
+        c.name = "orthographic camera";
+        c.scene = blocks_scene();
+        c.scene.lights = {directional_light({-0.35, -1.0, -0.45})};
+        c.camera = camera_at({1.2, 2.6, 3.4}, {0.0, 0.4, 0.0}, width, height, 0.1, 20.0);
+        const double half = 2.2, aspect = double(width) / double(height), n = 0.5, f = 12.0;
+        glm::dmat4 p(1.0);
+        p[0][0] = 1.0 / (half * aspect);
+        p[1][1] = 1.0 / half;
+        p[2][2] = -2.0 / (f - n);
+        p[3][2] = -(f + n) / (f - n);
+        c.camera.projection = p;
+        out.push_back(std::move(c));
+    }
+    {
         HardCase c;
         c.name = "reversed-Z, infinite far plane";
         c.scene = blocks_scene();

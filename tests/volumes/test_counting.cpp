@@ -31,8 +31,6 @@ void dump(const std::string& name, const std::vector<PixelTruth>& truth, const F
 struct Variant {
     int construction, counting;
 };
-const Variant kExactVariants[] = {
-    {kPerTriangle, kZFail}, {kPerTriangle, kAutomatic}, {kSilhouette, kZFail}, {kSilhouette, kAutomatic}};
 const Variant kAllVariants[] = {{kPerTriangle, kZPass}, {kPerTriangle, kZFail}, {kPerTriangle, kAutomatic},
                                 {kSilhouette, kZPass},  {kSilhouette, kZFail},  {kSilhouette, kAutomatic}};
 
@@ -72,7 +70,7 @@ TEST_CASE("the stencil holds the exact count of crossed casters", "[counting]") 
                                           spot_light({1.5, 3.0, 2.0}, {0.0, 0.0, 0.3}, 0.75)};
     for (const antumbra_light_desc& light : lights) {
         SceneUnderTest sut(mixed_scene(light), kSize, kSize);
-        const Camera camera = front_view(sut.scene(), kSize, kSize);
+        const Camera camera = camera_at({1.0, 2.8, 4.6}, {0.0, 0.5, 0.3}, kSize, kSize, 0.1, 20.0);
         Frame probe = sut.render(camera);
         const std::vector<PixelTruth> truth = cpu_visibility(sut.scene(), camera, light, probe);
         for (const Variant& v : kAllVariants) {
@@ -89,7 +87,10 @@ TEST_CASE("the stencil holds the exact count of crossed casters", "[counting]") 
                  truth, f);
             INFO("compared " << c.compared << ", shadowed " << c.shadowed << ", wrong counts " << c.wrong_count
                              << ", misclassified " << c.misclassified);
-            WARN("compared " << c.compared << " shadowed " << c.shadowed << " wrong " << c.wrong_count << " mis " << c.misclassified);
+            report(std::string("counts | ") + antumbra::host::light_type_name(light.type) + " | " +
+                   construction_name(v.construction) + " " + counting_name(v.counting) + " | compared " +
+                   std::to_string(c.compared) + " shadowed " + std::to_string(c.shadowed) + " wrong counts " +
+                   std::to_string(c.wrong_count) + " misclassified " + std::to_string(c.misclassified));
             CHECK(c.compared > size_t(kSize * kSize / 4));
             CHECK(c.shadowed > c.compared / 50);
             CHECK(c.wrong_count_fraction() <= 0.0005);
