@@ -8,3 +8,5 @@ antumbra_add_test(volumes-counting SOURCES test_counting.cpp LIBRARIES volumes_t
 antumbra_add_test(volumes-hard-cases SOURCES test_hard_cases.cpp LIBRARIES volumes_test_support)
 antumbra_add_test(volumes-models SOURCES test_models.cpp LIBRARIES volumes_test_support)
 antumbra_add_test(volumes-stencil-and-state SOURCES test_stencil_and_state.cpp LIBRARIES volumes_test_support)
+antumbra_add_test(volumes-frame-geometry SOURCES test_frame_geometry.cpp
+    LIBRARIES antumbra_volumes_geometry antumbra_host)
