@@ -10,3 +10,9 @@ antumbra_add_test(volumes-models SOURCES test_models.cpp LIBRARIES volumes_test_
 antumbra_add_test(volumes-stencil-and-state SOURCES test_stencil_and_state.cpp LIBRARIES volumes_test_support)
 antumbra_add_test(volumes-frame-geometry SOURCES test_frame_geometry.cpp
     LIBRARIES antumbra_volumes_geometry antumbra_host)
+
+# volumes-cost: the cost figures of docs/volumes.md (a tool, not a test: timings never
+# decide a test's outcome).
+add_executable(volumes-cost cost/measure_cost.cpp)
+target_link_libraries(volumes-cost PRIVATE antumbra_host antumbra_warnings)
+add_dependencies(volumes-cost volumes none)

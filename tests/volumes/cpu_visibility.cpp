@@ -25,7 +25,8 @@ struct Caster {
     glm::dvec3 lo{1e300}, hi{-1e300};
 };
 
-// Closed = every welded edge is run once each way (the library's definition).
+// Closed = every welded edge of the triangles with area is run once each way (the library's
+// definition).
 bool is_closed(const antumbra::host::Mesh& m) {
     std::map<std::tuple<float, float, float>, uint32_t> first;
     std::vector<uint32_t> weld(m.positions.size() / 3);
@@ -36,7 +37,9 @@ bool is_closed(const antumbra::host::Mesh& m) {
     std::map<std::pair<uint32_t, uint32_t>, int> runs;  // directed edge -> times
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
         const uint32_t v[3] = {weld[m.indices[t]], weld[m.indices[t + 1]], weld[m.indices[t + 2]]};
-        if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;
+        auto at = [&](uint32_t i) { return glm::dvec3(m.positions[3 * i], m.positions[3 * i + 1], m.positions[3 * i + 2]); };
+        const glm::dvec3 area = glm::cross(at(v[1]) - at(v[0]), at(v[2]) - at(v[0]));
+        if (area == glm::dvec3(0.0)) continue;  // zero area (repeated or collinear): not part of the surface
         for (int e = 0; e < 3; ++e) ++runs[{v[e], v[(e + 1) % 3]}];
     }
     if (runs.empty()) return false;

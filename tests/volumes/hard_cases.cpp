@@ -106,6 +106,20 @@ std::vector<HardCase> hard_cases(int width, int height) {
         out.push_back(std::move(c));
     }
     {
+        // A point light inside a closed room (a box seen from inside): the room's
+        // light-facing triangles alone would not bound its shadow, so every one casts.
+        HardCase c;
+        c.name = "light inside a closed mesh";
+        Scene& s = c.scene;
+        s.add_instance(s.add_mesh(make_box({3.0, 2.0, 3.0})), at({0.0, 2.0, 0.0}), glm::vec3(0.8f), "room");
+        s.add_instance(s.add_mesh(make_box({0.6, 0.6, 0.6})), at({0.3, 0.6, -0.7}), glm::vec3(0.7f), "cube");
+        s.add_instance(s.add_mesh(make_uv_sphere(0.5, 10, 20)), at({-1.0, 1.9, 0.4}), glm::vec3(0.7f), "ball");
+        s.lights = {point_light({0.2, 3.2, 0.6})};
+        c.camera = camera_at({2.2, 2.8, 2.6}, {-0.8, 0.0, -1.2}, width, height, 0.05, 30.0, ANTUMBRA_DEPTH_NEGATIVE_ONE_TO_ONE,
+                             1.3);
+        out.push_back(std::move(c));
+    }
+    {
         // A parallel projection: no eye point, so volumes are extruded a finite length past
         // the scene and counted by z-fail.
         HardCase c;

@@ -81,6 +81,45 @@ Scene model_on_ground(const std::string& relative, antumbra_light_type light) {
     return s;
 }
 
+Mesh box_with_degenerate_triangles(const glm::dvec3& h) {
+    Mesh m = make_box(h);
+    m.name = "box with degenerate triangles";
+    const uint32_t n = uint32_t(m.positions.size() / 3);
+    // A vertex exactly halfway along the first face's first edge (exact in float for these
+    // extents), making a collinear triple with that edge's ends.
+    for (int k = 0; k < 3; ++k) m.positions.push_back(0.5f * (m.positions[size_t(k)] + m.positions[3 + size_t(k)]));
+    for (int k = 0; k < 3; ++k) m.normals.push_back(m.normals[size_t(k)]);
+    m.indices.insert(m.indices.end(), {0u, 0u, 1u, 0u, n, 1u, 2u, 5u, 2u});
+    return m;
+}
+
+Mesh box_with_one_face_flipped(const glm::dvec3& h) {
+    Mesh m = make_box(h);
+    m.name = "box with one face flipped";
+    std::swap(m.indices[1], m.indices[2]);
+    std::swap(m.indices[4], m.indices[5]);
+    return m;
+}
+
+Mesh three_fins(double size) {
+    Mesh m;
+    m.name = "three fins";
+    // The shared edge runs along y; each fin is a quad (two triangles) leaving it.
+    const float s = float(size);
+    auto vertex = [&](float x, float y, float z) {
+        m.positions.insert(m.positions.end(), {x, y, z});
+        m.normals.insert(m.normals.end(), {0.0f, 0.0f, 1.0f});
+        return uint32_t(m.positions.size() / 3 - 1);
+    };
+    const uint32_t bottom = vertex(0, 0, 0), top = vertex(0, s, 0);
+    const float dirs[3][2] = {{1.0f, 0.0f}, {-0.5f, 0.866f}, {-0.5f, -0.866f}};
+    for (const auto& d : dirs) {
+        const uint32_t b = vertex(d[0] * s, 0, d[1] * s), t = vertex(d[0] * s, s, d[1] * s);
+        m.indices.insert(m.indices.end(), {bottom, b, t, bottom, t, top});
+    }
+    return m;
+}
+
 Camera front_view(const Scene& scene, int width, int height) {
     return standard_views(scene.bounds(), width, height).front();
 }

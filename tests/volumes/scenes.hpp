@@ -20,6 +20,13 @@ antumbra::host::Scene blocks_scene();
 // centred under it, lit from the side by a light of the given type.
 antumbra::host::Scene model_on_ground(const std::string& relative, antumbra_light_type light);
 
+// Meshes with the topology the multiplicities must get right: a box with zero-area
+// triangles added (a repeated vertex, three collinear points), a box with one face wound
+// the other way (inconsistent), and three fins sharing one edge (non-manifold).
+antumbra::host::Mesh box_with_degenerate_triangles(const glm::dvec3& half_extent);
+antumbra::host::Mesh box_with_one_face_flipped(const glm::dvec3& half_extent);
+antumbra::host::Mesh three_fins(double size);
+
 // The scene's first standard view (the benchmark's "front"), at width x height.
 antumbra::host::Camera front_view(const antumbra::host::Scene& scene, int width, int height);
 

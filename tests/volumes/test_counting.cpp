@@ -34,8 +34,9 @@ struct Variant {
 const Variant kAllVariants[] = {{kPerTriangle, kZPass}, {kPerTriangle, kZFail}, {kPerTriangle, kAutomatic},
                                 {kSilhouette, kZPass},  {kSilhouette, kZFail},  {kSilhouette, kAutomatic}};
 
-// A scene with an open box (cube_no_bottom), suzanne (boundary and a non-manifold edge) and
-// a mirrored closed box: every kind of mesh the multiplicities have to get right.
+// A scene with an open box (cube_no_bottom), suzanne (boundary and a non-manifold edge), a
+// closed box with degenerate triangles, an inconsistently wound box, three fins on one edge
+// and a mirrored closed box: every kind of mesh the multiplicities have to get right.
 Scene mixed_scene(const antumbra_light_desc& light) {
     Scene s = blocks_scene();
     s.name = "mixed";
@@ -56,6 +57,14 @@ Scene mixed_scene(const antumbra_light_desc& light) {
                                           glm::dvec3(monkey_scale)),
                                0.7, glm::dvec3(0, 1, 0)),
                    glm::vec3(0.6f), "suzanne");
+    const uint32_t degenerate = s.add_mesh(box_with_degenerate_triangles(glm::dvec3(0.2, 0.25, 0.2)));
+    s.add_instance(degenerate, glm::translate(glm::dmat4(1.0), glm::dvec3(-1.6, 0.25, -1.0)), glm::vec3(0.6f),
+                   "degenerate box");
+    const uint32_t flipped = s.add_mesh(box_with_one_face_flipped(glm::dvec3(0.3, 0.2, 0.25)));
+    s.add_instance(flipped, glm::translate(glm::dmat4(1.0), glm::dvec3(1.5, 1.5, -0.8)), glm::vec3(0.6f),
+                   "inconsistent box");
+    const uint32_t fins = s.add_mesh(three_fins(0.5));
+    s.add_instance(fins, glm::translate(glm::dmat4(1.0), glm::dvec3(-0.3, 1.6, 1.3)), glm::vec3(0.6f), "fins");
     // Mirrored: a negative determinant turns every winding around on screen.
     const uint32_t box = s.add_mesh(antumbra::host::make_box(glm::dvec3(0.25, 0.3, 0.2)));
     s.add_instance(box, glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(-1.4, 1.3, 1.0)), glm::dvec3(-1, 1, 1)),
