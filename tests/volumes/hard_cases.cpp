@@ -120,6 +120,19 @@ std::vector<HardCase> hard_cases(int width, int height) {
         out.push_back(std::move(c));
     }
     {
+        // The light inside a closed lantern, seen from outside: the lantern shadows the
+        // whole ground, although none of its triangles faces the light from outside.
+        HardCase c;
+        c.name = "light inside a closed lantern";
+        Scene& s = c.scene;
+        s.add_instance(s.add_mesh(make_plane(5.0, 4)), glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+        s.add_instance(s.add_mesh(make_uv_sphere(0.4, 12, 24)), at({0.0, 1.5, 0.0}), glm::vec3(0.7f), "lantern");
+        s.lights = {point_light({0.05, 1.55, -0.03})};
+        c.camera = camera_at({2.5, 2.5, 3.5}, {0.0, 0.3, 0.0}, width, height, 0.1, 30.0);
+        c.eye_in_shadow = true;  // everything outside the lantern is, the eye too
+        out.push_back(std::move(c));
+    }
+    {
         // A parallel projection: no eye point, so volumes are extruded a finite length past
         // the scene and counted by z-fail.
         HardCase c;

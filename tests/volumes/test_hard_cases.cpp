@@ -72,6 +72,9 @@ TEST_CASE("with the eye inside a volume z-pass fails and automatic is right", "[
             reference.dump(hc.name + "_" + construction_name(construction) + "_z_pass", zpass);
             INFO("z-pass misclassifies " << wrong.misclassified << " of " << wrong.compared << ", automatic "
                                          << right.misclassified);
+            report(hc.name + " | " + construction_name(construction) + " | z_pass misclassified " +
+                   std::to_string(wrong.misclassified) + " of " + std::to_string(wrong.compared) +
+                   ", automatic " + std::to_string(right.misclassified));
             // The eye's own count is off by one everywhere: most pixels flip.
             CHECK(wrong.misclassified_fraction > 0.25);
             CHECK(right.misclassified_fraction <= 0.0005);
