@@ -54,6 +54,8 @@ void Silhouettes::extract(const GladGLContext& gl, gl::PassProfiler& profiler, c
     const antumbra_scene_data& scene = *call.scene;
     const antumbra_light_desc& light = call.light->desc;
     profiler.begin_pass("silhouettes");
+    const bool timed = call.stats && (call.stats->flags & ANTUMBRA_STATS_GPU_TIME);
+    if (timed) clock_anchor(gl);
 
     struct Job {
         const antumbra_instance_data* instance;
@@ -108,7 +110,22 @@ void Silhouettes::extract(const GladGLContext& gl, gl::PassProfiler& profiler, c
     }
     // The records feed vertex pulling and the commands feed indirect draws.
     gl.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+    if (timed) clock_anchor(gl);
     profiler.end_pass();
+}
+
+void Silhouettes::clock_anchor(const GladGLContext& gl) {
+    if (!anchor_fbo_) {
+        anchor_texture_ = gl::make_texture(gl, GL_TEXTURE_2D);
+        gl.TextureStorage2D(anchor_texture_.get(), 1, GL_R8, 1, 1);
+        anchor_fbo_ = gl::make_framebuffer(gl);
+        gl.NamedFramebufferTexture(anchor_fbo_.get(), GL_COLOR_ATTACHMENT0, anchor_texture_.get(), 0);
+    }
+    // Clears honour the scissor and the colour mask; the passes after this one set both again.
+    gl.Disablei(GL_SCISSOR_TEST, 0);
+    gl.ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    const GLfloat zero[4] = {0, 0, 0, 0};
+    gl.ClearNamedFramebufferfv(anchor_fbo_.get(), GL_COLOR, 0, zero);
 }
 
 const Silhouettes::Volume* Silhouettes::find(uint32_t instance_id) const {

@@ -45,7 +45,14 @@ public:
 
 private:
     Volume& volume_for(const GladGLContext& gl, uint32_t instance_id, const antumbra_mesh_data& mesh);
+    // llvmpipe records a GL_TIME_ELAPSED query only around rasterization: a range of compute
+    // dispatches alone reads 0 ms and leaves the next query's start unset (it then read about
+    // 4e6 ms). A clear of a private 1x1 target at both ends of the timed pass anchors it.
+    void clock_anchor(const GladGLContext& gl);
+
     std::map<uint32_t, Volume> volumes_;
+    gl::Texture anchor_texture_;
+    gl::Framebuffer anchor_fbo_;
 };
 
 // Whether every triangle of an instance casts (each oriented toward the light) rather than

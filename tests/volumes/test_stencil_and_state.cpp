@@ -180,6 +180,38 @@ TEST_CASE("prepare caches the silhouettes until the light or the geometry change
     antumbra_technique_destroy(t);
 }
 
+TEST_CASE("GPU times are measured for compute-only passes and stay sane after them", "[stats]") {
+    // llvmpipe leaves a time query around compute dispatches alone unrecorded and the next
+    // one reading ~4e6 ms; the plugin anchors its compute pass (silhouettes.hpp).
+    World& w = World::get();
+    SceneUnderTest sut(blocks_scene(), kSize, kSize);
+    const Camera camera = blocks_view(kSize);
+    sut.render(camera);
+    antumbra_technique* t = nullptr;
+    REQUIRE(antumbra_technique_create(w.context(), w.plugin(), &t) == ANTUMBRA_OK);
+    antumbra_frame_desc frame = sut.gbuffer().frame(camera);
+    const antumbra_light light = sut.registered().lights()[0];
+    for (int round = 0; round < 3; ++round) {
+        REQUIRE(antumbra_light_update(sut.registered().get(), light, &sut.scene().lights[0]) == ANTUMBRA_OK);
+        for (bool render : {false, true}) {
+            INFO((render ? "render" : "prepare") << " " << round);
+            antumbra_stats s{};
+            s.struct_size = sizeof s;
+            s.flags = ANTUMBRA_STATS_GPU_TIME;
+            const antumbra_status st = render ? antumbra_technique_render(t, sut.registered().get(), light, &frame, &s)
+                                              : antumbra_technique_prepare(t, sut.registered().get(), light, &frame, &s);
+            REQUIRE(st == ANTUMBRA_OK);
+            for (uint32_t i = 0; i < s.pass_count; ++i) {
+                INFO("pass " << s.passes[i].name << ": " << s.passes[i].gpu_ms << " ms");
+                CHECK(s.passes[i].gpu_ms >= 0.0);
+                CHECK(s.passes[i].gpu_ms < 60000.0);  // a frame of a 128x128 scene, not minutes
+                if (std::string(s.passes[i].name) == "silhouettes") CHECK(s.passes[i].gpu_ms > 0.0);
+            }
+        }
+    }
+    antumbra_technique_destroy(t);
+}
+
 TEST_CASE("a depth texture that samples its stencil is refused for the spot cone", "[errors]") {
     World& w = World::get();
     Scene scene = blocks_scene();
