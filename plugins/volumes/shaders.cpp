@@ -68,8 +68,13 @@ const char* const kClassifyCompute = R"(
 layout(std430, binding = 1) readonly buffer MeshIndices { uint mesh_indices[]; };
 layout(std430, binding = 2) readonly buffer Triangles { uint triangles[]; };
 layout(std430, binding = 3) writeonly buffer Facing { uint facing[]; };
+// Three DrawArraysIndirectCommand: side quads (6 and 3 vertices per record) and caps.
+layout(std430, binding = 6) buffer Commands { uint commands[12]; };
+layout(std430, binding = 7) writeonly buffer CapRecords { uint cap_records[]; };
 
-// Once per triangle and light, so every edge and every cap sees the same answer.
+// Once per triangle and light, so every edge and every cap sees the same answer. The
+// triangles that cast are listed as caps (z-fail draws them): triangle << 1 | 1 when its
+// stored winding faces away from the light.
 void main() {
     uint j = invocation_index();
     if (j >= u_count) return;
@@ -77,7 +82,11 @@ void main() {
     vec3 a = mesh_position(mesh_indices[3u * t]);
     vec3 b = mesh_position(mesh_indices[3u * t + 1u]);
     vec3 c = mesh_position(mesh_indices[3u * t + 2u]);
-    facing[t] = faces_light(a, b, c) ? 1u : 0u;
+    bool lit = faces_light(a, b, c);
+    facing[t] = lit ? 1u : 0u;
+    if (!lit && u_all_faces == 0u) return;
+    uint slot = atomicAdd(commands[8], 3u) / 3u;
+    cap_records[slot] = (t << 1u) | (lit ? 0u : 1u);
 }
 )";
 
@@ -142,23 +151,20 @@ void main() {
 
 const char* const kCapsVertex = R"(
 layout(std430, binding = 1) readonly buffer MeshIndices { uint mesh_indices[]; };
-layout(std430, binding = 2) readonly buffer Triangles { uint triangles[]; };
-layout(std430, binding = 3) readonly buffer Facing { uint facing[]; };
+layout(std430, binding = 2) readonly buffer CapRecords { uint cap_records[]; };
 invariant gl_Position;
 
 void main() {
     uint v = uint(gl_VertexID);
-    uint t = triangles[v / 3u];
+    uint record = cap_records[v / 3u];
+    uint t = record >> 1u;
     uint k = v % 3u;
-    bool lit = facing[t] != 0u;
-    if (!lit && u_all_faces == 0u) {
-        gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // the same point for all three corners: no area
-        return;
-    }
-    // A triangle's volume is capped by the triangle facing the light (near) and by its
-    // extrusion facing away (far): swap two corners where the stored winding is the other one.
+    bool stored_faces_away = (record & 1u) != 0u;
+    // A triangle's volume is capped by the triangle facing the light (near, instance 0) and
+    // by its extrusion facing away (far, instance 1): swap two corners where the stored
+    // winding is the other one.
     bool far_cap = gl_InstanceID == 1;
-    if (lit == far_cap && k != 0u) k = 3u - k;
+    if (stored_faces_away != far_cap && k != 0u) k = 3u - k;
     vec3 p = mesh_position(mesh_indices[3u * t + k]);
     gl_Position = far_cap ? to_clip(extruded(p)) : near_cap(to_clip(vec4(p, 1.0)));
 }

@@ -40,16 +40,18 @@ enum Binding : int {
     kFacing = 3,      // plugin: per triangle, 1 when it faces the light
     kEdges = 4,       // the mesh's uvec4 edges (the library's buffer)
     kEdgeFaces = 5,   // the mesh's face references (the library's buffer)
-    kCommand = 6,     // plugin: the indirect draw commands of the side quads
-    kRecords = 7      // plugin: one record per side quad: edge << 1 | reversed
+    kCommand = 6,     // plugin: the indirect draw commands of the side quads and caps
+    kRecords = 7,     // plugin: one record per side quad: edge << 1 | reversed
+    kCapRecordsOut = 7,  // plugin, classify pass: one record per cap triangle
+    kCapRecordsIn = 2    // plugin, caps draw: the same records (the slot of the triangle list)
 };
 
 extern const char* const kVolumeCommon;       // prepended to every volume stage
 extern const char* const kComputeCommon;      // and to compute stages after it (64 per group)
-extern const char* const kClassifyCompute;    // facing of every listed triangle
+extern const char* const kClassifyCompute;    // facing of every listed triangle, cap records
 extern const char* const kSilhouetteCompute;  // multiplicities -> side-quad records
 extern const char* const kSidesVertex;        // side quads from records (vertex pulling)
-extern const char* const kCapsVertex;         // near caps (instance 0) and far caps (instance 1)
+extern const char* const kCapsVertex;         // near caps (instance 0) and far caps (instance 1) from records
 extern const char* const kTriangleVertex;     // per-triangle volumes: object positions to the GS
 extern const char* const kTriangleGeometry;   // per-triangle volumes: sides and caps of each triangle
 extern const char* const kEmptyFragment;      // counting writes no colour

@@ -32,11 +32,13 @@ Silhouettes::Volume& Silhouettes::volume_for(const GladGLContext& gl, uint32_t i
     const uint32_t records = std::max(mesh.edge_face_count, 1u);
     if (!v.commands) {
         v.commands = gl::make_buffer(gl);
-        gl.NamedBufferStorage(v.commands.get(), 32, nullptr, GL_DYNAMIC_STORAGE_BIT);
+        gl.NamedBufferStorage(v.commands.get(), 48, nullptr, GL_DYNAMIC_STORAGE_BIT);
     }
     if (v.triangle_capacity != triangles) {
         v.facing = gl::make_buffer(gl);
         gl.NamedBufferStorage(v.facing.get(), GLsizeiptr(triangles) * 4, nullptr, 0);
+        v.caps = gl::make_buffer(gl);
+        gl.NamedBufferStorage(v.caps.get(), GLsizeiptr(triangles) * 4, nullptr, 0);
         v.triangle_capacity = triangles;
     }
     if (v.record_capacity != records) {
@@ -44,7 +46,7 @@ Silhouettes::Volume& Silhouettes::volume_for(const GladGLContext& gl, uint32_t i
         gl.NamedBufferStorage(v.records.get(), GLsizeiptr(records) * 4, nullptr, 0);
         v.record_capacity = records;
     }
-    v.bytes = 32 + uint64_t(triangles) * 4 + uint64_t(records) * 4;
+    v.bytes = 48 + uint64_t(triangles) * 8 + uint64_t(records) * 4;
     return v;
 }
 
@@ -81,23 +83,26 @@ void Silhouettes::extract(const GladGLContext& gl, gl::PassProfiler& profiler, c
         it = present.count(it->first) ? std::next(it) : volumes_.erase(it);
 
     // Every triangle's facing first, then (after a barrier) every edge reads it.
+    const GLuint empty_commands[12] = {0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0};
     gl.UseProgram(programs.classify.get());
     for (const Job& job : jobs) {
+        gl.NamedBufferSubData(job.volume->commands.get(), 0, sizeof empty_commands, empty_commands);
         gl.ProgramUniform4fv(programs.classify.get(), s::kLight, 1, &job.light[0]);
         gl.ProgramUniform1ui(programs.classify.get(), s::kCount, job.list->count);
+        gl.ProgramUniform1ui(programs.classify.get(), s::kAllFaces, job.volume->all_faces ? 1u : 0u);
         gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kPositions, job.mesh->position_buffer);
         gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kIndices, job.mesh->index_buffer);
         gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kTriangles, job.list->triangles.get());
         gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kFacing, job.volume->facing.get());
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kCommand, job.volume->commands.get());
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kCapRecordsOut, job.volume->caps.get());
         dispatch_for(gl, job.list->count);
         profiler.count_draw();
     }
     gl.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 
-    const GLuint empty_commands[8] = {0, 1, 0, 0, 0, 1, 0, 0};
     gl.UseProgram(programs.silhouettes.get());
     for (const Job& job : jobs) {
-        gl.NamedBufferSubData(job.volume->commands.get(), 0, sizeof empty_commands, empty_commands);
         gl.ProgramUniform1ui(programs.silhouettes.get(), s::kCount, job.mesh->edge_count);
         gl.ProgramUniform1ui(programs.silhouettes.get(), s::kAllFaces, job.volume->all_faces ? 1u : 0u);
         gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kFacing, job.volume->facing.get());

@@ -1,9 +1,9 @@
 // Silhouette extraction on the GPU, once per light and scene state: for each casting
-// instance, one compute pass classifies every triangle as facing the light or not, and one
-// pass over the mesh's unique edges sums each edge's multiplicity from its face references
-// and appends |multiplicity| side-quad records. The results (facing for the caps, records and
-// indirect draw commands for the sides) stay in per-instance buffers until the light or the
-// geometry changes, so rendering more views of the same light costs only the draws.
+// instance, one compute pass classifies every triangle as facing the light or not (and lists
+// the casting ones as caps), and one pass over the mesh's unique edges sums each edge's
+// multiplicity from its face references and appends |multiplicity| side-quad records. The
+// records and their indirect draw commands stay in per-instance buffers until the light or
+// the geometry changes, so rendering more views of the same light costs only the draws.
 #pragma once
 
 #include "cast_triangles.hpp"
@@ -19,18 +19,22 @@
 
 namespace antumbra::volumes {
 
-// Byte offsets of the two indirect commands in a volume's command buffer: the same records
+// Byte offsets of the indirect commands in a volume's command buffer: the side-quad records
 // drawn as two triangles each (quads to two points at infinity, or a finite extrusion) or as
-// one (a directional light extruded to infinity, where both far corners are one point).
+// one (a directional light extruded to infinity, where both far corners are one point), and
+// the cap records (whose instance count, 1 or 2, the draw sets: far caps or none).
 constexpr GLintptr kSixVerticesCommand = 0;
 constexpr GLintptr kThreeVerticesCommand = 16;
+constexpr GLintptr kCapsCommand = 32;
+constexpr GLintptr kCapsInstanceCount = 36;
 
 class Silhouettes {
 public:
     struct Volume {
         gl::Buffer facing;    // uint per triangle: 1 = faces the light
         gl::Buffer records;   // uint per side quad: edge << 1 | (1 when it runs b -> a)
-        gl::Buffer commands;  // two DrawArraysIndirectCommand (see the offsets above)
+        gl::Buffer caps;      // uint per casting triangle: triangle << 1 | (1 when it faces away)
+        gl::Buffer commands;  // three DrawArraysIndirectCommand (see the offsets above)
         uint32_t triangle_capacity = 0;
         uint32_t record_capacity = 0;
         bool all_faces = false;  // every triangle casts (open or non-manifold mesh, light inside its box)

@@ -314,15 +314,16 @@ private:
                 gl().BindBuffer(GL_DRAW_INDIRECT_BUFFER, p.volume->commands.get());
                 const GLintptr command = to_one_point ? kThreeVerticesCommand : kSixVerticesCommand;
                 gl().DrawArraysIndirect(GL_TRIANGLES, reinterpret_cast<const void*>(command));
-                profiler().count_draw(call.stats ? side_triangles(*p.volume, command) : 0);
+                profiler().count_draw(call.stats ? indirect_triangles(*p.volume, command) : 0);
                 if (p.z_fail) {
                     const GLuint caps = programs_.caps.get();
                     set_volume_uniforms(caps, p, projection, nudge);
                     gl().UseProgram(caps);
-                    gl().BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kFacing, p.volume->facing.get());
-                    const GLsizei instances = to_one_point ? 1 : 2;  // far caps collapse to a point
-                    gl().DrawArraysInstanced(GL_TRIANGLES, 0, GLsizei(p.list->count * 3), instances);
-                    profiler().count_draw(uint64_t(p.list->count) * uint64_t(instances));
+                    gl().BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kCapRecordsIn, p.volume->caps.get());
+                    const GLuint instances = to_one_point ? 1u : 2u;  // far caps collapse to a point
+                    gl().NamedBufferSubData(p.volume->commands.get(), kCapsInstanceCount, sizeof instances, &instances);
+                    gl().DrawArraysIndirect(GL_TRIANGLES, reinterpret_cast<const void*>(kCapsCommand));
+                    profiler().count_draw(call.stats ? indirect_triangles(*p.volume, kCapsCommand) * instances : 0);
                 }
             } else {
                 const GLuint triangles = programs_.triangles.get();
@@ -335,8 +336,8 @@ private:
         }
     }
 
-    // Statistics only: how many triangles an indirect side draw submitted (a read-back).
-    uint64_t side_triangles(const Silhouettes::Volume& volume, GLintptr command) {
+    // Statistics only: how many triangles (per instance) an indirect draw submits (a read-back).
+    uint64_t indirect_triangles(const Silhouettes::Volume& volume, GLintptr command) {
         GLuint vertices = 0;
         gl().GetNamedBufferSubData(volume.commands.get(), command, sizeof vertices, &vertices);
         return vertices / 3u;
