@@ -4,8 +4,9 @@
 // of a shared machine falls on all of them alike. Per configuration: the median over
 // rounds of each round's median frame, its ratio to `none` in the same round, the median
 // technique-only time (glFinish before and after antumbra_technique_render), and, from one
-// extra frame with statistics, the fragments rasterized by the volumes, the fragments that
-// changed the count, passes, draw calls and GPU memory. Writes a Markdown table to stdout.
+// extra frame with statistics (its passes and draws include the volume_fill pass that only
+// statistics run), the fragments rasterized by the volumes, the fragments that changed the
+// count, passes, draw calls, GPU memory and GPU time per pass. Writes Markdown to stdout.
 //
 //   volumes-cost [--scene FILE.glb]... [--light point|directional|spot] [--resolution WxH]
 //                [--rounds N] [--frames N] [--views N]
@@ -90,7 +91,8 @@ int main(int argc, char** argv) {
         std::printf("renderer: %s, %dx%d, %d rounds x %d frames, light %s\n\n", egl.renderer().c_str(), o.width,
                     o.height, o.rounds, o.frames, o.light.c_str());
         std::printf("| scene | view | configuration | frame ms | x none | technique ms | volume fragments | "
-                    "count changes | passes | draws | GPU memory |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+                    "count changes | passes | draws | GPU memory | GPU ms by pass |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         for (const std::string& file : o.scenes) {
             Scene scene;
             load_gltf(file, scene);
@@ -153,19 +155,24 @@ int main(int argc, char** argv) {
                 for (size_t c = 0; c < configs.size(); ++c) {
                     antumbra_stats s{};
                     s.struct_size = sizeof s;
-                    s.flags = ANTUMBRA_STATS_SAMPLES;
+                    s.flags = ANTUMBRA_STATS_SAMPLES | ANTUMBRA_STATS_GPU_TIME;
                     frame(techniques[c], &s);
                     uint64_t fill = 0, changes = 0;
+                    std::string by_pass;
                     for (uint32_t p = 0; p < std::min<uint32_t>(s.pass_count, ANTUMBRA_MAX_PASSES); ++p) {
                         if (!std::strcmp(s.passes[p].name, "volume_fill")) fill = s.passes[p].samples_passed;
                         if (!std::strcmp(s.passes[p].name, "volumes")) changes = s.passes[p].samples_passed;
+                        char part[64];
+                        std::snprintf(part, sizeof part, "%s%s %.1f", by_pass.empty() ? "" : ", ", s.passes[p].name,
+                                      s.passes[p].gpu_ms);
+                        by_pass += part;
                     }
-                    std::printf("| %s | %s | %s | %.2f | %.2f | %.2f | %llu | %llu | %u | %u | %.1f MB |\n",
+                    std::printf("| %s | %s | %s | %.2f | %.2f | %.2f | %llu | %llu | %u | %u | %.1f MB | %s |\n",
                                 scene.name.empty() ? file.c_str() : scene.name.c_str(), view.name.c_str(),
                                 configs[c].label.c_str(), median(frame_medians[c]), median(ratios[c]),
                                 median(technique_medians[c]), static_cast<unsigned long long>(fill),
                                 static_cast<unsigned long long>(changes), s.pass_count, s.draw_calls,
-                                double(s.gpu_memory_bytes) / (1024.0 * 1024.0));
+                                double(s.gpu_memory_bytes) / (1024.0 * 1024.0), by_pass.c_str());
                     std::fflush(stdout);
                 }
                 for (antumbra_technique* t : techniques) antumbra_technique_destroy(t);
