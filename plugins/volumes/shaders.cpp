@@ -50,10 +50,12 @@ vec4 near_cap(vec4 clip) {
 
 // Corners of the side quad over an edge lo -> hi (kForward) or hi -> lo (kReverse), as
 // 0 = lo, 1 = hi, 2 = lo extruded, 3 = hi extruded. Both directions split the quad along the
-// same diagonal (hi, lo extruded), so opposite quads of one edge are the same two triangles
-// with opposite winding and cancel pixel for pixel.
+// same diagonal (hi, lo extruded) and reverse a triangle by swapping its last two corners
+// only, so opposite quads of one edge are the same triangles from the same first corner: the
+// rasterizer sets up the same depth plane bit for bit and they cancel on every pixel, even
+// where a surface passes through them (the start of every side quad lies on the surface).
 const uint kForward[6] = uint[6](1u, 0u, 2u, 1u, 2u, 3u);
-const uint kReverse[6] = uint[6](0u, 1u, 2u, 2u, 1u, 3u);
+const uint kReverse[6] = uint[6](1u, 2u, 0u, 1u, 3u, 2u);
 )";
 
 const char* const kComputeCommon = R"(
@@ -183,7 +185,7 @@ void main() {
 
 const char* const kTriangleGeometry = R"(
 layout(triangles) in;
-layout(triangle_strip, max_vertices = 18) out;  // 3 side quads of 4 + near and far cap of 3
+layout(triangle_strip, max_vertices = 24) out;  // 3 side quads of 2 triangles + near and far cap
 in vec3 v_object[];
 invariant gl_Position;
 
@@ -193,27 +195,34 @@ void emit(vec4 p) {
 }
 
 // Lexicographic order of positions: the same on both triangles of a shared edge, so both
-// split its side quad along the same diagonal (see kForward in the common code).
+// build its side quad from the same corners in the same order (see kForward in the common
+// code).
 bool before(vec3 a, vec3 b) {
     if (a.x != b.x) return a.x < b.x;
     if (a.y != b.y) return a.y < b.y;
     return a.z < b.z;
 }
 
-// The side quad over the directed edge x -> y of a light-oriented triangle.
+void triangle(vec4 a, vec4 b, vec4 c) {
+    emit(a);
+    emit(b);
+    emit(c);
+    EndPrimitive();
+}
+
+// The side quad over the directed edge x -> y of a light-oriented triangle, as kForward and
+// kReverse of the common code lay it out.
 void side(vec3 x, vec4 x_clip, vec4 x_far, vec3 y, vec4 y_clip, vec4 y_far) {
     bool forward = before(x, y);
     vec4 lo = forward ? x_clip : y_clip, hi = forward ? y_clip : x_clip;
     vec4 lo_far = forward ? x_far : y_far, hi_far = forward ? y_far : x_far;
-    if (extrudes_to_one_point()) {
-        if (forward) { emit(hi); emit(lo); emit(lo_far); }
-        else { emit(lo); emit(hi); emit(lo_far); }
-    } else if (forward) {
-        emit(lo); emit(lo_far); emit(hi); emit(hi_far);  // (lo, lo_far, hi), (hi, lo_far, hi_far)
+    if (forward) {
+        triangle(hi, lo, lo_far);
+        if (!extrudes_to_one_point()) triangle(hi, lo_far, hi_far);
     } else {
-        emit(lo); emit(hi); emit(lo_far); emit(hi_far);  // (lo, hi, lo_far), (lo_far, hi, hi_far)
+        triangle(hi, lo_far, lo);
+        if (!extrudes_to_one_point()) triangle(hi, hi_far, lo_far);
     }
-    EndPrimitive();
 }
 
 void main() {
@@ -228,12 +237,8 @@ void main() {
     side(p1, c1, f1, p2, c2, f2);
     side(p2, c2, f2, p0, c0, f0);
     if (u_with_caps == 0u) return;
-    emit(near_cap(c0)); emit(near_cap(c1)); emit(near_cap(c2));
-    EndPrimitive();
-    if (!extrudes_to_one_point()) {
-        emit(f0); emit(f2); emit(f1);
-        EndPrimitive();
-    }
+    triangle(near_cap(c0), near_cap(c1), near_cap(c2));
+    if (!extrudes_to_one_point()) triangle(f0, f2, f1);
 }
 )";
 

@@ -10,6 +10,7 @@
 #include "scenes.hpp"
 
 #include "host/default_scene.hpp"
+#include "host/gltf_loader.hpp"
 
 using namespace volumes_test;
 using antumbra::host::Camera;
@@ -76,6 +77,38 @@ TEST_CASE("models: every variant matches the reference", "[models]") {
                        " misclassified " + std::to_string(m.misclassified) + " (missed " + std::to_string(m.missed_shadow) +
                        ", false " + std::to_string(m.false_shadow) + ") silhouette " + std::to_string(m.silhouette));
                 CHECK(m.compared > uint64_t(kWidth * kHeight / 5));
+                CHECK(m.reference_shadowed > m.compared / 50);
+                CHECK(m.misclassified_fraction <= 0.0005);
+            }
+        }
+    }
+}
+
+TEST_CASE("bunny at the benchmark's size and views matches the reference", "[models]") {
+    // 144k triangles at 640x360 put a mesh edge within a pixel or two of most surface pixels:
+    // every side quad starts on the surface there, so the two opposite quads of an interior
+    // edge (per-triangle volumes) must rasterize bit for bit alike to cancel (shaders.cpp).
+    Scene scene;
+    antumbra::host::load_gltf(antumbra::host::asset_path("bunny_closed_144k/bunny_closed_144k.glb"), scene);
+    scene.lights = {antumbra::host::directional_light_for(scene.bounds())};
+    const int width = 640, height = 360;
+    SceneUnderTest sut(std::move(scene), width, height);
+    const std::vector<Camera> views = antumbra::host::standard_views(sut.scene().bounds(), width, height);
+    for (size_t v = 0; v < 2; ++v) {
+        const Frame first = sut.render(views[v]);
+        const ReferenceImage reference(sut.scene(), views[v], sut.scene().lights[0], first);
+        for (int construction : {kPerTriangle, kSilhouette}) {
+            for (int counting : {kZFail, kAutomatic}) {
+                INFO(views[v].name << ": " << construction_name(construction) << " " << counting_name(counting));
+                RenderOptions o;
+                o.construction = construction;
+                o.counting = counting;
+                const Frame f = sut.render(views[v], o);
+                const antumbra::reference::HardMetrics m = reference.compare(f);
+                report("bunny 640x360 " + views[v].name + " | " + construction_name(construction) + " " +
+                       counting_name(counting) + " | compared " + std::to_string(m.compared) + " shadowed " +
+                       std::to_string(m.reference_shadowed) + " misclassified " + std::to_string(m.misclassified));
+                CHECK(m.compared > uint64_t(width * height / 8));
                 CHECK(m.reference_shadowed > m.compared / 50);
                 CHECK(m.misclassified_fraction <= 0.0005);
             }
