@@ -3,6 +3,7 @@
 add_subdirectory(gl)
 add_subdirectory(core)
 add_subdirectory(plugin)
+add_subdirectory(shadow)
 if(ANTUMBRA_BUILD_REFERENCE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reference/CMakeLists.txt)
     add_subdirectory(reference)
 endif()

@@ -25,3 +25,4 @@ function(antumbra_add_plugin name)
 endfunction()
 
 add_subdirectory(none)
+add_subdirectory(shadowmap)

@@ -17,7 +17,7 @@ endfunction()
 add_subdirectory(abi)
 add_subdirectory(conformance)
 
-foreach(dir IN ITEMS reference)
+foreach(dir IN ITEMS reference shadow)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

@@ -59,6 +59,7 @@ public:
     antumbra_scene* get() const { return scene_; }
     const std::vector<antumbra_light>& lights() const { return lights_; }
     const std::vector<antumbra_instance>& instances() const { return instances_; }
+    const std::vector<antumbra_mesh>& meshes() const { return meshes_; }
     antumbra_light add_light(const antumbra_light_desc& desc);
 
 private:

@@ -1,0 +1,22 @@
+# antumbra_shadow: what every shadow-map technique shares (light-space fitting in double,
+# bias, filters and their GLSL, the 2D caster pass). Static and hidden, linked privately
+# by the plugins that use it, like antumbra_gl.
+add_library(antumbra_shadow STATIC
+    shadow_scene.cpp
+    convex.cpp
+    light_space.cpp
+    depth_format.cpp
+    bias.cpp
+    filter.cpp
+    params.cpp
+    glsl.cpp
+    frame_math.cpp
+    screen_frame.cpp
+    caster_geometry.cpp
+    shadow_map_2d.cpp)
+target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
+target_link_libraries(antumbra_shadow
+    PUBLIC antumbra_plugin_support glm::glm
+    PRIVATE antumbra_warnings)
+set_target_properties(antumbra_shadow PROPERTIES
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

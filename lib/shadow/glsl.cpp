@@ -1,0 +1,222 @@
+#include "shadow/glsl.hpp"
+
+namespace antumbra::shadow {
+
+const char* const kGlslScreenFrame = R"(
+layout(binding = 0) uniform sampler2D u_scene_depth;
+layout(binding = 1) uniform sampler2D u_scene_normals;
+uniform mat4 u_clip_to_view;          // inverse(frame.projection)
+uniform mat3 u_world_to_view;         // rotation part of frame.view (for normals)
+uniform ivec4 u_viewport;             // x, y, width, height
+uniform int u_depth_zero_to_one;      // frame.depth_range
+uniform float u_background_depth;     // window depth of the far plane: 1, or 0 reversed
+uniform int u_camera_orthographic;
+uniform int u_normal_source;          // 0 reconstruct, 1 signed texture, 2 unsigned texture
+
+float scene_depth(ivec2 px) { return texelFetch(u_scene_depth, px, 0).r; }
+bool is_background(float depth) { return depth == u_background_depth; }
+
+vec3 view_position(vec2 window_xy, float depth) {
+    vec2 ndc = (window_xy - vec2(u_viewport.xy)) / vec2(u_viewport.zw) * 2.0 - 1.0;
+    float z = u_depth_zero_to_one != 0 ? depth : depth * 2.0 - 1.0;
+    vec4 v = u_clip_to_view * vec4(ndc, z, 1.0);
+    return v.xyz / v.w;
+}
+vec3 view_position_at(ivec2 px) { return view_position(vec2(px) + 0.5, scene_depth(px)); }
+
+vec3 towards_camera(vec3 p) { return u_camera_orthographic != 0 ? vec3(0.0, 0.0, 1.0) : -p; }
+
+// The one-sided difference along `step` that stays on the centre's surface: of the two
+// neighbours, the one whose depth continues the centre's best (silhouettes pick the side
+// of the same surface). Zero when neither neighbour has a surface.
+vec3 surface_difference(ivec2 px, vec3 p, ivec2 step) {
+    ivec2 lo = u_viewport.xy, hi = u_viewport.xy + u_viewport.zw - 1;
+    ivec2 a = clamp(px + step, lo, hi), b = clamp(px - step, lo, hi);
+    bool use_a = a != px && !is_background(scene_depth(a));
+    bool use_b = b != px && !is_background(scene_depth(b));
+    vec3 da = use_a ? view_position_at(a) - p : vec3(0.0);
+    vec3 db = use_b ? p - view_position_at(b) : vec3(0.0);
+    if (use_a && use_b) return abs(da.z) <= abs(db.z) ? da : db;
+    return use_a ? da : db;
+}
+
+vec3 reconstructed_normal(ivec2 px, vec3 p) {
+    return cross(surface_difference(px, p, ivec2(1, 0)), surface_difference(px, p, ivec2(0, 1)));
+}
+
+// Unit view-space normal facing the camera.
+vec3 receiver_normal(ivec2 px, vec3 p) {
+    vec3 n = vec3(0.0);
+    if (u_normal_source != 0) {
+        vec3 t = texelFetch(u_scene_normals, px, 0).xyz;
+        if (u_normal_source == 2) t = t * 2.0 - 1.0;
+        n = u_world_to_view * t;
+    }
+    if (!(dot(n, n) > 1e-6)) n = reconstructed_normal(px, p);
+    if (!(dot(n, n) > 1e-20)) n = towards_camera(p);
+    n = normalize(n);
+    return dot(n, towards_camera(p)) < 0.0 ? -n : n;
+}
+
+// Jimenez's interleaved gradient noise: a per-pixel value in [0, 1), the same every run.
+float interleaved_gradient_noise(vec2 window_xy) {
+    return fract(52.9829189 * fract(dot(floor(window_xy), vec2(0.06711056, 0.00583715))));
+}
+)";
+
+const char* const kGlslReceiverOffset = R"(
+uniform float u_offset_towards_light;  // texels
+uniform float u_offset_along_normal;   // texels, times sin(angle to the light)
+
+vec3 offset_receiver(vec3 p, vec3 n, vec3 to_light, float texel_world) {
+    float cos_l = clamp(dot(n, to_light), -1.0, 1.0);
+    float sin_l = sqrt(max(1.0 - cos_l * cos_l, 0.0));
+    return p + to_light * (u_offset_towards_light * texel_world) + n * (u_offset_along_normal * sin_l * texel_world);
+}
+)";
+
+const char* const kGlslFilterKernels = R"(
+// One bilinear depth comparison at a position in texel units (texel centres at i + 0.5).
+float shadow_tap(vec2 texel_position);
+
+#if defined(SHADOW_PCF_RADIUS)
+// The K x K average (K = 2 r + 1) of bilinear comparisons one texel apart covers K + 1
+// texels per axis with weights (1 - f, 1, ..., 1, f). Adjacent texels pair up into one
+// bilinear comparison placed between them at the fraction w1 / (w0 + w1): r + 1 taps per
+// axis reproduce the sum exactly.
+float shadow_filter(vec2 center) {
+    const int r = SHADOW_PCF_RADIUS;
+    vec2 c = center - 0.5;
+    vec2 b = floor(c);
+    vec2 f = c - b;
+    vec2 pos[r + 1];
+    vec2 weight[r + 1];
+    for (int j = 0; j <= r; ++j) {
+        vec2 w0 = j == 0 ? 1.0 - f : vec2(1.0);
+        vec2 w1 = j == r ? f : vec2(1.0);
+        weight[j] = w0 + w1;
+        pos[j] = b + float(2 * j - r) + 0.5 + w1 / weight[j];
+    }
+    float sum = 0.0;
+    for (int j = 0; j <= r; ++j)
+        for (int i = 0; i <= r; ++i)
+            sum += weight[i].x * weight[j].y * shadow_tap(vec2(pos[i].x, pos[j].y));
+    return sum / float((2 * r + 1) * (2 * r + 1));
+}
+#elif defined(SHADOW_POISSON_SAMPLES)
+uniform vec2 u_poisson[SHADOW_POISSON_SAMPLES];
+uniform float u_filter_radius;  // texels
+float shadow_filter(vec2 center) {
+    float a = 6.28318531 * interleaved_gradient_noise(gl_FragCoord.xy);
+    mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
+    float sum = 0.0;
+    for (int i = 0; i < SHADOW_POISSON_SAMPLES; ++i)
+        sum += shadow_tap(center + rot * u_poisson[i] * u_filter_radius);
+    return sum / float(SHADOW_POISSON_SAMPLES);
+}
+#else
+#error "define SHADOW_PCF_RADIUS or SHADOW_POISSON_SAMPLES"
+#endif
+)";
+
+const char* const kGlslLookup2D = R"(
+layout(binding = 2) uniform sampler2DShadow u_shadow_map;
+uniform mat4 u_view_to_light_clip;   // light view_proj * inverse(frame.view), formed in double
+uniform float u_map_resolution;
+uniform float u_texel_scale;         // texel world size = u_texel_scale * light clip w
+
+// The receiver being filtered: texel position and depth, and d depth / d texel of its plane.
+vec3 g_receiver;
+vec2 g_depth_gradient;
+
+vec4 light_clip(vec3 p) { return u_view_to_light_clip * vec4(p, 1.0); }
+vec3 map_position(vec4 clip) {
+    vec3 s = clip.xyz / clip.w;
+    return vec3((s.xy * 0.5 + 0.5) * u_map_resolution, s.z);
+}
+float texel_world_size(vec4 clip) { return u_texel_scale * clip.w; }
+
+// Receiver-plane depth: on a plane, window depth is affine in map position (for
+// orthographic and perspective maps alike), so two tangent steps give its gradient.
+// Clamped where the plane turns edge-on to the light (slopes beyond 20 texels of depth per
+// texel mean the surface is lit at under 3 degrees).
+vec2 receiver_depth_gradient(vec3 p, vec3 n, vec3 to_light, float texel_world) {
+    vec3 t1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+    vec3 t2 = cross(n, t1);
+    vec3 s0 = map_position(light_clip(p));
+    vec3 d1 = map_position(light_clip(p + t1 * texel_world)) - s0;
+    vec3 d2 = map_position(light_clip(p + t2 * texel_world)) - s0;
+    float det = d1.x * d2.y - d1.y * d2.x;
+    if (abs(det) < 1e-12) return vec2(0.0);
+    vec2 g = vec2(d1.z * d2.y - d2.z * d1.y, d1.x * d2.z - d2.x * d1.z) / det;
+    float depth_per_texel = abs(map_position(light_clip(p + to_light * texel_world)).z - s0.z);
+    float limit = 20.0 * depth_per_texel;
+    float len = length(g);
+    return len > limit ? g * (limit / len) : g;
+}
+
+float shadow_tap(vec2 texel_position) {
+    float ref = clamp(g_receiver.z + dot(g_depth_gradient, texel_position - g_receiver.xy), 0.0, 1.0);
+    return texture(u_shadow_map, vec3(texel_position / u_map_resolution, ref));
+}
+)";
+
+const char* const kGlslLookupCube = R"(
+layout(binding = 2) uniform samplerCubeShadow u_shadow_cube;
+uniform mat4 u_view_to_light;        // frame view space -> world space relative to the light
+uniform float u_map_resolution;      // per face
+uniform float u_far_distance;        // stored value = distance / far
+
+// The receiver being filtered, in light-relative world space: the face's axes (major,
+// s, t, as unit vectors with GL's signs), its plane, and its own reference.
+vec3 g_face_m, g_face_s, g_face_t;
+vec3 g_plane_normal;
+float g_plane_offset;                // dot(normal, receiver)
+float g_center_ref;
+vec2 g_center;
+float g_ref_per_texel_limit;
+
+// Picks the face a light-relative direction falls on, and its position on the face grid.
+vec2 cube_face_position(vec3 d) {
+    vec3 a = abs(d);
+    if (a.x >= a.y && a.x >= a.z) {
+        g_face_m = vec3(sign(d.x), 0.0, 0.0);
+        g_face_s = vec3(0.0, 0.0, -sign(d.x));
+        g_face_t = vec3(0.0, -1.0, 0.0);
+    } else if (a.y >= a.z) {
+        g_face_m = vec3(0.0, sign(d.y), 0.0);
+        g_face_s = vec3(1.0, 0.0, 0.0);
+        g_face_t = vec3(0.0, 0.0, sign(d.y));
+    } else {
+        g_face_m = vec3(0.0, 0.0, sign(d.z));
+        g_face_s = vec3(sign(d.z), 0.0, 0.0);
+        g_face_t = vec3(0.0, -1.0, 0.0);
+    }
+    float ma = dot(d, g_face_m);
+    return (vec2(dot(d, g_face_s), dot(d, g_face_t)) / ma + 1.0) * 0.5 * u_map_resolution;
+}
+
+float texel_world_size_cube(vec3 d) {
+    vec3 a = abs(d);
+    return 2.0 * max(a.x, max(a.y, a.z)) / u_map_resolution;
+}
+
+// Taps are directions through points of the face's texel grid; past the face's edge they
+// continue onto the neighbouring face, and GL's seamless filtering blends across it.
+// Each tap compares the distance at which its ray meets the receiver's plane.
+float shadow_tap(vec2 texel_position) {
+    vec2 st = texel_position * (2.0 / u_map_resolution) - 1.0;
+    vec3 d = g_face_m + st.x * g_face_s + st.y * g_face_t;
+    float limit = g_ref_per_texel_limit * length(texel_position - g_center);
+    float ref = g_center_ref + limit;
+    float nd = dot(g_plane_normal, d);
+    if (abs(nd) > 1e-12) {
+        float t = g_plane_offset / nd;  // the ray t * d meets the plane (behind the light if t < 0)
+        if (t > 0.0) ref = min(ref, t * length(d) / u_far_distance);
+    }
+    ref = clamp(max(ref, g_center_ref - limit), 0.0, 1.0);
+    return texture(u_shadow_cube, vec4(d, ref));
+}
+)";
+
+}  // namespace antumbra::shadow

@@ -1,0 +1,87 @@
+// Light-space matrices for shadow maps, formed in double precision.
+//
+// Every matrix here maps world coordinates; plugins multiply them with the camera's or an
+// instance's matrices in double (e.g. light clip from camera view = view_proj *
+// inverse(view)) and convert only the product to float, so scenes far from the origin
+// keep their precision. All projections use GL_ZERO_TO_ONE clip depth (the caster pass
+// sets glClipControl accordingly); with reversed_depth, depth 1 is the near plane.
+#pragma once
+
+#include "shadow/shadow_scene.hpp"
+
+#include <glm/glm.hpp>
+
+#include <array>
+
+namespace antumbra::shadow {
+
+enum class LightProjection { orthographic, perspective };
+
+struct LightSpace {
+    LightProjection projection = LightProjection::orthographic;
+    glm::dmat4 view{1.0};       // world -> light view (the light looks down -z)
+    glm::dmat4 proj{1.0};       // light view -> light clip (z in [0, w])
+    glm::dmat4 view_proj{1.0};  // world -> light clip
+    double near_plane = 0.0;    // distances along the light's view axis
+    double far_plane = 1.0;
+    bool reversed_depth = false;
+    int resolution = 1;
+    // orthographic: world size of one texel along x and y; perspective: tan of the half
+    // field of view (a texel at view distance d is 2 d tan_half / resolution wide).
+    double texel_x = 0.0, texel_y = 0.0, tan_half = 0.0;
+    bool empty = false;         // no receiver can be lit: the map need not be drawn
+};
+
+// The camera a directional light's frustum is fitted to.
+struct CameraFrustum {
+    glm::dmat4 view{1.0};
+    glm::dmat4 projection{1.0};  // finite or infinite far, any depth convention
+    bool zero_to_one = false;    // ANTUMBRA_DEPTH_ZERO_TO_ONE
+};
+
+struct MapLayout {
+    int resolution = 1024;
+    double pad_texels = 1.0;     // margin kept around what must be covered (filter footprint)
+    bool reversed_depth = false;
+};
+
+// The rotation taking world directions to a light view looking along `direction`, with a
+// fixed rule for the up vector (world +y, or +z when the light travels nearly along y).
+glm::dmat3 light_rotation(const glm::dvec3& direction);
+
+// Orthographic frustum for a directional light travelling along `direction`: tight around
+// what the camera can see of the receivers (its frustum clipped to each receiving
+// instance's bounds), extended towards the light over every caster whose bounds overlap
+// that footprint. The footprint is snapped to whole texels and its size to steps of
+// 2^(1/8), so small camera moves leave the matrix unchanged (no crawling, cached maps).
+LightSpace fit_directional(const ShadowScene& scene, const glm::dvec3& direction, const CameraFrustum& camera,
+                           const MapLayout& layout);
+
+// Perspective frustum for a spot light: the cone (half angle) inscribed in the map with
+// layout.pad_texels to spare, far = the farthest receiver in the cone (at most `range` when
+// range > 0), near = the nearest instance in the cone, at least far * min_near_ratio.
+LightSpace fit_spot(const ShadowScene& scene, const glm::dvec3& position, const glm::dvec3& direction,
+                    double half_angle, double range, const MapLayout& layout, double min_near_ratio);
+
+// Near and far distances for an omnidirectional (cube) map around a point light.
+struct CubeRange {
+    double near_plane = 0.0;
+    double far_plane = 1.0;
+    bool empty = false;
+};
+CubeRange fit_point(const ShadowScene& scene, const glm::dvec3& position, double range, double min_near_ratio);
+
+// The six cube faces in GL's order (+x, -x, +y, -y, +z, -z): for a light-relative
+// direction p, face f has clip position (sign_s * p[axis_s], sign_t * p[axis_t], ., sign_m *
+// p[axis_m]), the orientation GL's cube-map lookup expects. Pure permutations and sign
+// flips, exact in any precision and in any shader stage.
+struct CubeFace {
+    int axis_s, axis_t, axis_m;
+    double sign_s, sign_t, sign_m;
+};
+const std::array<CubeFace, 6>& cube_faces();
+// World -> clip of face f for a light at `position` with the given near plane (a
+// perspective of 90 degrees; z_clip = w - near, so only the near plane clips).
+glm::dmat4 cube_face_clip_from_world(int face, const glm::dvec3& position, double near_plane);
+
+}  // namespace antumbra::shadow

@@ -1,0 +1,75 @@
+#include "shadow/params.hpp"
+
+#include "plugin/technique_base.hpp"
+
+namespace antumbra::shadow {
+
+namespace {
+const char* const kFormatLabels[] = {"depth16", "depth24", "depth32f"};
+const char* const kBiasLabels[] = {"constant", "slope_scaled", "normal_offset", "back_faces"};
+const char* const kFilterLabels[] = {"none", "pcf3", "pcf5", "pcf7", "pcf9", "pcf13", "poisson"};
+const double kFilterSweep[] = {0, 1, 2, 3, 4, 5, 6};
+}  // namespace
+
+std::vector<antumbra_param_info> common_params(const ParamDefaults& d) {
+    using namespace antumbra::plugin;
+    const BiasSettings bias;
+    const MapSettings map;
+    return {
+        param_int(kParamResolution, "resolution", "Shadow-map width and height in texels (per cube face for cube maps).",
+                  128, 16384, d.resolution, ANTUMBRA_PARAM_SWEEP | ANTUMBRA_PARAM_LOG_SCALE, d.resolution_sweep,
+                  d.resolution_sweep_count),
+        param_enum(kParamDepthFormat, "depth_format",
+                   "Depth storage: 16- or 24-bit fixed point, or 32-bit float (stored reversed for precision).",
+                   kFormatLabels, 3, uint32_t(map.format)),
+        param_enum(kParamBiasMode, "bias_mode",
+                   "Against self-shadowing: constant offset towards the light, slope-scaled polygon offset, "
+                   "normal offset, or casting from back faces only.",
+                   kBiasLabels, 4, uint32_t(bias.mode)),
+        param_float(kParamConstantBias, "constant_bias",
+                    "bias_mode constant: receivers move this many texels towards the light.", 0.0, 64.0,
+                    bias.constant_texels),
+        param_float(kParamSlopeBias, "slope_bias",
+                    "bias_mode slope_scaled (and open meshes under back_faces): polygon offset factor, in texels "
+                    "of the caster's own depth slope.",
+                    0.0, 16.0, bias.slope_factor),
+        param_float(kParamNormalOffset, "normal_offset",
+                    "bias_mode normal_offset: receivers move this many texels along their normal "
+                    "(times the sine of the light's angle).",
+                    0.0, 16.0, bias.normal_offset_texels),
+        param_enum(kParamFilter, "filter",
+                   "none = one hardware 2x2 comparison; pcfK = K x K percentage-closer filtering from bilinear "
+                   "comparisons; poisson = a rotated Poisson disc.",
+                   kFilterLabels, uint32_t(kFilterCount), uint32_t(map.filter), ANTUMBRA_PARAM_SWEEP, kFilterSweep,
+                   uint32_t(kFilterCount)),
+        param_float(kParamFilterRadius, "filter_radius", "filter poisson: disc radius in texels.", 0.5, 16.0,
+                    map.filter_radius),
+        param_int(kParamPoissonSamples, "poisson_samples", "filter poisson: comparisons per pixel.", 4, 64,
+                  map.poisson_samples),
+    };
+}
+
+MapSettings read_settings(const double* p) {
+    MapSettings s;
+    s.resolution = int(p[0]);
+    s.format = DepthFormat(int(p[1]));
+    s.bias.mode = BiasMode(int(p[2]));
+    s.bias.constant_texels = p[3];
+    s.bias.slope_factor = p[4];
+    s.bias.normal_offset_texels = p[5];
+    s.filter = Filter(int(p[6]));
+    s.filter_radius = p[7];
+    s.poisson_samples = int(p[8]);
+    return s;
+}
+
+MapLayout map_layout(const MapSettings& settings) {
+    MapLayout layout;
+    layout.resolution = settings.resolution;
+    layout.reversed_depth = depth_format_info(settings.format).reversed;
+    layout.pad_texels = filter_reach_texels(settings.filter, settings.filter_radius) +
+                        receiver_offset(settings.bias).along_normal + 1.0;
+    return layout;
+}
+
+}  // namespace antumbra::shadow

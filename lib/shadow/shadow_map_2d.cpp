@@ -1,0 +1,126 @@
+#include "shadow/shadow_map_2d.hpp"
+
+#include "shadow/convex.hpp"
+#include "shadow/frame_math.hpp"
+
+#include "gl/shader.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace antumbra::shadow {
+
+namespace {
+
+const char* const kCasterVertex = R"(
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_clip_from_object;   // light view_proj * model, formed in double
+void main() { gl_Position = u_clip_from_object * vec4(a_position, 1.0); }
+)";
+const char* const kCasterFragment = "void main() {}\n";
+
+Box instance_box(const antumbra_instance_data& inst) {
+    Box b;
+    b.min = glm::dvec3(inst.world_min[0], inst.world_min[1], inst.world_min[2]);
+    b.max = glm::dvec3(inst.world_max[0], inst.world_max[1], inst.world_max[2]);
+    return b;
+}
+
+}  // namespace
+
+bool ShadowMap2D::build_program(const GladGLContext& gl, std::string& error) {
+    if (program_) return true;
+    program_ = gl::build_program(gl, {{GL_VERTEX_SHADER, kCasterVertex}, {GL_FRAGMENT_SHADER, kCasterFragment}}, "",
+                                 error);
+    return bool(program_);
+}
+
+bool ShadowMap2D::ensure(const GladGLContext& gl, int resolution, DepthFormat format, std::string& error) {
+    if (!build_program(gl, error)) return false;
+    const DepthFormatInfo& info = depth_format_info(format);
+    if (texture_ && resolution == resolution_ && format == format_) return true;
+    texture_ = gl::make_texture(gl, GL_TEXTURE_2D);
+    gl.TextureStorage2D(texture_.get(), 1, info.internal_format, resolution, resolution);
+    if (!fbo_) fbo_ = gl::make_framebuffer(gl);
+    gl.NamedFramebufferTexture(fbo_.get(), GL_DEPTH_ATTACHMENT, texture_.get(), 0);
+    gl.NamedFramebufferDrawBuffer(fbo_.get(), GL_NONE);
+    gl.NamedFramebufferReadBuffer(fbo_.get(), GL_NONE);
+    if (gl.CheckNamedFramebufferStatus(fbo_.get(), GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        texture_.reset();
+        error = "the shadow-map framebuffer (" + std::to_string(resolution) + "^2) is incomplete";
+        return false;
+    }
+    compare_ = gl::make_sampler(gl);
+    const GLuint s = compare_.get();
+    gl.SamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.SamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.SamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    gl.SamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const GLfloat empty = info.reversed ? 0.0f : 1.0f;
+    const GLfloat border[4] = {empty, empty, empty, empty};
+    gl.SamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, border);
+    gl.SamplerParameteri(s, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    gl.SamplerParameteri(s, GL_TEXTURE_COMPARE_FUNC, info.reversed ? GL_GEQUAL : GL_LEQUAL);
+    resolution_ = resolution;
+    format_ = format;
+    return true;
+}
+
+ShadowMap2D::Counts ShadowMap2D::render(const GladGLContext& gl, const antumbra_scene_data& scene,
+                                        const LightSpace& light, const BiasSettings& bias,
+                                        gl::PassProfiler& profiler) {
+    Counts counts;
+    const bool reversed = light.reversed_depth;
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.get());
+    gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution_), float(resolution_));
+    gl.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    const GLfloat clear = reversed ? 0.0f : 1.0f;
+    gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
+    // An orthographic map keeps casters nearer than its near plane by clamping their depth
+    // to it ("pancaking"): they still lie in front of every receiver.
+    const bool ortho = light.projection == LightProjection::orthographic;
+    if (ortho) gl.Enable(GL_DEPTH_CLAMP);
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.UseProgram(program_.get());
+    const GLint u_matrix = gl.GetUniformLocation(program_.get(), "u_clip_from_object");
+
+    const std::vector<Plane> frustum = clip_volume_planes(light.view_proj, true, !ortho, true);
+    const double sign = reversed ? -1.0 : 1.0;  // "away from the light" is smaller depth reversed
+    for (uint32_t i = 0; i < scene.instance_count; ++i) {
+        const antumbra_instance_data& inst = scene.instances[i];
+        if (!casts_shadow(scene, inst)) continue;
+        if (outside(frustum, instance_box(inst))) {
+            ++counts.culled;
+            continue;
+        }
+        const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
+        const CasterRaster raster = caster_raster(bias, mesh.flags);
+        gl.PolygonOffset(float(sign * raster.offset_factor), float(sign * raster.offset_units));
+        if (raster.cull_front_faces) {
+            gl.Enable(GL_CULL_FACE);
+            gl.CullFace(GL_FRONT);
+        } else {
+            gl.Disable(GL_CULL_FACE);
+        }
+        const glm::mat4 m(light.view_proj * to_dmat4(inst.model));
+        gl.UniformMatrix4fv(u_matrix, 1, GL_FALSE, glm::value_ptr(m));
+        geometry_.bind(gl, mesh);
+        geometry_.draw(gl, mesh, profiler);
+        ++counts.drawn;
+    }
+    return counts;
+}
+
+void ShadowMap2D::bind_for_lookup(const GladGLContext& gl, GLuint unit) const {
+    gl.BindTextureUnit(unit, texture_.get());
+    gl.BindSampler(unit, compare_.get());
+}
+
+uint64_t ShadowMap2D::memory_bytes() const {
+    if (!texture_) return 0;
+    return uint64_t(resolution_) * uint64_t(resolution_) * depth_format_info(format_).bytes_per_texel;
+}
+
+}  // namespace antumbra::shadow

@@ -1,0 +1,57 @@
+// A 2D shadow map: its depth texture, the caster pass that fills it from the scene, and
+// the comparison sampler lookups use. Shared by every technique with a 2D map (shadowmap,
+// and the hybrid and area-light techniques that build on it).
+#pragma once
+
+#include "shadow/bias.hpp"
+#include "shadow/caster_geometry.hpp"
+#include "shadow/depth_format.hpp"
+#include "shadow/light_space.hpp"
+
+#include "gl/objects.hpp"
+#include "gl/profiler.hpp"
+
+#include <antumbra/plugin.h>
+
+#include <string>
+
+namespace antumbra::shadow {
+
+class ShadowMap2D {
+public:
+    // (Re)allocates the texture for this size and format (nothing when unchanged). Returns
+    // false with `error` set when GL cannot make it.
+    bool ensure(const GladGLContext& gl, int resolution, DepthFormat format, std::string& error);
+
+    // Clears the map and draws every casting instance whose bounds meet the light's
+    // frustum. Leaves GL state for the caller's state guard to restore.
+    struct Counts {
+        uint32_t drawn = 0;
+        uint32_t culled = 0;
+    };
+    Counts render(const GladGLContext& gl, const antumbra_scene_data& scene, const LightSpace& light,
+                  const BiasSettings& bias, gl::PassProfiler& profiler);
+
+    // Binds the map and its comparison sampler (bilinear, LEQUAL or GEQUAL for reversed
+    // depth, border = nothing there) to `unit`.
+    void bind_for_lookup(const GladGLContext& gl, GLuint unit) const;
+
+    bool allocated() const { return bool(texture_); }
+    uint64_t memory_bytes() const;
+    GLuint texture() const { return texture_.get(); }
+    int resolution() const { return resolution_; }
+    DepthFormat format() const { return format_; }
+
+private:
+    bool build_program(const GladGLContext& gl, std::string& error);
+
+    gl::Texture texture_;
+    gl::Framebuffer fbo_;
+    gl::Sampler compare_;
+    gl::Program program_;
+    CasterGeometry geometry_;
+    int resolution_ = 0;
+    DepthFormat format_ = DepthFormat::depth32f;
+};
+
+}  // namespace antumbra::shadow

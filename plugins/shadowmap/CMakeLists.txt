@@ -1,0 +1,1 @@
+antumbra_add_plugin(shadowmap SOURCES shadowmap.cpp resolve_pass.cpp LIBRARIES antumbra_shadow)

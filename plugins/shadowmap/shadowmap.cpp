@@ -1,0 +1,152 @@
+// `shadowmap`: 2D shadow maps for directional and spot lights (Williams 1978).
+//
+// prepare fits the light's frustum (directional: to what the camera sees of the receivers
+// and the casters that can shadow it; spot: the cone), and draws the casters' depth into
+// the map unless the light, the casters, the map settings and the fitted matrix are all
+// as they were (then it issues nothing and reports stats->cached = 1). render prepares if
+// needed and runs the screen pass (resolve_pass.hpp). Everything a cube-map, hybrid or
+// area-light technique would share lives in lib/shadow.
+#include "resolve_pass.hpp"
+
+#include "shadow/frame_math.hpp"
+#include "shadow/params.hpp"
+#include "shadow/shadow_map_2d.hpp"
+
+#include "plugin/negotiation.hpp"
+#include "plugin/technique_base.hpp"
+
+#include <cstring>
+#include <vector>
+
+namespace {
+
+using namespace antumbra;
+
+// What the map's content depends on: when all of it is unchanged, the map is reused.
+struct MapKey {
+    uint64_t scene_uid = 0, geometry_generation = 0;
+    uint32_t light_id = 0;
+    uint64_t light_generation = 0;
+    int resolution = 0;
+    shadow::DepthFormat format = shadow::DepthFormat::depth32f;
+    shadow::BiasMode bias_mode = shadow::BiasMode::constant;
+    double slope_factor = 0.0;
+    glm::dmat4 view_proj{0.0};
+
+    bool operator==(const MapKey& o) const {
+        return scene_uid == o.scene_uid && geometry_generation == o.geometry_generation && light_id == o.light_id &&
+               light_generation == o.light_generation && resolution == o.resolution && format == o.format &&
+               bias_mode == o.bias_mode && slope_factor == o.slope_factor &&
+               std::memcmp(&view_proj, &o.view_proj, sizeof view_proj) == 0;
+    }
+};
+
+class ShadowMapTechnique final : public plugin::Technique {
+public:
+    using Technique::Technique;
+
+protected:
+    antumbra_status prepare(const antumbra_call& call) override { return update_map(call); }
+
+    antumbra_status render(const antumbra_call& call) override {
+        if (antumbra_status st = update_map(call)) return st;
+        if (antumbra_status st = bind_output(*call.frame, false)) return st;
+        profiler().begin_pass("resolve");
+        std::string error;
+        const bool ok = resolve_.draw(gl(), call, shadow::read_settings(call.params), light_, has_map_ ? &map_ : nullptr,
+                                      error);
+        profiler().count_draw(1);
+        profiler().end_pass();
+        if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
+        return ANTUMBRA_OK;
+    }
+
+    uint64_t gpu_memory() const override { return map_.memory_bytes(); }
+
+private:
+    antumbra_status update_map(const antumbra_call& call) {
+        const shadow::MapSettings settings = shadow::read_settings(call.params);
+        const antumbra_light_data& light = *call.light;
+        const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
+        light_ = fit(call, settings, scene);
+        // Nothing to draw: the light casts no shadow, nothing casts, or no receiver is lit.
+        has_map_ = !(light.desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS) && !scene.casters.empty() && !light_.empty;
+        if (!has_map_) return ANTUMBRA_OK;
+
+        MapKey key;
+        key.scene_uid = call.scene->uid;
+        key.geometry_generation = call.scene->geometry_generation;
+        key.light_id = light.id;
+        key.light_generation = light.generation;
+        key.resolution = settings.resolution;
+        key.format = settings.format;
+        key.bias_mode = settings.bias.mode;
+        key.slope_factor = settings.bias.slope_factor;
+        key.view_proj = light_.view_proj;
+        if (map_.allocated() && key_valid_ && key == key_) {
+            if (call.stats) call.stats->cached = 1;
+            return ANTUMBRA_OK;
+        }
+        key_valid_ = false;
+        std::string error;
+        if (!map_.ensure(gl(), settings.resolution, settings.format, error)) return fail(ANTUMBRA_ERROR_GL, error);
+        profiler().begin_pass("shadow_map");
+        map_.render(gl(), *call.scene, light_, settings.bias, profiler());
+        profiler().end_pass();
+        key_ = key;
+        key_valid_ = true;
+        return ANTUMBRA_OK;
+    }
+
+    shadow::LightSpace fit(const antumbra_call& call, const shadow::MapSettings& settings,
+                           const shadow::ShadowScene& scene) const {
+        const antumbra_light_desc& d = call.light->desc;
+        const shadow::DepthFormatInfo& format = shadow::depth_format_info(settings.format);
+        const shadow::MapLayout layout = shadow::map_layout(settings);
+        const glm::dvec3 direction(d.direction[0], d.direction[1], d.direction[2]);
+        if (d.type == ANTUMBRA_LIGHT_DIRECTIONAL) {
+            shadow::CameraFrustum camera;
+            camera.view = shadow::to_dmat4(call.frame->view);
+            camera.projection = shadow::to_dmat4(call.frame->projection);
+            camera.zero_to_one = call.frame->depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
+            return shadow::fit_directional(scene, direction, camera, layout);
+        }
+        const glm::dvec3 position(d.position[0], d.position[1], d.position[2]);
+        return shadow::fit_spot(scene, position, direction, d.spot_angle, d.range, layout, format.min_near_ratio);
+    }
+
+    shadow::ShadowMap2D map_;
+    shadowmap::ResolvePass resolve_;
+    shadow::LightSpace light_;
+    bool has_map_ = false;
+    MapKey key_;
+    bool key_valid_ = false;
+};
+
+const double kResolutionSweep[] = {256, 512, 1024, 2048, 4096, 8192};
+
+const std::vector<antumbra_param_info>& params() {
+    static const std::vector<antumbra_param_info> p = [] {
+        shadow::ParamDefaults d;
+        d.resolution = 2048;
+        d.resolution_sweep = kResolutionSweep;
+        d.resolution_sweep_count = uint32_t(std::size(kResolutionSweep));
+        return shadow::common_params(d);
+    }();
+    return p;
+}
+
+plugin::Description description() {
+    return {"shadowmap",
+            "2D shadow maps for directional (fitted to the view) and spot lights, with bias modes and fast PCF.",
+            "1.0.0",
+            ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_DIRECTIONAL) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_SPOT),
+            ANTUMBRA_OUTPUT_VISIBILITY,
+            ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
+            params().data(),
+            uint32_t(params().size())};
+}
+
+}  // namespace
+
+ANTUMBRA_PLUGIN(ShadowMapTechnique, description())

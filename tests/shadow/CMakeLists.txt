@@ -1,0 +1,9 @@
+# Tests of the shadow-map techniques (shadowmap, cubemap) and of lib/shadow.
+antumbra_add_test(antumbra-shadow-tests
+    SOURCES harness.cpp analytic.cpp test_shadowmap_bias.cpp
+    LIBRARIES antumbra_host antumbra_shadow)
+target_compile_definitions(antumbra-shadow-tests PRIVATE
+    ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"
+    ANTUMBRA_CUBEMAP_PLUGIN=""
+    ANTUMBRA_NONE_PLUGIN="$<TARGET_FILE:none>")
+add_dependencies(antumbra-shadow-tests shadowmap none)

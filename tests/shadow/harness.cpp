@@ -1,0 +1,213 @@
+#include "harness.hpp"
+
+#include "host/image_io.hpp"
+
+#include "shadow/frame_math.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+namespace shadowtest {
+
+using antumbra::host::check;
+
+Gl& Gl::get() {
+    static Gl g;
+    return g;
+}
+
+Gl::Gl() {
+    library = std::make_unique<antumbra::host::Library>(0, ANTUMBRA_LOG_ERROR);
+    for (const char* path : {ANTUMBRA_SHADOWMAP_PLUGIN, ANTUMBRA_CUBEMAP_PLUGIN, ANTUMBRA_NONE_PLUGIN}) {
+        if (!*path) continue;
+        antumbra_plugin* p = nullptr;
+        check(antumbra_plugin_load(library->get(), path, &p), library->get(), std::string("loading ") + path);
+    }
+}
+
+World::World(Scene scene) : scene_(std::move(scene)) {
+    Gl& g = Gl::get();
+    registered_ = std::make_unique<antumbra::host::RegisteredScene>(g.context(), scene_);
+    renderer_ = std::make_unique<antumbra::host::SceneRenderer>(g.gl(), scene_);
+}
+
+void World::update_light(size_t i, const antumbra_light_desc& desc) {
+    scene_.lights.at(i) = desc;
+    check(antumbra_light_update(handle(), light(i), &desc), Gl::get().context(), "antumbra_light_update");
+}
+
+void World::update_instance(size_t i, const glm::dmat4& model, uint32_t flags) {
+    auto& inst = scene_.instances.at(i);
+    inst.model = model;
+    inst.flags = flags;
+    antumbra_instance_desc d{};
+    d.struct_size = sizeof d;
+    d.flags = flags;
+    d.mesh = registered_->meshes().at(inst.mesh);
+    std::memcpy(d.model, glm::value_ptr(model), sizeof d.model);
+    check(antumbra_instance_update(handle(), registered_->instances().at(i), &d), Gl::get().context(),
+          "antumbra_instance_update");  // the renderer reads scene_, already updated
+}
+
+antumbra::shadow::ShadowScene World::shadow_scene() const {
+    antumbra::shadow::ShadowScene s;
+    for (const auto& inst : scene_.instances) {
+        if (inst.flags & ANTUMBRA_INSTANCE_HIDDEN) continue;
+        const auto& m = scene_.meshes[inst.mesh];
+        antumbra::shadow::Box object, world;
+        for (size_t v = 0; v + 2 < m.positions.size(); v += 3)
+            object.add(glm::dvec3(m.positions[v], m.positions[v + 1], m.positions[v + 2]));
+        for (const glm::dvec3& c : object.corners()) world.add(glm::dvec3(inst.model * glm::dvec4(c, 1.0)));
+        s.add(world, !(inst.flags & ANTUMBRA_INSTANCE_NO_CAST), !(inst.flags & ANTUMBRA_INSTANCE_NO_RECEIVE));
+    }
+    if (s.receivers.empty()) {
+        s.receivers = s.everything;
+        for (auto& ib : s.instances) ib.receives = true;
+    }
+    return s;
+}
+
+Technique::Technique(const std::string& plugin) {
+    Gl& g = Gl::get();
+    plugin_ = g.plugin(plugin);
+    check(antumbra_technique_create(g.context(), plugin_, &t_), g.context(), "antumbra_technique_create");
+}
+
+Technique::~Technique() { antumbra_technique_destroy(t_); }
+
+Technique& Technique::set(const std::string& param, double value) {
+    Gl& g = Gl::get();
+    uint32_t id = 0;
+    check(antumbra_plugin_find_param(plugin_, param.c_str(), &id), g.context(), "find_param " + param);
+    check(antumbra_technique_set_param(t_, id, value), g.context(), "set_param " + param);
+    return *this;
+}
+
+double Technique::param(const std::string& name) const {
+    Gl& g = Gl::get();
+    uint32_t id = 0;
+    check(antumbra_plugin_find_param(plugin_, name.c_str(), &id), g.context(), "find_param " + name);
+    double v = 0;
+    check(antumbra_technique_get_param(t_, id, &v), g.context(), "get_param " + name);
+    return v;
+}
+
+Frame render(World& world, Technique& technique, antumbra_light light, const Camera& camera,
+             const RenderOptions& options) {
+    Gl& g = Gl::get();
+    const GladGLContext& gl = g.gl();
+    antumbra::host::GBuffer gbuffer(gl, camera.width, camera.height);
+    world.renderer().draw_gbuffer(gbuffer, camera);
+    antumbra_frame_desc frame = gbuffer.frame(camera);
+    if (!options.with_normals) frame.normal_texture = 0;
+    const float sentinel = -7.0f;
+    gl.ClearTexImage(gbuffer.visibility(), 0, GL_RED, GL_FLOAT, &sentinel);
+    Frame f;
+    f.width = camera.width;
+    f.height = camera.height;
+    f.stats.struct_size = sizeof f.stats;
+    if (options.prepare_first)
+        check(antumbra_technique_prepare(technique.get(), world.handle(), light, &frame, &f.stats), g.context(),
+              "antumbra_technique_prepare");
+    check(antumbra_technique_render(technique.get(), world.handle(), light, &frame, &f.stats), g.context(),
+          "antumbra_technique_render");
+    f.visibility = antumbra::host::read_red_float(gl, gbuffer.visibility(), f.width, f.height);
+    f.depth = antumbra::host::read_depth(gl, gbuffer.depth_stencil(), f.width, f.height);
+    antumbra::host::read_ids(gl, gbuffer.ids(), f.width, f.height, f.instance, f.primitive);
+    {
+        std::vector<float> rgba(size_t(f.width) * size_t(f.height) * 4);
+        gl.GetTextureImage(gbuffer.normals(), 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * 4), rgba.data());
+        f.normal.resize(size_t(f.width) * size_t(f.height));
+        for (size_t i = 0; i < f.normal.size(); ++i) f.normal[i] = glm::vec3(rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2]);
+    }
+    const glm::dmat4 inv = glm::inverse(camera.projection * camera.view);
+    const bool zero_to_one = camera.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
+    f.world.resize(f.depth.size());
+    for (int y = 0; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x) {
+            const size_t i = f.index(x, y);
+            const double d = f.depth[i];
+            const glm::dvec4 ndc((x + 0.5) / f.width * 2.0 - 1.0, (y + 0.5) / f.height * 2.0 - 1.0,
+                                 zero_to_one ? d : d * 2.0 - 1.0, 1.0);
+            const glm::dvec4 w = inv * ndc;
+            f.world[i] = glm::dvec3(w) / w.w;
+        }
+    return f;
+}
+
+Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double fovy, double near_plane,
+                   double far_plane, const glm::dvec3& up) {
+    Camera c;
+    c.width = size;
+    c.height = size;
+    c.view = antumbra::host::look_at(eye, target, up);
+    c.projection = antumbra::host::perspective(fovy, 1.0, near_plane, far_plane);
+    return c;
+}
+
+namespace {
+void set3(double out[3], const glm::dvec3& v) {
+    out[0] = v.x;
+    out[1] = v.y;
+    out[2] = v.z;
+}
+}  // namespace
+
+antumbra_light_desc directional_light(const glm::dvec3& direction) {
+    antumbra_light_desc d{};
+    d.struct_size = sizeof d;
+    d.type = ANTUMBRA_LIGHT_DIRECTIONAL;
+    set3(d.direction, glm::normalize(direction));
+    return d;
+}
+
+antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& target, double half_angle, double range) {
+    antumbra_light_desc d{};
+    d.struct_size = sizeof d;
+    d.type = ANTUMBRA_LIGHT_SPOT;
+    set3(d.position, position);
+    set3(d.direction, glm::normalize(target - position));
+    d.spot_angle = half_angle;
+    d.range = range;
+    return d;
+}
+
+antumbra_light_desc point_light(const glm::dvec3& position, double range) {
+    antumbra_light_desc d{};
+    d.struct_size = sizeof d;
+    d.type = ANTUMBRA_LIGHT_POINT;
+    set3(d.position, position);
+    d.range = range;
+    return d;
+}
+
+antumbra::shadow::MapSettings settings_of(const Technique& t) {
+    static const char* const kNames[] = {"resolution", "depth_format", "bias_mode", "constant_bias", "slope_bias",
+                                         "normal_offset", "filter", "filter_radius", "poisson_samples"};
+    double values[antumbra::shadow::kCommonParamCount];
+    for (uint32_t i = 0; i < antumbra::shadow::kCommonParamCount; ++i) values[i] = t.param(kNames[i]);
+    return antumbra::shadow::read_settings(values);
+}
+
+antumbra::shadow::LightSpace directional_fit(const World& world, const glm::dvec3& direction, const Camera& camera,
+                                             const antumbra::shadow::MapSettings& settings) {
+    antumbra::shadow::CameraFrustum cam;
+    cam.view = camera.view;
+    cam.projection = camera.projection;
+    cam.zero_to_one = camera.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
+    return antumbra::shadow::fit_directional(world.shadow_scene(), glm::normalize(direction), cam,
+                                             antumbra::shadow::map_layout(settings));
+}
+
+void save_mask(const std::string& name, const Frame& frame) {
+    const char* dir = std::getenv("ANTUMBRA_TEST_OUT");
+    if (!dir || !*dir) return;
+    std::filesystem::create_directories(dir);
+    antumbra::host::write_png_gray(std::string(dir) + "/" + name + ".png", frame.width, frame.height, frame.visibility);
+}
+
+}  // namespace shadowtest

@@ -1,0 +1,121 @@
+// What the shadow tests share: one GL context and library with the shadow plugins loaded,
+// a host scene registered with it, techniques with parameters set by name, and a frame
+// rendered into a G-buffer and read back with every pixel's world position.
+#pragma once
+
+#include "host/antumbra_bridge.hpp"
+#include "host/camera.hpp"
+#include "host/egl_context.hpp"
+#include "host/gbuffer.hpp"
+#include "host/scene.hpp"
+
+#include "shadow/light_space.hpp"
+#include "shadow/params.hpp"
+#include "shadow/shadow_scene.hpp"
+
+#include <antumbra/antumbra.h>
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace shadowtest {
+
+using antumbra::host::Camera;
+using antumbra::host::Scene;
+
+// The process-wide GL context and library (plugins loaded from the build tree).
+struct Gl {
+    static Gl& get();
+    const GladGLContext& gl() const { return egl.gl(); }
+    antumbra_plugin* plugin(const std::string& name) const { return library->plugin(name); }
+    antumbra_context* context() const { return library->get(); }
+
+    antumbra::host::EglContext egl{false};
+    std::unique_ptr<antumbra::host::Library> library;
+
+private:
+    Gl();
+};
+
+// A host scene registered with antumbra, and a renderer for its G-buffer.
+class World {
+public:
+    explicit World(Scene scene);
+    const Scene& scene() const { return scene_; }
+    antumbra_scene* handle() const { return registered_->get(); }
+    antumbra_light light(size_t i = 0) const { return registered_->lights().at(i); }
+    void update_light(size_t i, const antumbra_light_desc& desc);
+    void update_instance(size_t i, const glm::dmat4& model, uint32_t flags);
+    // The bounds the plugins fit their frusta to, computed from the host scene like the
+    // library computes them (the transformed mesh bounds of each instance).
+    antumbra::shadow::ShadowScene shadow_scene() const;
+    const antumbra::host::SceneRenderer& renderer() const { return *renderer_; }
+
+private:
+    Scene scene_;
+    std::unique_ptr<antumbra::host::RegisteredScene> registered_;
+    std::unique_ptr<antumbra::host::SceneRenderer> renderer_;
+};
+
+// A technique of a loaded plugin, destroyed with the object.
+class Technique {
+public:
+    explicit Technique(const std::string& plugin);
+    ~Technique();
+    Technique(const Technique&) = delete;
+    Technique& operator=(const Technique&) = delete;
+    antumbra_technique* get() const { return t_; }
+    Technique& set(const std::string& param, double value);
+    double param(const std::string& name) const;
+
+private:
+    antumbra_plugin* plugin_ = nullptr;
+    antumbra_technique* t_ = nullptr;
+};
+
+struct Frame {
+    int width = 0, height = 0;
+    std::vector<float> visibility;     // the technique's output, row 0 at the bottom
+    std::vector<float> depth;
+    std::vector<int> instance;         // -1 = background
+    std::vector<int> primitive;
+    std::vector<glm::dvec3> world;     // reconstructed in double from depth
+    std::vector<glm::vec3> normal;     // the G-buffer's world normal (facing the camera)
+    antumbra_stats stats{};
+    size_t index(int x, int y) const { return size_t(y) * size_t(width) + size_t(x); }
+    bool background(size_t i) const { return instance[i] < 0; }
+};
+
+struct RenderOptions {
+    bool with_normals = true;          // hand frame.normal_texture to the technique
+    bool prepare_first = false;        // call prepare, then render
+};
+
+// Draws the G-buffer for `camera`, renders the technique's mask and reads everything back.
+// Throws with the library's message when a call fails.
+Frame render(World& world, Technique& technique, antumbra_light light, const Camera& camera,
+             const RenderOptions& options = {});
+
+// A camera looking from `eye` at `target`, square, with a finite far plane.
+Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double fovy = 0.8,
+                   double near_plane = 0.05, double far_plane = 100.0, const glm::dvec3& up = {0, 1, 0});
+
+antumbra_light_desc directional_light(const glm::dvec3& direction);
+antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& target, double half_angle,
+                               double range = 0.0);
+antumbra_light_desc point_light(const glm::dvec3& position, double range = 0.0);
+
+// The frustum the shadowmap plugin fits for this directional light, camera and settings
+// (the same lib/shadow code with the same inputs).
+antumbra::shadow::LightSpace directional_fit(const World& world, const glm::dvec3& direction, const Camera& camera,
+                                             const antumbra::shadow::MapSettings& settings);
+// The settings a technique's parameters currently say.
+antumbra::shadow::MapSettings settings_of(const Technique& technique);
+
+// Writes a mask as a PNG under $ANTUMBRA_TEST_OUT (when set), for looking at failures.
+void save_mask(const std::string& name, const Frame& frame);
+
+}  // namespace shadowtest
