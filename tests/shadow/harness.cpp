@@ -110,8 +110,9 @@ Frame render(World& world, Technique& technique, antumbra_light light, const Cam
     f.width = camera.width;
     f.height = camera.height;
     f.stats.struct_size = sizeof f.stats;
+    f.prepare_stats.struct_size = sizeof f.prepare_stats;
     if (options.prepare_first)
-        check(antumbra_technique_prepare(technique.get(), world.handle(), light, &frame, &f.stats), g.context(),
+        check(antumbra_technique_prepare(technique.get(), world.handle(), light, &frame, &f.prepare_stats), g.context(),
               "antumbra_technique_prepare");
     check(antumbra_technique_render(technique.get(), world.handle(), light, &frame, &f.stats), g.context(),
           "antumbra_technique_render");

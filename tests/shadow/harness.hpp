@@ -84,7 +84,8 @@ struct Frame {
     std::vector<int> primitive;
     std::vector<glm::dvec3> world;     // reconstructed in double from depth
     std::vector<glm::vec3> normal;     // the G-buffer's world normal (facing the camera)
-    antumbra_stats stats{};
+    antumbra_stats stats{};            // of the render call
+    antumbra_stats prepare_stats{};    // of the prepare call (RenderOptions::prepare_first)
     size_t index(int x, int y) const { return size_t(y) * size_t(width) + size_t(x); }
     bool background(size_t i) const { return instance[i] < 0; }
 };
