@@ -26,3 +26,4 @@ endfunction()
 
 add_subdirectory(none)
 add_subdirectory(shadowmap)
+add_subdirectory(cubemap)

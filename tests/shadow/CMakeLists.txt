@@ -5,6 +5,6 @@ antumbra_add_test(antumbra-shadow-tests
     LIBRARIES antumbra_host antumbra_shadow)
 target_compile_definitions(antumbra-shadow-tests PRIVATE
     ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"
-    ANTUMBRA_CUBEMAP_PLUGIN=""
+    ANTUMBRA_CUBEMAP_PLUGIN="$<TARGET_FILE:cubemap>"
     ANTUMBRA_NONE_PLUGIN="$<TARGET_FILE:none>")
-add_dependencies(antumbra-shadow-tests shadowmap none)
+add_dependencies(antumbra-shadow-tests shadowmap cubemap none)

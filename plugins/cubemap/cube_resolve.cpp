@@ -1,0 +1,100 @@
+#include "cube_resolve.hpp"
+
+#include "shadow/frame_math.hpp"
+#include "shadow/glsl.hpp"
+
+#include "gl/shader.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace antumbra::cubemap {
+
+namespace {
+
+const char* const kResolveMain = R"(
+layout(location = 0) out vec4 o_visibility;
+uniform int u_has_map;
+uniform float u_range;  // 0 = unlimited
+
+float visibility() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    float depth = scene_depth(px);
+    if (is_background(depth)) return 1.0;
+    vec3 p_view = view_position(gl_FragCoord.xy, depth);
+    vec3 p = (u_view_to_light * vec4(p_view, 1.0)).xyz;
+    float dist = length(p);
+    if (!(dist > 0.0)) return 1.0;
+    if (u_range > 0.0 && dist > u_range) return 0.0;
+    if (u_has_map == 0) return 1.0;
+    vec3 n = normalize(mat3(u_view_to_light) * receiver_normal(px, p_view));
+    vec3 to_light = -p / dist;
+    vec3 q = offset_receiver(p, n, to_light, texel_world_size_cube(p));
+    float texel = texel_world_size_cube(q);
+    g_center = cube_face_position(q);
+    g_plane_normal = n;
+    g_plane_offset = dot(n, q);
+    g_center_ref = length(q) / u_far_distance;
+    // As for 2D maps: receiver planes steeper than 20 texels of distance per texel are
+    // treated as that steep.
+    g_ref_per_texel_limit = 20.0 * texel / u_far_distance;
+    return clamp(shadow_filter(g_center), 0.0, 1.0);
+}
+
+void main() { o_visibility = vec4(visibility(), 0.0, 0.0, 1.0); }
+)";
+
+}  // namespace
+
+GLuint CubeResolve::program_for(const GladGLContext& gl, shadow::Filter filter, int poisson_samples,
+                                std::string& error) {
+    if (filter != shadow::Filter::poisson) poisson_samples = 0;
+    const auto key = std::make_pair(int(filter), poisson_samples);
+    auto it = programs_.find(key);
+    if (it != programs_.end()) return it->second.get();
+    const std::string fragment = std::string(shadow::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
+                                 shadow::kGlslLookupCube + shadow::kGlslFilterKernels + kResolveMain;
+    gl::Program program = gl::build_program(
+        gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}},
+        shadow::filter_defines(filter, poisson_samples), error);
+    if (!program) return 0;
+    if (filter == shadow::Filter::poisson) {
+        const std::vector<glm::vec2> disc = shadow::poisson_disc(poisson_samples);
+        gl.ProgramUniform2fv(program.get(), gl.GetUniformLocation(program.get(), "u_poisson"), GLsizei(disc.size()),
+                             glm::value_ptr(disc[0]));
+    }
+    const GLuint name = program.get();
+    programs_.emplace(key, std::move(program));
+    return name;
+}
+
+bool CubeResolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
+                       const CubeLight& light, const CubeShadowMap* map, std::string& error) {
+    using shadow::set_uniform;
+    const GLuint program = program_for(gl, settings.filter, settings.poisson_samples, error);
+    if (!program) return false;
+    const antumbra_frame_desc& frame = *call.frame;
+    frame_.bind(gl, program, frame);
+    if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);
+    // Filtering across face borders blends texels of both faces.
+    gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    set_uniform(gl, program, "u_has_map", map ? 1 : 0);
+    // Camera view space -> world relative to the light, in double: small even far from the
+    // origin.
+    glm::dmat4 light_from_world(1.0);
+    light_from_world[3] = glm::dvec4(-light.position, 1.0);
+    set_uniform(gl, program, "u_view_to_light", light_from_world * glm::inverse(shadow::to_dmat4(frame.view)));
+    set_uniform(gl, program, "u_map_resolution", double(settings.resolution));
+    set_uniform(gl, program, "u_far_distance", light.range.far_plane);
+    set_uniform(gl, program, "u_range", call.light->desc.range);
+    const shadow::ReceiverOffset offset = shadow::receiver_offset(settings.bias);
+    set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
+    set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);
+    if (settings.filter == shadow::Filter::poisson) set_uniform(gl, program, "u_filter_radius", settings.filter_radius);
+    if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
+    gl.UseProgram(program);
+    gl.BindVertexArray(empty_vao_.get());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    return true;
+}
+
+}  // namespace antumbra::cubemap

@@ -1,0 +1,257 @@
+#include "cube_shadow_map.hpp"
+
+#include "shadow/convex.hpp"
+#include "shadow/frame_math.hpp"
+
+#include "gl/shader.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+
+namespace antumbra::cubemap {
+
+namespace {
+
+// Shared by every stage that projects: the face's clip position of a light-relative
+// point. Negations, a copy and one subtraction: exact, hence the same in any stage.
+const char* const kFaceClip = R"(
+uniform float u_near;
+vec4 face_clip(vec3 p, int face) {
+    if (face == 0) return vec4(-p.z, -p.y, p.x - u_near, p.x);
+    if (face == 1) return vec4(p.z, -p.y, -p.x - u_near, -p.x);
+    if (face == 2) return vec4(p.x, p.z, p.y - u_near, p.y);
+    if (face == 3) return vec4(p.x, -p.z, -p.y - u_near, -p.y);
+    if (face == 4) return vec4(p.x, -p.y, p.z - u_near, p.z);
+    return vec4(-p.x, -p.y, -p.z - u_near, -p.z);
+}
+)";
+
+const char* const kLightRelativePosition = R"(
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_light_from_object;  // translate(-light) * model, formed in double
+vec3 light_relative() {
+    precise vec3 p = (u_light_from_object * vec4(a_position, 1.0)).xyz;
+    return p;
+}
+)";
+
+const char* const kSixPassVertex = R"(
+uniform int u_face;
+out vec3 f_position;
+void main() {
+    f_position = light_relative();
+    gl_Position = face_clip(f_position, u_face);
+}
+)";
+
+const char* const kGeometryVertex = R"(
+out vec3 v_position;
+void main() { v_position = light_relative(); }
+)";
+
+// Skipped only when wholly outside one clip plane of the face: then clipping would have
+// removed every fragment anyway.
+const char* const kOutsideFace = R"(
+bool outside_face(vec4 a, vec4 b, vec4 c) {
+    return (a.x > a.w && b.x > b.w && c.x > c.w) || (a.x < -a.w && b.x < -b.w && c.x < -c.w) ||
+           (a.y > a.w && b.y > b.w && c.y > c.w) || (a.y < -a.w && b.y < -b.w && c.y < -c.w) ||
+           (a.z < 0.0 && b.z < 0.0 && c.z < 0.0);
+}
+in vec3 v_position[];
+out vec3 f_position;
+void emit_to_face(int face) {
+    vec4 c0 = face_clip(v_position[0], face), c1 = face_clip(v_position[1], face), c2 = face_clip(v_position[2], face);
+    if (outside_face(c0, c1, c2)) return;
+    gl_Layer = face; gl_Position = c0; f_position = v_position[0]; EmitVertex();
+    gl_Layer = face; gl_Position = c1; f_position = v_position[1]; EmitVertex();
+    gl_Layer = face; gl_Position = c2; f_position = v_position[2]; EmitVertex();
+    EndPrimitive();
+}
+)";
+
+const char* const kFanoutLayout = R"(
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 18) out;
+)";
+const char* const kFanoutMain = R"(
+void main() {
+    for (int face = 0; face < 6; ++face) emit_to_face(face);
+}
+)";
+
+const char* const kInvocationsLayout = R"(
+layout(triangles, invocations = 6) in;
+layout(triangle_strip, max_vertices = 3) out;
+)";
+const char* const kInvocationsMain = R"(
+void main() { emit_to_face(gl_InvocationID); }
+)";
+
+// Distance is not affine across a triangle in window space, so it is computed per
+// fragment (and polygon offset, which applies to rasterised depth only, is emulated).
+const char* const kDistanceFragment = R"(
+in vec3 f_position;
+uniform float u_far;
+uniform float u_offset_factor;  // times the stored value's slope per texel
+uniform float u_offset_units;   // in stored units
+void main() {
+    float d = length(f_position) / u_far;
+    float slope = max(abs(dFdx(d)), abs(dFdy(d)));
+    gl_FragDepth = clamp(d + u_offset_factor * slope + u_offset_units, 0.0, 1.0);
+}
+)";
+
+shadow::Box instance_box(const antumbra_instance_data& inst) {
+    shadow::Box b;
+    b.min = glm::dvec3(inst.world_min[0], inst.world_min[1], inst.world_min[2]);
+    b.max = glm::dvec3(inst.world_max[0], inst.world_max[1], inst.world_max[2]);
+    return b;
+}
+
+// Bounds that miss a plane by more than float rounding of the positions can be skipped.
+double cull_tolerance(const shadow::Box& b, const glm::dvec3& light) {
+    const glm::dvec3 e = glm::max(glm::abs(b.min - light), glm::abs(b.max - light));
+    return 1e-5 * std::max({e.x, e.y, e.z, 1e-30});
+}
+
+}  // namespace
+
+bool CubeShadowMap::build_programs(const GladGLContext& gl, std::string& error) {
+    if (programs_[0]) return true;
+    programs_[0] = gl::build_program(
+        gl, {{GL_VERTEX_SHADER, std::string(kFaceClip) + kLightRelativePosition + kSixPassVertex},
+             {GL_FRAGMENT_SHADER, kDistanceFragment}},
+        "", error);
+    if (!programs_[0]) return false;
+    const std::string vertex = std::string(kLightRelativePosition) + kGeometryVertex;
+    const std::string fanout = std::string(kFanoutLayout) + kFaceClip + kOutsideFace + kFanoutMain;
+    const std::string invocations = std::string(kInvocationsLayout) + kFaceClip + kOutsideFace + kInvocationsMain;
+    programs_[1] = gl::build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_GEOMETRY_SHADER, fanout},
+                                          {GL_FRAGMENT_SHADER, kDistanceFragment}},
+                                     "", error);
+    if (programs_[1])
+        programs_[2] = gl::build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_GEOMETRY_SHADER, invocations},
+                                              {GL_FRAGMENT_SHADER, kDistanceFragment}},
+                                         "", error);
+    if (!programs_[1] || !programs_[2]) {
+        for (auto& p : programs_) p.reset();
+        return false;
+    }
+    return true;
+}
+
+bool CubeShadowMap::ensure(const GladGLContext& gl, int resolution, shadow::DepthFormat format, std::string& error) {
+    if (!build_programs(gl, error)) return false;
+    if (texture_ && resolution == resolution_ && format == format_) return true;
+    const shadow::DepthFormatInfo& info = shadow::depth_format_info(format);
+    texture_ = gl::make_texture(gl, GL_TEXTURE_CUBE_MAP);
+    gl.TextureStorage2D(texture_.get(), 1, info.internal_format, resolution, resolution);
+    if (!fbo_) fbo_ = gl::make_framebuffer(gl);
+    gl.NamedFramebufferTexture(fbo_.get(), GL_DEPTH_ATTACHMENT, texture_.get(), 0);
+    gl.NamedFramebufferDrawBuffer(fbo_.get(), GL_NONE);
+    gl.NamedFramebufferReadBuffer(fbo_.get(), GL_NONE);
+    if (gl.CheckNamedFramebufferStatus(fbo_.get(), GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        texture_.reset();
+        error = "the cube-map framebuffer (6 x " + std::to_string(resolution) + "^2) is incomplete";
+        return false;
+    }
+    compare_ = gl::make_sampler(gl);
+    const GLuint s = compare_.get();
+    gl.SamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.SamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.SamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.SamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.SamplerParameteri(s, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    gl.SamplerParameteri(s, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    resolution_ = resolution;
+    format_ = format;
+    return true;
+}
+
+void CubeShadowMap::draw_instance(const GladGLContext& gl, GLuint program, const antumbra_scene_data& scene,
+                                  const antumbra_instance_data& inst, const CubeLight& light,
+                                  const shadow::BiasSettings& bias, gl::PassProfiler& profiler) {
+    const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
+    const shadow::CasterRaster raster = shadow::caster_raster(bias, mesh.flags);
+    if (raster.cull_front_faces) {
+        gl.Enable(GL_CULL_FACE);
+        gl.CullFace(GL_FRONT);
+    } else {
+        gl.Disable(GL_CULL_FACE);
+    }
+    const double step = shadow::depth_format_info(format_).resolution;
+    gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_offset_factor"), float(raster.offset_factor));
+    gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_offset_units"), float(raster.offset_units * step));
+    glm::dmat4 light_from_world(1.0);
+    light_from_world[3] = glm::dvec4(-light.position, 1.0);
+    const glm::mat4 m(light_from_world * shadow::to_dmat4(inst.model));
+    gl.ProgramUniformMatrix4fv(program, gl.GetUniformLocation(program, "u_light_from_object"), 1, GL_FALSE,
+                               glm::value_ptr(m));
+    geometry_.bind(gl, mesh);
+    geometry_.draw(gl, mesh, profiler);
+}
+
+void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
+                           const shadow::BiasSettings& bias, FillMethod method, gl::PassProfiler& profiler) {
+    const GLuint program = programs_[size_t(method)].get();
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.get());
+    gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution_), float(resolution_));
+    gl.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    gl.UseProgram(program);
+    gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_near"), float(light.range.near_plane));
+    gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_far"), float(light.range.far_plane));
+    const GLfloat clear = 1.0f;  // the far distance: nothing there
+
+    // Instances entirely beyond the far distance would only write 1 over 1: skipped by
+    // every method alike.
+    std::vector<const antumbra_instance_data*> casters;
+    for (uint32_t i = 0; i < scene.instance_count; ++i) {
+        const antumbra_instance_data& inst = scene.instances[i];
+        if (!shadow::casts_shadow(scene, inst)) continue;
+        const shadow::Box box = instance_box(inst);
+        if (box.distance(light.position) > light.range.far_plane * (1.0 + 1e-5)) continue;
+        casters.push_back(&inst);
+    }
+
+    if (method == FillMethod::six_passes) {
+        static const char* const kFaceNames[6] = {"cube_face_+x", "cube_face_-x", "cube_face_+y",
+                                                  "cube_face_-y", "cube_face_+z", "cube_face_-z"};
+        for (int face = 0; face < 6; ++face) {
+            profiler.begin_pass(kFaceNames[face]);
+            gl.NamedFramebufferTextureLayer(fbo_.get(), GL_DEPTH_ATTACHMENT, texture_.get(), 0, face);
+            gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
+            gl.ProgramUniform1i(program, gl.GetUniformLocation(program, "u_face"), face);
+            const glm::dmat4 clip = shadow::cube_face_clip_from_world(face, light.position, light.range.near_plane);
+            const std::vector<shadow::Plane> planes = shadow::clip_volume_planes(clip, true, true, false);
+            for (const antumbra_instance_data* inst : casters) {
+                const shadow::Box box = instance_box(*inst);
+                if (shadow::outside(planes, box, cull_tolerance(box, light.position))) continue;
+                draw_instance(gl, program, scene, *inst, light, bias, profiler);
+            }
+            profiler.end_pass();
+        }
+        // Leave the whole cube attached (layered), as the other methods expect.
+        gl.NamedFramebufferTexture(fbo_.get(), GL_DEPTH_ATTACHMENT, texture_.get(), 0);
+        return;
+    }
+    profiler.begin_pass(method == FillMethod::geometry_fanout ? "cube_fanout" : "cube_invocations");
+    gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
+    for (const antumbra_instance_data* inst : casters) draw_instance(gl, program, scene, *inst, light, bias, profiler);
+    profiler.end_pass();
+}
+
+void CubeShadowMap::bind_for_lookup(const GladGLContext& gl, GLuint unit) const {
+    gl.BindTextureUnit(unit, texture_.get());
+    gl.BindSampler(unit, compare_.get());
+}
+
+uint64_t CubeShadowMap::memory_bytes() const {
+    if (!texture_) return 0;
+    return 6ull * uint64_t(resolution_) * uint64_t(resolution_) * shadow::depth_format_info(format_).bytes_per_texel;
+}
+
+}  // namespace antumbra::cubemap
