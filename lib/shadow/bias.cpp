@@ -25,7 +25,8 @@ CasterRaster caster_raster(const BiasSettings& bias, uint32_t mesh_flags) {
 
 ReceiverOffset receiver_offset(const BiasSettings& bias) {
     ReceiverOffset o;
-    if (bias.mode == BiasMode::constant) o.towards_light = bias.constant_texels;
+    o.towards_light = kReceiverFloorTexels;
+    if (bias.mode == BiasMode::constant) o.towards_light += bias.constant_texels;
     if (bias.mode == BiasMode::normal_offset) o.along_normal = bias.normal_offset_texels;
     return o;
 }

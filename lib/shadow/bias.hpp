@@ -11,9 +11,11 @@
 //   back_faces     closed meshes cast from their back faces only; open meshes (which have
 //                  no back to cast from) cast both sides with the slope-scaled offset
 //
-// Every mode also gets kDepthUnits steps of polygon offset (depth quantisation) and the
-// filters' receiver-plane depth: wide kernels compare against the receiver's plane, not
-// its centre depth, so they need no more bias than a single tap.
+// Every mode also gets kDepthUnits steps of polygon offset (depth quantisation), a move of
+// kReceiverFloorTexels towards the light (what meshes approximating curved surfaces vary
+// by between a filter's taps, and distance maps' curvature), and the filters'
+// receiver-plane depth: wide kernels compare against the receiver's plane where it comes
+// nearer the light, so they need no more bias than a single tap.
 #pragma once
 
 #include <antumbra/plugin.h>
@@ -31,6 +33,8 @@ struct BiasSettings {
 
 // Polygon offset units every caster pass adds, whatever the mode.
 constexpr double kDepthUnits = 2.0;
+// Texels every receiver moves towards the light, whatever the mode.
+constexpr double kReceiverFloorTexels = 0.25;
 
 // How one mesh is rasterised into the map.
 struct CasterRaster {

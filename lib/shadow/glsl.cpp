@@ -44,7 +44,21 @@ vec3 reconstructed_normal(ivec2 px, vec3 p) {
     return cross(surface_difference(px, p, ivec2(1, 0)), surface_difference(px, p, ivec2(0, 1)));
 }
 
-// Unit view-space normal facing the camera.
+vec3 facing_camera(vec3 n, vec3 p) {
+    n = normalize(n);
+    return dot(n, towards_camera(p)) < 0.0 ? -n : n;
+}
+
+// The normal of the surface as rasterised (a mesh's facet), from the depth around the
+// pixel: what receiver-plane depth extrapolates along, since the map stores the facets.
+vec3 geometric_normal(ivec2 px, vec3 p) {
+    vec3 n = reconstructed_normal(px, p);
+    if (!(dot(n, n) > 1e-20)) n = towards_camera(p);
+    return facing_camera(n, p);
+}
+
+// Unit view-space normal facing the camera: the host's (smooth) normal when it gave one,
+// else the geometric one. The bias's normal offset moves along it.
 vec3 receiver_normal(ivec2 px, vec3 p) {
     vec3 n = vec3(0.0);
     if (u_normal_source != 0) {
@@ -54,8 +68,7 @@ vec3 receiver_normal(ivec2 px, vec3 p) {
     }
     if (!(dot(n, n) > 1e-6)) n = reconstructed_normal(px, p);
     if (!(dot(n, n) > 1e-20)) n = towards_camera(p);
-    n = normalize(n);
-    return dot(n, towards_camera(p)) < 0.0 ? -n : n;
+    return facing_camera(n, p);
 }
 
 // Jimenez's interleaved gradient noise: a per-pixel value in [0, 1), the same every run.
@@ -65,6 +78,9 @@ float interleaved_gradient_noise(vec2 window_xy) {
 )";
 
 const char* const kGlslReceiverOffset = R"(
+// Receiver planes steeper than this (depth per texel over texel size: lit at under 1.2
+// degrees) are treated as this steep by receiver-plane depth.
+const float kMaxReceiverSlope = 50.0;
 uniform float u_offset_towards_light;  // texels
 uniform float u_offset_along_normal;   // texels, times sin(angle to the light)
 
@@ -124,6 +140,7 @@ layout(binding = 2) uniform sampler2DShadow u_shadow_map;
 uniform mat4 u_view_to_light_clip;   // light view_proj * inverse(frame.view), formed in double
 uniform float u_map_resolution;
 uniform float u_texel_scale;         // texel world size = u_texel_scale * light clip w
+uniform float u_depth_towards_light; // -1: depth grows away from the light; +1 reversed
 
 // The receiver being filtered: texel position and depth, and d depth / d texel of its plane.
 vec3 g_receiver;
@@ -138,8 +155,7 @@ float texel_world_size(vec4 clip) { return u_texel_scale * clip.w; }
 
 // Receiver-plane depth: on a plane, window depth is affine in map position (for
 // orthographic and perspective maps alike), so two tangent steps give its gradient.
-// Clamped where the plane turns edge-on to the light (slopes beyond 20 texels of depth per
-// texel mean the surface is lit at under 3 degrees).
+// Clamped where the plane turns edge-on to the light (kMaxReceiverSlope).
 vec2 receiver_depth_gradient(vec3 p, vec3 n, vec3 to_light, float texel_world) {
     vec3 t1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
     vec3 t2 = cross(n, t1);
@@ -150,13 +166,19 @@ vec2 receiver_depth_gradient(vec3 p, vec3 n, vec3 to_light, float texel_world) {
     if (abs(det) < 1e-12) return vec2(0.0);
     vec2 g = vec2(d1.z * d2.y - d2.z * d1.y, d1.x * d2.z - d2.x * d1.z) / det;
     float depth_per_texel = abs(map_position(light_clip(p + to_light * texel_world)).z - s0.z);
-    float limit = 20.0 * depth_per_texel;
+    float limit = kMaxReceiverSlope * depth_per_texel;
     float len = length(g);
     return len > limit ? g * (limit / len) : g;
 }
 
+// Taps follow the receiver's plane only where it comes nearer the light than the centre
+// (which is where a sloped receiver would shadow itself); where the plane recedes, they
+// keep the centre's depth: on concave receivers (a bowl, a room's corner, a faceted
+// sphere seen from inside) the tangent plane runs behind the surface and would put false
+// shadow there. Away from contact with a caster the two agree on what is lit.
 float shadow_tap(vec2 texel_position) {
-    float ref = clamp(g_receiver.z + dot(g_depth_gradient, texel_position - g_receiver.xy), 0.0, 1.0);
+    float delta = dot(g_depth_gradient, texel_position - g_receiver.xy);
+    float ref = clamp(g_receiver.z + (u_depth_towards_light * delta > 0.0 ? delta : 0.0), 0.0, 1.0);
     return texture(u_shadow_map, vec3(texel_position / u_map_resolution, ref));
 }
 )";
@@ -203,17 +225,18 @@ float texel_world_size_cube(vec3 d) {
 
 // Taps are directions through points of the face's texel grid; past the face's edge they
 // continue onto the neighbouring face, and GL's seamless filtering blends across it.
-// Each tap compares the distance at which its ray meets the receiver's plane.
+// Each tap compares the distance at which its ray meets the receiver's plane where that is
+// nearer than the centre's (as for 2D maps: not where the plane recedes).
 float shadow_tap(vec2 texel_position) {
     vec2 st = texel_position * (2.0 / u_map_resolution) - 1.0;
     vec3 d = g_face_m + st.x * g_face_s + st.y * g_face_t;
-    float limit = g_ref_per_texel_limit * length(texel_position - g_center);
-    float ref = g_center_ref + limit;
+    float ref = g_center_ref;
     float nd = dot(g_plane_normal, d);
     if (abs(nd) > 1e-12) {
         float t = g_plane_offset / nd;  // the ray t * d meets the plane (behind the light if t < 0)
         if (t > 0.0) ref = min(ref, t * length(d) / u_far_distance);
     }
+    float limit = g_ref_per_texel_limit * length(texel_position - g_center);
     ref = clamp(max(ref, g_center_ref - limit), 0.0, 1.0);
     return texture(u_shadow_cube, vec4(d, ref));
 }

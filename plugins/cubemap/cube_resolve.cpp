@@ -31,12 +31,10 @@ float visibility() {
     vec3 q = offset_receiver(p, n, to_light, texel_world_size_cube(p));
     float texel = texel_world_size_cube(q);
     g_center = cube_face_position(q);
-    g_plane_normal = n;
-    g_plane_offset = dot(n, q);
+    g_plane_normal = normalize(mat3(u_view_to_light) * geometric_normal(px, p_view));
+    g_plane_offset = dot(g_plane_normal, q);
     g_center_ref = length(q) / u_far_distance;
-    // As for 2D maps: receiver planes steeper than 20 texels of distance per texel are
-    // treated as that steep.
-    g_ref_per_texel_limit = 20.0 * texel / u_far_distance;
+    g_ref_per_texel_limit = kMaxReceiverSlope * texel / u_far_distance;
     return clamp(shadow_filter(g_center), 0.0, 1.0);
 }
 

@@ -90,15 +90,19 @@ void main() { emit_to_face(gl_InvocationID); }
 
 // Distance is not affine across a triangle in window space, so it is computed per
 // fragment (and polygon offset, which applies to rasterised depth only, is emulated).
+// Unlike depth, distance curves even over a plane facing the light: around its nearest
+// point the slope is zero and a receiver one texel off lies d * 2 / resolution^2 farther
+// (diagonally twice that), which u_curvature adds.
 const char* const kDistanceFragment = R"(
 in vec3 f_position;
 uniform float u_far;
 uniform float u_offset_factor;  // times the stored value's slope per texel
 uniform float u_offset_units;   // in stored units
+uniform float u_curvature;      // relative
 void main() {
     float d = length(f_position) / u_far;
     float slope = max(abs(dFdx(d)), abs(dFdy(d)));
-    gl_FragDepth = clamp(d + u_offset_factor * slope + u_offset_units, 0.0, 1.0);
+    gl_FragDepth = clamp(d * (1.0 + u_curvature) + u_offset_factor * slope + u_offset_units, 0.0, 1.0);
 }
 )";
 
@@ -204,6 +208,8 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
     gl.UseProgram(program);
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_near"), float(light.range.near_plane));
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_far"), float(light.range.far_plane));
+    gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_curvature"),
+                        float(4.0 / (double(resolution_) * double(resolution_))));
     const GLfloat clear = 1.0f;  // the far distance: nothing there
 
     // Instances entirely beyond the far distance would only write 1 over 1: skipped by

@@ -43,7 +43,7 @@ float visibility() {
     vec4 clip = light_clip(q);
     if (!(clip.w > 0.0)) return 1.0;
     g_receiver = map_position(clip);
-    g_depth_gradient = receiver_depth_gradient(q, n, to_light, texel);
+    g_depth_gradient = receiver_depth_gradient(q, geometric_normal(px, p), to_light, texel);
     return clamp(shadow_filter(g_receiver.xy), 0.0, 1.0);
 }
 
@@ -95,6 +95,7 @@ bool ResolvePass::draw(const GladGLContext& gl, const antumbra_call& call, const
                                    ? std::max(light.texel_x, light.texel_y)
                                    : 2.0 * light.tan_half / double(light.resolution);
     set_uniform(gl, program, "u_texel_scale", texel_scale);
+    set_uniform(gl, program, "u_depth_towards_light", light.reversed_depth ? 1.0 : -1.0);
 
     const bool spot = desc.type == ANTUMBRA_LIGHT_SPOT;
     set_uniform(gl, program, "u_spot", spot ? 1 : 0);

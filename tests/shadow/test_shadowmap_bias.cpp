@@ -166,7 +166,7 @@ TEST_CASE("default bias: no acne on a plane lit at grazing angles", "[shadowmap]
 
 TEST_CASE("the acne check sees acne when the bias is too small", "[shadowmap][bias]") {
     Technique t("shadowmap");
-    t.set("bias_mode", 0).set("constant_bias", 0.0);  // constant mode, no offset
+    t.set("bias_mode", 0).set("constant_bias", 0.0).set("filter", 0);  // constant mode, nothing added
     const AcneCount c = measure_acne(t, 75.0, 20.0);
     INFO("checked " << c.checked << ", shadowed " << c.shadowed);
     CHECK(c.shadowed > c.checked / 20);
