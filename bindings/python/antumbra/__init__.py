@@ -1,0 +1,51 @@
+"""antumbra: real-time shadow techniques as plugins, driven from Python.
+
+A ctypes binding over the C ABI (include/antumbra/antumbra.h). A host makes a Context on
+its own current OpenGL 4.5 context (a moderngl standalone context is the usual one),
+registers its scene once, and per frame hands a technique its own depth texture and an
+output texture by GL name; the technique writes visibility (1 lit, 0 shadowed) into the
+output's red channel::
+
+    import moderngl, numpy as np, antumbra
+    gl = moderngl.create_standalone_context(backend="egl", require=450)
+    with antumbra.Context() as ctx:
+        ctx.scan_plugins()
+        scene = ctx.create_scene()
+        box = scene.add_mesh(positions, indices)
+        scene.add_instance(box, antumbra.matrices.translation(0, 1, 0))
+        sun = scene.add_light(antumbra.Light.directional((0.3, -1, 0.2)))
+        tech = ctx.create_technique("shadowmap")
+        frame = antumbra.Frame(view, projection, (0, 0, w, h),
+                               depth_texture=depth.glo, output_texture=mask.glo)
+        stats = tech.render(scene, sun, frame, stats=True)
+        visibility = ctx.read_red(mask)
+
+Matrices are numpy ``m[row, col]`` (column vectors); the binding converts to the ABI's
+column-major doubles (see antumbra.matrices).
+"""
+from . import matrices
+from .context import Context, default_plugin_folder, library_path, status_name
+from .enums import (DepthRange, LightType, LogLevel, MeshFlags, NormalEncoding, OutputKind,
+                    ParamFlags, ParamType, TechniqueFlags)
+from .errors import (AntumbraError, ClosedError, GLError, IncompatibleError,
+                     InvalidArgumentError, InvalidHandleError, InvalidStateError,
+                     LibraryNotFoundError, LoadFailedError, MissingTargetError, NotFoundError,
+                     OutOfMemoryError, OutOfRangeError, PluginError, StructSizeError,
+                     UnsupportedError)
+from .lights import Light
+from .plugin import Parameter, Plugin, TechniqueInfo
+from .scene import Instance, Mesh, MeshInfo, Scene, SceneLight
+from .technique import Frame, GLImage, ParameterValues, Technique
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "AntumbraError", "ClosedError", "Context", "DepthRange", "Frame", "GLError", "GLImage",
+    "IncompatibleError", "Instance", "InvalidArgumentError", "InvalidHandleError",
+    "InvalidStateError", "LibraryNotFoundError", "Light", "LightType", "LoadFailedError",
+    "LogLevel", "Mesh", "MeshFlags", "MeshInfo", "MissingTargetError", "NormalEncoding",
+    "NotFoundError", "OutOfMemoryError", "OutOfRangeError", "OutputKind", "ParamFlags",
+    "ParamType", "Parameter", "ParameterValues", "Plugin", "PluginError", "Scene",
+    "SceneLight", "StructSizeError", "Technique", "TechniqueFlags", "TechniqueInfo",
+    "UnsupportedError", "default_plugin_folder", "library_path", "matrices", "status_name",
+]

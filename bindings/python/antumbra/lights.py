@@ -1,0 +1,88 @@
+"""Light descriptions from plain numbers (antumbra_light_desc). Angles in radians."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence, Tuple
+
+from . import _abi
+from .enums import LightType
+
+Vec3 = Tuple[float, float, float]
+
+
+def _vec3(v: Sequence[float]) -> Vec3:
+    x, y, z = (float(c) for c in v)
+    return (x, y, z)
+
+
+@dataclass(frozen=True)
+class Light:
+    """A light as the ABI describes it; build one with the classmethods. The library
+    normalizes directions and validates everything when the light is added to a scene."""
+    type: LightType
+    position: Vec3 = (0.0, 0.0, 0.0)
+    direction: Vec3 = (0.0, 0.0, 0.0)
+    up: Vec3 = (0.0, 0.0, 0.0)
+    range: float = 0.0          # 0 = unlimited
+    spot_angle: float = 0.0     # spot: half-angle of the cone
+    size: Tuple[float, float] = (0.0, 0.0)
+    cast_shadows: bool = True
+
+    @classmethod
+    def directional(cls, direction: Sequence[float], *, cast_shadows: bool = True) -> "Light":
+        """Parallel light travelling along `direction` (e.g. (0, -1, 0) shines down)."""
+        return cls(LightType.DIRECTIONAL, direction=_vec3(direction), cast_shadows=cast_shadows)
+
+    @classmethod
+    def spot(cls, position: Sequence[float], direction: Sequence[float], angle: float,
+             *, range: float = 0.0, cast_shadows: bool = True) -> "Light":
+        """A point at `position` lighting a cone of half-angle `angle` around `direction`."""
+        return cls(LightType.SPOT, position=_vec3(position), direction=_vec3(direction),
+                   spot_angle=float(angle), range=float(range), cast_shadows=cast_shadows)
+
+    @classmethod
+    def point(cls, position: Sequence[float], *, range: float = 0.0,
+              cast_shadows: bool = True) -> "Light":
+        return cls(LightType.POINT, position=_vec3(position), range=float(range),
+                   cast_shadows=cast_shadows)
+
+    @classmethod
+    def rect(cls, position: Sequence[float], direction: Sequence[float], width: float,
+             height: float, *, up: Sequence[float] = (0.0, 0.0, 0.0), range: float = 0.0,
+             cast_shadows: bool = True) -> "Light":
+        """A one-sided rectangle centred at `position` emitting towards `direction`."""
+        return cls(LightType.AREA_RECT, position=_vec3(position), direction=_vec3(direction),
+                   up=_vec3(up), size=(float(width), float(height)), range=float(range),
+                   cast_shadows=cast_shadows)
+
+    @classmethod
+    def disc(cls, position: Sequence[float], direction: Sequence[float], radius: float, *,
+             range: float = 0.0, cast_shadows: bool = True) -> "Light":
+        return cls(LightType.AREA_DISC, position=_vec3(position), direction=_vec3(direction),
+                   size=(float(radius), 0.0), range=float(range), cast_shadows=cast_shadows)
+
+    @classmethod
+    def sphere(cls, position: Sequence[float], radius: float, *, range: float = 0.0,
+               cast_shadows: bool = True) -> "Light":
+        return cls(LightType.AREA_SPHERE, position=_vec3(position), size=(float(radius), 0.0),
+                   range=float(range), cast_shadows=cast_shadows)
+
+    def to_abi(self) -> _abi.antumbra_light_desc:
+        desc = _abi.new(_abi.antumbra_light_desc)
+        desc.type = int(self.type)
+        desc.flags = 0 if self.cast_shadows else _abi.LIGHT_NO_SHADOWS
+        desc.position[:] = self.position
+        desc.direction[:] = self.direction
+        desc.up[:] = self.up
+        desc.range = self.range
+        desc.spot_angle = self.spot_angle
+        desc.size[:] = self.size
+        return desc
+
+    @classmethod
+    def from_abi(cls, desc: _abi.antumbra_light_desc) -> "Light":
+        return cls(LightType(desc.type), position=_vec3(desc.position),
+                   direction=_vec3(desc.direction), up=_vec3(desc.up), range=desc.range,
+                   spot_angle=desc.spot_angle, size=(desc.size[0], desc.size[1]),
+                   cast_shadows=not desc.flags & _abi.LIGHT_NO_SHADOWS)
+
