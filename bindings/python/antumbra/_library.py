@@ -97,6 +97,8 @@ def _check_version(cdll: ctypes.CDLL, path: str) -> int:
 
 def find_and_load() -> Library:
     searched: List[str] = []
+    if not os.environ.get(ENV_VAR):
+        searched.append(f"${ENV_VAR}: not set")
     for where, path in candidates():
         if path is None:
             name = ctypes.util.find_library("antumbra")

@@ -17,10 +17,9 @@ class AntumbraError(Exception):
 
     def __init__(self, message: str, status: Optional[int] = None,
                  status_name: Optional[str] = None, function: Optional[str] = None):
-        text = message
-        if function or status_name:
-            text = ": ".join(part for part in (function, status_name, message) if part)
-        super().__init__(text)
+        # The library's messages often start with the function's name already.
+        named = function if function and not message.startswith(f"{function}:") else None
+        super().__init__(": ".join(part for part in (named, status_name, message) if part))
         self.message = message          # the library's message (or the binding's own)
         self.status = status            # the antumbra_status code; None for binding errors
         self.status_name = status_name  # e.g. "ANTUMBRA_ERROR_OUT_OF_RANGE"
