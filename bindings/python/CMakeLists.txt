@@ -1,1 +1,17 @@
+# The Python binding's tests: one ctest running pytest over bindings/python/tests with the
+# interpreter the build was configured with (Debian's /usr/bin/python3, whose numpy,
+# moderngl and pytest the tests use), pointed at this build's library, plugins and the
+# native helpers in tests/python.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/python ${PROJECT_BINARY_DIR}/tests/python)
+
+add_test(NAME python.bindings
+         COMMAND ${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/tests -q
+                 -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-tmp
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python.bindings PROPERTIES
+    ENVIRONMENT "ANTUMBRA_LIBRARY=$<TARGET_FILE:antumbra>;ANTUMBRA_PLUGIN_DIR=${ANTUMBRA_PLUGIN_DIR};ANTUMBRA_TEST_PLUGIN_DIR=${ANTUMBRA_TEST_PLUGIN_DIR};ANTUMBRA_ABI_LAYOUT=$<TARGET_FILE:antumbra-abi-layout>;ANTUMBRA_CROSSCHECK_HOST=$<TARGET_FILE:antumbra-python-crosscheck>;ANTUMBRA_TEST_STRICT=1;PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
+    # Scans with no folder must find this build's plugins through the library's own rule.
+    ENVIRONMENT_MODIFICATION "ANTUMBRA_PLUGIN_PATH=unset:"
+    TIMEOUT 300)
