@@ -21,6 +21,7 @@ import struct
 import sys
 import zlib
 from pathlib import Path
+from typing import Any
 
 import moderngl
 import numpy as np
@@ -106,24 +107,30 @@ def write_png(path: Path, rgb: np.ndarray) -> None:
                      + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
 
 
+def gl_function(name: str, restype: Any, *argtypes: Any) -> Any:
+    """A GL function of the current context, for the two things moderngl 5.7 cannot do."""
+    address = antumbra.gl_loader.egl()(name)
+    if not address:
+        raise RuntimeError(f"the GL context has no {name}")
+    return ctypes.CFUNCTYPE(restype, *argtypes)(address)
+
+
 def depth_stencil_texture(width: int, height: int) -> int:
-    """A GL_DEPTH24_STENCIL8 texture (moderngl 5.7 makes depth-only ones), through GL itself."""
-    gl = antumbra.gl_loader.egl()
-    create = ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.c_int, ctypes.POINTER(ctypes.c_uint))(
-        gl("glCreateTextures"))
-    storage = ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.c_int, ctypes.c_uint, ctypes.c_int,
-                               ctypes.c_int)(gl("glTextureStorage2D"))
+    """A GL_DEPTH24_STENCIL8 texture (moderngl 5.7 makes depth-only ones)."""
+    create = gl_function("glCreateTextures", None, ctypes.c_uint, ctypes.c_int, ctypes.POINTER(ctypes.c_uint))
+    storage = gl_function("glTextureStorage2D", None, ctypes.c_uint, ctypes.c_int, ctypes.c_uint,
+                          ctypes.c_int, ctypes.c_int)
     name = ctypes.c_uint()
     create(0x0DE1, 1, ctypes.byref(name))             # GL_TEXTURE_2D
     storage(name.value, 1, 0x88F0, width, height)     # GL_DEPTH24_STENCIL8
     return name.value
 
 
-def gbuffer_framebuffer(gl: moderngl.Context, normals: moderngl.Texture, depth_stencil: int):
-    lookup = antumbra.gl_loader.egl()
-    create = ctypes.CFUNCTYPE(None, ctypes.c_int, ctypes.POINTER(ctypes.c_uint))(lookup("glCreateFramebuffers"))
-    attach = ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.c_uint, ctypes.c_uint, ctypes.c_int)(
-        lookup("glNamedFramebufferTexture"))
+def gbuffer_framebuffer(gl: moderngl.Context, normals: moderngl.Texture, depth_stencil: int) -> Any:
+    """A framebuffer with the normals and the depth-stencil texture, wrapped for moderngl."""
+    create = gl_function("glCreateFramebuffers", None, ctypes.c_int, ctypes.POINTER(ctypes.c_uint))
+    attach = gl_function("glNamedFramebufferTexture", None, ctypes.c_uint, ctypes.c_uint, ctypes.c_uint,
+                         ctypes.c_int)
     name = ctypes.c_uint()
     create(1, ctypes.byref(name))
     attach(name.value, 0x8CE0, normals.glo, 0)        # GL_COLOR_ATTACHMENT0
@@ -197,6 +204,7 @@ def main() -> int:
                                    output_texture=mask, normal_texture=normals,
                                    depth_stencil=depth_stencil, stencil_mask=0xFF)
             stats = technique.render(scene, light, frame, stats=True)
+            assert stats is not None  # asked for
             visibility = ctx.read_red(mask)
             write_png(args.out / f"{name}_mask.png", visibility)
 

@@ -36,7 +36,7 @@ def plugin_summary(plugin: Plugin) -> Dict[str, Any]:
             "name": p.name, "id": p.id, "type": p.type.name.lower(),
             "description": p.description, "min": p.min, "max": p.max, "default": p.default,
             "enum_labels": list(p.enum_labels), "sweep_values": list(p.sweep_values),
-            "flags": [f.name.lower() for f in type(p.flags) if f & p.flags],
+            "flags": [str(f.name).lower() for f in type(p.flags) if f & p.flags],
         } for p in plugin.parameters],
     }
 

@@ -8,9 +8,10 @@ import logging
 import warnings
 import weakref
 from pathlib import Path
-from typing import Any, Callable, Deque, List, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Deque, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _abi, gl_loader
 from ._library import library
@@ -55,7 +56,7 @@ class Context:
         self._callback_errors: List[BaseException] = []
         self._deferred: List[Tuple[Callable[[Any], None], Any]] = []
         self._children: "weakref.WeakSet[Any]" = weakref.WeakSet()
-        self._plugins: dict = {}
+        self._plugins: Dict[Optional[int], Plugin] = {}
         self._gl: Optional[gl_loader.GLFunctions] = None
         self.log_messages: Deque[Tuple[LogLevel, str]] = collections.deque(maxlen=1000)
         self._user_log = log
@@ -156,7 +157,7 @@ class Context:
         plugin = self._plugins.get(address)
         if plugin is None:
             plugin = self._plugins[address] = Plugin(self, pointer)
-        return plugin  # type: ignore[no-any-return]
+        return plugin
 
     def load_plugin(self, path: Union[str, Path]) -> Plugin:
         """Loads one plugin file (NotFoundError, LoadFailedError, IncompatibleError...). [no-gl]"""
@@ -206,7 +207,7 @@ class Context:
 
     # -- reading results back --------------------------------------------------------
     def read_red(self, texture: GLName,
-                 viewport: Optional[Sequence[int]] = None) -> np.ndarray:
+                 viewport: Optional[Sequence[int]] = None) -> npt.NDArray[np.float32]:
         """Level 0 of a 2D texture's red channel as float32, shape (height, width), row 0
         at the bottom as GL stores it (np.flipud for an image); `viewport` (x, y, w, h)
         crops. Works for any colour format (glGetTextureImage converts). [gl] The GL pack

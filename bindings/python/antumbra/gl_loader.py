@@ -9,7 +9,7 @@ library's get_proc_address) or a ready ctypes function of the C signature.
 from __future__ import annotations
 
 import ctypes
-from typing import Any, Callable, Optional, Union
+from typing import Any, Callable, Dict, List, Optional, Tuple, Union
 
 from . import _abi
 
@@ -21,7 +21,7 @@ _EGL_NAMES = ("libEGL.so.1", "libEGL.so", "libEGL.dylib", "libEGL.dll")
 _GLX_NAMES = ("libGL.so.1", "libGL.so")
 
 
-def _open_first(names: tuple, what: str) -> ctypes.CDLL:
+def _open_first(names: Tuple[str, ...], what: str) -> ctypes.CDLL:
     errors = []
     for name in names:
         try:
@@ -44,7 +44,8 @@ def egl() -> ProcLookup:
         function.argtypes = [ctypes.c_char_p]
 
         def lookup(name: str) -> Optional[int]:
-            return function(name.encode("ascii"))
+            address = function(name.encode("ascii"))
+            return int(address) if address else None
 
         _egl_lookup = lookup
     return _egl_lookup
@@ -56,7 +57,12 @@ def glx() -> ProcLookup:
     function = lib.glXGetProcAddressARB
     function.restype = ctypes.c_void_p
     function.argtypes = [ctypes.c_char_p]
-    return lambda name: function(name.encode("ascii"))
+
+    def lookup(name: str) -> Optional[int]:
+        address = function(name.encode("ascii"))
+        return int(address) if address else None
+
+    return lookup
 
 
 def lookup_for(source: ProcAddressSource) -> ProcLookup:
@@ -66,7 +72,7 @@ def lookup_for(source: ProcAddressSource) -> ProcLookup:
     if source == "glx":
         return glx()
     if callable(source):
-        return source  # type: ignore[no-any-return]
+        return source
     raise TypeError(f"get_proc_address must be None, 'egl', 'glx' or a callable, not {source!r}")
 
 
@@ -93,7 +99,15 @@ class GLFunctions:
     """A few GL functions the binding itself calls (readback and state queries), loaded
     through a lookup; `missing` names the ones the context did not give."""
 
-    _SIGNATURES = {
+    # The functions, declared for type checkers; each is a ctypes function once loaded.
+    glGetIntegerv: Any
+    glGetTextureLevelParameteriv: Any
+    glGetTextureImage: Any
+    glIsTexture: Any
+    glBindBuffer: Any
+    glPixelStorei: Any
+
+    _SIGNATURES: Dict[str, Tuple[Any, List[Any]]] = {
         "glGetIntegerv": (None, [ctypes.c_uint, ctypes.POINTER(ctypes.c_int)]),
         "glGetTextureLevelParameteriv": (None, [ctypes.c_uint, ctypes.c_int, ctypes.c_uint,
                                                 ctypes.POINTER(ctypes.c_int)]),
@@ -105,7 +119,7 @@ class GLFunctions:
     }
 
     def __init__(self, lookup: ProcLookup):
-        self.missing = []
+        self.missing: List[str] = []
         for name, (restype, argtypes) in self._SIGNATURES.items():
             address = lookup(name)
             if not address:

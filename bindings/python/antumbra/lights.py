@@ -2,15 +2,18 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence, Tuple
+from typing import Any, Sequence, Tuple, Union
+
+import numpy.typing as npt
 
 from . import _abi
 from .enums import LightType
 
 Vec3 = Tuple[float, float, float]
+Vec3Like = Union[Sequence[float], npt.NDArray[Any]]  # three numbers
 
 
-def _vec3(v: Sequence[float]) -> Vec3:
+def _vec3(v: Vec3Like) -> Vec3:
     x, y, z = (float(c) for c in v)
     return (x, y, z)
 
@@ -29,26 +32,26 @@ class Light:
     cast_shadows: bool = True
 
     @classmethod
-    def directional(cls, direction: Sequence[float], *, cast_shadows: bool = True) -> "Light":
+    def directional(cls, direction: Vec3Like, *, cast_shadows: bool = True) -> "Light":
         """Parallel light travelling along `direction` (e.g. (0, -1, 0) shines down)."""
         return cls(LightType.DIRECTIONAL, direction=_vec3(direction), cast_shadows=cast_shadows)
 
     @classmethod
-    def spot(cls, position: Sequence[float], direction: Sequence[float], angle: float,
+    def spot(cls, position: Vec3Like, direction: Vec3Like, angle: float,
              *, range: float = 0.0, cast_shadows: bool = True) -> "Light":
         """A point at `position` lighting a cone of half-angle `angle` around `direction`."""
         return cls(LightType.SPOT, position=_vec3(position), direction=_vec3(direction),
                    spot_angle=float(angle), range=float(range), cast_shadows=cast_shadows)
 
     @classmethod
-    def point(cls, position: Sequence[float], *, range: float = 0.0,
+    def point(cls, position: Vec3Like, *, range: float = 0.0,
               cast_shadows: bool = True) -> "Light":
         return cls(LightType.POINT, position=_vec3(position), range=float(range),
                    cast_shadows=cast_shadows)
 
     @classmethod
-    def rect(cls, position: Sequence[float], direction: Sequence[float], width: float,
-             height: float, *, up: Sequence[float] = (0.0, 0.0, 0.0), range: float = 0.0,
+    def rect(cls, position: Vec3Like, direction: Vec3Like, width: float,
+             height: float, *, up: Vec3Like = (0.0, 0.0, 0.0), range: float = 0.0,
              cast_shadows: bool = True) -> "Light":
         """A one-sided rectangle centred at `position` emitting towards `direction`."""
         return cls(LightType.AREA_RECT, position=_vec3(position), direction=_vec3(direction),
@@ -56,19 +59,19 @@ class Light:
                    cast_shadows=cast_shadows)
 
     @classmethod
-    def disc(cls, position: Sequence[float], direction: Sequence[float], radius: float, *,
+    def disc(cls, position: Vec3Like, direction: Vec3Like, radius: float, *,
              range: float = 0.0, cast_shadows: bool = True) -> "Light":
         return cls(LightType.AREA_DISC, position=_vec3(position), direction=_vec3(direction),
                    size=(float(radius), 0.0), range=float(range), cast_shadows=cast_shadows)
 
     @classmethod
-    def sphere(cls, position: Sequence[float], radius: float, *, range: float = 0.0,
+    def sphere(cls, position: Vec3Like, radius: float, *, range: float = 0.0,
                cast_shadows: bool = True) -> "Light":
         return cls(LightType.AREA_SPHERE, position=_vec3(position), size=(float(radius), 0.0),
                    range=float(range), cast_shadows=cast_shadows)
 
     def to_abi(self) -> _abi.antumbra_light_desc:
-        desc = _abi.new(_abi.antumbra_light_desc)
+        desc: _abi.antumbra_light_desc = _abi.new(_abi.antumbra_light_desc)
         desc.type = int(self.type)
         desc.flags = 0 if self.cast_shadows else _abi.LIGHT_NO_SHADOWS
         desc.position[:] = self.position

@@ -21,9 +21,10 @@ import numpy.typing as npt
 from .enums import DepthRange
 
 MatrixLike = Union[npt.ArrayLike, Sequence[float]]
+Matrix = npt.NDArray[np.float64]
 
 
-def to_column_major(matrix: MatrixLike, what: str = "matrix") -> np.ndarray:
+def to_column_major(matrix: MatrixLike, what: str = "matrix") -> Matrix:
     """16 doubles in the ABI's column-major order (see the module's convention)."""
     array = np.asarray(matrix, dtype=np.float64)
     if array.shape == (4, 4):
@@ -34,17 +35,18 @@ def to_column_major(matrix: MatrixLike, what: str = "matrix") -> np.ndarray:
                      f"not an array of shape {array.shape}")
 
 
-def from_column_major(values: Sequence[float]) -> np.ndarray:
+def from_column_major(values: Sequence[float]) -> Matrix:
     """The 4x4 ``m[row, column]`` matrix of 16 column-major numbers."""
-    return np.asarray(values, dtype=np.float64).reshape(4, 4).T.copy()
+    matrix: Matrix = np.asarray(values, dtype=np.float64).reshape(4, 4).T.copy()
+    return matrix
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
+def _unit(v: Matrix) -> Matrix:
     return v / np.linalg.norm(v)
 
 
 def look_at(eye: Sequence[float], target: Sequence[float],
-            up: Sequence[float] = (0.0, 1.0, 0.0)) -> np.ndarray:
+            up: Sequence[float] = (0.0, 1.0, 0.0)) -> Matrix:
     """World-to-camera matrix of a camera at `eye` looking at `target` (GL: looking down -z)."""
     e, t, u = (np.asarray(v, dtype=np.float64) for v in (eye, target, up))
     forward = _unit(t - e)
@@ -60,7 +62,7 @@ def look_at(eye: Sequence[float], target: Sequence[float],
 
 
 def perspective(fovy: float, aspect: float, near: float, far: Optional[float] = None,
-                depth_range: DepthRange = DepthRange.NEGATIVE_ONE_TO_ONE) -> np.ndarray:
+                depth_range: DepthRange = DepthRange.NEGATIVE_ONE_TO_ONE) -> Matrix:
     """GL perspective projection; `fovy` in radians, far None (or <= near) = infinite.
     With DepthRange.ZERO_TO_ONE it is reversed-Z (near -> 1, far -> 0), for use with
     glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE)."""
@@ -80,7 +82,7 @@ def perspective(fovy: float, aspect: float, near: float, far: Optional[float] = 
 
 
 def orthographic(left: float, right: float, bottom: float, top: float, near: float,
-                 far: float) -> np.ndarray:
+                 far: float) -> Matrix:
     """GL orthographic projection (depth range -1..1)."""
     p = np.identity(4)
     p[0, 0] = 2.0 / (right - left)
@@ -91,17 +93,17 @@ def orthographic(left: float, right: float, bottom: float, top: float, near: flo
     return p
 
 
-def translation(x: float, y: float, z: float) -> np.ndarray:
+def translation(x: float, y: float, z: float) -> Matrix:
     m = np.identity(4)
     m[:3, 3] = (x, y, z)
     return m
 
 
-def scaling(x: float, y: Optional[float] = None, z: Optional[float] = None) -> np.ndarray:
+def scaling(x: float, y: Optional[float] = None, z: Optional[float] = None) -> Matrix:
     return np.diag([x, x if y is None else y, x if z is None else z, 1.0])
 
 
-def rotation(axis: Sequence[float], angle: float) -> np.ndarray:
+def rotation(axis: Sequence[float], angle: float) -> Matrix:
     """Rotation by `angle` radians about `axis` (right-handed)."""
     x, y, z = _unit(np.asarray(axis, dtype=np.float64))
     c, s = math.cos(angle), math.sin(angle)

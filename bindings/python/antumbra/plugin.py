@@ -126,7 +126,7 @@ class Parameter:
             shape, default = "", self.default_value
         else:
             shape, default = f"[{self.from_abi(self.min)}, {self.from_abi(self.max)}]", self.default_value
-        extras = [flag.name.lower() for flag in ParamFlags if flag & self.flags]
+        extras = [str(flag.name).lower() for flag in ParamFlags if flag & self.flags]
         text = f"{self.name} (id {self.id}): {kind}{' ' + shape if shape else ''}, default {default}"
         if self.sweep_values:
             text += f", sweep {[self.from_abi(v) for v in self.sweep_values]}"

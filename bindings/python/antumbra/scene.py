@@ -184,7 +184,7 @@ class Scene:
         return f"<antumbra.Scene{' (closed)' if self.closed else ''}>"
 
 
-def _as_indices(indices: npt.ArrayLike) -> np.ndarray:
+def _as_indices(indices: npt.ArrayLike) -> npt.NDArray[np.uint32]:
     array = np.asarray(indices)
     if array.size == 0:
         return np.zeros(0, dtype=np.uint32)
@@ -265,7 +265,7 @@ class Instance(_SceneItem):
         return desc
 
     @property
-    def model(self) -> np.ndarray:
+    def model(self) -> npt.NDArray[np.float64]:
         """The object-to-world matrix as last sent (``m[row, col]``)."""
         return self._model.copy()
 

@@ -80,7 +80,7 @@ class Frame:
     depth_range: DepthRange = DepthRange.NEGATIVE_ONE_TO_ONE
 
     def to_abi(self) -> _abi.antumbra_frame_desc:
-        desc = _abi.new(_abi.antumbra_frame_desc)
+        desc: _abi.antumbra_frame_desc = _abi.new(_abi.antumbra_frame_desc)
         desc.depth_range = int(self.depth_range)
         desc.view[:] = to_column_major(self.view, "view").tolist()
         desc.projection[:] = to_column_major(self.projection, "projection").tolist()

@@ -57,6 +57,9 @@ class RawGL:
             assert address, f"no {name}"
             setattr(self, name[2:], ctypes.CFUNCTYPE(restype, *argtypes)(address))
 
+    def __getattr__(self, name: str) -> Any:  # for type checkers: the GL functions set above
+        raise AttributeError(name)
+
     def integers(self, pname: int, count: int = 1) -> Tuple[int, ...]:
         values = (c_int * max(count, 4))()
         self.GetIntegerv(pname, values)

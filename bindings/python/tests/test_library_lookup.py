@@ -54,9 +54,9 @@ def test_a_library_that_is_not_antumbra_is_refused(tmp_path: Path) -> None:
             self.antumbra_library_version = FakeFunction(version)
 
     with pytest.raises(IncompatibleError, match=r"antumbra 1\.0\.0; this binding speaks 0\.1"):
-        _library.Library(Fake(1 << 22), "fake.so")
+        _library.Library(Fake(1 << 22), "fake.so")  # type: ignore[arg-type]
     with pytest.raises(IncompatibleError, match="lacks antumbra_context_create.*0.1 ABI"):
-        _library.Library(Fake(1 << 12), "fake.so")
+        _library.Library(Fake(1 << 12), "fake.so")  # type: ignore[arg-type]
 
 
 @pytest.fixture(scope="module")
