@@ -239,6 +239,8 @@ class Technique:
         self._lib.antumbra_technique_set_param(self, parameter.id, parameter.to_abi(value))
 
     def reset_params(self) -> None:
+        """Sets every parameter back to its declared default."""
+        self._require_open()
         for parameter in self._plugin.parameters:
             self._lib.antumbra_technique_set_param(self, parameter.id, parameter.default)
 

@@ -7,13 +7,14 @@ from __future__ import annotations
 
 import ctypes
 import json
+import re
 import subprocess
 from typing import Any, Dict
 
 import pytest
 
 from antumbra import _abi
-from conftest import artefact
+from conftest import REPO_ROOT, artefact
 
 
 @pytest.fixture(scope="module")
@@ -71,3 +72,11 @@ def test_every_function_of_the_table_exists_with_its_declared_types() -> None:
         function = getattr(lib, name)
         assert function.restype is restype and function.argtypes == list(argtypes), name
         assert (function.errcheck is not None) == (errors is not None), name
+
+
+def test_the_table_binds_every_function_of_the_header() -> None:
+    """A function added to antumbra.h and not to the table fails here, not in a user's hands."""
+    header = (REPO_ROOT / "include" / "antumbra" / "antumbra.h").read_text()
+    declared = set(re.findall(r"ANTUMBRA_API\s+[\w\s\*]+?\b(antumbra_\w+)\s*\(", header))
+    assert len(declared) > 30
+    assert declared == {name for name, *_ in _abi.FUNCTIONS}

@@ -3,7 +3,11 @@ binding: the library calls them long after the caller's own references are gone.
 from __future__ import annotations
 
 import gc
+import os
+import subprocess
+import sys
 import weakref
+from pathlib import Path
 from typing import Any, List, Optional, Tuple
 
 import moderngl
@@ -12,7 +16,7 @@ import pytest
 
 import antumbra
 from antumbra import gl_loader
-from conftest import artefact, helper_plugin
+from conftest import PACKAGE_ROOT, artefact, helper_plugin
 
 
 class CountingLoader:
@@ -27,8 +31,12 @@ class CountingLoader:
         return self._egl(name)
 
 
-def test_callbacks_outlive_the_callers_references(gl: moderngl.Context) -> None:
-    artefact("ANTUMBRA_LIBRARY", "libantumbra")
+def callbacks_outlive_the_callers_references() -> None:
+    """The scenario, run in a child process by the test below: a binding that let a
+    function pointer go would make the library call freed memory, and a crash must fail
+    one test, not end the whole run."""
+    import moderngl as mgl
+    gl = mgl.create_standalone_context(backend="egl", require=450)
     loader = CountingLoader()
     messages: List[Tuple[antumbra.LogLevel, str]] = []
     log = lambda level, text: messages.append((level, text))  # noqa: E731
@@ -39,7 +47,7 @@ def test_callbacks_outlive_the_callers_references(gl: moderngl.Context) -> None:
     del loader, log
     for _ in range(3):
         gc.collect()
-    assert loader_ref() is not None and log_ref() is not None, "the binding let a callback go"
+    assert loader_ref() is not None and log_ref() is not None, "the binding let a callable go"
     asked_before = len(names)
     # Creating a technique makes the plugin load its GL through the library's kept
     # get_proc_address, and probe logs at creation through the kept log callback.
@@ -53,12 +61,25 @@ def test_callbacks_outlive_the_callers_references(gl: moderngl.Context) -> None:
     scene.add_instance(scene.add_mesh(np.eye(3, dtype=np.float32)))
     light = scene.add_light(antumbra.Light.point((0, 1, 0)))
     gc.collect()
-    with pytest.raises(antumbra.UnsupportedError):  # logged through the kept callback
+    try:  # the failure is logged through the kept callback
         technique.render(scene, light, antumbra.Frame(np.eye(4), np.eye(4), (0, 0, 8, 8), depth, output))
+        raise AssertionError("a point light was accepted by probe")
+    except antumbra.UnsupportedError:
+        pass
     assert any("does not handle light type" in text for _, text in messages[-2:])
     ctx.close()
-    depth.release()
-    output.release()
+    print("callbacks alive")
+
+
+def test_callbacks_outlive_the_callers_references() -> None:
+    artefact("ANTUMBRA_LIBRARY", "libantumbra")
+    tests = Path(__file__).resolve().parent
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(PACKAGE_ROOT), str(tests)]))
+    result = subprocess.run(
+        [sys.executable, "-X", "faulthandler", "-c", "import test_callbacks; test_callbacks.callbacks_outlive_the_callers_references()"],
+        capture_output=True, text=True, env=env, cwd=str(tests), timeout=120)
+    assert result.returncode == 0 and result.stdout.strip() == "callbacks alive", \
+        f"exit status {result.returncode}:\n{result.stderr[-3000:]}"
 
 
 def test_a_ctypes_function_is_passed_through(gl: moderngl.Context) -> None:

@@ -170,3 +170,42 @@ def test_statistics_are_a_dict(ctx: antumbra.Context, echo: antumbra.Technique, 
     assert stats["samples_passed"] == 24 * 16
     timed = echo.render(scene, light, frame, gpu_time=True)
     assert timed is not None and timed["gpu_ms"] >= 0.0
+
+
+def test_meshes_from_the_hosts_gl_buffers(gl: moderngl.Context, ctx: antumbra.Context,
+                                          echo: antumbra.Technique, targets: Any) -> None:
+    """A moderngl buffer is read once into the library's own (here at an offset, with a
+    stride, and with 16-bit indices) and arrives as the CPU path's mesh does."""
+    depth, _, output, _ = targets
+    positions, indices = box(0.5, 1.0, 1.5)
+    padded = np.zeros((len(positions), 4), np.float32)  # xyz + one float of padding
+    padded[:, :3] = positions
+    vertex_bytes = b"\0" * 16 + padded.tobytes()
+    vbo = gl.buffer(vertex_bytes)
+    ibo = gl.buffer(indices.astype(np.uint16).tobytes())
+    scene = ctx.create_scene()
+    mesh = scene.add_mesh_from_buffers(vbo, len(positions), index_buffer=ibo, index_count=indices.size,
+                                       index_type=0x1403, position_stride=16, position_offset=16,
+                                       label="from moderngl")  # GL_UNSIGNED_SHORT
+    assert mesh.info == scene.add_mesh(positions, indices).info
+    scene.add_instance(mesh)
+    light = scene.add_light(antumbra.Light.directional((0, -1, 0)))
+    echo.render(scene, light, antumbra.Frame(np.identity(4), np.identity(4), (0, 0, 24, 16), depth, output))
+    seen = echoed(ctx)["meshes"][0]
+    np.testing.assert_array_equal(np.asarray(seen["positions"], np.float32).reshape(-1, 3), positions)
+    np.testing.assert_array_equal(np.asarray(seen["indices"]).reshape(-1, 3), indices)
+    with pytest.raises(antumbra.GLError):
+        scene.add_mesh_from_buffers(vbo, 999, position_stride=16)  # larger than the buffer
+    vbo.release()
+    ibo.release()
+
+
+def test_prepare_returns_statistics_too(ctx: antumbra.Context, echo: antumbra.Technique,
+                                        targets: Any) -> None:
+    depth, _, output, _ = targets
+    scene = ctx.create_scene()
+    scene.add_instance(scene.add_mesh(*box(1, 1, 1)))
+    light = scene.add_light(antumbra.Light.directional((0, -1, 0)))
+    frame = antumbra.Frame(np.identity(4), np.identity(4), (0, 0, 24, 16), depth, output)
+    stats = echo.prepare(scene, light, frame, stats=True)
+    assert stats is not None and stats["pass_count"] == 0 and stats["passes"] == []
