@@ -9,7 +9,7 @@ thread_local std::string g_create_error;
 
 antumbra_status antumbra_context::fail(antumbra_status status, const std::string& message) {
     error = message;
-    log(ANTUMBRA_LOG_ERROR, message);
+    if (!quiet_failures) log(ANTUMBRA_LOG_ERROR, message);
     return status;
 }
 

@@ -12,8 +12,16 @@ std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_s
 
 }  // namespace
 
-antumbra_status validate_frame(antumbra_context& ctx, const antumbra_plugin_api& api,
-                               const antumbra_frame_desc* f) {
+antumbra_status validate_frame(antumbra_context& context, const antumbra_plugin_api& api,
+                               const antumbra_frame_desc* f, const char* function) {
+    // Every message names the call it came from, in the log and in the stored message alike.
+    struct Prefixed {
+        antumbra_context& ctx;
+        const char* fn;
+        antumbra_status fail(antumbra_status st, const std::string& message) const {
+            return ctx.fail(st, std::string(fn) + ": " + message);
+        }
+    } ctx{context, function};
     if (!f) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "frame is NULL");
     if (!struct_size_ok(f->struct_size, sizeof(antumbra_frame_desc), sizeof(antumbra_frame_desc)))
         return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, "frame->struct_size is " + std::to_string(f->struct_size) +
@@ -35,7 +43,7 @@ antumbra_status validate_frame(antumbra_context& ctx, const antumbra_plugin_api&
         return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, "frame->viewport starts at a negative offset");
     const int need_w = vp[0] + vp[2], need_h = vp[1] + vp[3];
 
-    const GladGLContext& gl = ctx.gl;
+    const GladGLContext& gl = context.gl;
     if (f->depth_texture == 0)
         return ctx.fail(ANTUMBRA_ERROR_MISSING_TARGET, "frame->depth_texture is 0: the camera depth is required");
     const gl::ImageInfo depth = gl::describe_texture(gl, f->depth_texture);

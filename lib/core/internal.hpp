@@ -29,6 +29,7 @@ struct antumbra_context {
     antumbra_log_fn log_fn = nullptr;
     void* log_user = nullptr;
     std::string error;
+    bool quiet_failures = false;  // set while a scan loads files it may skip (it logs those itself)
     std::vector<std::unique_ptr<antumbra_plugin>> plugins;
     std::vector<antumbra_technique*> techniques;
     std::vector<antumbra_scene*> scenes;
@@ -112,7 +113,7 @@ double determinant4(const double m[16]);
 
 // Checks a frame against the technique's declared needs and the host's GL objects.
 antumbra_status validate_frame(antumbra_context& ctx, const antumbra_plugin_api& api,
-                               const antumbra_frame_desc* frame);
+                               const antumbra_frame_desc* frame, const char* function);
 
 // Checks the table a plugin returned at negotiation; returns an empty string when sound.
 std::string validate_plugin_api(const antumbra_plugin_api& api, uint32_t min_version,

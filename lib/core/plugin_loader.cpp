@@ -202,7 +202,10 @@ ANTUMBRA_API antumbra_status antumbra_plugin_scan(antumbra_context* context, con
         for (const std::string& file : files) {
             antumbra_plugin* p = nullptr;
             const std::string saved = context->error;
-            if (antumbra_plugin_load(context, file.c_str(), &p) != ANTUMBRA_OK) {
+            context->quiet_failures = true;
+            const antumbra_status st = antumbra_plugin_load(context, file.c_str(), &p);
+            context->quiet_failures = false;
+            if (st != ANTUMBRA_OK) {
                 context->log(ANTUMBRA_LOG_WARNING, "skipped: " + context->error);
                 context->error = saved;  // a skipped file is not this call's failure
             }

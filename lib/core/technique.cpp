@@ -82,10 +82,7 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
                                                             "' does not handle light type " +
                                                             std::to_string(light_data->desc.type));
     }
-    if (antumbra_status st = antumbra::core::validate_frame(ctx, api, frame)) {
-        ctx.error = std::string(fn) + ": " + ctx.error;
-        return st;
-    }
+    if (antumbra_status st = antumbra::core::validate_frame(ctx, api, frame, fn)) return st;
 
     if (technique->recreate_pending) {
         api.destroy(technique->instance);
