@@ -16,6 +16,10 @@ endfunction()
 
 add_subdirectory(abi)
 add_subdirectory(conformance)
+add_subdirectory(install)
+add_subdirectory(bench)
+add_subdirectory(accuracy)
+add_subdirectory(samples)
 
 foreach(dir IN ITEMS reference shadow)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
