@@ -58,19 +58,38 @@ std::vector<Technique> find_techniques(const Library& lib, const Options& o) {
     return out;
 }
 
-std::vector<antumbra_light_desc> lights_for(const Scene& scene, const Options& o) {
+antumbra_light_desc light_of_type(antumbra_light_type t, const Bounds& b) {
+    return t == ANTUMBRA_LIGHT_DIRECTIONAL ? directional_light_for(b)
+           : t == ANTUMBRA_LIGHT_POINT     ? point_light_for(b)
+           : t == ANTUMBRA_LIGHT_SPOT      ? spot_light_for(b)
+                                           : area_light_for(b, t);
+}
+
+std::vector<antumbra_light_desc> lights_for(const Scene& scene, const Options& o,
+                                            const std::vector<Technique>& techniques) {
     const Bounds b = scene.bounds();
     std::vector<antumbra_light_desc> out;
     for (const std::string& name : o.lights) {
         const antumbra_light_type t = light_type_from_name(name);
         if (t == ANTUMBRA_LIGHT_NONE) throw std::runtime_error("unknown light type '" + name + "'");
-        out.push_back(t == ANTUMBRA_LIGHT_DIRECTIONAL ? directional_light_for(b)
-                      : t == ANTUMBRA_LIGHT_POINT     ? point_light_for(b)
-                      : t == ANTUMBRA_LIGHT_SPOT      ? spot_light_for(b)
-                                                      : area_light_for(b, t));
+        out.push_back(light_of_type(t, b));
     }
-    if (out.empty()) out = scene.lights;
+    if (!out.empty()) return out;
+    out = scene.lights;
     if (out.empty()) out = {directional_light_for(b), point_light_for(b)};
+    // Without --light, a technique that handles none of the scene's lights (a point-light
+    // technique on a sunlit scene) gets one light of the first type it handles, so every
+    // technique found is measured.
+    for (const Technique& t : techniques) {
+        if (t.info.output == ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION) continue;
+        bool handled = false;
+        for (const antumbra_light_desc& l : out) handled = handled || (t.info.light_types & ANTUMBRA_LIGHT_BIT(l.type));
+        for (uint32_t type = ANTUMBRA_LIGHT_DIRECTIONAL; !handled && type < ANTUMBRA_LIGHT_TYPE_COUNT; ++type) {
+            if (!(t.info.light_types & ANTUMBRA_LIGHT_BIT(type))) continue;
+            out.push_back(light_of_type(type, b));
+            handled = true;
+        }
+    }
     return out;
 }
 
@@ -88,7 +107,7 @@ std::string safe(std::string s) {
 void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<Technique>& techniques,
                const EglContext& egl, std::vector<Record>& records) {
     const GladGLContext& gl = egl.gl();
-    const std::vector<antumbra_light_desc> lights = lights_for(scene, o);
+    const std::vector<antumbra_light_desc> lights = lights_for(scene, o, techniques);
     Scene with_lights = scene;
     with_lights.lights = lights;
     RegisteredScene registered(lib.get(), with_lights);
