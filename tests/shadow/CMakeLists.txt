@@ -9,3 +9,15 @@ target_compile_definitions(antumbra-shadow-tests PRIVATE
     ANTUMBRA_CUBEMAP_PLUGIN="$<TARGET_FILE:cubemap>"
     ANTUMBRA_NONE_PLUGIN="$<TARGET_FILE:none>")
 add_dependencies(antumbra-shadow-tests shadowmap cubemap none)
+
+# Against the ray-traced reference (when it is built).
+if(TARGET antumbra_host_reference)
+    antumbra_add_test(antumbra-shadow-accuracy-tests
+        SOURCES harness.cpp scenes.cpp accuracy.cpp test_accuracy.cpp
+        LIBRARIES antumbra_host_reference antumbra_shadow)
+    target_compile_definitions(antumbra-shadow-accuracy-tests PRIVATE
+        ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"
+        ANTUMBRA_CUBEMAP_PLUGIN="$<TARGET_FILE:cubemap>"
+        ANTUMBRA_NONE_PLUGIN="$<TARGET_FILE:none>")
+    add_dependencies(antumbra-shadow-accuracy-tests shadowmap cubemap none)
+endif()
