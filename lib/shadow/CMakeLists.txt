@@ -13,7 +13,11 @@ add_library(antumbra_shadow STATIC
     frame_math.cpp
     screen_frame.cpp
     caster_geometry.cpp
-    shadow_map_2d.cpp)
+    shadow_map_2d.cpp
+    map_target.cpp
+    map_inputs.cpp
+    screen_programs.cpp
+    map_technique.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
 target_link_libraries(antumbra_shadow
     PUBLIC antumbra_plugin_support glm::glm

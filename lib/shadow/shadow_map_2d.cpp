@@ -2,6 +2,7 @@
 
 #include "shadow/convex.hpp"
 #include "shadow/frame_math.hpp"
+#include "shadow/map_target.hpp"
 
 #include "gl/shader.hpp"
 
@@ -41,25 +42,14 @@ bool ShadowMap2D::ensure(const GladGLContext& gl, int resolution, DepthFormat fo
     texture_ = gl::make_texture(gl, GL_TEXTURE_2D);
     gl.TextureStorage2D(texture_.get(), 1, info.internal_format, resolution, resolution);
     if (!fbo_) fbo_ = gl::make_framebuffer(gl);
-    gl.NamedFramebufferTexture(fbo_.get(), GL_DEPTH_ATTACHMENT, texture_.get(), 0);
-    gl.NamedFramebufferDrawBuffer(fbo_.get(), GL_NONE);
-    gl.NamedFramebufferReadBuffer(fbo_.get(), GL_NONE);
-    if (gl.CheckNamedFramebufferStatus(fbo_.get(), GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    if (!attach_depth_only(gl, fbo_.get(), texture_.get())) {
         texture_.reset();
         error = "the shadow-map framebuffer (" + std::to_string(resolution) + "^2) is incomplete";
         return false;
     }
-    compare_ = gl::make_sampler(gl);
-    const GLuint s = compare_.get();
-    gl.SamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.SamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.SamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
-    gl.SamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
-    const GLfloat empty = info.reversed ? 0.0f : 1.0f;
-    const GLfloat border[4] = {empty, empty, empty, empty};
-    gl.SamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, border);
-    gl.SamplerParameteri(s, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-    gl.SamplerParameteri(s, GL_TEXTURE_COMPARE_FUNC, info.reversed ? GL_GEQUAL : GL_LEQUAL);
+    // Outside the map: the cleared depth, nothing there.
+    compare_ = make_compare_sampler(gl, info.reversed ? GL_GEQUAL : GL_LEQUAL, GL_CLAMP_TO_BORDER,
+                                    info.reversed ? 0.0f : 1.0f);
     resolution_ = resolution;
     format_ = format;
     return true;

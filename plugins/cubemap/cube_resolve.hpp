@@ -6,28 +6,23 @@
 
 #include "shadow/params.hpp"
 #include "shadow/screen_frame.hpp"
-
-#include "gl/objects.hpp"
+#include "shadow/screen_programs.hpp"
 
 #include <antumbra/plugin.h>
 
-#include <map>
 #include <string>
-#include <utility>
 
 namespace antumbra::cubemap {
 
 class CubeResolve {
 public:
+    CubeResolve();
     // `map` is null when nothing can shadow: then only the range decides.
     bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
               const CubeLight& light, const CubeShadowMap* map, std::string& error);
 
 private:
-    GLuint program_for(const GladGLContext& gl, shadow::Filter filter, int poisson_samples, std::string& error);
-
-    std::map<std::pair<int, int>, gl::Program> programs_;
-    gl::VertexArray empty_vao_;
+    shadow::ScreenPrograms programs_;
     shadow::ScreenFrame frame_;
 };
 

@@ -2,6 +2,7 @@
 
 #include "shadow/convex.hpp"
 #include "shadow/frame_math.hpp"
+#include "shadow/map_target.hpp"
 
 #include "gl/shader.hpp"
 
@@ -152,22 +153,12 @@ bool CubeShadowMap::ensure(const GladGLContext& gl, int resolution, shadow::Dept
     texture_ = gl::make_texture(gl, GL_TEXTURE_CUBE_MAP);
     gl.TextureStorage2D(texture_.get(), 1, info.internal_format, resolution, resolution);
     if (!fbo_) fbo_ = gl::make_framebuffer(gl);
-    gl.NamedFramebufferTexture(fbo_.get(), GL_DEPTH_ATTACHMENT, texture_.get(), 0);
-    gl.NamedFramebufferDrawBuffer(fbo_.get(), GL_NONE);
-    gl.NamedFramebufferReadBuffer(fbo_.get(), GL_NONE);
-    if (gl.CheckNamedFramebufferStatus(fbo_.get(), GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    if (!shadow::attach_depth_only(gl, fbo_.get(), texture_.get())) {
         texture_.reset();
         error = "the cube-map framebuffer (6 x " + std::to_string(resolution) + "^2) is incomplete";
         return false;
     }
-    compare_ = gl::make_sampler(gl);
-    const GLuint s = compare_.get();
-    gl.SamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.SamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.SamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl.SamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl.SamplerParameteri(s, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-    gl.SamplerParameteri(s, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    compare_ = shadow::make_compare_sampler(gl, GL_LEQUAL, GL_CLAMP_TO_EDGE);
     resolution_ = resolution;
     format_ = format;
     return true;

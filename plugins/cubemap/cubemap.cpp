@@ -8,10 +8,12 @@
 #include "cube_resolve.hpp"
 #include "cube_shadow_map.hpp"
 
+#include "shadow/map_inputs.hpp"
 #include "shadow/params.hpp"
 
+#include "shadow/map_technique.hpp"
+
 #include "plugin/negotiation.hpp"
-#include "plugin/technique_base.hpp"
 
 #include <vector>
 
@@ -21,49 +23,28 @@ using namespace antumbra;
 
 constexpr uint32_t kParamFillMethod = shadow::kFirstPluginParamId;
 
+// The map is reused while its inputs, the fill method and near/far are as they were.
 struct MapKey {
-    uint64_t scene_uid = 0, geometry_generation = 0;
-    uint32_t light_id = 0;
-    uint64_t light_generation = 0;
-    int resolution = 0;
-    shadow::DepthFormat format = shadow::DepthFormat::depth32f;
-    shadow::BiasMode bias_mode = shadow::BiasMode::constant;
-    double slope_factor = 0.0;
+    shadow::MapInputs inputs;
     cubemap::FillMethod method = cubemap::FillMethod::six_passes;
     double near_plane = 0.0, far_plane = 0.0;
-
     bool operator==(const MapKey& o) const {
-        return scene_uid == o.scene_uid && geometry_generation == o.geometry_generation && light_id == o.light_id &&
-               light_generation == o.light_generation && resolution == o.resolution && format == o.format &&
-               bias_mode == o.bias_mode && slope_factor == o.slope_factor && method == o.method &&
-               near_plane == o.near_plane && far_plane == o.far_plane;
+        return inputs == o.inputs && method == o.method && near_plane == o.near_plane && far_plane == o.far_plane;
     }
 };
 
-class CubeMapTechnique final : public plugin::Technique {
+class CubeMapTechnique final : public shadow::MapTechnique {
 public:
-    using Technique::Technique;
+    using MapTechnique::MapTechnique;
 
 protected:
-    antumbra_status prepare(const antumbra_call& call) override { return update_map(call); }
-
-    antumbra_status render(const antumbra_call& call) override {
-        if (antumbra_status st = update_map(call)) return st;
-        if (antumbra_status st = bind_output(*call.frame, false)) return st;
-        profiler().begin_pass("resolve");
-        std::string error;
-        const bool ok = resolve_.draw(gl(), call, shadow::read_settings(call.params), light_,
-                                      has_map_ ? &map_ : nullptr, error);
-        profiler().count_draw(1);
-        profiler().end_pass();
-        if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
-        return ANTUMBRA_OK;
+    bool resolve(const antumbra_call& call, std::string& error) override {
+        return resolve_.draw(gl(), call, shadow::read_settings(call.params), light_, has_map_ ? &map_ : nullptr, error);
     }
 
     uint64_t gpu_memory() const override { return map_.memory_bytes(); }
 
-private:
-    antumbra_status update_map(const antumbra_call& call) {
+    antumbra_status update_map(const antumbra_call& call) override {
         const shadow::MapSettings settings = shadow::read_settings(call.params);
         const auto method = cubemap::FillMethod(int(call.params[shadow::kCommonParamCount]));
         const antumbra_light_data& light = *call.light;
@@ -73,40 +54,26 @@ private:
         // The map stores distance, so the near plane only clips: it may come as close to the
         // light as float clip coordinates allow.
         light_.range = shadow::fit_point(scene, position, light.desc.range, 1e-6);
-        has_map_ = !(light.desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS) && !scene.casters.empty() && !light_.range.empty;
+        has_map_ = shadow::needs_map(light, scene) && !light_.range.empty;
         if (!has_map_) return ANTUMBRA_OK;
 
-        MapKey key;
-        key.scene_uid = call.scene->uid;
-        key.geometry_generation = call.scene->geometry_generation;
-        key.light_id = light.id;
-        key.light_generation = light.generation;
-        key.resolution = settings.resolution;
-        key.format = settings.format;
-        key.bias_mode = settings.bias.mode;
-        key.slope_factor = settings.bias.slope_factor;
-        key.method = method;
-        key.near_plane = light_.range.near_plane;
-        key.far_plane = light_.range.far_plane;
-        if (map_.allocated() && key_valid_ && key == key_) {
-            if (call.stats) call.stats->cached = 1;
-            return ANTUMBRA_OK;
-        }
-        key_valid_ = false;
+        const MapKey key{shadow::MapInputs::of(call, settings), method, light_.range.near_plane,
+                         light_.range.far_plane};
+        if (map_.allocated() && cache_.reuse(key, call.stats)) return ANTUMBRA_OK;
+        cache_.invalidate();
         std::string error;
         if (!map_.ensure(gl(), settings.resolution, settings.format, error)) return fail(ANTUMBRA_ERROR_GL, error);
         map_.render(gl(), *call.scene, light_, settings.bias, method, profiler());
-        key_ = key;
-        key_valid_ = true;
+        cache_.store(key);
         return ANTUMBRA_OK;
     }
 
+private:
     cubemap::CubeShadowMap map_;
     cubemap::CubeResolve resolve_;
     cubemap::CubeLight light_;
     bool has_map_ = false;
-    MapKey key_;
-    bool key_valid_ = false;
+    shadow::MapCache<MapKey> cache_;
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048};

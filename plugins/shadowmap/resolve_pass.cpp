@@ -3,10 +3,6 @@
 #include "shadow/frame_math.hpp"
 #include "shadow/glsl.hpp"
 
-#include "gl/shader.hpp"
-
-#include <glm/gtc/type_ptr.hpp>
-
 #include <cmath>
 
 namespace antumbra::shadowmap {
@@ -52,32 +48,12 @@ void main() { o_visibility = vec4(visibility(), 0.0, 0.0, 1.0); }
 
 }  // namespace
 
-GLuint ResolvePass::program_for(const GladGLContext& gl, shadow::Filter filter, int poisson_samples,
-                                std::string& error) {
-    if (filter != shadow::Filter::poisson) poisson_samples = 0;
-    const auto key = std::make_pair(int(filter), poisson_samples);
-    auto it = programs_.find(key);
-    if (it != programs_.end()) return it->second.get();
-    const std::string fragment = std::string(shadow::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
-                                 shadow::kGlslLookup2D + shadow::kGlslFilterKernels + kResolveMain;
-    gl::Program program = gl::build_program(
-        gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}},
-        shadow::filter_defines(filter, poisson_samples), error);
-    if (!program) return 0;
-    if (filter == shadow::Filter::poisson) {
-        const std::vector<glm::vec2> disc = shadow::poisson_disc(poisson_samples);
-        gl.ProgramUniform2fv(program.get(), gl.GetUniformLocation(program.get(), "u_poisson"), GLsizei(disc.size()),
-                             glm::value_ptr(disc[0]));
-    }
-    const GLuint name = program.get();
-    programs_.emplace(key, std::move(program));
-    return name;
-}
+ResolvePass::ResolvePass() : programs_(shadow::kGlslLookup2D, kResolveMain) {}
 
 bool ResolvePass::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
                        const shadow::LightSpace& light, const shadow::ShadowMap2D* map, std::string& error) {
     using shadow::set_uniform;
-    const GLuint program = program_for(gl, settings.filter, settings.poisson_samples, error);
+    const GLuint program = programs_.get(gl, settings, error);
     if (!program) return false;
     const antumbra_frame_desc& frame = *call.frame;
     const antumbra_light_desc& desc = call.light->desc;
@@ -106,15 +82,8 @@ bool ResolvePass::draw(const GladGLContext& gl, const antumbra_call& call, const
     set_uniform(gl, program, "u_cos_cone", spot ? std::cos(desc.spot_angle) : -2.0);
     set_uniform(gl, program, "u_range", spot ? desc.range : 0.0);
 
-    const shadow::ReceiverOffset offset = shadow::receiver_offset(settings.bias);
-    set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
-    set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);
-    if (settings.filter == shadow::Filter::poisson) set_uniform(gl, program, "u_filter_radius", settings.filter_radius);
-
-    if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
-    gl.UseProgram(program);
-    gl.BindVertexArray(empty_vao_.get());
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    programs_.set_settings(gl, program, settings);
+    programs_.draw(gl, program);
     return true;
 }
 

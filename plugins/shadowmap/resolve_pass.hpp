@@ -5,20 +5,18 @@
 #include "shadow/light_space.hpp"
 #include "shadow/params.hpp"
 #include "shadow/screen_frame.hpp"
+#include "shadow/screen_programs.hpp"
 #include "shadow/shadow_map_2d.hpp"
-
-#include "gl/objects.hpp"
 
 #include <antumbra/plugin.h>
 
-#include <map>
 #include <string>
-#include <utility>
 
 namespace antumbra::shadowmap {
 
 class ResolvePass {
 public:
+    ResolvePass();
     // Draws into the currently bound output framebuffer (viewport = frame viewport).
     // `map` is null when nothing can shadow (a NO_SHADOWS light, no casters): then only
     // the cone and range decide. Returns false with `error` when a shader fails to build.
@@ -26,10 +24,7 @@ public:
               const shadow::LightSpace& light, const shadow::ShadowMap2D* map, std::string& error);
 
 private:
-    GLuint program_for(const GladGLContext& gl, shadow::Filter filter, int poisson_samples, std::string& error);
-
-    std::map<std::pair<int, int>, gl::Program> programs_;  // by (filter, poisson samples)
-    gl::VertexArray empty_vao_;
+    shadow::ScreenPrograms programs_;
     shadow::ScreenFrame frame_;
 };
 

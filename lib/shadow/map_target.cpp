@@ -1,0 +1,26 @@
+#include "shadow/map_target.hpp"
+
+namespace antumbra::shadow {
+
+bool attach_depth_only(const GladGLContext& gl, GLuint fbo, GLuint texture) {
+    gl.NamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, texture, 0);
+    gl.NamedFramebufferDrawBuffer(fbo, GL_NONE);
+    gl.NamedFramebufferReadBuffer(fbo, GL_NONE);
+    return gl.CheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+gl::Sampler make_compare_sampler(const GladGLContext& gl, GLenum func, GLenum wrap, float border) {
+    gl::Sampler sampler = gl::make_sampler(gl);
+    const GLuint s = sampler.get();
+    gl.SamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.SamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.SamplerParameteri(s, GL_TEXTURE_WRAP_S, GLint(wrap));
+    gl.SamplerParameteri(s, GL_TEXTURE_WRAP_T, GLint(wrap));
+    const GLfloat colour[4] = {border, border, border, border};
+    gl.SamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, colour);
+    gl.SamplerParameteri(s, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    gl.SamplerParameteri(s, GL_TEXTURE_COMPARE_FUNC, GLint(func));
+    return sampler;
+}
+
+}  // namespace antumbra::shadow

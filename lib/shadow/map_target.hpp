@@ -1,0 +1,17 @@
+// The GL objects every shadow map is made of besides its texture: a depth-only
+// framebuffer over it, and the comparison sampler lookups read it with.
+#pragma once
+
+#include "gl/objects.hpp"
+
+namespace antumbra::shadow {
+
+// Attaches `texture` (level 0; every face of a cube map, i.e. layered) as the only
+// attachment of `fbo`. False when the framebuffer is incomplete.
+bool attach_depth_only(const GladGLContext& gl, GLuint fbo, GLuint texture);
+
+// Bilinear depth comparison (GL_COMPARE_REF_TO_TEXTURE with `func`); `wrap` for S and T,
+// `border` the depth read outside the map when wrap is GL_CLAMP_TO_BORDER.
+gl::Sampler make_compare_sampler(const GladGLContext& gl, GLenum func, GLenum wrap, float border = 1.0f);
+
+}  // namespace antumbra::shadow

@@ -1,0 +1,47 @@
+#include "shadow/screen_programs.hpp"
+
+#include "shadow/frame_math.hpp"
+#include "shadow/glsl.hpp"
+
+#include "gl/shader.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace antumbra::shadow {
+
+GLuint ScreenPrograms::get(const GladGLContext& gl, const MapSettings& settings, std::string& error) {
+    const int samples = settings.filter == Filter::poisson ? settings.poisson_samples : 0;
+    const auto key = std::make_pair(int(settings.filter), samples);
+    auto it = programs_.find(key);
+    if (it != programs_.end()) return it->second.get();
+    const std::string fragment =
+        std::string(kGlslScreenFrame) + kGlslReceiverOffset + lookup_ + kGlslFilterKernels + main_;
+    gl::Program program = gl::build_program(
+        gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}},
+        filter_defines(settings.filter, samples), error);
+    if (!program) return 0;
+    if (samples > 0) {
+        const std::vector<glm::vec2> disc = poisson_disc(samples);
+        gl.ProgramUniform2fv(program.get(), gl.GetUniformLocation(program.get(), "u_poisson"), GLsizei(disc.size()),
+                             glm::value_ptr(disc[0]));
+    }
+    const GLuint name = program.get();
+    programs_.emplace(key, std::move(program));
+    return name;
+}
+
+void ScreenPrograms::set_settings(const GladGLContext& gl, GLuint program, const MapSettings& settings) const {
+    const ReceiverOffset offset = receiver_offset(settings.bias);
+    set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
+    set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);
+    if (settings.filter == Filter::poisson) set_uniform(gl, program, "u_filter_radius", settings.filter_radius);
+}
+
+void ScreenPrograms::draw(const GladGLContext& gl, GLuint program) {
+    if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
+    gl.UseProgram(program);
+    gl.BindVertexArray(empty_vao_.get());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+}  // namespace antumbra::shadow

@@ -1,0 +1,36 @@
+// The screen-pass programs of a map technique: one per filter variant (PCF kernel size,
+// Poisson sample count), built on first use from the shared GLSL (kGlslScreenFrame,
+// kGlslReceiverOffset, the technique's lookup, kGlslFilterKernels) and the technique's own
+// main(), and the full-screen draw.
+#pragma once
+
+#include "shadow/params.hpp"
+
+#include "gl/objects.hpp"
+
+#include <map>
+#include <string>
+#include <utility>
+
+namespace antumbra::shadow {
+
+class ScreenPrograms {
+public:
+    // `lookup` is kGlslLookup2D or kGlslLookupCube; both strings are static.
+    ScreenPrograms(const char* lookup, const char* main) : lookup_(lookup), main_(main) {}
+
+    // The program for the settings' filter; 0 with `error` set when it does not build.
+    GLuint get(const GladGLContext& gl, const MapSettings& settings, std::string& error);
+    // Sets the uniforms the shared GLSL reads from the settings (receiver offset, disc radius).
+    void set_settings(const GladGLContext& gl, GLuint program, const MapSettings& settings) const;
+    // The full-screen triangle with `program`.
+    void draw(const GladGLContext& gl, GLuint program);
+
+private:
+    const char* lookup_;
+    const char* main_;
+    std::map<std::pair<int, int>, gl::Program> programs_;  // by (filter, Poisson samples)
+    gl::VertexArray empty_vao_;
+};
+
+}  // namespace antumbra::shadow
