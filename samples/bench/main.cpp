@@ -226,6 +226,7 @@ int run(const Options& o) {
         for (const std::string& f : o.scenes) {
             Scene s;
             load_gltf(f, s);
+            if (o.ground) stand_on_ground(s);
             scenes.push_back(std::move(s));
         }
     }

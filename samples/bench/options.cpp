@@ -10,6 +10,8 @@ namespace {
 const char* kUsage =
     "usage: antumbra-bench [options]\n"
     "  --scene FILE.glb         a scene to measure (repeatable; default: the built-in scene)\n"
+    "  --ground                 stand each --scene on a ground plane (a receiver for a model\n"
+    "                           loaded alone)\n"
     "  --technique NAME         only this technique (repeatable; `none` is always measured)\n"
     "  --light TYPE             directional|spot|point|area|rect|disc|sphere: replaces the\n"
     "                           scene's lights (repeatable); a scene without lights gets a\n"
@@ -58,6 +60,7 @@ Options parse_options(int argc, char** argv) {
         };
         if (a == "--help" || a == "-h") usage(0);
         else if (a == "--scene") o.scenes.push_back(next());
+        else if (a == "--ground") o.ground = true;
         else if (a == "--technique") o.techniques.push_back(next());
         else if (a == "--light") o.lights.push_back(next());
         else if (a == "--resolution") {

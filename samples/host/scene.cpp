@@ -77,6 +77,16 @@ void Scene::translate(const glm::dvec3& offset) {
         for (int k = 0; k < 3; ++k) l.position[k] += offset[k];
 }
 
+void stand_on_ground(Scene& scene) {
+    const Bounds b = scene.bounds();
+    if (b.empty()) return;
+    const glm::dvec3 c = b.center();
+    scene.translate(glm::dvec3(-c.x, -b.min.y, -c.z));
+    const double diagonal = glm::length(b.max - b.min);
+    const uint32_t plane = scene.add_mesh(make_plane(1.5 * diagonal, 8));
+    scene.add_instance(plane, glm::dmat4(1.0), glm::vec3(0.75f, 0.74f, 0.7f), "ground");
+}
+
 void compute_normals(Mesh& mesh) {
     const size_t nv = mesh.positions.size() / 3;
     // Weld by exact position, so a seam of split vertices gets one shared normal.

@@ -50,6 +50,11 @@ struct Scene {
     void translate(const glm::dvec3& offset);
 };
 
+// Moves the scene (instances and lights) to rest on y = 0 centred over the origin and adds
+// a ground plane under it, 3 times its diagonal wide: a receiver for the shadows of a model
+// loaded on its own.
+void stand_on_ground(Scene& scene);
+
 // Smooth, area-weighted vertex normals, with vertices at the same position sharing a
 // normal so split seams do not show as creases.
 void compute_normals(Mesh& mesh);

@@ -17,28 +17,15 @@ uint32_t add_asset(Scene& scene, const std::string& asset) {
     return scene.add_mesh(file.meshes.at(0));
 }
 
-Bounds mesh_bounds(const Mesh& m) {
-    Bounds b;
-    for (size_t v = 0; v + 2 < m.positions.size(); v += 3) b.add(glm::dvec3(m.positions[v], m.positions[v + 1], m.positions[v + 2]));
-    return b;
-}
 }  // namespace
 
 Scene model_on_ground(const std::string& asset, const std::string& name) {
     Scene s;
+    load_gltf(asset_path(asset), s);
     s.name = name;
-    const uint32_t model = add_asset(s, asset);
-    const Bounds b = mesh_bounds(s.meshes[model]);
-    const double extent = glm::length(b.max - b.min);
-    const uint32_t plane = s.add_mesh(make_plane(1.5 * extent, 8));
-    s.add_instance(plane, glm::dmat4(1.0), glm::vec3(0.75f), "ground");
-    // Standing on the plane, centred over the origin.
-    const glm::dvec3 c = b.center();
-    s.add_instance(model, glm::translate(glm::dmat4(1.0), glm::dvec3(-c.x, -b.min.y, -c.z)), glm::vec3(0.8f, 0.6f, 0.5f),
-                   name);
+    stand_on_ground(s);
     const Bounds all = s.bounds();
-    s.lights.push_back(directional_light_for(all));
-    s.lights.push_back(spot_light_for(all));
+    s.lights = {directional_light_for(all), spot_light_for(all)};
     return s;
 }
 

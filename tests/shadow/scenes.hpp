@@ -9,8 +9,9 @@
 
 namespace shadowtest {
 
-// A model from assets/models standing on a ground plane three times its size, with a
-// directional light (light 0) and a spot light (light 1) placed from its bounds.
+// A model from assets/models standing on a ground plane (host::stand_on_ground, as
+// antumbra-bench --ground does), with a directional light (light 0) and a spot light
+// (light 1) placed from its bounds.
 antumbra::host::Scene model_on_ground(const std::string& asset, const std::string& name);
 // Spot (the cow) standing in the Cornell box, a point light under the ceiling (light 0).
 antumbra::host::Scene cornell_box_with_model();
