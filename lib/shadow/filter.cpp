@@ -63,8 +63,12 @@ std::vector<glm::vec2> poisson_disc(int count) {
 }
 
 std::string filter_defines(Filter filter, int poisson_samples) {
-    if (filter == Filter::poisson) return "#define SHADOW_POISSON_SAMPLES " + std::to_string(poisson_samples) + "\n";
-    return "#define SHADOW_PCF_RADIUS " + std::to_string((pcf_size(filter) - 1) / 2) + "\n";
+    // Off-centre taps need the receiver's plane; a single centred one does not.
+    const std::string off_centre =
+        std::string("#define SHADOW_OFF_CENTRE_TAPS ") + (filter == Filter::none ? "0" : "1") + "\n";
+    if (filter == Filter::poisson)
+        return off_centre + "#define SHADOW_POISSON_SAMPLES " + std::to_string(poisson_samples) + "\n";
+    return off_centre + "#define SHADOW_PCF_RADIUS " + std::to_string((pcf_size(filter) - 1) / 2) + "\n";
 }
 
 }  // namespace antumbra::shadow

@@ -30,7 +30,8 @@ double filter_reach_texels(Filter filter, double poisson_radius);
 // seed: the same points on every run and machine).
 std::vector<glm::vec2> poisson_disc(int count);
 
-// The #defines that select the filter in kGlslFilterKernels.
+// The #defines that select the filter in kGlslFilterKernels (and SHADOW_OFF_CENTRE_TAPS,
+// 0 or 1: whether the lookup needs the receiver's plane).
 std::string filter_defines(Filter filter, int poisson_samples);
 
 }  // namespace antumbra::shadow

@@ -84,6 +84,9 @@ const float kMaxReceiverSlope = 50.0;
 uniform float u_offset_towards_light;  // texels
 uniform float u_offset_along_normal;   // texels, times sin(angle to the light)
 
+// The normal the offset moves along, read only when there is such an offset.
+vec3 offset_normal(ivec2 px, vec3 p) { return u_offset_along_normal > 0.0 ? receiver_normal(px, p) : vec3(0.0); }
+
 vec3 offset_receiver(vec3 p, vec3 n, vec3 to_light, float texel_world) {
     float cos_l = clamp(dot(n, to_light), -1.0, 1.0);
     float sin_l = sqrt(max(1.0 - cos_l * cos_l, 0.0));

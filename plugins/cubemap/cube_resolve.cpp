@@ -22,12 +22,16 @@ float visibility() {
     if (!(dist > 0.0)) return 1.0;
     if (u_range > 0.0 && dist > u_range) return 0.0;
     if (u_has_map == 0) return 1.0;
-    vec3 n = normalize(mat3(u_view_to_light) * receiver_normal(px, p_view));
+    vec3 n = mat3(u_view_to_light) * offset_normal(px, p_view);
     vec3 to_light = -p / dist;
     vec3 q = offset_receiver(p, n, to_light, texel_world_size_cube(p));
     float texel = texel_world_size_cube(q);
     g_center = cube_face_position(q);
+#if SHADOW_OFF_CENTRE_TAPS
     g_plane_normal = normalize(mat3(u_view_to_light) * geometric_normal(px, p_view));
+#else
+    g_plane_normal = vec3(0.0);
+#endif
     g_plane_offset = dot(g_plane_normal, q);
     g_center_ref = length(q) / u_far_distance;
     g_ref_per_texel_limit = kMaxReceiverSlope * texel / u_far_distance;

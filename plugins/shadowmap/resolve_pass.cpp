@@ -33,13 +33,16 @@ float visibility() {
         to_light = -l / dist;
     }
     if (u_has_map == 0) return 1.0;
-    vec3 n = receiver_normal(px, p);
     float texel = texel_world_size(light_clip(p));
-    vec3 q = offset_receiver(p, n, to_light, texel);
+    vec3 q = offset_receiver(p, offset_normal(px, p), to_light, texel);
     vec4 clip = light_clip(q);
     if (!(clip.w > 0.0)) return 1.0;
     g_receiver = map_position(clip);
+#if SHADOW_OFF_CENTRE_TAPS
     g_depth_gradient = receiver_depth_gradient(q, geometric_normal(px, p), to_light, texel);
+#else
+    g_depth_gradient = vec2(0.0);
+#endif
     return clamp(shadow_filter(g_receiver.xy), 0.0, 1.0);
 }
 
