@@ -72,7 +72,17 @@ std::vector<antumbra_light_desc> lights_for(const Scene& scene, const Options& o
     for (const std::string& name : o.lights) {
         const antumbra_light_type t = light_type_from_name(name);
         if (t == ANTUMBRA_LIGHT_NONE) throw std::runtime_error("unknown light type '" + name + "'");
-        out.push_back(light_of_type(t, b));
+        antumbra_light_desc d = light_of_type(t, b);
+        if (o.light_position_given && t != ANTUMBRA_LIGHT_DIRECTIONAL) {
+            const glm::dvec3 p(o.light_position[0], o.light_position[1], o.light_position[2]);
+            const glm::dvec3 to_centre = b.center() - p;
+            const bool aim = t != ANTUMBRA_LIGHT_POINT && glm::length(to_centre) > 0.0;
+            for (int k = 0; k < 3; ++k) {
+                d.position[k] = p[k];
+                if (aim) d.direction[k] = glm::normalize(to_centre)[k];
+            }
+        }
+        out.push_back(d);
     }
     if (!out.empty()) return out;
     out = scene.lights;

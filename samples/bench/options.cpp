@@ -18,6 +18,8 @@ const char* kUsage =
     "                           directional and a point light placed from its bounds; without\n"
     "                           --light, a technique that handles none of the lights gets one\n"
     "                           of the first type it handles\n"
+    "  --light-position X,Y,Z   put the spot, point and area lights of --light there (in the\n"
+    "                           scene after --ground), aimed at the scene's centre\n"
     "  --resolution WxH         frame size (default 640x360)\n"
     "  --frames N               timed frames per configuration (default 9)\n"
     "  --views N                camera views per scene (default 2, at most 4)\n"
@@ -61,6 +63,15 @@ Options parse_options(int argc, char** argv) {
         if (a == "--help" || a == "-h") usage(0);
         else if (a == "--scene") o.scenes.push_back(next());
         else if (a == "--ground") o.ground = true;
+        else if (a == "--light-position") {
+            const std::string v = next();
+            double* p = o.light_position;
+            if (std::sscanf(v.c_str(), "%lf,%lf,%lf", &p[0], &p[1], &p[2]) != 3) {
+                std::fprintf(stderr, "--light-position takes X,Y,Z, not '%s'\n", v.c_str());
+                std::exit(2);
+            }
+            o.light_position_given = true;
+        }
         else if (a == "--technique") o.techniques.push_back(next());
         else if (a == "--light") o.lights.push_back(next());
         else if (a == "--resolution") {

@@ -11,6 +11,8 @@ struct Options {
     std::vector<std::string> techniques;  // filter by name; empty = every plugin found
     std::vector<std::string> lights;      // override or supply lights: directional, spot, point, rect, disc, sphere
     bool ground = false;                  // stand each --scene on a ground plane (host::stand_on_ground)
+    bool light_position_given = false;    // --light-position: where --light puts positioned lights
+    double light_position[3] = {0, 0, 0};
     int width = 640, height = 360;
     int frames = 9;                       // timed frames per configuration (median, min, max)
     int warmup = 2;
