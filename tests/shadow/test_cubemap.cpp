@@ -34,7 +34,9 @@ Room room(bool with_spheres) {
         const uint32_t sphere = r.scene.add_mesh(antumbra::host::make_uv_sphere(0.3, 32, 64));
         for (const glm::dvec3& c : {glm::dvec3(1.0, 1.0, 0.2), glm::dvec3(-0.9, 0.9, 0.9), glm::dvec3(0.8, -0.8, -0.8),
                                     glm::dvec3(1.1, 0.0, 1.1), glm::dvec3(0.0, -1.0, 1.0), glm::dvec3(-1.2, -0.3, 0.0),
-                                    glm::dvec3(0.9, 0.9, -0.9), glm::dvec3(-1.0, -1.0, -0.3)}) {
+                                    glm::dvec3(0.9, 0.9, -0.9), glm::dvec3(-1.0, -1.0, -0.3),
+                                    // and two whose centres lie inside one face, reaching into the next
+                                    glm::dvec3(1.3, 1.0, -0.4), glm::dvec3(-0.5, 1.25, 0.9)}) {
             r.scene.add_instance(sphere, glm::translate(glm::dmat4(1.0), c), glm::vec3(0.7f), "sphere");
             r.occluders.spheres.push_back({c, 0.3});
         }
@@ -48,7 +50,8 @@ Room room(bool with_spheres) {
 std::vector<Camera> room_views(int size) {
     std::vector<Camera> v;
     for (const glm::dvec3& target : {glm::dvec3(2, 2, 2), glm::dvec3(-2, 2, -2), glm::dvec3(2, -2, 0),
-                                     glm::dvec3(-2, -2, 2), glm::dvec3(0, 2, -2), glm::dvec3(2, 0.3, -2)})
+                                     glm::dvec3(-2, -2, 2), glm::dvec3(0, 2, -2), glm::dvec3(2, 0.3, -2),
+                                     glm::dvec3(2, 1.55, -0.6), glm::dvec3(-0.8, 2, 1.45)})
         v.push_back(look_camera(-0.3 * target + glm::dvec3(0.05, 0.03, 0.02), target, size, 1.3, 0.05, 20.0));
     return v;
 }
@@ -173,9 +176,9 @@ TEST_CASE("six passes skip instances outside a face; the fan-out methods draw ea
     uint32_t face_draws = 0;
     for (uint32_t p = 0; p < 6; ++p) face_draws += a.stats.passes[p].draw_calls;
     // The room meets every face; each sphere a few faces (never all six).
-    CHECK(face_draws > 6 + 8);
-    CHECK(face_draws < 6 * 9);
-    CHECK(b.stats.passes[0].draw_calls == 9);
+    CHECK(face_draws > 6 + 10);
+    CHECK(face_draws < 6 * 11);
+    CHECK(b.stats.passes[0].draw_calls == 11);
     CHECK(a.stats.gpu_memory_bytes == 6ull * 1024 * 1024 * 4);
 }
 
