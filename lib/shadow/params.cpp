@@ -17,7 +17,7 @@ std::vector<antumbra_param_info> common_params(const ParamDefaults& d) {
     const MapSettings map;
     return {
         param_int(kParamResolution, "resolution", "Shadow-map width and height in texels (per cube face for cube maps).",
-                  128, 16384, d.resolution, ANTUMBRA_PARAM_SWEEP | ANTUMBRA_PARAM_LOG_SCALE, d.resolution_sweep,
+                  128, d.max_resolution, d.resolution, ANTUMBRA_PARAM_SWEEP | ANTUMBRA_PARAM_LOG_SCALE, d.resolution_sweep,
                   d.resolution_sweep_count),
         param_enum(kParamDepthFormat, "depth_format",
                    "Depth storage: 16- or 24-bit fixed point, or 32-bit float (stored reversed for precision).",

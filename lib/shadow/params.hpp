@@ -31,6 +31,7 @@ constexpr uint32_t kCommonParamCount = 9;
 
 struct ParamDefaults {
     int resolution = 2048;
+    int max_resolution = 16384;
     const double* resolution_sweep = nullptr;
     uint32_t resolution_sweep_count = 0;
 };

@@ -84,6 +84,7 @@ const std::vector<antumbra_param_info>& params() {
     static const std::vector<antumbra_param_info> p = [] {
         shadow::ParamDefaults d;
         d.resolution = 1024;
+        d.max_resolution = 8192;  // six faces: 8192 is already 1.5 GB in 32 bits
         d.resolution_sweep = kResolutionSweep;
         d.resolution_sweep_count = uint32_t(std::size(kResolutionSweep));
         std::vector<antumbra_param_info> v = shadow::common_params(d);

@@ -262,3 +262,28 @@ TEST_CASE("cube-map error falls as resolution grows", "[cubemap][accuracy]") {
     }
     CHECK(previous < 0.005);
 }
+
+TEST_CASE("the room moved 1e5 units away gives the same cube-map shadows", "[cubemap][precision]") {
+    const Room base = room(true);
+    World world0(base.scene);
+    Scene moved = base.scene;
+    const glm::dvec3 offset(1e5, -3.7e4, 6e4);
+    moved.translate(offset);
+    World world1(moved);
+    Technique t0("cubemap"), t1("cubemap");
+    size_t compared = 0, differ = 0;
+    for (const Camera& cam : room_views(96)) {
+        Camera far_cam = cam;
+        far_cam.view = cam.view * glm::translate(glm::dmat4(1.0), -offset);
+        const Frame a = render(world0, t0, world0.light(), cam);
+        const Frame b = render(world1, t1, world1.light(), far_cam);
+        for (size_t i = 0; i < a.visibility.size(); ++i) {
+            if (a.instance[i] < 0 || a.instance[i] != b.instance[i]) continue;
+            ++compared;
+            differ += (a.visibility[i] >= 0.5f) != (b.visibility[i] >= 0.5f);
+        }
+    }
+    INFO("compared " << compared << ", differ " << differ);
+    REQUIRE(compared > 50000);
+    CHECK(double(differ) < 0.002 * double(compared));
+}
