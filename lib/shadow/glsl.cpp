@@ -6,7 +6,7 @@ const char* const kGlslScreenFrame = R"(
 layout(binding = 0) uniform sampler2D u_scene_depth;
 layout(binding = 1) uniform sampler2D u_scene_normals;
 uniform mat4 u_clip_to_view;          // inverse(frame.projection)
-uniform mat3 u_world_to_view;         // rotation part of frame.view (for normals)
+uniform mat3 u_world_to_view;         // inverse transpose of frame.view (for normals)
 uniform ivec4 u_viewport;             // x, y, width, height
 uniform int u_depth_zero_to_one;      // frame.depth_range
 uniform float u_background_depth;     // window depth of the far plane: 1, or 0 reversed
