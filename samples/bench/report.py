@@ -18,6 +18,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 HARD_LIGHTS = ("directional", "spot", "point")
@@ -67,7 +68,12 @@ def pareto(points):
     return front
 
 
+ERROR_FLOOR = {"misclassified %": 1e-3, "mean absolute error": 1e-5}
+
+
 def plot_error_vs_cost(rows, path):
+    """Log-log: the interesting configurations are orders of magnitude apart in error.
+    An error of exactly zero is drawn on the axis floor (a hollow marker)."""
     panels = sorted({(r["scene"], r["light"]) for r in rows if r["error"] is not None})
     if not panels:
         return False
@@ -85,19 +91,29 @@ def plot_error_vs_cost(rows, path):
             if not pts:
                 continue
             kind = next(r["error_kind"] for r in rows if r["scene"] == scene and r["light"] == light)
+            floor = ERROR_FLOOR.get(kind, 1e-6)
             c = colours[k % len(colours)]
-            ax.scatter([p[0] for p in pts], [p[1] for p in pts], color=c, s=22, label=tech, zorder=3)
-            front = pareto(pts)
+            shown = [(x, max(y, floor)) for x, y in pts]
+            exact = [p for p, (_, y) in zip(shown, pts) if y <= 0.0]
+            ax.scatter([p[0] for p in shown], [p[1] for p in shown], color=c, s=22, label=tech, zorder=3)
+            if exact:
+                ax.scatter([p[0] for p in exact], [p[1] for p in exact], facecolors="white", edgecolors=c, s=40,
+                           zorder=4)
+            front = pareto(shown)
             ax.plot([p[0] for p in front], [p[1] for p in front], color=c, linewidth=1.2, zorder=2)
         ax.set_title(f"{scene}, {light} light")
         ax.set_xlabel("frame time / none frame time (same run)")
         ax.set_ylabel(kind or "error")
         ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%gx"))
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
     for j in range(len(panels), nrows * cols):
         axes[j // cols][j % cols].axis("off")
-    fig.suptitle("What accuracy costs: error against cost, one point per configuration (Pareto front drawn)")
+    fig.suptitle("What accuracy costs: error against cost, one point per configuration (Pareto front drawn;\n"
+                 "hollow markers: no error at all, drawn on the axis floor)")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
