@@ -25,4 +25,6 @@ function(antumbra_add_plugin name)
 endfunction()
 
 add_subdirectory(none)
+add_subdirectory(shadowmap)
+add_subdirectory(cubemap)
 add_subdirectory(volumes)

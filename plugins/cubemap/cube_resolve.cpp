@@ -1,0 +1,72 @@
+#include "cube_resolve.hpp"
+
+#include "shadow/frame_math.hpp"
+#include "shadow/glsl.hpp"
+
+namespace antumbra::cubemap {
+
+namespace {
+
+const char* const kResolveMain = R"(
+layout(location = 0) out vec4 o_visibility;
+uniform int u_has_map;
+uniform float u_range;  // 0 = unlimited
+
+float visibility() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    float depth = scene_depth(px);
+    if (is_background(depth)) return 1.0;
+    vec3 p_view = view_position(gl_FragCoord.xy, depth);
+    vec3 p = (u_view_to_light * vec4(p_view, 1.0)).xyz;
+    float dist = length(p);
+    if (!(dist > 0.0)) return 1.0;
+    if (u_range > 0.0 && dist > u_range) return 0.0;
+    if (u_has_map == 0) return 1.0;
+    vec3 n = mat3(u_view_to_light) * offset_normal(px, p_view);
+    vec3 to_light = -p / dist;
+    vec3 q = offset_receiver(p, n, to_light, texel_world_size_cube(p));
+    float texel = texel_world_size_cube(q);
+    g_center = cube_face_position(q);
+#if SHADOW_OFF_CENTRE_TAPS
+    g_plane_normal = normalize(mat3(u_view_to_light) * geometric_normal(px, p_view));
+#else
+    g_plane_normal = vec3(0.0);
+#endif
+    g_plane_offset = dot(g_plane_normal, q);
+    g_center_ref = length(q) / u_far_distance;
+    g_ref_per_texel_limit = kMaxReceiverSlope * texel / u_far_distance;
+    return clamp(shadow_filter(g_center), 0.0, 1.0);
+}
+
+void main() { o_visibility = vec4(visibility(), 0.0, 0.0, 1.0); }
+)";
+
+}  // namespace
+
+CubeResolve::CubeResolve() : programs_(shadow::kGlslLookupCube, kResolveMain) {}
+
+bool CubeResolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
+                       const CubeLight& light, const CubeShadowMap* map, std::string& error) {
+    using shadow::set_uniform;
+    const GLuint program = programs_.get(gl, settings, error);
+    if (!program) return false;
+    const antumbra_frame_desc& frame = *call.frame;
+    frame_.bind(gl, program, frame);
+    if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);
+    // Filtering across face borders blends texels of both faces.
+    gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    set_uniform(gl, program, "u_has_map", map ? 1 : 0);
+    // Camera view space -> world relative to the light, in double: small even far from the
+    // origin.
+    glm::dmat4 light_from_world(1.0);
+    light_from_world[3] = glm::dvec4(-light.position, 1.0);
+    set_uniform(gl, program, "u_view_to_light", light_from_world * glm::inverse(shadow::to_dmat4(frame.view)));
+    set_uniform(gl, program, "u_map_resolution", double(settings.resolution));
+    set_uniform(gl, program, "u_far_distance", light.range.far_plane);
+    set_uniform(gl, program, "u_range", call.light->desc.range);
+    programs_.set_settings(gl, program, settings);
+    programs_.draw(gl, program);
+    return true;
+}
+
+}  // namespace antumbra::cubemap

@@ -1,0 +1,29 @@
+// The screen pass of the cubemap technique: per host pixel, reconstruct the surface, test
+// the range, move the receiver by the bias, and filter the cube map in direction space.
+#pragma once
+
+#include "cube_shadow_map.hpp"
+
+#include "shadow/params.hpp"
+#include "shadow/screen_frame.hpp"
+#include "shadow/screen_programs.hpp"
+
+#include <antumbra/plugin.h>
+
+#include <string>
+
+namespace antumbra::cubemap {
+
+class CubeResolve {
+public:
+    CubeResolve();
+    // `map` is null when nothing can shadow: then only the range decides.
+    bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
+              const CubeLight& light, const CubeShadowMap* map, std::string& error);
+
+private:
+    shadow::ScreenPrograms programs_;
+    shadow::ScreenFrame frame_;
+};
+
+}  // namespace antumbra::cubemap

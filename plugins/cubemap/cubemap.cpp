@@ -1,0 +1,114 @@
+// `cubemap`: omnidirectional shadow maps for point lights.
+//
+// prepare fits near and far to the light's range and the scene and fills the six faces of
+// a cube map of distance to the light (cube_shadow_map.hpp: three fill methods with the
+// same result), unless light, casters and settings are unchanged (stats->cached = 1).
+// render prepares if needed and runs the screen pass (cube_resolve.hpp). Bias modes and
+// filters are lib/shadow's, shared with the shadowmap plugin.
+#include "cube_resolve.hpp"
+#include "cube_shadow_map.hpp"
+
+#include "shadow/map_inputs.hpp"
+#include "shadow/params.hpp"
+
+#include "shadow/map_technique.hpp"
+
+#include "plugin/negotiation.hpp"
+
+#include <vector>
+
+namespace {
+
+using namespace antumbra;
+
+constexpr uint32_t kParamFillMethod = shadow::kFirstPluginParamId;
+
+// The map is reused while its inputs, the fill method and near/far are as they were.
+struct MapKey {
+    shadow::MapInputs inputs;
+    cubemap::FillMethod method = cubemap::FillMethod::six_passes;
+    double near_plane = 0.0, far_plane = 0.0;
+    bool operator==(const MapKey& o) const {
+        return inputs == o.inputs && method == o.method && near_plane == o.near_plane && far_plane == o.far_plane;
+    }
+};
+
+class CubeMapTechnique final : public shadow::MapTechnique {
+public:
+    using MapTechnique::MapTechnique;
+
+protected:
+    bool resolve(const antumbra_call& call, std::string& error) override {
+        return resolve_.draw(gl(), call, shadow::read_settings(call.params), light_, has_map_ ? &map_ : nullptr, error);
+    }
+
+    uint64_t gpu_memory() const override { return map_.memory_bytes(); }
+
+    antumbra_status update_map(const antumbra_call& call) override {
+        const shadow::MapSettings settings = shadow::read_settings(call.params);
+        const auto method = cubemap::FillMethod(int(call.params[shadow::kCommonParamCount]));
+        const antumbra_light_data& light = *call.light;
+        const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
+        const glm::dvec3 position(light.desc.position[0], light.desc.position[1], light.desc.position[2]);
+        light_.position = position;
+        // The map stores distance, so the near plane only clips: it may come as close to the
+        // light as float clip coordinates allow.
+        light_.range = shadow::fit_point(scene, position, light.desc.range, 1e-6);
+        has_map_ = shadow::needs_map(light, scene) && !light_.range.empty;
+        if (!has_map_) return ANTUMBRA_OK;
+
+        const MapKey key{shadow::MapInputs::of(call, settings), method, light_.range.near_plane,
+                         light_.range.far_plane};
+        if (map_.allocated() && cache_.reuse(key, call.stats)) return ANTUMBRA_OK;
+        cache_.invalidate();
+        std::string error;
+        if (!map_.ensure(gl(), settings.resolution, settings.format, error)) return fail(ANTUMBRA_ERROR_GL, error);
+        map_.render(gl(), *call.scene, light_, settings.bias, method, profiler());
+        cache_.store(key);
+        return ANTUMBRA_OK;
+    }
+
+private:
+    cubemap::CubeShadowMap map_;
+    cubemap::CubeResolve resolve_;
+    cubemap::CubeLight light_;
+    bool has_map_ = false;
+    shadow::MapCache<MapKey> cache_;
+};
+
+const double kResolutionSweep[] = {256, 512, 1024, 2048};
+const char* const kFillLabels[] = {"six_passes", "geometry_fanout", "geometry_invocations"};
+const double kFillSweep[] = {0, 1, 2};
+
+const std::vector<antumbra_param_info>& params() {
+    static const std::vector<antumbra_param_info> p = [] {
+        shadow::ParamDefaults d;
+        d.resolution = 1024;
+        d.max_resolution = 8192;  // six faces: 8192 is already 1.5 GB in 32 bits
+        d.resolution_sweep = kResolutionSweep;
+        d.resolution_sweep_count = uint32_t(std::size(kResolutionSweep));
+        std::vector<antumbra_param_info> v = shadow::common_params(d);
+        v.push_back(plugin::param_enum(
+            kParamFillMethod, "fill_method",
+            "How the six faces are drawn: six passes with per-face culling, one pass with a fan-out geometry "
+            "shader, or one pass with geometry-shader invocations. All give the same image.",
+            kFillLabels, 3, 0, ANTUMBRA_PARAM_SWEEP, kFillSweep, 3));
+        return v;
+    }();
+    return p;
+}
+
+plugin::Description description() {
+    return {"cubemap",
+            "Omnidirectional shadow maps for point lights: a cube map of light distance, three ways to fill it.",
+            "1.0.0",
+            ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_POINT),
+            ANTUMBRA_OUTPUT_VISIBILITY,
+            ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
+            params().data(),
+            uint32_t(params().size())};
+}
+
+}  // namespace
+
+ANTUMBRA_PLUGIN(CubeMapTechnique, description())

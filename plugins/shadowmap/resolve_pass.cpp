@@ -1,0 +1,93 @@
+#include "resolve_pass.hpp"
+
+#include "shadow/frame_math.hpp"
+#include "shadow/glsl.hpp"
+
+#include <cmath>
+
+namespace antumbra::shadowmap {
+
+namespace {
+
+const char* const kResolveMain = R"(
+layout(location = 0) out vec4 o_visibility;
+uniform int u_has_map;
+uniform int u_spot;
+uniform vec3 u_light_position;   // view space (spot)
+uniform vec3 u_light_direction;  // view space: the direction light travels
+uniform float u_cos_cone;
+uniform float u_range;           // 0 = unlimited
+
+float visibility() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    float depth = scene_depth(px);
+    if (is_background(depth)) return 1.0;
+    vec3 p = view_position(gl_FragCoord.xy, depth);
+    vec3 to_light = -u_light_direction;
+    if (u_spot != 0) {
+        vec3 l = p - u_light_position;
+        float dist = length(l);
+        if (!(dist > 0.0)) return 1.0;
+        if (u_range > 0.0 && dist > u_range) return 0.0;
+        if (dot(l / dist, u_light_direction) < u_cos_cone) return 0.0;
+        to_light = -l / dist;
+    }
+    if (u_has_map == 0) return 1.0;
+    float texel = texel_world_size(light_clip(p));
+    vec3 q = offset_receiver(p, offset_normal(px, p), to_light, texel);
+    vec4 clip = light_clip(q);
+    if (!(clip.w > 0.0)) return 1.0;
+    g_receiver = map_position(clip);
+#if SHADOW_OFF_CENTRE_TAPS
+    g_depth_gradient = receiver_depth_gradient(q, geometric_normal(px, p), to_light, texel);
+#else
+    g_depth_gradient = vec2(0.0);
+#endif
+    return clamp(shadow_filter(g_receiver.xy), 0.0, 1.0);
+}
+
+void main() { o_visibility = vec4(visibility(), 0.0, 0.0, 1.0); }
+)";
+
+}  // namespace
+
+ResolvePass::ResolvePass() : programs_(shadow::kGlslLookup2D, kResolveMain) {}
+
+bool ResolvePass::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
+                       const shadow::LightSpace& light, const shadow::ShadowMap2D* map, std::string& error) {
+    using shadow::set_uniform;
+    const GLuint program = programs_.get(gl, settings, error);
+    if (!program) return false;
+    const antumbra_frame_desc& frame = *call.frame;
+    const antumbra_light_desc& desc = call.light->desc;
+    const glm::dmat4 view = shadow::to_dmat4(frame.view);
+    const glm::dmat4 inv_view = glm::inverse(view);
+
+    frame_.bind(gl, program, frame);
+    if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);
+    set_uniform(gl, program, "u_has_map", map ? 1 : 0);
+    // Camera view space -> light clip in double, then float: the product is small even when
+    // the world coordinates are not.
+    set_uniform(gl, program, "u_view_to_light_clip", light.view_proj * inv_view);
+    set_uniform(gl, program, "u_map_resolution", double(light.resolution));
+    const double texel_scale = light.projection == shadow::LightProjection::orthographic
+                                   ? std::max(light.texel_x, light.texel_y)
+                                   : 2.0 * light.tan_half / double(light.resolution);
+    set_uniform(gl, program, "u_texel_scale", texel_scale);
+    set_uniform(gl, program, "u_depth_towards_light", light.reversed_depth ? 1.0 : -1.0);
+
+    const bool spot = desc.type == ANTUMBRA_LIGHT_SPOT;
+    set_uniform(gl, program, "u_spot", spot ? 1 : 0);
+    const glm::dvec3 direction(desc.direction[0], desc.direction[1], desc.direction[2]);
+    const glm::dvec3 position(desc.position[0], desc.position[1], desc.position[2]);
+    set_uniform(gl, program, "u_light_direction", glm::normalize(glm::dmat3(view) * direction));
+    set_uniform(gl, program, "u_light_position", glm::dvec3(view * glm::dvec4(position, 1.0)));
+    set_uniform(gl, program, "u_cos_cone", spot ? std::cos(desc.spot_angle) : -2.0);
+    set_uniform(gl, program, "u_range", spot ? desc.range : 0.0);
+
+    programs_.set_settings(gl, program, settings);
+    programs_.draw(gl, program);
+    return true;
+}
+
+}  // namespace antumbra::shadowmap

@@ -1,0 +1,23 @@
+# Tests of the shadow-map techniques (shadowmap, cubemap) and of lib/shadow.
+antumbra_add_test(antumbra-shadow-tests
+    SOURCES harness.cpp analytic.cpp test_shadowmap_bias.cpp test_shadowmap_filter.cpp
+            test_shadowmap_spot.cpp test_shadowmap_robust.cpp
+            test_cubemap.cpp
+    LIBRARIES antumbra_host antumbra_shadow)
+target_compile_definitions(antumbra-shadow-tests PRIVATE
+    ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"
+    ANTUMBRA_CUBEMAP_PLUGIN="$<TARGET_FILE:cubemap>"
+    ANTUMBRA_NONE_PLUGIN="$<TARGET_FILE:none>")
+add_dependencies(antumbra-shadow-tests shadowmap cubemap none)
+
+# Against the ray-traced reference (when it is built).
+if(TARGET antumbra_host_reference)
+    antumbra_add_test(antumbra-shadow-accuracy-tests
+        SOURCES harness.cpp scenes.cpp accuracy.cpp test_accuracy.cpp
+        LIBRARIES antumbra_host_reference antumbra_shadow)
+    target_compile_definitions(antumbra-shadow-accuracy-tests PRIVATE
+        ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"
+        ANTUMBRA_CUBEMAP_PLUGIN="$<TARGET_FILE:cubemap>"
+        ANTUMBRA_NONE_PLUGIN="$<TARGET_FILE:none>")
+    add_dependencies(antumbra-shadow-accuracy-tests shadowmap cubemap none)
+endif()
