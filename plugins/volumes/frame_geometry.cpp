@@ -2,36 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace antumbra::volumes {
 
-glm::dmat4 to_dmat4(const double m[16]) {
-    glm::dmat4 r;
-    std::memcpy(&r[0][0], m, sizeof(double) * 16);
-    return r;
-}
-
 DepthConvention depth_convention(const antumbra_frame_desc& frame) {
-    const glm::dmat4 p = to_dmat4(frame.projection);
-    // Window depth of two points straight ahead; every GL projection is monotonic in
-    // distance in front of the camera, so their order tells the direction of the test.
-    auto ndc_z = [&](double distance) {
-        const glm::dvec4 c = p * glm::dvec4(0.0, 0.0, -distance, 1.0);
-        return c.z / c.w;
-    };
     DepthConvention d;
     d.zero_to_one = frame.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
-    d.reversed = ndc_z(2.0) < ndc_z(1.0);
+    d.reversed = shadow::is_reversed_depth(to_dmat4(frame.projection));
     d.background = d.reversed ? 0.0f : 1.0f;
     d.far_ndc = d.reversed ? (d.zero_to_one ? 0.0f : -1.0f) : 1.0f;
     d.near_ndc = d.reversed ? 1.0f : (d.zero_to_one ? 0.0f : -1.0f);
     return d;
-}
-
-bool is_perspective(const glm::dmat4& projection) {
-    // Row 3 of a perspective matrix makes w depend on z; a parallel projection keeps w = 1.
-    return projection[0][3] != 0.0 || projection[1][3] != 0.0 || projection[2][3] != 0.0;
 }
 
 EyeRegion eye_region(const glm::dmat4& view, const glm::dmat4& projection, const DepthConvention& depth) {
@@ -43,7 +24,7 @@ EyeRegion eye_region(const glm::dmat4& view, const glm::dmat4& projection, const
         const glm::dvec4 w = clip_to_world * ndc;
         points[n++] = glm::dvec3(w) / w.w;
     }
-    if (is_perspective(projection)) points[n++] = glm::dvec3(glm::inverse(view)[3]);
+    if (!is_orthographic(projection)) points[n++] = glm::dvec3(glm::inverse(view)[3]);
     EyeRegion r;
     for (int i = 0; i < n; ++i) r.center += points[i] / double(n);
     for (int i = 0; i < n; ++i) r.radius = std::max(r.radius, glm::length(points[i] - r.center));

@@ -5,13 +5,17 @@
 // check it directly.
 #pragma once
 
+#include "shadow/frame_math.hpp"
+
 #include <antumbra/plugin.h>
 
 #include <glm/glm.hpp>
 
 namespace antumbra::volumes {
 
-glm::dmat4 to_dmat4(const double m[16]);
+// The matrix conversion and projection tests every shadow technique shares.
+using shadow::is_orthographic;
+using shadow::to_dmat4;
 
 // How the host's depth buffer is laid out. Derived from the projection matrix itself (depth
 // decreasing with distance = reversed-Z) and frame.depth_range (the clip control), so a
@@ -24,9 +28,6 @@ struct DepthConvention {
     float near_ndc = -1.0f;    // NDC z of the near plane
 };
 DepthConvention depth_convention(const antumbra_frame_desc& frame);
-
-// Perspective (w depends on z) rather than orthographic/parallel.
-bool is_perspective(const glm::dmat4& projection);
 
 // Where a z-pass count starts: with depth clamping on (always, in this plugin) nothing is
 // clipped at the near plane, so the counting ray starts at the eye; the region also covers

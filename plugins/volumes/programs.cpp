@@ -3,6 +3,9 @@
 #include "shaders.hpp"
 
 #include "gl/shader.hpp"
+#include "shadow/glsl.hpp"
+
+#include <vector>
 
 namespace antumbra::volumes {
 
@@ -29,7 +32,9 @@ bool Programs::build(const GladGLContext& context, std::string& error) {
           {GL_FRAGMENT_SHADER, s::kEmptyFragment}},
          &common},
         {&light, "light reach",
-         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kLightFragment}}, &none},
+         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
+          {GL_FRAGMENT_SHADER, std::string(shadow::kGlslScreenFrame) + s::kLightFragment}},
+         &none},
         {&resolve, "resolve", {{GL_VERTEX_SHADER, s::kResolveVertex}, {GL_FRAGMENT_SHADER, s::kResolveFragment}},
          &none},
     };

@@ -247,27 +247,21 @@ void main() {}
 )";
 
 const char* const kLightFragment = R"(
-layout(binding = 0) uniform sampler2D u_depth;
-layout(location = 0) uniform mat4 u_clip_to_view;
-layout(location = 1) uniform vec4 u_viewport;
-layout(location = 2) uniform vec2 u_depth_to_ndc;
-layout(location = 3) uniform float u_background;
 layout(location = 4) uniform vec3 u_light_view;
 layout(location = 5) uniform vec3 u_spot_axis;
 layout(location = 6) uniform float u_cos_spot;
 layout(location = 7) uniform float u_range;
 layout(location = 0) out vec4 o_visibility;
 
-// Where the light reaches at all (range, spot cone); the volumes decide the rest.
+// Where the light reaches at all (range, spot cone); the volumes decide the rest. The host's
+// depth and the view-space position come from shadow::kGlslScreenFrame, prepended.
 void main() {
-    float depth = texelFetch(u_depth, ivec2(gl_FragCoord.xy), 0).r;
-    if (depth == u_background) {
+    float depth = scene_depth(ivec2(gl_FragCoord.xy));
+    if (is_background(depth)) {
         o_visibility = vec4(1.0);
         return;
     }
-    vec2 ndc = (gl_FragCoord.xy - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0;
-    vec4 view = u_clip_to_view * vec4(ndc, depth * u_depth_to_ndc.x + u_depth_to_ndc.y, 1.0);
-    vec3 from_light = view.xyz / view.w - u_light_view;
+    vec3 from_light = view_position(gl_FragCoord.xy, depth) - u_light_view;
     float lit = 1.0;
     if (u_range > 0.0 && dot(from_light, from_light) > u_range * u_range) lit = 0.0;
     if (u_cos_spot >= -1.0 && dot(from_light, u_spot_axis) < u_cos_spot * length(from_light)) lit = 0.0;

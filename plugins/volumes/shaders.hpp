@@ -19,12 +19,9 @@ enum VolumeUniform : int {
     kWithCaps = 8           // uint, per-triangle volumes: emit near and far caps (z-fail)
 };
 
-// Uniform locations of the full-screen passes.
+// Uniform locations of the full-screen passes (the light pass also has the unlocated
+// uniforms of shadow::kGlslScreenFrame, which shadow::ScreenFrame sets).
 enum ScreenUniform : int {
-    kClipToView = 0,   // mat4, inverse projection
-    kViewport = 1,     // vec4, x, y, width, height in target pixels
-    kDepthToNdc = 2,   // vec2, ndc z = depth * x + y
-    kBackground = 3,   // float, window depth of background pixels
     kLightView = 4,    // vec3, light position in view space
     kSpotAxis = 5,     // vec3, spot axis in view space
     kCosSpot = 6,      // float, cosine of the spot half-angle; < -1 = no cone
@@ -55,7 +52,7 @@ extern const char* const kCapsVertex;         // near caps (instance 0) and far 
 extern const char* const kTriangleVertex;     // per-triangle volumes: object positions to the GS
 extern const char* const kTriangleGeometry;   // per-triangle volumes: sides and caps of each triangle
 extern const char* const kEmptyFragment;      // counting writes no colour
-extern const char* const kLightFragment;      // spot cone and range from the host depth
+extern const char* const kLightFragment;      // spot cone and range from the host depth (after kGlslScreenFrame)
 extern const char* const kResolveVertex;      // full-screen triangle at the far plane
 extern const char* const kResolveFragment;    // 0 where the count is not zero
 

@@ -12,6 +12,7 @@
 
 #include "plugin/negotiation.hpp"
 #include "plugin/technique_base.hpp"
+#include "shadow/screen_frame.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -84,7 +85,7 @@ protected:
         if (antumbra_status st = prepare_volumes(call, issued)) return st;
         const antumbra_frame_desc& frame = *call.frame;
         const DepthConvention depth = depth_convention(frame);
-        if (antumbra_status st = light_reach_pass(call, depth)) return st;
+        if (antumbra_status st = light_reach_pass(call)) return st;
         if (call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS) return ANTUMBRA_OK;
 
         const std::vector<InstancePlan> plans = plan(call, depth);
@@ -127,10 +128,6 @@ private:
         std::string error;
         if (!programs_.build(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "volumes: " + error);
         empty_vao_ = antumbra::gl::make_vertex_array(gl());
-        depth_sampler_ = antumbra::gl::make_sampler(gl());
-        gl().SamplerParameteri(depth_sampler_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        gl().SamplerParameteri(depth_sampler_.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        gl().SamplerParameteri(depth_sampler_.get(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
         return ANTUMBRA_OK;
     }
 
@@ -169,7 +166,7 @@ private:
 
     // Visibility 1 where the light reaches (and on the background), 0 outside a spot's cone
     // or beyond the range; the volumes then clear what is shadowed.
-    antumbra_status light_reach_pass(const antumbra_call& call, const DepthConvention& depth) {
+    antumbra_status light_reach_pass(const antumbra_call& call) {
         const antumbra_frame_desc& frame = *call.frame;
         const antumbra_light_desc& light = call.light->desc;
         if (antumbra_status st = bind_output(frame, false)) return st;
@@ -192,24 +189,16 @@ private:
                         "GL_STENCIL_INDEX); the spot cone and range need its depth");
         }
         const glm::dmat4 view = to_dmat4(frame.view);
-        const glm::dmat4 projection = to_dmat4(frame.projection);
         const GLuint program = programs_.light.get();
-        const glm::mat4 clip_to_view(glm::inverse(projection));
         const glm::vec3 light_view(view * glm::dvec4(light.position[0], light.position[1], light.position[2], 1.0));
         const glm::vec3 axis_view(glm::normalize(
             glm::dvec3(view * glm::dvec4(light.direction[0], light.direction[1], light.direction[2], 0.0))));
-        const int32_t* vp = frame.viewport;
-        gl().ProgramUniformMatrix4fv(program, s::kClipToView, 1, GL_FALSE, glm::value_ptr(clip_to_view));
-        gl().ProgramUniform4f(program, s::kViewport, float(vp[0]), float(vp[1]), float(vp[2]), float(vp[3]));
-        gl().ProgramUniform2f(program, s::kDepthToNdc, depth.zero_to_one ? 1.0f : 2.0f, depth.zero_to_one ? 0.0f : -1.0f);
-        gl().ProgramUniform1f(program, s::kBackground, depth.background);
+        screen_frame_.bind(gl(), program, frame);
         gl().ProgramUniform3fv(program, s::kLightView, 1, glm::value_ptr(light_view));
         gl().ProgramUniform3fv(program, s::kSpotAxis, 1, glm::value_ptr(axis_view));
         gl().ProgramUniform1f(program, s::kCosSpot, spot ? float(std::cos(light.spot_angle)) : -2.0f);
         gl().ProgramUniform1f(program, s::kRange, ranged ? float(light.range) : 0.0f);
         gl().UseProgram(program);
-        gl().BindTextureUnit(0, frame.depth_texture);
-        gl().BindSampler(0, depth_sampler_.get());
         gl().BindVertexArray(empty_vao_.get());
         gl().DrawArrays(GL_TRIANGLES, 0, 3);
         profiler().count_draw(1);
@@ -223,7 +212,7 @@ private:
         const antumbra_light_desc& light = call.light->desc;
         const glm::dmat4 view = to_dmat4(frame.view);
         const glm::dmat4 projection = to_dmat4(frame.projection);
-        const bool perspective = is_perspective(projection);
+        const bool perspective = !is_orthographic(projection);
         const EyeRegion eye = eye_region(view, projection, depth);
         const Counting mode = counting(call);
         const bool silhouette = construction(call) == kSilhouette;
@@ -374,7 +363,7 @@ private:
 
     Programs programs_;
     antumbra::gl::VertexArray empty_vao_;
-    antumbra::gl::Sampler depth_sampler_;
+    antumbra::shadow::ScreenFrame screen_frame_;  // the host depth for the light pass
     CastTriangles lists_;
     uint64_t lists_scene_ = 0, lists_generation_ = 0;
     Silhouettes silhouettes_;

@@ -88,7 +88,7 @@ TEST_CASE("the depth convention is read off the projection and the depth range",
         CHECK(d.background == c.background);
         CHECK(d.far_ndc == c.far_ndc);
         CHECK(d.near_ndc == c.near_ndc);
-        CHECK(is_perspective(c.projection) == (std::string(c.name) != "orthographic"));
+        CHECK(is_orthographic(c.projection) == (std::string(c.name) == "orthographic"));
     }
 }
 
