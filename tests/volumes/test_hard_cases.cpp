@@ -6,6 +6,7 @@
 
 #include "hard_cases.hpp"
 #include "harness.hpp"
+#include "exactness.hpp"
 #include "reference_check.hpp"
 
 using namespace volumes_test;
@@ -22,7 +23,7 @@ antumbra::host::GBufferOptions options_for(const HardCase& c) {
 
 }  // namespace
 
-TEST_CASE("hard cases: every exact variant matches the oracle", "[hard]") {
+TEST_CASE("hard cases: every exact variant matches the reference", "[hard]") {
     for (HardCase& hc : hard_cases(kSize, kSize)) {
         SceneUnderTest sut(hc.scene, kSize, kSize, options_for(hc));
         const Frame first = sut.render(hc.camera);
@@ -31,24 +32,12 @@ TEST_CASE("hard cases: every exact variant matches the oracle", "[hard]") {
         for (int construction : {kPerTriangle, kSilhouette}) {
             for (int counting : {kZPass, kZFail, kAutomatic}) {
                 if (counting == kZPass && hc.eye_in_shadow) continue;  // the next test
-                INFO(hc.name << ": " << construction_name(construction) << " " << counting_name(counting));
                 RenderOptions o;
                 o.construction = construction;
                 o.counting = counting;
-                const Frame f = sut.render(hc.camera, o);
-                REQUIRE(f.status == ANTUMBRA_OK);
-                const antumbra::reference::HardMetrics m = reference.compare(f);
-                reference.dump(hc.name + "_" + construction_name(construction) + "_" + counting_name(counting), f);
-                INFO("compared " << m.compared << ", reference shadowed " << m.reference_shadowed
-                                 << ", misclassified " << m.misclassified << " (missed " << m.missed_shadow
-                                 << ", false " << m.false_shadow << "), silhouette " << m.silhouette);
-                report(std::string(hc.name) + " | " + construction_name(construction) + " " + counting_name(counting) +
-                       " | compared " + std::to_string(m.compared) + " shadowed " + std::to_string(m.reference_shadowed) +
-                       " misclassified " + std::to_string(m.misclassified) + " (missed " + std::to_string(m.missed_shadow) +
-                       ", false " + std::to_string(m.false_shadow) + ") silhouette " + std::to_string(m.silhouette));
-                CHECK(m.compared > uint64_t(kSize * kSize / 8));
-                CHECK(m.reference_shadowed > m.compared / 50);
-                CHECK(m.misclassified_fraction <= 0.0005);
+                check_exact(reference, sut.render(hc.camera, o),
+                            hc.name + " | " + construction_name(construction) + " " + counting_name(counting),
+                            uint64_t(kSize * kSize / 8));
             }
         }
     }

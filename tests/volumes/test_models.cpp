@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "harness.hpp"
+#include "exactness.hpp"
 #include "reference_check.hpp"
 #include "scenes.hpp"
 
@@ -57,28 +58,13 @@ TEST_CASE("models: every variant matches the reference", "[models]") {
         const ReferenceImage reference(sut.scene(), camera, light, first);
         for (int construction : {kPerTriangle, kSilhouette}) {
             for (int counting : {kZPass, kZFail, kAutomatic}) {
-                INFO(model.name << " (" << antumbra::host::light_type_name(light.type) << " light): "
-                                << construction_name(construction) << " " << counting_name(counting));
                 RenderOptions o;
                 o.construction = construction;
                 o.counting = counting;
-                const Frame f = sut.render(camera, o);
-                REQUIRE(f.status == ANTUMBRA_OK);
-                const antumbra::reference::HardMetrics m = reference.compare(f);
-                reference.dump(std::string(model.name) + "_" + construction_name(construction) + "_" +
-                                   counting_name(counting),
-                               f);
-                INFO("compared " << m.compared << ", reference shadowed " << m.reference_shadowed
-                                 << ", misclassified " << m.misclassified << " (missed " << m.missed_shadow
-                                 << ", false " << m.false_shadow << "), silhouette " << m.silhouette
-                                 << ", back-facing " << m.back_facing);
-                report(std::string(model.name) + " | " + construction_name(construction) + " " + counting_name(counting) +
-                       " | compared " + std::to_string(m.compared) + " shadowed " + std::to_string(m.reference_shadowed) +
-                       " misclassified " + std::to_string(m.misclassified) + " (missed " + std::to_string(m.missed_shadow) +
-                       ", false " + std::to_string(m.false_shadow) + ") silhouette " + std::to_string(m.silhouette));
-                CHECK(m.compared > uint64_t(kWidth * kHeight / 5));
-                CHECK(m.reference_shadowed > m.compared / 50);
-                CHECK(m.misclassified_fraction <= 0.0005);
+                check_exact(reference, sut.render(camera, o),
+                            std::string(model.name) + " (" + antumbra::host::light_type_name(light.type) + ") | " +
+                                construction_name(construction) + " " + counting_name(counting),
+                            uint64_t(kWidth * kHeight / 5));
             }
         }
     }
@@ -99,18 +85,13 @@ TEST_CASE("bunny at the benchmark's size and views matches the reference", "[mod
         const ReferenceImage reference(sut.scene(), views[v], sut.scene().lights[0], first);
         for (int construction : {kPerTriangle, kSilhouette}) {
             for (int counting : {kZFail, kAutomatic}) {
-                INFO(views[v].name << ": " << construction_name(construction) << " " << counting_name(counting));
                 RenderOptions o;
                 o.construction = construction;
                 o.counting = counting;
-                const Frame f = sut.render(views[v], o);
-                const antumbra::reference::HardMetrics m = reference.compare(f);
-                report("bunny 640x360 " + views[v].name + " | " + construction_name(construction) + " " +
-                       counting_name(counting) + " | compared " + std::to_string(m.compared) + " shadowed " +
-                       std::to_string(m.reference_shadowed) + " misclassified " + std::to_string(m.misclassified));
-                CHECK(m.compared > uint64_t(width * height / 8));
-                CHECK(m.reference_shadowed > m.compared / 50);
-                CHECK(m.misclassified_fraction <= 0.0005);
+                check_exact(reference, sut.render(views[v], o),
+                            "bunny 640x360 " + views[v].name + " | " + construction_name(construction) + " " +
+                                counting_name(counting),
+                            uint64_t(width * height / 8));
             }
         }
     }
