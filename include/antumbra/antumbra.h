@@ -395,6 +395,7 @@ ANTUMBRA_API antumbra_status antumbra_instance_create(antumbra_scene* scene,
 ANTUMBRA_API antumbra_status antumbra_instance_update(antumbra_scene* scene,
                                                       antumbra_instance instance,
                                                       const antumbra_instance_desc* desc);
+/* Removes an instance. [no-gl]  Errors: INVALID_ARGUMENT, INVALID_HANDLE. */
 ANTUMBRA_API antumbra_status antumbra_instance_destroy(antumbra_scene* scene,
                                                        antumbra_instance instance);
 
@@ -423,17 +424,21 @@ typedef struct antumbra_light_desc {
                                         size[0]; must be > 0 for area lights */
 } antumbra_light_desc;
 
-/* Adds a light. [no-gl]
+/* Adds a light. [no-gl] The description is copied (normalized); `desc` may go at once.
  * Errors: INVALID_ARGUMENT (NULL, NaN/Inf, zero direction, bad type), STRUCT_SIZE,
  *         OUT_OF_RANGE (spot_angle, size, range < 0). */
 ANTUMBRA_API antumbra_status antumbra_light_create(antumbra_scene* scene,
                                                    const antumbra_light_desc* desc,
                                                    antumbra_light* out_light);
+/* Replaces a light's description (a moving light: cached shadow maps of it are re-made at
+ * the next prepare). [no-gl]
+ * Errors: as antumbra_light_create, plus INVALID_HANDLE (light). */
 ANTUMBRA_API antumbra_status antumbra_light_update(antumbra_scene* scene, antumbra_light light,
                                                    const antumbra_light_desc* desc);
+/* Removes a light. [no-gl]  Errors: INVALID_ARGUMENT, INVALID_HANDLE. */
 ANTUMBRA_API antumbra_status antumbra_light_destroy(antumbra_scene* scene, antumbra_light light);
 
-/* GPU memory the scene's buffers hold, in bytes. [no-gl] */
+/* GPU memory the scene's buffers hold, in bytes; 0 for NULL. [no-gl] */
 ANTUMBRA_API uint64_t antumbra_scene_gpu_memory(const antumbra_scene* scene);
 
 /* ------------------------------------------------------------------------------------ */
@@ -449,7 +454,8 @@ ANTUMBRA_API antumbra_status antumbra_technique_create(antumbra_context* context
 /* Destroys a technique and its GL objects. NULL is ignored. [gl] */
 ANTUMBRA_API void antumbra_technique_destroy(antumbra_technique* technique);
 
-/* The plugin a technique was made from. [no-gl] */
+/* The plugin a technique was made from; NULL for NULL. [no-gl] The pointer lives as long
+ * as the context. */
 ANTUMBRA_API antumbra_plugin* antumbra_technique_plugin(const antumbra_technique* technique);
 
 /* Reads/writes a parameter by id (see antumbra_param_info.id). Set checks the value against
@@ -502,8 +508,8 @@ typedef struct antumbra_frame_desc {
                                         the same depth as depth_texture (may be the same
                                         texture); required by NEEDS_STENCIL techniques */
     uint32_t output_texture;         /* required: 2D colour-renderable texture; visibility is
-                                        written to its red channel inside the viewport, and
-                                        nothing outside the viewport is written */
+                                        written to its red channel inside the viewport; no
+                                        other channel and nothing outside it is written */
 } antumbra_frame_desc;
 
 #define ANTUMBRA_MAX_PASSES 16

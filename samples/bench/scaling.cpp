@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 using namespace antumbra::host;
 
@@ -30,7 +31,9 @@ struct Point {
     double ratio_to_none;
 };
 
-Scene sphere_scene(size_t triangles, int light_count) {
+// A plane with a sphere over it and `light_count` lights of `type` (point or spot) on a
+// circle above, aimed at the sphere.
+Scene sphere_scene(size_t triangles, int light_count, antumbra_light_type type) {
     Scene s;
     s.name = "sphere_" + std::to_string(triangles);
     s.add_instance(s.add_mesh(make_plane(3.0, 4)), glm::dmat4(1.0), glm::vec3(0.8f), "ground");
@@ -38,28 +41,42 @@ Scene sphere_scene(size_t triangles, int light_count) {
                    glm::translate(glm::dmat4(1.0), glm::dvec3(0, 1.0, 0)), glm::vec3(0.7f), "sphere");
     const Bounds b = s.bounds();
     for (int i = 0; i < light_count; ++i) {
-        antumbra_light_desc l = point_light_for(b);
+        antumbra_light_desc l = type == ANTUMBRA_LIGHT_SPOT ? spot_light_for(b) : point_light_for(b);
         const double a = 6.2831853 * i / std::max(light_count, 1);
         l.position[0] = b.center().x + 1.8 * std::cos(a);
         l.position[2] = b.center().z + 1.8 * std::sin(a);
         l.position[1] = 2.6;
+        if (type == ANTUMBRA_LIGHT_SPOT) {
+            const glm::dvec3 d = glm::normalize(glm::dvec3(0, 1.0, 0) - glm::dvec3(l.position[0], l.position[1], l.position[2]));
+            l.direction[0] = d.x;
+            l.direction[1] = d.y;
+            l.direction[2] = d.z;
+            l.spot_angle = 0.9;
+        }
         s.lights.push_back(l);
     }
     return s;
 }
 
-std::vector<antumbra_plugin*> default_techniques(const Library& lib, const Options& o, antumbra_light_type type) {
-    std::vector<antumbra_plugin*> out;
+// The techniques to scale, each with the light type it is measured under: a point light
+// where it handles one, else a spot light (a shadow map of a directional light would be
+// refitted to the view and hide the growth of the scene).
+struct Scaled {
+    antumbra_plugin* plugin;
+    antumbra_light_type light;
+};
+std::vector<Scaled> techniques_to_scale(const Library& lib, const Options& o) {
+    std::vector<Scaled> out;
     for (antumbra_plugin* p : lib.plugins()) {
         antumbra_technique_info info{};
         info.struct_size = sizeof info;
         antumbra_plugin_get_info(p, &info);
         const std::string name = info.name;
-        if (!(info.light_types & ANTUMBRA_LIGHT_BIT(type))) continue;
         if (!o.techniques.empty() && name != "none" &&
             std::find(o.techniques.begin(), o.techniques.end(), name) == o.techniques.end())
             continue;
-        out.push_back(p);
+        if (info.light_types & ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_POINT)) out.push_back({p, ANTUMBRA_LIGHT_POINT});
+        else if (info.light_types & ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_SPOT)) out.push_back({p, ANTUMBRA_LIGHT_SPOT});
     }
     return out;
 }
@@ -112,22 +129,34 @@ int run_scaling(const Options& o, Library& lib, const EglContext& egl) {
     const std::vector<std::pair<int, int>> sizes =
         o.quick ? std::vector<std::pair<int, int>>{{160, 90}, {320, 180}}
                 : std::vector<std::pair<int, int>>{{320, 180}, {640, 360}, {1280, 720}, {1920, 1080}};
-    const std::vector<antumbra_plugin*> techniques = default_techniques(lib, o, ANTUMBRA_LIGHT_POINT);
-    Progress progress((triangles.size() + light_counts.size() + sizes.size()) * techniques.size());
+    const std::vector<Scaled> techniques = techniques_to_scale(lib, o);
+    antumbra_plugin* none = lib.plugin("none");
+    std::vector<antumbra_light_type> light_types;
+    for (const Scaled& t : techniques)
+        if (std::find(light_types.begin(), light_types.end(), t.light) == light_types.end()) light_types.push_back(t.light);
+    Progress progress((triangles.size() + light_counts.size() + sizes.size()) *
+                      (techniques.size() + light_types.size()));
     std::vector<Point> points;
-    auto sweep = [&](const std::string& axis, double x, const Scene& scene, int w, int h) {
-        double none_ms = 0.0;
-        for (antumbra_plugin* p : techniques) {
-            const std::string name = name_of(p);
-            progress.step(axis + " " + std::to_string(int64_t(x)) + " " + name);
-            const double ms = frame_ms(lib, egl, scene, p, w, h, o);
-            if (name == "none") none_ms = ms;
-            points.push_back({axis, x, name, ms, none_ms > 0 ? ms / none_ms : 0.0});
+    // Each technique's ratio is taken against `none` with the same lights at the same point.
+    auto sweep = [&](const std::string& axis, double x, size_t tris, int lights, int w, int h) {
+        std::map<antumbra_light_type, double> none_ms;
+        for (antumbra_light_type type : light_types) {
+            progress.step(axis + " " + std::to_string(int64_t(x)) + " none");
+            none_ms[type] = frame_ms(lib, egl, sphere_scene(tris, lights, type), none, w, h, o);
         }
+        for (const Scaled& t : techniques) {
+            const std::string name = name_of(t.plugin);
+            if (name == "none") continue;
+            progress.step(axis + " " + std::to_string(int64_t(x)) + " " + name);
+            const double ms = frame_ms(lib, egl, sphere_scene(tris, lights, t.light), t.plugin, w, h, o);
+            points.push_back({axis, x, name, ms, ms / none_ms[t.light]});
+        }
+        points.push_back({axis, x, "none", none_ms[ANTUMBRA_LIGHT_POINT], 1.0});
     };
-    for (size_t t : triangles) sweep("triangles", double(sphere_scene(t, 1).triangle_count()), sphere_scene(t, 1), o.width, o.height);
-    for (int n : light_counts) sweep("lights", n, sphere_scene(16000, n), o.width, o.height);
-    for (auto [w, h] : sizes) sweep("resolution", double(w) * h, sphere_scene(16000, 1), w, h);
+    for (size_t t : triangles)
+        sweep("triangles", double(sphere_scene(t, 1, ANTUMBRA_LIGHT_POINT).triangle_count()), t, 1, o.width, o.height);
+    for (int n : light_counts) sweep("lights", n, 16000, n, o.width, o.height);
+    for (auto [w, h] : sizes) sweep("resolution", double(w) * h, 16000, 1, w, h);
 
     nlohmann::json out;
     out["renderer"] = egl.renderer();
