@@ -24,8 +24,10 @@ build: configure
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure
 
+# The main job: every technique and setting on the built-in scene under a directional, a
+# spot and a point light, four views, against the ray-traced reference (a few minutes).
 demo: build
-	@$(BUILD)/bin/antumbra-bench
+	@$(BUILD)/bin/antumbra-bench --views 4 --light directional --light spot --light point
 
 install: build
 	@cmake --install $(BUILD)

@@ -91,7 +91,8 @@ def main():
         if light not in lights:
             lights.append(light)
     print(f"Renderer: `{data['renderer']}`\n")
-    for light in [l for l in lights if l in ("directional", "spot")]:
+    has_models = any(k[0] in (model1, model2) for k in g)
+    for light in [l for l in lights if l in ("directional", "spot") and has_models]:
         print(f"#### Thesis Table 3.1 beside ours: {light} light\n")
         print(f"| thesis configuration | ours | thesis, model 1 (8,793 tris) | ours, {model1} | misclassified | "
               f"thesis, model 2 (157,740 tris) | ours, {model2} | misclassified |")

@@ -187,7 +187,7 @@ def write_report(data, out_dir):
 
 def write_scaling(data, out_dir):
     points = data["points"]
-    axes_names = [("triangles", "triangles in the scene", True), ("lights", "point lights", False),
+    axes_names = [("triangles", "triangles in the scene", True), ("lights", "lights (point; spot where a technique has no point lights)", False),
                   ("resolution", "pixels per frame", True)]
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
     for ax, (axis, label, log) in zip(axes, axes_names):
