@@ -3,6 +3,8 @@
 // into the host's output. A technique supplies the two steps.
 #pragma once
 
+#include "shadow/params.hpp"
+
 #include "plugin/technique_base.hpp"
 
 #include <optional>
@@ -38,6 +40,47 @@ public:
 
 private:
     std::optional<Key> key_;
+};
+
+// What a map technique holds (its map, screen pass, fitted light, the key of the map last
+// drawn) and what it does with them whatever the map: redraw only on a new key, give the
+// screen pass the map only when one was drawn, report the map's memory. `Map` has
+// allocated(), ensure(gl, resolution, format, error) and memory_bytes(); `Resolve::draw`
+// takes (gl, call, settings, light, const Map* or null, error).
+template <class Map, class Resolve, class Light, class Key>
+class MapTechniqueOf : public MapTechnique {
+public:
+    using MapTechnique::MapTechnique;
+
+protected:
+    bool resolve(const antumbra_call& call, std::string& error) override {
+        return resolve_.draw(gl(), call, read_settings(call.params), light_, has_map_ ? &map_ : nullptr, error);
+    }
+
+    uint64_t gpu_memory() const override { return map_.memory_bytes(); }
+
+    // Draws the map with `draw()` unless `key` finds the last one still valid; the key is
+    // forgotten first, so a map that fails to allocate is not reused.
+    template <class Draw>
+    antumbra_status draw_unless_cached(const Key& key, const antumbra_call& call, const MapSettings& settings,
+                                       Draw&& draw) {
+        if (map_.allocated() && cache_.reuse(key, call.stats)) return ANTUMBRA_OK;
+        cache_.invalidate();
+        std::string error;
+        if (!map_.ensure(gl(), settings.resolution, settings.format, error)) return fail(ANTUMBRA_ERROR_GL, error);
+        draw();
+        cache_.store(key);
+        return ANTUMBRA_OK;
+    }
+
+    Map map_;
+    Resolve resolve_;
+    Light light_;
+    // False when nothing can shadow (update_map decided): the screen pass runs without a map.
+    bool has_map_ = false;
+
+private:
+    MapCache<Key> cache_;
 };
 
 }  // namespace antumbra::shadow

@@ -33,17 +33,14 @@ struct MapKey {
     }
 };
 
-class CubeMapTechnique final : public shadow::MapTechnique {
+using CubeMapTechniqueBase =
+    shadow::MapTechniqueOf<cubemap::CubeShadowMap, cubemap::CubeResolve, cubemap::CubeLight, MapKey>;
+
+class CubeMapTechnique final : public CubeMapTechniqueBase {
 public:
-    using MapTechnique::MapTechnique;
+    using CubeMapTechniqueBase::CubeMapTechniqueBase;
 
 protected:
-    bool resolve(const antumbra_call& call, std::string& error) override {
-        return resolve_.draw(gl(), call, shadow::read_settings(call.params), light_, has_map_ ? &map_ : nullptr, error);
-    }
-
-    uint64_t gpu_memory() const override { return map_.memory_bytes(); }
-
     antumbra_status update_map(const antumbra_call& call) override {
         const shadow::MapSettings settings = shadow::read_settings(call.params);
         const auto method = cubemap::FillMethod(int(call.params[shadow::kCommonParamCount]));
@@ -59,21 +56,10 @@ protected:
 
         const MapKey key{shadow::MapInputs::of(call, settings), method, light_.range.near_plane,
                          light_.range.far_plane};
-        if (map_.allocated() && cache_.reuse(key, call.stats)) return ANTUMBRA_OK;
-        cache_.invalidate();
-        std::string error;
-        if (!map_.ensure(gl(), settings.resolution, settings.format, error)) return fail(ANTUMBRA_ERROR_GL, error);
-        map_.render(gl(), *call.scene, light_, settings.bias, method, profiler());
-        cache_.store(key);
-        return ANTUMBRA_OK;
+        return draw_unless_cached(key, call, settings, [&] {
+            map_.render(gl(), *call.scene, light_, settings.bias, method, profiler());
+        });
     }
-
-private:
-    cubemap::CubeShadowMap map_;
-    cubemap::CubeResolve resolve_;
-    cubemap::CubeLight light_;
-    bool has_map_ = false;
-    shadow::MapCache<MapKey> cache_;
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048};

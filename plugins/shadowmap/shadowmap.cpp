@@ -33,17 +33,14 @@ struct MapKey {
     }
 };
 
-class ShadowMapTechnique final : public shadow::MapTechnique {
+using ShadowMapTechniqueBase =
+    shadow::MapTechniqueOf<shadow::ShadowMap2D, shadowmap::ResolvePass, shadow::LightSpace, MapKey>;
+
+class ShadowMapTechnique final : public ShadowMapTechniqueBase {
 public:
-    using MapTechnique::MapTechnique;
+    using ShadowMapTechniqueBase::ShadowMapTechniqueBase;
 
 protected:
-    bool resolve(const antumbra_call& call, std::string& error) override {
-        return resolve_.draw(gl(), call, shadow::read_settings(call.params), light_, has_map_ ? &map_ : nullptr, error);
-    }
-
-    uint64_t gpu_memory() const override { return map_.memory_bytes(); }
-
     antumbra_status update_map(const antumbra_call& call) override {
         const shadow::MapSettings settings = shadow::read_settings(call.params);
         const antumbra_light_data& light = *call.light;
@@ -54,15 +51,11 @@ protected:
         if (!has_map_) return ANTUMBRA_OK;
 
         const MapKey key{shadow::MapInputs::of(call, settings), light_.view_proj};
-        if (map_.allocated() && cache_.reuse(key, call.stats)) return ANTUMBRA_OK;
-        cache_.invalidate();
-        std::string error;
-        if (!map_.ensure(gl(), settings.resolution, settings.format, error)) return fail(ANTUMBRA_ERROR_GL, error);
-        profiler().begin_pass("shadow_map");
-        map_.render(gl(), *call.scene, light_, settings.bias, profiler());
-        profiler().end_pass();
-        cache_.store(key);
-        return ANTUMBRA_OK;
+        return draw_unless_cached(key, call, settings, [&] {
+            profiler().begin_pass("shadow_map");
+            map_.render(gl(), *call.scene, light_, settings.bias, profiler());
+            profiler().end_pass();
+        });
     }
 
 private:
@@ -82,12 +75,6 @@ private:
         const glm::dvec3 position(d.position[0], d.position[1], d.position[2]);
         return shadow::fit_spot(scene, position, direction, d.spot_angle, d.range, layout, format.min_near_ratio);
     }
-
-    shadow::ShadowMap2D map_;
-    shadowmap::ResolvePass resolve_;
-    shadow::LightSpace light_;
-    bool has_map_ = false;
-    shadow::MapCache<MapKey> cache_;
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048, 4096, 8192};
