@@ -17,6 +17,7 @@ add_library(antumbra_shadow STATIC
     map_target.cpp
     map_inputs.cpp
     screen_programs.cpp
+    screen_pass.cpp
     map_technique.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
 target_link_libraries(antumbra_shadow

@@ -43,19 +43,17 @@ void main() { o_visibility = vec4(visibility(), 0.0, 0.0, 1.0); }
 
 }  // namespace
 
-CubeResolve::CubeResolve() : programs_(shadow::kGlslLookupCube, kResolveMain) {}
+CubeResolve::CubeResolve() : pass_(shadow::kGlslLookupCube, kResolveMain) {}
 
 bool CubeResolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
                        const CubeLight& light, const CubeShadowMap* map, std::string& error) {
     using shadow::set_uniform;
-    const GLuint program = programs_.get(gl, settings, error);
-    if (!program) return false;
     const antumbra_frame_desc& frame = *call.frame;
-    frame_.bind(gl, program, frame);
+    const GLuint program = pass_.begin(gl, frame, settings, map != nullptr, error);
+    if (!program) return false;
     if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);
     // Filtering across face borders blends texels of both faces.
     gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    set_uniform(gl, program, "u_has_map", map ? 1 : 0);
     // Camera view space -> world relative to the light, in double: small even far from the
     // origin.
     glm::dmat4 light_from_world(1.0);
@@ -64,8 +62,7 @@ bool CubeResolve::draw(const GladGLContext& gl, const antumbra_call& call, const
     set_uniform(gl, program, "u_map_resolution", double(settings.resolution));
     set_uniform(gl, program, "u_far_distance", light.range.far_plane);
     set_uniform(gl, program, "u_range", call.light->desc.range);
-    programs_.set_settings(gl, program, settings);
-    programs_.draw(gl, program);
+    pass_.finish(gl, program, settings);
     return true;
 }
 

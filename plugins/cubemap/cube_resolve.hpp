@@ -5,8 +5,7 @@
 #include "cube_shadow_map.hpp"
 
 #include "shadow/params.hpp"
-#include "shadow/screen_frame.hpp"
-#include "shadow/screen_programs.hpp"
+#include "shadow/screen_pass.hpp"
 
 #include <antumbra/plugin.h>
 
@@ -22,8 +21,7 @@ public:
               const CubeLight& light, const CubeShadowMap* map, std::string& error);
 
 private:
-    shadow::ScreenPrograms programs_;
-    shadow::ScreenFrame frame_;
+    shadow::ScreenPass pass_;
 };
 
 }  // namespace antumbra::cubemap

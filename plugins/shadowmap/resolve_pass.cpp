@@ -51,21 +51,19 @@ void main() { o_visibility = vec4(visibility(), 0.0, 0.0, 1.0); }
 
 }  // namespace
 
-ResolvePass::ResolvePass() : programs_(shadow::kGlslLookup2D, kResolveMain) {}
+ResolvePass::ResolvePass() : pass_(shadow::kGlslLookup2D, kResolveMain) {}
 
 bool ResolvePass::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
                        const shadow::LightSpace& light, const shadow::ShadowMap2D* map, std::string& error) {
     using shadow::set_uniform;
-    const GLuint program = programs_.get(gl, settings, error);
-    if (!program) return false;
     const antumbra_frame_desc& frame = *call.frame;
+    const GLuint program = pass_.begin(gl, frame, settings, map != nullptr, error);
+    if (!program) return false;
     const antumbra_light_desc& desc = call.light->desc;
     const glm::dmat4 view = shadow::to_dmat4(frame.view);
     const glm::dmat4 inv_view = glm::inverse(view);
 
-    frame_.bind(gl, program, frame);
     if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);
-    set_uniform(gl, program, "u_has_map", map ? 1 : 0);
     // Camera view space -> light clip in double, then float: the product is small even when
     // the world coordinates are not.
     set_uniform(gl, program, "u_view_to_light_clip", light.view_proj * inv_view);
@@ -85,8 +83,7 @@ bool ResolvePass::draw(const GladGLContext& gl, const antumbra_call& call, const
     set_uniform(gl, program, "u_cos_cone", spot ? std::cos(desc.spot_angle) : -2.0);
     set_uniform(gl, program, "u_range", spot ? desc.range : 0.0);
 
-    programs_.set_settings(gl, program, settings);
-    programs_.draw(gl, program);
+    pass_.finish(gl, program, settings);
     return true;
 }
 

@@ -4,8 +4,7 @@
 
 #include "shadow/light_space.hpp"
 #include "shadow/params.hpp"
-#include "shadow/screen_frame.hpp"
-#include "shadow/screen_programs.hpp"
+#include "shadow/screen_pass.hpp"
 #include "shadow/shadow_map_2d.hpp"
 
 #include <antumbra/plugin.h>
@@ -24,8 +23,7 @@ public:
               const shadow::LightSpace& light, const shadow::ShadowMap2D* map, std::string& error);
 
 private:
-    shadow::ScreenPrograms programs_;
-    shadow::ScreenFrame frame_;
+    shadow::ScreenPass pass_;
 };
 
 }  // namespace antumbra::shadowmap

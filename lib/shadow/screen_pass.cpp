@@ -1,0 +1,21 @@
+#include "shadow/screen_pass.hpp"
+
+#include "shadow/frame_math.hpp"
+
+namespace antumbra::shadow {
+
+GLuint ScreenPass::begin(const GladGLContext& gl, const antumbra_frame_desc& frame, const MapSettings& settings,
+                         bool has_map, std::string& error) {
+    const GLuint program = programs_.get(gl, settings, error);
+    if (!program) return 0;
+    frame_.bind(gl, program, frame);
+    set_uniform(gl, program, "u_has_map", has_map ? 1 : 0);
+    return program;
+}
+
+void ScreenPass::finish(const GladGLContext& gl, GLuint program, const MapSettings& settings) {
+    programs_.set_settings(gl, program, settings);
+    programs_.draw(gl, program);
+}
+
+}  // namespace antumbra::shadow
