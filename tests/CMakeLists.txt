@@ -5,6 +5,11 @@ find_package(Catch2 REQUIRED CONFIG)
 add_library(antumbra_catch_main OBJECT common/catch_main.cpp)
 target_link_libraries(antumbra_catch_main PUBLIC Catch2::Catch2)
 
+# Helpers more than one test folder needs (pure CPU: the reference tests use them too).
+add_library(antumbra_test_support STATIC common/light_desc.cpp)
+target_include_directories(antumbra_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(antumbra_test_support PUBLIC antumbra_headers glm::glm PRIVATE antumbra_warnings)
+
 # antumbra_add_test(NAME SOURCES ... LIBRARIES ... [ARGS ...])
 # builds build/bin/NAME and registers it with ctest.
 function(antumbra_add_test name)

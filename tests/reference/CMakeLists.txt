@@ -11,4 +11,4 @@ antumbra_add_test(antumbra-reference-tests
         test_metrics.cpp
         test_error_images.cpp
         test_result_cache.cpp
-    LIBRARIES antumbra_reference glm::glm PkgConfig::STB)
+    LIBRARIES antumbra_reference antumbra_test_support glm::glm PkgConfig::STB)

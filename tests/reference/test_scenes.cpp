@@ -13,6 +13,10 @@
 #include <unistd.h>
 
 namespace antumbra::reference::testing {
+
+using test_support::blank_light;
+using test_support::set3;
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -28,19 +32,6 @@ Mesh quad(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const g
     for (const glm::dvec3& p : {a, b, c, d}) add_vertex(mesh, p);
     mesh.indices = {0, 1, 2, 0, 2, 3};
     return mesh;
-}
-
-void copy3(double out[3], const glm::dvec3& v) {
-    out[0] = v.x;
-    out[1] = v.y;
-    out[2] = v.z;
-}
-
-antumbra_light_desc blank_light(antumbra_light_type type) {
-    antumbra_light_desc light{};
-    light.struct_size = sizeof light;
-    light.type = type;
-    return light;
 }
 
 }  // namespace
@@ -132,21 +123,14 @@ glm::dvec3 top_down_pixel_point(double cx, double cz, double half, int size, int
 
 antumbra_light_desc directional_light(const glm::dvec3& travel_direction) {
     antumbra_light_desc light = blank_light(ANTUMBRA_LIGHT_DIRECTIONAL);
-    copy3(light.direction, travel_direction);
-    return light;
-}
-
-antumbra_light_desc point_light(const glm::dvec3& position, double range) {
-    antumbra_light_desc light = blank_light(ANTUMBRA_LIGHT_POINT);
-    copy3(light.position, position);
-    light.range = range;
+    set3(light.direction, travel_direction);
     return light;
 }
 
 antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& axis, double half_angle) {
     antumbra_light_desc light = blank_light(ANTUMBRA_LIGHT_SPOT);
-    copy3(light.position, position);
-    copy3(light.direction, axis);
+    set3(light.position, position);
+    set3(light.direction, axis);
     light.spot_angle = half_angle;
     return light;
 }
@@ -154,9 +138,9 @@ antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& axi
 antumbra_light_desc rect_light(const glm::dvec3& centre, const glm::dvec3& facing, const glm::dvec3& up, double width,
                                double height) {
     antumbra_light_desc light = blank_light(ANTUMBRA_LIGHT_AREA_RECT);
-    copy3(light.position, centre);
-    copy3(light.direction, facing);
-    copy3(light.up, up);
+    set3(light.position, centre);
+    set3(light.direction, facing);
+    set3(light.up, up);
     light.size[0] = width;
     light.size[1] = height;
     return light;
@@ -164,15 +148,15 @@ antumbra_light_desc rect_light(const glm::dvec3& centre, const glm::dvec3& facin
 
 antumbra_light_desc disc_light(const glm::dvec3& centre, const glm::dvec3& facing, double radius) {
     antumbra_light_desc light = blank_light(ANTUMBRA_LIGHT_AREA_DISC);
-    copy3(light.position, centre);
-    copy3(light.direction, facing);
+    set3(light.position, centre);
+    set3(light.direction, facing);
     light.size[0] = radius;
     return light;
 }
 
 antumbra_light_desc sphere_light(const glm::dvec3& centre, double radius) {
     antumbra_light_desc light = blank_light(ANTUMBRA_LIGHT_AREA_SPHERE);
-    copy3(light.position, centre);
+    set3(light.position, centre);
     light.size[0] = radius;
     return light;
 }

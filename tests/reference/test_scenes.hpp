@@ -10,6 +10,8 @@
 
 #include "reference/reference.hpp"
 
+#include "light_desc.hpp"
+
 namespace antumbra::reference::testing {
 
 // The rectangle [x0, x1] x [z0, z1] of the plane y = height, two triangles.
@@ -37,9 +39,11 @@ Camera top_down_camera(double cx, double cz, double half, int size, double eye_h
 // The world point a top-down camera's pixel centre sees on the plane y = 0.
 glm::dvec3 top_down_pixel_point(double cx, double cz, double half, int size, int x, int y);
 
+// Unlike test_support's, these two take the direction as given (not normalized): the
+// reference's own handling of it is under test.
 antumbra_light_desc directional_light(const glm::dvec3& travel_direction);
-antumbra_light_desc point_light(const glm::dvec3& position, double range = 0.0);
 antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& axis, double half_angle);
+using test_support::point_light;
 antumbra_light_desc rect_light(const glm::dvec3& centre, const glm::dvec3& facing, const glm::dvec3& up,
                                double width, double height);
 antumbra_light_desc disc_light(const glm::dvec3& centre, const glm::dvec3& facing, double radius);

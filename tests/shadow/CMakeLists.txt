@@ -3,7 +3,7 @@ antumbra_add_test(antumbra-shadow-tests
     SOURCES harness.cpp analytic.cpp test_shadowmap_bias.cpp test_shadowmap_filter.cpp
             test_shadowmap_spot.cpp test_shadowmap_robust.cpp
             test_cubemap.cpp
-    LIBRARIES antumbra_host antumbra_shadow)
+    LIBRARIES antumbra_host antumbra_shadow antumbra_test_support)
 target_compile_definitions(antumbra-shadow-tests PRIVATE
     ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"
     ANTUMBRA_CUBEMAP_PLUGIN="$<TARGET_FILE:cubemap>"
@@ -14,7 +14,7 @@ add_dependencies(antumbra-shadow-tests shadowmap cubemap none)
 if(TARGET antumbra_host_reference)
     antumbra_add_test(antumbra-shadow-accuracy-tests
         SOURCES harness.cpp scenes.cpp accuracy.cpp test_accuracy.cpp
-        LIBRARIES antumbra_host_reference antumbra_shadow)
+        LIBRARIES antumbra_host_reference antumbra_shadow antumbra_test_support)
     target_compile_definitions(antumbra-shadow-accuracy-tests PRIVATE
         ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"
         ANTUMBRA_CUBEMAP_PLUGIN="$<TARGET_FILE:cubemap>"

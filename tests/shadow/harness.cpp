@@ -150,42 +150,6 @@ Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, do
     return c;
 }
 
-namespace {
-void set3(double out[3], const glm::dvec3& v) {
-    out[0] = v.x;
-    out[1] = v.y;
-    out[2] = v.z;
-}
-}  // namespace
-
-antumbra_light_desc directional_light(const glm::dvec3& direction) {
-    antumbra_light_desc d{};
-    d.struct_size = sizeof d;
-    d.type = ANTUMBRA_LIGHT_DIRECTIONAL;
-    set3(d.direction, glm::normalize(direction));
-    return d;
-}
-
-antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& target, double half_angle, double range) {
-    antumbra_light_desc d{};
-    d.struct_size = sizeof d;
-    d.type = ANTUMBRA_LIGHT_SPOT;
-    set3(d.position, position);
-    set3(d.direction, glm::normalize(target - position));
-    d.spot_angle = half_angle;
-    d.range = range;
-    return d;
-}
-
-antumbra_light_desc point_light(const glm::dvec3& position, double range) {
-    antumbra_light_desc d{};
-    d.struct_size = sizeof d;
-    d.type = ANTUMBRA_LIGHT_POINT;
-    set3(d.position, position);
-    d.range = range;
-    return d;
-}
-
 antumbra::shadow::MapSettings settings_of(const Technique& t) {
     static const char* const kNames[] = {"resolution", "depth_format", "bias_mode", "constant_bias", "slope_bias",
                                          "normal_offset", "filter", "filter_radius", "poisson_samples"};

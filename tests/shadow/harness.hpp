@@ -9,6 +9,8 @@
 #include "host/gbuffer.hpp"
 #include "host/scene.hpp"
 
+#include "light_desc.hpp"
+
 #include "shadow/light_space.hpp"
 #include "shadow/params.hpp"
 #include "shadow/shadow_scene.hpp"
@@ -104,10 +106,9 @@ Frame render(World& world, Technique& technique, antumbra_light light, const Cam
 Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double fovy = 0.8,
                    double near_plane = 0.05, double far_plane = 100.0, const glm::dvec3& up = {0, 1, 0});
 
-antumbra_light_desc directional_light(const glm::dvec3& direction);
-antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& target, double half_angle,
-                               double range = 0.0);
-antumbra_light_desc point_light(const glm::dvec3& position, double range = 0.0);
+using antumbra::test_support::directional_light;
+using antumbra::test_support::point_light;
+using antumbra::test_support::spot_light;
 
 // The frustum the shadowmap plugin fits for this directional light, camera and settings
 // (the same lib/shadow code with the same inputs).

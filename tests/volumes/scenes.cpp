@@ -11,39 +11,6 @@ using namespace antumbra::host;
 
 namespace volumes_test {
 
-namespace {
-antumbra_light_desc blank(antumbra_light_type type) {
-    antumbra_light_desc d{};
-    d.struct_size = sizeof d;
-    d.type = type;
-    return d;
-}
-void set3(double* out, const glm::dvec3& v) {
-    for (int k = 0; k < 3; ++k) out[k] = v[k];
-}
-}  // namespace
-
-antumbra_light_desc point_light(const glm::dvec3& position, double range) {
-    antumbra_light_desc d = blank(ANTUMBRA_LIGHT_POINT);
-    set3(d.position, position);
-    d.range = range;
-    return d;
-}
-
-antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& target, double half_angle) {
-    antumbra_light_desc d = blank(ANTUMBRA_LIGHT_SPOT);
-    set3(d.position, position);
-    set3(d.direction, glm::normalize(target - position));
-    d.spot_angle = half_angle;
-    return d;
-}
-
-antumbra_light_desc directional_light(const glm::dvec3& direction) {
-    antumbra_light_desc d = blank(ANTUMBRA_LIGHT_DIRECTIONAL);
-    set3(d.direction, glm::normalize(direction));
-    return d;
-}
-
 Scene blocks_scene() {
     Scene s;
     s.name = "blocks";

@@ -5,13 +5,15 @@
 #include "host/camera.hpp"
 #include "host/scene.hpp"
 
+#include "light_desc.hpp"
+
 #include <string>
 
 namespace volumes_test {
 
-antumbra_light_desc point_light(const glm::dvec3& position, double range = 0.0);
-antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& target, double half_angle);
-antumbra_light_desc directional_light(const glm::dvec3& direction);
+using antumbra::test_support::directional_light;
+using antumbra::test_support::point_light;
+using antumbra::test_support::spot_light;
 
 // A ground plane, a box standing on it and a sphere floating above it; one point light.
 antumbra::host::Scene blocks_scene();
