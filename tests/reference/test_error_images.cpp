@@ -13,24 +13,6 @@ using namespace antumbra::reference::testing;
 
 namespace {
 
-// Eight pixels, 4 x 2 (row 0 at the bottom):
-//   0 background   1 lit   2 shadowed   3 shadowed
-//   4 back-facing  5 lit   6 lit        7 shadowed
-VisibilityImage reference_image() {
-    VisibilityImage r;
-    r.width = 4;
-    r.height = 2;
-    r.value = {1, 1, 0, 0, 0, 1, 1, 0};
-    r.pixel_class = {PixelClass::background,  PixelClass::front_facing, PixelClass::front_facing,
-                     PixelClass::front_facing, PixelClass::back_facing,  PixelClass::front_facing,
-                     PixelClass::front_facing, PixelClass::front_facing};
-    r.instance = {kNoInstance, 0, 0, 0, 1, 1, 1, 1};
-    r.triangle = {kNoTriangle, 0, 1, 2, 0, 1, 2, 3};
-    return r;
-}
-
-const float kNaN = std::numeric_limits<float>::quiet_NaN();
-
 Rgb decoded(const unsigned char* rgb, int width, int column, int png_row) {
     const unsigned char* p = rgb + 3 * (png_row * width + column);
     return {p[0], p[1], p[2]};
@@ -39,7 +21,7 @@ Rgb decoded(const unsigned char* rgb, int width, int column, int png_row) {
 }  // namespace
 
 TEST_CASE("hard error image: agreement in grey, misses and false shadows in colour", "[reference][images]") {
-    const VisibilityImage reference = reference_image();
+    const VisibilityImage reference = eight_pixel_reference();
     const std::vector<float> technique = {1.0f, 0.9f, 0.7f, 0.1f, 1.0f, 0.4f, 0.6f, kNaN};
     RasterSurfaces raster{reference.instance, reference.triangle};
     raster.triangle[6] = 9;
@@ -55,7 +37,7 @@ TEST_CASE("hard error image: agreement in grey, misses and false shadows in colo
 }
 
 TEST_CASE("signed error image: brighter than the reference red, darker blue, exact in grey", "[reference][images]") {
-    VisibilityImage reference = reference_image();
+    VisibilityImage reference = eight_pixel_reference();
     reference.value = {1, 0.5f, 0.5f, 0.5f, 0, 0.2f, 0.8f, 0.5f};
     const std::vector<float> technique = {1.0f, 0.5f, 0.6f, 0.4f, 0.0f, 0.9f, 0.0f, 0.5f};
     const RgbImage image = signed_error_image(reference, technique, nullptr, 0.25);
@@ -71,7 +53,7 @@ TEST_CASE("signed error image: brighter than the reference red, darker blue, exa
 
 TEST_CASE("PNG files are written top row first", "[reference][images]") {
     TemporaryDirectory directory;
-    const VisibilityImage reference = reference_image();
+    const VisibilityImage reference = eight_pixel_reference();
     const std::string path = (directory.path() / "hard.png").string();
     write_hard_error_png(path, reference, reference.value);
     int width = 0, height = 0, channels = 0;

@@ -13,30 +13,12 @@ using namespace antumbra::reference::testing;
 
 namespace {
 
-// Eight pixels, 4 x 2:
-//   0 background        1 lit              2 shadowed          3 shadowed
-//   4 back-facing (0)   5 lit              6 lit               7 shadowed
-VisibilityImage hand_made_reference() {
-    VisibilityImage r;
-    r.width = 4;
-    r.height = 2;
-    r.value = {1, 1, 0, 0, 0, 1, 1, 0};
-    r.pixel_class = {PixelClass::background,  PixelClass::front_facing, PixelClass::front_facing,
-                     PixelClass::front_facing, PixelClass::back_facing,  PixelClass::front_facing,
-                     PixelClass::front_facing, PixelClass::front_facing};
-    r.instance = {kNoInstance, 0, 0, 0, 1, 1, 1, 1};
-    r.triangle = {kNoTriangle, 0, 1, 2, 0, 1, 2, 3};
-    return r;
-}
-
-const float kNaN = std::numeric_limits<float>::quiet_NaN();
-
 // ok, lit ok, missed, ok, (back-facing, wrong), false shadow, ok (0.5 is lit), NaN
 std::vector<float> hand_made_technique() { return {0.2f, 0.9f, 0.7f, 0.1f, 1.0f, 0.4f, 0.5f, kNaN}; }
 
 // Rasterization saw something at pixel 0 and another triangle at pixel 6.
 RasterSurfaces hand_made_raster() {
-    const VisibilityImage r = hand_made_reference();
+    const VisibilityImage r = eight_pixel_reference();
     RasterSurfaces raster{r.instance, r.triangle};
     raster.instance[0] = 2;
     raster.triangle[0] = 0;
@@ -47,7 +29,7 @@ RasterSurfaces hand_made_raster() {
 }  // namespace
 
 TEST_CASE("hard metrics count classes, and silhouette and back-facing pixels apart", "[reference][metrics]") {
-    const VisibilityImage reference = hand_made_reference();
+    const VisibilityImage reference = eight_pixel_reference();
     const std::vector<float> technique = hand_made_technique();
 
     const HardMetrics m = compare_hard(reference, technique);
@@ -76,7 +58,7 @@ TEST_CASE("hard metrics count classes, and silhouette and back-facing pixels apa
 }
 
 TEST_CASE("soft metrics: mean absolute, RMS and largest error over compared pixels", "[reference][metrics]") {
-    const VisibilityImage reference = hand_made_reference();
+    const VisibilityImage reference = eight_pixel_reference();
     const std::vector<float> technique = hand_made_technique();
     const SoftMetrics m = compare_soft(reference, technique);
     CHECK(m.compared == 6);
@@ -95,7 +77,7 @@ TEST_CASE("soft metrics: mean absolute, RMS and largest error over compared pixe
 }
 
 TEST_CASE("different surfaces: instance, triangle, or background against a surface", "[reference][metrics]") {
-    const VisibilityImage reference = hand_made_reference();
+    const VisibilityImage reference = eight_pixel_reference();
     const RasterSurfaces raster = hand_made_raster();
     CHECK(sees_different_surface(reference, raster, 0));
     CHECK_FALSE(sees_different_surface(reference, raster, 1));
@@ -127,7 +109,7 @@ TEST_CASE("the all-lit technique misclassifies exactly the reference's shadowed 
 }
 
 TEST_CASE("metrics refuse images of different sizes", "[reference][metrics]") {
-    const VisibilityImage reference = hand_made_reference();
+    const VisibilityImage reference = eight_pixel_reference();
     CHECK_THROWS_AS(compare_hard(reference, std::vector<float>(7, 1.0f)), std::invalid_argument);
     CHECK_THROWS_AS(compare_soft(reference, std::vector<float>(9, 1.0f)), std::invalid_argument);
     RasterSurfaces short_raster;

@@ -161,6 +161,19 @@ antumbra_light_desc sphere_light(const glm::dvec3& centre, double radius) {
     return light;
 }
 
+VisibilityImage eight_pixel_reference() {
+    VisibilityImage r;
+    r.width = 4;
+    r.height = 2;
+    r.value = {1, 1, 0, 0, 0, 1, 1, 0};
+    r.pixel_class = {PixelClass::background,  PixelClass::front_facing, PixelClass::front_facing,
+                     PixelClass::front_facing, PixelClass::back_facing,  PixelClass::front_facing,
+                     PixelClass::front_facing, PixelClass::front_facing};
+    r.instance = {kNoInstance, 0, 0, 0, 1, 1, 1, 1};
+    r.triangle = {kNoTriangle, 0, 1, 2, 0, 1, 2, 3};
+    return r;
+}
+
 Settings test_settings() {
     Settings settings;
     settings.threads = 2;

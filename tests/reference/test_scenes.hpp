@@ -4,6 +4,7 @@
 #define ANTUMBRA_TESTS_REFERENCE_TEST_SCENES_HPP
 
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include <glm/vec3.hpp>
@@ -48,6 +49,16 @@ antumbra_light_desc rect_light(const glm::dvec3& centre, const glm::dvec3& facin
                                double width, double height);
 antumbra_light_desc disc_light(const glm::dvec3& centre, const glm::dvec3& facing, double radius);
 antumbra_light_desc sphere_light(const glm::dvec3& centre, double radius);
+
+// A reference image small enough to count by hand, 4 x 2 (row 0 at the bottom), shared
+// by the metric and error-image tests:
+//   0 background        1 lit   2 shadowed   3 shadowed
+//   4 back-facing (0)   5 lit   6 lit        7 shadowed
+// Row 0 is instance 0 (triangles 0..2 after the background pixel), row 1 instance 1
+// (triangles 0..3).
+VisibilityImage eight_pixel_reference();
+
+inline const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 // Quiet, two-threaded settings: the tests share a small machine.
 Settings test_settings();
