@@ -75,8 +75,10 @@ antumbra_status Technique::bind_output(const antumbra_frame_desc& frame, bool wi
 }
 
 namespace {
-antumbra_param_info base(uint32_t id, const char* name, const char* description, antumbra_param_type type,
-                         uint32_t flags) {
+// The fields every kind of parameter fills; an enum adds its labels.
+antumbra_param_info describe(uint32_t id, const char* name, const char* description, antumbra_param_type type,
+                             uint32_t flags, double min_value, double max_value, double default_value,
+                             const double* sweep = nullptr, uint32_t sweep_count = 0) {
     antumbra_param_info p{};
     p.struct_size = sizeof p;
     p.id = id;
@@ -84,54 +86,41 @@ antumbra_param_info base(uint32_t id, const char* name, const char* description,
     p.description = description;
     p.type = type;
     p.flags = flags;
+    p.min_value = min_value;
+    p.max_value = max_value;
+    p.default_value = default_value;
+    p.sweep_values = sweep;
+    p.sweep_count = sweep_count;
     return p;
 }
 }  // namespace
 
 antumbra_param_info param_bool(uint32_t id, const char* name, const char* description, bool default_value,
                                uint32_t flags) {
-    antumbra_param_info p = base(id, name, description, ANTUMBRA_PARAM_BOOL, flags);
-    p.min_value = 0;
-    p.max_value = 1;
-    p.default_value = default_value ? 1 : 0;
-    return p;
+    return describe(id, name, description, ANTUMBRA_PARAM_BOOL, flags, 0, 1, default_value ? 1 : 0);
 }
 
 antumbra_param_info param_int(uint32_t id, const char* name, const char* description, int min_value,
                               int max_value, int default_value, uint32_t flags, const double* sweep,
                               uint32_t sweep_count) {
-    antumbra_param_info p = base(id, name, description, ANTUMBRA_PARAM_INT, flags);
-    p.min_value = min_value;
-    p.max_value = max_value;
-    p.default_value = default_value;
-    p.sweep_values = sweep;
-    p.sweep_count = sweep_count;
-    return p;
+    return describe(id, name, description, ANTUMBRA_PARAM_INT, flags, min_value, max_value, default_value, sweep,
+                    sweep_count);
 }
 
 antumbra_param_info param_float(uint32_t id, const char* name, const char* description, double min_value,
                                 double max_value, double default_value, uint32_t flags, const double* sweep,
                                 uint32_t sweep_count) {
-    antumbra_param_info p = base(id, name, description, ANTUMBRA_PARAM_FLOAT, flags);
-    p.min_value = min_value;
-    p.max_value = max_value;
-    p.default_value = default_value;
-    p.sweep_values = sweep;
-    p.sweep_count = sweep_count;
-    return p;
+    return describe(id, name, description, ANTUMBRA_PARAM_FLOAT, flags, min_value, max_value, default_value, sweep,
+                    sweep_count);
 }
 
 antumbra_param_info param_enum(uint32_t id, const char* name, const char* description,
                                const char* const* labels, uint32_t label_count, uint32_t default_value,
                                uint32_t flags, const double* sweep, uint32_t sweep_count) {
-    antumbra_param_info p = base(id, name, description, ANTUMBRA_PARAM_ENUM, flags);
-    p.min_value = 0;
-    p.max_value = label_count ? double(label_count - 1) : 0.0;
-    p.default_value = default_value;
+    antumbra_param_info p = describe(id, name, description, ANTUMBRA_PARAM_ENUM, flags, 0,
+                                     label_count ? double(label_count - 1) : 0.0, default_value, sweep, sweep_count);
     p.enum_labels = labels;
     p.enum_count = label_count;
-    p.sweep_values = sweep;
-    p.sweep_count = sweep_count;
     return p;
 }
 
