@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, FrozenSet, Optional, Tuple, Union
 
 from . import _abi
+from ._owned import ContextChild
 from .enums import LightType, OutputKind, ParamFlags, ParamType, TechniqueFlags
 
 if TYPE_CHECKING:
@@ -159,7 +160,7 @@ def _read_parameter(plugin: "Plugin", index: int) -> Parameter:
                      default=raw.default_value, enum_labels=labels, sweep_values=sweep)
 
 
-class Plugin:
+class Plugin(ContextChild):
     """A plugin loaded into a Context. Made by Context.load_plugin / scan_plugins /
     plugin(name); valid until its context is closed."""
 
@@ -170,14 +171,6 @@ class Plugin:
         self.info = _read_info(self)
         self.parameters: Tuple[Parameter, ...] = tuple(
             _read_parameter(self, i) for i in range(self.info.param_count))
-
-    @property
-    def _antumbra_context(self) -> "Context":
-        return self._context
-
-    @property
-    def context(self) -> "Context":
-        return self._context
 
     @property
     def name(self) -> str:

@@ -13,6 +13,7 @@ from . import _abi
 from .enums import MeshFlags
 from .errors import ClosedError
 from .lights import Light
+from ._owned import OwnedHandle
 from .matrices import MatrixLike, from_column_major, to_column_major
 
 if TYPE_CHECKING:
@@ -40,7 +41,7 @@ class MeshInfo:
         return bool(self.flags & MeshFlags.CLOSED)
 
 
-class Scene:
+class Scene(OwnedHandle):
     """Made by Context.create_scene(). close() (or leaving a ``with`` block) destroys it
     and its GL buffers; so does closing its context. [gl] methods need the context's GL
     context current, as every antumbra call that touches GL does."""
@@ -54,52 +55,11 @@ class Scene:
         self._pointer = pointer
         context._adopt(self)
 
-    # -- plumbing --------------------------------------------------------------------
-    @property
-    def _as_parameter_(self) -> Any:
-        return self._pointer
+    _destroy_function = "antumbra_scene_destroy"
+    _null_pointer = _abi.ScenePtr
 
-    @property
-    def _antumbra_context(self) -> "Context":
-        return self._context
-
-    @property
-    def context(self) -> "Context":
-        return self._context
-
-    @property
-    def closed(self) -> bool:
-        return not self._pointer
-
-    def _require_open(self) -> None:
-        if not self._pointer:
-            raise ClosedError("the scene is closed")
-        self._context._require_open()
-
-    def close(self) -> None:
-        """Destroys the scene. [gl]"""
-        if self._pointer:
-            self._context._flush_deferred()
-            self._lib.antumbra_scene_destroy(self._pointer)
-            self._invalidate()
-
-    def _invalidate(self) -> None:
-        self._pointer = _abi.ScenePtr()
-
-    def __del__(self) -> None:
-        # Destroying touches GL, which may not be current here: the context does it at its
-        # next GL call instead.
-        try:
-            if self._pointer and not self._context.closed:
-                self._context._defer(self._lib.antumbra_scene_destroy, self._pointer)
-        except Exception:
-            pass
-
-    def __enter__(self) -> "Scene":
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
+    def _closed_message(self) -> str:
+        return "the scene is closed"
 
     # -- content ---------------------------------------------------------------------
     def add_mesh(self, positions: npt.ArrayLike, indices: Optional[npt.ArrayLike] = None,

@@ -7,8 +7,8 @@ from typing import TYPE_CHECKING, Any, Dict, Iterator, MutableMapping, Optional,
 
 from . import _abi
 from .enums import DepthRange, NormalEncoding
-from .errors import ClosedError
 from .matrices import MatrixLike, to_column_major
+from ._owned import OwnedHandle
 from .plugin import Parameter, ParamValue, Plugin
 
 if TYPE_CHECKING:
@@ -148,7 +148,7 @@ class ParameterValues(MutableMapping[str, Union[bool, int, float]]):
         return repr(dict(self))
 
 
-class Technique:
+class Technique(OwnedHandle):
     """An instance of a plugin's technique with its own parameter values and GL
     resources. Made by Context.create_technique(plugin or name)."""
 
@@ -164,17 +164,11 @@ class Technique:
         context._adopt(self)
         self.params = ParameterValues(self)
 
-    @property
-    def _as_parameter_(self) -> Any:
-        return self._pointer
+    _destroy_function = "antumbra_technique_destroy"
+    _null_pointer = _abi.TechniquePtr
 
-    @property
-    def _antumbra_context(self) -> "Context":
-        return self._context
-
-    @property
-    def context(self) -> "Context":
-        return self._context
+    def _closed_message(self) -> str:
+        return f"the {self.name} technique is closed"
 
     @property
     def plugin(self) -> Plugin:
@@ -183,38 +177,6 @@ class Technique:
     @property
     def name(self) -> str:
         return self._plugin.info.name
-
-    @property
-    def closed(self) -> bool:
-        return not self._pointer
-
-    def _require_open(self) -> None:
-        if not self._pointer:
-            raise ClosedError(f"the {self.name} technique is closed")
-        self._context._require_open()
-
-    def close(self) -> None:
-        """Destroys the technique and its GL objects. [gl]"""
-        if self._pointer:
-            self._context._flush_deferred()
-            self._lib.antumbra_technique_destroy(self._pointer)
-            self._invalidate()
-
-    def _invalidate(self) -> None:
-        self._pointer = _abi.TechniquePtr()
-
-    def __del__(self) -> None:
-        try:
-            if self._pointer and not self._context.closed:
-                self._context._defer(self._lib.antumbra_technique_destroy, self._pointer)
-        except Exception:
-            pass
-
-    def __enter__(self) -> "Technique":
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
     # -- parameters ------------------------------------------------------------------
     def _parameter(self, name: str) -> Parameter:
