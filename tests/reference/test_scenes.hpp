@@ -4,11 +4,14 @@
 #define ANTUMBRA_TESTS_REFERENCE_TEST_SCENES_HPP
 
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include <glm/vec3.hpp>
 
 #include "reference/reference.hpp"
+
+#include "light_desc.hpp"
 
 namespace antumbra::reference::testing {
 
@@ -37,13 +40,25 @@ Camera top_down_camera(double cx, double cz, double half, int size, double eye_h
 // The world point a top-down camera's pixel centre sees on the plane y = 0.
 glm::dvec3 top_down_pixel_point(double cx, double cz, double half, int size, int x, int y);
 
+// Unlike test_support's, these two take the direction as given (not normalized): the
+// reference's own handling of it is under test.
 antumbra_light_desc directional_light(const glm::dvec3& travel_direction);
-antumbra_light_desc point_light(const glm::dvec3& position, double range = 0.0);
 antumbra_light_desc spot_light(const glm::dvec3& position, const glm::dvec3& axis, double half_angle);
+using test_support::point_light;
 antumbra_light_desc rect_light(const glm::dvec3& centre, const glm::dvec3& facing, const glm::dvec3& up,
                                double width, double height);
 antumbra_light_desc disc_light(const glm::dvec3& centre, const glm::dvec3& facing, double radius);
 antumbra_light_desc sphere_light(const glm::dvec3& centre, double radius);
+
+// A reference image small enough to count by hand, 4 x 2 (row 0 at the bottom), shared
+// by the metric and error-image tests:
+//   0 background        1 lit   2 shadowed   3 shadowed
+//   4 back-facing (0)   5 lit   6 lit        7 shadowed
+// Row 0 is instance 0 (triangles 0..2 after the background pixel), row 1 instance 1
+// (triangles 0..3).
+VisibilityImage eight_pixel_reference();
+
+inline const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 // Quiet, two-threaded settings: the tests share a small machine.
 Settings test_settings();
