@@ -23,9 +23,9 @@ antumbra_status validate_frame(antumbra_context& context, const antumbra_plugin_
         }
     } ctx{context, function};
     if (!f) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "frame is NULL");
-    if (!struct_size_ok(f->struct_size, sizeof(antumbra_frame_desc), sizeof(antumbra_frame_desc)))
-        return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, "frame->struct_size is " + std::to_string(f->struct_size) +
-                                                        ", expected " + std::to_string(sizeof(antumbra_frame_desc)));
+    if (antumbra_status st = check_struct_size(context, std::string(function) + ": frame", f->struct_size,
+                                               sizeof(antumbra_frame_desc)))
+        return st;
     if (!all_finite(f->view, 16)) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "frame->view has NaN or Inf");
     if (!all_finite(f->projection, 16))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "frame->projection has NaN or Inf");

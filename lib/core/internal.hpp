@@ -102,6 +102,22 @@ inline bool struct_size_ok(uint32_t size, size_t first_published, size_t current
     return size >= first_published && size <= current;
 }
 
+// Refuses a struct_size this library does not know, with the message
+// "<field>->struct_size is N, expected M"; ANTUMBRA_OK when it is one it knows.
+inline antumbra_status check_struct_size(antumbra_context& ctx, const std::string& field, uint32_t size,
+                                         size_t current) {
+    if (struct_size_ok(size, current, current)) return ANTUMBRA_OK;
+    return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, field + "->struct_size is " + std::to_string(size) + ", expected " +
+                                                    std::to_string(current));
+}
+
+// An all-zero model matrix means identity (the ABI's zero-is-default rule).
+inline bool is_zero_matrix(const double m[16]) {
+    for (int i = 0; i < 16; ++i)
+        if (m[i] != 0.0) return false;
+    return true;
+}
+
 inline bool all_finite(const double* v, size_t n) {
     for (size_t i = 0; i < n; ++i)
         if (!std::isfinite(v[i])) return false;

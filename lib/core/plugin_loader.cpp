@@ -254,12 +254,9 @@ ANTUMBRA_API antumbra_status antumbra_plugin_get_info(const antumbra_plugin* plu
     antumbra_context* ctx = plugin->context;
     if (!out_info)
         return ctx->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_plugin_get_info: out_info is NULL");
-    if (!antumbra::core::struct_size_ok(out_info->struct_size, sizeof(antumbra_technique_info),
-                                        sizeof(antumbra_technique_info)))
-        return ctx->fail(ANTUMBRA_ERROR_STRUCT_SIZE,
-                         "antumbra_plugin_get_info: out_info->struct_size is " +
-                             std::to_string(out_info->struct_size) + ", expected " +
-                             std::to_string(sizeof(antumbra_technique_info)));
+    if (antumbra_status st = antumbra::core::check_struct_size(*ctx, "antumbra_plugin_get_info: out_info",
+                                                               out_info->struct_size, sizeof(antumbra_technique_info)))
+        return st;
     const antumbra_plugin_api& a = plugin->api;
     antumbra_technique_info info{};
     info.struct_size = sizeof info;
@@ -284,12 +281,9 @@ ANTUMBRA_API antumbra_status antumbra_plugin_get_param_info(const antumbra_plugi
     if (!out_info)
         return ctx->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,
                          "antumbra_plugin_get_param_info: out_info is NULL");
-    if (!antumbra::core::struct_size_ok(out_info->struct_size, sizeof(antumbra_param_info),
-                                        sizeof(antumbra_param_info)))
-        return ctx->fail(ANTUMBRA_ERROR_STRUCT_SIZE,
-                         "antumbra_plugin_get_param_info: out_info->struct_size is " +
-                             std::to_string(out_info->struct_size) + ", expected " +
-                             std::to_string(sizeof(antumbra_param_info)));
+    if (antumbra_status st = antumbra::core::check_struct_size(*ctx, "antumbra_plugin_get_param_info: out_info",
+                                                               out_info->struct_size, sizeof(antumbra_param_info)))
+        return st;
     if (index >= plugin->api.param_count)
         return ctx->fail(ANTUMBRA_ERROR_OUT_OF_RANGE,
                          "parameter index " + std::to_string(index) + " out of range: '" +

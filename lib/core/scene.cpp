@@ -70,11 +70,9 @@ bool read_host_buffer(antumbra_context& ctx, GLuint name, uint64_t offset, uint6
 antumbra_status check_instance_desc(antumbra_scene& s, const antumbra_instance_desc* d, const char* fn) {
     antumbra_context& ctx = *s.context;
     if (!d) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": desc is NULL");
-    if (!antumbra::core::struct_size_ok(d->struct_size, sizeof(antumbra_instance_desc),
-                                        sizeof(antumbra_instance_desc)))
-        return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, std::string(fn) + ": desc->struct_size is " +
-                                                        std::to_string(d->struct_size) + ", expected " +
-                                                        std::to_string(sizeof(antumbra_instance_desc)));
+    if (antumbra_status st = antumbra::core::check_struct_size(ctx, std::string(fn) + ": desc", d->struct_size,
+                                                               sizeof(antumbra_instance_desc)))
+        return st;
     const uint32_t known = ANTUMBRA_INSTANCE_NO_CAST | ANTUMBRA_INSTANCE_NO_RECEIVE | ANTUMBRA_INSTANCE_HIDDEN;
     if (d->flags & ~known)
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": unknown bits in flags");
@@ -83,9 +81,7 @@ antumbra_status check_instance_desc(antumbra_scene& s, const antumbra_instance_d
                         std::string(fn) + ": mesh " + std::to_string(d->mesh.id) + " is not a mesh of this scene");
     if (!antumbra::core::all_finite(d->model, 16))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": model matrix has NaN or Inf");
-    bool all_zero = true;
-    for (double v : d->model) all_zero = all_zero && v == 0.0;
-    if (!all_zero && antumbra::core::determinant4(d->model) == 0.0)
+    if (!antumbra::core::is_zero_matrix(d->model) && antumbra::core::determinant4(d->model) == 0.0)
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": model matrix is singular");
     return ANTUMBRA_OK;
 }
@@ -96,8 +92,7 @@ void fill_instance(antumbra_scene& s, Instance& inst, uint32_t id, const antumbr
     antumbra_instance_data& data = inst.data;
     data.id = id;
     data.flags = d.flags;
-    bool all_zero = true;
-    for (double v : d.model) all_zero = all_zero && v == 0.0;
+    const bool all_zero = antumbra::core::is_zero_matrix(d.model);
     for (int i = 0; i < 16; ++i) data.model[i] = all_zero ? ((i % 5 == 0) ? 1.0 : 0.0) : d.model[i];
     const Mesh& mesh = *s.meshes.at(d.mesh.id);
     transform_bounds(data.model, mesh.data.bounds_min, mesh.data.bounds_max, data.world_min, data.world_max);
@@ -106,10 +101,9 @@ void fill_instance(antumbra_scene& s, Instance& inst, uint32_t id, const antumbr
 antumbra_status check_light_desc(antumbra_context& ctx, const antumbra_light_desc* d, const char* fn,
                                  antumbra_light_desc& out) {
     if (!d) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": desc is NULL");
-    if (!antumbra::core::struct_size_ok(d->struct_size, sizeof(antumbra_light_desc), sizeof(antumbra_light_desc)))
-        return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, std::string(fn) + ": desc->struct_size is " +
-                                                        std::to_string(d->struct_size) + ", expected " +
-                                                        std::to_string(sizeof(antumbra_light_desc)));
+    if (antumbra_status st = antumbra::core::check_struct_size(ctx, std::string(fn) + ": desc", d->struct_size,
+                                                               sizeof(antumbra_light_desc)))
+        return st;
     const std::string who = std::string(fn) + ": ";
     if (d->type == ANTUMBRA_LIGHT_NONE || d->type >= ANTUMBRA_LIGHT_TYPE_COUNT)
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "unknown light type " + std::to_string(d->type));
@@ -236,10 +230,9 @@ ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const a
     antumbra_context& ctx = *scene->context;
     if (!desc || !out_mesh)
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_mesh_create: desc and out_mesh must not be NULL");
-    if (!antumbra::core::struct_size_ok(desc->struct_size, sizeof(antumbra_mesh_desc), sizeof(antumbra_mesh_desc)))
-        return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, "antumbra_mesh_create: desc->struct_size is " +
-                                                        std::to_string(desc->struct_size) + ", expected " +
-                                                        std::to_string(sizeof(antumbra_mesh_desc)));
+    if (antumbra_status st = antumbra::core::check_struct_size(ctx, "antumbra_mesh_create: desc", desc->struct_size,
+                                                               sizeof(antumbra_mesh_desc)))
+        return st;
     const std::string who = std::string("antumbra_mesh_create") + (desc->label ? std::string(" '") + desc->label + "'" : "") + ": ";
     if (desc->vertex_count == 0) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "vertex_count is 0");
     if (desc->index_count % 3 != 0)
@@ -353,10 +346,9 @@ ANTUMBRA_API antumbra_status antumbra_mesh_get_info(const antumbra_scene* scene,
     if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
     antumbra_context& ctx = *scene->context;
     if (!out_info) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_mesh_get_info: out_info is NULL");
-    if (!antumbra::core::struct_size_ok(out_info->struct_size, sizeof(antumbra_mesh_info), sizeof(antumbra_mesh_info)))
-        return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, "antumbra_mesh_get_info: out_info->struct_size is " +
-                                                        std::to_string(out_info->struct_size) + ", expected " +
-                                                        std::to_string(sizeof(antumbra_mesh_info)));
+    if (antumbra_status st = antumbra::core::check_struct_size(ctx, "antumbra_mesh_get_info: out_info",
+                                                               out_info->struct_size, sizeof(antumbra_mesh_info)))
+        return st;
     auto it = scene->meshes.find(mesh.id);
     if (it == scene->meshes.end())
         return ctx.fail(ANTUMBRA_ERROR_INVALID_HANDLE,

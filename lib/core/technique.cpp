@@ -59,10 +59,10 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
     if (scene->context != &ctx)
         return ctx.fail(ANTUMBRA_ERROR_INVALID_STATE, std::string(fn) + ": scene belongs to another context");
     const antumbra_plugin_api& api = technique->plugin->api;
-    if (stats && !antumbra::core::struct_size_ok(stats->struct_size, sizeof(antumbra_stats), sizeof(antumbra_stats)))
-        return ctx.fail(ANTUMBRA_ERROR_STRUCT_SIZE, std::string(fn) + ": stats->struct_size is " +
-                                                        std::to_string(stats->struct_size) + ", expected " +
-                                                        std::to_string(sizeof(antumbra_stats)));
+    if (stats)
+        if (antumbra_status st = antumbra::core::check_struct_size(ctx, std::string(fn) + ": stats", stats->struct_size,
+                                                                   sizeof(antumbra_stats)))
+            return st;
     if (stats && (stats->flags & ~uint32_t(ANTUMBRA_STATS_GPU_TIME | ANTUMBRA_STATS_SAMPLES)))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": unknown bits in stats->flags");
 
