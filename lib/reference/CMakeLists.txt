@@ -21,6 +21,7 @@ add_library(antumbra_reference STATIC
     progress_line.cpp
     tracer.cpp
     metrics.cpp
+    halo_metric.cpp
     error_images.cpp
     content_hash.cpp
     result_cache.cpp)

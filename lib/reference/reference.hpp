@@ -6,6 +6,7 @@
 
 #include "reference/camera.hpp"
 #include "reference/error_images.hpp"
+#include "reference/halo_metric.hpp"
 #include "reference/images.hpp"
 #include "reference/metrics.hpp"
 #include "reference/result_cache.hpp"

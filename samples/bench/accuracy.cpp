@@ -45,6 +45,16 @@ ErrorFigures Accuracy::evaluate(const std::string& view_key, const antumbra::hos
     } else if (!error_png.empty()) {
         ref::write_signed_error_png(error_png, reference, technique, &raster);
     }
+    if (!light) {
+        const ref::Camera c = antumbra::host::to_reference(camera);
+        auto it = surfaces_.find(view_key);
+        if (it == surfaces_.end()) it = surfaces_.emplace(view_key, tracer_.surfaces(c, settings_)).first;
+        ref::HaloSettings halo;
+        halo.separation = settings_.ao_radius;
+        const ref::HaloMetrics h = ref::compare_halo(reference, it->second, c, technique, &raster, halo);
+        e.halo_mae = h.mean_absolute_error;
+        e.halo_pixels = h.halo_pixels;
+    }
     return e;
 }
 

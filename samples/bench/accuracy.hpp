@@ -20,6 +20,8 @@ struct ErrorFigures {
     std::optional<uint64_t> silhouette_pixels;
     std::optional<double> mae, rmse, max;    // fractional comparison (every light, and AO)
     double reference_shadowed = 0.0;         // hard lights: the reference's shadowed fraction
+    std::optional<double> halo_mae;          // AO: MAE over the halo pixels (docs/accuracy.md)
+    std::optional<uint64_t> halo_pixels;
 };
 
 class Accuracy {
@@ -33,6 +35,7 @@ public:
 
     const antumbra::reference::TraceStats& traced() const { return tracer_.total_stats(); }
     size_t from_cache() const { return from_cache_; }
+    double ao_radius() const { return settings_.ao_radius; }
 
 private:
     const antumbra::reference::VisibilityImage& reference_for(const std::string& key, const antumbra::host::Camera& camera,
@@ -41,6 +44,7 @@ private:
     antumbra::reference::ResultCache cache_;
     antumbra::reference::Settings settings_;
     std::map<std::string, antumbra::reference::VisibilityImage> images_;
+    std::map<std::string, antumbra::reference::SurfaceImage> surfaces_;  // AO views, for the halo metric
     size_t from_cache_ = 0;
 };
 

@@ -103,6 +103,19 @@ std::vector<antumbra_light_desc> lights_for(const Scene& scene, const Options& o
     return out;
 }
 
+// An AO technique's `radius` parameter (world units) is the reference's ao_radius: the
+// benchmark sets it, so technique and reference count the same occluders.
+Configuration with_ao_radius(Configuration c, double radius) {
+    for (ParamValue& p : c.params)
+        if (p.name == "radius") {
+            p.value = radius;
+            char text[32];
+            std::snprintf(text, sizeof text, "%g", radius);
+            p.text = text;
+        }
+    return c;
+}
+
 void apply(antumbra_technique* t, const Configuration& c, antumbra_context* ctx) {
     for (const ParamValue& p : c.params)
         check(antumbra_technique_set_param(t, p.id, p.value), ctx, "set " + c.technique + "." + p.name);
@@ -157,7 +170,8 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
             for (Technique& t : techniques) {
                 const bool ao = t.info.output == ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION;
                 if (light ? ao || !(t.info.light_types & ANTUMBRA_LIGHT_BIT(light->type)) : !ao) continue;
-                for (const Configuration& c : t.configurations) {
+                for (const Configuration& configured : t.configurations) {
+                    const Configuration c = ao ? with_ao_radius(configured, accuracy.ao_radius()) : configured;
                     progress.step(scene.name + " " + view.name + " " + light_name + " " + t.info.name + " " + c.label());
                     antumbra_technique* tech = nullptr;
                     check(antumbra_technique_create(lib.get(), t.plugin, &tech), lib.get(), "antumbra_technique_create");

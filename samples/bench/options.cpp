@@ -24,6 +24,7 @@ const char* kUsage =
     "  --frames N               timed frames per configuration (default 9)\n"
     "  --views N                camera views per scene (default 2, at most 4)\n"
     "  --area-samples N         reference samples per pixel for area lights (default 64)\n"
+    "  --ao-samples N           reference samples per pixel for ambient occlusion (default 256)\n"
     "  --json FILE  --csv FILE  where the records go (default REPORT_DIR/results.*)\n"
     "  --report DIR             report folder (default out/report)\n"
     "  --plugins DIR            plugin folder (default: the library's)\n"
@@ -85,6 +86,7 @@ Options parse_options(int argc, char** argv) {
         } else if (a == "--frames") { o.frames = to_int(a, next(), 1, 10000); frames_given = true; }
         else if (a == "--views") { o.views = to_int(a, next(), 1, 4); views_given = true; }
         else if (a == "--area-samples") o.area_samples = to_int(a, next(), 1, 65536);
+        else if (a == "--ao-samples") o.ao_samples = to_int(a, next(), 1, 65536);
         else if (a == "--json") o.json = next();
         else if (a == "--csv") o.csv = next();
         else if (a == "--report") o.report = next();

@@ -18,7 +18,7 @@ struct Options {
     int warmup = 2;
     int views = 2;                        // camera views per scene (of host::standard_views)
     int area_samples = 64;                // reference Monte Carlo samples per pixel for area lights
-    int ao_samples = 64;
+    int ao_samples = 256;                 // reference hemisphere samples per pixel for AO
     std::string json;                     // default: <report>/results.json
     std::string csv;                      // default: <report>/results.csv
     std::string report = "out/report";

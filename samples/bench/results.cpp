@@ -68,6 +68,8 @@ void write_json(const std::string& path, const std::vector<Record>& records, con
                       {"mae", optional_number(r.error.mae)},
                       {"rmse", optional_number(r.error.rmse)},
                       {"max", optional_number(r.error.max)},
+                      {"halo_mae", optional_number(r.error.halo_mae)},
+                      {"halo_pixels", r.error.halo_pixels ? nlohmann::json(*r.error.halo_pixels) : nlohmann::json(nullptr)},
                       {"reference_shadowed", r.error.misclassified ? nlohmann::json(r.error.reference_shadowed)
                                                                    : nlohmann::json(nullptr)}};
         j["samples_passed"] = r.samples_passed;

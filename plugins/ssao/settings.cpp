@@ -1,0 +1,66 @@
+#include "settings.hpp"
+
+#include "shaders.hpp"
+
+#include "plugin/technique_base.hpp"
+
+namespace ssao {
+
+namespace {
+
+using antumbra::plugin::param_enum;
+using antumbra::plugin::param_float;
+using antumbra::plugin::param_int;
+
+const char* const kMethods[] = {"crytek", "hemisphere", "thesis_disc", "horizon"};
+const char* const kHalos[] = {"none", "attenuate", "range_discard", "two_layer"};
+const char* const kScales[] = {"full", "half"};
+const double kMethodSweep[] = {0, 1, 2, 3};
+const double kHaloSweep[] = {0, 1, 2, 3};
+const double kSampleSweep[] = {8, 16, 32};
+const double kBlurSweep[] = {0, 2, 4};
+const double kScaleSweep[] = {0, 1};
+
+const Settings kDefaults{};
+
+const antumbra_param_info kParams[kParamCount] = {
+    param_enum(kParamMethod, "method",
+               "crytek: sphere about the point (greys flat surfaces); hemisphere: about the normal; "
+               "thesis_disc: screen-space disc weighted by the normal; horizon: GTAO-style horizons, cosine-weighted",
+               kMethods, 4, uint32_t(kDefaults.method), ANTUMBRA_PARAM_SWEEP, kMethodSweep, 4),
+    param_enum(kParamHalo, "halo",
+               "what keeps a near figure from darkening the wall behind it: none; attenuate (fade past the radius); "
+               "range_discard (drop samples past the radius); two_layer (a dropped sample reads a second depth layer)",
+               kHalos, 4, uint32_t(kDefaults.halo), ANTUMBRA_PARAM_SWEEP, kHaloSweep, 4),
+    param_float(kParamRadius, "radius",
+                "world distance within which surfaces occlude (the reference's ao_radius)", 1e-6, 1e9,
+                kDefaults.radius),
+    param_int(kParamSamples, "samples", "samples per pixel (horizon: slices x steps x 2 sides)", 4, kMaxSamples,
+              kDefaults.samples, ANTUMBRA_PARAM_SWEEP, kSampleSweep, 3),
+    param_int(kParamBlur, "blur", "depth-aware bilateral blur radius in AO pixels; 0 = off", 0, 8, kDefaults.blur,
+              ANTUMBRA_PARAM_SWEEP, kBlurSweep, 3),
+    param_enum(kParamResolutionScale, "resolution_scale",
+               "occlusion computed at full or half resolution (then upsampled, depth-aware)", kScales, 2, 0,
+               ANTUMBRA_PARAM_SWEEP, kScaleSweep, 2),
+    param_float(kParamMinSeparation, "min_separation",
+                "two_layer: the second layer lies at least this fraction of the radius behind the first", 0.0, 4.0,
+                kDefaults.min_separation),
+};
+
+}  // namespace
+
+const antumbra_param_info* param_table() { return kParams; }
+
+Settings read_settings(const double* params) {
+    Settings s;
+    s.method = Method(int(params[kParamMethod]));
+    s.halo = Halo(int(params[kParamHalo]));
+    s.radius = params[kParamRadius];
+    s.samples = int(params[kParamSamples]);
+    s.blur = int(params[kParamBlur]);
+    s.scale = params[kParamResolutionScale] != 0.0 ? 2 : 1;
+    s.min_separation = params[kParamMinSeparation];
+    return s;
+}
+
+}  // namespace ssao

@@ -1,0 +1,39 @@
+// The ssao plugin's parameters: their descriptions (the plugin's table) and the values of
+// one call read into a struct.
+#pragma once
+
+#include <antumbra/antumbra.h>
+
+#include <cstdint>
+
+namespace ssao {
+
+enum class Method : int { crytek = 0, hemisphere = 1, thesis_disc = 2, horizon = 3 };
+enum class Halo : int { none = 0, attenuate = 1, range_discard = 2, two_layer = 3 };
+
+struct Settings {
+    Method method = Method::horizon;
+    Halo halo = Halo::two_layer;
+    double radius = 0.5;           // world units: the reference's ao_radius
+    int samples = 16;
+    int blur = 2;                  // bilateral radius in AO-grid pixels, 0 = off
+    int scale = 1;                 // 1 full resolution, 2 half
+    double min_separation = 0.25;  // second layer: at least this fraction of the radius behind
+};
+
+// Parameter ids (stable) are their indices here.
+enum ParamId : uint32_t {
+    kParamMethod = 0,
+    kParamHalo = 1,
+    kParamRadius = 2,
+    kParamSamples = 3,
+    kParamBlur = 4,
+    kParamResolutionScale = 5,
+    kParamMinSeparation = 6,
+    kParamCount = 7
+};
+
+const antumbra_param_info* param_table();
+Settings read_settings(const double* params);
+
+}  // namespace ssao

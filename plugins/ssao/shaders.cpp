@@ -1,0 +1,308 @@
+#include "shaders.hpp"
+
+namespace ssao {
+
+const char* const kOcclusionPass = R"(
+layout(binding = 2) uniform sampler2D u_second_layer;  // window depth per grid pixel (HALO 3)
+uniform mat4 u_view_to_clip;        // frame.projection
+uniform int u_scale;                // 1 full resolution, 2 half
+uniform ivec2 u_grid_size;
+uniform ivec2 u_target_origin;      // the window position of grid pixel (0, 0) in this target
+uniform float u_radius;             // view units (the world's for a rigid view)
+uniform float u_pixels_per_unit;    // window pixels per view unit at view depth 1 (orthographic: everywhere)
+uniform int u_samples;
+uniform vec3 u_kernel[64];          // crytek: unit ball; hemisphere: +z half ball; disc: unit disc (xy)
+uniform int u_final;                // 1 when this pass writes the host's output
+out vec4 o_occlusion;
+
+const float kPi = 3.14159265358979;
+
+ivec2 host_pixel(ivec2 g) { return u_viewport.xy + g * u_scale; }
+
+bool grid_pixel(vec2 window_xy, out ivec2 g) {
+    g = ivec2(floor((window_xy - vec2(u_viewport.xy)) / float(u_scale)));
+    return all(greaterThanEqual(g, ivec2(0))) && all(lessThan(g, u_grid_size));
+}
+
+// The window position of a view-space point; false behind the camera.
+bool project(vec3 p, out vec2 window_xy) {
+    vec4 c = u_view_to_clip * vec4(p, 1.0);
+    window_xy = vec2(0.0);
+    if (!(c.w > 1e-7)) return false;
+    window_xy = vec2(u_viewport.xy) + (c.xy / c.w * 0.5 + 0.5) * vec2(u_viewport.zw);
+    return true;
+}
+
+float pixels_per_unit(vec3 p) {
+    return u_camera_orthographic != 0 ? u_pixels_per_unit : u_pixels_per_unit / max(-p.z, 1e-7);
+}
+
+bool first_layer(ivec2 g, out vec3 q) {
+    ivec2 px = host_pixel(g);
+    float d = scene_depth(px);
+    q = vec3(0.0);
+    if (is_background(d)) return false;
+    q = view_position(vec2(px) + 0.5, d);
+    return true;
+}
+
+bool second_layer(ivec2 g, out vec3 q) {
+    float d = texelFetch(u_second_layer, g, 0).r;
+    q = vec3(0.0);
+    if (is_background(d)) return false;
+    q = view_position(vec2(host_pixel(g)) + 0.5, d);
+    return true;
+}
+
+// How much a surface at distance `dist` from the receiver may occlude it.
+float range_weight(float dist) {
+#if HALO == 0
+    return 1.0;                                            // every surface in front counts
+#elif HALO == 1
+    return smoothstep(0.0, 1.0, u_radius / max(dist, 1e-30));  // fades past the radius
+#else
+    return dist <= u_radius ? 1.0 : 0.0;                   // nothing past the radius
+#endif
+}
+
+// The surface seen at grid pixel g that may occlude the receiver p, and its weight. With
+// two layers, a first-layer surface out of range (a figure far in front of a wall) gives
+// way to the second layer, the surface behind it, when that one is in range.
+bool occluder(ivec2 g, vec3 p, out vec3 q, out float weight) {
+    weight = 0.0;
+    if (!first_layer(g, q)) return false;
+    weight = range_weight(distance(q, p));
+#if HALO == 3
+    vec3 q2;
+    if (weight == 0.0 && second_layer(g, q2) && distance(q2, p) <= u_radius) {
+        q = q2;
+        weight = 1.0;
+    }
+#endif
+    return weight > 0.0;
+}
+
+// Two orthonormal vectors perpendicular to unit `axis`, turned by `angle` about it.
+void tangent_frame(vec3 axis, float angle, out vec3 t, out vec3 b) {
+    vec3 t0 = normalize(cross(axis, abs(axis.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+    vec3 b0 = cross(axis, t0);
+    t = cos(angle) * t0 + sin(angle) * b0;
+    b = cross(axis, t);
+}
+
+// Crytek (sphere about p) and normal-oriented hemisphere: the fraction of kernel points
+// that lie behind the depth buffer's surface.
+float volume_occlusion(vec3 p, vec3 n, float noise) {
+#if METHOD == 0
+    vec3 axis = vec3(0.0, 0.0, 1.0);   // the sphere is isotropic: turn it about the view axis
+#else
+    vec3 axis = n;
+#endif
+    vec3 t, b;
+    tangent_frame(axis, 2.0 * kPi * noise, t, b);
+    float bias = 0.02 * u_radius;
+    float occluded = 0.0;
+    for (int i = 0; i < u_samples; ++i) {
+        vec3 k = u_kernel[i];
+        vec3 s = p + u_radius * (t * k.x + b * k.y + axis * k.z);
+        vec2 w;
+        ivec2 g;
+        vec3 q;
+        float weight;
+        if (!project(s, w) || !grid_pixel(w, g) || !occluder(g, p, q, weight)) continue;
+        if (q.z >= s.z + bias) occluded += weight;
+    }
+    return 1.0 - occluded / float(u_samples);
+}
+
+// The thesis's variant: points of a screen-space disc of the projected radius, each
+// surface point weighted by the cosine between the normal and the direction to it. Over
+// directions spread evenly on the hemisphere, 1 - 2 E[cos * occluded] is the cosine-
+// weighted accessibility; the disc's points stand in for those directions.
+float disc_occlusion(vec3 p, vec3 n, vec2 centre, float noise) {
+    float r_px = u_radius * pixels_per_unit(p);
+    float a = 2.0 * kPi * noise;
+    mat2 turn = mat2(cos(a), sin(a), -sin(a), cos(a));
+    const float kAngleBias = 0.05;   // faceted and smooth-normal surfaces: no self-occlusion
+    float occlusion = 0.0;
+    for (int i = 0; i < u_samples; ++i) {
+        vec2 w = centre + turn * u_kernel[i].xy * r_px;
+        ivec2 g;
+        vec3 q;
+        float weight;
+        if (!grid_pixel(w, g) || !occluder(g, p, q, weight)) continue;
+        vec3 v = q - p;
+        float len = length(v);
+        if (!(len > 1e-6 * u_radius)) continue;
+        occlusion += weight * max(0.0, (dot(n, v) / len - kAngleBias) / (1.0 - kAngleBias));
+    }
+    return 1.0 - 2.0 * occlusion / float(u_samples);
+}
+
+// Horizon-based, cosine-weighted (Jimenez et al. 2016, "Practical Real-Time Strategies for
+// Accurate Indirect Occlusion"; the integration as in XeGTAO): per slice, the highest
+// horizon on each side within the radius, and the exact cosine-weighted integral of the
+// visible arc about the normal projected into the slice.
+float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) {
+    int slices = max(1, u_samples / 8);
+    int steps = max(1, u_samples / (2 * slices));
+    float r_px = u_radius * pixels_per_unit(p);
+    vec3 v = normalize(towards_camera(p));
+    // Slices turn evenly about the view vector (not about the view axis: screen-space
+    // angles alone under-weight some slices off the image centre, greying grazing planes).
+    // Each slice's screen direction is where its tangent moves p's projection; the
+    // screen line through p then lies in the slice plane, since it contains the eye ray.
+    vec3 t1, t2;
+    tangent_frame(v, 0.0, t1, t2);
+    float visibility = 0.0;
+    for (int s = 0; s < slices; ++s) {
+        float phi = (float(s) + noise) * kPi / float(slices);
+        vec3 ortho = cos(phi) * t1 + sin(phi) * t2;
+        vec2 moved;
+        if (!project(p + ortho * (1e-3 * max(length(p), u_radius)), moved)) continue;
+        vec2 omega = moved - centre;
+        if (!(dot(omega, omega) > 0.0)) continue;
+        omega = normalize(omega);
+        vec3 axis = normalize(cross(ortho, v));
+        vec3 projected = n - axis * dot(n, axis);
+        float projected_length = length(projected);
+        if (!(projected_length > 1e-6)) continue;
+        float cos_n = clamp(dot(projected, v) / projected_length, -1.0, 1.0);
+        float angle_n = (dot(ortho, projected) < 0.0 ? -1.0 : 1.0) * acos(cos_n);
+        float low0 = cos(angle_n + 0.5 * kPi), low1 = cos(angle_n - 0.5 * kPi);
+        float horizon0 = low0, horizon1 = low1;
+        for (int j = 0; j < steps; ++j) {
+            float t = (float(j) + jitter) / float(steps);
+            float offset = max(t * t * r_px, float((j + 1) * u_scale));
+            for (int side = 0; side < 2; ++side) {
+                vec2 w = centre + (side == 0 ? offset : -offset) * omega;
+                ivec2 g;
+                vec3 q;
+                float weight;
+                if (!grid_pixel(w, g) || !occluder(g, p, q, weight)) continue;
+                vec3 d = q - p;
+                float len = length(d);
+                if (!(len > 1e-6 * u_radius)) continue;
+                float c = dot(d / len, v);
+                if (side == 0) horizon0 = max(horizon0, mix(low0, c, weight));
+                else horizon1 = max(horizon1, mix(low1, c, weight));
+            }
+        }
+        float h0 = angle_n + clamp(acos(clamp(horizon0, -1.0, 1.0)) - angle_n, -0.5 * kPi, 0.5 * kPi);
+        float h1 = angle_n + clamp(-acos(clamp(horizon1, -1.0, 1.0)) - angle_n, -0.5 * kPi, 0.5 * kPi);
+        float sin_n = sin(angle_n);
+        float arc0 = (cos_n + 2.0 * h0 * sin_n - cos(2.0 * h0 - angle_n)) * 0.25;
+        float arc1 = (cos_n + 2.0 * h1 * sin_n - cos(2.0 * h1 - angle_n)) * 0.25;
+        visibility += projected_length * (arc0 + arc1);
+    }
+    return visibility / float(slices);
+}
+
+void main() {
+    ivec2 g = ivec2(gl_FragCoord.xy) - u_target_origin;
+    ivec2 px = host_pixel(g);
+    float depth = scene_depth(px);
+    if (is_background(depth)) {
+        o_occlusion = vec4(1.0, -1.0, 0.0, 1.0);
+        return;
+    }
+    vec2 centre = vec2(px) + 0.5;
+    vec3 p = view_position(centre, depth);
+    vec3 n = receiver_normal(px, p);
+    float noise = interleaved_gradient_noise(vec2(g));
+    float jitter = interleaved_gradient_noise(vec2(g) + vec2(37.0, 17.0));
+#if METHOD <= 1
+    float a = volume_occlusion(p, n, noise);
+#elif METHOD == 2
+    float a = disc_occlusion(p, n, centre, noise);
+#else
+    float a = horizon_occlusion(p, n, centre, noise, jitter);
+#endif
+    // Per-pixel estimates scatter about the true value (a horizon's few slices, above 1
+    // for tilted normals as often as below): clamping them before the blur would bias the
+    // mean, so only the pass that writes the host's output clamps.
+    if (isnan(a)) a = 1.0;
+    if (u_final != 0) a = clamp(a, 0.0, 1.0);
+    o_occlusion = vec4(a, -p.z, 0.0, 1.0);
+}
+)";
+
+const char* const kBlurPass = R"(
+layout(binding = 3) uniform sampler2D u_occlusion;   // (accessibility, view depth) per grid pixel
+uniform ivec2 u_grid_size;
+uniform ivec2 u_target_origin;
+uniform ivec2 u_step;                 // (1, 0) or (0, 1)
+uniform int u_blur_radius;
+uniform float u_radius;
+uniform int u_final;                  // 1 when this pass writes the host's output
+out vec4 o_occlusion;
+
+// Neighbours on another surface (a depth gap beyond a fraction of the AO radius, or of
+// the depth itself far away) are left out, so occlusion does not bleed across edges.
+float depth_weight(float a, float b) {
+    float tolerance = max(0.1 * u_radius, 0.01 * a);
+    float x = (a - b) / tolerance;
+    return exp(-x * x);
+}
+
+void main() {
+    ivec2 g = ivec2(gl_FragCoord.xy) - u_target_origin;
+    vec2 c = texelFetch(u_occlusion, g, 0).rg;
+    if (c.g < 0.0) {
+        o_occlusion = vec4(1.0, -1.0, 0.0, 1.0);
+        return;
+    }
+    float sigma = 0.5 * float(u_blur_radius) + 0.5;
+    float sum = c.r, total = 1.0;
+    for (int k = -u_blur_radius; k <= u_blur_radius; ++k) {
+        ivec2 gk = g + k * u_step;
+        if (k == 0 || any(lessThan(gk, ivec2(0))) || any(greaterThanEqual(gk, u_grid_size))) continue;
+        vec2 s = texelFetch(u_occlusion, gk, 0).rg;
+        if (s.g < 0.0) continue;
+        float w = exp(-float(k * k) / (2.0 * sigma * sigma)) * depth_weight(c.g, s.g);
+        sum += w * s.r;
+        total += w;
+    }
+    float a = sum / total;
+    o_occlusion = vec4(u_final != 0 ? clamp(a, 0.0, 1.0) : a, c.g, 0.0, 1.0);
+}
+)";
+
+const char* const kResolvePass = R"(
+layout(binding = 3) uniform sampler2D u_occlusion;
+uniform ivec2 u_grid_size;
+uniform int u_scale;
+uniform float u_radius;
+out vec4 o_visibility;
+
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    float depth = scene_depth(px);
+    if (is_background(depth)) {
+        o_visibility = vec4(1.0);
+        return;
+    }
+    float z = -view_position(vec2(px) + 0.5, depth).z;
+    vec2 c = vec2(px - u_viewport.xy) / float(u_scale);   // grid pixel i stands at host pixel s * i
+    ivec2 base = ivec2(floor(c));
+    vec2 f = c - vec2(base);
+    float tolerance = max(0.1 * u_radius, 0.01 * z);
+    float sum = 0.0, total = 0.0, nearest = 1.0, nearest_gap = 1e30;
+    for (int j = 0; j <= 1; ++j)
+        for (int i = 0; i <= 1; ++i) {
+            ivec2 g = min(base + ivec2(i, j), u_grid_size - 1);
+            vec2 s = texelFetch(u_occlusion, g, 0).rg;
+            if (s.g < 0.0) continue;
+            float gap = abs(s.g - z);
+            if (gap < nearest_gap) { nearest_gap = gap; nearest = s.r; }
+            float x = gap / tolerance;
+            float w = (i == 0 ? 1.0 - f.x : f.x) * (j == 0 ? 1.0 - f.y : f.y) * exp(-x * x);
+            sum += w * s.r;
+            total += w;
+        }
+    // No grid neighbour on this pixel's surface (a thin edge): the nearest in depth.
+    o_visibility = vec4(clamp(total > 1e-4 ? sum / total : nearest, 0.0, 1.0));
+}
+)";
+
+}  // namespace ssao

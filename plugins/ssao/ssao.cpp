@@ -1,0 +1,197 @@
+// `ssao`: screen-space ambient occlusion from the host's depth (and normals, when given),
+// writing ambient accessibility (1 open, 0 occluded) into the host's output texture. The
+// thesis's variants and the modern anchor side by side, each with the four halo
+// treatments; the two-layer one renders a second depth layer from the scene's meshes
+// (lib/shadow/second_depth_layer). Passes, in order, each only when the settings call
+// for it:
+//   second depth layer   scene meshes, front faces behind the host's depth (two_layer)
+//   occlusion            AO grid (full or half resolution)
+//   blur x, blur y       depth-aware bilateral
+//   resolve              half resolution to the host's pixels, depth-aware
+// The last pass writes the host's output. Design and measurements: docs/ssao.md.
+#include "kernels.hpp"
+#include "settings.hpp"
+#include "shaders.hpp"
+
+#include "shadow/frame_math.hpp"
+#include "shadow/glsl.hpp"
+#include "shadow/render_target.hpp"
+#include "shadow/screen_frame.hpp"
+#include "shadow/second_depth_layer.hpp"
+
+#include "gl/shader.hpp"
+#include "plugin/negotiation.hpp"
+#include "plugin/technique_base.hpp"
+
+#include <map>
+#include <string>
+#include <utility>
+
+namespace {
+
+using namespace antumbra;
+using shadow::set_uniform;
+
+class Ssao final : public plugin::Technique {
+public:
+    using Technique::Technique;
+
+protected:
+    antumbra_status prepare(const antumbra_call&) override { return ANTUMBRA_OK; }
+    antumbra_status render(const antumbra_call& call) override;
+    uint64_t gpu_memory() const override { return layer_.bytes() + occlusion_.bytes() + blurred_.bytes(); }
+
+private:
+    GLuint occlusion_program(ssao::Method method, ssao::Halo halo, std::string& error);
+    GLuint program(gl::Program& slot, const char* main, std::string& error);
+    // Binds `texture` to `unit` for texelFetch (no sampler: its own parameters apply).
+    void bind_grid_texture(int unit, GLuint texture) const;
+    void draw_fullscreen();
+
+    std::map<std::pair<int, int>, gl::Program> occlusion_programs_;
+    gl::Program blur_program_, resolve_program_;
+    gl::VertexArray empty_vao_;
+    shadow::ScreenFrame screen_frame_;
+    shadow::SecondDepthLayer layer_;
+    shadow::RenderTarget occlusion_, blurred_;
+    ssao::Method kernel_method_{};
+    int kernel_count_ = 0;
+    std::vector<glm::vec3> kernel_;
+};
+
+GLuint Ssao::occlusion_program(ssao::Method method, ssao::Halo halo, std::string& error) {
+    const auto key = std::make_pair(int(method), int(halo));
+    auto it = occlusion_programs_.find(key);
+    if (it != occlusion_programs_.end()) return it->second.get();
+    const std::string defines =
+        "#define METHOD " + std::to_string(int(method)) + "\n#define HALO " + std::to_string(int(halo)) + "\n";
+    gl::Program p = gl::build_program(gl(),
+                                      {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
+                                       {GL_FRAGMENT_SHADER, std::string(shadow::kGlslScreenFrame) + ssao::kOcclusionPass}},
+                                      defines, error);
+    if (!p) return 0;
+    const GLuint name = p.get();
+    occlusion_programs_.emplace(key, std::move(p));
+    return name;
+}
+
+GLuint Ssao::program(gl::Program& slot, const char* main, std::string& error) {
+    if (!slot)
+        slot = gl::build_program(
+            gl(), {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, std::string(shadow::kGlslScreenFrame) + main}},
+            "", error);
+    return slot.get();
+}
+
+void Ssao::bind_grid_texture(int unit, GLuint texture) const {
+    gl().BindTextureUnit(GLuint(unit), texture);
+    gl().BindSampler(GLuint(unit), 0);
+}
+
+void Ssao::draw_fullscreen() {
+    if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl());
+    gl().BindVertexArray(empty_vao_.get());
+    gl().DrawArrays(GL_TRIANGLES, 0, 3);
+    profiler().count_draw(1);
+}
+
+antumbra_status Ssao::render(const antumbra_call& call) {
+    const ssao::Settings s = ssao::read_settings(call.params);
+    const antumbra_frame_desc& frame = *call.frame;
+    const int* vp = frame.viewport;
+    const int grid_w = (vp[2] + s.scale - 1) / s.scale, grid_h = (vp[3] + s.scale - 1) / s.scale;
+    const bool blur = s.blur > 0;
+    const bool half = s.scale > 1;
+    std::string error;
+
+    GLuint layer = 0;
+    if (s.halo == ssao::Halo::two_layer) {
+        layer = layer_.render(gl(), profiler(), *call.scene, frame, s.scale, s.min_separation * s.radius, error);
+        if (!layer) return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
+    }
+
+    const GLuint occlusion = occlusion_program(s.method, s.halo, error);
+    const GLuint blur_pass = blur ? program(blur_program_, ssao::kBlurPass, error) : 0;
+    const GLuint resolve = half ? program(resolve_program_, ssao::kResolvePass, error) : 0;
+    if (!occlusion || (blur && !blur_pass) || (half && !resolve)) return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
+    const bool grid_targets = blur || half;
+    if (grid_targets && (!occlusion_.ensure(gl(), grid_w, grid_h, GL_RG32F, false) ||
+                         (blur && !blurred_.ensure(gl(), grid_w, grid_h, GL_RG32F, false))))
+        return fail(ANTUMBRA_ERROR_GL, "ssao: an occlusion framebuffer is incomplete");
+
+    // Draws into the host's output (origin: the viewport's corner) or a grid target.
+    auto target = [&](shadow::RenderTarget* grid, GLuint program) -> antumbra_status {
+        set_uniform(gl(), program, "u_final", grid ? 0 : 1);
+        if (grid) {
+            grid->bind(gl());
+            gl().ProgramUniform2i(program, gl().GetUniformLocation(program, "u_target_origin"), 0, 0);
+        } else {
+            if (antumbra_status st = bind_output(frame, false)) return st;
+            gl().ProgramUniform2i(program, gl().GetUniformLocation(program, "u_target_origin"), vp[0], vp[1]);
+        }
+        gl().ProgramUniform2i(program, gl().GetUniformLocation(program, "u_grid_size"), grid_w, grid_h);
+        set_uniform(gl(), program, "u_radius", s.radius);
+        set_uniform(gl(), program, "u_scale", s.scale);
+        gl().UseProgram(program);
+        return ANTUMBRA_OK;
+    };
+
+    profiler().begin_pass("occlusion");
+    if (antumbra_status st = target(grid_targets ? &occlusion_ : nullptr, occlusion)) return st;
+    screen_frame_.bind(gl(), occlusion, frame);
+    const glm::dmat4 projection = shadow::to_dmat4(frame.projection);
+    set_uniform(gl(), occlusion, "u_view_to_clip", projection);
+    set_uniform(gl(), occlusion, "u_pixels_per_unit", 0.5 * vp[3] * projection[1][1]);
+    set_uniform(gl(), occlusion, "u_samples", s.samples);
+    if (kernel_count_ != s.samples || kernel_method_ != s.method) {
+        kernel_ = ssao::sample_kernel(s.method, s.samples);
+        kernel_count_ = s.samples;
+        kernel_method_ = s.method;
+    }
+    gl().ProgramUniform3fv(occlusion, gl().GetUniformLocation(occlusion, "u_kernel"), GLsizei(kernel_.size()),
+                           &kernel_[0][0]);
+    if (layer) bind_grid_texture(ssao::kUnitSecondLayer, layer);
+    draw_fullscreen();
+    profiler().end_pass();
+
+    if (blur) {
+        profiler().begin_pass("blur");
+        for (int axis = 0; axis < 2; ++axis) {
+            shadow::RenderTarget* source = axis == 0 ? &occlusion_ : &blurred_;
+            shadow::RenderTarget* destination = axis == 0 ? &blurred_ : (half ? &occlusion_ : nullptr);
+            if (antumbra_status st = target(destination, blur_pass)) return st;
+            screen_frame_.bind(gl(), blur_pass, frame);
+            gl().ProgramUniform2i(blur_pass, gl().GetUniformLocation(blur_pass, "u_step"), axis == 0, axis == 1);
+            set_uniform(gl(), blur_pass, "u_blur_radius", s.blur);
+            bind_grid_texture(ssao::kUnitOcclusion, source->texture());
+            draw_fullscreen();
+        }
+        profiler().end_pass();
+    }
+
+    if (half) {
+        profiler().begin_pass("resolve");
+        if (antumbra_status st = target(nullptr, resolve)) return st;
+        screen_frame_.bind(gl(), resolve, frame);
+        bind_grid_texture(ssao::kUnitOcclusion, occlusion_.texture());
+        draw_fullscreen();
+        profiler().end_pass();
+    }
+    return ANTUMBRA_OK;
+}
+
+const plugin::Description kDescription = {
+    "ssao",
+    "Screen-space ambient occlusion: crytek, hemisphere, the thesis's disc and horizon-based (GTAO-style) "
+    "methods; halo fixes up to a second depth layer rendered from the scene.",
+    "1.0.0",
+    ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_NONE),
+    ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION,
+    ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
+    ssao::param_table(),
+    ssao::kParamCount,
+};
+
+}  // namespace
+
+ANTUMBRA_PLUGIN(Ssao, kDescription)

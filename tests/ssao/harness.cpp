@@ -1,0 +1,147 @@
+#include "harness.hpp"
+
+#include "host/gbuffer.hpp"
+#include "host/image_io.hpp"
+#include "host/reference_bridge.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace ssaotest {
+
+using antumbra::host::check;
+
+namespace {
+
+struct Gl {
+    static Gl& get() {
+        static Gl g;
+        return g;
+    }
+    antumbra::host::EglContext egl{false};
+    std::unique_ptr<antumbra::host::Library> library;
+    antumbra_plugin* plugin = nullptr;
+
+private:
+    Gl() {
+        library = std::make_unique<antumbra::host::Library>(0, ANTUMBRA_LOG_ERROR);
+        check(antumbra_plugin_load(library->get(), ANTUMBRA_SSAO_PLUGIN, &plugin), library->get(), "loading ssao");
+    }
+};
+
+}  // namespace
+
+struct AoWorld::Registered {
+    antumbra::host::RegisteredScene scene;
+    antumbra::host::SceneRenderer renderer;
+};
+
+AoWorld::AoWorld(Scene scene) : scene_(std::move(scene)) {
+    Gl& g = Gl::get();
+    registered_.reset(new Registered{antumbra::host::RegisteredScene(g.library->get(), scene_),
+                                     antumbra::host::SceneRenderer(g.egl.gl(), scene_)});
+    tracer_ = std::make_unique<antumbra::reference::Tracer>(antumbra::host::to_reference(scene_));
+}
+
+AoWorld::~AoWorld() = default;
+
+AoFrame AoWorld::render(const Camera& camera, const Params& params, bool with_normals) {
+    Gl& g = Gl::get();
+    const GladGLContext& gl = g.egl.gl();
+    antumbra_context* ctx = g.library->get();
+    antumbra_technique* t = nullptr;
+    check(antumbra_technique_create(ctx, g.plugin, &t), ctx, "antumbra_technique_create");
+    for (const auto& [name, value] : params) {
+        uint32_t id = 0;
+        check(antumbra_plugin_find_param(g.plugin, name.c_str(), &id), ctx, "find_param " + name);
+        check(antumbra_technique_set_param(t, id, value), ctx, "set_param " + name);
+    }
+    antumbra::host::GBuffer gbuffer(gl, camera.width, camera.height);
+    registered_->renderer.draw_gbuffer(gbuffer, camera);
+    antumbra_frame_desc frame = gbuffer.frame(camera);
+    if (!with_normals) frame.normal_texture = 0;
+    const antumbra_status st = antumbra_technique_render(t, registered_->scene.get(), antumbra_light{0}, &frame, nullptr);
+    const std::string message = st ? antumbra_get_error_message(ctx) : "";
+    antumbra_technique_destroy(t);
+    if (st) throw std::runtime_error("antumbra_technique_render: " + message);
+
+    AoFrame f;
+    f.width = camera.width;
+    f.height = camera.height;
+    f.ao = antumbra::host::read_red_float(gl, gbuffer.visibility(), f.width, f.height);
+    antumbra::host::read_ids(gl, gbuffer.ids(), f.width, f.height, f.instance, f.primitive);
+    f.raster = antumbra::host::raster_surfaces(gl, gbuffer);
+    const std::vector<float> depth = antumbra::host::read_depth(gl, gbuffer.depth_stencil(), f.width, f.height);
+    const glm::dmat4 inverse = glm::inverse(camera.projection * camera.view);
+    const bool zero_to_one = camera.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
+    f.world.resize(depth.size());
+    for (int y = 0; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x) {
+            const double d = depth[f.index(x, y)];
+            const glm::dvec4 ndc((x + 0.5) / f.width * 2.0 - 1.0, (y + 0.5) / f.height * 2.0 - 1.0,
+                                 zero_to_one ? d : d * 2.0 - 1.0, 1.0);
+            const glm::dvec4 w = inverse * ndc;
+            f.world[f.index(x, y)] = glm::dvec3(w) / w.w;
+        }
+    return f;
+}
+
+const antumbra::reference::VisibilityImage& AoWorld::reference(const Camera& camera, double radius, int samples,
+                                                               uint64_t seed) {
+    const std::string key = std::to_string(camera.width) + "x" + std::to_string(camera.height) + " " +
+                            std::to_string(radius) + " " + std::to_string(samples) + " " + std::to_string(seed) +
+                            " " + std::to_string(camera.view[3][0]) + std::to_string(camera.view[3][1]) +
+                            std::to_string(camera.view[3][2]) + std::to_string(camera.view[0][0]);
+    auto it = references_.find(key);
+    if (it != references_.end()) return it->second;
+    antumbra::reference::Settings s;
+    s.ao_radius = radius;
+    s.ao_samples = samples;
+    s.seed = seed;
+    s.threads = 2;
+    s.progress = false;
+    const auto cache = antumbra::reference::ResultCache::from_environment();
+    return references_
+        .emplace(key, antumbra::reference::ambient_occlusion_cached(*tracer_, cache,
+                                                                    antumbra::host::to_reference(camera), s))
+        .first->second;
+}
+
+Comparison AoWorld::compare(const AoFrame& frame, const Camera& camera, double radius, int samples) {
+    const auto& ref = reference(camera, radius, samples);
+    const antumbra::reference::Camera c = antumbra::host::to_reference(camera);
+    const std::string key = std::to_string(camera.width) + " " + std::to_string(camera.view[3][0]) +
+                            std::to_string(camera.view[3][1]) + std::to_string(camera.view[3][2]);
+    auto it = surfaces_.find(key);
+    if (it == surfaces_.end()) {
+        antumbra::reference::Settings s;
+        s.threads = 2;
+        s.progress = false;
+        it = surfaces_.emplace(key, tracer_->surfaces(c, s)).first;
+    }
+    Comparison out;
+    out.soft = antumbra::reference::compare_soft(ref, frame.ao, &frame.raster);
+    antumbra::reference::HaloSettings halo;
+    halo.separation = radius;
+    out.halo = antumbra::reference::compare_halo(ref, it->second, c, frame.ao, &frame.raster, halo);
+    return out;
+}
+
+Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int width, int height, double fovy,
+                   double near_plane, double far_plane) {
+    Camera c;
+    c.width = width;
+    c.height = height;
+    c.view = antumbra::host::look_at(eye, target);
+    c.projection = antumbra::host::perspective(fovy, double(width) / height, near_plane, far_plane);
+    return c;
+}
+
+void save(const std::string& name, const AoFrame& frame) {
+    const char* dir = std::getenv("ANTUMBRA_TEST_OUT");
+    if (!dir || !*dir) return;
+    std::filesystem::create_directories(dir);
+    antumbra::host::write_png_gray(std::string(dir) + "/" + name + ".png", frame.width, frame.height, frame.ao);
+}
+
+}  // namespace ssaotest

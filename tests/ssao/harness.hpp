@@ -1,0 +1,80 @@
+// What the ssao tests share: one GL context and library with the ssao plugin loaded, host
+// scenes registered with it and traced by the reference, an AO frame rendered into a
+// G-buffer and read back with every pixel's world position, and the comparison with the
+// ray-traced accessibility (docs/accuracy.md, "Ambient occlusion" and "Halo metric").
+#pragma once
+
+#include "host/antumbra_bridge.hpp"
+#include "host/camera.hpp"
+#include "host/egl_context.hpp"
+#include "host/scene.hpp"
+
+#include "reference/reference.hpp"
+
+#include <glm/glm.hpp>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ssaotest {
+
+using antumbra::host::Camera;
+using antumbra::host::Scene;
+
+// The ssao plugin's parameters by name (unset ones keep their defaults).
+using Params = std::map<std::string, double>;
+
+struct AoFrame {
+    int width = 0, height = 0;
+    std::vector<float> ao;                 // the technique's output, row 0 at the bottom
+    std::vector<int> instance;             // -1 = background
+    std::vector<int> primitive;
+    std::vector<glm::dvec3> world;         // from the depth buffer, in double
+    antumbra::reference::RasterSurfaces raster;
+    size_t index(int x, int y) const { return size_t(y) * size_t(width) + size_t(x); }
+    bool covered(size_t i) const { return instance[i] >= 0; }
+};
+
+struct Comparison {
+    antumbra::reference::SoftMetrics soft;
+    antumbra::reference::HaloMetrics halo;
+};
+
+// A host scene registered with antumbra, its G-buffer renderer and its reference tracer.
+class AoWorld {
+public:
+    explicit AoWorld(Scene scene);
+    ~AoWorld();
+    const Scene& scene() const { return scene_; }
+
+    // Renders ssao with `params` (radius included) for `camera`.
+    AoFrame render(const Camera& camera, const Params& params, bool with_normals = true);
+    // The reference accessibility for `camera` at `radius` (cached on disk), `samples` rays
+    // per pixel, and seed.
+    const antumbra::reference::VisibilityImage& reference(const Camera& camera, double radius, int samples = 256,
+                                                          uint64_t seed = 1);
+    // The frame against the reference of the same radius; the halo band at `radius`.
+    Comparison compare(const AoFrame& frame, const Camera& camera, double radius, int samples = 256);
+
+private:
+    struct Registered;
+    Scene scene_;
+    std::unique_ptr<Registered> registered_;
+    std::unique_ptr<antumbra::reference::Tracer> tracer_;
+    std::map<std::string, antumbra::reference::VisibilityImage> references_;
+    std::map<std::string, antumbra::reference::SurfaceImage> surfaces_;
+};
+
+// A camera looking from `eye` at `target`, width x height, finite far plane unless far <= 0.
+Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int width, int height, double fovy = 0.9,
+                   double near_plane = 0.05, double far_plane = 100.0);
+
+// Writes an AO image as a PNG under $ANTUMBRA_TEST_OUT (when set), for looking at failures.
+void save(const std::string& name, const AoFrame& frame);
+
+const char* const kMethods[] = {"crytek", "hemisphere", "thesis_disc", "horizon"};
+const char* const kHalos[] = {"none", "attenuate", "range_discard", "two_layer"};
+
+}  // namespace ssaotest
