@@ -37,12 +37,23 @@ float pixels_per_unit(vec3 p) {
     return u_camera_orthographic != 0 ? u_pixels_per_unit : u_pixels_per_unit / max(-p.z, 1e-7);
 }
 
-bool first_layer(ivec2 g, out vec3 q) {
-    ivec2 px = host_pixel(g);
-    float d = scene_depth(px);
+// The host's surface at window position w (not snapped to a pixel): its depth
+// interpolated bilinearly between the four pixel centres around w. On a plane that is
+// exact (window depth is affine in window position), so a sample lies on the line it was
+// taken along; snapping it to a pixel centre instead moves it off that line by up to half
+// a pixel, which raises horizons and darkens planes seen at grazing angles. Where one of
+// the four is background, the sample sees no surface: any point put there would lie off
+// its line (the same error), and a surface's outline against the sky occludes little.
+bool first_layer(vec2 w, out vec3 q) {
     q = vec3(0.0);
-    if (is_background(d)) return false;
-    q = view_position(vec2(px) + 0.5, d);
+    ivec2 lo = u_viewport.xy, hi = u_viewport.xy + u_viewport.zw - 1;
+    vec2 t = w - 0.5;
+    ivec2 b = clamp(ivec2(floor(t)), lo, max(hi - 1, lo));
+    vec2 f = clamp(t - vec2(b), 0.0, 1.0);
+    // textureGather's order: (0, 1), (1, 1), (1, 0), (0, 0) about the centre it is given.
+    vec4 d = textureGather(u_scene_depth, (vec2(b) + 1.0) / vec2(textureSize(u_scene_depth, 0)), 0);
+    if (is_background(d.x) || is_background(d.y) || is_background(d.z) || is_background(d.w)) return false;
+    q = view_position(w, mix(mix(d.w, d.z, f.x), mix(d.x, d.y, f.x), f.y));
     return true;
 }
 
@@ -68,9 +79,10 @@ float range_weight(float dist) {
 // The surface seen at grid pixel g that may occlude the receiver p, and its weight. With
 // two layers, a first-layer surface out of range (a figure far in front of a wall) gives
 // way to the second layer, the surface behind it, when that one is in range.
-bool occluder(ivec2 g, vec3 p, out vec3 q, out float weight) {
+bool occluder(vec2 w, vec3 p, out vec3 q, out float weight) {
     weight = 0.0;
-    if (!first_layer(g, q)) return false;
+    ivec2 g;
+    if (!grid_pixel(w, g) || !first_layer(w, q)) return false;
     weight = range_weight(distance(q, p));
 #if HALO == 3
     vec3 q2;
@@ -106,10 +118,9 @@ float volume_occlusion(vec3 p, vec3 n, float noise) {
         vec3 k = u_kernel[i];
         vec3 s = p + u_radius * (t * k.x + b * k.y + axis * k.z);
         vec2 w;
-        ivec2 g;
         vec3 q;
         float weight;
-        if (!project(s, w) || !grid_pixel(w, g) || !occluder(g, p, q, weight)) continue;
+        if (!project(s, w) || !occluder(w, p, q, weight)) continue;
         if (q.z >= s.z + bias) occluded += weight;
     }
     return 1.0 - occluded / float(u_samples);
@@ -127,10 +138,9 @@ float disc_occlusion(vec3 p, vec3 n, vec2 centre, float noise) {
     float occlusion = 0.0;
     for (int i = 0; i < u_samples; ++i) {
         vec2 w = centre + turn * u_kernel[i].xy * r_px;
-        ivec2 g;
         vec3 q;
         float weight;
-        if (!grid_pixel(w, g) || !occluder(g, p, q, weight)) continue;
+        if (!occluder(w, p, q, weight)) continue;
         vec3 v = q - p;
         float len = length(v);
         if (!(len > 1e-6 * u_radius)) continue;
@@ -176,10 +186,9 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
             float offset = max(t * t * r_px, float((j + 1) * u_scale));
             for (int side = 0; side < 2; ++side) {
                 vec2 w = centre + (side == 0 ? offset : -offset) * omega;
-                ivec2 g;
                 vec3 q;
                 float weight;
-                if (!grid_pixel(w, g) || !occluder(g, p, q, weight)) continue;
+                if (!occluder(w, p, q, weight)) continue;
                 vec3 d = q - p;
                 float len = length(d);
                 if (!(len > 1e-6 * u_radius)) continue;

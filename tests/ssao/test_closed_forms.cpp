@@ -7,7 +7,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <cstdio>
 
 using namespace ssaotest;
@@ -19,6 +21,7 @@ constexpr double kRadius = 1.0;
 
 struct Figures {
     double mae = 0.0, min = 1.0, mean = 0.0;
+    double low_percentile = 0.0;  // 1 % of the pixels read less
     size_t pixels = 0;
 };
 
@@ -28,6 +31,7 @@ struct Figures {
 template <typename Expected>
 Figures measure(const AoFrame& f, int border, Expected expected) {
     Figures out;
+    std::vector<float> values;
     for (int y = border; y < f.height - border; ++y)
         for (int x = border; x < f.width - border; ++x) {
             const size_t i = f.index(x, y);
@@ -37,9 +41,12 @@ Figures measure(const AoFrame& f, int border, Expected expected) {
             out.mae += std::fabs(f.ao[i] - e);
             out.mean += f.ao[i];
             out.min = std::min(out.min, double(f.ao[i]));
+            values.push_back(f.ao[i]);
             ++out.pixels;
         }
     if (out.pixels) {
+        std::nth_element(values.begin(), values.begin() + values.size() / 100, values.end());
+        out.low_percentile = values[values.size() / 100];
         out.mae /= double(out.pixels);
         out.mean /= double(out.pixels);
     }
@@ -61,18 +68,18 @@ TEST_CASE("an open plane reads >= 0.98 for every method but crytek, which greys 
                     const Figures fig = measure(f, 0, [](const glm::dvec3&) { return 1.0; });
                     INFO(kMethods[method] << " / " << kHalos[halo] << (normals ? " host normals" : " reconstructed")
                                           << ": mean " << fig.mean << ", min " << fig.min);
+                    std::printf("plane  %-12s %-14s %-14s %-8s mean %.4f, 1st percentile %.4f, min %.4f\n", kMethods[method],
+                                kHalos[halo], normals ? "host normals" : "reconstructed", &camera == views ? "" : "grazing",
+                                fig.mean, fig.low_percentile, fig.min);
                     REQUIRE(fig.pixels > 1000);
                     if (method == 0) {
                         // Half the sphere about every point lies under the plane: grey (less
                         // where the range test drops the plane's points far behind a sample).
                         CHECK(fig.mean > 0.35);
                         CHECK(fig.mean < 0.8);
-                    } else if (method == 3) {
-                        // Known shortfall (docs/ssao.md): horizon reads 0.97 on average here,
-                        // darker where the plane recedes; held to what it does.
-                        CHECK(fig.mean >= 0.96);
                     } else {
                         CHECK(fig.mean >= 0.98);
+                        CHECK(fig.low_percentile >= 0.95);
                     }
                 }
 }
