@@ -17,7 +17,7 @@ const char* const kHalos[] = {"none", "attenuate", "range_discard", "two_layer"}
 const char* const kScales[] = {"full", "half"};
 const double kMethodSweep[] = {0, 1, 2, 3};
 const double kHaloSweep[] = {0, 1, 2, 3};
-const double kSampleSweep[] = {8, 16, 32};
+const double kSampleSweep[] = {4, 8, 16, 32};
 const double kBlurSweep[] = {0, 2, 4};
 const double kScaleSweep[] = {0, 1};
 
@@ -36,11 +36,12 @@ const antumbra_param_info kParams[kParamCount] = {
                 "world distance within which surfaces occlude (the reference's ao_radius)", 1e-6, 1e9,
                 kDefaults.radius),
     param_int(kParamSamples, "samples", "samples per pixel (horizon: slices x steps x 2 sides)", 4, kMaxSamples,
-              kDefaults.samples, ANTUMBRA_PARAM_SWEEP, kSampleSweep, 3),
+              kDefaults.samples, ANTUMBRA_PARAM_SWEEP, kSampleSweep, 4),
     param_int(kParamBlur, "blur", "depth-aware bilateral blur radius in AO pixels; 0 = off", 0, 8, kDefaults.blur,
               ANTUMBRA_PARAM_SWEEP, kBlurSweep, 3),
     param_enum(kParamResolutionScale, "resolution_scale",
-               "occlusion computed at full or half resolution (then upsampled, depth-aware)", kScales, 2, 0,
+               "occlusion computed at full or half resolution (then upsampled, depth-aware)", kScales, 2,
+               kDefaults.scale == 2 ? 1u : 0u,
                ANTUMBRA_PARAM_SWEEP, kScaleSweep, 2),
     param_float(kParamMinSeparation, "min_separation",
                 "two_layer: the second layer lies at least this fraction of the radius behind the first", 0.0, 4.0,

@@ -13,11 +13,11 @@ enum class Halo : int { none = 0, attenuate = 1, range_discard = 2, two_layer = 
 
 struct Settings {
     Method method = Method::horizon;
-    Halo halo = Halo::two_layer;
+    Halo halo = Halo::range_discard;
     double radius = 0.5;           // world units: the reference's ao_radius
-    int samples = 16;
+    int samples = 8;
     int blur = 2;                  // bilateral radius in AO-grid pixels, 0 = off
-    int scale = 1;                 // 1 full resolution, 2 half
+    int scale = 2;                 // 1 full resolution, 2 half
     double min_separation = 0.25;  // second layer: at least this fraction of the radius behind
 };
 
