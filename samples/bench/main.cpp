@@ -46,7 +46,7 @@ std::vector<Technique> find_techniques(const Library& lib, const Options& o) {
                             std::find(o.techniques.begin(), o.techniques.end(), name) != o.techniques.end();
         if (!wanted) continue;
         t.configurations = configurations(
-            p, o.quick ? SweepMode::Quick : o.full_sweep ? SweepMode::Full : SweepMode::OneAtATime);
+            p, o.quick ? SweepMode::Quick : o.full_sweep ? SweepMode::Full : SweepMode::OneAtATime, o.sweep_only);
         out.push_back(std::move(t));
     }
     // `none` first: every ratio of a view and light is taken against its frame time.

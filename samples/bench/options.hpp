@@ -26,6 +26,7 @@ struct Options {
     bool quick = false;
     bool scaling = false;
     bool full_sweep = false;              // every combination of swept values, not one at a time
+    std::vector<std::string> sweep_only;  // --sweep: sweep only these parameters (by name)
     bool no_report = false;               // skip the Python report step
 };
 

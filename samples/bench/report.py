@@ -51,11 +51,18 @@ def averaged(records):
             "ratio": sum(r["ratio_to_none"] for r in rs) / len(rs),
             "error": sum(errors) / len(errors) if errors else None,
             "error_kind": error_of(rs[0])[1],
+            "halo": mean_of([r["error"].get("halo_mae") for r in rs]),
             "samples": sum(r["samples_passed"] for r in rs) / len(rs),
             "memory": max(r["gpu_memory_bytes"] for r in rs),
             "passes": rs[0]["passes"], "draw_calls": rs[0]["draw_calls"],
         })
     return out
+
+
+def mean_of(values):
+    """The mean of the values that are there (None when none is)."""
+    present = [v for v in values if v is not None]
+    return sum(present) / len(present) if present else None
 
 
 def pareto(points):
@@ -178,6 +185,8 @@ def write_report(data, out_dir):
     for r in rows:
         err = "-" if r["error"] is None else (f"{r['error']:.3f} %" if r["error_kind"] == "misclassified %"
                                               else f"{r['error']:.4f} MAE")
+        if r.get("halo") is not None:  # ambient occlusion: the halo metric (docs/accuracy.md)
+            err += f", halo {r['halo']:.4f}"
         lines.append(f"| {r['scene']} | {r['light']} | {r['technique']} | {r['label']} | {r['ratio']:.2f} | "
                      f"{r['frame_ms']:.2f} | {err} | {r['samples']:.0f} | {r['memory'] / 1048576:.1f} MB |")
     lines += ["", "Every view separately: `results.json` / `results.csv` beside this file.", ""]

@@ -29,7 +29,9 @@ struct Configuration {
 
 enum class SweepMode { OneAtATime, Full, Quick };
 
-// The default configuration first, then the swept ones.
-std::vector<Configuration> configurations(antumbra_plugin* plugin, SweepMode mode);
+// The default configuration first, then the swept ones. `only` (names) restricts the
+// sweep to those parameters; empty = every parameter flagged ANTUMBRA_PARAM_SWEEP.
+std::vector<Configuration> configurations(antumbra_plugin* plugin, SweepMode mode,
+                                          const std::vector<std::string>& only = {});
 
 }  // namespace bench
