@@ -107,8 +107,15 @@ const antumbra::reference::VisibilityImage& AoWorld::reference(const Camera& cam
         .first->second;
 }
 
-Comparison AoWorld::compare(const AoFrame& frame, const Camera& camera, double radius, int samples) {
+Comparison AoWorld::compare(const AoFrame& frame, const Camera& camera, double radius, int samples,
+                            const std::string& save_as) {
     const auto& ref = reference(camera, radius, samples);
+    const char* dir = std::getenv("ANTUMBRA_TEST_OUT");
+    if (dir && *dir && !save_as.empty()) {
+        std::filesystem::create_directories(dir);
+        antumbra::reference::write_signed_error_png(std::string(dir) + "/" + save_as + "_error.png", ref, frame.ao,
+                                                    &frame.raster);
+    }
     const antumbra::reference::Camera c = antumbra::host::to_reference(camera);
     const std::string key = std::to_string(camera.width) + " " + std::to_string(camera.view[3][0]) +
                             std::to_string(camera.view[3][1]) + std::to_string(camera.view[3][2]);

@@ -55,8 +55,10 @@ public:
     // per pixel, and seed.
     const antumbra::reference::VisibilityImage& reference(const Camera& camera, double radius, int samples = 256,
                                                           uint64_t seed = 1);
-    // The frame against the reference of the same radius; the halo band at `radius`.
-    Comparison compare(const AoFrame& frame, const Camera& camera, double radius, int samples = 256);
+    // The frame against the reference of the same radius; the halo band at `radius`. With
+    // `save_as` and $ANTUMBRA_TEST_OUT set, writes the signed error image there too.
+    Comparison compare(const AoFrame& frame, const Camera& camera, double radius, int samples = 256,
+                       const std::string& save_as = {});
 
 private:
     struct Registered;

@@ -82,8 +82,9 @@ TEST_CASE("two layers cut the halo metric against range_discard, which cuts it a
             double halo_mae[4] = {};
             for (int halo = 0; halo < 4; ++halo) {
                 const AoFrame f = world.render(views[v], {{"method", method}, {"halo", halo}, {"radius", radius}});
-                save(std::string("halo_") + kMethods[method] + (v ? "_corner_" : "_wall_") + kHalos[halo], f);
-                const Comparison c = world.compare(f, views[v], radius);
+                const std::string image = std::string("halo_") + kMethods[method] + (v ? "_corner_" : "_wall_") + kHalos[halo];
+                save(image, f);
+                const Comparison c = world.compare(f, views[v], radius, 256, image);
                 halo_mae[halo] = c.halo.mean_absolute_error;
                 std::printf("halo scene %-6s %-12s %-14s MAE %.4f halo MAE %.4f signed %+.4f (%llu halo pixels)\n",
                             v ? "corner" : "wall", kMethods[method], kHalos[halo], c.soft.mean_absolute_error,
