@@ -35,7 +35,7 @@ void main() {
 
 GLuint SecondDepthLayer::render(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_scene_data& scene,
                                 const antumbra_frame_desc& frame, int scale, double min_separation,
-                                std::string& error) {
+                                bool front_faces_only, std::string& error) {
     if (!program_) {
         program_ = gl::build_program(
             gl, {{GL_VERTEX_SHADER, kLayerVertex}, {GL_FRAGMENT_SHADER, std::string(kGlslScreenFrame) + kLayerFragment}},
@@ -68,8 +68,10 @@ GLuint SecondDepthLayer::render(const GladGLContext& gl, gl::PassProfiler& profi
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
     gl.DepthMask(GL_TRUE);
-    gl.Enable(GL_CULL_FACE);
-    gl.CullFace(GL_BACK);
+    if (front_faces_only) {
+        gl.Enable(GL_CULL_FACE);
+        gl.CullFace(GL_BACK);
+    }
 
     screen_frame_.bind(gl, program, frame);
     set_uniform(gl, program, "u_scale", scale);

@@ -3,8 +3,8 @@
 // depth of the nearest surface lying at least a minimum separation behind the host's
 // depth, rendered by the plugin from the scene's meshes (the host gives one depth buffer).
 //
-// What "surface" means: front faces only (GL's counter-clockwise rule, flipped for
-// mirroring model matrices). A closed figure in front of a wall then has the wall, not
+// What "surface" means, by default: front faces only (GL's counter-clockwise rule,
+// flipped for mirroring model matrices). A closed figure in front of a wall then has the wall, not
 // its own back, as its second layer, which is what a screen-space sample that missed the
 // figure needs to see. The minimum separation keeps the first layer's own surface (and
 // whatever lies within that distance behind it) out.
@@ -35,8 +35,11 @@ public:
     // `error` set when a program does not build or the target is incomplete.
     // `min_separation` is in view-space units (world units for a rigid view). Binds the
     // host's depth to unit kUnitSceneDepth; leaves its own framebuffer bound.
+    // `front_faces_only` false keeps back faces too (Mara's form: then a closed figure's
+    // second layer is its own far side, the surface a point under it is occluded by).
     GLuint render(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_scene_data& scene,
-                  const antumbra_frame_desc& frame, int scale, double min_separation, std::string& error);
+                  const antumbra_frame_desc& frame, int scale, double min_separation, bool front_faces_only,
+                  std::string& error);
 
     uint64_t bytes() const { return target_.bytes(); }
 

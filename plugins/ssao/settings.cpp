@@ -15,6 +15,7 @@ using antumbra::plugin::param_int;
 const char* const kMethods[] = {"crytek", "hemisphere", "thesis_disc", "horizon"};
 const char* const kHalos[] = {"none", "attenuate", "range_discard", "two_layer"};
 const char* const kScales[] = {"full", "half"};
+const char* const kLayerFaces[] = {"front", "front_and_back"};
 const double kMethodSweep[] = {0, 1, 2, 3};
 const double kHaloSweep[] = {0, 1, 2, 3};
 const double kSampleSweep[] = {4, 8, 16, 32};
@@ -46,6 +47,10 @@ const antumbra_param_info kParams[kParamCount] = {
     param_float(kParamMinSeparation, "min_separation",
                 "two_layer: the second layer lies at least this fraction of the radius behind the first", 0.0, 4.0,
                 kDefaults.min_separation),
+    param_enum(kParamLayerFaces, "layer_faces",
+               "two_layer: the second layer from front faces only (a figure's layer is the wall behind it) or from "
+               "front and back faces (its own far side, which occludes what is under it)",
+               kLayerFaces, 2, kDefaults.layer_back_faces ? 1u : 0u),
 };
 
 }  // namespace
@@ -61,6 +66,7 @@ Settings read_settings(const double* params) {
     s.blur = int(params[kParamBlur]);
     s.scale = params[kParamResolutionScale] != 0.0 ? 2 : 1;
     s.min_separation = params[kParamMinSeparation];
+    s.layer_back_faces = params[kParamLayerFaces] != 0.0;
     return s;
 }
 

@@ -19,6 +19,7 @@ struct Settings {
     int blur = 2;                  // bilateral radius in AO-grid pixels, 0 = off
     int scale = 2;                 // 1 full resolution, 2 half
     double min_separation = 0.25;  // second layer: at least this fraction of the radius behind
+    bool layer_back_faces = false; // second layer: back faces too (Mara's form)
 };
 
 // Parameter ids (stable) are their indices here.
@@ -30,7 +31,8 @@ enum ParamId : uint32_t {
     kParamBlur = 4,
     kParamResolutionScale = 5,
     kParamMinSeparation = 6,
-    kParamCount = 7
+    kParamLayerFaces = 7,
+    kParamCount = 8
 };
 
 const antumbra_param_info* param_table();

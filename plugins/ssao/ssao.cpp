@@ -106,7 +106,8 @@ antumbra_status Ssao::render(const antumbra_call& call) {
 
     GLuint layer = 0;
     if (s.halo == ssao::Halo::two_layer) {
-        layer = layer_.render(gl(), profiler(), *call.scene, frame, s.scale, s.min_separation * s.radius, error);
+        layer = layer_.render(gl(), profiler(), *call.scene, frame, s.scale, s.min_separation * s.radius,
+                              !s.layer_back_faces, error);
         if (!layer) return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
     }
 

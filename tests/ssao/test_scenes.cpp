@@ -79,15 +79,19 @@ TEST_CASE("two layers cut the halo metric against range_discard, which cuts it a
                             look_camera({5.0, 2.6, 5.0}, {0.8, 0.6, 0.8}, kWidth, kHeight)};  // in the corner
     for (int method = 1; method < 4; ++method)
         for (int v = 0; v < 2; ++v) {
-            double halo_mae[4] = {};
-            for (int halo = 0; halo < 4; ++halo) {
-                const AoFrame f = world.render(views[v], {{"method", method}, {"halo", halo}, {"radius", radius}});
-                const std::string image = std::string("halo_") + kMethods[method] + (v ? "_corner_" : "_wall_") + kHalos[halo];
+            double halo_mae[5] = {};
+            for (int halo = 0; halo < 5; ++halo) {
+                // 4: two_layer with back faces in the second layer.
+                const AoFrame f = world.render(
+                    views[v], {{"method", method}, {"halo", std::min(halo, 3)}, {"radius", radius}, {"layer_faces", halo == 4}});
+                const std::string image = std::string("halo_") + kMethods[method] + (v ? "_corner_" : "_wall_") +
+                                          (halo < 4 ? kHalos[halo] : "two_layer_back_faces");
                 save(image, f);
                 const Comparison c = world.compare(f, views[v], radius, 256, image);
                 halo_mae[halo] = c.halo.mean_absolute_error;
-                std::printf("halo scene %-6s %-12s %-14s MAE %.4f halo MAE %.4f signed %+.4f (%llu halo pixels)\n",
-                            v ? "corner" : "wall", kMethods[method], kHalos[halo], c.soft.mean_absolute_error,
+                std::printf("halo scene %-6s %-12s %-20s MAE %.4f halo MAE %.4f signed %+.4f (%llu halo pixels)\n",
+                            v ? "corner" : "wall", kMethods[method], halo < 4 ? kHalos[halo] : "two_layer+back",
+                            c.soft.mean_absolute_error,
                             c.halo.mean_absolute_error, c.halo.mean_signed_error,
                             static_cast<unsigned long long>(c.halo.halo_pixels));
                 REQUIRE(c.halo.halo_pixels > 200);
