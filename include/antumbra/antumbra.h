@@ -458,6 +458,17 @@ ANTUMBRA_API void antumbra_technique_destroy(antumbra_technique* technique);
  * as the context. */
 ANTUMBRA_API antumbra_plugin* antumbra_technique_plugin(const antumbra_technique* technique);
 
+/* Extensions (CLAP's model; the rule is in docs/design.md): a technique's optional
+ * capability `id`, a versioned string "antumbra.<name>/<n>" (e.g.
+ * ANTUMBRA_EXT_SHADOW_MAP_EXPORT), or NULL when its plugin does not offer it. The result
+ * points at the extension's frozen table of functions (defined in the extension's own
+ * header); its functions take *out_instance first. [no-gl]
+ * Pointer lifetime: the table and *out_instance stay valid until the technique is
+ * destroyed or re-created (a NEEDS_RECREATE parameter changed and a prepare/render ran):
+ * ask again after either. Returns NULL (and *out_instance = NULL) for NULL arguments. */
+ANTUMBRA_API const void* antumbra_technique_get_extension(antumbra_technique* technique, const char* id,
+                                                          void** out_instance);
+
 /* Reads/writes a parameter by id (see antumbra_param_info.id). Set checks the value against
  * the declared type and range; a refused value leaves the parameter unchanged. [no-gl]
  * Errors: INVALID_ARGUMENT (NULL, NaN, non-integer for bool/int/enum), NOT_FOUND (id),

@@ -11,6 +11,21 @@
  * Interface versions: the loader speaks ANTUMBRA_PLUGIN_INTERFACE_MIN ..
  * ANTUMBRA_PLUGIN_INTERFACE_CURRENT. Every struct in this file is frozen for a given
  * interface version: a change means a new version, never a silently grown struct.
+ * No struct of antumbra.h (which may grow with struct_size) travels through this
+ * interface: the library copies what a plugin needs into the frozen views below
+ * (antumbra_plugin_light, antumbra_plugin_frame, antumbra_plugin_stats), so a host struct
+ * can grow without any compiled plugin reading a different layout.
+ *
+ * Version 1 (library 0.1) passed antumbra_light_data (embedding antumbra_light_desc),
+ * antumbra_frame_desc and antumbra_stats themselves; their layouts are exactly those of
+ * the version-2 views, and the library still loads and drives version-1 plugins.
+ * Version 2 adds the frozen views, parameter ids in the call, and extensions.
+ *
+ * Extensions (CLAP's model): optional capabilities are looked up by a versioned string id
+ * "antumbra.<name>/<n>" and answered with a pointer to a frozen struct, or NULL when
+ * unsupported. A plugin answers through antumbra_plugin_api.get_extension, the library
+ * through antumbra_host.get_extension. An extension struct is never grown: a change is a
+ * new id ("antumbra.<name>/<n+1>"), and an implementer may answer several revisions.
  *
  * This header is C99 and compiles warning-free as C and C++ with -Wall -Wextra -pedantic.
  */
@@ -24,7 +39,7 @@ extern "C" {
 #endif
 
 #define ANTUMBRA_PLUGIN_INTERFACE_MIN 1u
-#define ANTUMBRA_PLUGIN_INTERFACE_CURRENT 1u
+#define ANTUMBRA_PLUGIN_INTERFACE_CURRENT 2u
 #define ANTUMBRA_PLUGIN_ENTRY_NAME "antumbra_plugin_entry"
 
 #if defined(_WIN32)
@@ -91,13 +106,28 @@ typedef struct antumbra_instance_data {
     double world_max[3];
 } antumbra_instance_data;
 
-typedef struct antumbra_light_data {
-    antumbra_light_desc desc;        /* validated; direction and up normalized (up made
-                                        perpendicular to direction, never zero for rects) */
+/* The light of a call: the host's antumbra_light_desc as the library validated it,
+ * copied field by field into this frozen view. direction and up are normalized (up made
+ * perpendicular to direction, never zero for rects). Field meanings as in antumbra.h. */
+typedef struct antumbra_plugin_light_desc {
+    uint32_t struct_size;            /* sizeof(antumbra_plugin_light_desc) */
+    antumbra_light_type type;
+    uint32_t flags;                  /* ANTUMBRA_LIGHT_* */
+    uint32_t reserved;
+    double position[3];
+    double direction[3];
+    double up[3];
+    double range;                    /* 0 = unlimited */
+    double spot_angle;
+    double size[2];
+} antumbra_plugin_light_desc;
+
+typedef struct antumbra_plugin_light {
+    antumbra_plugin_light_desc desc;
     uint32_t id;                     /* the antumbra_light handle's id */
     uint32_t reserved;
     uint64_t generation;             /* changes whenever the light is updated */
-} antumbra_light_data;
+} antumbra_plugin_light;
 
 typedef struct antumbra_scene_data {
     uint64_t uid;                    /* unique per scene object in this process */
@@ -112,17 +142,63 @@ typedef struct antumbra_scene_data {
     double caster_max[3];
 } antumbra_scene_data;
 
+/* The frame of a call: the host's antumbra_frame_desc copied field by field into this
+ * frozen view (field meanings as in antumbra.h). */
+typedef struct antumbra_plugin_frame {
+    uint32_t struct_size;            /* sizeof(antumbra_plugin_frame) */
+    uint32_t depth_range;            /* ANTUMBRA_DEPTH_* */
+    double view[16];
+    double projection[16];
+    int32_t viewport[4];
+    uint32_t depth_texture;
+    uint32_t normal_texture;
+    uint32_t normal_encoding;        /* ANTUMBRA_NORMALS_* */
+    uint32_t stencil_mask;
+    antumbra_gl_image depth_stencil;
+    uint32_t output_texture;
+} antumbra_plugin_frame;
+
+#define ANTUMBRA_PLUGIN_MAX_PASSES 16
+
+typedef struct antumbra_plugin_pass_stats {
+    char name[32];
+    double gpu_ms;
+    uint64_t samples_passed;
+    uint32_t draw_calls;
+    uint32_t primitives;
+} antumbra_plugin_pass_stats;
+
+/* What a plugin reports about one call (meanings as antumbra_stats in antumbra.h). The
+ * library zeroes it, sets flags, and copies the result into the host's antumbra_stats. */
+typedef struct antumbra_plugin_stats {
+    uint32_t struct_size;            /* sizeof(antumbra_plugin_stats) */
+    uint32_t flags;                  /* in: ANTUMBRA_STATS_* */
+    uint32_t pass_count;
+    uint32_t draw_calls;
+    uint64_t samples_passed;
+    uint64_t gpu_memory_bytes;
+    double gpu_ms;
+    uint32_t cached;
+    uint32_t reserved;
+    antumbra_plugin_pass_stats passes[ANTUMBRA_PLUGIN_MAX_PASSES];
+} antumbra_plugin_stats;
+
 /* One prepare or render call, validated by the library before the plugin sees it:
  * matrices are finite and invertible, the viewport is non-empty, depth_texture and
  * output_texture name 2D textures at least as large as the viewport, the light is one of
- * the technique's declared types, and stencil was granted if the technique needs it. */
+ * the technique's declared types, and stencil was granted if the technique needs it.
+ * Every pointer is valid during the call only. */
 typedef struct antumbra_call {
     const antumbra_scene_data* scene;
-    const antumbra_light_data* light;  /* NULL for ANTUMBRA_LIGHT_NONE (AO techniques) */
-    const antumbra_frame_desc* frame;
-    antumbra_stats* stats;             /* NULL when the host asked for none; output fields
+    const antumbra_plugin_light* light; /* NULL for ANTUMBRA_LIGHT_NONE (AO techniques) */
+    const antumbra_plugin_frame* frame;
+    antumbra_plugin_stats* stats;      /* NULL when the host asked for none; output fields
                                           are zeroed by the library before the call */
-    const double* params;              /* current value of every parameter, by index */
+    const double* params;              /* current value of every parameter, in the order of
+                                          antumbra_plugin_api.params */
+    const uint32_t* param_ids;         /* param_count ids, params[i] is parameter param_ids[i] */
+    uint32_t param_count;
+    uint32_t reserved;
 } antumbra_call;
 
 /* ------------------------------------------------------------------------------------ */
@@ -141,6 +217,10 @@ struct antumbra_host {
     /* Sets the message the host will read for the failing status the plugin returns next.
      * The string is copied. */
     void (*set_error)(const antumbra_host* host, const char* message);
+    /* Interface version >= 2: the library's extension `id` ("antumbra.<name>/<n>"), or
+     * NULL when it offers none of that id. The pointer stays valid until destroy. Any
+     * thread that is inside a plugin call, or inside create. */
+    const void* (*get_extension)(const antumbra_host* host, const char* id);
 };
 
 /* ------------------------------------------------------------------------------------ */
@@ -172,10 +252,15 @@ typedef struct antumbra_plugin_api {
      * Both must leave the host's GL state as they found it. */
     antumbra_status (*prepare)(void* instance, const antumbra_call* call);
     antumbra_status (*render)(void* instance, const antumbra_call* call);
+    /* Interface version >= 2, optional (NULL = no extensions): the plugin's extension `id`
+     * ("antumbra.<name>/<n>") for this instance, or NULL when unsupported. The pointer
+     * stays valid until destroy; the extension's functions take `instance` first and say
+     * their own thread and GL rules. Must not touch GL. [no-gl] */
+    const void* (*get_extension)(void* instance, const char* id);
 } antumbra_plugin_api;
 
-/* The one symbol a plugin exports. Fill `api` (already zeroed, struct_size set) and
- * return ANTUMBRA_OK, or return ANTUMBRA_ERROR_INCOMPATIBLE when no interface version in
+/* The one symbol a plugin exports. Fill `api` (already zeroed, struct_size set to the
+ * size the loader knows: write no byte beyond it) and return ANTUMBRA_OK, or return ANTUMBRA_ERROR_INCOMPATIBLE when no interface version in
  * [loader->min_interface_version, loader->max_interface_version] is one the plugin
  * speaks. Must not touch GL, allocate GL objects or keep `loader`. [no-gl] */
 typedef antumbra_status (*antumbra_plugin_entry_fn)(const antumbra_loader_info* loader,

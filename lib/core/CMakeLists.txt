@@ -8,6 +8,7 @@ add_library(antumbra SHARED
     scene.cpp
     mesh_topology.cpp
     technique.cpp
+    plugin_views.cpp
     frame_validation.cpp
     status.cpp)
 add_library(antumbra::antumbra ALIAS antumbra)

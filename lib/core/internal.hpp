@@ -62,7 +62,9 @@ struct Instance {
 };
 
 struct Light {
-    antumbra_light_data data{};
+    antumbra_light_desc desc{};         // validated and normalized
+    uint32_t id = 0;
+    uint64_t generation = 1;            // changes whenever the light is updated
 };
 
 }  // namespace antumbra::core
@@ -91,6 +93,7 @@ struct antumbra_technique {
     void* instance = nullptr;
     antumbra_host host{};
     std::vector<double> params;        // by parameter index
+    std::vector<uint32_t> param_ids;   // params[i] is parameter param_ids[i]
     bool recreate_pending = false;
     std::string plugin_error;          // set through antumbra_host::set_error
 };

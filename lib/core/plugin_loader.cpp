@@ -1,6 +1,7 @@
 // Loading plugins: dlopen, the one entry point, interface-version negotiation by range,
 // and checking the table a plugin returns before anything of it is called.
 #include "core/internal.hpp"
+#include "core/plugin_views.hpp"
 
 #include <dlfcn.h>
 #include <limits.h>
@@ -138,6 +139,8 @@ ANTUMBRA_API antumbra_status antumbra_plugin_load(antumbra_context* context, con
                                  std::to_string(api.interface_version) +
                                  ", this library speaks " + ours + "; refused");
     }
+    // A version-1 table ends before get_extension; whatever it left there is not its.
+    if (api.interface_version < 2) api.get_extension = nullptr;
     const std::string problem =
         antumbra::core::validate_plugin_api(api, loader.min_interface_version,
                                             loader.max_interface_version);

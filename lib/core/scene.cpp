@@ -438,9 +438,9 @@ ANTUMBRA_API antumbra_status antumbra_light_create(antumbra_scene* scene, const 
     if (antumbra_status st = check_light_desc(*scene->context, desc, "antumbra_light_create", normalized)) return st;
     const uint32_t id = scene->next_id++;
     Light light;
-    light.data.desc = normalized;
-    light.data.id = id;
-    light.data.generation = 1;
+    light.desc = normalized;
+    light.id = id;
+    light.generation = 1;
     scene->lights.emplace(id, light);
     out_light->id = id;
     return ANTUMBRA_OK;
@@ -455,8 +455,8 @@ ANTUMBRA_API antumbra_status antumbra_light_update(antumbra_scene* scene, antumb
                                     "antumbra_light_update: light " + std::to_string(light.id) + " is not in this scene");
     antumbra_light_desc normalized{};
     if (antumbra_status st = check_light_desc(*scene->context, desc, "antumbra_light_update", normalized)) return st;
-    it->second.data.desc = normalized;
-    it->second.data.generation++;
+    it->second.desc = normalized;
+    it->second.generation++;
     return ANTUMBRA_OK;
 }
 

@@ -1,6 +1,7 @@
 // Technique instances: parameters checked against their declared ranges, and prepare/render
 // calls validated before the plugin runs (so every plugin answers bad input the same way).
 #include "core/internal.hpp"
+#include "core/plugin_views.hpp"
 
 #include "gl/debug_capture.hpp"
 
@@ -21,6 +22,14 @@ void host_set_error(const antumbra_host* host, const char* message) {
     t->plugin_error = message;
 }
 
+// The library offers no extension to plugins yet; the slot exists so that one can be added
+// (a light batch, cost hints) without a new interface version.
+const void* host_get_extension(const antumbra_host* host, const char* id) {
+    (void)host;
+    (void)id;
+    return nullptr;
+}
+
 antumbra_status create_instance(antumbra_technique& t) {
     t.plugin_error.clear();
     void* instance = nullptr;
@@ -31,10 +40,21 @@ antumbra_status create_instance(antumbra_technique& t) {
                                std::string("technique '") + t.plugin->api.name + "' could not be created: " + why);
     }
     t.instance = instance;
-    // A fresh instance starts at the defaults; tell it about every value that differs.
+    // A fresh instance starts at the defaults; tell it about every value that differs. A
+    // value it accepted before and refuses now leaves no half-configured instance behind.
     const antumbra_plugin_api& api = t.plugin->api;
-    for (uint32_t i = 0; i < api.param_count; ++i)
-        if (t.params[i] != api.params[i].default_value) api.set_param(t.instance, api.params[i].id, t.params[i]);
+    for (uint32_t i = 0; i < api.param_count; ++i) {
+        if (t.params[i] == api.params[i].default_value) continue;
+        t.plugin_error.clear();
+        if (const antumbra_status refused = api.set_param(t.instance, api.params[i].id, t.params[i])) {
+            const std::string why = t.plugin_error.empty() ? antumbra_status_name(refused) : t.plugin_error;
+            api.destroy(t.instance);
+            t.instance = nullptr;
+            return t.context->fail(refused, std::string("technique '") + api.name + "' could not be re-created: " +
+                                           api.params[i].name + " = " + std::to_string(t.params[i]) +
+                                           " refused: " + why);
+        }
+    }
     return ANTUMBRA_OK;
 }
 
@@ -66,7 +86,7 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
     if (stats && (stats->flags & ~uint32_t(ANTUMBRA_STATS_GPU_TIME | ANTUMBRA_STATS_SAMPLES)))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": unknown bits in stats->flags");
 
-    const antumbra_light_data* light_data = nullptr;
+    const antumbra::core::Light* light_data = nullptr;
     if (light.id == 0) {
         if (!(api.light_types & ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_NONE)))
             return ctx.fail(ANTUMBRA_ERROR_INVALID_HANDLE,
@@ -76,7 +96,7 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
         if (it == scene->lights.end())
             return ctx.fail(ANTUMBRA_ERROR_INVALID_HANDLE,
                             std::string(fn) + ": light " + std::to_string(light.id) + " is not in this scene");
-        light_data = &it->second.data;
+        light_data = &it->second;
         if (!(api.light_types & ANTUMBRA_LIGHT_BIT(light_data->desc.type)))
             return ctx.fail(ANTUMBRA_ERROR_UNSUPPORTED, std::string(fn) + ": technique '" + api.name +
                                                             "' does not handle light type " +
@@ -91,18 +111,25 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
         if (antumbra_status st = create_instance(*technique)) return st;
     }
 
-    if (stats) {
-        const uint32_t flags = stats->flags;
-        std::memset(stats, 0, sizeof *stats);
-        stats->struct_size = sizeof *stats;
-        stats->flags = flags;
-    }
+    // The plugin sees frozen copies (plugin.h), never the host's growable structs.
+    const antumbra_plugin_frame frame_view = antumbra::core::plugin_frame(*frame);
+    antumbra_plugin_light light_view{};
+    if (light_data) light_view = antumbra::core::plugin_light(light_data->desc, light_data->id, light_data->generation);
+    antumbra_plugin_stats stats_view{};
+    if (stats) stats_view = antumbra::core::plugin_stats(*stats);
+
     antumbra_call call{};
     call.scene = &scene->plugin_view();
-    call.light = light_data;
-    call.frame = frame;
-    call.stats = stats;
+    call.light = light_data ? &light_view : nullptr;
+    call.frame = &frame_view;
+    call.stats = stats ? &stats_view : nullptr;
     call.params = technique->params.data();
+    call.param_ids = technique->param_ids.data();
+    call.param_count = static_cast<uint32_t>(technique->params.size());
+    antumbra::core::v1::Call call_v1{call.scene, call.light, call.frame, call.stats, call.params};
+    // Version-1 plugins were compiled against the shorter call: same views, no ids.
+    const antumbra_call* plugin_call =
+        api.interface_version >= 2 ? &call : reinterpret_cast<const antumbra_call*>(&call_v1);
 
     technique->plugin_error.clear();
     antumbra_status st;
@@ -113,8 +140,9 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
                 ctx.log(type == GL_DEBUG_TYPE_ERROR ? ANTUMBRA_LOG_ERROR : ANTUMBRA_LOG_DEBUG,
                         std::string("GL debug (") + api.name + "): " + message);
             });
-        st = render ? api.render(technique->instance, &call) : api.prepare(technique->instance, &call);
+        st = render ? api.render(technique->instance, plugin_call) : api.prepare(technique->instance, plugin_call);
     }
+    if (stats) antumbra::core::copy_stats(stats_view, *stats);
     if (st != ANTUMBRA_OK) {
         const std::string why = technique->plugin_error.empty() ? antumbra_status_name(st) : technique->plugin_error;
         return ctx.fail(st, std::string(fn) + ": technique '" + api.name + "': " + why);
@@ -143,9 +171,14 @@ ANTUMBRA_API antumbra_status antumbra_technique_create(antumbra_context* context
     t->host.get_proc_address_user = context->get_proc_address_user;
     t->host.log = host_log;
     t->host.set_error = host_set_error;
+    t->host.get_extension = host_get_extension;
     const antumbra_plugin_api& api = plugin->api;
     t->params.resize(api.param_count);
-    for (uint32_t i = 0; i < api.param_count; ++i) t->params[i] = api.params[i].default_value;
+    t->param_ids.resize(api.param_count);
+    for (uint32_t i = 0; i < api.param_count; ++i) {
+        t->params[i] = api.params[i].default_value;
+        t->param_ids[i] = api.params[i].id;
+    }
     if (antumbra_status st = create_instance(*t)) return st;
     context->techniques.push_back(t.get());
     *out_technique = t.release();
@@ -162,6 +195,17 @@ ANTUMBRA_API void antumbra_technique_destroy(antumbra_technique* technique) {
 
 ANTUMBRA_API antumbra_plugin* antumbra_technique_plugin(const antumbra_technique* technique) {
     return technique ? technique->plugin : nullptr;
+}
+
+ANTUMBRA_API const void* antumbra_technique_get_extension(antumbra_technique* technique, const char* id,
+                                                          void** out_instance) {
+    if (out_instance) *out_instance = nullptr;
+    if (!technique || !id || !out_instance) return nullptr;
+    const antumbra_plugin_api& api = technique->plugin->api;
+    if (!api.get_extension || !technique->instance) return nullptr;
+    const void* ext = api.get_extension(technique->instance, id);
+    if (ext) *out_instance = technique->instance;
+    return ext;
 }
 
 ANTUMBRA_API antumbra_status antumbra_technique_get_param(const antumbra_technique* technique, uint32_t id,

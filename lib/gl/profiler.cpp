@@ -4,7 +4,7 @@
 
 namespace antumbra::gl {
 
-void PassProfiler::begin(const GladGLContext& gl, antumbra_stats* stats) {
+void PassProfiler::begin(const GladGLContext& gl, antumbra_plugin_stats* stats) {
     gl_ = &gl;
     stats_ = stats;
     pass_ = 0;
@@ -20,8 +20,8 @@ void PassProfiler::begin_pass(const char* name) {
     const uint32_t i = pass_;
     stats_->pass_count = pass_ + 1;
     in_pass_ = true;
-    if (i >= ANTUMBRA_MAX_PASSES) return;  // counted, not listed
-    antumbra_pass_stats& p = stats_->passes[i];
+    if (i >= ANTUMBRA_PLUGIN_MAX_PASSES) return;  // counted, not listed
+    antumbra_plugin_pass_stats& p = stats_->passes[i];
     std::memset(&p, 0, sizeof p);
     std::strncpy(p.name, name, sizeof p.name - 1);
     if (timing_) {
@@ -41,7 +41,7 @@ void PassProfiler::begin_pass(const char* name) {
 void PassProfiler::count_draw(uint64_t primitives) {
     if (!stats_) return;
     stats_->draw_calls += 1;
-    if (in_pass_ && pass_ < ANTUMBRA_MAX_PASSES) {
+    if (in_pass_ && pass_ < ANTUMBRA_PLUGIN_MAX_PASSES) {
         stats_->passes[pass_].draw_calls += 1;
         stats_->passes[pass_].primitives += static_cast<uint32_t>(primitives);
     }
@@ -50,7 +50,7 @@ void PassProfiler::count_draw(uint64_t primitives) {
 void PassProfiler::end_pass() {
     if (!stats_ || !in_pass_) return;
     in_pass_ = false;
-    if (pass_ < ANTUMBRA_MAX_PASSES) {
+    if (pass_ < ANTUMBRA_PLUGIN_MAX_PASSES) {
         if (timing_) {
             gl_->Flush();
             gl_->EndQuery(GL_TIME_ELAPSED);
@@ -65,9 +65,9 @@ void PassProfiler::end(uint64_t gpu_memory_bytes) {
     if (in_pass_) end_pass();
     // With a query buffer bound, GL would write the results into it instead of here.
     gl_->BindBuffer(GL_QUERY_BUFFER, 0);
-    const uint32_t listed = pass_ < ANTUMBRA_MAX_PASSES ? pass_ : ANTUMBRA_MAX_PASSES;
+    const uint32_t listed = pass_ < ANTUMBRA_PLUGIN_MAX_PASSES ? pass_ : ANTUMBRA_PLUGIN_MAX_PASSES;
     for (uint32_t i = 0; i < listed; ++i) {
-        antumbra_pass_stats& p = stats_->passes[i];
+        antumbra_plugin_pass_stats& p = stats_->passes[i];
         if (timing_) {
             GLuint64 ns = 0;
             gl_->GetQueryObjectui64v(time_queries_[i].get(), GL_QUERY_RESULT, &ns);

@@ -5,7 +5,7 @@
 
 #include "gl/objects.hpp"
 
-#include <antumbra/antumbra.h>
+#include <antumbra/plugin.h>
 
 #include <vector>
 
@@ -14,7 +14,7 @@ namespace antumbra::gl {
 class PassProfiler {
 public:
     // Starts collecting into `stats` (may be NULL: then every call below is a no-op).
-    void begin(const GladGLContext& gl, antumbra_stats* stats);
+    void begin(const GladGLContext& gl, antumbra_plugin_stats* stats);
     void begin_pass(const char* name);
     // Counts a draw or dispatch call of the current pass.
     void count_draw(uint64_t primitives = 0);
@@ -26,7 +26,7 @@ public:
 
 private:
     const GladGLContext* gl_ = nullptr;
-    antumbra_stats* stats_ = nullptr;
+    antumbra_plugin_stats* stats_ = nullptr;
     bool timing_ = false;
     bool sampling_ = false;
     bool in_pass_ = false;

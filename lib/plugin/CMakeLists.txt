@@ -2,6 +2,7 @@
 # loading, state capture/restore around each call, the output framebuffer, statistics).
 add_library(antumbra_plugin_support STATIC
     technique_base.cpp
+    params.cpp
     negotiation.cpp)
 target_link_libraries(antumbra_plugin_support
     PUBLIC antumbra_gl

@@ -15,6 +15,14 @@ antumbra_status Technique::init() {
 }
 
 antumbra_status Technique::run(const antumbra_call& call, bool render_call) {
+    // The views are frozen: a library that handed anything else (a host struct of another
+    // size) would have this plugin read the wrong bytes.
+    if (call.frame->struct_size != sizeof(antumbra_plugin_frame) ||
+        (call.light && call.light->desc.struct_size != sizeof(antumbra_plugin_light_desc)) ||
+        (call.stats && call.stats->struct_size != sizeof(antumbra_plugin_stats)))
+        return fail(ANTUMBRA_ERROR_PLUGIN, "the library handed views of sizes this plugin was not built for (frame " +
+                                               std::to_string(call.frame->struct_size) + ", expected " +
+                                               std::to_string(sizeof(antumbra_plugin_frame)) + ")");
     antumbra_status st = ANTUMBRA_OK;
     const gl::StateSnapshot host_state = gl::StateSnapshot::capture(gl_, state_scope());
     try {
@@ -42,7 +50,7 @@ void Technique::log(antumbra_log_level level, const std::string& message) const 
     if (host_.log) host_.log(&host_, level, message.c_str());
 }
 
-antumbra_status Technique::bind_output(const antumbra_frame_desc& frame, bool with_depth_stencil) {
+antumbra_status Technique::bind_output(const antumbra_plugin_frame& frame, bool with_depth_stencil) {
     if (!output_fbo_) output_fbo_ = gl::make_framebuffer(gl_);
     const GLuint fbo = output_fbo_.get();
     gl_.NamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, frame.output_texture, 0);
@@ -72,56 +80,6 @@ antumbra_status Technique::bind_output(const antumbra_frame_desc& frame, bool wi
     gl_.Enablei(GL_SCISSOR_TEST, 0);
     gl_.ColorMaski(0, GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
     return ANTUMBRA_OK;
-}
-
-namespace {
-// The fields every kind of parameter fills; an enum adds its labels.
-antumbra_param_info describe(uint32_t id, const char* name, const char* description, antumbra_param_type type,
-                             uint32_t flags, double min_value, double max_value, double default_value,
-                             const double* sweep = nullptr, uint32_t sweep_count = 0) {
-    antumbra_param_info p{};
-    p.struct_size = sizeof p;
-    p.id = id;
-    p.name = name;
-    p.description = description;
-    p.type = type;
-    p.flags = flags;
-    p.min_value = min_value;
-    p.max_value = max_value;
-    p.default_value = default_value;
-    p.sweep_values = sweep;
-    p.sweep_count = sweep_count;
-    return p;
-}
-}  // namespace
-
-antumbra_param_info param_bool(uint32_t id, const char* name, const char* description, bool default_value,
-                               uint32_t flags) {
-    return describe(id, name, description, ANTUMBRA_PARAM_BOOL, flags, 0, 1, default_value ? 1 : 0);
-}
-
-antumbra_param_info param_int(uint32_t id, const char* name, const char* description, int min_value,
-                              int max_value, int default_value, uint32_t flags, const double* sweep,
-                              uint32_t sweep_count) {
-    return describe(id, name, description, ANTUMBRA_PARAM_INT, flags, min_value, max_value, default_value, sweep,
-                    sweep_count);
-}
-
-antumbra_param_info param_float(uint32_t id, const char* name, const char* description, double min_value,
-                                double max_value, double default_value, uint32_t flags, const double* sweep,
-                                uint32_t sweep_count) {
-    return describe(id, name, description, ANTUMBRA_PARAM_FLOAT, flags, min_value, max_value, default_value, sweep,
-                    sweep_count);
-}
-
-antumbra_param_info param_enum(uint32_t id, const char* name, const char* description,
-                               const char* const* labels, uint32_t label_count, uint32_t default_value,
-                               uint32_t flags, const double* sweep, uint32_t sweep_count) {
-    antumbra_param_info p = describe(id, name, description, ANTUMBRA_PARAM_ENUM, flags, 0,
-                                     label_count ? double(label_count - 1) : 0.0, default_value, sweep, sweep_count);
-    p.enum_labels = labels;
-    p.enum_count = label_count;
-    return p;
 }
 
 }  // namespace antumbra::plugin

@@ -7,6 +7,7 @@
 #include "gl/objects.hpp"
 #include "gl/profiler.hpp"
 #include "gl/state.hpp"
+#include "plugin/params.hpp"
 
 #include <antumbra/plugin.h>
 
@@ -26,8 +27,9 @@ public:
     // Loads GL through the host's get_proc_address; called once with the context current.
     antumbra_status init();
 
-    // Parameter values live in the library and reach prepare/render as call.params; this
-    // hook is for techniques that must react at once (the default accepts every value).
+    // Parameter values live in the library and reach prepare/render in the call (read them
+    // with plugin::param); this hook is for techniques that must react at once (the
+    // default accepts every value).
     virtual antumbra_status set_param(uint32_t /*id*/, double /*value*/) { return ANTUMBRA_OK; }
 
     // One prepare or render, inside the state guard and the statistics scope.
@@ -55,7 +57,7 @@ protected:
     // depth-stencil image); sets viewport 0 and the scissor to the frame's viewport with
     // the scissor test on, and writes to red only. Re-attaches every call, because the host
     // may have deleted and re-made a texture under the same name.
-    antumbra_status bind_output(const antumbra_frame_desc& frame, bool with_depth_stencil);
+    antumbra_status bind_output(const antumbra_plugin_frame& frame, bool with_depth_stencil);
 
 private:
     const antumbra_host& host_;
@@ -104,8 +106,7 @@ struct Description {
     uint32_t light_types;
     antumbra_output_kind output;
     uint32_t flags;
-    const antumbra_param_info* params;
-    uint32_t param_count;
+    ParamList params;
 };
 
 template <class T>
@@ -119,8 +120,8 @@ antumbra_plugin_api make_table(const Description& d) {
     api.light_types = d.light_types;
     api.output = d.output;
     api.flags = d.flags;
-    api.param_count = d.param_count;
-    api.params = d.params;
+    api.param_count = d.params.count;
+    api.params = d.params.params;
     api.create = &Callbacks<T>::create;
     api.destroy = &Callbacks<T>::destroy;
     api.set_param = &Callbacks<T>::set_param;
@@ -128,19 +129,6 @@ antumbra_plugin_api make_table(const Description& d) {
     api.render = &Callbacks<T>::render;
     return api;
 }
-
-// Parameter descriptions, so a plugin's table reads as a list.
-antumbra_param_info param_bool(uint32_t id, const char* name, const char* description, bool default_value,
-                               uint32_t flags = 0);
-antumbra_param_info param_int(uint32_t id, const char* name, const char* description, int min_value,
-                              int max_value, int default_value, uint32_t flags = 0,
-                              const double* sweep = nullptr, uint32_t sweep_count = 0);
-antumbra_param_info param_float(uint32_t id, const char* name, const char* description, double min_value,
-                                double max_value, double default_value, uint32_t flags = 0,
-                                const double* sweep = nullptr, uint32_t sweep_count = 0);
-antumbra_param_info param_enum(uint32_t id, const char* name, const char* description,
-                               const char* const* labels, uint32_t label_count, uint32_t default_value,
-                               uint32_t flags = 0, const double* sweep = nullptr, uint32_t sweep_count = 0);
 
 }  // namespace antumbra::plugin
 

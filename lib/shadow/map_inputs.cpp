@@ -21,7 +21,7 @@ bool MapInputs::operator==(const MapInputs& o) const {
            bias_mode == o.bias_mode && slope_factor == o.slope_factor;
 }
 
-bool needs_map(const antumbra_light_data& light, const ShadowScene& scene) {
+bool needs_map(const antumbra_plugin_light& light, const ShadowScene& scene) {
     return !(light.desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS) && !scene.casters.empty();
 }
 

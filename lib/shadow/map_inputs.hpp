@@ -24,6 +24,6 @@ struct MapInputs {
 };
 
 // Whether the light needs a map at all: it casts shadows and something in the scene casts.
-bool needs_map(const antumbra_light_data& light, const ShadowScene& scene);
+bool needs_map(const antumbra_plugin_light& light, const ShadowScene& scene);
 
 }  // namespace antumbra::shadow

@@ -30,7 +30,7 @@ protected:
 template <class Key>
 class MapCache {
 public:
-    bool reuse(const Key& key, antumbra_stats* stats) const {
+    bool reuse(const Key& key, antumbra_plugin_stats* stats) const {
         if (!key_ || !(*key_ == key)) return false;
         if (stats) stats->cached = 1;
         return true;
@@ -54,7 +54,7 @@ public:
 
 protected:
     bool resolve(const antumbra_call& call, std::string& error) override {
-        return resolve_.draw(gl(), call, read_settings(call.params), light_, has_map_ ? &map_ : nullptr, error);
+        return resolve_.draw(gl(), call, read_settings(call), light_, has_map_ ? &map_ : nullptr, error);
     }
 
     uint64_t gpu_memory() const override { return map_.memory_bytes(); }

@@ -2,6 +2,8 @@
 
 #include "plugin/technique_base.hpp"
 
+#include <iterator>
+
 namespace antumbra::shadow {
 
 namespace {
@@ -9,6 +11,7 @@ const char* const kFormatLabels[] = {"depth16", "depth24", "depth32f"};
 const char* const kBiasLabels[] = {"constant", "slope_scaled", "normal_offset", "back_faces"};
 const char* const kFilterLabels[] = {"none", "pcf3", "pcf5", "pcf7", "pcf9", "pcf13", "poisson"};
 const double kFilterSweep[] = {0, 1, 2, 3, 4, 5, 6};
+static_assert(std::size(kFilterLabels) == kFilterCount && std::size(kFilterSweep) == kFilterCount);
 }  // namespace
 
 std::vector<antumbra_param_info> common_params(const ParamDefaults& d) {
@@ -17,15 +20,14 @@ std::vector<antumbra_param_info> common_params(const ParamDefaults& d) {
     const MapSettings map;
     return {
         param_int(kParamResolution, "resolution", "Shadow-map width and height in texels (per cube face for cube maps).",
-                  128, d.max_resolution, d.resolution, ANTUMBRA_PARAM_SWEEP | ANTUMBRA_PARAM_LOG_SCALE, d.resolution_sweep,
-                  d.resolution_sweep_count),
+                  128, d.max_resolution, d.resolution, ANTUMBRA_PARAM_SWEEP | ANTUMBRA_PARAM_LOG_SCALE, d.resolution_sweep),
         param_enum(kParamDepthFormat, "depth_format",
                    "Depth storage: 16- or 24-bit fixed point, or 32-bit float (stored reversed for precision).",
-                   kFormatLabels, 3, uint32_t(map.format)),
+                   kFormatLabels, uint32_t(map.format)),
         param_enum(kParamBiasMode, "bias_mode",
                    "Against self-shadowing: constant offset towards the light, slope-scaled polygon offset, "
                    "normal offset, or casting from back faces only.",
-                   kBiasLabels, 4, uint32_t(bias.mode)),
+                   kBiasLabels, uint32_t(bias.mode)),
         param_float(kParamConstantBias, "constant_bias",
                     "bias_mode constant: receivers move this many texels towards the light.", 0.0, 64.0,
                     bias.constant_texels),
@@ -40,8 +42,7 @@ std::vector<antumbra_param_info> common_params(const ParamDefaults& d) {
         param_enum(kParamFilter, "filter",
                    "none = one hardware 2x2 comparison; pcfK = K x K percentage-closer filtering from bilinear "
                    "comparisons; poisson = a rotated Poisson disc.",
-                   kFilterLabels, uint32_t(kFilterCount), uint32_t(map.filter), ANTUMBRA_PARAM_SWEEP, kFilterSweep,
-                   uint32_t(kFilterCount)),
+                   kFilterLabels, uint32_t(map.filter), ANTUMBRA_PARAM_SWEEP, kFilterSweep),
         param_float(kParamFilterRadius, "filter_radius", "filter poisson: disc radius in texels.", 0.5, 16.0,
                     map.filter_radius),
         param_int(kParamPoissonSamples, "poisson_samples", "filter poisson: comparisons per pixel.", 4, 64,
@@ -49,17 +50,18 @@ std::vector<antumbra_param_info> common_params(const ParamDefaults& d) {
     };
 }
 
-MapSettings read_settings(const double* p) {
+MapSettings read_settings(const antumbra_call& call) {
+    using plugin::param;
     MapSettings s;
-    s.resolution = int(p[0]);
-    s.format = DepthFormat(int(p[1]));
-    s.bias.mode = BiasMode(int(p[2]));
-    s.bias.constant_texels = p[3];
-    s.bias.slope_factor = p[4];
-    s.bias.normal_offset_texels = p[5];
-    s.filter = Filter(int(p[6]));
-    s.filter_radius = p[7];
-    s.poisson_samples = int(p[8]);
+    s.resolution = param(call, kParamResolution);
+    s.format = param(call, kParamDepthFormat);
+    s.bias.mode = param(call, kParamBiasMode);
+    s.bias.constant_texels = param(call, kParamConstantBias);
+    s.bias.slope_factor = param(call, kParamSlopeBias);
+    s.bias.normal_offset_texels = param(call, kParamNormalOffset);
+    s.filter = param(call, kParamFilter);
+    s.filter_radius = param(call, kParamFilterRadius);
+    s.poisson_samples = param(call, kParamPoissonSamples);
     return s;
 }
 

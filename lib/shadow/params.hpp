@@ -1,7 +1,7 @@
 // The parameters every shadow-map technique shares, with stable ids and names, so the
 // shadowmap and cubemap plugins (and later ones built on lib/shadow) read the same way to
-// a host and a benchmark. A plugin's table starts with these, in this order (params[i] of
-// a call is by index), and appends its own with ids from kFirstPluginParamId.
+// a host and a benchmark. A plugin's table starts with these and appends its own with ids
+// from kFirstPluginParamId; values are read by id (plugin::param), never by position.
 #pragma once
 
 #include "shadow/bias.hpp"
@@ -9,31 +9,30 @@
 #include "shadow/filter.hpp"
 #include "shadow/light_space.hpp"
 
-#include <antumbra/antumbra.h>
+#include "plugin/params.hpp"
+
+#include <antumbra/plugin.h>
 
 #include <vector>
 
 namespace antumbra::shadow {
 
-enum ParamId : uint32_t {
-    kParamResolution = 1,
-    kParamDepthFormat = 2,
-    kParamBiasMode = 3,
-    kParamConstantBias = 4,
-    kParamSlopeBias = 5,
-    kParamNormalOffset = 6,
-    kParamFilter = 7,
-    kParamFilterRadius = 8,
-    kParamPoissonSamples = 9,
-    kFirstPluginParamId = 100
-};
-constexpr uint32_t kCommonParamCount = 9;
+inline constexpr plugin::Param<int> kParamResolution{1};
+inline constexpr plugin::Param<DepthFormat> kParamDepthFormat{2};
+inline constexpr plugin::Param<BiasMode> kParamBiasMode{3};
+inline constexpr plugin::Param<double> kParamConstantBias{4};
+inline constexpr plugin::Param<double> kParamSlopeBias{5};
+inline constexpr plugin::Param<double> kParamNormalOffset{6};
+inline constexpr plugin::Param<Filter> kParamFilter{7};
+inline constexpr plugin::Param<double> kParamFilterRadius{8};
+inline constexpr plugin::Param<int> kParamPoissonSamples{9};
+// Ids from here on are a plugin's own.
+inline constexpr uint32_t kFirstPluginParamId = 100;
 
 struct ParamDefaults {
     int resolution = 2048;
     int max_resolution = 16384;
-    const double* resolution_sweep = nullptr;
-    uint32_t resolution_sweep_count = 0;
+    plugin::Sweep resolution_sweep;
 };
 
 // The shared parameter descriptions (static strings; valid while the plugin is loaded).
@@ -48,8 +47,8 @@ struct MapSettings {
     int poisson_samples = 16;
 };
 
-// Reads the shared parameters from a call's values (the first kCommonParamCount).
-MapSettings read_settings(const double* params);
+// Reads the shared parameters of a call.
+MapSettings read_settings(const antumbra_call& call);
 
 // The map layout these settings ask for: resolution, the depth convention of the format,
 // and a margin for the filter's footprint and for receivers the bias moves sideways.

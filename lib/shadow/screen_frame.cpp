@@ -5,7 +5,7 @@
 
 namespace antumbra::shadow {
 
-void ScreenFrame::bind(const GladGLContext& gl, GLuint program, const antumbra_frame_desc& frame) {
+void ScreenFrame::bind(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame) {
     if (!nearest_) {
         nearest_ = gl::make_sampler(gl);
         const GLuint s = nearest_.get();

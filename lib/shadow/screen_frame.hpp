@@ -5,14 +5,14 @@
 
 #include "gl/objects.hpp"
 
-#include <antumbra/antumbra.h>
+#include <antumbra/plugin.h>
 
 namespace antumbra::shadow {
 
 class ScreenFrame {
 public:
     // Binds textures and sets the kGlslScreenFrame uniforms of `program` for `frame`.
-    void bind(const GladGLContext& gl, GLuint program, const antumbra_frame_desc& frame);
+    void bind(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame);
 
 private:
     gl::Sampler nearest_;

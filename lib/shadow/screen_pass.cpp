@@ -4,7 +4,7 @@
 
 namespace antumbra::shadow {
 
-GLuint ScreenPass::begin(const GladGLContext& gl, const antumbra_frame_desc& frame, const MapSettings& settings,
+GLuint ScreenPass::begin(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
                          bool has_map, std::string& error) {
     const GLuint program = programs_.get(gl, settings, error);
     if (!program) return 0;

@@ -8,7 +8,7 @@
 #include "shadow/screen_frame.hpp"
 #include "shadow/screen_programs.hpp"
 
-#include <antumbra/antumbra.h>
+#include <antumbra/plugin.h>
 
 #include <string>
 
@@ -22,7 +22,7 @@ public:
 
     // The program with the frame bound and u_has_map set; 0 with `error` set when it does
     // not build.
-    GLuint begin(const GladGLContext& gl, const antumbra_frame_desc& frame, const MapSettings& settings,
+    GLuint begin(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
                  bool has_map, std::string& error);
     // The settings' uniforms, then the full-screen draw with `program`.
     void finish(const GladGLContext& gl, GLuint program, const MapSettings& settings);

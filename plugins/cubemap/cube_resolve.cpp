@@ -48,7 +48,7 @@ CubeResolve::CubeResolve() : pass_(shadow::kGlslLookupCube, kResolveMain) {}
 bool CubeResolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
                        const CubeLight& light, const CubeShadowMap* map, std::string& error) {
     using shadow::set_uniform;
-    const antumbra_frame_desc& frame = *call.frame;
+    const antumbra_plugin_frame& frame = *call.frame;
     const GLuint program = pass_.begin(gl, frame, settings, map != nullptr, error);
     if (!program) return false;
     if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);

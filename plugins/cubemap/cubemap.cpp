@@ -21,7 +21,7 @@ namespace {
 
 using namespace antumbra;
 
-constexpr uint32_t kParamFillMethod = shadow::kFirstPluginParamId;
+constexpr plugin::Param<cubemap::FillMethod> kParamFillMethod{shadow::kFirstPluginParamId};
 
 // The map is reused while its inputs, the fill method and near/far are as they were.
 struct MapKey {
@@ -42,9 +42,9 @@ public:
 
 protected:
     antumbra_status update_map(const antumbra_call& call) override {
-        const shadow::MapSettings settings = shadow::read_settings(call.params);
-        const auto method = cubemap::FillMethod(int(call.params[shadow::kCommonParamCount]));
-        const antumbra_light_data& light = *call.light;
+        const shadow::MapSettings settings = shadow::read_settings(call);
+        const cubemap::FillMethod method = plugin::param(call, kParamFillMethod);
+        const antumbra_plugin_light& light = *call.light;
         const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
         const glm::dvec3 position(light.desc.position[0], light.desc.position[1], light.desc.position[2]);
         light_.position = position;
@@ -72,13 +72,12 @@ const std::vector<antumbra_param_info>& params() {
         d.resolution = 1024;
         d.max_resolution = 8192;  // six faces: 8192 is already 1.5 GB in 32 bits
         d.resolution_sweep = kResolutionSweep;
-        d.resolution_sweep_count = uint32_t(std::size(kResolutionSweep));
         std::vector<antumbra_param_info> v = shadow::common_params(d);
         v.push_back(plugin::param_enum(
             kParamFillMethod, "fill_method",
             "How the six faces are drawn: six passes with per-face culling, one pass with a fan-out geometry "
             "shader, or one pass with geometry-shader invocations. All give the same image.",
-            kFillLabels, 3, 0, ANTUMBRA_PARAM_SWEEP, kFillSweep, 3));
+            kFillLabels, 0, ANTUMBRA_PARAM_SWEEP, kFillSweep));
         return v;
     }();
     return p;
@@ -91,8 +90,7 @@ plugin::Description description() {
             ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_POINT),
             ANTUMBRA_OUTPUT_VISIBILITY,
             ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
-            params().data(),
-            uint32_t(params().size())};
+            params()};
 }
 
 }  // namespace

@@ -33,8 +33,7 @@ const antumbra::plugin::Description kDescription = {
         ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_DISC) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_SPHERE),
     ANTUMBRA_OUTPUT_VISIBILITY,
     0,
-    nullptr,
-    0,
+    {},
 };
 
 }  // namespace

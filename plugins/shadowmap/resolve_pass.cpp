@@ -56,10 +56,10 @@ ResolvePass::ResolvePass() : pass_(shadow::kGlslLookup2D, kResolveMain) {}
 bool ResolvePass::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
                        const shadow::LightSpace& light, const shadow::ShadowMap2D* map, std::string& error) {
     using shadow::set_uniform;
-    const antumbra_frame_desc& frame = *call.frame;
+    const antumbra_plugin_frame& frame = *call.frame;
     const GLuint program = pass_.begin(gl, frame, settings, map != nullptr, error);
     if (!program) return false;
-    const antumbra_light_desc& desc = call.light->desc;
+    const antumbra_plugin_light_desc& desc = call.light->desc;
     const glm::dmat4 view = shadow::to_dmat4(frame.view);
     const glm::dmat4 inv_view = glm::inverse(view);
 

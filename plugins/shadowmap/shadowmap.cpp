@@ -42,8 +42,8 @@ public:
 
 protected:
     antumbra_status update_map(const antumbra_call& call) override {
-        const shadow::MapSettings settings = shadow::read_settings(call.params);
-        const antumbra_light_data& light = *call.light;
+        const shadow::MapSettings settings = shadow::read_settings(call);
+        const antumbra_plugin_light& light = *call.light;
         const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
         light_ = fit(call, settings, scene);
         // Nothing to draw: the light casts no shadow, nothing casts, or no receiver is lit.
@@ -61,7 +61,7 @@ protected:
 private:
     shadow::LightSpace fit(const antumbra_call& call, const shadow::MapSettings& settings,
                            const shadow::ShadowScene& scene) const {
-        const antumbra_light_desc& d = call.light->desc;
+        const antumbra_plugin_light_desc& d = call.light->desc;
         const shadow::DepthFormatInfo& format = shadow::depth_format_info(settings.format);
         const shadow::MapLayout layout = shadow::map_layout(settings);
         const glm::dvec3 direction(d.direction[0], d.direction[1], d.direction[2]);
@@ -84,7 +84,6 @@ const std::vector<antumbra_param_info>& params() {
         shadow::ParamDefaults d;
         d.resolution = 2048;
         d.resolution_sweep = kResolutionSweep;
-        d.resolution_sweep_count = uint32_t(std::size(kResolutionSweep));
         return shadow::common_params(d);
     }();
     return p;
@@ -97,8 +96,7 @@ plugin::Description description() {
             ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_DIRECTIONAL) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_SPOT),
             ANTUMBRA_OUTPUT_VISIBILITY,
             ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
-            params().data(),
-            uint32_t(params().size())};
+            params()};
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 
 namespace antumbra::volumes {
 
-DepthConvention depth_convention(const antumbra_frame_desc& frame) {
+DepthConvention depth_convention(const antumbra_plugin_frame& frame) {
     DepthConvention d;
     d.zero_to_one = frame.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
     d.reversed = shadow::is_reversed_depth(to_dmat4(frame.projection));
@@ -57,12 +57,12 @@ double margin_for(const glm::dvec3& a, const glm::dvec3& lo, const glm::dvec3& h
     return scale * 1e-9;
 }
 
-glm::dvec3 position_of(const antumbra_light_desc& l) { return {l.position[0], l.position[1], l.position[2]}; }
-glm::dvec3 direction_of(const antumbra_light_desc& l) { return {l.direction[0], l.direction[1], l.direction[2]}; }
+glm::dvec3 position_of(const antumbra_plugin_light_desc& l) { return {l.position[0], l.position[1], l.position[2]}; }
+glm::dvec3 direction_of(const antumbra_plugin_light_desc& l) { return {l.direction[0], l.direction[1], l.direction[2]}; }
 
 }  // namespace
 
-bool eye_may_be_in_shadow_of(const EyeRegion& eye, const antumbra_light_desc& light, const glm::dvec3& box_min,
+bool eye_may_be_in_shadow_of(const EyeRegion& eye, const antumbra_plugin_light_desc& light, const glm::dvec3& box_min,
                              const glm::dvec3& box_max) {
     // The shadow of anything in the box is the set of points whose segment to the light meets
     // the box; the eye region is inside a sphere, so grow the box by the radius and ask
@@ -80,7 +80,7 @@ bool eye_may_be_in_shadow_of(const EyeRegion& eye, const antumbra_light_desc& li
     return segment_meets_box(eye.center, toward_light_end, lo, hi);
 }
 
-bool light_may_be_inside(const antumbra_light_desc& light, const glm::dvec3& box_min, const glm::dvec3& box_max) {
+bool light_may_be_inside(const antumbra_plugin_light_desc& light, const glm::dvec3& box_min, const glm::dvec3& box_max) {
     if (light.type == ANTUMBRA_LIGHT_DIRECTIONAL) return false;
     const glm::dvec3 p = position_of(light);
     const double m = margin_for(p, box_min, box_max);
@@ -89,7 +89,7 @@ bool light_may_be_inside(const antumbra_light_desc& light, const glm::dvec3& box
     return true;
 }
 
-glm::vec4 light_in_object_space(const antumbra_light_desc& light, const glm::dmat4& model) {
+glm::vec4 light_in_object_space(const antumbra_plugin_light_desc& light, const glm::dmat4& model) {
     const glm::dmat4 world_to_object = glm::inverse(model);
     if (light.type == ANTUMBRA_LIGHT_DIRECTIONAL)
         return glm::vec4(glm::dvec3(world_to_object * glm::dvec4(direction_of(light), 0.0)), 0.0f);

@@ -27,7 +27,7 @@ struct DepthConvention {
     float far_ndc = 1.0f;      // NDC z that lands on `background`
     float near_ndc = -1.0f;    // NDC z of the near plane
 };
-DepthConvention depth_convention(const antumbra_frame_desc& frame);
+DepthConvention depth_convention(const antumbra_plugin_frame& frame);
 
 // Where a z-pass count starts: with depth clamping on (always, in this plugin) nothing is
 // clipped at the near plane, so the counting ray starts at the eye; the region also covers
@@ -41,16 +41,16 @@ EyeRegion eye_region(const glm::dmat4& view, const glm::dmat4& projection, const
 // Whether some point of the eye region may lie inside the shadow volume cast by anything
 // inside the world box [box_min, box_max] from `light`. Conservative: false means no ray from
 // the light through the box reaches the region, so z-pass counts that box's volumes exactly.
-bool eye_may_be_in_shadow_of(const EyeRegion& eye, const antumbra_light_desc& light, const glm::dvec3& box_min,
+bool eye_may_be_in_shadow_of(const EyeRegion& eye, const antumbra_plugin_light_desc& light, const glm::dvec3& box_min,
                              const glm::dvec3& box_max);
 
 // Whether a point or spot light may lie inside the world box (where a closed mesh's
 // light-facing triangles alone would not bound its shadow).
-bool light_may_be_inside(const antumbra_light_desc& light, const glm::dvec3& box_min, const glm::dvec3& box_max);
+bool light_may_be_inside(const antumbra_plugin_light_desc& light, const glm::dvec3& box_min, const glm::dvec3& box_max);
 
 // The light as the volume shaders take it, in an instance's object space: xyz = position
 // (w = 1) or the direction light travels (w = 0).
-glm::vec4 light_in_object_space(const antumbra_light_desc& light, const glm::dmat4& model);
+glm::vec4 light_in_object_space(const antumbra_plugin_light_desc& light, const glm::dmat4& model);
 
 // Object-space length that carries any point of the scene box out of it, for hosts whose
 // projection is not perspective (where vertices at infinity do not rasterize as volumes).

@@ -9,7 +9,7 @@
 namespace antumbra::volumes {
 
 bool casts_with_all_faces(const antumbra_mesh_data& mesh, const antumbra_instance_data& instance,
-                          const antumbra_light_desc& light) {
+                          const antumbra_plugin_light_desc& light) {
     if (!(mesh.flags & ANTUMBRA_MESH_CLOSED)) return true;
     const glm::dvec3 lo(instance.world_min[0], instance.world_min[1], instance.world_min[2]);
     const glm::dvec3 hi(instance.world_max[0], instance.world_max[1], instance.world_max[2]);
@@ -54,7 +54,7 @@ void Silhouettes::extract(const GladGLContext& gl, gl::PassProfiler& profiler, c
                           CastTriangles& lists, const antumbra_call& call) {
     namespace s = shaders;
     const antumbra_scene_data& scene = *call.scene;
-    const antumbra_light_desc& light = call.light->desc;
+    const antumbra_plugin_light_desc& light = call.light->desc;
     profiler.begin_pass("silhouettes");
     const bool timed = call.stats && (call.stats->flags & ANTUMBRA_STATS_GPU_TIME);
     if (timed) clock_anchor(gl);

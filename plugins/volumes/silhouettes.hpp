@@ -62,7 +62,7 @@ private:
 // Whether every triangle of an instance casts (each oriented toward the light) rather than
 // only its light-facing ones: needed unless the mesh is closed and the light outside it.
 bool casts_with_all_faces(const antumbra_mesh_data& mesh, const antumbra_instance_data& instance,
-                          const antumbra_light_desc& light);
+                          const antumbra_plugin_light_desc& light);
 
 // Work groups for `items` invocations of 64, spread over y past the 65535 limit of x.
 void dispatch_for(const GladGLContext& gl, uint32_t items);

@@ -25,10 +25,11 @@ namespace {
 using namespace antumbra::volumes;
 namespace s = antumbra::volumes::shaders;
 
-// Stable parameter ids (the get/set keys); their index in kParams is the call.params index.
-enum ParamId : uint32_t { kConstructionId = 1, kCountingId = 2 };
 enum Construction { kPerTriangle = 0, kSilhouette = 1 };
 enum Counting { kZPass = 0, kZFail = 1, kAutomatic = 2 };
+// Stable parameter ids (the get/set keys), with the type each is read as.
+constexpr antumbra::plugin::Param<Construction> kConstructionId{1};
+constexpr antumbra::plugin::Param<Counting> kCountingId{2};
 
 const char* const kConstructionLabels[] = {"per_triangle", "silhouette"};
 const char* const kCountingLabels[] = {"z_pass", "z_fail", "automatic"};
@@ -39,15 +40,13 @@ const antumbra_param_info kParams[] = {
     antumbra::plugin::param_enum(kConstructionId, "construction",
                                  "How volumes are built: one per triangle by a geometry shader (the thesis's "
                                  "baseline), or from silhouette edges with multiplicities (compute shaders)",
-                                 kConstructionLabels, 2, kSilhouette, ANTUMBRA_PARAM_SWEEP, kConstructionSweep, 2),
+                                 kConstructionLabels, kSilhouette, ANTUMBRA_PARAM_SWEEP, kConstructionSweep),
     antumbra::plugin::param_enum(kCountingId, "counting",
                                  "How the stencil counts: z-pass (wrong where the eye is inside a volume), z-fail "
                                  "(capped, always exact), or automatic: z-fail only for instances whose volume can "
                                  "reach the eye",
-                                 kCountingLabels, 3, kAutomatic, ANTUMBRA_PARAM_SWEEP, kCountingSweep, 3),
+                                 kCountingLabels, kAutomatic, ANTUMBRA_PARAM_SWEEP, kCountingSweep),
 };
-constexpr size_t kConstructionIndex = 0;
-constexpr size_t kCountingIndex = 1;
 
 // How far (in window depth) near caps are pushed behind the surfaces they are made of:
 // about 170 steps of a 24-bit depth buffer, far more than float rounding between the
@@ -83,7 +82,7 @@ protected:
     antumbra_status render(const antumbra_call& call) override {
         bool issued = false;
         if (antumbra_status st = prepare_volumes(call, issued)) return st;
-        const antumbra_frame_desc& frame = *call.frame;
+        const antumbra_plugin_frame& frame = *call.frame;
         const DepthConvention depth = depth_convention(frame);
         if (antumbra_status st = light_reach_pass(call)) return st;
         if (call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS) return ANTUMBRA_OK;
@@ -132,10 +131,10 @@ private:
     }
 
     static Construction construction(const antumbra_call& call) {
-        return static_cast<Construction>(static_cast<int>(call.params[kConstructionIndex]));
+        return antumbra::plugin::param(call, kConstructionId);
     }
     static Counting counting(const antumbra_call& call) {
-        return static_cast<Counting>(static_cast<int>(call.params[kCountingIndex]));
+        return antumbra::plugin::param(call, kCountingId);
     }
 
     // What depends on the light and the casters only (not on the camera): the per-mesh
@@ -167,8 +166,8 @@ private:
     // Visibility 1 where the light reaches (and on the background), 0 outside a spot's cone
     // or beyond the range; the volumes then clear what is shadowed.
     antumbra_status light_reach_pass(const antumbra_call& call) {
-        const antumbra_frame_desc& frame = *call.frame;
-        const antumbra_light_desc& light = call.light->desc;
+        const antumbra_plugin_frame& frame = *call.frame;
+        const antumbra_plugin_light_desc& light = call.light->desc;
         if (antumbra_status st = bind_output(frame, false)) return st;
         profiler().begin_pass("light");
         const bool spot = light.type == ANTUMBRA_LIGHT_SPOT;
@@ -208,8 +207,8 @@ private:
 
     std::vector<InstancePlan> plan(const antumbra_call& call, const DepthConvention& depth) {
         const antumbra_scene_data& scene = *call.scene;
-        const antumbra_frame_desc& frame = *call.frame;
-        const antumbra_light_desc& light = call.light->desc;
+        const antumbra_plugin_frame& frame = *call.frame;
+        const antumbra_plugin_light_desc& light = call.light->desc;
         const glm::dmat4 view = to_dmat4(frame.view);
         const glm::dmat4 projection = to_dmat4(frame.projection);
         const bool perspective = !is_orthographic(projection);
@@ -379,7 +378,6 @@ const antumbra::plugin::Description kDescription = {
     ANTUMBRA_OUTPUT_VISIBILITY,
     ANTUMBRA_TECHNIQUE_EXACT | ANTUMBRA_TECHNIQUE_NEEDS_STENCIL,
     kParams,
-    sizeof kParams / sizeof kParams[0],
 };
 
 }  // namespace

@@ -13,7 +13,7 @@ foreach(std IN ITEMS 11 14 17 20)
 endforeach()
 
 antumbra_add_test(antumbra-abi-tests
-    SOURCES test_context_and_plugins.cpp test_scene.cpp test_technique.cpp
+    SOURCES test_context_and_plugins.cpp test_scene.cpp test_technique.cpp test_interface_versions.cpp
     LIBRARIES antumbra_host)
 set_tests_properties(antumbra-abi-tests PROPERTIES
     ENVIRONMENT "ANTUMBRA_TEST_PLUGIN_DIR=${ANTUMBRA_TEST_PLUGIN_DIR};ANTUMBRA_BUILD_PLUGIN_DIR=${ANTUMBRA_PLUGIN_DIR}")
@@ -32,3 +32,19 @@ endforeach()
 antumbra_add_plugin(probe TEST_ONLY SOURCES plugins/probe.cpp)
 antumbra_add_plugin(bad_table TEST_ONLY SOURCES plugins/bad_table.cpp)
 add_dependencies(antumbra-abi-tests probe bad_table broken_version broken_nan none)
+
+# A plugin of interface version 1, compiled in C against the frozen copy of antumbra 0.1's
+# headers (v1/include) and nothing of lib/: the loader must still load and drive it, and
+# the conformance suite must pass it.
+add_library(v1_level MODULE v1/v1_level.c)
+target_include_directories(v1_level BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/v1/include)
+target_compile_options(v1_level PRIVATE -Wall -Wextra -pedantic -Werror)
+set_target_properties(v1_level PROPERTIES
+    PREFIX "" C_STANDARD 99 C_EXTENSIONS OFF
+    LIBRARY_OUTPUT_DIRECTORY ${ANTUMBRA_TEST_PLUGIN_DIR}
+    C_VISIBILITY_PRESET hidden)
+target_link_options(v1_level PRIVATE
+    "LINKER:--version-script=${PROJECT_SOURCE_DIR}/plugins/plugin.map" "LINKER:--no-undefined")
+add_dependencies(antumbra-abi-tests v1_level)
+add_test(NAME conformance.v1_level COMMAND antumbra-conformance $<TARGET_FILE:v1_level>)
+add_subdirectory(growth)

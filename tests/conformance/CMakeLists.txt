@@ -22,6 +22,6 @@ function(expect_conformance_failure plugin regex)
              COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:antumbra-conformance> -DPLUGIN=$<TARGET_FILE:${plugin}>
                      "-DEXPECT=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 endfunction()
-expect_conformance_failure(broken_version "speaks interface version 999, this library speaks 1")
+expect_conformance_failure(broken_version "speaks interface version 999, this library speaks 1..2")
 expect_conformance_failure(broken_state "GL state changed: GL_CULL_FACE")
 expect_conformance_failure(broken_nan "nan == 0")

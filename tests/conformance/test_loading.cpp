@@ -47,7 +47,9 @@ TEST_CASE("the entry point refuses interface ranges it does not speak", "[loadin
         INFO("loader speaks " << r.lo << ".." << r.hi);
         CHECK(entry(&loader, &api) == ANTUMBRA_ERROR_INCOMPATIBLE);
     }
-    // And it answers a compatible loader every time it is asked (init is repeatable).
+    // And it answers a compatible loader every time it is asked (init is repeatable), with
+    // a version inside the range and the same one each time.
+    uint32_t first_answer = 0;
     for (int i = 0; i < 2; ++i) {
         antumbra_loader_info loader{};
         loader.struct_size = sizeof loader;
@@ -56,7 +58,10 @@ TEST_CASE("the entry point refuses interface ranges it does not speak", "[loadin
         antumbra_plugin_api api{};
         api.struct_size = sizeof api;
         CHECK(entry(&loader, &api) == ANTUMBRA_OK);
-        CHECK(api.interface_version == ANTUMBRA_PLUGIN_INTERFACE_CURRENT);
+        CHECK(api.interface_version >= ANTUMBRA_PLUGIN_INTERFACE_MIN);
+        CHECK(api.interface_version <= ANTUMBRA_PLUGIN_INTERFACE_CURRENT);
+        if (i == 0) first_answer = api.interface_version;
+        CHECK(api.interface_version == first_answer);
     }
     dlclose(lib);
 }

@@ -151,11 +151,23 @@ Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, do
 }
 
 antumbra::shadow::MapSettings settings_of(const Technique& t) {
-    static const char* const kNames[] = {"resolution", "depth_format", "bias_mode", "constant_bias", "slope_bias",
-                                         "normal_offset", "filter", "filter_radius", "poisson_samples"};
-    double values[antumbra::shadow::kCommonParamCount];
-    for (uint32_t i = 0; i < antumbra::shadow::kCommonParamCount; ++i) values[i] = t.param(kNames[i]);
-    return antumbra::shadow::read_settings(values);
+    using namespace antumbra::shadow;
+    static const std::pair<uint32_t, const char*> kShared[] = {
+        {kParamResolution, "resolution"},   {kParamDepthFormat, "depth_format"}, {kParamBiasMode, "bias_mode"},
+        {kParamConstantBias, "constant_bias"}, {kParamSlopeBias, "slope_bias"}, {kParamNormalOffset, "normal_offset"},
+        {kParamFilter, "filter"},           {kParamFilterRadius, "filter_radius"},
+        {kParamPoissonSamples, "poisson_samples"}};
+    std::vector<uint32_t> ids;
+    std::vector<double> values;
+    for (const auto& [id, name] : kShared) {
+        ids.push_back(id);
+        values.push_back(t.param(name));
+    }
+    antumbra_call call{};
+    call.params = values.data();
+    call.param_ids = ids.data();
+    call.param_count = uint32_t(ids.size());
+    return read_settings(call);
 }
 
 antumbra::shadow::LightSpace directional_fit(const World& world, const glm::dvec3& direction, const Camera& camera,

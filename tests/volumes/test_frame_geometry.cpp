@@ -15,8 +15,8 @@ using namespace antumbra::volumes;
 
 namespace {
 
-antumbra_frame_desc frame_with(const glm::dmat4& view, const glm::dmat4& projection, uint32_t depth_range) {
-    antumbra_frame_desc f{};
+antumbra_plugin_frame frame_with(const glm::dmat4& view, const glm::dmat4& projection, uint32_t depth_range) {
+    antumbra_plugin_frame f{};
     f.struct_size = sizeof f;
     f.depth_range = depth_range;
     std::memcpy(f.view, &view[0][0], sizeof f.view);
@@ -24,16 +24,16 @@ antumbra_frame_desc frame_with(const glm::dmat4& view, const glm::dmat4& project
     return f;
 }
 
-antumbra_light_desc point_at(const glm::dvec3& p) {
-    antumbra_light_desc l{};
+antumbra_plugin_light_desc point_at(const glm::dvec3& p) {
+    antumbra_plugin_light_desc l{};
     l.struct_size = sizeof l;
     l.type = ANTUMBRA_LIGHT_POINT;
     for (int k = 0; k < 3; ++k) l.position[k] = p[k];
     return l;
 }
 
-antumbra_light_desc travelling(const glm::dvec3& d) {
-    antumbra_light_desc l{};
+antumbra_plugin_light_desc travelling(const glm::dvec3& d) {
+    antumbra_plugin_light_desc l{};
     l.struct_size = sizeof l;
     l.type = ANTUMBRA_LIGHT_DIRECTIONAL;
     const glm::dvec3 n = glm::normalize(d);

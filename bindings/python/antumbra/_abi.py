@@ -348,6 +348,7 @@ FUNCTIONS: List[Row] = [
     ("antumbra_technique_create",       c_uint32,    [ContextPtr, PluginPtr, POINTER(TechniquePtr)],        "context"),
     ("antumbra_technique_destroy",      None,        [TechniquePtr],                                        None),
     ("antumbra_technique_plugin",       PluginPtr,   [TechniquePtr],                                        None),
+    ("antumbra_technique_get_extension", c_void_p,   [TechniquePtr, c_char_p, POINTER(c_void_p)],           None),
     ("antumbra_technique_get_param",    c_uint32,    [TechniquePtr, c_uint32, c_double_p],                  "owner"),
     ("antumbra_technique_set_param",    c_uint32,    [TechniquePtr, c_uint32, c_double],                    "owner"),
     ("antumbra_technique_prepare",      c_uint32,    [TechniquePtr, ScenePtr, antumbra_light, POINTER(antumbra_frame_desc), POINTER(antumbra_stats)], "owner"),

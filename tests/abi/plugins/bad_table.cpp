@@ -20,7 +20,7 @@ protected:
 
 const Description kDescription = {"bad_table", "Test plugin: malformed parameter table.", "0.0.1",
                                   ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_DIRECTIONAL), ANTUMBRA_OUTPUT_VISIBILITY, 0,
-                                  kParams, 1};
+                                  kParams};
 
 }  // namespace
 

@@ -25,7 +25,7 @@ protected:
 
 const antumbra::plugin::Description kDescription = {
     "broken_nan", "Test plugin: writes NaN.", "0.0.1", ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_DIRECTIONAL),
-    ANTUMBRA_OUTPUT_VISIBILITY, 0, nullptr, 0};
+    ANTUMBRA_OUTPUT_VISIBILITY, 0, {}};
 }  // namespace
 
 ANTUMBRA_PLUGIN(NotANumber, kDescription)

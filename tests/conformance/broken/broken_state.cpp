@@ -39,7 +39,7 @@ antumbra_status leaky_render(void* instance, const antumbra_call* call) {
 const antumbra::plugin::Description kDescription = {
     "broken_state", "Test plugin: leaves GL state changed.", "0.0.1",
     ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_DIRECTIONAL) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_POINT),
-    ANTUMBRA_OUTPUT_VISIBILITY, 0, nullptr, 0};
+    ANTUMBRA_OUTPUT_VISIBILITY, 0, {}};
 }  // namespace
 
 extern "C" ANTUMBRA_PLUGIN_EXPORT antumbra_status antumbra_plugin_entry(const antumbra_loader_info* loader,

@@ -15,7 +15,7 @@ protected:
 
 const antumbra::plugin::Description kDescription = {
     "broken_version", "Test plugin: claims interface version 999.", "0.0.1",
-    ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_DIRECTIONAL), ANTUMBRA_OUTPUT_VISIBILITY, 0, nullptr, 0};
+    ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_DIRECTIONAL), ANTUMBRA_OUTPUT_VISIBILITY, 0, {}};
 }  // namespace
 
 extern "C" ANTUMBRA_PLUGIN_EXPORT antumbra_status antumbra_plugin_entry(const antumbra_loader_info* loader,

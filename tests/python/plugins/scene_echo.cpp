@@ -39,8 +39,9 @@ void main() {
 }
 )";
 
+constexpr Param<double> kGain{7};
 const antumbra_param_info kParams[] = {
-    param_float(7, "gain", "Scales the depth pattern of the mask.", 0.125, 8.0, 1.0),
+    param_float(kGain, "gain", "Scales the depth pattern of the mask.", 0.125, 8.0, 1.0),
 };
 
 class SceneEcho final : public Technique {
@@ -51,7 +52,7 @@ protected:
     antumbra_status prepare(const antumbra_call&) override { return ANTUMBRA_OK; }
 
     antumbra_status render(const antumbra_call& call) override {
-        const antumbra_frame_desc& f = *call.frame;
+        const antumbra_plugin_frame& f = *call.frame;
         json message = {
             {"frame", {{"depth_range", f.depth_range}, {"view", numbers(f.view, 16)},
                        {"projection", numbers(f.projection, 16)}, {"viewport", numbers(f.viewport, 4)},
@@ -59,13 +60,13 @@ protected:
                        {"normal_encoding", f.normal_encoding}, {"stencil_mask", f.stencil_mask},
                        {"depth_stencil", {f.depth_stencil.name, f.depth_stencil.target}},
                        {"output_texture", f.output_texture}}},
-            {"params", numbers(call.params, 1)},
+            {"params", json::array({param(call, kGain)})},
             {"light", nullptr},
             {"instances", json::array()},
             {"meshes", json::array()},
         };
         if (call.light) {
-            const antumbra_light_desc& d = call.light->desc;
+            const antumbra_plugin_light_desc& d = call.light->desc;
             message["light"] = {{"id", call.light->id}, {"type", d.type}, {"flags", d.flags},
                                 {"position", numbers(d.position, 3)}, {"direction", numbers(d.direction, 3)},
                                 {"up", numbers(d.up, 3)}, {"range", d.range}, {"spot_angle", d.spot_angle},
@@ -102,7 +103,7 @@ protected:
         gl().Uniform1i(gl().GetUniformLocation(program, "u_has_normals"), f.normal_texture != 0);
         gl().Uniform1f(gl().GetUniformLocation(program, "u_background"),
                        f.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE ? 0.0f : 1.0f);
-        gl().Uniform1f(gl().GetUniformLocation(program, "u_gain"), float(call.params[0]));
+        gl().Uniform1f(gl().GetUniformLocation(program, "u_gain"), float(param(call, kGain)));
         gl().BindTextureUnit(0, f.depth_texture);
         gl().BindTextureUnit(1, f.normal_texture);
         gl().BindVertexArray(vao_.get());
@@ -123,7 +124,7 @@ const Description kDescription = {
     ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_DIRECTIONAL) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_SPOT) |
         ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_POINT) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_RECT) |
         ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_DISC) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_SPHERE),
-    ANTUMBRA_OUTPUT_VISIBILITY, ANTUMBRA_TECHNIQUE_USES_NORMALS, kParams, 1};
+    ANTUMBRA_OUTPUT_VISIBILITY, ANTUMBRA_TECHNIQUE_USES_NORMALS, kParams};
 
 }  // namespace
 
