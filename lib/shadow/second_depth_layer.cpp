@@ -34,7 +34,7 @@ void main() {
 }  // namespace
 
 GLuint SecondDepthLayer::render(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_scene_data& scene,
-                                const antumbra_frame_desc& frame, int scale, double min_separation,
+                                const antumbra_plugin_frame& frame, int scale, double min_separation,
                                 bool front_faces_only, std::string& error) {
     if (!program_) {
         program_ = gl::build_program(

@@ -38,7 +38,7 @@ public:
     // `front_faces_only` false keeps back faces too (Mara's form: then a closed figure's
     // second layer is its own far side, the surface a point under it is occluded by).
     GLuint render(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_scene_data& scene,
-                  const antumbra_frame_desc& frame, int scale, double min_separation, bool front_faces_only,
+                  const antumbra_plugin_frame& frame, int scale, double min_separation, bool front_faces_only,
                   std::string& error);
 
     uint64_t bytes() const { return target_.bytes(); }

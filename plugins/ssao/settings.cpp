@@ -2,8 +2,6 @@
 
 #include "shaders.hpp"
 
-#include "plugin/technique_base.hpp"
-
 namespace ssao {
 
 namespace {
@@ -24,49 +22,49 @@ const double kScaleSweep[] = {0, 1};
 
 const Settings kDefaults{};
 
-const antumbra_param_info kParams[kParamCount] = {
+const antumbra_param_info kParams[] = {
     param_enum(kParamMethod, "method",
                "crytek: sphere about the point (greys flat surfaces); hemisphere: about the normal; "
                "thesis_disc: screen-space disc weighted by the normal; horizon: GTAO-style horizons, cosine-weighted",
-               kMethods, 4, uint32_t(kDefaults.method), ANTUMBRA_PARAM_SWEEP, kMethodSweep, 4),
+               kMethods, uint32_t(kDefaults.method), ANTUMBRA_PARAM_SWEEP, kMethodSweep),
     param_enum(kParamHalo, "halo",
                "what keeps a near figure from darkening the wall behind it: none; attenuate (fade past the radius); "
                "range_discard (drop samples past the radius); two_layer (a dropped sample reads a second depth layer)",
-               kHalos, 4, uint32_t(kDefaults.halo), ANTUMBRA_PARAM_SWEEP, kHaloSweep, 4),
+               kHalos, uint32_t(kDefaults.halo), ANTUMBRA_PARAM_SWEEP, kHaloSweep),
     param_float(kParamRadius, "radius",
                 "world distance within which surfaces occlude (the reference's ao_radius)", 1e-6, 1e9,
                 kDefaults.radius),
     param_int(kParamSamples, "samples", "samples per pixel (horizon: slices x steps x 2 sides)", 4, kMaxSamples,
-              kDefaults.samples, ANTUMBRA_PARAM_SWEEP, kSampleSweep, 4),
+              kDefaults.samples, ANTUMBRA_PARAM_SWEEP, kSampleSweep),
     param_int(kParamBlur, "blur", "depth-aware bilateral blur radius in AO pixels; 0 = off", 0, 8, kDefaults.blur,
-              ANTUMBRA_PARAM_SWEEP, kBlurSweep, 3),
+              ANTUMBRA_PARAM_SWEEP, kBlurSweep),
     param_enum(kParamResolutionScale, "resolution_scale",
-               "occlusion computed at full or half resolution (then upsampled, depth-aware)", kScales, 2,
-               kDefaults.scale == 2 ? 1u : 0u,
-               ANTUMBRA_PARAM_SWEEP, kScaleSweep, 2),
+               "occlusion computed at full or half resolution (then upsampled, depth-aware)", kScales,
+               kDefaults.scale == 2 ? 1u : 0u, ANTUMBRA_PARAM_SWEEP, kScaleSweep),
     param_float(kParamMinSeparation, "min_separation",
                 "two_layer: the second layer lies at least this fraction of the radius behind the first", 0.0, 4.0,
                 kDefaults.min_separation),
     param_enum(kParamLayerFaces, "layer_faces",
                "two_layer: the second layer from front faces only (a figure's layer is the wall behind it) or from "
                "front and back faces (its own far side, which occludes what is under it)",
-               kLayerFaces, 2, kDefaults.layer_back_faces ? 1u : 0u),
+               kLayerFaces, kDefaults.layer_back_faces ? 1u : 0u),
 };
 
 }  // namespace
 
-const antumbra_param_info* param_table() { return kParams; }
+antumbra::plugin::ParamList param_table() { return kParams; }
 
-Settings read_settings(const double* params) {
+Settings read_settings(const antumbra_call& call) {
+    using antumbra::plugin::param;
     Settings s;
-    s.method = Method(int(params[kParamMethod]));
-    s.halo = Halo(int(params[kParamHalo]));
-    s.radius = params[kParamRadius];
-    s.samples = int(params[kParamSamples]);
-    s.blur = int(params[kParamBlur]);
-    s.scale = params[kParamResolutionScale] != 0.0 ? 2 : 1;
-    s.min_separation = params[kParamMinSeparation];
-    s.layer_back_faces = params[kParamLayerFaces] != 0.0;
+    s.method = param(call, kParamMethod);
+    s.halo = param(call, kParamHalo);
+    s.radius = param(call, kParamRadius);
+    s.samples = param(call, kParamSamples);
+    s.blur = param(call, kParamBlur);
+    s.scale = param(call, kParamResolutionScale) != 0 ? 2 : 1;
+    s.min_separation = param(call, kParamMinSeparation);
+    s.layer_back_faces = param(call, kParamLayerFaces);
     return s;
 }
 

@@ -2,9 +2,9 @@
 // one call read into a struct.
 #pragma once
 
-#include <antumbra/antumbra.h>
+#include "plugin/params.hpp"
 
-#include <cstdint>
+#include <antumbra/plugin.h>
 
 namespace ssao {
 
@@ -22,20 +22,17 @@ struct Settings {
     bool layer_back_faces = false; // second layer: back faces too (Mara's form)
 };
 
-// Parameter ids (stable) are their indices here.
-enum ParamId : uint32_t {
-    kParamMethod = 0,
-    kParamHalo = 1,
-    kParamRadius = 2,
-    kParamSamples = 3,
-    kParamBlur = 4,
-    kParamResolutionScale = 5,
-    kParamMinSeparation = 6,
-    kParamLayerFaces = 7,
-    kParamCount = 8
-};
+// Parameter ids (stable).
+constexpr antumbra::plugin::Param<Method> kParamMethod{0};
+constexpr antumbra::plugin::Param<Halo> kParamHalo{1};
+constexpr antumbra::plugin::Param<double> kParamRadius{2};
+constexpr antumbra::plugin::Param<int> kParamSamples{3};
+constexpr antumbra::plugin::Param<int> kParamBlur{4};
+constexpr antumbra::plugin::Param<int> kParamResolutionScale{5};  // 0 full, 1 half
+constexpr antumbra::plugin::Param<double> kParamMinSeparation{6};
+constexpr antumbra::plugin::Param<bool> kParamLayerFaces{7};      // 0 front, 1 front and back
 
-const antumbra_param_info* param_table();
-Settings read_settings(const double* params);
+antumbra::plugin::ParamList param_table();
+Settings read_settings(const antumbra_call& call);
 
 }  // namespace ssao

@@ -96,8 +96,8 @@ void Ssao::draw_fullscreen() {
 }
 
 antumbra_status Ssao::render(const antumbra_call& call) {
-    const ssao::Settings s = ssao::read_settings(call.params);
-    const antumbra_frame_desc& frame = *call.frame;
+    const ssao::Settings s = ssao::read_settings(call);
+    const antumbra_plugin_frame& frame = *call.frame;
     const int* vp = frame.viewport;
     const int grid_w = (vp[2] + s.scale - 1) / s.scale, grid_h = (vp[3] + s.scale - 1) / s.scale;
     const bool blur = s.blur > 0;
@@ -190,7 +190,6 @@ const plugin::Description kDescription = {
     ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION,
     ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
     ssao::param_table(),
-    ssao::kParamCount,
 };
 
 }  // namespace
