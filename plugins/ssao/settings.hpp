@@ -15,7 +15,7 @@ struct Settings {
     Method method = Method::horizon;
     Halo halo = Halo::range_discard;
     double radius = 0.5;           // world units: the reference's ao_radius
-    int samples = 8;
+    int samples = 16;
     int blur = 2;                  // bilateral radius in AO-grid pixels, 0 = off
     int scale = 2;                 // 1 full resolution, 2 half
     double min_separation = 0.25;  // second layer: at least this fraction of the radius behind
