@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <cmath>
 #include <cstdio>
 
@@ -115,10 +117,13 @@ TEST_CASE("no NaN at depth discontinuities, at the far plane or at grazing views
         const char* name;
     };
     Camera infinite = look_camera({0, 1.0, 6}, {0, 0.9, 0}, kWidth, kHeight, 0.9, 0.05, 0.0);
+    Camera orthographic = look_camera({5.0, 2.6, 5.0}, {0.8, 0.6, 0.8}, kWidth, kHeight);
+    orthographic.projection = glm::ortho(-3.2, 3.2, -1.8, 1.8, 0.05, 20.0);
     const Case cases[] = {
         {&halo, look_camera({5.0, 2.6, 5.0}, {0.8, 0.6, 0.8}, kWidth, kHeight), "discontinuities"},
         {&plane, look_camera({0, 1.0, 6}, {0, 0.5, 0}, kWidth, kHeight, 0.9, 0.05, 8.0), "far plane cuts the plane"},
         {&plane, infinite, "infinite far plane"},
+        {&halo, orthographic, "orthographic"},
         {&plane, look_camera({0, 0.02, 6}, {0, 0.0, 0}, kWidth, kHeight), "grazing"},
     };
     for (const Case& k : cases)
@@ -147,4 +152,43 @@ TEST_CASE("the same frame gives the same bits", "[ssao][deterministic]") {
         INFO(kMethods[method]);
         CHECK(a.ao == b.ao);
     }
+}
+
+TEST_CASE("reversed depth and far coordinates give the same occlusion", "[ssao][robust]") {
+    Scene moved = halo_scene();
+    moved.translate({1.0e4, -2.0e4, 3.0e4});
+    AoWorld world(halo_scene()), far_world(std::move(moved));
+    const glm::dvec3 eye(5.0, 2.6, 5.0), target(0.8, 0.6, 0.8);
+    const Camera normal = look_camera(eye, target, kWidth, kHeight);
+    Camera reversed = normal;
+    reversed.depth_range = ANTUMBRA_DEPTH_ZERO_TO_ONE;
+    reversed.projection = antumbra::host::perspective(0.9, double(kWidth) / kHeight, 0.05, 100.0, ANTUMBRA_DEPTH_ZERO_TO_ONE);
+    const glm::dvec3 offset(1.0e4, -2.0e4, 3.0e4);
+    const Camera far_camera = look_camera(eye + offset, target + offset, kWidth, kHeight);
+    double worst_reversed = 0.0, worst_far = 0.0;
+    for (int method = 0; method < 4; ++method)
+        for (int halo = 0; halo < 4; ++halo) {
+            const Params p{{"method", method}, {"halo", halo}, {"radius", 0.4}};
+            const AoFrame a = world.render(normal, p);
+            const AoFrame b = world.render(reversed, p);
+            const AoFrame c = far_world.render(far_camera, p);
+            double reversed_diff = 0.0, far_diff = 0.0;
+            size_t n = 0;
+            for (size_t i = 0; i < a.ao.size(); ++i) {
+                if (!a.covered(i) || !b.covered(i) || !c.covered(i)) continue;
+                reversed_diff += std::fabs(a.ao[i] - b.ao[i]);
+                far_diff += std::fabs(a.ao[i] - c.ao[i]);
+                ++n;
+            }
+            INFO(kMethods[method] << " / " << kHalos[halo] << ": mean difference reversed " << reversed_diff / n
+                                  << ", 10^4 away " << far_diff / n);
+            REQUIRE(n > 1000);
+            // Depth quantization differs between the conventions, and the host's float
+            // G-buffer loses precision 10^4 away: small differences, nothing systematic.
+            CHECK(reversed_diff / n < 0.01);
+            CHECK(far_diff / n < 0.02);
+            worst_reversed = std::max(worst_reversed, reversed_diff / n);
+            worst_far = std::max(worst_far, far_diff / n);
+        }
+    std::printf("largest mean difference: reversed depth %.5f, 10^4 away %.5f\n", worst_reversed, worst_far);
 }
