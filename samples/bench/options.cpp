@@ -24,10 +24,13 @@ const char* kUsage =
     "  --frames N               timed frames per configuration (default 9)\n"
     "  --views N                camera views per scene (default 2, at most 4)\n"
     "  --area-samples N         reference samples per pixel for area lights (default 64)\n"
+    "  --ao-samples N           reference samples per pixel for ambient occlusion (default 256)\n"
     "  --json FILE  --csv FILE  where the records go (default REPORT_DIR/results.*)\n"
     "  --report DIR             report folder (default out/report)\n"
     "  --plugins DIR            plugin folder (default: the library's)\n"
     "  --full-sweep             every combination of swept values (default: one at a time)\n"
+    "  --sweep NAME             sweep only this parameter (repeatable; with --full-sweep, every\n"
+    "                           combination of the named ones)\n"
     "  --quick                  a tiny sweep that runs in seconds (for CI)\n"
     "  --scaling                how cost grows with triangles, lights and resolution\n"
     "  --no-report              write JSON and CSV only\n";
@@ -85,11 +88,13 @@ Options parse_options(int argc, char** argv) {
         } else if (a == "--frames") { o.frames = to_int(a, next(), 1, 10000); frames_given = true; }
         else if (a == "--views") { o.views = to_int(a, next(), 1, 4); views_given = true; }
         else if (a == "--area-samples") o.area_samples = to_int(a, next(), 1, 65536);
+        else if (a == "--ao-samples") o.ao_samples = to_int(a, next(), 1, 65536);
         else if (a == "--json") o.json = next();
         else if (a == "--csv") o.csv = next();
         else if (a == "--report") o.report = next();
         else if (a == "--plugins") o.plugin_folder = next();
         else if (a == "--full-sweep") o.full_sweep = true;
+        else if (a == "--sweep") o.sweep_only.push_back(next());
         else if (a == "--quick") o.quick = true;
         else if (a == "--scaling") o.scaling = true;
         else if (a == "--no-report") o.no_report = true;

@@ -1,0 +1,38 @@
+// The ssao plugin's parameters: their descriptions (the plugin's table) and the values of
+// one call read into a struct.
+#pragma once
+
+#include "plugin/params.hpp"
+
+#include <antumbra/plugin.h>
+
+namespace ssao {
+
+enum class Method : int { crytek = 0, hemisphere = 1, thesis_disc = 2, horizon = 3 };
+enum class Halo : int { none = 0, attenuate = 1, range_discard = 2, two_layer = 3 };
+
+struct Settings {
+    Method method = Method::horizon;
+    Halo halo = Halo::range_discard;
+    double radius = 0.5;           // world units: the reference's ao_radius
+    int samples = 16;
+    int blur = 2;                  // bilateral radius in AO-grid pixels, 0 = off
+    int scale = 2;                 // 1 full resolution, 2 half
+    double min_separation = 0.25;  // second layer: at least this fraction of the radius behind
+    bool layer_back_faces = false; // second layer: back faces too (Mara's form)
+};
+
+// Parameter ids (stable).
+constexpr antumbra::plugin::Param<Method> kParamMethod{0};
+constexpr antumbra::plugin::Param<Halo> kParamHalo{1};
+constexpr antumbra::plugin::Param<double> kParamRadius{2};
+constexpr antumbra::plugin::Param<int> kParamSamples{3};
+constexpr antumbra::plugin::Param<int> kParamBlur{4};
+constexpr antumbra::plugin::Param<int> kParamResolutionScale{5};  // 0 full, 1 half
+constexpr antumbra::plugin::Param<double> kParamMinSeparation{6};
+constexpr antumbra::plugin::Param<bool> kParamLayerFaces{7};      // 0 front, 1 front and back
+
+antumbra::plugin::ParamList param_table();
+Settings read_settings(const antumbra_call& call);
+
+}  // namespace ssao
