@@ -24,6 +24,8 @@
 #include <filesystem>
 #include <map>
 
+#include <nlohmann/json.hpp>
+
 using namespace antumbra::host;
 
 namespace bench {
@@ -128,7 +130,8 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
     Accuracy accuracy(with_lights, o.area_samples, o.ao_samples, 0.1 * with_lights.bounds().radius());
     std::vector<Camera> views = standard_views(with_lights.bounds(), o.width, o.height);
     views.resize(std::min<size_t>(views.size(), size_t(o.views)));
-    const FrameSetup setup{lib.get(), registered, renderer, gbuffer, shader, gl};
+    const FrameSetup setup{lib.get(), registered, renderer, gbuffer, shader, gl,
+                           o.gpu_timing ? TimingBasis::Gpu : TimingBasis::Wall};
     const std::string images_dir = o.report + "/images";
     std::filesystem::create_directories(images_dir);
 
@@ -185,6 +188,8 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                     r.frame_median = m.frame.median_ms;
                     r.frame_min = m.frame.min_ms;
                     r.frame_max = m.frame.max_ms;
+                    r.wall_median = m.wall.median_ms;
+                    r.gpu_median = m.gpu.median_ms;
                     r.ratio_to_none = none_ms > 0.0 ? m.frame.median_ms / none_ms : 0.0;
                     r.samples_passed = m.stats.samples_passed;
                     r.passes = m.stats.pass_count;
@@ -218,12 +223,37 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                      accuracy.from_cache());
 }
 
+// One JSON line per technique: what scripts (scripts/gpu-benchmark) choose phases from
+// without knowing the plugins by name.
+void list_techniques(const std::vector<Technique>& techniques) {
+    for (const Technique& t : techniques) {
+        nlohmann::json lights = nlohmann::json::array();
+        for (uint32_t type = ANTUMBRA_LIGHT_DIRECTIONAL; type < ANTUMBRA_LIGHT_TYPE_COUNT; ++type)
+            if (t.info.light_types & ANTUMBRA_LIGHT_BIT(type)) lights.push_back(light_type_name(antumbra_light_type(type)));
+        const nlohmann::json j = {{"name", t.info.name},
+                                  {"lights", lights},
+                                  {"ambient_occlusion", t.info.output == ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION},
+                                  {"exact", (t.info.flags & ANTUMBRA_TECHNIQUE_EXACT) != 0},
+                                  {"fractional", (t.info.flags & ANTUMBRA_TECHNIQUE_FRACTIONAL) != 0},
+                                  {"configurations", t.configurations.size()},
+                                  {"path", t.info.path ? t.info.path : ""}};
+        std::printf("%s\n", j.dump().c_str());
+    }
+}
+
 int run(const Options& o) {
-    EglContext egl(false);
+    EglContext egl(false, o.require_gpu ? DevicePolicy::RequireHardware : DevicePolicy::PreferHardware);
+    if (o.gpu_timing && !GpuClock(egl.gl()).available())
+        throw std::runtime_error("--timing gpu: GL_TIMESTAMP has no counter bits on " + egl.renderer());
     Library lib;
     lib.scan_plugins(o.plugin_folder.empty() ? nullptr : o.plugin_folder.c_str());
     std::vector<Technique> techniques = find_techniques(lib, o);
-    std::printf("antumbra-bench on %s\n", egl.renderer().c_str());
+    if (o.list) {
+        list_techniques(techniques);
+        return 0;
+    }
+    std::printf("antumbra-bench on %s (%s), %s timing\n", egl.renderer().c_str(), egl.device().c_str(),
+                o.gpu_timing ? "GPU-timestamp" : "wall-clock");
     for (const Technique& t : techniques)
         std::printf("  %-12s %zu configuration(s)\n", t.info.name, t.configurations.size());
 
@@ -244,7 +274,8 @@ int run(const Options& o) {
     for (const Scene& s : scenes) run_scene(s, o, lib, techniques, egl, records);
 
     print_table(records);
-    write_json(o.json, records, egl.renderer(), o.quick ? "quick" : o.full_sweep ? "full" : "default");
+    write_json(o.json, records, {egl.renderer(), egl.device(), o.gpu_timing ? "gpu" : "wall",
+                                 o.quick ? "quick" : o.full_sweep ? "full" : "default", o.warmup, o.frames});
     write_csv(o.csv, records);
     std::printf("\nresults: %s, %s\n", o.json.c_str(), o.csv.c_str());
     if (!o.no_report) {

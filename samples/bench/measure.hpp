@@ -1,7 +1,8 @@
 // Measuring one configuration: the whole frame a host renders (G-buffer, the technique,
-// shading), timed over N frames after warm-up with glFinish and the wall clock, then one
-// more frame with the technique's statistics on (queries change timing, so they are kept
-// out of the timed frames).
+// shading), timed over N frames after warm-up, each between two glFinish calls, by the wall
+// clock and by GPU timestamps (glQueryCounter) at its ends; then one more frame with the
+// technique's statistics on (per-pass queries change timing, so they are kept out of the
+// timed frames).
 #pragma once
 
 #include "host/antumbra_bridge.hpp"
@@ -17,10 +18,41 @@ struct Timing {
     double median_ms = 0, min_ms = 0, max_ms = 0;
 };
 
+// Which clock `Measurement::frame` (and so every ratio) is taken from. The wall clock
+// includes the driver's CPU work, which on llvmpipe is the rendering itself; on a GPU the
+// frames are short and the GPU's own timestamps are the steadier figure.
+enum class TimingBasis { Wall, Gpu };
+
+// Median, min and max of frame times (ms); zeros for none.
+Timing summary(std::vector<double> times);
+
+// GPU timestamps at both ends of a frame: start() before its first command, stop() after
+// its last, elapsed_ms() once it has finished (after glFinish the results are there without
+// waiting). Timestamps, not a GL_TIME_ELAPSED range, so a technique's own per-pass queries
+// never nest inside ours. available() is false where GL_TIMESTAMP has no counter bits;
+// elapsed_ms() is then 0.
+class GpuClock {
+public:
+    explicit GpuClock(const GladGLContext& gl);
+    ~GpuClock();
+    GpuClock(const GpuClock&) = delete;
+    GpuClock& operator=(const GpuClock&) = delete;
+    bool available() const { return queries_[0] != 0; }
+    void start() { stamp(0); }
+    void stop() { stamp(1); }
+    double elapsed_ms() const;
+
+private:
+    void stamp(int i);
+    const GladGLContext& gl_;
+    GLuint queries_[2] = {0, 0};
+};
+
 struct Measurement {
     antumbra_status status = ANTUMBRA_OK;
     std::string error;                // the library's message when status is not OK
-    Timing frame;
+    Timing frame;                     // = wall or gpu, as FrameSetup::basis says
+    Timing wall, gpu;                 // gpu stays zero where GL_TIMESTAMP has no bits
     antumbra_stats stats{};
     std::vector<float> visibility;    // the mask, bottom row first
 };
@@ -32,6 +64,7 @@ struct FrameSetup {
     const antumbra::host::GBuffer& gbuffer;
     const antumbra::host::Shader& shader;
     const GladGLContext& gl;
+    TimingBasis basis = TimingBasis::Wall;
 };
 
 // `light_index` indexes the registered lights; -1 = no light (ambient occlusion). The light

@@ -22,6 +22,11 @@ const char* kUsage =
     "                           scene after --ground), aimed at the scene's centre\n"
     "  --resolution WxH         frame size (default 640x360)\n"
     "  --frames N               timed frames per configuration (default 9)\n"
+    "  --warmup N               untimed frames before them (default 2)\n"
+    "  --timing wall|gpu        the clock of frame_ms and every ratio: wall (glFinish on both\n"
+    "                           sides, the default) or gpu (GL_TIMESTAMP queries at the frame's\n"
+    "                           ends); both are recorded either way\n"
+    "  --require-gpu            fail unless a hardware GPU renders (no llvmpipe)\n"
     "  --views N                camera views per scene (default 2, at most 4)\n"
     "  --area-samples N         reference samples per pixel for area lights (default 64)\n"
     "  --json FILE  --csv FILE  where the records go (default REPORT_DIR/results.*)\n"
@@ -30,7 +35,8 @@ const char* kUsage =
     "  --full-sweep             every combination of swept values (default: one at a time)\n"
     "  --quick                  a tiny sweep that runs in seconds (for CI)\n"
     "  --scaling                how cost grows with triangles, lights and resolution\n"
-    "  --no-report              write JSON and CSV only\n";
+    "  --no-report              write JSON and CSV only\n"
+    "  --list                   print each technique found as a JSON line and stop\n";
 
 [[noreturn]] void usage(int code) {
     std::fputs(kUsage, code ? stderr : stdout);
@@ -50,7 +56,7 @@ int to_int(const std::string& flag, const std::string& v, int lo, int hi) {
 
 Options parse_options(int argc, char** argv) {
     Options o;
-    bool frames_given = false, resolution_given = false, views_given = false;
+    bool frames_given = false, resolution_given = false, views_given = false, warmup_given = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> std::string {
@@ -83,6 +89,17 @@ Options parse_options(int argc, char** argv) {
             }
             resolution_given = true;
         } else if (a == "--frames") { o.frames = to_int(a, next(), 1, 10000); frames_given = true; }
+        else if (a == "--warmup") { o.warmup = to_int(a, next(), 0, 1000); warmup_given = true; }
+        else if (a == "--timing") {
+            const std::string v = next();
+            if (v != "wall" && v != "gpu") {
+                std::fprintf(stderr, "--timing takes wall or gpu, not '%s'\n", v.c_str());
+                std::exit(2);
+            }
+            o.gpu_timing = v == "gpu";
+        }
+        else if (a == "--require-gpu") o.require_gpu = true;
+        else if (a == "--list") o.list = true;
         else if (a == "--views") { o.views = to_int(a, next(), 1, 4); views_given = true; }
         else if (a == "--area-samples") o.area_samples = to_int(a, next(), 1, 65536);
         else if (a == "--json") o.json = next();
@@ -106,7 +123,7 @@ Options parse_options(int argc, char** argv) {
         if (!resolution_given) { o.width = 160; o.height = 96; }
         if (!frames_given) o.frames = 2;
         if (!views_given) o.views = 1;
-        o.warmup = 1;
+        if (!warmup_given) o.warmup = 1;
         o.area_samples = 16;
         o.ao_samples = 16;
     }

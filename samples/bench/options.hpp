@@ -27,6 +27,9 @@ struct Options {
     bool scaling = false;
     bool full_sweep = false;              // every combination of swept values, not one at a time
     bool no_report = false;               // skip the Python report step
+    bool gpu_timing = false;              // --timing gpu: ratios from GPU timestamps, not the wall clock
+    bool require_gpu = false;             // refuse a software renderer (llvmpipe)
+    bool list = false;                    // print the techniques found (JSON lines) and stop
 };
 
 // Parses argv; prints usage and exits on --help or a malformed option.

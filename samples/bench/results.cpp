@@ -36,11 +36,14 @@ std::string fmt(const char* f, double v) {
 
 }  // namespace
 
-void write_json(const std::string& path, const std::vector<Record>& records, const std::string& renderer,
-                const std::string& mode) {
+void write_json(const std::string& path, const std::vector<Record>& records, const RunInfo& run) {
     nlohmann::json out;
-    out["renderer"] = renderer;
-    out["mode"] = mode;
+    out["renderer"] = run.renderer;
+    out["device"] = run.device;
+    out["timing"] = run.timing;
+    out["mode"] = run.mode;
+    out["warmup"] = run.warmup;
+    out["frames"] = run.frames;
     out["records"] = nlohmann::json::array();
     for (const Record& r : records) {
         nlohmann::json j;
@@ -58,6 +61,8 @@ void write_json(const std::string& path, const std::vector<Record>& records, con
         j["params"] = params;
         j["params_text"] = params_text;
         j["frame_ms"] = {{"median", r.frame_median}, {"min", r.frame_min}, {"max", r.frame_max}};
+        j["wall_ms_median"] = r.wall_median;
+        j["gpu_ms_median"] = r.gpu_median;
         nlohmann::json gpu = nlohmann::json::object();
         for (const auto& [name, ms] : r.gpu_ms) gpu[name] = ms;
         j["gpu_ms"] = gpu;
@@ -92,7 +97,7 @@ void write_csv(const std::string& path, const std::vector<Record>& records) {
     std::ofstream f(path);
     if (!f) throw std::runtime_error("cannot write '" + path + "'");
     f << "scene,view,light,technique,settings,frame_ms_median,frame_ms_min,frame_ms_max,ratio_to_none,"
-         "misclassified,silhouette_pixels,mae,rmse,max,samples_passed,passes,draw_calls,gpu_memory_bytes,renderer\n";
+         "misclassified,silhouette_pixels,mae,rmse,max,samples_passed,passes,draw_calls,gpu_memory_bytes,renderer,wall_ms_median,gpu_ms_median\n";
     auto opt = [](const std::optional<double>& v) { return v ? fmt("%.6g", *v) : std::string(); };
     for (const Record& r : records) {
         f << csv_field(r.scene) << ',' << csv_field(r.view) << ',' << r.light << ',' << r.technique << ','
@@ -100,7 +105,8 @@ void write_csv(const std::string& path, const std::vector<Record>& records) {
           << fmt("%.4f", r.frame_max) << ',' << fmt("%.4f", r.ratio_to_none) << ',' << opt(r.error.misclassified)
           << ',' << (r.error.silhouette_pixels ? std::to_string(*r.error.silhouette_pixels) : "") << ','
           << opt(r.error.mae) << ',' << opt(r.error.rmse) << ',' << opt(r.error.max) << ',' << r.samples_passed << ','
-          << r.passes << ',' << r.draw_calls << ',' << r.gpu_memory_bytes << ',' << csv_field(r.renderer) << '\n';
+          << r.passes << ',' << r.draw_calls << ',' << r.gpu_memory_bytes << ',' << csv_field(r.renderer) << ',' << fmt("%.4f", r.wall_median) << ','
+          << fmt("%.4f", r.gpu_median) << '\n';
     }
 }
 

@@ -18,7 +18,8 @@ struct Record {
     std::vector<ParamValue> params;
     bool is_default = true;
     bool ambient_occlusion = false;
-    double frame_median = 0, frame_min = 0, frame_max = 0;  // ms
+    double frame_median = 0, frame_min = 0, frame_max = 0;  // ms, by the run's timing basis
+    double wall_median = 0, gpu_median = 0;                 // ms, by each clock
     std::vector<std::pair<std::string, double>> gpu_ms;     // pass name -> ms
     double ratio_to_none = 0;
     ErrorFigures error;
@@ -31,8 +32,16 @@ struct Record {
     std::string image, error_image;  // paths relative to the report folder
 };
 
-void write_json(const std::string& path, const std::vector<Record>& records, const std::string& renderer,
-                const std::string& mode);
+// What a whole run was measured with (results.json's top-level keys).
+struct RunInfo {
+    std::string renderer;  // GL_RENDERER / GL_VERSION
+    std::string device;    // the EGL device or platform
+    std::string timing;    // "wall" | "gpu": the clock of frame_ms and ratio_to_none
+    std::string mode;      // "quick" | "default" | "full"
+    int warmup = 0, frames = 0;
+};
+
+void write_json(const std::string& path, const std::vector<Record>& records, const RunInfo& run);
 void write_csv(const std::string& path, const std::vector<Record>& records);
 // Columns: scene, view, light, technique, settings, ms, x none, error, fragments, memory.
 void print_table(const std::vector<Record>& records);

@@ -99,10 +99,12 @@ double frame_ms(Library& lib, const EglContext& egl, const Scene& scene, antumbr
     const Camera camera = standard_views(scene.bounds(), w, h).front();
     antumbra_technique* tech = nullptr;
     check(antumbra_technique_create(lib.get(), plugin, &tech), lib.get(), "antumbra_technique_create");
-    std::vector<double> times;
+    std::vector<double> wall, gpu;
+    GpuClock gpu_clock(gl);
     for (int i = 0; i < o.warmup + o.frames; ++i) {
         gl.Finish();
         const auto t0 = std::chrono::steady_clock::now();
+        gpu_clock.start();
         renderer.draw_gbuffer(gbuffer, camera);
         antumbra_frame_desc f = gbuffer.frame(camera);
         for (size_t l = 0; l < registered.lights().size(); ++l) {
@@ -111,13 +113,14 @@ double frame_ms(Library& lib, const EglContext& egl, const Scene& scene, antumbr
                   "render");
             shader.shade(gbuffer, camera, scene.lights[l], gbuffer.visibility());
         }
+        gpu_clock.stop();
         gl.Finish();
-        if (i >= o.warmup)
-            times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        if (i < o.warmup) continue;
+        wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        gpu.push_back(gpu_clock.elapsed_ms());
     }
     antumbra_technique_destroy(tech);
-    std::sort(times.begin(), times.end());
-    return times[times.size() / 2];
+    return summary(o.gpu_timing ? gpu : wall).median_ms;
 }
 
 }  // namespace
@@ -160,6 +163,10 @@ int run_scaling(const Options& o, Library& lib, const EglContext& egl) {
 
     nlohmann::json out;
     out["renderer"] = egl.renderer();
+    out["device"] = egl.device();
+    out["timing"] = o.gpu_timing ? "gpu" : "wall";
+    out["warmup"] = o.warmup;
+    out["frames"] = o.frames;
     out["points"] = nlohmann::json::array();
     std::printf("%-11s %12s %-12s %10s %8s\n", "axis", "amount", "technique", "frame ms", "x none");
     for (const Point& p : points) {
