@@ -8,3 +8,12 @@ if(TARGET antumbra-bench)
     set_tests_properties(bench_quick PROPERTIES
         ENVIRONMENT "ANTUMBRA_REFERENCE_CACHE=${PROJECT_BINARY_DIR}/bench-quick/reference-cache")
 endif()
+
+# scripts/gpu-bundle --short and scripts/gpu-benchmark --local --short end to end: the GPU
+# run's whole path, proven on llvmpipe (a minute or two on two cores).
+if(TARGET antumbra-bench)
+    add_test(NAME gpu_benchmark_local
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_gpu_benchmark.py
+                     ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/gpu-benchmark-test)
+    set_tests_properties(gpu_benchmark_local PROPERTIES TIMEOUT 900)
+endif()
