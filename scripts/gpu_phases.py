@@ -36,8 +36,9 @@ PHASES = [
         "title": "Thesis Table 3.1 beside ours: spot and the bunny on a ground plane, 640x360",
         "args": ["--scene", SPOT, "--scene", BUNNY, "--ground", "--light", "directional", "--light", "spot",
                  "--light", "point", "--views", "4", "--resolution", "640x360"],
-        "timing": ["--warmup", "5", "--frames", "41"],
-        "short": ["--scene", SPOT, "--ground", "--light", "directional", "--light", "point", "--views", "1",
+        "timing": ["--warmup", "3", "--frames", "31"],
+        "short": ["--scene", SPOT, "--scene", BUNNY, "--ground", "--light", "directional", "--light", "point",
+                  "--views", "1",
                   "--resolution", "160x96", "--quick", "--warmup", "1", "--frames", "3"],
         "select": every_technique,
         "references": True,
@@ -48,7 +49,7 @@ PHASES = [
         "title": "Exact techniques at 1920x1080 (hybrid against volumes where hybrid exists)",
         "args": ["--scene", SPOT, "--scene", BUNNY, "--ground", "--light", "directional", "--light", "point",
                  "--views", "4", "--resolution", "1920x1080"],
-        "timing": ["--warmup", "3", "--frames", "21"],
+        "timing": ["--warmup", "3", "--frames", "15"],
         "short": ["--scene", SPOT, "--ground", "--light", "point", "--views", "1", "--resolution", "320x180",
                   "--quick", "--warmup", "1", "--frames", "3"],
         "select": exact_techniques,
@@ -83,6 +84,25 @@ PHASES = [
 def phase_args(phase, short):
     """The bench arguments of a phase: what it measures plus its frame counts."""
     return list(phase["short"] if short else phase["args"] + phase["timing"])
+
+
+def scene_parts(args):
+    """A run of several scenes as one run per scene, [(scene stem, args)], so that a run cut
+    off by the time budget loses one scene, not the phase. Arguments without --scene (the
+    scaling sweep, a scenario) stay one part."""
+    scenes = [args[i + 1] for i, a in enumerate(args) if a == "--scene"]
+    if len(scenes) < 2:
+        return [(None, list(args))]
+    rest, skip = [], False
+    for i, a in enumerate(args):
+        if skip:
+            skip = False
+        elif a == "--scene":
+            skip = True
+        else:
+            rest.append(a)
+    stem = lambda path: path.rsplit("/", 1)[-1].rsplit(".", 1)[0]  # noqa: E731
+    return [(stem(s), ["--scene", s] + rest) for s in scenes]
 
 
 def available(phase, bench_help):

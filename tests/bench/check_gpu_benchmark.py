@@ -120,6 +120,11 @@ def main():
     for need in ("table31/error_vs_cost.png", "table31/contact_sheet.png", "scaling/scaling.png"):
         if need not in packed:
             fail(f"report.tar.gz lacks {need}")
+    # First-view 640x360 images only: 1920x1080 ones would overflow what the device returns.
+    if not any(n.startswith("table31/") and "/images/" in n for n in packed):
+        fail("report.tar.gz has no table31 images")
+    if any(n.startswith("hd/") and "/images/" in n for n in packed):
+        fail("report.tar.gz carries the hd phase's images")
     print(f"OK: {len(records)} records in {len(phases)} phases, {len(manifest['references'])} references from the "
           f"bundle, outputs {files}")
     return 0
