@@ -125,6 +125,19 @@ def main():
         fail("report.tar.gz has no table31 images")
     if any(n.startswith("hd/") and "/images/" in n for n in packed):
         fail("report.tar.gz carries the hd phase's images")
+    # The comparison the GPU figures go into the docs with: the run against itself must
+    # pair every table31 configuration with equal ratios.
+    compare = os.path.join(work, "compare")
+    results = os.path.join(out, "results.json")
+    r = run([py, os.path.join(SCRIPTS, "gpu_compare.py"), results, results, "--out", compare])
+    if r.returncode != 0:
+        fail(f"gpu_compare.py exited with {r.returncode}:\n{r.stderr[-2000:]}")
+    configurations = {(x["scene"], x["light"], x["technique"], x["label"]) for x in records if x["phase"] == "table31"}
+    rows = [line.split("|") for line in r.stdout.splitlines() if line.startswith("| ") and "---" not in line][1:]
+    if len(rows) != len(configurations) or any(row[5].strip() != row[6].strip() for row in rows):
+        fail(f"gpu_compare.py paired {len(rows)} rows for {len(configurations)} configurations:\n{r.stdout[-2000:]}")
+    if not os.path.exists(os.path.join(compare, "error_vs_cost_cpu_gpu.png")):
+        fail("gpu_compare.py drew no plot")
     print(f"OK: {len(records)} records in {len(phases)} phases, {len(manifest['references'])} references from the "
           f"bundle, outputs {files}")
     return 0
