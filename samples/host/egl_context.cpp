@@ -31,7 +31,6 @@ bool has_extension(const char* list, const char* name) {
 struct Candidate {
     EGLDisplay display = EGL_NO_DISPLAY;
     std::string description;
-    bool hardware = false;
 };
 
 // Every EGL device the loader reports that is not a CPU rasterizer, NVIDIA's first
@@ -67,7 +66,7 @@ std::vector<Candidate> hardware_devices(std::vector<std::string>& seen) {
         d += ")";
         seen.push_back(d);
         if (software) continue;
-        Candidate c{platform_display(EGL_PLATFORM_DEVICE_EXT, devices[size_t(i)], nullptr), d, true};
+        Candidate c{platform_display(EGL_PLATFORM_DEVICE_EXT, devices[size_t(i)], nullptr), d};
         if (c.display == EGL_NO_DISPLAY) continue;
         (is_nvidia ? nvidia : other).push_back(c);
     }
@@ -75,17 +74,18 @@ std::vector<Candidate> hardware_devices(std::vector<std::string>& seen) {
     return nvidia;
 }
 
-Candidate surfaceless() {
+// Mesa's surfaceless platform (llvmpipe here), then the default display (which NVIDIA's
+// EGL also serves headless).
+std::vector<Candidate> platform_displays() {
     auto platform_display =
         reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    Candidate c;
-    c.description = "Mesa surfaceless platform";
-    if (platform_display) c.display = platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    if (c.display == EGL_NO_DISPLAY) {
-        c.display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-        c.description = "EGL default display";
-    }
-    return c;
+    std::vector<Candidate> out;
+    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    if (platform_display && has_extension(client, "EGL_MESA_platform_surfaceless"))
+        out.push_back({platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
+                       "Mesa surfaceless platform"});
+    out.push_back({eglGetDisplay(EGL_DEFAULT_DISPLAY), "EGL default display"});
+    return out;
 }
 
 // A current 4.5 core context on `display`, or EGL_NO_CONTEXT with the reason in `error`
@@ -134,7 +134,7 @@ EglContext::EglContext(bool debug, DevicePolicy policy) {
     std::vector<Candidate> candidates = hardware_devices(seen);
     // Also when a GPU is required: a vendor without device enumeration may still offer it
     // there (the renderer check below refuses llvmpipe).
-    candidates.push_back(surfaceless());
+    for (const Candidate& c : platform_displays()) candidates.push_back(c);
 
     std::string failures;
     for (const Candidate& c : candidates) {
