@@ -171,7 +171,8 @@ int run_scaling(const Options& o, Library& lib, const EglContext& egl) {
     std::printf("%-11s %12s %-12s %10s %8s\n", "axis", "amount", "technique", "frame ms", "x none");
     for (const Point& p : points) {
         out["points"].push_back(
-            {{"axis", p.axis}, {"x", p.x}, {"technique", p.technique}, {"frame_ms", p.frame_ms}, {"ratio_to_none", p.ratio_to_none}});
+            {{"axis", p.axis}, {"x", p.x}, {"technique", p.technique}, {"frame_ms", p.frame_ms},
+             {"ratio_to_none", p.ratio_to_none}, {"renderer", out["renderer"]}});
         std::printf("%-11s %12.0f %-12s %10.2f %8.2f\n", p.axis.c_str(), p.x, p.technique.c_str(), p.frame_ms,
                     p.ratio_to_none);
     }

@@ -106,6 +106,8 @@ def main():
             fail(f"record {i}: no error against the reference")
     if not data["scaling"] or not data["scaling"]["points"]:
         fail("no scaling points")
+    if any("llvmpipe" not in p.get("renderer", "") for p in data["scaling"]["points"]):
+        fail("a scaling point does not name its renderer")
     with open(os.path.join(out, "results.csv"), newline="") as f:
         rows = list(csv.DictReader(f))
     if len(rows) != len(records) or rows[0]["phase"] != records[0]["phase"]:
