@@ -28,6 +28,9 @@ struct Options {
     bool full_sweep = false;              // every combination of swept values, not one at a time
     std::vector<std::string> sweep_only;  // --sweep: sweep only these parameters (by name)
     bool no_report = false;               // skip the Python report step
+    bool gpu_timing = false;              // --timing gpu: ratios from GPU timestamps, not the wall clock
+    bool require_gpu = false;             // refuse a software renderer (llvmpipe)
+    bool list = false;                    // print the techniques found (JSON lines) and stop
 };
 
 // Parses argv; prints usage and exits on --help or a malformed option.
