@@ -35,6 +35,9 @@ public:
 
     const antumbra::reference::TraceStats& traced() const { return tracer_.total_stats(); }
     size_t from_cache() const { return from_cache_; }
+    // Reference images traced in this run (not found in the cache). Camera-ray surfaces for
+    // the halo metric are traced too but are no reference image: they are not counted.
+    size_t traced_images() const { return images_.size() - from_cache_; }
     double ao_radius() const { return settings_.ao_radius; }
 
 private:

@@ -232,9 +232,10 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
     }
     const auto& traced = accuracy.traced();
     if (traced.rays() > 0)
-        std::fprintf(stderr, "reference: %.1f M rays in %.1f s (%.2f M rays/s), %zu image(s) from the cache\n",
+        std::fprintf(stderr,
+                     "reference: %.1f M rays in %.1f s (%.2f M rays/s), %zu image(s) traced, %zu from the cache\n",
                      double(traced.rays()) * 1e-6, traced.seconds, traced.rays_per_second() * 1e-6,
-                     accuracy.from_cache());
+                     accuracy.traced_images(), accuracy.from_cache());
 }
 
 // One JSON line per technique: what scripts (scripts/gpu-benchmark) choose phases from

@@ -102,8 +102,11 @@ def main():
         for key in ("wall_ms_median", "gpu_ms_median"):
             if not (isinstance(r[key], (int, float)) and math.isfinite(r[key]) and r[key] > 0):
                 fail(f"record {i} ({r['phase']} {r['technique']} {r['label']}): {key} = {r[key]}")
-        if r["error"]["misclassified"] is None:
-            fail(f"record {i}: no error against the reference")
+        # Hard-shadow records are judged by misclassified pixels; ambient-occlusion and soft
+        # records (no hard light) by their mean absolute error against the reference.
+        figure = "misclassified" if r["light"] in ("directional", "spot", "point") else "mae"
+        if r["error"][figure] is None:
+            fail(f"record {i}: no error against the reference ({figure})")
     if not data["scaling"] or not data["scaling"]["points"]:
         fail("no scaling points")
     if any("llvmpipe" not in p.get("renderer", "") for p in data["scaling"]["points"]):
