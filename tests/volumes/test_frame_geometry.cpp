@@ -3,7 +3,7 @@
 // to z-fail, on cases whose answer is known by construction.
 #include <catch2/catch.hpp>
 
-#include "frame_geometry.hpp"
+#include "volumes/frame_geometry.hpp"
 
 #include "host/camera.hpp"
 

@@ -1,4 +1,4 @@
-#include "frame_geometry.hpp"
+#include "volumes/frame_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "programs.hpp"
+#include "volumes/programs.hpp"
 
-#include "shaders.hpp"
+#include "volumes/shaders.hpp"
 
 #include "gl/shader.hpp"
 #include "shadow/glsl.hpp"

@@ -6,8 +6,8 @@
 // the geometry changes, so rendering more views of the same light costs only the draws.
 #pragma once
 
-#include "cast_triangles.hpp"
-#include "programs.hpp"
+#include "volumes/cast_triangles.hpp"
+#include "volumes/programs.hpp"
 
 #include "gl/objects.hpp"
 #include "gl/profiler.hpp"

@@ -1,4 +1,4 @@
-#include "cast_triangles.hpp"
+#include "volumes/cast_triangles.hpp"
 
 #include <algorithm>
 #include <set>

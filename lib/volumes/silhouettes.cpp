@@ -1,7 +1,7 @@
-#include "silhouettes.hpp"
+#include "volumes/silhouettes.hpp"
 
-#include "frame_geometry.hpp"
-#include "shaders.hpp"
+#include "volumes/frame_geometry.hpp"
+#include "volumes/shaders.hpp"
 
 #include <algorithm>
 #include <set>

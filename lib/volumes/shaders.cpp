@@ -1,4 +1,4 @@
-#include "shaders.hpp"
+#include "volumes/shaders.hpp"
 
 namespace antumbra::volumes::shaders {
 
