@@ -18,7 +18,8 @@ add_library(antumbra_shadow STATIC
     map_inputs.cpp
     screen_programs.cpp
     screen_pass.cpp
-    map_technique.cpp)
+    map_technique.cpp
+    light_fit.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
 target_link_libraries(antumbra_shadow
     PUBLIC antumbra_plugin_support glm::glm

@@ -8,7 +8,7 @@
 // area-light technique would share lives in lib/shadow.
 #include "resolve_pass.hpp"
 
-#include "shadow/frame_math.hpp"
+#include "shadow/light_fit.hpp"
 #include "shadow/map_inputs.hpp"
 #include "shadow/params.hpp"
 #include "shadow/shadow_map_2d.hpp"
@@ -61,19 +61,8 @@ protected:
 private:
     shadow::LightSpace fit(const antumbra_call& call, const shadow::MapSettings& settings,
                            const shadow::ShadowScene& scene) const {
-        const antumbra_light_desc& d = call.light->desc;
-        const shadow::DepthFormatInfo& format = shadow::depth_format_info(settings.format);
-        const shadow::MapLayout layout = shadow::map_layout(settings);
-        const glm::dvec3 direction(d.direction[0], d.direction[1], d.direction[2]);
-        if (d.type == ANTUMBRA_LIGHT_DIRECTIONAL) {
-            shadow::CameraFrustum camera;
-            camera.view = shadow::to_dmat4(call.frame->view);
-            camera.projection = shadow::to_dmat4(call.frame->projection);
-            camera.zero_to_one = call.frame->depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
-            return shadow::fit_directional(scene, direction, camera, layout);
-        }
-        const glm::dvec3 position(d.position[0], d.position[1], d.position[2]);
-        return shadow::fit_spot(scene, position, direction, d.spot_angle, d.range, layout, format.min_near_ratio);
+        return shadow::fit_map_light(call, scene, shadow::map_layout(settings),
+                                     shadow::depth_format_info(settings.format).min_near_ratio);
     }
 };
 

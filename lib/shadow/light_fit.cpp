@@ -1,0 +1,22 @@
+#include "shadow/light_fit.hpp"
+
+#include "shadow/frame_math.hpp"
+
+namespace antumbra::shadow {
+
+LightSpace fit_map_light(const antumbra_call& call, const ShadowScene& scene, const MapLayout& layout,
+                         double min_near_ratio) {
+    const antumbra_light_desc& d = call.light->desc;
+    const glm::dvec3 direction(d.direction[0], d.direction[1], d.direction[2]);
+    if (d.type == ANTUMBRA_LIGHT_DIRECTIONAL) {
+        CameraFrustum camera;
+        camera.view = to_dmat4(call.frame->view);
+        camera.projection = to_dmat4(call.frame->projection);
+        camera.zero_to_one = call.frame->depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
+        return fit_directional(scene, direction, camera, layout);
+    }
+    const glm::dvec3 position(d.position[0], d.position[1], d.position[2]);
+    return fit_spot(scene, position, direction, d.spot_angle, d.range, layout, min_near_ratio);
+}
+
+}  // namespace antumbra::shadow
