@@ -1,6 +1,7 @@
 # Tests of the volumes plugin, driven through the library like any host would.
 add_library(volumes_test_support STATIC harness.cpp cpu_visibility.cpp scenes.cpp hard_cases.cpp reference_check.cpp)
 target_link_libraries(volumes_test_support PUBLIC antumbra_host antumbra_host_reference antumbra_test_support PRIVATE antumbra_warnings)
+target_include_directories(volumes_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(volumes_test_support PRIVATE VOLUMES_PLUGIN_PATH="$<TARGET_FILE:volumes>")
 add_dependencies(volumes_test_support volumes)
 

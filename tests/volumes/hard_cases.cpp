@@ -9,6 +9,12 @@ using namespace antumbra::host;
 
 namespace volumes_test {
 
+antumbra::host::GBufferOptions gbuffer_options_for(const HardCase& c) {
+    antumbra::host::GBufferOptions o;
+    if (c.camera.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE) o.depth_format = GL_DEPTH32F_STENCIL8;
+    return o;
+}
+
 namespace {
 
 glm::dmat4 at(const glm::dvec3& p) { return glm::translate(glm::dmat4(1.0), p); }

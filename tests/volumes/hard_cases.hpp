@@ -4,6 +4,7 @@
 #pragma once
 
 #include "host/camera.hpp"
+#include "host/gbuffer.hpp"
 #include "host/scene.hpp"
 
 #include <string>
@@ -17,6 +18,9 @@ struct HardCase {
     antumbra::host::Camera camera;
     bool eye_in_shadow = false;  // z-pass alone must fail here
 };
+
+// The G-buffer a hard case needs (a float depth buffer for reversed-Z).
+antumbra::host::GBufferOptions gbuffer_options_for(const HardCase& c);
 
 // Every hard case at width x height.
 std::vector<HardCase> hard_cases(int width, int height);

@@ -18,20 +18,29 @@ World& World::get() {
     return w;
 }
 
-World::World() {
-    library_ = std::make_unique<Library>(0, ANTUMBRA_LOG_ERROR);
-    check(antumbra_plugin_load(library_->get(), VOLUMES_PLUGIN_PATH, &plugin_), library_->get(),
-          "antumbra_plugin_load(" VOLUMES_PLUGIN_PATH ")");
+const char* volumes_plugin_path() { return VOLUMES_PLUGIN_PATH; }
+
+World::World() { library_ = std::make_unique<Library>(0, ANTUMBRA_LOG_ERROR); }
+
+antumbra_plugin* World::plugin(const std::string& path) {
+    antumbra_plugin*& p = plugins_[path];
+    if (!p) check(antumbra_plugin_load(library_->get(), path.c_str(), &p), library_->get(), "antumbra_plugin_load(" + path + ")");
+    return p;
 }
 
-uint32_t World::param_id(const char* name) const {
+uint32_t World::param_id(const char* name, const std::string& path) {
     uint32_t id = 0;
-    check(antumbra_plugin_find_param(plugin_, name, &id), library_->get(), std::string("find_param ") + name);
+    check(antumbra_plugin_find_param(plugin(path), name, &id), library_->get(), std::string("find_param ") + name);
     return id;
 }
 
-SceneUnderTest::SceneUnderTest(Scene scene, int width, int height, GBufferOptions options)
-    : scene_(std::move(scene)), width_(width), height_(height) {
+bool World::has_param(const char* name, const std::string& path) {
+    uint32_t id = 0;
+    return antumbra_plugin_find_param(plugin(path), name, &id) == ANTUMBRA_OK;
+}
+
+SceneUnderTest::SceneUnderTest(Scene scene, int width, int height, GBufferOptions options, std::string plugin_path)
+    : scene_(std::move(scene)), width_(width), height_(height), plugin_path_(std::move(plugin_path)) {
     World& w = World::get();
     registered_ = std::make_unique<RegisteredScene>(w.context(), scene_);
     renderer_ = std::make_unique<SceneRenderer>(w.gl(), scene_);
@@ -51,10 +60,13 @@ Frame SceneUnderTest::render(const Camera& camera, const RenderOptions& o) {
     }
 
     antumbra_technique* technique = nullptr;
-    check(antumbra_technique_create(w.context(), w.plugin(), &technique), w.context(), "technique_create");
-    check(antumbra_technique_set_param(technique, w.param_id("construction"), o.construction), w.context(),
-          "set construction");
-    check(antumbra_technique_set_param(technique, w.param_id("counting"), o.counting), w.context(), "set counting");
+    check(antumbra_technique_create(w.context(), w.plugin(plugin_path_), &technique), w.context(), "technique_create");
+    std::vector<std::pair<std::string, double>> params = o.params;
+    if (w.has_param("construction", plugin_path_)) params.emplace_back("construction", o.construction);
+    if (w.has_param("counting", plugin_path_)) params.emplace_back("counting", o.counting);
+    for (const auto& [name, value] : params)
+        check(antumbra_technique_set_param(technique, w.param_id(name.c_str(), plugin_path_), value), w.context(),
+              "set " + name);
 
     Frame f;
     f.width = width_;

@@ -25,6 +25,14 @@ ref::HardMetrics ReferenceImage::compare(const Frame& frame) const {
     return ref::compare_hard(image_, frame.visibility, &raster_);
 }
 
+ref::HardMetrics ReferenceImage::compare_outside(const Frame& frame, const std::vector<float>& excluded) const {
+    ref::RasterSurfaces raster = raster_;
+    // A surface id no ray finds: the pixel reads as a silhouette pixel, counted apart.
+    for (size_t i = 0; i < excluded.size() && i < raster.instance.size(); ++i)
+        if (excluded[i] >= 0.5f) raster.instance[i] = -2;
+    return ref::compare_hard(image_, frame.visibility, &raster);
+}
+
 void ReferenceImage::dump(const std::string& name, const Frame& frame) const {
     const char* dir = std::getenv("VOLUMES_TEST_IMAGES");
     if (!dir || !*dir) return;

@@ -17,6 +17,9 @@ public:
     ReferenceImage(const antumbra::host::Scene& scene, const antumbra::host::Camera& camera,
                    const antumbra_light_desc& light, const Frame& raster);
     antumbra::reference::HardMetrics compare(const Frame& frame) const;
+    // The same on the pixels where `excluded` is < 0.5 only: the others are counted apart
+    // with the silhouette pixels (the hybrid's answer outside its unsure mask).
+    antumbra::reference::HardMetrics compare_outside(const Frame& frame, const std::vector<float>& excluded) const;
     // Writes the reference's hard error image when VOLUMES_TEST_IMAGES names a folder.
     void dump(const std::string& name, const Frame& frame) const;
 

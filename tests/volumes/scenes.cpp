@@ -87,6 +87,29 @@ Mesh three_fins(double size) {
     return m;
 }
 
+std::vector<NamedScene> exactness_models() {
+    std::vector<NamedScene> out;
+    out.push_back({"default scene", default_scene()});
+    out.push_back({"spot", model_on_ground("spot/spot.glb", ANTUMBRA_LIGHT_SPOT)});
+    out.push_back({"bunny", model_on_ground("bunny_closed_144k/bunny_closed_144k.glb", ANTUMBRA_LIGHT_POINT)});
+    out.push_back({"cube_no_bottom", model_on_ground("simple/cube_no_bottom.glb", ANTUMBRA_LIGHT_POINT)});
+    out.push_back({"teapot", model_on_ground("simple/teapot.glb", ANTUMBRA_LIGHT_DIRECTIONAL)});
+    out.push_back({"plane_holes", model_on_ground("plane_holes/plane_holes.glb", ANTUMBRA_LIGHT_SPOT)});
+    out.push_back({"suzanne", model_on_ground("simple/suzanne.glb", ANTUMBRA_LIGHT_DIRECTIONAL)});
+    return out;
+}
+
+Camera framing_camera(const Scene& scene, int width, int height) {
+    Bounds framed;
+    for (size_t i = 1; i < scene.instances.size(); ++i) {
+        const auto& inst = scene.instances[i];
+        const auto& mesh = scene.meshes[inst.mesh];
+        for (size_t v = 0; v + 2 < mesh.positions.size(); v += 3)
+            framed.add(glm::dvec3(inst.model * glm::dvec4(mesh.positions[v], mesh.positions[v + 1], mesh.positions[v + 2], 1.0)));
+    }
+    return orbit_camera(framed, 0.5, 0.55, width, height, 1.4);
+}
+
 Camera front_view(const Scene& scene, int width, int height) {
     return standard_views(scene.bounds(), width, height).front();
 }

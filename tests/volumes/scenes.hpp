@@ -8,6 +8,7 @@
 #include "light_desc.hpp"
 
 #include <string>
+#include <vector>
 
 namespace volumes_test {
 
@@ -28,6 +29,18 @@ antumbra::host::Scene model_on_ground(const std::string& relative, antumbra_ligh
 antumbra::host::Mesh box_with_degenerate_triangles(const glm::dvec3& half_extent);
 antumbra::host::Mesh box_with_one_face_flipped(const glm::dvec3& half_extent);
 antumbra::host::Mesh three_fins(double size);
+
+// The models every exact technique is held to (issue 6, issue 12): the default scene,
+// spot, bunny, cube_no_bottom, teapot, plane_holes and suzanne, each on a ground plane and
+// lit from the side by the light type it was chosen for.
+struct NamedScene {
+    const char* name;
+    antumbra::host::Scene scene;
+};
+std::vector<NamedScene> exactness_models();
+// A camera framing the scene's instances after the first (the model, not the whole ground),
+// so self-shadowing fills the frame.
+antumbra::host::Camera framing_camera(const antumbra::host::Scene& scene, int width, int height);
 
 // The scene's first standard view (the benchmark's "front"), at width x height.
 antumbra::host::Camera front_view(const antumbra::host::Scene& scene, int width, int height);

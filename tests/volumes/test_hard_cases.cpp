@@ -11,21 +11,11 @@
 
 using namespace volumes_test;
 
-namespace {
-
 constexpr int kSize = 128;
-
-antumbra::host::GBufferOptions options_for(const HardCase& c) {
-    antumbra::host::GBufferOptions o;
-    if (c.camera.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE) o.depth_format = GL_DEPTH32F_STENCIL8;
-    return o;
-}
-
-}  // namespace
 
 TEST_CASE("hard cases: every exact variant matches the reference", "[hard]") {
     for (HardCase& hc : hard_cases(kSize, kSize)) {
-        SceneUnderTest sut(hc.scene, kSize, kSize, options_for(hc));
+        SceneUnderTest sut(hc.scene, kSize, kSize, gbuffer_options_for(hc));
         const Frame first = sut.render(hc.camera);
         REQUIRE(first.status == ANTUMBRA_OK);
         const ReferenceImage reference(sut.scene(), hc.camera, sut.scene().lights[0], first);

@@ -21,37 +21,12 @@ namespace {
 
 constexpr int kWidth = 160, kHeight = 128;
 
-struct Model {
-    const char* name;
-    Scene scene;
-};
-
-std::vector<Model> models() {
-    std::vector<Model> out;
-    out.push_back({"default scene", antumbra::host::default_scene()});
-    out.push_back({"spot", model_on_ground("spot/spot.glb", ANTUMBRA_LIGHT_SPOT)});
-    out.push_back({"bunny", model_on_ground("bunny_closed_144k/bunny_closed_144k.glb", ANTUMBRA_LIGHT_POINT)});
-    out.push_back({"cube_no_bottom", model_on_ground("simple/cube_no_bottom.glb", ANTUMBRA_LIGHT_POINT)});
-    out.push_back({"teapot", model_on_ground("simple/teapot.glb", ANTUMBRA_LIGHT_DIRECTIONAL)});
-    out.push_back({"plane_holes", model_on_ground("plane_holes/plane_holes.glb", ANTUMBRA_LIGHT_SPOT)});
-    out.push_back({"suzanne", model_on_ground("simple/suzanne.glb", ANTUMBRA_LIGHT_DIRECTIONAL)});
-    return out;
-}
-
 }  // namespace
 
 TEST_CASE("models: every variant matches the reference", "[models]") {
-    for (Model& model : models()) {
+    for (NamedScene& model : exactness_models()) {
         SceneUnderTest sut(std::move(model.scene), kWidth, kHeight);
-        // Framing the model rather than the whole ground, so self-shadowing fills the frame.
-        antumbra::host::Bounds framed;
-        for (size_t i = 1; i < sut.scene().instances.size(); ++i) {
-            const auto& inst = sut.scene().instances[i];
-            const auto& mesh = sut.scene().meshes[inst.mesh];
-            for (size_t v = 0; v + 2 < mesh.positions.size(); v += 3)
-                framed.add(glm::dvec3(inst.model * glm::dvec4(mesh.positions[v], mesh.positions[v + 1], mesh.positions[v + 2], 1.0)));
-        }
-        const Camera camera = antumbra::host::orbit_camera(framed, 0.5, 0.55, kWidth, kHeight, 1.4);
+        const Camera camera = framing_camera(sut.scene(), kWidth, kHeight);
         const Frame first = sut.render(camera);
         REQUIRE(first.status == ANTUMBRA_OK);
         const antumbra_light_desc& light = sut.scene().lights[0];

@@ -1,0 +1,255 @@
+#include "light_classifier.hpp"
+
+#include "shaders.hpp"
+
+#include "volumes/shaders.hpp"
+
+#include "shadow/bias.hpp"
+#include "shadow/depth_format.hpp"
+#include "shadow/frame_math.hpp"
+#include "shadow/glsl.hpp"
+#include "shadow/light_fit.hpp"
+#include "shadow/shadow_scene.hpp"
+
+#include "gl/shader.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+#include <cstring>
+
+namespace antumbra::hybrid {
+
+namespace s = shaders;
+
+namespace {
+
+constexpr shadow::DepthFormat kMapFormat = shadow::DepthFormat::depth32f;
+
+// The host depth's quantum, for where a pixel's surface point can be: fixed-point formats
+// step by 2^-bits, float ones by 2^-23 of the value (two steps taken, for rounding).
+void depth_quantum(const GladGLContext& gl, GLuint depth_texture, float& absolute, float& relative) {
+    GLint format = 0;
+    gl.GetTextureLevelParameteriv(depth_texture, 0, GL_TEXTURE_INTERNAL_FORMAT, &format);
+    absolute = 0.0f;
+    relative = 0.0f;
+    switch (format) {
+    case GL_DEPTH_COMPONENT32F:
+    case GL_DEPTH32F_STENCIL8: relative = std::ldexp(1.0f, -22); break;
+    case GL_DEPTH_COMPONENT16: absolute = std::ldexp(1.0f, -15); break;
+    case GL_DEPTH_COMPONENT32: absolute = std::ldexp(1.0f, -22); break;
+    default: absolute = std::ldexp(1.0f, -23); break;  // 24-bit
+    }
+}
+
+}  // namespace
+
+bool LightClassifier::Key::operator==(const Key& o) const {
+    return inputs == o.inputs && std::memcmp(&view_proj, &o.view_proj, sizeof view_proj) == 0 && margin == o.margin;
+}
+
+bool LightClassifier::ensure_programs(const GladGLContext& gl, std::string& error) {
+    if (mask_program_) return true;
+    struct Job {
+        gl::Program* program;
+        const char* name;
+        std::vector<gl::ShaderStage> stages;
+    };
+    const std::string classify = std::string(shadow::kGlslScreenFrame) + s::kClassifyFragment;
+    Job jobs[] = {
+        {&edge_program_, "edge map", {{GL_VERTEX_SHADER, s::kEdgeVertex}, {GL_FRAGMENT_SHADER, s::kEdgeFragment}}},
+        {&classify_program_, "classification",
+         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, classify}}},
+        {&mark_program_, "unsure marking",
+         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kMarkFragment}}},
+        {&mask_program_, "unsure mask",
+         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kMaskFragment}}},
+    };
+    for (Job& job : jobs) {
+        std::string why;
+        *job.program = gl::build_program(gl, job.stages, "", why);
+        if (!*job.program) {
+            error = std::string("the ") + job.name + " program: " + why;
+            for (Job& j : jobs) j.program->reset();
+            return false;
+        }
+    }
+    empty_vao_ = gl::make_vertex_array(gl);
+    nearest_ = gl::make_sampler(gl);
+    gl.SamplerParameteri(nearest_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.SamplerParameteri(nearest_.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.SamplerParameteri(nearest_.get(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
+    gl.SamplerParameteri(nearest_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.SamplerParameteri(nearest_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return true;
+}
+
+bool LightClassifier::ensure_edge_map(const GladGLContext& gl, int resolution, std::string& error) {
+    if (edges_ && edge_resolution_ == resolution) return true;
+    edges_ = gl::make_texture(gl, GL_TEXTURE_2D);
+    gl.TextureStorage2D(edges_.get(), 1, GL_R8, resolution, resolution);
+    if (!edge_fbo_) edge_fbo_ = gl::make_framebuffer(gl);
+    gl.NamedFramebufferTexture(edge_fbo_.get(), GL_COLOR_ATTACHMENT0, edges_.get(), 0);
+    if (gl.CheckNamedFramebufferStatus(edge_fbo_.get(), GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        edges_.reset();
+        error = "the edge-map framebuffer (" + std::to_string(resolution) + "^2) is incomplete";
+        return false;
+    }
+    edge_resolution_ = resolution;
+    return true;
+}
+
+bool LightClassifier::update(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_call& call,
+                             const ClassifierSettings& settings, const volumes::Silhouettes& silhouettes,
+                             bool& issued, std::string& error) {
+    const antumbra_light_data& light = *call.light;
+    has_map_ = false;
+    if (light.desc.type == ANTUMBRA_LIGHT_POINT) return true;
+    const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
+    shadow::MapSettings map;
+    map.resolution = settings.resolution;
+    map.format = kMapFormat;
+    map.bias.mode = shadow::BiasMode::constant;  // no slope offset: the classifier knows every depth as drawn
+    shadow::MapLayout layout;
+    layout.resolution = settings.resolution;
+    layout.reversed_depth = shadow::depth_format_info(kMapFormat).reversed;
+    // The classifier reads a 4x4 block around a receiver and edges up to the margin's reach.
+    layout.pad_texels = 3.0 + 2.25 * settings.margin;
+    light_ = shadow::fit_map_light(call, scene, layout, shadow::depth_format_info(kMapFormat).min_near_ratio);
+    if (!shadow::needs_map(light, scene) || light_.empty) return true;
+    has_map_ = true;
+
+    const Key key{shadow::MapInputs::of(call, map), light_.view_proj, settings.margin};
+    if (map_.allocated() && edges_ && key_ && *key_ == key) return true;
+    key_.reset();
+    if (!map_.ensure(gl, settings.resolution, kMapFormat, error)) return false;
+    if (!ensure_edge_map(gl, settings.resolution, error)) return false;
+    profiler.begin_pass("shadow_map");
+    map_.render(gl, *call.scene, light_, map.bias, profiler);
+    draw_edges(gl, *call.scene, silhouettes, settings.margin);
+    profiler.end_pass();
+    key_ = key;
+    issued = true;
+    return true;
+}
+
+void LightClassifier::draw_edges(const GladGLContext& gl, const antumbra_scene_data& scene,
+                                 const volumes::Silhouettes& silhouettes, double margin) {
+    namespace vs = volumes::shaders;
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, edge_fbo_.get());
+    gl.ViewportIndexedf(0, 0.0f, 0.0f, float(edge_resolution_), float(edge_resolution_));
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_CULL_FACE);
+    gl.Disable(GL_POLYGON_OFFSET_FILL);
+    gl.Disablei(GL_SCISSOR_TEST, 0);  // index 0 only: the state guard covers viewport 0
+    gl.ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    const GLfloat none[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    gl.ClearNamedFramebufferfv(edge_fbo_.get(), GL_COLOR, 0, none);
+    const GLuint program = edge_program_.get();
+    // An edge reaches the receivers' block when it passes within 2.12 texels of the texel
+    // that holds them (docs/hybrid.md): marked that far, times the margin.
+    gl.ProgramUniform1f(program, s::kHalfWidth, float(2.25 * margin));
+    gl.ProgramUniform1i(program, s::kMapResolution, edge_resolution_);
+    const bool perspective = light_.projection == shadow::LightProjection::perspective;
+    gl.ProgramUniform1f(program, s::kMinW, perspective ? float(0.5 * light_.near_plane) : -1e30f);
+    gl.UseProgram(program);
+    gl.BindVertexArray(empty_vao_.get());
+    for (uint32_t i = 0; i < scene.instance_count; ++i) {
+        const antumbra_instance_data& inst = scene.instances[i];
+        if (inst.flags & ANTUMBRA_INSTANCE_NO_CAST) continue;
+        const volumes::Silhouettes::Volume* volume = silhouettes.find(inst.id);
+        if (!volume) continue;
+        const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
+        const glm::mat4 clip(light_.view_proj * shadow::to_dmat4(inst.model));
+        gl.ProgramUniformMatrix4fv(program, s::kClipFromObject, 1, GL_FALSE, glm::value_ptr(clip));
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, vs::kPositions, mesh.position_buffer);
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, vs::kEdges, mesh.edge_buffer);
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, vs::kRecords, volume->records.get());
+        gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, volume->commands.get());
+        gl.DrawArraysIndirect(GL_TRIANGLES, reinterpret_cast<const void*>(volumes::kSixVerticesCommand));
+    }
+}
+
+void LightClassifier::ensure_screen_targets(const GladGLContext& gl, int width, int height, int tile_size) {
+    if (!class_image_ || class_width_ != width || class_height_ != height) {
+        class_image_ = gl::make_texture(gl, GL_TEXTURE_2D);
+        gl.TextureStorage2D(class_image_.get(), 1, GL_R8UI, width, height);
+        class_width_ = width;
+        class_height_ = height;
+    }
+    const int tx = (width + tile_size - 1) / tile_size, ty = (height + tile_size - 1) / tile_size;
+    if (!tiles_ || tx != tiles_x_ || ty != tiles_y_) {
+        tiles_ = gl::make_buffer(gl);
+        gl.NamedBufferStorage(tiles_.get(), GLsizeiptr(tx) * ty * 4, nullptr, GL_DYNAMIC_STORAGE_BIT);
+        tiles_x_ = tx;
+        tiles_y_ = ty;
+    }
+}
+
+const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, gl::PassProfiler& profiler,
+                                                       const antumbra_call& call, const ClassifierSettings& settings) {
+    const antumbra_frame_desc& frame = *call.frame;
+    const int width = frame.viewport[2], height = frame.viewport[3];
+    ensure_screen_targets(gl, width, height, settings.tile_size);
+    const GLuint zero = 0;
+    gl.ClearNamedBufferData(tiles_.get(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+
+    profiler.begin_pass("classify");
+    const GLuint program = classify_program_.get();
+    screen_frame_.bind(gl, program, frame);
+    const glm::dmat4 light_from_view = light_.view_proj * glm::inverse(shadow::to_dmat4(frame.view));
+    const glm::mat4 m(light_from_view);
+    float ulp_abs = 0.0f, ulp_rel = 0.0f;
+    depth_quantum(gl, frame.depth_texture, ulp_abs, ulp_rel);
+    gl.ProgramUniformMatrix4fv(program, s::kLightFromView, 1, GL_FALSE, glm::value_ptr(m));
+    gl.ProgramUniform1i(program, s::kResolution, settings.resolution);
+    gl.ProgramUniform1i(program, s::kPerspective, light_.projection == shadow::LightProjection::perspective);
+    gl.ProgramUniform1i(program, s::kReversed, light_.reversed_depth ? 1 : 0);
+    gl.ProgramUniform1f(program, s::kMargin, float(settings.margin));
+    gl.ProgramUniform1f(program, s::kDepthUlpAbs, ulp_abs);
+    gl.ProgramUniform1f(program, s::kDepthUlpRel, ulp_rel);
+    gl.ProgramUniform1i(program, s::kTileSize, settings.tile_size);
+    gl.ProgramUniform1i(program, s::kTilesX, tiles_x_);
+    // Off a spot's map is outside its cone, where the light pass already wrote 0.
+    gl.ProgramUniform1i(program, s::kOutsideIsLit, call.light->desc.type == ANTUMBRA_LIGHT_SPOT);
+    gl.ProgramUniform1i(program, s::kNoMap, has_map_ ? 0 : 1);
+    if (has_map_) {
+        gl.BindTextureUnit(s::kMapUnit, map_.texture());
+        gl.BindSampler(s::kMapUnit, nearest_.get());
+        gl.BindTextureUnit(s::kEdgeUnit, edges_.get());
+        gl.BindSampler(s::kEdgeUnit, nearest_.get());
+    }
+    gl.BindImageTexture(s::kClassImage, class_image_.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8UI);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kTilesBinding, tiles_.get());
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.Disable(GL_BLEND);
+    gl.UseProgram(program);
+    gl.BindVertexArray(empty_vao_.get());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    profiler.count_draw(1);
+    gl.MemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    tile_flags_.resize(size_t(tiles_x_) * size_t(tiles_y_));
+    gl.GetNamedBufferSubData(tiles_.get(), 0, GLsizeiptr(tile_flags_.size() * 4), tile_flags_.data());
+    profiler.end_pass();
+    return tile_flags_;
+}
+
+void LightClassifier::draw_unsure(const GladGLContext& gl, const antumbra_frame_desc& frame, bool mask_output) const {
+    const GLuint program = mask_output ? mask_program_.get() : mark_program_.get();
+    gl.ProgramUniform2i(program, 0, frame.viewport[0], frame.viewport[1]);
+    gl.BindImageTexture(s::kClassImage, class_image_.get(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R8UI);
+    gl.UseProgram(program);
+    gl.BindVertexArray(empty_vao_.get());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+uint64_t LightClassifier::gpu_bytes() const {
+    uint64_t bytes = map_.memory_bytes();
+    bytes += uint64_t(edge_resolution_) * uint64_t(edge_resolution_);
+    bytes += uint64_t(class_width_) * uint64_t(class_height_);
+    bytes += uint64_t(tiles_x_) * uint64_t(tiles_y_) * 4;
+    return bytes;
+}
+
+}  // namespace antumbra::hybrid

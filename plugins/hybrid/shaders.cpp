@@ -1,0 +1,177 @@
+#include "shaders.hpp"
+
+namespace antumbra::hybrid::shaders {
+
+// One quad per silhouette record of lib/volumes' extraction: the edge's light-space segment
+// grown by u_half_width texels on every side (a rectangle holding every point within that
+// distance of the segment), so each texel whose centre is that near an edge is marked. A
+// perspective map first cuts the edge where it passes behind the light's near region.
+const char* const kEdgeVertex = R"(
+layout(std430, binding = 0) readonly buffer MeshPositions { float mesh_positions[]; };
+layout(std430, binding = 4) readonly buffer MeshEdges { uvec4 mesh_edges[]; };
+layout(std430, binding = 7) readonly buffer Records { uint records[]; };
+layout(location = 0) uniform mat4 u_clip_from_object;
+layout(location = 1) uniform float u_half_width;
+layout(location = 2) uniform int u_resolution;
+layout(location = 3) uniform float u_min_w;
+
+vec4 clip_of(uint v) {
+    vec3 p = vec3(mesh_positions[3u * v], mesh_positions[3u * v + 1u], mesh_positions[3u * v + 2u]);
+    return u_clip_from_object * vec4(p, 1.0);
+}
+
+// x: -1 at the segment's start, +1 at its end; y: the side.
+const vec2 kCorner[6] = vec2[6](vec2(-1, -1), vec2(1, -1), vec2(1, 1), vec2(-1, -1), vec2(1, 1), vec2(-1, 1));
+
+void main() {
+    uint v = uint(gl_VertexID);
+    uvec4 edge = mesh_edges[records[v / 6u] >> 1u];
+    vec4 a = clip_of(edge.x), b = clip_of(edge.y);
+    if (a.w < u_min_w && b.w < u_min_w) {  // wholly behind the light: a point, no area
+        gl_Position = vec4(-2.0, -2.0, 0.0, 1.0);
+        return;
+    }
+    if (a.w < u_min_w) a = mix(a, b, (u_min_w - a.w) / (b.w - a.w));
+    if (b.w < u_min_w) b = mix(b, a, (u_min_w - b.w) / (a.w - b.w));
+    float half_size = 0.5 * float(u_resolution);
+    vec2 ta = a.xy / a.w * half_size, tb = b.xy / b.w * half_size;  // texels from the centre
+    vec2 along = tb - ta;
+    float len = length(along);
+    along = len > 1e-6 ? along / len : vec2(1.0, 0.0);
+    vec2 across = vec2(-along.y, along.x);
+    vec2 c = kCorner[v % 6u];
+    vec2 t = (c.x < 0.0 ? ta : tb) + (along * c.x + across * c.y) * u_half_width;
+    gl_Position = vec4(t / half_size, 0.0, 1.0);
+}
+)";
+
+const char* const kEdgeFragment = R"(
+layout(location = 0) out vec4 o_edge;
+void main() { o_edge = vec4(1.0); }
+)";
+
+// The classification (docs/hybrid.md, "Why the unsure set is enough"). A pixel's surface
+// point P lands in the map at texel position uv and depth d. Unless a silhouette edge of a
+// caster passes within reach of uv (the edge map), the map's first surface is one
+// continuous sheet over the 2x2 texel centres around uv, so its depth at uv is their
+// bilinear value zp up to the interpolation error, which the block's second differences
+// bound. P is shadowed when it lies behind zp by more than every uncertainty (tol), lit
+// when in front by more, lit when it is that surface itself (within tol and the sheet
+// smooth), and unsure otherwise: near silhouettes, off the map, where the host depth's
+// quantum moves P by a texel's fraction, and in creases and contacts (the bias zones).
+const char* const kClassifyFragment = R"(
+layout(binding = 2) uniform sampler2D u_map;
+layout(binding = 3) uniform sampler2D u_edges;
+layout(r8ui, binding = 0) uniform writeonly uimage2D u_class;
+layout(std430, binding = 0) buffer Tiles { uint tiles[]; };
+layout(location = 10) uniform mat4 u_light_from_view;
+layout(location = 11) uniform int u_resolution;
+layout(location = 12) uniform int u_perspective;
+layout(location = 13) uniform int u_reversed;
+layout(location = 14) uniform float u_margin;
+layout(location = 15) uniform float u_depth_ulp_abs;
+layout(location = 16) uniform float u_depth_ulp_rel;
+layout(location = 17) uniform int u_tile_size;
+layout(location = 18) uniform int u_tiles_x;
+layout(location = 19) uniform int u_outside_is_lit;
+layout(location = 20) uniform int u_no_map;
+layout(location = 0) out vec4 o_visibility;
+
+const uint kLit = 0u, kShadowed = 1u, kUnsure = 2u;
+// Float rounding of a map depth and of P's light depth, plus the map pass's polygon offset
+// (2 units of a float depth buffer): all below 1e-6 of the [0, 1] depth range.
+const float kDepthEps = 1e-6;
+// Depth (in map units) within which two smooth sheets count as one surface: contact the
+// reference cannot resolve either (docs/hybrid.md, "Limits").
+const float kCoincident = 2e-5;
+
+struct LightPoint { vec2 uv; float d; bool valid; };
+
+LightPoint to_light(vec3 p) {
+    vec4 c = u_light_from_view * vec4(p, 1.0);
+    LightPoint l;
+    l.valid = true;
+    if (u_perspective != 0) {
+        if (!(c.w > 0.0)) { l.valid = false; l.uv = vec2(0.0); l.d = 0.0; return l; }
+        c.xyz /= c.w;
+    }
+    l.uv = (c.xy * 0.5 + 0.5) * float(u_resolution);
+    l.d = c.z;  // GL_ZERO_TO_ONE clip depth: the window depth the map stores
+    return l;
+}
+
+uint classify(ivec2 px, float depth) {
+    if (is_background(depth)) return kLit;
+    if (u_no_map != 0) return kUnsure;
+    vec2 xy = vec2(px) + 0.5;
+    LightPoint l = to_light(view_position(xy, depth));
+    if (!l.valid) return u_outside_is_lit != 0 ? kLit : kUnsure;
+    // Where P can be, given the host depth's quantum: the texel's projected size decides.
+    float ulp = u_depth_ulp_abs + u_depth_ulp_rel * abs(depth);
+    LightPoint lo = to_light(view_position(xy, depth - ulp));
+    LightPoint hi = to_light(view_position(xy, depth + ulp));
+    if (!lo.valid || !hi.valid) return kUnsure;
+    float shift = max(length(lo.uv - l.uv), length(hi.uv - l.uv));
+    float depth_shift = max(abs(lo.d - l.d), abs(hi.d - l.d));
+
+    vec2 t = l.uv - 0.5;
+    ivec2 i0 = ivec2(floor(t));
+    vec2 f = t - vec2(i0);
+    if (any(lessThan(i0, ivec2(1))) || any(greaterThan(i0, ivec2(u_resolution - 3))))
+        return u_outside_is_lit != 0 ? kLit : kUnsure;
+    if (!(l.d >= 0.0 && l.d <= 1.0)) return kUnsure;
+    if (shift > 0.25) return kUnsure;
+    if (texelFetch(u_edges, ivec2(floor(l.uv)), 0).r > 0.0) return kUnsure;
+
+    float z[16];
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) z[j * 4 + i] = texelFetch(u_map, i0 + ivec2(i - 1, j - 1), 0).r;
+    float z00 = z[5], z10 = z[6], z01 = z[9], z11 = z[10];
+    float zp = mix(mix(z00, z10, f.x), mix(z01, z11, f.x), f.y);
+    float curvature = abs(z11 - z10 - z01 + z00);
+    for (int k = 0; k < 4; ++k) {
+        for (int m = 1; m < 3; ++m) {
+            curvature = max(curvature, abs(z[k * 4 + m - 1] - 2.0 * z[k * 4 + m] + z[k * 4 + m + 1]));
+            curvature = max(curvature, abs(z[(m - 1) * 4 + k] - 2.0 * z[m * 4 + k] + z[(m + 1) * 4 + k]));
+        }
+    }
+    float slope = length(vec2(z10 - z00 + z11 - z01, z01 - z00 + z11 - z10) * 0.5);
+    float tol = u_margin * (2.0 * depth_shift + curvature + slope * (shift + 0.01) + kDepthEps);
+    float behind = u_reversed != 0 ? zp - l.d : l.d - zp;  // > 0: P lies behind the first surface
+    if (behind > tol) return kShadowed;
+    if (behind < -tol) return kLit;
+    // P is on the first surface, unless that surface creases here (a contact or a crossing
+    // of two sheets, where the one in front of P may be the other).
+    if (curvature <= u_margin * (0.05 * slope + 2.0 * depth_shift + kDepthEps + kCoincident)) return kLit;
+    return kUnsure;
+}
+
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    ivec2 local = px - u_viewport.xy;
+    uint c = classify(px, scene_depth(px));
+    imageStore(u_class, local, uvec4(c));
+    if (c == kUnsure) tiles[(local.y / u_tile_size) * u_tiles_x + local.x / u_tile_size] = 1u;
+    if (c != kShadowed) discard;  // lit and unsure keep what the light pass wrote
+    o_visibility = vec4(0.0);
+}
+)";
+
+const char* const kMarkFragment = R"(
+layout(r8ui, binding = 0) uniform readonly uimage2D u_class;
+layout(location = 0) uniform ivec2 u_origin;  // the viewport's corner
+void main() {
+    if (imageLoad(u_class, ivec2(gl_FragCoord.xy) - u_origin).r != 2u) discard;
+}
+)";
+
+const char* const kMaskFragment = R"(
+layout(r8ui, binding = 0) uniform readonly uimage2D u_class;
+layout(location = 0) uniform ivec2 u_origin;
+layout(location = 0) out vec4 o_mask;
+void main() {
+    o_mask = vec4(imageLoad(u_class, ivec2(gl_FragCoord.xy) - u_origin).r == 2u ? 1.0 : 0.0);
+}
+)";
+
+}  // namespace antumbra::hybrid::shaders

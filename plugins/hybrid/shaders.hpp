@@ -1,0 +1,49 @@
+// GLSL of the hybrid plugin: the silhouette footprint in light space (the edge map), the
+// classification of every pixel into lit / shadowed / unsure from the shadow map, the
+// stencil marking of the unsure pixels, and the unsure mask as a debug output.
+// docs/hybrid.md gives the argument for why every pixel the map could get wrong is unsure.
+#pragma once
+
+namespace antumbra::hybrid::shaders {
+
+// Pixel classes in the class image (r8ui, one texel per viewport pixel).
+enum PixelClass : unsigned { kLit = 0, kShadowed = 1, kUnsure = 2 };
+
+// Uniform locations of the edge-footprint program.
+enum EdgeUniform : int {
+    kClipFromObject = 0,  // mat4, light clip from the instance's object space (double-formed)
+    kHalfWidth = 1,       // float, texels: how far around each silhouette edge texels are marked
+    kMapResolution = 2,   // int
+    kMinW = 3             // float, perspective maps: clip w below which an edge is cut off
+};
+
+// Uniform locations of the classification program (besides shadow::kGlslScreenFrame's).
+enum ClassifyUniform : int {
+    kLightFromView = 10,  // mat4, light clip from camera view space
+    kResolution = 11,     // int, map texels per side
+    kPerspective = 12,    // int, 1 for a spot light's map
+    kReversed = 13,       // int, 1 when the map's depth is reversed (1 = near)
+    kMargin = 14,         // float, the classification margin (scales every tolerance)
+    kDepthUlpAbs = 15,    // float, the host depth's quantum (fixed point)
+    kDepthUlpRel = 16,    // float, the host depth's relative quantum (floating point)
+    kTileSize = 17,       // int, pixels
+    kTilesX = 18,         // int
+    kOutsideIsLit = 19,   // int, 1: outside the map is outside the spot cone (left as the light pass made it)
+    kNoMap = 20           // int, 1: no map for this light (point light): every surface is unsure
+};
+
+// Texture and buffer units.
+enum Unit : int {
+    kMapUnit = 2,    // the shadow map's depth (texelFetch)
+    kEdgeUnit = 3,   // the edge map (r8)
+    kClassImage = 0, // image unit of the class image
+    kTilesBinding = 0  // SSBO: one uint per screen tile, 1 where a pixel is unsure
+};
+
+extern const char* const kEdgeVertex;       // after volumes::shaders::kVolumeCommon
+extern const char* const kEdgeFragment;
+extern const char* const kClassifyFragment; // after shadow::kGlslScreenFrame
+extern const char* const kMarkFragment;     // discard unless unsure (the stencil marks the rest)
+extern const char* const kMaskFragment;     // debug output: 1 where unsure, 0 elsewhere
+
+}  // namespace antumbra::hybrid::shaders

@@ -1,0 +1,30 @@
+// The hard cases of tests/volumes (eye inside a volume, near plane cutting one, a caster
+// beyond the far plane, 10^4 units out, light inside a closed room, grazing light,
+// reversed-Z with an infinite far plane, orthographic camera, ...) rendered by the hybrid:
+// exact, and nothing misclassified where the map decided.
+#include <catch2/catch.hpp>
+
+#include "hard_cases.hpp"
+#include "hybrid_frames.hpp"
+
+using namespace hybrid_test;
+
+namespace {
+constexpr int kSize = 128;
+}
+
+TEST_CASE("hard cases: the hybrid matches the reference", "[hard]") {
+    std::vector<HardCase> cases = hard_cases(kSize, kSize);
+    for (HardCase& hc : cases) {
+        SceneUnderTest sut(hc.scene, kSize, kSize, gbuffer_options_for(hc), hybrid_plugin_path());
+        const Frame first = sut.render(hc.camera);
+        REQUIRE(first.status == ANTUMBRA_OK);
+        const ReferenceImage reference(sut.scene(), hc.camera, sut.scene().lights[0], first);
+        for (int counting : {kZFail, kAutomatic}) {
+            RenderOptions o;
+            o.counting = counting;
+            check_hybrid(reference, render_hybrid(sut, hc.camera, o), hc.name + " | " + counting_name(counting),
+                         uint64_t(kSize * kSize / 8));
+        }
+    }
+}
