@@ -37,7 +37,7 @@ const antumbra_param_info kParams[] = {
     plugin::param_int(kResolutionId, "resolution",
                       "Shadow-map texels per side: a finer map leaves fewer pixels unsure (the volumes' fill) at "
                       "the map pass's cost",
-                      256, 8192, 2048, ANTUMBRA_PARAM_SWEEP, kResolutionSweep, 4),
+                      256, 8192, 1024, ANTUMBRA_PARAM_SWEEP, kResolutionSweep, 4),
     plugin::param_int(kTileSizeId, "tile_size",
                       "Screen tile side in pixels: the volumes are rasterized over the tiles holding an unsure "
                       "pixel (scissored), so smaller tiles cut more fill",
@@ -57,9 +57,11 @@ const antumbra_param_info kParams[] = {
 };
 constexpr size_t kResolutionIndex = 0, kTileSizeIndex = 1, kMarginIndex = 2, kCountingIndex = 3, kOutputIndex = 4;
 
-// Scissor rectangles per frame: each re-submits the volume geometry, so past a few the
-// vertex work costs more than the fill it saves (docs/hybrid.md, "Choosing the saving").
-constexpr size_t kMaxScissorRects = 8;
+// Scissor rectangles: each re-submits the volume geometry, so more rectangles trade fill
+// for vertex work. Per frame the cover with the least estimated cost wins: vertices times
+// kVertexWeight plus covered pixels (docs/hybrid.md, "Choosing the saving").
+constexpr size_t kRectChoices[] = {1, 2, 4, 8, 16};
+constexpr double kVertexWeight = 4.0;
 
 // The stencil split. The count needs the run of granted bits from bit 0 (counts are kept
 // modulo 2^k; at least bit 0). The unsure mark is one more bit above the count, so an
@@ -127,8 +129,7 @@ protected:
             classifier_.draw_unsure(gl(), frame, true);
             return ANTUMBRA_OK;
         }
-        const std::vector<hybrid::TileRect> rects =
-            hybrid::cover_flagged_tiles(tiles, classifier_.tiles_x(), classifier_.tiles_y(), kMaxScissorRects);
+        const std::vector<hybrid::TileRect> rects = cheapest_cover(tiles, plans, settings.tile_size);
         if (rects.empty()) return ANTUMBRA_OK;
         const std::vector<std::array<GLint, 4>> scissors = to_scissors(rects, frame, settings.tile_size);
 
@@ -223,6 +224,43 @@ private:
             gl().ClearBufferfv(GL_COLOR, 0, none);
         }
         return ANTUMBRA_OK;
+    }
+
+    // The volume vertices one draw of every plan submits (read back from the extraction's
+    // indirect commands; the tile flags' read-back already waited for the GPU).
+    uint64_t volume_vertices(const std::vector<InstancePlan>& plans) {
+        uint64_t total = 0;
+        for (const InstancePlan& p : plans) {
+            if (!p.volume) continue;
+            GLuint sides = 0, caps = 0;
+            gl().GetNamedBufferSubData(p.volume->commands.get(), kSixVerticesCommand, sizeof sides, &sides);
+            total += sides;
+            if (p.z_fail) {
+                gl().GetNamedBufferSubData(p.volume->commands.get(), kCapsCommand, sizeof caps, &caps);
+                total += uint64_t(caps) * 2u;
+            }
+        }
+        return total;
+    }
+
+    std::vector<hybrid::TileRect> cheapest_cover(const std::vector<uint32_t>& tiles,
+                                                 const std::vector<InstancePlan>& plans, int tile) {
+        const double vertices = double(volume_vertices(plans));
+        std::vector<hybrid::TileRect> best;
+        double best_cost = 0.0;
+        for (size_t n : kRectChoices) {
+            std::vector<hybrid::TileRect> rects =
+                hybrid::cover_flagged_tiles(tiles, classifier_.tiles_x(), classifier_.tiles_y(), n);
+            double area = 0.0;
+            for (const hybrid::TileRect& r : rects) area += double(r.x1 - r.x0) * double(r.y1 - r.y0) * tile * tile;
+            const double cost = double(rects.size()) * vertices * kVertexWeight + area;
+            if (best.empty() || cost < best_cost) {
+                best_cost = cost;
+                best = std::move(rects);
+            }
+            if (best.empty()) break;  // nothing unsure
+        }
+        return best;
     }
 
     // Tile rectangles as window-space scissor boxes clipped to the viewport.

@@ -25,7 +25,7 @@
 namespace antumbra::hybrid {
 
 struct ClassifierSettings {
-    int resolution = 2048;
+    int resolution = 1024;
     double margin = 1.0;  // scales every tolerance; 0 = the bare map (not exact)
     int tile_size = 16;
 };

@@ -107,12 +107,12 @@ uint classify(ivec2 px, float depth) {
     LightPoint l = to_light(view_position(xy, depth));
     if (!l.valid) return u_outside_is_lit != 0 ? kLit : kUnsure;
     // Where P can be, given the host depth's quantum: the texel's projected size decides.
+    // (First order: the step to depth + quantum, taken both ways.)
     float ulp = u_depth_ulp_abs + u_depth_ulp_rel * abs(depth);
-    LightPoint lo = to_light(view_position(xy, depth - ulp));
     LightPoint hi = to_light(view_position(xy, depth + ulp));
-    if (!lo.valid || !hi.valid) return kUnsure;
-    float shift = max(length(lo.uv - l.uv), length(hi.uv - l.uv));
-    float depth_shift = max(abs(lo.d - l.d), abs(hi.d - l.d));
+    if (!hi.valid) return kUnsure;
+    float shift = 1.01 * length(hi.uv - l.uv);
+    float depth_shift = 1.01 * abs(hi.d - l.d);
 
     vec2 t = l.uv - 0.5;
     ivec2 i0 = ivec2(floor(t));
@@ -123,9 +123,21 @@ uint classify(ivec2 px, float depth) {
     if (shift > 0.25) return kUnsure;
     if (texelFetch(u_edges, ivec2(floor(l.uv)), 0).r > 0.0) return kUnsure;
 
+    // The 4x4 texels around P (columns i0-1 .. i0+2) in four gathers of 2x2: a gather at
+    // the corner shared by texels (i, j) .. (i+1, j+1) returns them as (i, j+1), (i+1, j+1),
+    // (i+1, j), (i, j).
     float z[16];
-    for (int j = 0; j < 4; ++j)
-        for (int i = 0; i < 4; ++i) z[j * 4 + i] = texelFetch(u_map, i0 + ivec2(i - 1, j - 1), 0).r;
+    vec2 inv = vec2(1.0 / float(u_resolution));
+    for (int gj = 0; gj < 2; ++gj) {
+        for (int gi = 0; gi < 2; ++gi) {
+            vec4 g = textureGather(u_map, vec2(i0 + ivec2(2 * gi, 2 * gj)) * inv);
+            int base = (2 * gj) * 4 + 2 * gi;
+            z[base] = g.w;
+            z[base + 1] = g.z;
+            z[base + 4] = g.x;
+            z[base + 5] = g.y;
+        }
+    }
     float z00 = z[5], z10 = z[6], z01 = z[9], z11 = z[10];
     float zp = mix(mix(z00, z10, f.x), mix(z01, z11, f.x), f.y);
     float curvature = abs(z11 - z10 - z01 + z00);

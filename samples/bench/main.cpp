@@ -46,7 +46,7 @@ std::vector<Technique> find_techniques(const Library& lib, const Options& o) {
                             std::find(o.techniques.begin(), o.techniques.end(), name) != o.techniques.end();
         if (!wanted) continue;
         t.configurations = configurations(
-            p, o.quick ? SweepMode::Quick : o.full_sweep ? SweepMode::Full : SweepMode::OneAtATime);
+            p, o.quick ? SweepMode::Quick : o.full_sweep ? SweepMode::Full : SweepMode::OneAtATime, o.sweep_only);
         out.push_back(std::move(t));
     }
     // `none` first: every ratio of a view and light is taken against its frame time.
@@ -191,7 +191,10 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                     r.draw_calls = m.stats.draw_calls;
                     r.gpu_memory_bytes = m.stats.gpu_memory_bytes;
                     for (uint32_t p = 0; p < std::min<uint32_t>(m.stats.pass_count, ANTUMBRA_MAX_PASSES); ++p)
+                    {
                         r.gpu_ms.emplace_back(m.stats.passes[p].name, m.stats.passes[p].gpu_ms);
+                        r.samples_by_pass.emplace_back(m.stats.passes[p].name, m.stats.passes[p].samples_passed);
+                    }
                     r.renderer = egl.renderer();
                     r.triangles = scene.triangle_count();
                     r.width = o.width;

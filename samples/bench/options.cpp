@@ -28,6 +28,8 @@ const char* kUsage =
     "  --report DIR             report folder (default out/report)\n"
     "  --plugins DIR            plugin folder (default: the library's)\n"
     "  --full-sweep             every combination of swept values (default: one at a time)\n"
+    "  --sweep NAME             sweep only the parameters of this name (repeatable; the others\n"
+    "                           stay at their defaults)\n"
     "  --quick                  a tiny sweep that runs in seconds (for CI)\n"
     "  --scaling                how cost grows with triangles, lights and resolution\n"
     "  --no-report              write JSON and CSV only\n";
@@ -90,6 +92,7 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--report") o.report = next();
         else if (a == "--plugins") o.plugin_folder = next();
         else if (a == "--full-sweep") o.full_sweep = true;
+        else if (a == "--sweep") o.sweep_only.push_back(next());
         else if (a == "--quick") o.quick = true;
         else if (a == "--scaling") o.scaling = true;
         else if (a == "--no-report") o.no_report = true;

@@ -27,6 +27,7 @@ struct Options {
     bool scaling = false;
     bool full_sweep = false;              // every combination of swept values, not one at a time
     bool no_report = false;               // skip the Python report step
+    std::vector<std::string> sweep_only;  // --sweep NAME: sweep only these parameters (empty = all)
 };
 
 // Parses argv; prints usage and exits on --help or a malformed option.

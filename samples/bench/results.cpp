@@ -61,6 +61,9 @@ void write_json(const std::string& path, const std::vector<Record>& records, con
         nlohmann::json gpu = nlohmann::json::object();
         for (const auto& [name, ms] : r.gpu_ms) gpu[name] = ms;
         j["gpu_ms"] = gpu;
+        nlohmann::json samples = nlohmann::json::object();
+        for (const auto& [name, n] : r.samples_by_pass) samples[name] = n;
+        j["samples_by_pass"] = samples;
         j["ratio_to_none"] = r.ratio_to_none;
         j["error"] = {{"misclassified", optional_number(r.error.misclassified)},
                       {"silhouette_pixels", r.error.silhouette_pixels ? nlohmann::json(*r.error.silhouette_pixels)

@@ -20,6 +20,7 @@ struct Record {
     bool ambient_occlusion = false;
     double frame_median = 0, frame_min = 0, frame_max = 0;  // ms
     std::vector<std::pair<std::string, double>> gpu_ms;     // pass name -> ms
+    std::vector<std::pair<std::string, uint64_t>> samples_by_pass;  // pass name -> samples passed
     double ratio_to_none = 0;
     ErrorFigures error;
     uint64_t samples_passed = 0;

@@ -1,5 +1,6 @@
 #include "sweep.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace bench {
@@ -52,7 +53,8 @@ std::string Configuration::label() const {
     return s.empty() ? "defaults" : s;
 }
 
-std::vector<Configuration> configurations(antumbra_plugin* plugin, SweepMode mode) {
+std::vector<Configuration> configurations(antumbra_plugin* plugin, SweepMode mode,
+                                          const std::vector<std::string>& only) {
     const std::vector<antumbra_param_info> params = describe(plugin);
     std::vector<double> defaults;
     for (const auto& p : params) defaults.push_back(p.default_value);
@@ -60,7 +62,9 @@ std::vector<Configuration> configurations(antumbra_plugin* plugin, SweepMode mod
 
     std::vector<size_t> swept;
     for (size_t i = 0; i < params.size(); ++i)
-        if ((params[i].flags & ANTUMBRA_PARAM_SWEEP) && params[i].sweep_count > 0) swept.push_back(i);
+        if ((params[i].flags & ANTUMBRA_PARAM_SWEEP) && params[i].sweep_count > 0 &&
+            (only.empty() || std::find(only.begin(), only.end(), params[i].name) != only.end()))
+            swept.push_back(i);
 
     if (mode == SweepMode::Full) {
         // Every combination of the swept parameters' values.

@@ -29,7 +29,9 @@ struct Configuration {
 
 enum class SweepMode { OneAtATime, Full, Quick };
 
-// The default configuration first, then the swept ones.
-std::vector<Configuration> configurations(antumbra_plugin* plugin, SweepMode mode);
+// The default configuration first, then the swept ones (only the parameters named in
+// `only`, when it is not empty).
+std::vector<Configuration> configurations(antumbra_plugin* plugin, SweepMode mode,
+                                          const std::vector<std::string>& only = {});
 
 }  // namespace bench

@@ -6,6 +6,7 @@
 
 #include "hard_cases.hpp"
 #include "hybrid_frames.hpp"
+#include "scenes.hpp"
 
 using namespace hybrid_test;
 
@@ -25,6 +26,28 @@ TEST_CASE("hard cases: the hybrid matches the reference", "[hard]") {
             o.counting = counting;
             check_hybrid(reference, render_hybrid(sut, hc.camera, o), hc.name + " | " + counting_name(counting),
                          uint64_t(kSize * kSize / 8));
+        }
+    }
+}
+
+TEST_CASE("hard cases lit by point lights, lit by a spot at the same place", "[hard]") {
+    // The hybrid has no map for a point light (every surface is unsure), so these cases
+    // are also run where its map decides: a wide spot at the light's position, aimed at
+    // the scene's centre.
+    for (HardCase& hc : hard_cases(kSize, kSize)) {
+        if (hc.scene.lights[0].type != ANTUMBRA_LIGHT_POINT) continue;
+        const antumbra_light_desc& point = hc.scene.lights[0];
+        const glm::dvec3 position(point.position[0], point.position[1], point.position[2]);
+        hc.scene.lights = {spot_light(position, hc.scene.bounds().center(), 1.1)};
+        SceneUnderTest sut(hc.scene, kSize, kSize, gbuffer_options_for(hc), hybrid_plugin_path());
+        const Frame first = sut.render(hc.camera);
+        REQUIRE(first.status == ANTUMBRA_OK);
+        const ReferenceImage reference(sut.scene(), hc.camera, sut.scene().lights[0], first);
+        for (int counting : {kZFail, kAutomatic}) {
+            RenderOptions o;
+            o.counting = counting;
+            check_hybrid(reference, render_hybrid(sut, hc.camera, o), hc.name + " (spot) | " + counting_name(counting),
+                         uint64_t(kSize * kSize / 16));
         }
     }
 }
