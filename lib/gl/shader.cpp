@@ -71,4 +71,17 @@ Program build_program(const GladGLContext& gl, const std::vector<ShaderStage>& s
     return program;
 }
 
+bool build_programs(const GladGLContext& gl, std::vector<ProgramJob>& jobs, std::string& error) {
+    for (ProgramJob& job : jobs) {
+        std::string why;
+        *job.program = build_program(gl, job.stages, job.prelude, why);
+        if (!*job.program) {
+            error = std::string("the ") + job.name + " program: " + why;
+            for (ProgramJob& j : jobs) j.program->reset();
+            return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace antumbra::gl

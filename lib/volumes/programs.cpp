@@ -14,40 +14,24 @@ bool Programs::build(const GladGLContext& context, std::string& error) {
     namespace s = shaders;
     const std::string common = s::kVolumeCommon;
     const std::string compute = common + s::kComputeCommon;
-    struct Job {
-        gl::Program* program;
-        const char* name;
-        std::vector<ShaderStage> stages;
-        const std::string* prelude;
-    };
-    const std::string none;
-    Job jobs[] = {
-        {&classify, "classify", {{GL_COMPUTE_SHADER, s::kClassifyCompute}}, &compute},
-        {&silhouettes, "silhouettes", {{GL_COMPUTE_SHADER, s::kSilhouetteCompute}}, &compute},
-        {&sides, "sides", {{GL_VERTEX_SHADER, s::kSidesVertex}, {GL_FRAGMENT_SHADER, s::kEmptyFragment}}, &common},
-        {&caps, "caps", {{GL_VERTEX_SHADER, s::kCapsVertex}, {GL_FRAGMENT_SHADER, s::kEmptyFragment}}, &common},
+    std::vector<gl::ProgramJob> jobs = {
+        {&classify, "classify", {{GL_COMPUTE_SHADER, s::kClassifyCompute}}, compute},
+        {&silhouettes, "silhouettes", {{GL_COMPUTE_SHADER, s::kSilhouetteCompute}}, compute},
+        {&sides, "sides", {{GL_VERTEX_SHADER, s::kSidesVertex}, {GL_FRAGMENT_SHADER, s::kEmptyFragment}}, common},
+        {&caps, "caps", {{GL_VERTEX_SHADER, s::kCapsVertex}, {GL_FRAGMENT_SHADER, s::kEmptyFragment}}, common},
         {&triangles, "per-triangle volumes",
          {{GL_VERTEX_SHADER, s::kTriangleVertex},
           {GL_GEOMETRY_SHADER, s::kTriangleGeometry},
           {GL_FRAGMENT_SHADER, s::kEmptyFragment}},
-         &common},
+         common},
         {&light, "light reach",
          {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
           {GL_FRAGMENT_SHADER, std::string(shadow::kGlslScreenFrame) + s::kLightFragment}},
-         &none},
+         ""},
         {&resolve, "resolve", {{GL_VERTEX_SHADER, s::kResolveVertex}, {GL_FRAGMENT_SHADER, s::kResolveFragment}},
-         &none},
+         ""},
     };
-    for (Job& job : jobs) {
-        std::string why;
-        *job.program = gl::build_program(context, job.stages, *job.prelude, why);
-        if (!*job.program) {
-            error = std::string("the ") + job.name + " program: " + why;
-            for (Job& j : jobs) j.program->reset();
-            return false;
-        }
-    }
-    return true;
+    return gl::build_programs(context, jobs, error);
 }
 
 }  // namespace antumbra::volumes

@@ -208,6 +208,22 @@ void VolumeRenderer::draw(const GladGLContext& gl, gl::PassProfiler& profiler, c
     }
 }
 
+void VolumeRenderer::fill_probe_pass(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_call& call,
+                                     const std::vector<InstancePlan>& plans, const DepthConvention& depth,
+                                     const std::vector<std::array<GLint, 4>>& scissors) {
+    if (!call.stats || !(call.stats->flags & ANTUMBRA_STATS_SAMPLES)) return;
+    profiler.begin_pass("volume_fill");
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.StencilMask(0);
+    if (scissors.empty()) draw(gl, profiler, call, plans, depth, true);
+    for (const auto& r : scissors) {
+        gl.ScissorIndexed(0, r[0], r[1], r[2], r[3]);
+        draw(gl, profiler, call, plans, depth, true);
+    }
+    profiler.end_pass();
+}
+
 uint64_t VolumeRenderer::indirect_triangles(const GladGLContext& gl, const Silhouettes::Volume& volume,
                                             GLintptr command) {
     GLuint vertices = 0;

@@ -22,6 +22,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,6 +79,14 @@ public:
     // geometry with no counting state, for counting every fragment the volumes cost.
     void draw(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_call& call,
               const std::vector<InstancePlan>& plans, const DepthConvention& depth, bool probe);
+
+    // Statistics only, when the call asks for samples: the volumes drawn again with every
+    // test off in a pass of its own ("volume_fill"), so its samples are every fragment they
+    // cost (the counting pass's are only the count's changes); once per scissor box
+    // (x, y, width, height) when boxes are given.
+    void fill_probe_pass(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_call& call,
+                         const std::vector<InstancePlan>& plans, const DepthConvention& depth,
+                         const std::vector<std::array<GLint, 4>>& scissors = {});
 
     // 0 in the red channel where the count in `bits` is not zero, on every pixel the host
     // drew (the scissor, if on, limits it).

@@ -165,19 +165,7 @@ protected:
         }
         profiler().end_pass();
 
-        if (call.stats && (call.stats->flags & ANTUMBRA_STATS_SAMPLES)) {
-            // Every fragment the scissored volumes cost, tests off (the counting pass's
-            // samples are only the count's changes), as the volumes plugin reports it.
-            profiler().begin_pass("volume_fill");
-            gl().Disable(GL_DEPTH_TEST);
-            gl().Disable(GL_STENCIL_TEST);
-            gl().StencilMask(0);
-            for (const auto& r : scissors) {
-                gl().ScissorIndexed(0, r[0], r[1], r[2], r[3]);
-                volumes_.draw(gl(), profiler(), call, plans, depth, true);
-            }
-            profiler().end_pass();
-        }
+        volumes_.fill_probe_pass(gl(), profiler(), call, plans, depth, scissors);
 
         profiler().begin_pass("resolve");
         for (const auto& r : scissors) {

@@ -50,30 +50,17 @@ bool LightClassifier::Key::operator==(const Key& o) const {
 
 bool LightClassifier::ensure_programs(const GladGLContext& gl, std::string& error) {
     if (mask_program_) return true;
-    struct Job {
-        gl::Program* program;
-        const char* name;
-        std::vector<gl::ShaderStage> stages;
-    };
     const std::string classify = std::string(shadow::kGlslScreenFrame) + s::kClassifyFragment;
-    Job jobs[] = {
-        {&edge_program_, "edge map", {{GL_VERTEX_SHADER, s::kEdgeVertex}, {GL_FRAGMENT_SHADER, s::kEdgeFragment}}},
+    std::vector<gl::ProgramJob> jobs = {
+        {&edge_program_, "edge map", {{GL_VERTEX_SHADER, s::kEdgeVertex}, {GL_FRAGMENT_SHADER, s::kEdgeFragment}}, ""},
         {&classify_program_, "classification",
-         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, classify}}},
+         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, classify}}, ""},
         {&mark_program_, "unsure marking",
-         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kMarkFragment}}},
+         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kMarkFragment}}, ""},
         {&mask_program_, "unsure mask",
-         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kMaskFragment}}},
+         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kMaskFragment}}, ""},
     };
-    for (Job& job : jobs) {
-        std::string why;
-        *job.program = gl::build_program(gl, job.stages, "", why);
-        if (!*job.program) {
-            error = std::string("the ") + job.name + " program: " + why;
-            for (Job& j : jobs) j.program->reset();
-            return false;
-        }
-    }
+    if (!gl::build_programs(gl, jobs, error)) return false;
     empty_vao_ = gl::make_vertex_array(gl);
     nearest_ = gl::make_sampler(gl);
     gl.SamplerParameteri(nearest_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -105,7 +92,15 @@ bool LightClassifier::update(const GladGLContext& gl, gl::PassProfiler& profiler
     const antumbra_light_data& light = *call.light;
     has_map_ = false;
     if (light.desc.type == ANTUMBRA_LIGHT_POINT) return true;
-    const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
+    shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
+    if (light.desc.type == ANTUMBRA_LIGHT_SPOT) {
+        // The fit puts a spot's near plane at the nearest instance's distance, which an
+        // off-axis caster undercuts along the axis; the exact technique takes the nearest
+        // plane the map's precision allows instead (a point at the light: distance 0).
+        shadow::Box apex;
+        apex.add(glm::dvec3(light.desc.position[0], light.desc.position[1], light.desc.position[2]));
+        scene.add(apex, false, false);
+    }
     shadow::MapSettings map;
     map.resolution = settings.resolution;
     map.format = kMapFormat;
@@ -213,6 +208,7 @@ const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, 
     // Off a spot's map is outside its cone, where the light pass already wrote 0.
     gl.ProgramUniform1i(program, s::kOutsideIsLit, call.light->desc.type == ANTUMBRA_LIGHT_SPOT);
     gl.ProgramUniform1i(program, s::kNoMap, has_map_ ? 0 : 1);
+    gl.ProgramUniform2f(program, s::kNearFar, float(light_.near_plane), float(light_.far_plane));
     if (has_map_) {
         gl.BindTextureUnit(s::kMapUnit, map_.texture());
         gl.BindSampler(s::kMapUnit, nearest_.get());

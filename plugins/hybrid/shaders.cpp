@@ -75,6 +75,7 @@ layout(location = 17) uniform int u_tile_size;
 layout(location = 18) uniform int u_tiles_x;
 layout(location = 19) uniform int u_outside_is_lit;
 layout(location = 20) uniform int u_no_map;
+layout(location = 21) uniform vec2 u_near_far;  // the map's near and far planes (perspective)
 layout(location = 0) out vec4 o_visibility;
 
 const uint kLit = 0u, kShadowed = 1u, kUnsure = 2u;
@@ -86,6 +87,17 @@ const float kDepthEps = 1e-6;
 const float kCoincident = 2e-5;
 
 struct LightPoint { vec2 uv; float d; bool valid; };
+
+// Map depth as distance from the light over the far distance (perspective), or as the
+// fraction of the depth range towards far (orthographic): one linear scale, 0 at the
+// light's side, on which every tolerance below is stated. A perspective map's window depth
+// crowds near 0 (reversed) or 1, where absolute tolerances would swallow whole distances.
+float linear_depth(float z) {
+    if (u_perspective == 0) return u_reversed != 0 ? 1.0 - z : z;
+    float n = u_near_far.x, f = u_near_far.y;
+    float distance = u_reversed != 0 ? n * f / (z * (f - n) + n) : n * f / (f - z * (f - n));
+    return distance / f;
+}
 
 LightPoint to_light(vec3 p) {
     vec4 c = u_light_from_view * vec4(p, 1.0);
@@ -112,7 +124,7 @@ uint classify(ivec2 px, float depth) {
     LightPoint hi = to_light(view_position(xy, depth + ulp));
     if (!hi.valid) return kUnsure;
     float shift = 1.01 * length(hi.uv - l.uv);
-    float depth_shift = 1.01 * abs(hi.d - l.d);
+    float depth_shift = 1.01 * abs(linear_depth(hi.d) - linear_depth(l.d));
 
     vec2 t = l.uv - 0.5;
     ivec2 i0 = ivec2(floor(t));
@@ -132,10 +144,10 @@ uint classify(ivec2 px, float depth) {
         for (int gi = 0; gi < 2; ++gi) {
             vec4 g = textureGather(u_map, vec2(i0 + ivec2(2 * gi, 2 * gj)) * inv);
             int base = (2 * gj) * 4 + 2 * gi;
-            z[base] = g.w;
-            z[base + 1] = g.z;
-            z[base + 4] = g.x;
-            z[base + 5] = g.y;
+            z[base] = linear_depth(g.w);
+            z[base + 1] = linear_depth(g.z);
+            z[base + 4] = linear_depth(g.x);
+            z[base + 5] = linear_depth(g.y);
         }
     }
     float z00 = z[5], z10 = z[6], z01 = z[9], z11 = z[10];
@@ -149,7 +161,7 @@ uint classify(ivec2 px, float depth) {
     }
     float slope = length(vec2(z10 - z00 + z11 - z01, z01 - z00 + z11 - z10) * 0.5);
     float tol = u_margin * (2.0 * depth_shift + curvature + slope * (shift + 0.01) + kDepthEps);
-    float behind = u_reversed != 0 ? zp - l.d : l.d - zp;  // > 0: P lies behind the first surface
+    float behind = linear_depth(l.d) - zp;  // > 0: P lies behind the first surface
     if (behind > tol) return kShadowed;
     if (behind < -tol) return kLit;
     // P is on the first surface, unless that surface creases here (a contact or a crossing

@@ -29,7 +29,8 @@ enum ClassifyUniform : int {
     kTileSize = 17,       // int, pixels
     kTilesX = 18,         // int
     kOutsideIsLit = 19,   // int, 1: outside the map is outside the spot cone (left as the light pass made it)
-    kNoMap = 20           // int, 1: no map for this light (point light): every surface is unsure
+    kNoMap = 20,          // int, 1: no map for this light (point light): every surface is unsure
+    kNearFar = 21         // vec2, the map's near and far planes
 };
 
 // Texture and buffer units.

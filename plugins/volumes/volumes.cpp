@@ -77,16 +77,7 @@ protected:
         volumes_.draw(gl(), profiler(), call, plans, depth, false);
         profiler().end_pass();
 
-        if (call.stats && (call.stats->flags & ANTUMBRA_STATS_SAMPLES)) {
-            // The counting pass's samples are only those that changed the count; this pass
-            // draws the same volumes with every test off to count every fragment they cost.
-            profiler().begin_pass("volume_fill");
-            gl().Disable(GL_DEPTH_TEST);
-            gl().Disable(GL_STENCIL_TEST);
-            gl().StencilMask(0);
-            volumes_.draw(gl(), profiler(), call, plans, depth, true);
-            profiler().end_pass();
-        }
+        volumes_.fill_probe_pass(gl(), profiler(), call, plans, depth);
 
         volumes_.resolve_pass(gl(), profiler(), depth, bits);
         return ANTUMBRA_OK;

@@ -11,23 +11,25 @@
 using namespace hybrid_test;
 
 namespace {
+
 constexpr int kSize = 128;
+
+void check_case(const HardCase& hc, const std::string& label, uint64_t min_compared) {
+    SceneUnderTest sut(hc.scene, kSize, kSize, gbuffer_options_for(hc), hybrid_plugin_path());
+    const Frame first = sut.render(hc.camera);
+    REQUIRE(first.status == ANTUMBRA_OK);
+    const ReferenceImage reference(sut.scene(), hc.camera, sut.scene().lights[0], first);
+    for (int counting : {kZFail, kAutomatic}) {
+        RenderOptions o;
+        o.counting = counting;
+        check_hybrid(reference, render_hybrid(sut, hc.camera, o), label + " | " + counting_name(counting), min_compared);
+    }
 }
 
+}  // namespace
+
 TEST_CASE("hard cases: the hybrid matches the reference", "[hard]") {
-    std::vector<HardCase> cases = hard_cases(kSize, kSize);
-    for (HardCase& hc : cases) {
-        SceneUnderTest sut(hc.scene, kSize, kSize, gbuffer_options_for(hc), hybrid_plugin_path());
-        const Frame first = sut.render(hc.camera);
-        REQUIRE(first.status == ANTUMBRA_OK);
-        const ReferenceImage reference(sut.scene(), hc.camera, sut.scene().lights[0], first);
-        for (int counting : {kZFail, kAutomatic}) {
-            RenderOptions o;
-            o.counting = counting;
-            check_hybrid(reference, render_hybrid(sut, hc.camera, o), hc.name + " | " + counting_name(counting),
-                         uint64_t(kSize * kSize / 8));
-        }
-    }
+    for (const HardCase& hc : hard_cases(kSize, kSize)) check_case(hc, hc.name, uint64_t(kSize * kSize / 8));
 }
 
 TEST_CASE("hard cases lit by point lights, lit by a spot at the same place", "[hard]") {
@@ -39,15 +41,6 @@ TEST_CASE("hard cases lit by point lights, lit by a spot at the same place", "[h
         const antumbra_light_desc& point = hc.scene.lights[0];
         const glm::dvec3 position(point.position[0], point.position[1], point.position[2]);
         hc.scene.lights = {spot_light(position, hc.scene.bounds().center(), 1.1)};
-        SceneUnderTest sut(hc.scene, kSize, kSize, gbuffer_options_for(hc), hybrid_plugin_path());
-        const Frame first = sut.render(hc.camera);
-        REQUIRE(first.status == ANTUMBRA_OK);
-        const ReferenceImage reference(sut.scene(), hc.camera, sut.scene().lights[0], first);
-        for (int counting : {kZFail, kAutomatic}) {
-            RenderOptions o;
-            o.counting = counting;
-            check_hybrid(reference, render_hybrid(sut, hc.camera, o), hc.name + " (spot) | " + counting_name(counting),
-                         uint64_t(kSize * kSize / 16));
-        }
+        check_case(hc, hc.name + " (spot)", uint64_t(kSize * kSize / 16));
     }
 }
