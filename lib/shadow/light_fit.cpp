@@ -6,7 +6,7 @@ namespace antumbra::shadow {
 
 LightSpace fit_map_light(const antumbra_call& call, const ShadowScene& scene, const MapLayout& layout,
                          double min_near_ratio) {
-    const antumbra_light_desc& d = call.light->desc;
+    const antumbra_plugin_light_desc& d = call.light->desc;
     const glm::dvec3 direction(d.direction[0], d.direction[1], d.direction[2]);
     if (d.type == ANTUMBRA_LIGHT_DIRECTIONAL) {
         CameraFrustum camera;

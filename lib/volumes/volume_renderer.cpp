@@ -49,7 +49,7 @@ void VolumeRenderer::prepare(const GladGLContext& gl, gl::PassProfiler& profiler
 }
 
 bool VolumeRenderer::light_reach_pass(const GladGLContext& gl, gl::PassProfiler& profiler,
-                                      const antumbra_frame_desc& frame, const antumbra_light_desc& light,
+                                      const antumbra_plugin_frame& frame, const antumbra_plugin_light_desc& light,
                                       std::string& error) {
     profiler.begin_pass("light");
     const bool spot = light.type == ANTUMBRA_LIGHT_SPOT;
@@ -91,8 +91,8 @@ std::vector<InstancePlan> VolumeRenderer::plan(const GladGLContext& gl, const an
                                                const DepthConvention& depth, Construction construction,
                                                Counting mode) {
     const antumbra_scene_data& scene = *call.scene;
-    const antumbra_frame_desc& frame = *call.frame;
-    const antumbra_light_desc& light = call.light->desc;
+    const antumbra_plugin_frame& frame = *call.frame;
+    const antumbra_plugin_light_desc& light = call.light->desc;
     const glm::dmat4 view = to_dmat4(frame.view);
     const glm::dmat4 projection = to_dmat4(frame.projection);
     const bool perspective = !is_orthographic(projection);

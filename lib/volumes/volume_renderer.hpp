@@ -65,8 +65,8 @@ public:
     // Visibility 1 where the light reaches (and on the background), 0 outside a spot's cone
     // or beyond the range, into the bound output. False with `error` when the depth
     // texture cannot be sampled as depth (the caller reports MISSING_TARGET).
-    bool light_reach_pass(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_frame_desc& frame,
-                          const antumbra_light_desc& light, std::string& error);
+    bool light_reach_pass(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_plugin_frame& frame,
+                          const antumbra_plugin_light_desc& light, std::string& error);
 
     // Depth test against the host depth without writing it, nothing clipped at the near or
     // far plane (depth clamp), the host's clip convention, both faces, no colour; binds the

@@ -23,8 +23,13 @@ namespace {
 using namespace antumbra;
 using namespace antumbra::volumes;
 
-enum ParamId : uint32_t { kResolutionId = 1, kTileSizeId = 2, kMarginId = 3, kCountingId = 4, kOutputId = 5 };
 enum Output { kVisibility = 0, kUnsureMask = 1 };
+// Stable parameter ids (the get/set keys), with the type each is read as.
+constexpr plugin::Param<int> kResolutionId{1};
+constexpr plugin::Param<int> kTileSizeId{2};
+constexpr plugin::Param<double> kMarginId{3};
+constexpr plugin::Param<Counting> kCountingId{4};
+constexpr plugin::Param<Output> kOutputId{5};
 
 const char* const kCountingLabels[] = {"z_pass", "z_fail", "automatic"};
 const char* const kOutputLabels[] = {"visibility", "unsure_mask"};
@@ -37,25 +42,24 @@ const antumbra_param_info kParams[] = {
     plugin::param_int(kResolutionId, "resolution",
                       "Shadow-map texels per side: a finer map leaves fewer pixels unsure (the volumes' fill) at "
                       "the map pass's cost",
-                      256, 8192, 1024, ANTUMBRA_PARAM_SWEEP, kResolutionSweep, 4),
+                      256, 8192, 1024, ANTUMBRA_PARAM_SWEEP, kResolutionSweep),
     plugin::param_int(kTileSizeId, "tile_size",
                       "Screen tile side in pixels: the volumes are rasterized over the tiles holding an unsure "
                       "pixel (scissored), so smaller tiles cut more fill",
-                      4, 256, 16, ANTUMBRA_PARAM_SWEEP, kTileSweep, 4),
+                      4, 256, 16, ANTUMBRA_PARAM_SWEEP, kTileSweep),
     plugin::param_float(kMarginId, "margin",
                         "Classification margin: scales the silhouette reach and every depth tolerance. 1 is what "
                         "the argument in docs/hybrid.md needs; below 1 the output is no longer exact",
-                        0.0, 8.0, 1.0, ANTUMBRA_PARAM_SWEEP, kMarginSweep, 2),
+                        0.0, 8.0, 1.0, ANTUMBRA_PARAM_SWEEP, kMarginSweep),
     plugin::param_enum(kCountingId, "counting",
                        "How the stencil counts in the unsure pixels: z-pass, z-fail (capped), or automatic (z-fail "
                        "only for instances whose volume can reach the eye)",
-                       kCountingLabels, 3, kAutomatic, ANTUMBRA_PARAM_SWEEP, kCountingSweep, 3),
+                       kCountingLabels, kAutomatic, ANTUMBRA_PARAM_SWEEP, kCountingSweep),
     plugin::param_enum(kOutputId, "output",
                        "What the output texture receives: the visibility, or (debugging, the viewer) the unsure "
                        "mask, 1 where the volumes decide and 0 where the map does",
-                       kOutputLabels, 2, kVisibility),
+                       kOutputLabels, kVisibility),
 };
-constexpr size_t kResolutionIndex = 0, kTileSizeIndex = 1, kMarginIndex = 2, kCountingIndex = 3, kOutputIndex = 4;
 
 // Scissor rectangles: each re-submits the volume geometry, so more rectangles trade fill
 // for vertex work. Per frame the cover with the least estimated cost wins: vertices times
@@ -102,7 +106,7 @@ protected:
     antumbra_status render(const antumbra_call& call) override {
         bool issued = false;
         if (antumbra_status st = prepare_light(call, issued)) return st;
-        const antumbra_frame_desc& frame = *call.frame;
+        const antumbra_plugin_frame& frame = *call.frame;
         const StencilSplit stencil = split_stencil(frame.stencil_mask);
         if (!stencil.count)
             return fail(ANTUMBRA_ERROR_MISSING_TARGET,
@@ -111,14 +115,14 @@ protected:
                             "bits from bit 0 (1 bit at least, counts modulo 2; 8 bits give counts modulo 128 "
                             "and a bit that confines counting to the unsure pixels)");
         const DepthConvention depth = depth_convention(frame);
-        const bool mask_output = int(call.params[kOutputIndex]) == kUnsureMask;
+        const bool mask_output = plugin::param(call, kOutputId) == kUnsureMask;
         if (antumbra_status st = bind_output(frame, false)) return st;
         std::string error;
         if (!volumes_.light_reach_pass(gl(), profiler(), frame, call.light->desc, error))
             return fail(ANTUMBRA_ERROR_MISSING_TARGET, "hybrid: " + error);
         if (call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS) return nothing_casts(mask_output);
         const std::vector<InstancePlan> plans =
-            volumes_.plan(gl(), call, depth, kSilhouette, static_cast<Counting>(int(call.params[kCountingIndex])));
+            volumes_.plan(gl(), call, depth, kSilhouette, plugin::param(call, kCountingId));
         if (plans.empty()) return nothing_casts(mask_output);
 
         if (antumbra_status st = bind_output(frame, true)) return st;
@@ -187,9 +191,9 @@ private:
 
     static hybrid::ClassifierSettings classifier_settings(const antumbra_call& call) {
         hybrid::ClassifierSettings s;
-        s.resolution = int(call.params[kResolutionIndex]);
-        s.tile_size = std::max(1, int(call.params[kTileSizeIndex]));
-        s.margin = call.params[kMarginIndex];
+        s.resolution = plugin::param(call, kResolutionId);
+        s.tile_size = std::max(1, plugin::param(call, kTileSizeId));
+        s.margin = plugin::param(call, kMarginId);
         return s;
     }
 
@@ -253,7 +257,7 @@ private:
 
     // Tile rectangles as window-space scissor boxes clipped to the viewport.
     static std::vector<std::array<GLint, 4>> to_scissors(const std::vector<hybrid::TileRect>& rects,
-                                                         const antumbra_frame_desc& frame, int tile) {
+                                                         const antumbra_plugin_frame& frame, int tile) {
         std::vector<std::array<GLint, 4>> out;
         const GLint vx = frame.viewport[0], vy = frame.viewport[1], vw = frame.viewport[2], vh = frame.viewport[3];
         for (const hybrid::TileRect& r : rects) {
@@ -278,7 +282,6 @@ const plugin::Description kDescription = {
     ANTUMBRA_OUTPUT_VISIBILITY,
     ANTUMBRA_TECHNIQUE_EXACT | ANTUMBRA_TECHNIQUE_NEEDS_STENCIL,
     kParams,
-    sizeof kParams / sizeof kParams[0],
 };
 
 }  // namespace

@@ -89,7 +89,7 @@ bool LightClassifier::ensure_edge_map(const GladGLContext& gl, int resolution, s
 bool LightClassifier::update(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_call& call,
                              const ClassifierSettings& settings, const volumes::Silhouettes& silhouettes,
                              bool& issued, std::string& error) {
-    const antumbra_light_data& light = *call.light;
+    const antumbra_plugin_light& light = *call.light;
     has_map_ = false;
     if (light.desc.type == ANTUMBRA_LIGHT_POINT) return true;
     shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
@@ -183,7 +183,7 @@ void LightClassifier::ensure_screen_targets(const GladGLContext& gl, int width, 
 
 const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, gl::PassProfiler& profiler,
                                                        const antumbra_call& call, const ClassifierSettings& settings) {
-    const antumbra_frame_desc& frame = *call.frame;
+    const antumbra_plugin_frame& frame = *call.frame;
     const int width = frame.viewport[2], height = frame.viewport[3];
     ensure_screen_targets(gl, width, height, settings.tile_size);
     const GLuint zero = 0;
@@ -231,7 +231,7 @@ const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, 
     return tile_flags_;
 }
 
-void LightClassifier::draw_unsure(const GladGLContext& gl, const antumbra_frame_desc& frame, bool mask_output) const {
+void LightClassifier::draw_unsure(const GladGLContext& gl, const antumbra_plugin_frame& frame, bool mask_output) const {
     const GLuint program = mask_output ? mask_program_.get() : mark_program_.get();
     gl.ProgramUniform2i(program, 0, frame.viewport[0], frame.viewport[1]);
     gl.BindImageTexture(s::kClassImage, class_image_.get(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R8UI);

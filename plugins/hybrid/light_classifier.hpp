@@ -49,7 +49,7 @@ public:
 
     // The class image's unsure pixels, as the pass that marks them in the stencil and as
     // the debug mask (1 unsure, 0 elsewhere) reads them.
-    void draw_unsure(const GladGLContext& gl, const antumbra_frame_desc& frame, bool mask_output) const;
+    void draw_unsure(const GladGLContext& gl, const antumbra_plugin_frame& frame, bool mask_output) const;
 
     int tiles_x() const { return tiles_x_; }
     int tiles_y() const { return tiles_y_; }

@@ -15,8 +15,9 @@ namespace {
 
 using namespace antumbra::volumes;
 
-// Stable parameter ids (the get/set keys); their index in kParams is the call.params index.
-enum ParamId : uint32_t { kConstructionId = 1, kCountingId = 2 };
+// Stable parameter ids (the get/set keys), with the type each is read as.
+constexpr antumbra::plugin::Param<Construction> kConstructionId{1};
+constexpr antumbra::plugin::Param<Counting> kCountingId{2};
 
 const char* const kConstructionLabels[] = {"per_triangle", "silhouette"};
 const char* const kCountingLabels[] = {"z_pass", "z_fail", "automatic"};
@@ -27,15 +28,13 @@ const antumbra_param_info kParams[] = {
     antumbra::plugin::param_enum(kConstructionId, "construction",
                                  "How volumes are built: one per triangle by a geometry shader (the thesis's "
                                  "baseline), or from silhouette edges with multiplicities (compute shaders)",
-                                 kConstructionLabels, 2, kSilhouette, ANTUMBRA_PARAM_SWEEP, kConstructionSweep, 2),
+                                 kConstructionLabels, kSilhouette, ANTUMBRA_PARAM_SWEEP, kConstructionSweep),
     antumbra::plugin::param_enum(kCountingId, "counting",
                                  "How the stencil counts: z-pass (wrong where the eye is inside a volume), z-fail "
                                  "(capped, always exact), or automatic: z-fail only for instances whose volume can "
                                  "reach the eye",
-                                 kCountingLabels, 3, kAutomatic, ANTUMBRA_PARAM_SWEEP, kCountingSweep, 3),
+                                 kCountingLabels, kAutomatic, ANTUMBRA_PARAM_SWEEP, kCountingSweep),
 };
-constexpr size_t kConstructionIndex = 0;
-constexpr size_t kCountingIndex = 1;
 
 class ShadowVolumes final : public antumbra::plugin::Technique {
 public:
@@ -52,7 +51,7 @@ protected:
     antumbra_status render(const antumbra_call& call) override {
         bool issued = false;
         if (antumbra_status st = prepare_volumes(call, issued)) return st;
-        const antumbra_frame_desc& frame = *call.frame;
+        const antumbra_plugin_frame& frame = *call.frame;
         const DepthConvention depth = depth_convention(frame);
         if (antumbra_status st = bind_output(frame, false)) return st;
         std::string error;
@@ -87,10 +86,10 @@ protected:
 
 private:
     static Construction construction(const antumbra_call& call) {
-        return static_cast<Construction>(static_cast<int>(call.params[kConstructionIndex]));
+        return antumbra::plugin::param(call, kConstructionId);
     }
     static Counting counting(const antumbra_call& call) {
-        return static_cast<Counting>(static_cast<int>(call.params[kCountingIndex]));
+        return antumbra::plugin::param(call, kCountingId);
     }
 
     antumbra_status prepare_volumes(const antumbra_call& call, bool& issued) {
@@ -112,7 +111,6 @@ const antumbra::plugin::Description kDescription = {
     ANTUMBRA_OUTPUT_VISIBILITY,
     ANTUMBRA_TECHNIQUE_EXACT | ANTUMBRA_TECHNIQUE_NEEDS_STENCIL,
     kParams,
-    sizeof kParams / sizeof kParams[0],
 };
 
 }  // namespace
