@@ -86,6 +86,9 @@ TEST_CASE("stencil: bit 0 is needed, one bit counts exactly, bits outside the gr
 }
 
 TEST_CASE("the saving is real: the volumes rasterize only the unsure tiles", "[saving]") {
+    // Never more than the volumes plugin's fill; less in total (a small scene's shadow can
+    // lie wholly within the unsure band, where the two are equal).
+    uint64_t hybrid_total = 0, volumes_total = 0;
     for (NamedScene& s : map_lit_scenes()) {
         SceneUnderTest hybrid(std::move(s.scene), 320, 180, {}, hybrid_plugin_path());
         const Camera camera = antumbra::host::standard_views(hybrid.scene().bounds(), 320, 180).front();
@@ -101,12 +104,15 @@ TEST_CASE("the saving is real: the volumes rasterize only the unsure tiles", "[s
                std::to_string(volumes_fill));
         INFO(s.name << ": volume fragments, hybrid " << hybrid_fill << ", volumes " << volumes_fill);
         CHECK(volumes_fill > 0);
-        CHECK(hybrid_fill < volumes_fill);
+        CHECK(hybrid_fill <= volumes_fill);
+        hybrid_total += hybrid_fill;
+        volumes_total += volumes_fill;
         // The map's answer and the count agree wherever both exist.
         size_t differ = 0;
         for (size_t i = 0; i < h.visibility.size(); ++i) differ += (h.visibility[i] < 0.5f) != (v.visibility[i] < 0.5f);
         CHECK(differ <= h.visibility.size() / 1000);
     }
+    CHECK(hybrid_total * 10 < volumes_total * 9);
 }
 
 TEST_CASE("the unsure mask output is 0 or 1 and leaves the map most pixels", "[output]") {
