@@ -7,7 +7,7 @@
 #include "light_classifier.hpp"
 #include "unsure_region.hpp"
 
-#include "volumes/volume_renderer.hpp"
+#include "volumes/volume_technique.hpp"
 
 #include "plugin/negotiation.hpp"
 #include "plugin/technique_base.hpp"
@@ -91,21 +91,14 @@ StencilSplit split_stencil(uint32_t granted) {
     return s;
 }
 
-class Hybrid final : public plugin::Technique {
+class Hybrid final : public VolumeTechnique {
 public:
-    using Technique::Technique;
+    using VolumeTechnique::VolumeTechnique;
 
 protected:
-    antumbra_status prepare(const antumbra_call& call) override {
-        bool issued = false;
-        const antumbra_status st = prepare_light(call, issued);
-        if (st == ANTUMBRA_OK && !issued && call.stats) call.stats->cached = 1;
-        return st;
-    }
-
     antumbra_status render(const antumbra_call& call) override {
         bool issued = false;
-        if (antumbra_status st = prepare_light(call, issued)) return st;
+        if (antumbra_status st = update(call, issued)) return st;
         const antumbra_plugin_frame& frame = *call.frame;
         const StencilSplit stencil = split_stencil(frame.stencil_mask);
         if (!stencil.count)
@@ -197,7 +190,7 @@ private:
         return s;
     }
 
-    antumbra_status prepare_light(const antumbra_call& call, bool& issued) {
+    antumbra_status update(const antumbra_call& call, bool& issued) override {
         std::string error;
         if (!volumes_.ensure_resources(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
         if (!classifier_.ensure_programs(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
@@ -268,7 +261,6 @@ private:
         return out;
     }
 
-    VolumeRenderer volumes_;
     hybrid::LightClassifier classifier_;
 };
 

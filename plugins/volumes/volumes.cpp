@@ -4,7 +4,7 @@
 // by compute passes) and three ways to count (z-pass, z-fail, or per instance whichever is
 // exact and cheaper). docs/volumes.md gives the argument for why the count is exact on open,
 // non-manifold and inconsistently wound meshes, and the measured cost.
-#include "volumes/volume_renderer.hpp"
+#include "volumes/volume_technique.hpp"
 
 #include "plugin/negotiation.hpp"
 #include "plugin/technique_base.hpp"
@@ -36,21 +36,14 @@ const antumbra_param_info kParams[] = {
                                  kCountingLabels, kAutomatic, ANTUMBRA_PARAM_SWEEP, kCountingSweep),
 };
 
-class ShadowVolumes final : public antumbra::plugin::Technique {
+class ShadowVolumes final : public VolumeTechnique {
 public:
-    using Technique::Technique;
+    using VolumeTechnique::VolumeTechnique;
 
 protected:
-    antumbra_status prepare(const antumbra_call& call) override {
-        bool issued = false;
-        const antumbra_status st = prepare_volumes(call, issued);
-        if (st == ANTUMBRA_OK && !issued && call.stats) call.stats->cached = 1;
-        return st;
-    }
-
     antumbra_status render(const antumbra_call& call) override {
         bool issued = false;
-        if (antumbra_status st = prepare_volumes(call, issued)) return st;
+        if (antumbra_status st = update(call, issued)) return st;
         const antumbra_plugin_frame& frame = *call.frame;
         const DepthConvention depth = depth_convention(frame);
         if (antumbra_status st = bind_output(frame, false)) return st;
@@ -92,14 +85,12 @@ private:
         return antumbra::plugin::param(call, kCountingId);
     }
 
-    antumbra_status prepare_volumes(const antumbra_call& call, bool& issued) {
+    antumbra_status update(const antumbra_call& call, bool& issued) override {
         std::string error;
         if (!volumes_.ensure_resources(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "volumes: " + error);
         volumes_.prepare(gl(), profiler(), call, construction(call), issued);
         return ANTUMBRA_OK;
     }
-
-    VolumeRenderer volumes_;
 };
 
 const antumbra::plugin::Description kDescription = {
