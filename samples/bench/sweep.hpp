@@ -29,8 +29,8 @@ struct Configuration {
 
 enum class SweepMode { OneAtATime, Full, Quick };
 
-// The default configuration first, then the swept ones (only the parameters named in
-// `only`, when it is not empty).
+// The default configuration first, then the swept ones. `only` (names) restricts the
+// sweep to those parameters; empty = every parameter flagged ANTUMBRA_PARAM_SWEEP.
 std::vector<Configuration> configurations(antumbra_plugin* plugin, SweepMode mode,
                                           const std::vector<std::string>& only = {});
 
