@@ -19,6 +19,7 @@ add_library(antumbra_shadow STATIC
     screen_programs.cpp
     screen_pass.cpp
     map_technique.cpp
+    light_fit.cpp
     render_target.cpp
     second_depth_layer.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)

@@ -209,8 +209,10 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                     r.passes = m.stats.pass_count;
                     r.draw_calls = m.stats.draw_calls;
                     r.gpu_memory_bytes = m.stats.gpu_memory_bytes;
-                    for (uint32_t p = 0; p < std::min<uint32_t>(m.stats.pass_count, ANTUMBRA_MAX_PASSES); ++p)
+                    for (uint32_t p = 0; p < std::min<uint32_t>(m.stats.pass_count, ANTUMBRA_MAX_PASSES); ++p) {
                         r.gpu_ms.emplace_back(m.stats.passes[p].name, m.stats.passes[p].gpu_ms);
+                        r.samples_by_pass.emplace_back(m.stats.passes[p].name, m.stats.passes[p].samples_passed);
+                    }
                     r.renderer = egl.renderer();
                     r.triangles = scene.triangle_count();
                     r.width = o.width;
