@@ -503,7 +503,21 @@ typedef struct antumbra_frame_desc {
     uint32_t normal_encoding;        /* ANTUMBRA_NORMALS_* */
     uint32_t stencil_mask;           /* stencil bits of depth_stencil the technique may use;
                                         techniques count in the lowest granted contiguous run
-                                        starting at bit 0; other bits are never written */
+                                        starting at bit 0; other bits are never written.
+                                        k counting bits count modulo 2^k: a pixel whose count
+                                        reaches a multiple of 2^k reads as lit. Grant 8. The
+                                        count is bounded by the caster layers a light ray
+                                        crosses; the library estimates them per mesh (the
+                                        most triangles a ray along one of the mesh's axes
+                                        crosses, sampled on a 32x32 grid over its bounds;
+                                        half that, rounded up, for a closed mesh, which counts
+                                        light-facing crossings only) and sums the estimates
+                                        of the visible casting instances. When that sum
+                                        reaches 2^k, render goes on and logs an
+                                        ANTUMBRA_LOG_WARNING ("... too few for this scene ...
+                                        grant at least N bits"), once until the sum or k
+                                        changes. The estimate is not a proof: a ray in another
+                                        direction may cross more layers. */
     antumbra_gl_image depth_stencil; /* the host framebuffer's depth-stencil attachment holding
                                         the same depth as depth_texture (may be the same
                                         texture); required by NEEDS_STENCIL techniques */

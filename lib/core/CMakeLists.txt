@@ -9,6 +9,7 @@ add_library(antumbra SHARED
     mesh_topology.cpp
     technique.cpp
     frame_validation.cpp
+    stencil_budget.cpp
     status.cpp)
 add_library(antumbra::antumbra ALIAS antumbra)
 target_compile_definitions(antumbra PRIVATE ANTUMBRA_BUILDING_LIBRARY

@@ -53,6 +53,8 @@ struct Mesh {
     antumbra_mesh_data data{};
     uint32_t users = 0;                 // instances referring to it
     uint64_t gpu_bytes = 0;
+    uint32_t caster_layers = 0;         // estimate_caster_layers, computed when first needed
+    bool caster_layers_known = false;   // reset whenever the positions change
 };
 
 struct Instance {
@@ -93,6 +95,7 @@ struct antumbra_technique {
     std::vector<double> params;        // by parameter index
     bool recreate_pending = false;
     std::string plugin_error;          // set through antumbra_host::set_error
+    uint64_t stencil_warning_key = 0;  // the last stencil-budget warning logged (0: none)
 };
 
 namespace antumbra::core {
@@ -140,5 +143,14 @@ void unload_plugin(antumbra_plugin* plugin);
 
 // Derives edge adjacency with multiplicities and the topology flags of `mesh`.
 void build_topology(Mesh& mesh);
+
+// The stencil budget of counting techniques (stencil_budget.cpp): the caster layers a ray
+// may cross in a mesh, the counting bits of a stencil mask, and the warning logged when
+// the granted bits are too few for the scene (once per change of estimate and bits).
+uint32_t estimate_caster_layers(const Mesh& mesh);
+uint32_t counting_bits(uint32_t stencil_mask);
+void check_stencil_budget(antumbra_technique& technique, const antumbra_scene& scene,
+                          const antumbra_light_data* light, const antumbra_frame_desc& frame,
+                          const char* function);
 
 }  // namespace antumbra::core

@@ -83,6 +83,7 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
                                                             std::to_string(light_data->desc.type));
     }
     if (antumbra_status st = antumbra::core::validate_frame(ctx, api, frame, fn)) return st;
+    antumbra::core::check_stencil_budget(*technique, *scene, light_data, *frame, fn);
 
     if (technique->recreate_pending) {
         api.destroy(technique->instance);
