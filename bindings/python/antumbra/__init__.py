@@ -23,7 +23,7 @@ output's red channel::
 Matrices are numpy ``m[row, col]`` (column vectors); the binding converts to the ABI's
 column-major doubles (see antumbra.matrices).
 """
-from . import matrices
+from . import matrices, shapes
 from .context import Context, default_plugin_folder, library_path, status_name
 from .enums import (DepthRange, LightType, LogLevel, MeshFlags, NormalEncoding, OutputKind,
                     ParamFlags, ParamType, TechniqueFlags)
@@ -32,16 +32,20 @@ from .errors import (AntumbraError, ClosedError, GLError, IncompatibleError,
                      LibraryNotFoundError, LoadFailedError, MissingTargetError, NotFoundError,
                      OutOfMemoryError, OutOfRangeError, PluginError, StructSizeError,
                      UnsupportedError)
+from .frame import Frame
+from .gl_names import GLImage, GLName, HasGLO, gl_name
 from .lights import Light
 from .plugin import Parameter, Plugin, TechniqueInfo
 from .scene import Instance, Mesh, MeshInfo, Scene, SceneLight
-from .technique import Frame, GLImage, ParameterValues, Technique
+from .targets import Target, Targets
+from .technique import ParameterValues, PassStats, Stats, StencilBitsWarning, Technique
 
 __version__ = "0.1.0"
 
 __all__ = [
     "AntumbraError", "ClosedError", "Context", "DepthRange", "Frame", "GLError", "GLImage",
-    "IncompatibleError", "Instance", "InvalidArgumentError", "InvalidHandleError",
+    "GLName", "HasGLO", "PassStats", "Stats", "StencilBitsWarning", "Target", "Targets",
+    "gl_name", "shapes", "IncompatibleError", "Instance", "InvalidArgumentError", "InvalidHandleError",
     "InvalidStateError", "LibraryNotFoundError", "Light", "LightType", "LoadFailedError",
     "LogLevel", "Mesh", "MeshFlags", "MeshInfo", "MissingTargetError", "NormalEncoding",
     "NotFoundError", "OutOfMemoryError", "OutOfRangeError", "OutputKind", "ParamFlags",

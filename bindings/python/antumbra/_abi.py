@@ -369,14 +369,21 @@ def make_errcheck(lib: Any, raise_status: Callable[..., None], errors: str) -> C
     through raise_status(status, status_name, message, function_name)."""
 
     def errcheck(result: int, func: Any, arguments: Tuple[Any, ...]) -> int:
+        where = _message_context(errors, arguments)
+        # The binding's Context decides what of the call's log reaches Python's logger:
+        # a failure's message is raised, not also logged (_settle_log).
+        settle = getattr(where, "_settle_log", None)
         if result == OK:
+            if settle is not None:
+                settle(None)
             return result
         # Read at once: the message is only valid until the next call on that context.
-        where = _message_context(errors, arguments)
         raw = lib.antumbra_get_error_message(where)
         message = raw.decode("utf-8", "replace") if raw else ""
         if not message and errors == "owner" and where is None:
             message = "(no message: the call was made on a raw pointer, not a binding object)"
+        if settle is not None:
+            settle(message)
         name = lib.antumbra_status_name(result).decode("ascii", "replace")
         raise_status(result, name, message, func.__name__)
         return result  # not reached: raise_status raises

@@ -3,9 +3,11 @@
 The search, first hit wins:
   1. the ANTUMBRA_LIBRARY environment variable (a file, or a folder holding the library);
      when it is set, nothing else is tried: an explicit choice that fails is an error;
-  2. next to this package (a copy placed in the installed package's folder);
-  3. the build folder of the checkout this package sits in (<repo>/build/lib);
-  4. the system's library search path (an installed libantumbra).
+  2. the wheel's own copy, antumbra/_native/lib (the root pyproject.toml's wheel, whose
+     library finds the plugins beside it, in _native/lib/antumbra/plugins);
+  3. next to this package (a copy placed in the installed package's folder);
+  4. the build folder of the checkout this package sits in (<repo>/build/lib);
+  5. the system's library search path (an installed libantumbra).
 A failure raises LibraryNotFoundError naming every place looked at and why it was refused.
 """
 from __future__ import annotations
@@ -49,7 +51,9 @@ def candidates() -> List[Tuple[str, Optional[Path]]]:
             return [(f"${ENV_VAR} folder", path / name) for name in _FILE_NAMES]
         return [(f"${ENV_VAR}", path)]
     places: List[Tuple[str, Optional[Path]]] = [
-        ("next to the package", PACKAGE_DIR / name) for name in _FILE_NAMES]
+        ("the wheel's native folder", PACKAGE_DIR / "_native" / "lib" / name)
+        for name in _FILE_NAMES]
+    places += [("next to the package", PACKAGE_DIR / name) for name in _FILE_NAMES]
     root = _checkout_root()
     if root is not None:
         places += [("the checkout's build folder", root / "build" / "lib" / name)

@@ -2,13 +2,12 @@
 makes scenes and techniques, and owns the callbacks the library calls."""
 from __future__ import annotations
 
-import collections
 import ctypes
 import logging
 import warnings
 import weakref
 from pathlib import Path
-from typing import Any, Callable, Deque, Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -16,18 +15,20 @@ import numpy.typing as npt
 from . import _abi, gl_loader
 from ._library import library
 from .enums import LogLevel
-from .errors import AntumbraError, ClosedError, GLError
+from .errors import AntumbraError, ClosedError, GLError, NotFoundError
+from .gl_names import GLName, gl_name
 from .plugin import Plugin
 from .scene import Scene
-from .technique import GLName, Technique, gl_name
+from .technique import STENCIL_WARNING_MARK, Technique
 
 LogCallback = Callable[[LogLevel, str], None]
+LOG_MESSAGES_KEPT = 1000
 _logger = logging.getLogger("antumbra")
 _PY_LEVELS = {LogLevel.DEBUG: logging.DEBUG, LogLevel.INFO: logging.INFO,
               LogLevel.WARNING: logging.WARNING, LogLevel.ERROR: logging.ERROR}
 
 _GL_TEXTURE_WIDTH, _GL_TEXTURE_HEIGHT = 0x1000, 0x1001
-_GL_RED, _GL_FLOAT = 0x1903, 0x1406
+_GL_RED, _GL_DEPTH_COMPONENT, _GL_FLOAT = 0x1903, 0x1902, 0x1406
 _GL_PIXEL_PACK_BUFFER, _GL_PIXEL_PACK_BUFFER_BINDING = 0x88EB, 0x88ED
 # swap bytes, row length, skip rows, skip pixels, alignment
 _GL_PACK_STATE = (0x0D00, 0x0D02, 0x0D03, 0x0D04, 0x0D05)
@@ -40,8 +41,11 @@ class Context:
     get_proc_address: where the library loads GL from: None or "egl" (eglGetProcAddress,
         right for moderngl's EGL contexts), "glx", a callable ``name -> address or None``,
         or a ctypes function of the C type antumbra_get_proc_address_fn.
-    log: optional ``callback(level, message)``; without one, messages go to the Python
-        logger "antumbra". Every message is also kept in ``log_messages``.
+    log: optional ``callback(level, message)``, called with every message the library
+        logs. Without one, messages go to the Python logger "antumbra", except those of a
+        failing call, which is raised as the exception instead (each error is printed
+        once), and the stencil-budget warning, which is a StencilBitsWarning. Every message is also kept in ``log_messages`` (a list, the last
+        LOG_MESSAGES_KEPT).
     capture_gl_debug: route the library's KHR_debug messages to the log (debug contexts).
 
     The binding keeps both callbacks alive as long as the context. Use ``with`` or
@@ -58,7 +62,10 @@ class Context:
         self._children: "weakref.WeakSet[Any]" = weakref.WeakSet()
         self._plugins: Dict[Optional[int], Plugin] = {}
         self._gl: Optional[gl_loader.GLFunctions] = None
-        self.log_messages: Deque[Tuple[LogLevel, str]] = collections.deque(maxlen=1000)
+        self._depth_pass: Any = None  # targets._DepthPass, made by Targets.render_depth
+        self.log_messages: List[Tuple[LogLevel, str]] = []
+        self._held: List[Tuple[LogLevel, str]] = []  # warnings and errors of the call in progress
+        self._stencil_warnings: List[str] = []  # for Technique.render to warn with
         self._user_log = log
         # The library keeps both function pointers: so must we, for the context's lifetime.
         self._lookup = (None if isinstance(get_proc_address, _abi.get_proc_address_fn)
@@ -71,8 +78,13 @@ class Context:
         desc.get_proc_address = self._get_proc_address
         desc.log = self._log_callback
         pointer = _abi.ContextPtr()
-        self._call_with_callbacks(self._lib.antumbra_context_create, ctypes.byref(desc),
-                                  ctypes.byref(pointer))
+        try:
+            self._call_with_callbacks(self._lib.antumbra_context_create, ctypes.byref(desc),
+                                      ctypes.byref(pointer))
+        except AntumbraError as error:
+            self._settle_log(error.message)
+            raise
+        self._settle_log(None)
         self._pointer = pointer
 
     # -- plumbing --------------------------------------------------------------------
@@ -93,13 +105,36 @@ class Context:
             text = message.decode("utf-8", "replace") if message else ""
             lvl = LogLevel(level) if level in LogLevel._value2member_map_ else LogLevel.ERROR
             self.log_messages.append((lvl, text))
+            if len(self.log_messages) > LOG_MESSAGES_KEPT + LOG_MESSAGES_KEPT // 4:
+                del self.log_messages[:-LOG_MESSAGES_KEPT]
             if self._user_log is not None:
                 self._user_log(lvl, text)
+                if STENCIL_WARNING_MARK in text:
+                    self._stencil_warnings.append(text)
+            elif STENCIL_WARNING_MARK in text:
+                self._stencil_warnings.append(text)  # a Python warning, not also a log line
+            elif lvl >= LogLevel.WARNING:
+                # Held until the call returns: logged if it succeeds; if it fails, the
+                # exception says what went wrong and these stay in log_messages only.
+                self._held.append((lvl, text))
             else:
                 _logger.log(_PY_LEVELS[lvl], "%s", text)
         except BaseException as error:  # must not unwind through C
             self._callback_errors.append(error)
             warnings.warn(f"exception in the antumbra log callback: {error!r}", RuntimeWarning)
+
+    def _settle_log(self, failure: Optional[str]) -> None:
+        """Called after every library call (by the function table's errcheck): the warnings
+        and errors it logged go to the logger when it succeeded; when it failed, the
+        exception the caller raises says what was wrong, and they are not printed again."""
+        held, self._held = self._held, []
+        if failure is None:
+            for lvl, text in held:
+                _logger.log(_PY_LEVELS[lvl], "%s", text)
+
+    def _take_stencil_warnings(self) -> List[str]:
+        taken, self._stencil_warnings = self._stencil_warnings, []
+        return taken
 
     def _call_with_callbacks(self, function: Any, *args: Any) -> Any:
         """Calls a library function that calls get_proc_address; an exception the lookup
@@ -129,11 +164,15 @@ class Context:
         if not self._pointer:
             return
         self._deferred.clear()  # the context's destroy takes these with it
+        if self._depth_pass is not None:
+            self._depth_pass.release()
+            self._depth_pass = None
         for child in list(self._children):
             child._invalidate()
         self._lib.antumbra_context_destroy(self._pointer)
         self._pointer = _abi.ContextPtr()
         self._plugins.clear()
+        self._settle_log(None)
 
     def __enter__(self) -> "Context":
         return self
@@ -170,6 +209,8 @@ class Context:
         """Loads every plugin in `folder`; None = $ANTUMBRA_PLUGIN_PATH, else the library's
         default folder. Files that fail are skipped and logged. Returns all loaded plugins."""
         self._require_open()
+        if folder is not None and not Path(folder).is_dir():
+            raise NotFoundError(f"plugin folder '{folder}' does not exist")
         count = ctypes.c_uint32()
         self._lib.antumbra_plugin_scan(self, None if folder is None else str(folder).encode(),
                                        ctypes.byref(count))
@@ -185,6 +226,9 @@ class Context:
     def plugin(self, name: str) -> Plugin:
         """The loaded plugin whose technique is `name` (NotFoundError if none)."""
         self._require_open()
+        if self._lib.antumbra_plugin_count(self) == 0:
+            raise NotFoundError(f"no plugin named '{name}': no plugins loaded: call "
+                                f"Context.scan_plugins() (or load_plugin(path)) first")
         pointer = _abi.PluginPtr()
         self._lib.antumbra_plugin_find(self, name.encode("utf-8"), ctypes.byref(pointer))
         return self._plugin_object(pointer)
@@ -212,9 +256,18 @@ class Context:
         at the bottom as GL stores it (np.flipud for an image); `viewport` (x, y, w, h)
         crops. Works for any colour format (glGetTextureImage converts). [gl] The GL pack
         state it needs is set and restored."""
+        return self._read_level0(texture, _GL_RED, viewport)
+
+    def read_depth(self, texture: GLName,
+                   viewport: Optional[Sequence[int]] = None) -> npt.NDArray[np.float32]:
+        """Level 0 of a depth (or depth-stencil) texture's depth in 0..1, as read_red."""
+        return self._read_level0(texture, _GL_DEPTH_COMPONENT, viewport)
+
+    def _read_level0(self, texture: GLName, gl_format: int,
+                     viewport: Optional[Sequence[int]]) -> npt.NDArray[np.float32]:
         self._require_open()
         gl = self._gl_functions()
-        name = gl_name(texture)
+        name = gl_name(texture, "texture")
         if not gl.glIsTexture(name):
             raise GLError(f"{name} is not a texture name of the current GL context")
         size = [ctypes.c_int(), ctypes.c_int()]
@@ -230,7 +283,7 @@ class Context:
             gl.glBindBuffer(_GL_PIXEL_PACK_BUFFER, 0)
             for pname, default in zip(_GL_PACK_STATE, _PACK_DEFAULTS):
                 gl.glPixelStorei(pname, default)
-            gl.glGetTextureImage(name, 0, _GL_RED, _GL_FLOAT, pixels.nbytes, pixels.ctypes.data)
+            gl.glGetTextureImage(name, 0, gl_format, _GL_FLOAT, pixels.nbytes, pixels.ctypes.data)
         finally:
             gl.glBindBuffer(_GL_PIXEL_PACK_BUFFER, saved[0].value)
             for pname, value in zip(_GL_PACK_STATE, saved[1:]):
@@ -243,8 +296,8 @@ class Context:
     def _gl_functions(self) -> gl_loader.GLFunctions:
         if self._gl is None:
             if self._lookup is None:
-                raise AntumbraError("read_red needs a get_proc_address given as 'egl', "
-                                    "'glx' or a Python callable")
+                raise AntumbraError("read_red and Targets need a get_proc_address given as "
+                                    "'egl', 'glx' or a Python callable")
             functions = gl_loader.GLFunctions(self._lookup)
             if functions.missing:
                 raise AntumbraError(f"the GL context lacks {', '.join(functions.missing)}")

@@ -95,34 +95,88 @@ def c_callback(source: ProcAddressSource, on_error: Callable[[BaseException], No
     return _abi.get_proc_address_fn(trampoline)
 
 
+_u, _i, _p = ctypes.c_uint, ctypes.c_int, ctypes.c_void_p
+_up, _ip, _fp = ctypes.POINTER(ctypes.c_uint), ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_float)
+
+# Every GL function the binding itself calls (readback, state queries, the targets helper
+# and its depth pass), all core OpenGL 4.5, by name: (restype, argtypes).
+GL_SIGNATURES: Dict[str, Tuple[Any, List[Any]]] = {
+    "glGetIntegerv": (None, [_u, _ip]),
+    "glGetIntegeri_v": (None, [_u, _u, _ip]),
+    "glGetBooleanv": (None, [_u, ctypes.POINTER(ctypes.c_ubyte)]),
+    "glGetFloatv": (None, [_u, _fp]),
+    "glIsEnabled": (ctypes.c_ubyte, [_u]),
+    "glEnable": (None, [_u]),
+    "glDisable": (None, [_u]),
+    "glGetError": (_u, []),
+    "glGetTextureLevelParameteriv": (None, [_u, _i, _u, _ip]),
+    "glGetTextureImage": (None, [_u, _i, _u, _u, _i, _p]),
+    "glIsTexture": (ctypes.c_ubyte, [_u]),
+    "glBindBuffer": (None, [_u, _u]),
+    "glPixelStorei": (None, [_u, _i]),
+    "glCreateTextures": (None, [_u, _i, _up]),
+    "glDeleteTextures": (None, [_i, _up]),
+    "glTextureStorage2D": (None, [_u, _i, _u, _i, _i]),
+    "glTextureParameteri": (None, [_u, _u, _i]),
+    "glCreateFramebuffers": (None, [_i, _up]),
+    "glDeleteFramebuffers": (None, [_i, _up]),
+    "glNamedFramebufferTexture": (None, [_u, _u, _u, _i]),
+    "glNamedFramebufferDrawBuffers": (None, [_u, _i, _up]),
+    "glCheckNamedFramebufferStatus": (_u, [_u, _u]),
+    "glClearNamedFramebufferfi": (None, [_u, _u, _i, ctypes.c_float, _i]),
+    "glClearNamedFramebufferfv": (None, [_u, _u, _i, _fp]),
+    "glBindFramebuffer": (None, [_u, _u]),
+    "glViewport": (None, [_i, _i, _i, _i]),
+    "glDepthFunc": (None, [_u]),
+    "glDepthMask": (None, [ctypes.c_ubyte]),
+    "glColorMask": (None, [ctypes.c_ubyte] * 4),
+    "glStencilMask": (None, [_u]),
+    "glStencilMaskSeparate": (None, [_u, _u]),
+    "glCreateShader": (_u, [_u]),
+    "glShaderSource": (None, [_u, _i, ctypes.POINTER(ctypes.c_char_p), _ip]),
+    "glCompileShader": (None, [_u]),
+    "glGetShaderiv": (None, [_u, _u, _ip]),
+    "glGetShaderInfoLog": (None, [_u, _i, _ip, ctypes.c_char_p]),
+    "glDeleteShader": (None, [_u]),
+    "glCreateProgram": (_u, []),
+    "glAttachShader": (None, [_u, _u]),
+    "glLinkProgram": (None, [_u]),
+    "glGetProgramiv": (None, [_u, _u, _ip]),
+    "glGetProgramInfoLog": (None, [_u, _i, _ip, ctypes.c_char_p]),
+    "glDeleteProgram": (None, [_u]),
+    "glUseProgram": (None, [_u]),
+    "glGetUniformLocation": (_i, [_u, ctypes.c_char_p]),
+    "glProgramUniformMatrix4fv": (None, [_u, _i, _i, ctypes.c_ubyte, _fp]),
+    "glCreateBuffers": (None, [_i, _up]),
+    "glDeleteBuffers": (None, [_i, _up]),
+    "glNamedBufferData": (None, [_u, ctypes.c_ssize_t, _p, _u]),
+    "glCreateVertexArrays": (None, [_i, _up]),
+    "glDeleteVertexArrays": (None, [_i, _up]),
+    "glBindVertexArray": (None, [_u]),
+    "glVertexArrayVertexBuffer": (None, [_u, _u, _u, ctypes.c_ssize_t, _i]),
+    "glVertexArrayElementBuffer": (None, [_u, _u]),
+    "glEnableVertexArrayAttrib": (None, [_u, _u]),
+    "glVertexArrayAttribFormat": (None, [_u, _u, _i, _u, ctypes.c_ubyte, _u]),
+    "glVertexArrayAttribBinding": (None, [_u, _u, _u]),
+    "glDrawElements": (None, [_u, _i, _u, _p]),
+    "glDrawArrays": (None, [_u, _i, _i]),
+}
+
+
 class GLFunctions:
-    """A few GL functions the binding itself calls (readback and state queries), loaded
-    through a lookup; `missing` names the ones the context did not give."""
-
-    # The functions, declared for type checkers; each is a ctypes function once loaded.
-    glGetIntegerv: Any
-    glGetTextureLevelParameteriv: Any
-    glGetTextureImage: Any
-    glIsTexture: Any
-    glBindBuffer: Any
-    glPixelStorei: Any
-
-    _SIGNATURES: Dict[str, Tuple[Any, List[Any]]] = {
-        "glGetIntegerv": (None, [ctypes.c_uint, ctypes.POINTER(ctypes.c_int)]),
-        "glGetTextureLevelParameteriv": (None, [ctypes.c_uint, ctypes.c_int, ctypes.c_uint,
-                                                ctypes.POINTER(ctypes.c_int)]),
-        "glGetTextureImage": (None, [ctypes.c_uint, ctypes.c_int, ctypes.c_uint, ctypes.c_uint,
-                                     ctypes.c_int, ctypes.c_void_p]),
-        "glIsTexture": (ctypes.c_ubyte, [ctypes.c_uint]),
-        "glBindBuffer": (None, [ctypes.c_uint, ctypes.c_uint]),
-        "glPixelStorei": (None, [ctypes.c_uint, ctypes.c_int]),
-    }
+    """The GL functions the binding itself calls (GL_SIGNATURES), loaded through a lookup
+    on the current context; `missing` names the ones the context did not give. Each
+    function is an attribute of the same name (typed Any: ctypes functions)."""
 
     def __init__(self, lookup: ProcLookup):
         self.missing: List[str] = []
-        for name, (restype, argtypes) in self._SIGNATURES.items():
+        for name, (restype, argtypes) in GL_SIGNATURES.items():
             address = lookup(name)
             if not address:
                 self.missing.append(name)
                 continue
             setattr(self, name, ctypes.CFUNCTYPE(restype, *argtypes)(address))
+
+    def __getattr__(self, name: str) -> Any:
+        # Only reached for a function the context did not give (or a typo): say which.
+        raise AttributeError(f"the GL context gave no {name}")

@@ -13,9 +13,15 @@ Vec3 = Tuple[float, float, float]
 Vec3Like = Union[Sequence[float], npt.NDArray[Any]]  # three numbers
 
 
-def _vec3(v: Vec3Like) -> Vec3:
-    x, y, z = (float(c) for c in v)
-    return (x, y, z)
+def _vec3(v: Vec3Like, what: str = "vector") -> Vec3:
+    try:
+        values = [float(c) for c in v]
+    except (TypeError, ValueError):
+        raise TypeError(f"{what} must be 3 numbers (x, y, z), not {v!r}") from None
+    if len(values) != 3:
+        raise ValueError(f"{what} must be 3 numbers (x, y, z), not {len(values)}: "
+                         f"{tuple(values)!r}")
+    return (values[0], values[1], values[2])
 
 
 @dataclass(frozen=True)
@@ -34,19 +40,22 @@ class Light:
     @classmethod
     def directional(cls, direction: Vec3Like, *, cast_shadows: bool = True) -> "Light":
         """Parallel light travelling along `direction` (e.g. (0, -1, 0) shines down)."""
-        return cls(LightType.DIRECTIONAL, direction=_vec3(direction), cast_shadows=cast_shadows)
+        return cls(LightType.DIRECTIONAL, direction=_vec3(direction, "Light.directional: direction"),
+                   cast_shadows=cast_shadows)
 
     @classmethod
     def spot(cls, position: Vec3Like, direction: Vec3Like, angle: float,
              *, range: float = 0.0, cast_shadows: bool = True) -> "Light":
         """A point at `position` lighting a cone of half-angle `angle` around `direction`."""
-        return cls(LightType.SPOT, position=_vec3(position), direction=_vec3(direction),
+        return cls(LightType.SPOT, position=_vec3(position, "Light.spot: position"),
+                   direction=_vec3(direction, "Light.spot: direction"),
                    spot_angle=float(angle), range=float(range), cast_shadows=cast_shadows)
 
     @classmethod
     def point(cls, position: Vec3Like, *, range: float = 0.0,
               cast_shadows: bool = True) -> "Light":
-        return cls(LightType.POINT, position=_vec3(position), range=float(range),
+        return cls(LightType.POINT, position=_vec3(position, "Light.point: position"),
+                   range=float(range),
                    cast_shadows=cast_shadows)
 
     @classmethod
@@ -54,20 +63,23 @@ class Light:
              height: float, *, up: Vec3Like = (0.0, 0.0, 0.0), range: float = 0.0,
              cast_shadows: bool = True) -> "Light":
         """A one-sided rectangle centred at `position` emitting towards `direction`."""
-        return cls(LightType.AREA_RECT, position=_vec3(position), direction=_vec3(direction),
-                   up=_vec3(up), size=(float(width), float(height)), range=float(range),
+        return cls(LightType.AREA_RECT, position=_vec3(position, "Light.rect: position"),
+                   direction=_vec3(direction, "Light.rect: direction"),
+                   up=_vec3(up, "Light.rect: up"), size=(float(width), float(height)), range=float(range),
                    cast_shadows=cast_shadows)
 
     @classmethod
     def disc(cls, position: Vec3Like, direction: Vec3Like, radius: float, *,
              range: float = 0.0, cast_shadows: bool = True) -> "Light":
-        return cls(LightType.AREA_DISC, position=_vec3(position), direction=_vec3(direction),
+        return cls(LightType.AREA_DISC, position=_vec3(position, "Light.disc: position"),
+                   direction=_vec3(direction, "Light.disc: direction"),
                    size=(float(radius), 0.0), range=float(range), cast_shadows=cast_shadows)
 
     @classmethod
     def sphere(cls, position: Vec3Like, radius: float, *, range: float = 0.0,
                cast_shadows: bool = True) -> "Light":
-        return cls(LightType.AREA_SPHERE, position=_vec3(position), size=(float(radius), 0.0),
+        return cls(LightType.AREA_SPHERE, position=_vec3(position, "Light.sphere: position"),
+                   size=(float(radius), 0.0),
                    range=float(range), cast_shadows=cast_shadows)
 
     def to_abi(self) -> _abi.antumbra_light_desc:

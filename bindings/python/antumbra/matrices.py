@@ -26,13 +26,24 @@ Matrix = npt.NDArray[np.float64]
 
 def to_column_major(matrix: MatrixLike, what: str = "matrix") -> Matrix:
     """16 doubles in the ABI's column-major order (see the module's convention)."""
-    array = np.asarray(matrix, dtype=np.float64)
+    try:
+        array = np.asarray(matrix, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise TypeError(f"{what} must be a 4x4 matrix or 16 column-major numbers, "
+                        f"not {type(matrix).__name__}") from None
     if array.shape == (4, 4):
-        return np.ascontiguousarray(array.T).reshape(16)
-    if array.shape == (16,):
-        return np.ascontiguousarray(array)
-    raise ValueError(f"{what} must be a 4x4 matrix or 16 column-major numbers, "
-                     f"not an array of shape {array.shape}")
+        flat = np.ascontiguousarray(array.T).reshape(16)
+    elif array.shape == (16,):
+        flat = np.ascontiguousarray(array)
+    else:
+        raise ValueError(f"{what} must be a 4x4 matrix or 16 column-major numbers, "
+                         f"not an array of shape {array.shape}")
+    # The C ABI reads an all-zero model matrix as the identity (its zero-is-default rule);
+    # in Python a matrix is what it says: None is the way to ask for the identity.
+    if not np.any(flat):
+        hint = "; pass None (or np.identity(4)) for the identity" if "model" in what else ""
+        raise ValueError(f"{what} is all zeros, which is not a transform{hint}")
+    return flat
 
 
 def from_column_major(values: Sequence[float]) -> Matrix:

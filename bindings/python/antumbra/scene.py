@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import ctypes
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Optional, Tuple
+from typing import TYPE_CHECKING, Any, Dict, List, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -12,6 +12,7 @@ import numpy.typing as npt
 from . import _abi
 from .enums import MeshFlags
 from .errors import ClosedError
+from .gl_names import gl_name
 from .lights import Light
 from ._owned import OwnedHandle
 from .matrices import MatrixLike, from_column_major, to_column_major
@@ -20,6 +21,22 @@ if TYPE_CHECKING:
     from .context import Context
 
 GL_UNSIGNED_INT = 0x1405
+
+
+@dataclass(frozen=True)
+class MeshSource:
+    """Where a mesh's triangles are, for the binding's depth pass: the numpy arrays it was
+    made from, or the host's GL buffers and their layout."""
+    positions: Optional[npt.NDArray[np.float32]] = None
+    indices: Optional[npt.NDArray[np.uint32]] = None
+    position_buffer: int = 0
+    vertex_count: int = 0
+    position_stride: int = 12
+    position_offset: int = 0
+    index_buffer: int = 0
+    index_count: int = 0
+    index_type: int = GL_UNSIGNED_INT
+    index_offset: int = 0
 
 
 @dataclass(frozen=True)
@@ -53,6 +70,7 @@ class Scene(OwnedHandle):
         context._flush_deferred()
         self._lib.antumbra_scene_create(context, ctypes.byref(pointer))
         self._pointer = pointer
+        self._instances: Dict[int, "Instance"] = {}  # by id, in creation order
         context._adopt(self)
 
     _destroy_function = "antumbra_scene_destroy"
@@ -81,7 +99,11 @@ class Scene(OwnedHandle):
             index_array = _as_indices(indices)
             desc.index_count = index_array.size
             desc.indices = index_array.ctypes.data_as(ctypes.POINTER(ctypes.c_uint32))
-        return self._create_mesh(desc, label, keep=(points, index_array))
+        mesh = self._create_mesh(desc, label, keep=(points, index_array))
+        # Kept for the binding's own depth pass (Targets.render_depth); the library has
+        # its own copy.
+        mesh._draw_source = MeshSource(positions=points, indices=index_array)
+        return mesh
 
     def add_mesh_from_buffers(self, position_buffer: Any, vertex_count: int, *,
                               index_buffer: Any = 0, index_count: int = 0,
@@ -90,18 +112,23 @@ class Scene(OwnedHandle):
                               label: Optional[str] = None) -> "Mesh":
         """Registers a mesh from the host's GL buffers (names, or objects with .glo such as
         moderngl buffers): float xyz positions, optional indices. Read once. [gl]"""
-        from .technique import gl_name
         self._require_open()
         desc = _abi.new(_abi.antumbra_mesh_desc)
         desc.vertex_count = vertex_count
         desc.index_count = index_count
-        desc.gl_position_buffer = gl_name(position_buffer)
+        desc.gl_position_buffer = gl_name(position_buffer, "position_buffer")
         desc.gl_position_stride = position_stride
         desc.gl_position_offset = position_offset
-        desc.gl_index_buffer = gl_name(index_buffer)
+        desc.gl_index_buffer = gl_name(index_buffer, "index_buffer")
         desc.gl_index_type = index_type
         desc.gl_index_offset = index_offset
-        return self._create_mesh(desc, label, keep=())
+        mesh = self._create_mesh(desc, label, keep=())
+        mesh._draw_source = MeshSource(
+            position_buffer=desc.gl_position_buffer, vertex_count=vertex_count,
+            position_stride=position_stride or 12, position_offset=position_offset,
+            index_buffer=desc.gl_index_buffer, index_count=index_count, index_type=index_type,
+            index_offset=index_offset)
+        return mesh
 
     def _create_mesh(self, desc: Any, label: Optional[str], keep: Tuple[Any, ...]) -> "Mesh":
         encoded = label.encode("utf-8") if label else None
@@ -124,6 +151,7 @@ class Scene(OwnedHandle):
         self._lib.antumbra_instance_create(self, ctypes.byref(desc), ctypes.byref(handle))
         instance._handle = handle
         instance._model = from_column_major(list(desc.model))
+        self._instances[int(handle.id)] = instance
         return instance
 
     def add_light(self, light: Light) -> "SceneLight":
@@ -133,6 +161,11 @@ class Scene(OwnedHandle):
         handle = _abi.antumbra_light()
         self._lib.antumbra_light_create(self, ctypes.byref(desc), ctypes.byref(handle))
         return SceneLight(self, handle, light)
+
+    @property
+    def instances(self) -> List["Instance"]:
+        """The scene's instances, in the order they were added."""
+        return list(self._instances.values())
 
     @property
     def gpu_memory(self) -> int:
@@ -182,6 +215,7 @@ class Mesh(_SceneItem):
 
     def __init__(self, scene: Scene, handle: Any, label: str):
         self._scene, self._handle, self.label = scene, handle, label
+        self._draw_source: Optional[MeshSource] = None
 
     @property
     def info(self) -> MeshInfo:
@@ -200,6 +234,7 @@ class Mesh(_SceneItem):
         self._scene._context._flush_deferred()
         self._scene._lib.antumbra_mesh_destroy(self._scene, self._handle)
         self._handle = None
+        self._draw_source = None
 
     def __repr__(self) -> str:
         return f"<antumbra.Mesh {self.label or '?'}{' (removed)' if self.removed else ''}>"
@@ -263,6 +298,7 @@ class Instance(_SceneItem):
     def remove(self) -> None:
         self._require_live()
         self._scene._lib.antumbra_instance_destroy(self._scene, self._handle)
+        self._scene._instances.pop(int(self._handle.id), None)
         self._handle = None
 
     def __repr__(self) -> str:

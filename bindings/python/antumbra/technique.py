@@ -1,13 +1,15 @@
-"""Techniques (plugin instances), the frame a host hands them, and statistics."""
+"""Techniques (plugin instances): parameters, prepare and render, statistics."""
 from __future__ import annotations
 
 import ctypes
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Dict, Iterator, MutableMapping, Optional, Sequence, Union
+import warnings
+from typing import (TYPE_CHECKING, Any, Iterator, List, Literal, MutableMapping, Optional,
+                    TypedDict, Union, overload)
 
 from . import _abi
-from .enums import DepthRange, NormalEncoding
-from .matrices import MatrixLike, to_column_major
+from .enums import LightType
+from .errors import MissingTargetError, UnsupportedError
+from .frame import Frame
 from ._owned import OwnedHandle
 from .plugin import Parameter, ParamValue, Plugin
 
@@ -16,107 +18,42 @@ if TYPE_CHECKING:
     from .scene import Scene, SceneLight
 
 
-@dataclass(frozen=True)
-class GLImage:
-    """A GL image by name: a 2D texture (the default) or a renderbuffer."""
-    name: int
-    target: int = _abi.GL_TEXTURE_2D
-
-    @classmethod
-    def renderbuffer(cls, name: Any) -> "GLImage":
-        return cls(gl_name(name), _abi.GL_RENDERBUFFER)
+class PassStats(TypedDict):
+    """One pass of a call (antumbra_pass_stats)."""
+    name: str
+    gpu_ms: float
+    samples_passed: int
+    draw_calls: int
+    primitives: int
 
 
-GLName = Union[int, Any]  # a GL name, or an object with .glo (moderngl)
-
-
-def gl_name(obj: GLName) -> int:
-    """The GL name of an int or of an object with a ``glo`` attribute (moderngl objects)."""
-    if obj is None:
-        return 0
-    if isinstance(obj, int):
-        return obj
-    glo = getattr(obj, "glo", None)
-    if glo is None:
-        raise TypeError(f"expected a GL name or an object with .glo, not {type(obj).__name__}")
-    return int(glo)
-
-
-def _gl_image(obj: Union[GLName, GLImage]) -> GLImage:
-    if isinstance(obj, GLImage):
-        return obj
-    # moderngl's renderbuffers are the one kind of object whose target is not a texture.
-    if type(obj).__name__ == "Renderbuffer" and hasattr(obj, "glo"):
-        return GLImage.renderbuffer(obj)
-    return GLImage(gl_name(obj))
-
-
-@dataclass
-class Frame:
-    """What the host hands a technique per frame (antumbra_frame_desc).
-
-    view, projection: the camera that produced depth_texture, as 4x4 ``m[row, col]``
-        matrices (or 16 column-major numbers; see antumbra.matrices).
-    viewport: (x, y, width, height) in target pixels; every target's pixel (x, y)
-        corresponds, so the viewport may sit inside larger targets.
-    depth_texture: the camera's depth (or depth-stencil) 2D texture. Required.
-    output_texture: the colour-renderable 2D texture the technique writes visibility to,
-        red channel, inside the viewport only. Required.
-    normal_texture: optional world-space normals (normal_encoding says how they are stored).
-    depth_stencil: the host framebuffer's depth-stencil attachment holding the same depth
-        (may be the same texture; a GLImage for a renderbuffer); techniques that need
-        stencil use the bits granted by stencil_mask.
-    Every GL object is a name or an object with .glo (moderngl textures, renderbuffers).
-    """
-    view: MatrixLike
-    projection: MatrixLike
-    viewport: Sequence[int]
-    depth_texture: GLName
-    output_texture: GLName
-    normal_texture: GLName = 0
-    normal_encoding: NormalEncoding = NormalEncoding.SIGNED
-    depth_stencil: Union[GLName, GLImage] = 0
-    stencil_mask: int = 0
-    depth_range: DepthRange = DepthRange.NEGATIVE_ONE_TO_ONE
-
-    def to_abi(self) -> _abi.antumbra_frame_desc:
-        desc: _abi.antumbra_frame_desc = _abi.new(_abi.antumbra_frame_desc)
-        desc.depth_range = int(self.depth_range)
-        desc.view[:] = to_column_major(self.view, "view").tolist()
-        desc.projection[:] = to_column_major(self.projection, "projection").tolist()
-        viewport = [int(v) for v in self.viewport]
-        if len(viewport) != 4:
-            raise ValueError(f"viewport must be (x, y, width, height), not {self.viewport!r}")
-        desc.viewport[:] = viewport
-        desc.depth_texture = gl_name(self.depth_texture)
-        desc.normal_texture = gl_name(self.normal_texture)
-        desc.normal_encoding = int(self.normal_encoding)
-        desc.stencil_mask = int(self.stencil_mask)
-        image = _gl_image(self.depth_stencil)
-        desc.depth_stencil.name = image.name
-        desc.depth_stencil.target = image.target
-        desc.output_texture = gl_name(self.output_texture)
-        return desc
-
-
-Stats = Dict[str, Any]
+class Stats(TypedDict):
+    """What a prepare or render call reports (antumbra_stats): passes issued, draw calls,
+    fragments (with samples=True), GPU memory held, GPU time (with gpu_time=True)."""
+    pass_count: int
+    draw_calls: int
+    samples_passed: int
+    gpu_memory_bytes: int
+    gpu_ms: float
+    cached: bool
+    passes: List[PassStats]
 
 
 def stats_dict(raw: _abi.antumbra_stats) -> Stats:
     """antumbra_stats as a plain dict (passes: a list of dicts, at most MAX_PASSES)."""
-    passes = [{
+    passes: List[PassStats] = [{
         "name": p.name.decode("utf-8", "replace"),
-        "gpu_ms": p.gpu_ms,
-        "samples_passed": p.samples_passed,
-        "draw_calls": p.draw_calls,
-        "primitives": p.primitives,
+        "gpu_ms": float(p.gpu_ms),
+        "samples_passed": int(p.samples_passed),
+        "draw_calls": int(p.draw_calls),
+        "primitives": int(p.primitives),
     } for p in raw.passes[:min(raw.pass_count, _abi.MAX_PASSES)]]
     return {
-        "pass_count": raw.pass_count,
-        "draw_calls": raw.draw_calls,
-        "samples_passed": raw.samples_passed,
-        "gpu_memory_bytes": raw.gpu_memory_bytes,
-        "gpu_ms": raw.gpu_ms,
+        "pass_count": int(raw.pass_count),
+        "draw_calls": int(raw.draw_calls),
+        "samples_passed": int(raw.samples_passed),
+        "gpu_memory_bytes": int(raw.gpu_memory_bytes),
+        "gpu_ms": float(raw.gpu_ms),
         "cached": bool(raw.cached),
         "passes": passes,
     }
@@ -148,9 +85,20 @@ class ParameterValues(MutableMapping[str, Union[bool, int, float]]):
         return repr(dict(self))
 
 
+class StencilBitsWarning(UserWarning):
+    """A counting technique was granted fewer stencil bits than the scene's casters may
+    need: pixels whose count reaches 2**k read as lit. Grant more bits (0xFF)."""
+
+
+# The library's warning for too few stencil bits contains this (lib/core/stencil_budget.cpp).
+STENCIL_WARNING_MARK = "too few for this scene"
+
 class Technique(OwnedHandle):
     """An instance of a plugin's technique with its own parameter values and GL
-    resources. Made by Context.create_technique(plugin or name)."""
+    resources. Made by Context.create_technique(plugin or name).
+
+    ``params`` maps parameter names to values (see the ``params`` property); ``render``
+    writes a visibility mask into a Frame's output texture."""
 
     def __init__(self, context: "Context", plugin: Plugin):
         self._context = context
@@ -162,13 +110,22 @@ class Technique(OwnedHandle):
                                      ctypes.byref(pointer))
         self._pointer = pointer
         context._adopt(self)
-        self.params = ParameterValues(self)
+        self._params = ParameterValues(self)
 
     _destroy_function = "antumbra_technique_destroy"
     _null_pointer = _abi.TechniquePtr
 
     def _closed_message(self) -> str:
         return f"the {self.name} technique is closed"
+
+    @property
+    def params(self) -> ParameterValues:
+        """The parameter values by name, a mutable mapping: ``tech.params["resolution"] =
+        2048``. Reads give bool, int (enum: the label's index) or float; writes take the
+        same or an enum label, and the library checks type and range (OutOfRangeError,
+        InvalidArgumentError) leaving a refused value unchanged. ``plugin.parameters``
+        describes each (range, default, labels); ``reset_params()`` restores defaults."""
+        return self._params
 
     @property
     def plugin(self) -> Plugin:
@@ -207,23 +164,76 @@ class Technique(OwnedHandle):
             self._lib.antumbra_technique_set_param(self, parameter.id, parameter.default)
 
     # -- frames ----------------------------------------------------------------------
+    @overload
+    def prepare(self, scene: "Scene", light: Optional["SceneLight"], frame: Frame, *,
+                stats: Literal[True], gpu_time: bool = ..., samples: bool = ...) -> Stats: ...
+
+    @overload
+    def prepare(self, scene: "Scene", light: Optional["SceneLight"], frame: Frame, *,
+                stats: Literal[False] = ..., gpu_time: Literal[False] = ...,
+                samples: Literal[False] = ...) -> None: ...
+
+    @overload
+    def prepare(self, scene: "Scene", light: Optional["SceneLight"], frame: Frame, *,
+                stats: bool = ..., gpu_time: bool = ..., samples: bool = ...) -> Optional[Stats]: ...
+
     def prepare(self, scene: "Scene", light: Optional["SceneLight"], frame: Frame, *,
                 stats: bool = False, gpu_time: bool = False,
                 samples: bool = False) -> Optional[Stats]:
         """Prepares what the technique needs for `light` (e.g. renders the shadow map). [gl]
-        Returns the statistics as a dict when asked for (gpu_time and samples add GL
-        queries, and so cost time)."""
+        Returns the statistics (a Stats dict) when stats, gpu_time or samples is true,
+        else None; gpu_time and samples add GL queries, and so cost time."""
         return self._run(self._lib.antumbra_technique_prepare, scene, light, frame,
                          stats, gpu_time, samples)
+
+    @overload
+    def render(self, scene: "Scene", light: Optional["SceneLight"], frame: Frame, *,
+               stats: Literal[True], gpu_time: bool = ..., samples: bool = ...) -> Stats: ...
+
+    @overload
+    def render(self, scene: "Scene", light: Optional["SceneLight"], frame: Frame, *,
+               stats: Literal[False] = ..., gpu_time: Literal[False] = ...,
+               samples: Literal[False] = ...) -> None: ...
+
+    @overload
+    def render(self, scene: "Scene", light: Optional["SceneLight"], frame: Frame, *,
+               stats: bool = ..., gpu_time: bool = ..., samples: bool = ...) -> Optional[Stats]: ...
 
     def render(self, scene: "Scene", light: Optional["SceneLight"], frame: Frame, *,
                stats: bool = False, gpu_time: bool = False,
                samples: bool = False) -> Optional[Stats]:
         """Writes the visibility mask of `light` (None for ambient-occlusion techniques)
         into frame.output_texture, preparing first when needed; leaves the GL state as it
-        was. [gl]"""
+        was. [gl] Returns a Stats dict when stats, gpu_time or samples is true, else None.
+        Warns with StencilBitsWarning when a counting technique's stencil bits are too
+        few for the scene."""
         return self._run(self._lib.antumbra_technique_render, scene, light, frame,
                          stats, gpu_time, samples)
+
+    def _check_light(self, light: Optional["SceneLight"]) -> None:
+        info = self._plugin.info
+        light_type = LightType.NONE if light is None else light.light.type
+        if light_type in info.light_types:
+            return
+        if light is None:
+            handled = ", ".join(t.label for t in sorted(info.light_types))
+            raise UnsupportedError(f"technique '{self.name}' needs a light ({handled}); "
+                                   f"render(scene, None, ...) is for ambient-occlusion "
+                                   f"techniques")
+        others = [p.name for p in self._context.plugins if light_type in p.info.light_types]
+        by = ", ".join(others) if others else "no loaded technique"
+        raise UnsupportedError(f"technique '{self.name}' does not handle {light_type.label} "
+                               f"lights; {light_type.label} lights are handled by: {by}")
+
+    def _check_stencil(self, frame: Frame, desc: Any) -> None:
+        if not self._plugin.info.needs_stencil:
+            return
+        if desc.depth_stencil.name == 0 or not desc.stencil_mask & 1:
+            raise MissingTargetError(
+                f"technique '{self.name}' counts in the stencil: the Frame needs "
+                f"depth_stencil (the framebuffer's depth-stencil attachment) and a "
+                f"stencil_mask that grants bit 0 (0xFF grants all 8); "
+                f"antumbra.Targets(ctx, w, h).frame(view, projection) does both")
 
     def _run(self, function: Any, scene: "Scene", light: Optional["SceneLight"], frame: Frame,
              stats: bool, gpu_time: bool, samples: bool) -> Optional[Stats]:
@@ -237,17 +247,23 @@ class Technique(OwnedHandle):
             if light.scene is not scene:
                 raise ValueError("the light belongs to another scene")
             handle = light._handle
+        if not isinstance(frame, Frame):
+            raise TypeError(f"frame must be an antumbra.Frame, not {type(frame).__name__}")
+        self._check_light(light)
         desc = frame.to_abi()
+        self._check_stencil(frame, desc)
         raw_stats = None
         if stats or gpu_time or samples:
             raw_stats = _abi.new(_abi.antumbra_stats)
             raw_stats.flags = ((_abi.STATS_GPU_TIME if gpu_time else 0)
                                | (_abi.STATS_SAMPLES if samples else 0))
         self._context._flush_deferred()
+        self._context._take_stencil_warnings()
         function(self, scene, handle, ctypes.byref(desc),
                  ctypes.byref(raw_stats) if raw_stats is not None else None)
+        for text in self._context._take_stencil_warnings():
+            warnings.warn(text, StencilBitsWarning, stacklevel=3)
         return stats_dict(raw_stats) if raw_stats is not None else None
 
     def __repr__(self) -> str:
         return f"<antumbra.Technique {self.name}{' (closed)' if self.closed else ''}>"
-

@@ -11,45 +11,7 @@ import numpy as np
 from antumbra import Light, LightType, matrices
 
 
-def plane(half: float) -> Tuple[np.ndarray, np.ndarray]:
-    p = np.array([[-half, 0, -half], [-half, 0, half], [half, 0, half], [half, 0, -half]], np.float32)
-    return p, np.array([[0, 1, 2], [0, 2, 3]], np.uint32)
-
-
-def box(hx: float, hy: float, hz: float) -> Tuple[np.ndarray, np.ndarray]:
-    """A closed box, outward counter-clockwise faces, 8 shared corners."""
-    p = np.array([[x * hx, y * hy, z * hz] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)],
-                 np.float32)
-    # corner index = 4*(x>0) + 2*(y>0) + (z>0)
-    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
-    tris = [t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))]
-    return p, np.array(tris, np.uint32)
-
-
-def uv_sphere(radius: float, rings: int, segments: int) -> Tuple[np.ndarray, np.ndarray]:
-    """A closed sphere: poles shared, seam welded (every edge has two triangles)."""
-    verts = [(0.0, radius, 0.0)]
-    for r in range(1, rings):
-        theta = math.pi * r / rings
-        for s in range(segments):
-            phi = 2 * math.pi * s / segments
-            verts.append((radius * math.sin(theta) * math.cos(phi), radius * math.cos(theta),
-                          radius * math.sin(theta) * math.sin(phi)))
-    verts.append((0.0, -radius, 0.0))
-    south = len(verts) - 1
-
-    def ring(r: int, s: int) -> int:
-        return 1 + (r - 1) * segments + s % segments
-
-    tris = []
-    for s in range(segments):
-        tris.append((0, ring(1, s + 1), ring(1, s)))
-        tris.append((south, ring(rings - 1, s), ring(rings - 1, s + 1)))
-    for r in range(1, rings - 1):
-        for s in range(segments):
-            a, b, c, d = ring(r, s), ring(r, s + 1), ring(r + 1, s + 1), ring(r + 1, s)
-            tris += [(a, b, c), (a, c, d)]
-    return np.array(verts, np.float32), np.array(tris, np.uint32)
+from antumbra.shapes import box, plane, uv_sphere  # noqa: E402,F401  (the tests' geometry)
 
 
 @dataclass

@@ -59,14 +59,14 @@ def callbacks_outlive_the_callers_references() -> None:
     output = gl.texture((8, 8), 1, dtype="f4")
     scene = ctx.create_scene()
     scene.add_instance(scene.add_mesh(np.eye(3, dtype=np.float32)))
-    light = scene.add_light(antumbra.Light.point((0, 1, 0)))
+    light = scene.add_light(antumbra.Light.directional((0, -1, 0)))
     gc.collect()
     try:  # the failure is logged through the kept callback
-        technique.render(scene, light, antumbra.Frame(np.eye(4), np.eye(4), (0, 0, 8, 8), depth, output))
-        raise AssertionError("a point light was accepted by probe")
-    except antumbra.UnsupportedError:
+        technique.render(scene, light, antumbra.Frame(np.eye(4), np.eye(4), (0, 0, 8, 8), 987654, output))
+        raise AssertionError("a depth texture that does not exist was accepted")
+    except antumbra.MissingTargetError:
         pass
-    assert any("does not handle light type" in text for _, text in messages[-2:])
+    assert any("987654 is not a 2D texture" in text for _, text in messages[-2:])
     ctx.close()
     print("callbacks alive")
 

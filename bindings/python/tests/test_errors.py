@@ -14,7 +14,8 @@ import pytest
 
 import antumbra
 from antumbra import _abi
-from conftest import PACKAGE_ROOT, artefact
+from conftest import PACKAGE_ROOT, artefact, helper_plugin
+from antumbra import matrices
 from scenes import box
 
 
@@ -91,8 +92,9 @@ def test_missing_depth_texture_writes_nothing(ctx: antumbra.Context, probe: antu
                                               scene: antumbra.Scene, targets: Any) -> None:
     technique = ctx.create_technique(probe)
     light = scene.add_light(antumbra.Light.directional((0, -1, 0)))
-    raises_library_error(ctx, antumbra.MissingTargetError, _abi.ERROR_MISSING_TARGET,
-                         lambda: technique.render(scene, light, frame(targets, depth_texture=0)))
+    with pytest.raises(antumbra.MissingTargetError,
+                       match=r"^Frame.depth_texture is 0: the camera's depth texture is required$"):
+        technique.render(scene, light, frame(targets, depth_texture=0))
     raises_library_error(ctx, antumbra.MissingTargetError, _abi.ERROR_MISSING_TARGET,
                          lambda: technique.render(scene, light, frame(targets, depth_texture=987654)))
     assert np.all(ctx.read_red(targets[1]) == np.float32(0.5))
@@ -112,8 +114,14 @@ def test_singular_camera(ctx: antumbra.Context, probe: antumbra.Plugin, scene: a
                          targets: Any) -> None:
     technique = ctx.create_technique(probe)
     light = scene.add_light(antumbra.Light.directional((0, -1, 0)))
-    raises_library_error(ctx, antumbra.InvalidArgumentError, _abi.ERROR_INVALID_ARGUMENT,
-                         lambda: technique.render(scene, light, frame(targets, view=np.zeros((4, 4)))))
+    # Refused by the Frame itself, in Python's names, before any library call.
+    with pytest.raises(ValueError, match=r"^Frame.view is all zeros, which is not a transform$"):
+        technique.render(scene, light, frame(targets, view=np.zeros((4, 4))))
+    with pytest.raises(antumbra.InvalidArgumentError,
+                       match=r"^Frame.projection is singular \(not invertible\)$"):
+        frame(targets, projection=np.diag([1.0, 1.0, 0.0, 1.0]))
+    # Scale-free: a camera 1e5 units out, or scaled by 1e-110, is invertible.
+    frame(targets, view=matrices.translation(1e5, 0, 0), projection=np.identity(4) * 1e-110)
 
 
 def test_unsupported_light_type(ctx: antumbra.Context, probe: antumbra.Plugin,
@@ -121,8 +129,10 @@ def test_unsupported_light_type(ctx: antumbra.Context, probe: antumbra.Plugin,
     assert not probe.supports(antumbra.LightType.POINT)
     technique = ctx.create_technique(probe)
     light = scene.add_light(antumbra.Light.point((0, 3, 0)))
-    raises_library_error(ctx, antumbra.UnsupportedError, _abi.ERROR_UNSUPPORTED,
-                         lambda: technique.render(scene, light, frame(targets)))
+    with pytest.raises(antumbra.UnsupportedError) as caught:
+        technique.render(scene, light, frame(targets))
+    assert str(caught.value) == ("technique 'probe' does not handle point lights; point "
+                                 "lights are handled by: no loaded technique")
 
 
 def test_bad_meshes(ctx: antumbra.Context, scene: antumbra.Scene) -> None:
@@ -177,6 +187,7 @@ def test_plugins_that_do_not_load(ctx: antumbra.Context, tmp_path: Any) -> None:
     error = raises_library_error(ctx, antumbra.NotFoundError, _abi.ERROR_NOT_FOUND,
                                  lambda: ctx.load_plugin(tmp_path / "missing.so"))
     assert "missing.so" in error.message
+    ctx.load_plugin(helper_plugin("probe"))
     raises_library_error(ctx, antumbra.NotFoundError, _abi.ERROR_NOT_FOUND,
                          lambda: ctx.plugin("no_such_technique"))
     library = artefact("ANTUMBRA_LIBRARY", "libantumbra")  # a shared library, not a plugin

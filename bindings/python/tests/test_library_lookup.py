@@ -33,8 +33,11 @@ def test_search_order_without_the_variable(monkeypatch: Any) -> None:
     monkeypatch.delenv("ANTUMBRA_LIBRARY", raising=False)
     places = _library.candidates()
     kinds = [where for where, _ in places]
-    assert kinds[0] == "next to the package"
-    assert places[0][1] == PACKAGE_ROOT / "antumbra" / "libantumbra.so"
+    assert kinds[0] == "the wheel's native folder"
+    assert places[0][1] == PACKAGE_ROOT / "antumbra" / "_native" / "lib" / "libantumbra.so"
+    assert kinds.index("the wheel's native folder") < kinds.index("next to the package")
+    assert dict((p, w) for w, p in places)[PACKAGE_ROOT / "antumbra" / "libantumbra.so"] == \
+        "next to the package"
     checkout = [p for where, p in places if where == "the checkout's build folder"]
     assert checkout[0] == REPO_ROOT / "build" / "lib" / "libantumbra.so"  # run from a checkout
     assert kinds[-1] == "the system library path" and places[-1][1] is None
