@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Renders one scene with two shadow techniques from Python and writes the images.
 
-A moderngl host: its own standalone EGL context, its own G-buffer (depth-stencil and
-world normals), its own shading. antumbra writes each technique's visibility mask into a
+A moderngl host: its own standalone EGL context, its own depth pass and shading into a
+G-buffer (depth-stencil and world normals) that antumbra.Targets made. antumbra writes each technique's visibility mask into a
 texture of that context; the host shades with it. For each technique it writes
 OUT/<technique>_mask.png (the visibility) and OUT/<technique>_shaded.png.
 
@@ -16,18 +16,18 @@ message naming those that are. From a checkout, with the library built into buil
 from __future__ import annotations
 
 import argparse
-import ctypes
 import struct
 import sys
 import zlib
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable, Optional
 
 import moderngl
 import numpy as np
+import numpy.typing as npt
 
 import antumbra
-from antumbra import matrices
+from antumbra import matrices, shapes
 
 GEOMETRY_VS = """
 #version 450
@@ -62,13 +62,13 @@ void main() {
 """
 
 
-def box(h: float):
+def box(h: float) -> shapes.MeshArrays:
     p = np.array([[x, y, z] for x in (-h, h) for y in (-h, h) for z in (-h, h)], np.float32)
     quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
     return p, np.array([t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))], np.uint32)
 
 
-def sphere(radius: float, rings: int = 16, segments: int = 24):
+def sphere(radius: float, rings: int = 16, segments: int = 24) -> shapes.MeshArrays:
     theta, phi = np.meshgrid(np.linspace(0, np.pi, rings + 1), np.linspace(0, 2 * np.pi, segments + 1),
                              indexing="ij")
     p = np.stack([np.sin(theta) * np.cos(phi), np.cos(theta), np.sin(theta) * np.sin(phi)], -1) * radius
@@ -78,7 +78,7 @@ def sphere(radius: float, rings: int = 16, segments: int = 24):
     return p.reshape(-1, 3).astype(np.float32), tris.astype(np.uint32)
 
 
-def plane(h: float):
+def plane(h: float) -> shapes.MeshArrays:
     p = np.array([[-h, 0, -h], [-h, 0, h], [h, 0, h], [h, 0, -h]], np.float32)
     return p, np.array([[0, 1, 2], [0, 2, 3]], np.uint32)
 
@@ -92,7 +92,7 @@ OBJECTS = [
 LIGHT_DIRECTION = (-0.5, -1.0, -0.35)  # the direction the light travels
 
 
-def write_png(path: Path, rgb: np.ndarray) -> None:
+def write_png(path: Path, rgb: "npt.NDArray[Any]") -> None:
     """An 8-bit RGB (or grey) PNG with numpy and zlib; rows given bottom-up, as GL reads."""
     image = np.flipud(np.clip(rgb, 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
     if image.ndim == 2:
@@ -105,37 +105,6 @@ def write_png(path: Path, rgb: np.ndarray) -> None:
 
     path.write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
                      + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
-
-
-def gl_function(name: str, restype: Any, *argtypes: Any) -> Any:
-    """A GL function of the current context, for the two things moderngl 5.7 cannot do."""
-    address = antumbra.gl_loader.egl()(name)
-    if not address:
-        raise RuntimeError(f"the GL context has no {name}")
-    return ctypes.CFUNCTYPE(restype, *argtypes)(address)
-
-
-def depth_stencil_texture(width: int, height: int) -> int:
-    """A GL_DEPTH24_STENCIL8 texture (moderngl 5.7 makes depth-only ones)."""
-    create = gl_function("glCreateTextures", None, ctypes.c_uint, ctypes.c_int, ctypes.POINTER(ctypes.c_uint))
-    storage = gl_function("glTextureStorage2D", None, ctypes.c_uint, ctypes.c_int, ctypes.c_uint,
-                          ctypes.c_int, ctypes.c_int)
-    name = ctypes.c_uint()
-    create(0x0DE1, 1, ctypes.byref(name))             # GL_TEXTURE_2D
-    storage(name.value, 1, 0x88F0, width, height)     # GL_DEPTH24_STENCIL8
-    return name.value
-
-
-def gbuffer_framebuffer(gl: moderngl.Context, normals: moderngl.Texture, depth_stencil: int) -> Any:
-    """A framebuffer with the normals and the depth-stencil texture, wrapped for moderngl."""
-    create = gl_function("glCreateFramebuffers", None, ctypes.c_int, ctypes.POINTER(ctypes.c_uint))
-    attach = gl_function("glNamedFramebufferTexture", None, ctypes.c_uint, ctypes.c_uint, ctypes.c_uint,
-                         ctypes.c_int)
-    name = ctypes.c_uint()
-    create(1, ctypes.byref(name))
-    attach(name.value, 0x8CE0, normals.glo, 0)        # GL_COLOR_ATTACHMENT0
-    attach(name.value, 0x821A, depth_stencil, 0)      # GL_DEPTH_STENCIL_ATTACHMENT
-    return gl.detect_framebuffer(name.value)          # moderngl draws into it from here on
 
 
 def pick_light(plugin: antumbra.Plugin) -> antumbra.Light:
@@ -156,10 +125,12 @@ def main() -> int:
     args.out.mkdir(parents=True, exist_ok=True)
 
     gl = moderngl.create_standalone_context(backend="egl", require=450)
-    normals = gl.texture((width, height), 4, dtype="f2")
-    depth_stencil = depth_stencil_texture(width, height)
-    gbuffer = gbuffer_framebuffer(gl, normals, depth_stencil)
-    mask = gl.texture((width, height), 1, dtype="f4")
+    ctx = antumbra.Context()
+    # The frame's targets, made by the binding (moderngl 5.7 cannot make the D24S8 depth
+    # that volumes count in); moderngl draws into their framebuffer and samples the mask.
+    targets = antumbra.Targets(ctx, width, height, normals=True)
+    gbuffer = targets.moderngl_framebuffer(gl)
+    mask = gl.external_texture(targets.output.glo, targets.size, 1, 0, "f4")
     color = gl.texture((width, height), 4)
     shaded = gl.framebuffer([color], gl.depth_renderbuffer((width, height)))
     normal_program = gl.program(vertex_shader=GEOMETRY_VS, fragment_shader=NORMALS_FS)
@@ -174,7 +145,8 @@ def main() -> int:
     projection = matrices.perspective(0.8, width / height, 0.5, 40.0)
     view_projection = (projection @ view).T.astype("f4").tobytes()  # GL wants column-major
 
-    def draw(framebuffer, program, which: int, per_object=None) -> None:
+    def draw(framebuffer: Any, program: Any, which: int,
+             per_object: Optional[Callable[[Any, Any], None]] = None) -> None:
         framebuffer.use()
         gl.enable_only(moderngl.DEPTH_TEST)
         framebuffer.clear(0.0, 0.0, 0.0, 1.0, depth=1.0)
@@ -185,10 +157,11 @@ def main() -> int:
                 per_object(program, albedo)
             vaos[which].render()
 
-    draw(gbuffer, normal_program, 0)  # the host's depth (and stencil 0) and normals
+    targets.clear()  # depth 1, stencil 0 (moderngl's clear leaves the stencil alone)
+    draw(gbuffer, normal_program, 0)  # the host's own depth pass: depth and normals
 
     rendered = []
-    with antumbra.Context() as ctx:
+    with ctx, targets:
         found = [p.name for p in ctx.scan_plugins()]
         scene = ctx.create_scene()
         for (positions, indices), model, _ in OBJECTS:
@@ -200,11 +173,7 @@ def main() -> int:
             technique = ctx.create_technique(name)
             light_desc = pick_light(technique.plugin)
             light = scene.add_light(light_desc)
-            frame = antumbra.Frame(view, projection, (0, 0, width, height), depth_texture=depth_stencil,
-                                   output_texture=mask, normal_texture=normals,
-                                   depth_stencil=depth_stencil, stencil_mask=0xFF)
-            stats = technique.render(scene, light, frame, stats=True)
-            assert stats is not None  # asked for
+            stats = technique.render(scene, light, targets.frame(view, projection), stats=True)
             visibility = ctx.read_red(mask)
             write_png(args.out / f"{name}_mask.png", visibility)
 
@@ -214,7 +183,7 @@ def main() -> int:
             shade_program["u_visibility"].value = 0
             shade_program["u_to_light"].value = to_light
 
-            def set_albedo(program, albedo):
+            def set_albedo(program: Any, albedo: Any) -> None:
                 program["u_albedo"].value = albedo
 
             draw(shaded, shade_program, 1, set_albedo)

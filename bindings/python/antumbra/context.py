@@ -316,7 +316,7 @@ def library_path() -> str:
 
 def default_plugin_folder() -> str:
     raw = library().cdll.antumbra_default_plugin_folder()
-    return raw.decode() if raw else ""
+    return str(raw.decode()) if raw else ""
 
 
 def status_name(status: int) -> str:

@@ -11,9 +11,10 @@ MissingTargetError), with no status code since no library call was made. What ne
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence, Tuple, Union
+from typing import Any, Sequence, Tuple, Union
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _abi
 from .enums import DepthRange, NormalEncoding
@@ -25,7 +26,7 @@ from .matrices import MatrixLike, to_column_major
 MAX_STENCIL_MASK = 0xFF
 
 
-def is_invertible(matrix: "np.ndarray") -> bool:
+def is_invertible(matrix: "npt.NDArray[Any]") -> bool:
     """Numerically invertible, whatever the scale: each row is divided by its largest
     entry (a camera 1e5 from the origin or scaled by 1e-110 stays invertible), then the
     rank is read from the singular values."""
@@ -35,7 +36,7 @@ def is_invertible(matrix: "np.ndarray") -> bool:
     return int(np.linalg.matrix_rank(matrix / rows)) == matrix.shape[0]
 
 
-def _checked_matrix(value: MatrixLike, field: str) -> "np.ndarray":
+def _checked_matrix(value: MatrixLike, field: str) -> "npt.NDArray[Any]":
     column_major = to_column_major(value, f"Frame.{field}")
     if not np.all(np.isfinite(column_major)):
         raise InvalidArgumentError(f"Frame.{field} has NaN or Inf")

@@ -164,6 +164,8 @@ class Plugin(ContextChild):
     """A plugin loaded into a Context. Made by Context.load_plugin / scan_plugins /
     plugin(name); valid until its context is closed."""
 
+    _lib: Any
+
     def __init__(self, context: "Context", pointer: Any):
         self._context = context
         self._lib = context._lib

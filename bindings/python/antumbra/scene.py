@@ -188,6 +188,10 @@ def _as_indices(indices: npt.ArrayLike) -> npt.NDArray[np.uint32]:
     return np.ascontiguousarray(array, dtype=np.uint32).reshape(-1)
 
 
+def _xyz(values: Any) -> Tuple[float, float, float]:
+    return (float(values[0]), float(values[1]), float(values[2]))
+
+
 class _SceneItem:
     _scene: Scene
     _handle: Any
@@ -225,8 +229,8 @@ class Mesh(_SceneItem):
         self._scene._lib.antumbra_mesh_get_info(self._scene, self._handle, ctypes.byref(raw))
         return MeshInfo(MeshFlags(raw.flags), raw.vertex_count, raw.triangle_count,
                         raw.edge_count, raw.boundary_edge_count, raw.nonmanifold_edge_count,
-                        raw.degenerate_triangle_count, tuple(raw.bounds_min),
-                        tuple(raw.bounds_max), raw.gpu_memory_bytes)
+                        raw.degenerate_triangle_count, _xyz(raw.bounds_min),
+                        _xyz(raw.bounds_max), raw.gpu_memory_bytes)
 
     def remove(self) -> None:
         """Destroys the mesh (InvalidStateError while an instance uses it). [gl]"""

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, List, Optional, Tuple
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _abi
 from .enums import DepthRange, NormalEncoding
@@ -230,12 +231,12 @@ class Targets:
             zero = (ctypes.c_float * 4)(0.0, 0.0, 0.0, 0.0)
             gl.glClearNamedFramebufferfv(self._framebuffer, _GL_COLOR, 0, zero)
 
-    def read_output(self) -> "np.ndarray":
+    def read_output(self) -> "npt.NDArray[Any]":
         """The output mask as float32 (height, width), row 0 at the bottom."""
         self._require_open()
         return self._ctx.read_red(self.output.glo)
 
-    def read_depth(self) -> "np.ndarray":
+    def read_depth(self) -> "npt.NDArray[Any]":
         """The depth in 0..1 as float32 (height, width), row 0 at the bottom."""
         self._require_open()
         return self._ctx.read_depth(self.depth.glo)
@@ -386,7 +387,7 @@ class _DepthPass:
             raise GLError("the depth pass's program did not link")
         return int(program)
 
-    def _buffer(self, array: "np.ndarray", owned: List[int]) -> int:
+    def _buffer(self, array: "npt.NDArray[Any]", owned: List[int]) -> int:
         gl = self._gl
         name = ctypes.c_uint()
         gl.glCreateBuffers(1, ctypes.byref(name))
@@ -431,7 +432,7 @@ class _DepthPass:
         self._draws[mesh] = entry
         return entry
 
-    def draw(self, targets: Targets, scene: "Scene", view_projection: "np.ndarray") -> None:
+    def draw(self, targets: Targets, scene: "Scene", view_projection: "npt.NDArray[Any]") -> None:
         gl = self._gl
         gl.glBindFramebuffer(_GL_DRAW_FRAMEBUFFER, targets.framebuffer.glo)
         gl.glViewport(0, 0, targets.width, targets.height)

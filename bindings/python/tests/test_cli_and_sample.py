@@ -3,6 +3,7 @@ with the techniques that are built and says which are not."""
 from __future__ import annotations
 
 import json
+import re
 import os
 import struct
 import subprocess
@@ -12,6 +13,7 @@ from pathlib import Path
 from typing import Any, Tuple
 
 import numpy as np
+import pytest
 
 from conftest import PACKAGE_ROOT, REPO_ROOT, artefact, helper_plugin
 
@@ -97,3 +99,40 @@ def test_the_sample_renders_what_is_built_and_names_what_is_not(tmp_path: Path) 
             assert len(np.unique(mask)) > 10, "scene_echo's mask follows the depth"
     assert set(shapes) == {(48, 64, 3)}
     assert not (tmp_path / "no_such_technique_mask.png").exists()
+
+
+def test_the_interactive_sample_runs_frames_under_xvfb() -> None:
+    """samples/python/orbit.py in a pyglet window on Xvfb: a few frames, the technique
+    switched every frame; each frame's mask and the shaded picture are reported."""
+    import shutil
+    artefact("ANTUMBRA_LIBRARY", "libantumbra")
+    plugins = artefact("ANTUMBRA_PLUGIN_DIR", "the build's plugins")
+    xvfb = shutil.which("xvfb-run")
+    try:
+        import pyglet  # noqa: F401
+    except ImportError:
+        xvfb = None
+    if xvfb is None:
+        message = "xvfb-run or pyglet is missing (scripts/install-deps installs both)"
+        if os.environ.get("ANTUMBRA_TEST_STRICT") == "1":
+            pytest.fail(message)
+        pytest.skip(message)
+    sample = REPO_ROOT / "samples" / "python" / "orbit.py"
+    env = dict(os.environ, PYTHONPATH=str(PACKAGE_ROOT), ANTUMBRA_PLUGIN_PATH=str(plugins))
+    result = subprocess.run([xvfb, "-a", "-s", "-screen 0 640x480x24", sys.executable, str(sample),
+                             "--frames", "8", "--cycle", "--size", "160", "100"],
+                            capture_output=True, text=True, env=env, timeout=240)
+    assert result.returncode == 0, result.stderr
+    frames = re.findall(r"^frame (\d+): (\w+) under a (\w+) light, ([\d.]+)% shadowed, "
+                        r"screen mean ([\d.]+)$", result.stdout, re.M)
+    assert [int(f[0]) for f in frames] == list(range(8)), result.stdout
+    shown = {(name, light): (float(shadow), float(mean)) for _, name, light, shadow, mean in frames}
+    assert {"none", "shadowmap", "volumes"} <= {name for name, _ in shown}
+    assert {light for _, light in shown} >= {"directional", "spot"}
+    for (name, light), (shadow, mean) in shown.items():
+        if name == "none":
+            assert shadow == 0.0
+        else:
+            assert shadow > 0.5, (name, light)
+            # The shadow darkens the picture against the unshadowed frame of that light.
+            assert mean < shown[("none", light)][1], (name, light)
