@@ -15,3 +15,15 @@ set_tests_properties(python.bindings PROPERTIES
     # Scans with no folder must find this build's plugins through the library's own rule.
     ENVIRONMENT_MODIFICATION "ANTUMBRA_PLUGIN_PATH=unset:"
     TIMEOUT 300)
+
+# The wheel of the whole project built in a scratch folder (scikit-build-core from PyPI),
+# installed into a fresh venv and run from / with no environment variable. Minutes long and
+# needs PyPI, hence its own test.
+add_test(NAME python.wheel
+         COMMAND ${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/wheel_test -q
+                 -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/wheel-tmp
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python.wheel PROPERTIES
+    ENVIRONMENT "ANTUMBRA_PLUGIN_DIR=${ANTUMBRA_PLUGIN_DIR};ANTUMBRA_WHEEL_PYTHON=${Python3_EXECUTABLE};PYTHONDONTWRITEBYTECODE=1"
+    LABELS "wheel"
+    TIMEOUT 2400)

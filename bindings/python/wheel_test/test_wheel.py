@@ -1,0 +1,72 @@
+"""The wheel of the whole project (the root pyproject.toml, scikit-build-core from PyPI)
+built in a scratch folder, installed into a fresh virtual environment, and run from `/`
+with no antumbra environment variable: `python -m antumbra info` lists every plugin this
+build has, from the wheel's own folder. Also: the build leaves nothing in the checkout.
+
+Slow (a CMake build of the library and the plugins inside pip) and needs PyPI (for
+scikit-build-core and numpy), so it is its own ctest, python.wheel.
+"""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+REPO_ROOT = Path(__file__).resolve().parents[3]
+
+
+def run(command: list, **kwargs: object) -> subprocess.CompletedProcess:
+    result = subprocess.run(command, capture_output=True, text=True, **kwargs)  # type: ignore[call-overload]
+    assert result.returncode == 0, f"{command} failed:\n{result.stdout[-4000:]}\n{result.stderr[-4000:]}"
+    return result
+
+
+def git_status() -> str:
+    return run(["git", "status", "--porcelain", "--ignored"], cwd=REPO_ROOT).stdout
+
+
+def test_the_wheel_carries_the_library_and_every_plugin(tmp_path: Path) -> None:
+    plugin_dir = Path(os.environ["ANTUMBRA_PLUGIN_DIR"])
+    expected = sorted(p.stem for p in plugin_dir.glob("*.so"))
+    assert expected, "the build has no plugins to compare with"
+    before = git_status()
+
+    # Build: a venv only for pip, the wheel built by pip's isolated build environment
+    # (scikit-build-core from PyPI), its CMake build folder in the scratch folder.
+    python = os.environ.get("ANTUMBRA_WHEEL_PYTHON", "/usr/bin/python3")
+    run([python, "-m", "venv", str(tmp_path / "build-venv")])
+    env = {k: v for k, v in os.environ.items() if not k.startswith("ANTUMBRA_") and k != "PYTHONPATH"}
+    if shutil.which("ccache"):
+        env["CMAKE_ARGS"] = "-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
+    run([str(tmp_path / "build-venv" / "bin" / "pip"), "wheel", str(REPO_ROOT), "--no-deps",
+         "-w", str(tmp_path / "dist"), "-C", f"build-dir={tmp_path / 'cmake-build'}"],
+        env=env, timeout=1500)
+    wheels = list((tmp_path / "dist").glob("antumbra-*.whl"))
+    assert len(wheels) == 1, wheels
+    assert wheels[0].name.endswith("-py3-none-linux_x86_64.whl"), wheels[0].name
+
+    # Install into a fresh venv, then run from / with no antumbra variable set.
+    run([python, "-m", "venv", str(tmp_path / "venv")])
+    pip = str(tmp_path / "venv" / "bin" / "pip")
+    run([pip, "install", str(wheels[0])], env=env, timeout=600)
+    venv_python = str(tmp_path / "venv" / "bin" / "python")
+    info = run([venv_python, "-m", "antumbra", "info", "--json"], cwd="/", env=env, timeout=120)
+    listed = json.loads(info.stdout)
+    site = run([venv_python, "-c", "import antumbra, os; print(os.path.dirname(antumbra.__file__))"],
+               cwd="/", env=env).stdout.strip()
+    assert listed["library"] == os.path.join(site, "_native", "lib", "libantumbra.so")
+    assert sorted(p["name"] for p in listed["plugins"]) == expected
+    for plugin in listed["plugins"]:
+        assert plugin["path"].startswith(os.path.join(site, "_native", "lib", "antumbra", "plugins")), plugin
+    text = run([venv_python, "-m", "antumbra", "info"], cwd="/", env=env, timeout=120).stdout
+    assert f"{len(expected)} plugin(s)" in text
+
+    # The metadata pip shows.
+    shown = run([pip, "show", "antumbra"], env=env).stdout
+    assert "Version: 0.1.0" in shown and "Requires: numpy" in shown
+
+    # Nothing was written into the checkout (no build/, no egg-info, no _skbuild).
+    assert git_status() == before
