@@ -21,7 +21,7 @@ set_tests_properties(python.bindings PROPERTIES
 # needs PyPI, hence its own test.
 add_test(NAME python.wheel
          COMMAND ${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/wheel_test -q
-                 -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/wheel-tmp
+                 -p no:cacheprovider
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(python.wheel PROPERTIES
     ENVIRONMENT "ANTUMBRA_PLUGIN_DIR=${ANTUMBRA_PLUGIN_DIR};ANTUMBRA_WHEEL_PYTHON=${Python3_EXECUTABLE};PYTHONDONTWRITEBYTECODE=1"

@@ -12,7 +12,7 @@ import json
 import os
 import shutil
 import subprocess
-import sys
+import tempfile
 from pathlib import Path
 
 REPO_ROOT = Path(__file__).resolve().parents[3]
@@ -28,7 +28,13 @@ def git_status() -> str:
     return run(["git", "status", "--porcelain", "--ignored"], cwd=REPO_ROOT).stdout
 
 
-def test_the_wheel_carries_the_library_and_every_plugin(tmp_path: Path) -> None:
+def test_the_wheel_carries_the_library_and_every_plugin() -> None:
+    # The scratch folder is outside the checkout (the system's temporary folder).
+    with tempfile.TemporaryDirectory(prefix="antumbra-wheel-") as scratch:
+        check_the_wheel(Path(scratch))
+
+
+def check_the_wheel(tmp_path: Path) -> None:
     plugin_dir = Path(os.environ["ANTUMBRA_PLUGIN_DIR"])
     expected = sorted(p.stem for p in plugin_dir.glob("*.so"))
     assert expected, "the build has no plugins to compare with"
@@ -41,9 +47,11 @@ def test_the_wheel_carries_the_library_and_every_plugin(tmp_path: Path) -> None:
     env = {k: v for k, v in os.environ.items() if not k.startswith("ANTUMBRA_") and k != "PYTHONPATH"}
     if shutil.which("ccache"):
         env["CMAKE_ARGS"] = "-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
+    # scikit-build-core's build-dir setting (pip before 23.1 has no --config-settings).
+    build_env = dict(env, SKBUILD_BUILD_DIR=str(tmp_path / "cmake-build"))
     run([str(tmp_path / "build-venv" / "bin" / "pip"), "wheel", str(REPO_ROOT), "--no-deps",
-         "-w", str(tmp_path / "dist"), "-C", f"build-dir={tmp_path / 'cmake-build'}"],
-        env=env, timeout=1500)
+         "-w", str(tmp_path / "dist")], env=build_env, timeout=1500)
+    assert (tmp_path / "cmake-build" / "CMakeCache.txt").is_file()
     wheels = list((tmp_path / "dist").glob("antumbra-*.whl"))
     assert len(wheels) == 1, wheels
     assert wheels[0].name.endswith("-py3-none-linux_x86_64.whl"), wheels[0].name
