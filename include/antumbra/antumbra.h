@@ -510,8 +510,9 @@ typedef struct antumbra_frame_desc {
                                         crosses; the library estimates them per mesh (the
                                         most triangles a ray along one of the mesh's axes
                                         crosses, sampled on a 32x32 grid over its bounds;
-                                        half that, rounded up, for a closed mesh, which counts
-                                        light-facing crossings only) and sums the estimates
+                                        half that, rounded up, for a closed mesh the light is
+                                        outside of, which counts light-facing crossings only)
+                                        and sums the estimates
                                         of the visible casting instances. When that sum
                                         reaches 2^k, render goes on and logs an
                                         ANTUMBRA_LOG_WARNING ("... too few for this scene ...

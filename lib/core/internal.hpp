@@ -145,7 +145,7 @@ void unload_plugin(antumbra_plugin* plugin);
 void build_topology(Mesh& mesh);
 
 // The stencil budget of counting techniques (stencil_budget.cpp): the caster layers a ray
-// may cross in a mesh, the counting bits of a stencil mask, and the warning logged when
+// may cross in a mesh (before halving for closed meshes), the counting bits of a stencil mask, and the warning logged when
 // the granted bits are too few for the scene (once per change of estimate and bits).
 uint32_t estimate_caster_layers(const Mesh& mesh);
 uint32_t counting_bits(uint32_t stencil_mask);

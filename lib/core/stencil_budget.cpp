@@ -3,8 +3,8 @@
 // A technique flagged NEEDS_STENCIL counts crossings in k granted bits, modulo 2^k
 // (docs/volumes.md, point 8): a pixel whose count reaches a non-zero multiple of 2^k reads
 // as lit. The count at a pixel is at most the number of caster surfaces the segment from it
-// to the light crosses, which the library estimates per mesh once (the layers a ray crosses)
-// and sums over the casting instances; the render goes on, and the host is told through the
+// to the light crosses, which the library estimates per mesh once (the layers a ray crosses,
+// halved for a closed mesh the light is outside of) and sums over the casting instances; the render goes on, and the host is told through the
 // log once per change of (estimate, bits). See antumbra.h, antumbra_frame_desc.stencil_mask.
 #include "core/internal.hpp"
 
@@ -65,8 +65,6 @@ uint32_t layers_along(const Mesh& mesh, int axis) {
 uint32_t estimate_caster_layers(const Mesh& mesh) {
     uint32_t layers = 0;
     for (int axis = 0; axis < 3; ++axis) layers = std::max(layers, layers_along(mesh, axis));
-    // A closed mesh counts only its light-facing crossings: half of a segment's crossings.
-    if (mesh.data.flags & ANTUMBRA_MESH_CLOSED) layers = (layers + 1) / 2;
     return layers;
 }
 
@@ -94,7 +92,19 @@ void check_stencil_budget(antumbra_technique& technique, const antumbra_scene& s
             m.caster_layers = estimate_caster_layers(m);
             m.caster_layers_known = true;
         }
-        need += m.caster_layers;
+        // A closed mesh with the light outside its box counts only its light-facing
+        // crossings, half of a segment's (docs/volumes.md, point 1); with the light inside
+        // (a room) every triangle casts.
+        const bool light_outside = !light || light->desc.type == ANTUMBRA_LIGHT_DIRECTIONAL ||
+                                   [&] {
+                                       for (int k = 0; k < 3; ++k)
+                                           if (light->desc.position[k] < inst.data.world_min[k] ||
+                                               light->desc.position[k] > inst.data.world_max[k])
+                                               return true;
+                                       return false;
+                                   }();
+        const bool halves = (m.data.flags & ANTUMBRA_MESH_CLOSED) && light_outside;
+        need += halves ? (m.caster_layers + 1) / 2 : m.caster_layers;
     }
     const uint64_t capacity = uint64_t(1) << bits;  // counts 1 .. capacity - 1 read right
     const uint64_t key = need < capacity ? 0 : (need << 6) | bits;

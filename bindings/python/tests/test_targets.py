@@ -177,3 +177,28 @@ def test_targets_refuse_bad_sizes_and_close_twice(loaded: antumbra.Context) -> N
     targets.close()
     with pytest.raises(antumbra.ClosedError):
         targets.frame(np.identity(4), np.identity(4))
+
+
+def test_a_closed_mesh_counts_half_its_layers_unless_the_light_is_inside(
+        loaded: antumbra.Context) -> None:
+    """One closed box, one granted bit: from outside, a ray to the light crosses one
+    light-facing face (1 < 2: no warning); from inside (a room), every face casts and a
+    ray may cross two (warns)."""
+    scene = loaded.create_scene()
+    scene.add_instance(scene.add_mesh(*shapes.box(2.0, 2.0, 2.0), label="room"))
+    outside = scene.add_light(antumbra.Light.point((0.5, 6.0, 0.3)))
+    inside = scene.add_light(antumbra.Light.point((0.5, 1.0, 0.3)))
+    view = matrices.look_at((1.0, 0.5, 1.5), (0.0, -1.0, 0.0))  # inside the room
+    projection = matrices.perspective(1.2, W / H, 0.1, 30.0)
+    with antumbra.Targets(loaded, W, H) as targets, loaded.create_technique("volumes") as tech:
+        targets.render_depth(scene, view, projection)
+        frame = targets.frame(view, projection)
+        frame.stencil_mask = 0x01
+        for light, warns in ((outside, False), (inside, True)):
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                tech.render(scene, light, frame)
+            stencil = [w for w in caught if issubclass(w.category, antumbra.StencilBitsWarning)]
+            assert len(stencil) == (1 if warns else 0), [str(w.message) for w in caught]
+            if warns:
+                assert "may stack 2 deep" in str(stencil[0].message)
