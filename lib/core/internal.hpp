@@ -153,7 +153,7 @@ void build_topology(Mesh& mesh);
 uint32_t estimate_caster_layers(const Mesh& mesh);
 uint32_t counting_bits(uint32_t stencil_mask);
 void check_stencil_budget(antumbra_technique& technique, const antumbra_scene& scene,
-                          const antumbra_light_data* light, const antumbra_frame_desc& frame,
+                          const Light* light, const antumbra_frame_desc& frame,
                           const char* function);
 
 }  // namespace antumbra::core

@@ -75,7 +75,7 @@ uint32_t counting_bits(uint32_t stencil_mask) {
 }
 
 void check_stencil_budget(antumbra_technique& technique, const antumbra_scene& scene,
-                          const antumbra_light_data* light, const antumbra_frame_desc& frame,
+                          const Light* light, const antumbra_frame_desc& frame,
                           const char* function) {
     const antumbra_plugin_api& api = technique.plugin->api;
     if (!(api.flags & ANTUMBRA_TECHNIQUE_NEEDS_STENCIL)) return;
