@@ -10,6 +10,7 @@ add_library(antumbra SHARED
     technique.cpp
     plugin_views.cpp
     frame_validation.cpp
+    stencil_budget.cpp
     status.cpp)
 add_library(antumbra::antumbra ALIAS antumbra)
 target_compile_definitions(antumbra PRIVATE ANTUMBRA_BUILDING_LIBRARY
