@@ -5,8 +5,12 @@
 //    the differences by name.
 #pragma once
 
+#include "gl/state_table.hpp"
+
 #include <glad/gl.h>
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,32 +33,41 @@ class StateSnapshot {
 public:
     static StateSnapshot capture(const GladGLContext& gl, const StateScope& scope = {});
 
-    // Puts every captured value back. Order matters (indexed buffer bindings also set the
-    // generic binding point, the VAO owns the element buffer) and is handled here.
+    // Puts every captured value back in one pass over the table. Order matters (indexed
+    // buffer bindings also set the generic binding point, a transform feedback object owns
+    // its indexed buffers) and is the table's.
     void restore(const GladGLContext& gl) const;
 
     // Human-readable differences, e.g. "GL_DEPTH_FUNC: 0x0201 -> 0x0207"; empty if equal.
     std::vector<std::string> differences(const StateSnapshot& after) const;
 
-    struct Item {
-        unsigned kind;      // how it is read and written (state.cpp)
-        unsigned e;         // the GL enum it is read with
-        int index;          // unit, slot or index; -1 when not indexed
-        int count;          // values used in v
-        double v[4];
-    };
+    // The rows of ANTUMBRA_GL_STATE (state_table.hpp), by position.
+    static constexpr int kRowCount = 0
+#define ANTUMBRA_GL_STATE_COUNT(e, kind, count, target, start, s0, s1, s2, s3) +1
+        ANTUMBRA_GL_STATE(ANTUMBRA_GL_STATE_COUNT)
+#undef ANTUMBRA_GL_STATE_COUNT
+        ;
+    using Values = std::array<std::array<double, 4>, kRowCount>;
 
 private:
-    std::vector<Item> items_;
+    // One value of indexed state: row of state.cpp's indexed table, and the index.
+    struct Indexed {
+        uint16_t row;
+        uint16_t index;
+        double v[4];
+    };
+    Values values_{};
+    std::vector<Indexed> indexed_;
     const void* debug_callback_ = nullptr;
     const void* debug_user_ = nullptr;
 };
 
-// Puts the state a draw depends on at GL's defaults (after a capture): no blending,
-// scissor, stencil, culling, polygon offset, depth clamp or rasterizer discard; colour and
-// depth writes on; depth test off (func LESS); GL_LOWER_LEFT/NEGATIVE_ONE_TO_ONE clip
-// control; fill polygons; no pack/unpack/query buffer; pixel alignment 1; program,
-// pipeline and transform feedback unbound. Plugins start from here and set what they need.
+// Puts the state a draw depends on at the table's start values (after a capture): no
+// blending, scissor, stencil, culling, polygon offset, depth clamp, clip distances (all
+// eight) or rasterizer discard; colour and depth writes on; depth test off (func LESS);
+// GL_LOWER_LEFT/NEGATIVE_ONE_TO_ONE clip control; fill polygons; no pack/unpack/query/
+// indirect buffer; pixel alignment 1; pipeline and transform feedback unbound. Plugins
+// start from here and set what they need.
 void set_default_render_state(const GladGLContext& gl);
 
 }  // namespace antumbra::gl
