@@ -105,10 +105,11 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
     if (antumbra_status st = antumbra::core::validate_frame(ctx, api, frame, fn)) return st;
 
     if (technique->recreate_pending) {
-        api.destroy(technique->instance);
+        if (technique->instance) api.destroy(technique->instance);
         technique->instance = nullptr;
-        technique->recreate_pending = false;
+        // Stays pending until a re-create succeeds: a failed one is tried again next call.
         if (antumbra_status st = create_instance(*technique)) return st;
+        technique->recreate_pending = false;
     }
 
     // The plugin sees frozen copies (plugin.h), never the host's growable structs.
@@ -244,7 +245,8 @@ ANTUMBRA_API antumbra_status antumbra_technique_set_param(antumbra_technique* te
         return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + number(value) + " is outside " + range);
     }
     technique->plugin_error.clear();
-    if (antumbra_status st = api.set_param(technique->instance, id, value)) {
+    // Without an instance (a re-create failed) the value is stored and replayed at the next.
+    if (antumbra_status st = technique->instance ? api.set_param(technique->instance, id, value) : antumbra_status(ANTUMBRA_OK)) {
         const std::string why = technique->plugin_error.empty() ? antumbra_status_name(st) : technique->plugin_error;
         return ctx.fail(st, who + "refused by the plugin: " + why);
     }

@@ -18,6 +18,12 @@ void PassProfiler::begin_pass(const char* name) {
     if (!stats_) return;
     if (in_pass_) end_pass();
     const uint32_t i = pass_;
+    if (i < ANTUMBRA_PLUGIN_MAX_PASSES) {
+        // The query objects exist before any query begins, so an allocation failure here
+        // leaves no query active.
+        if (timing_ && time_queries_.size() <= i) time_queries_.push_back(make_query(*gl_, GL_TIME_ELAPSED));
+        if (sampling_ && sample_queries_.size() <= i) sample_queries_.push_back(make_query(*gl_, GL_SAMPLES_PASSED));
+    }
     stats_->pass_count = pass_ + 1;
     in_pass_ = true;
     if (i >= ANTUMBRA_PLUGIN_MAX_PASSES) return;  // counted, not listed
@@ -25,17 +31,12 @@ void PassProfiler::begin_pass(const char* name) {
     std::memset(&p, 0, sizeof p);
     std::strncpy(p.name, name, sizeof p.name - 1);
     if (timing_) {
-        if (time_queries_.size() <= i) time_queries_.push_back(make_query(*gl_, GL_TIME_ELAPSED));
         gl_->BeginQuery(GL_TIME_ELAPSED, time_queries_[i].get());
         // llvmpipe times only the first tile of a query unless the work is flushed at both
         // ends (FACTS.md); on a GPU the flush costs microseconds.
         gl_->Flush();
     }
-    if (sampling_) {
-        if (sample_queries_.size() <= i)
-            sample_queries_.push_back(make_query(*gl_, GL_SAMPLES_PASSED));
-        gl_->BeginQuery(GL_SAMPLES_PASSED, sample_queries_[i].get());
-    }
+    if (sampling_) gl_->BeginQuery(GL_SAMPLES_PASSED, sample_queries_[i].get());
 }
 
 void PassProfiler::count_draw(uint64_t primitives) {
@@ -58,6 +59,16 @@ void PassProfiler::end_pass() {
         if (sampling_) gl_->EndQuery(GL_SAMPLES_PASSED);
     }
     ++pass_;
+}
+
+void PassProfiler::abort() noexcept {
+    if (!stats_) return;
+    if (in_pass_ && pass_ < ANTUMBRA_PLUGIN_MAX_PASSES) {
+        if (timing_) gl_->EndQuery(GL_TIME_ELAPSED);
+        if (sampling_) gl_->EndQuery(GL_SAMPLES_PASSED);
+    }
+    in_pass_ = false;
+    stats_ = nullptr;
 }
 
 void PassProfiler::end(uint64_t gpu_memory_bytes) {

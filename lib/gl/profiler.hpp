@@ -21,6 +21,9 @@ public:
     void end_pass();
     // Waits for the queries, fills in the totals and the memory figure.
     void end(uint64_t gpu_memory_bytes);
+    // After a failure: ends the queries still active (so none outlives the call) and
+    // stops collecting; the statistics keep what was counted.
+    void abort() noexcept;
 
     bool active() const { return stats_ != nullptr; }
 

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <optional>
 
 namespace antumbra::plugin {
 
@@ -14,7 +15,7 @@ antumbra_status Technique::init() {
     return ANTUMBRA_OK;
 }
 
-antumbra_status Technique::run(const antumbra_call& call, bool render_call) {
+antumbra_status Technique::run(const antumbra_call& call, bool render_call) noexcept {
     // The views are frozen: a library that handed anything else (a host struct of another
     // size) would have this plugin read the wrong bytes.
     if (call.frame->struct_size != sizeof(antumbra_plugin_frame) ||
@@ -24,21 +25,37 @@ antumbra_status Technique::run(const antumbra_call& call, bool render_call) {
                                                std::to_string(call.frame->struct_size) + ", expected " +
                                                std::to_string(sizeof(antumbra_plugin_frame)) + ")");
     antumbra_status st = ANTUMBRA_OK;
-    const gl::StateSnapshot host_state = gl::StateSnapshot::capture(gl_, state_scope());
+    // The snapshot's storage is allocated before it changes anything (the active texture
+    // unit), so a capture that throws leaves the host's state as it was.
+    std::optional<gl::StateSnapshot> host_state;
     try {
+        host_state.emplace(gl::StateSnapshot::capture(gl_, state_scope()));
         gl::set_default_render_state(gl_);
         profiler_.begin(gl_, call.stats);
         st = render_call ? render(call) : prepare(call);
         profiler_.end(gpu_memory());
-    } catch (const std::bad_alloc&) {
-        st = fail(ANTUMBRA_ERROR_OUT_OF_MEMORY, "out of memory");
-    } catch (const std::exception& e) {
-        st = fail(ANTUMBRA_ERROR_PLUGIN, std::string("internal error: ") + e.what());
     } catch (...) {
-        st = fail(ANTUMBRA_ERROR_PLUGIN, "internal error");
+        profiler_.abort();
+        st = report_current_exception(host_, render_call ? "render" : "prepare");
     }
-    host_state.restore(gl_);
+    if (host_state) host_state->restore(gl_);
     return st;
+}
+
+antumbra_status report_current_exception(const antumbra_host& host, const char* where) noexcept {
+    std::string message = std::string("internal error in ") + where + ": ";
+    try {
+        throw;
+    } catch (const std::bad_alloc&) {
+        message += "out of memory (std::bad_alloc)";
+    } catch (const std::exception& e) {
+        message += e.what();
+    } catch (...) {
+        message += "an exception not derived from std::exception";
+    }
+    if (host.set_error) host.set_error(&host, message.c_str());
+    if (host.log) host.log(&host, ANTUMBRA_LOG_ERROR, message.c_str());
+    return ANTUMBRA_ERROR_PLUGIN;
 }
 
 antumbra_status Technique::fail(antumbra_status status, const std::string& message) const {

@@ -32,8 +32,16 @@ public:
     // default accepts every value).
     virtual antumbra_status set_param(uint32_t /*id*/, double /*value*/) { return ANTUMBRA_OK; }
 
-    // One prepare or render, inside the state guard and the statistics scope.
-    antumbra_status run(const antumbra_call& call, bool render);
+    // One prepare or render, inside the state guard and the statistics scope. Whatever
+    // throws (the technique, the guard's own allocation, a statistics hook) ends as
+    // ANTUMBRA_ERROR_PLUGIN with a message, with no query left active and the host's
+    // state restored.
+    antumbra_status run(const antumbra_call& call, bool render) noexcept;
+
+    // The extension `id` of this instance, or nullptr (antumbra_plugin_api.get_extension).
+    virtual const void* extension(const char* /*id*/) { return nullptr; }
+
+    const antumbra_host& host() const { return host_; }
 
 protected:
     virtual antumbra_status prepare(const antumbra_call& call) = 0;
@@ -66,35 +74,55 @@ private:
     gl::Framebuffer output_fbo_;
 };
 
+// Turns the exception being handled into ANTUMBRA_ERROR_PLUGIN with a message naming
+// where it happened and what it said ("internal error in render: ..."), reported through
+// host.set_error (and logged). Call only from inside a catch block.
+antumbra_status report_current_exception(const antumbra_host& host, const char* where) noexcept;
+
 // The C function table for technique class T (constructible from const antumbra_host&).
+// No exception crosses it: each entry catches everything and reports it.
 template <class T>
 struct Callbacks {
-    static antumbra_status create(const antumbra_host* host, void** out) {
+    static antumbra_status create(const antumbra_host* host, void** out) noexcept {
         if (!host || !out) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
         try {
             auto t = std::make_unique<T>(*host);
             if (antumbra_status st = t->init()) return st;
             *out = static_cast<Technique*>(t.release());
             return ANTUMBRA_OK;
-        } catch (const std::bad_alloc&) {
-            return ANTUMBRA_ERROR_OUT_OF_MEMORY;
         } catch (...) {
-            return ANTUMBRA_ERROR_PLUGIN;
+            return report_current_exception(*host, "create");
         }
     }
-    static void destroy(void* p) { delete static_cast<Technique*>(p); }
-    static antumbra_status set_param(void* p, uint32_t id, double value) {
+    static void destroy(void* p) noexcept {
         try {
-            return static_cast<Technique*>(p)->set_param(id, value);
+            delete static_cast<Technique*>(p);
         } catch (...) {
-            return ANTUMBRA_ERROR_PLUGIN;
+            // A destructor that throws has nobody to tell; the instance is gone either way.
         }
     }
-    static antumbra_status prepare(void* p, const antumbra_call* call) {
+    static antumbra_status set_param(void* p, uint32_t id, double value) noexcept {
+        Technique* t = static_cast<Technique*>(p);
+        try {
+            return t->set_param(id, value);
+        } catch (...) {
+            return report_current_exception(t->host(), "set_param");
+        }
+    }
+    static antumbra_status prepare(void* p, const antumbra_call* call) noexcept {
         return static_cast<Technique*>(p)->run(*call, false);
     }
-    static antumbra_status render(void* p, const antumbra_call* call) {
+    static antumbra_status render(void* p, const antumbra_call* call) noexcept {
         return static_cast<Technique*>(p)->run(*call, true);
+    }
+    static const void* get_extension(void* p, const char* id) noexcept {
+        Technique* t = static_cast<Technique*>(p);
+        try {
+            return id ? t->extension(id) : nullptr;
+        } catch (...) {
+            report_current_exception(t->host(), "get_extension");
+            return nullptr;
+        }
     }
 };
 
@@ -127,6 +155,7 @@ antumbra_plugin_api make_table(const Description& d) {
     api.set_param = &Callbacks<T>::set_param;
     api.prepare = &Callbacks<T>::prepare;
     api.render = &Callbacks<T>::render;
+    api.get_extension = &Callbacks<T>::get_extension;
     return api;
 }
 
