@@ -39,6 +39,7 @@ public:
     bool allocated() const { return bool(texture_); }
     uint64_t memory_bytes() const;
     GLuint texture() const { return texture_.get(); }
+    GLuint sampler() const { return compare_.get(); }
     int resolution() const { return resolution_; }
     DepthFormat format() const { return format_; }
 

@@ -2,6 +2,7 @@
 
 #include "shadow/frame_math.hpp"
 #include "shadow/glsl.hpp"
+#include "shadow/map_export.hpp"
 
 #include <cmath>
 
@@ -68,10 +69,7 @@ bool ResolvePass::draw(const GladGLContext& gl, const antumbra_call& call, const
     // the world coordinates are not.
     set_uniform(gl, program, "u_view_to_light_clip", light.view_proj * inv_view);
     set_uniform(gl, program, "u_map_resolution", double(light.resolution));
-    const double texel_scale = light.projection == shadow::LightProjection::orthographic
-                                   ? std::max(light.texel_x, light.texel_y)
-                                   : 2.0 * light.tan_half / double(light.resolution);
-    set_uniform(gl, program, "u_texel_scale", texel_scale);
+    set_uniform(gl, program, "u_texel_scale", shadow::texel_scale(light));
     set_uniform(gl, program, "u_depth_towards_light", light.reversed_depth ? 1.0 : -1.0);
 
     const bool spot = desc.type == ANTUMBRA_LIGHT_SPOT;

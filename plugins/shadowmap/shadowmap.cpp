@@ -9,6 +9,7 @@
 #include "resolve_pass.hpp"
 
 #include "shadow/frame_math.hpp"
+#include "shadow/map_export.hpp"
 #include "shadow/map_inputs.hpp"
 #include "shadow/params.hpp"
 #include "shadow/shadow_map_2d.hpp"
@@ -42,23 +43,49 @@ public:
 
 protected:
     antumbra_status update_map(const antumbra_call& call) override {
+        exported_ = false;  // until this call's map is known good
         const shadow::MapSettings settings = shadow::read_settings(call);
         const antumbra_plugin_light& light = *call.light;
         const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
         light_ = fit(call, settings, scene);
         // Nothing to draw: the light casts no shadow, nothing casts, or no receiver is lit.
         has_map_ = shadow::needs_map(light, scene) && !light_.empty;
-        if (!has_map_) return ANTUMBRA_OK;
+        if (!has_map_) {
+            export_ = {};
+            exported_ = true;
+            return ANTUMBRA_OK;
+        }
 
         const MapKey key{shadow::MapInputs::of(call, settings), light_.view_proj};
-        return draw_unless_cached(key, call, settings, [&] {
+        const antumbra_status st = draw_unless_cached(key, call, settings, [&] {
             profiler().begin_pass("shadow_map");
             map_.render(gl(), *call.scene, light_, settings.bias, profiler());
             profiler().end_pass();
         });
+        if (st == ANTUMBRA_OK) {
+            export_ = shadow::export_2d(&map_, light_, settings, call);
+            exported_ = true;
+        }
+        return st;
+    }
+
+    const void* extension(const char* id) override {
+        static const antumbra_ext_shadow_map_export kExport = {&ShadowMapTechnique::get_export};
+        return std::strcmp(id, ANTUMBRA_EXT_SHADOW_MAP_EXPORT) == 0 ? &kExport : nullptr;
     }
 
 private:
+    static antumbra_status get_export(void* instance, antumbra_shadow_map_export_info* out) {
+        const auto* self = static_cast<const ShadowMapTechnique*>(static_cast<plugin::Technique*>(instance));
+        if (!self || !out) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+        if (!self->exported_) return ANTUMBRA_ERROR_INVALID_STATE;
+        *out = self->export_;
+        return ANTUMBRA_OK;
+    }
+
+    antumbra_shadow_map_export_info export_{};
+    bool exported_ = false;
+
     shadow::LightSpace fit(const antumbra_call& call, const shadow::MapSettings& settings,
                            const shadow::ShadowScene& scene) const {
         const antumbra_plugin_light_desc& d = call.light->desc;

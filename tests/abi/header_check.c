@@ -10,3 +10,10 @@ int antumbra_header_check_c(void) {
     api.struct_size = sizeof api;
     return (int)(frame.struct_size + api.struct_size + ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_SPOT));
 }
+
+#include <antumbra/ext/shadow_map_export.h>
+int antumbra_header_check_ext_c(void);
+int antumbra_header_check_ext_c(void) {
+    antumbra_shadow_map_export_info info = {0};
+    return (int)(info.resolution + sizeof(antumbra_ext_shadow_map_export));
+}

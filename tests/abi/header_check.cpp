@@ -1,6 +1,7 @@
 // Compiled as C++11 .. C++20 with -Wall -Wextra -pedantic -Werror.
 #include <antumbra/antumbra.h>
 #include <antumbra/plugin.h>
+#include <antumbra/ext/shadow_map_export.h>
 
 int antumbra_header_check_cxx();
 int antumbra_header_check_cxx() {
