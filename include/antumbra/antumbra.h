@@ -365,6 +365,35 @@ typedef struct antumbra_mesh_info {
 ANTUMBRA_API antumbra_status antumbra_mesh_get_info(const antumbra_scene* scene, antumbra_mesh mesh,
                                                     antumbra_mesh_info* out_info);
 
+/* New positions for a registered mesh (skinned or deforming geometry): the same vertex
+ * count and the same triangles, from CPU memory or from the host's GL buffer. */
+typedef struct antumbra_mesh_positions_desc {
+    uint32_t struct_size;
+    uint32_t vertex_count;           /* required: the mesh's vertex_count */
+    /* CPU source: used when positions != NULL */
+    const float* positions;          /* xyz per vertex */
+    uint32_t position_stride;        /* bytes between vertices; 0 = 12 */
+    /* GL source: used when positions == NULL; read during the call */
+    uint32_t gl_position_buffer;     /* GL buffer name holding float xyz positions */
+    uint32_t gl_position_stride;     /* bytes; 0 = 12 */
+    uint32_t reserved;               /* must be 0 */
+    uint64_t gl_position_offset;     /* bytes to the first position */
+} antumbra_mesh_positions_desc;
+
+/* Replaces a mesh's vertex positions, keeping its triangles and the topology derived at
+ * registration (edge adjacency, welding, the ANTUMBRA_MESH_* flags and counts): a
+ * deformation that moves vertices but keeps the surface's connectivity. Bounds are
+ * recomputed (the mesh's, and the world bounds of every instance of it), and the scene's
+ * geometry generation changes, so every cached result that depended on the old positions
+ * (shadow maps, silhouettes) is re-made at the next prepare/render. On failure nothing
+ * changes. [gl]
+ * Errors: INVALID_ARGUMENT (NULL, NaN/Inf position, no source, reserved not 0),
+ *         STRUCT_SIZE, INVALID_HANDLE (mesh), OUT_OF_RANGE (vertex_count differs from the
+ *         mesh's, stride below 12), GL (a host buffer that is not a buffer, too small or
+ *         mapped). */
+ANTUMBRA_API antumbra_status antumbra_mesh_update_positions(antumbra_scene* scene, antumbra_mesh mesh,
+                                                            const antumbra_mesh_positions_desc* desc);
+
 /* Destroys a mesh; fails with INVALID_STATE while an instance still uses it. [gl] */
 ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumbra_mesh mesh);
 

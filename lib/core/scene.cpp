@@ -36,10 +36,13 @@ void transform_bounds(const double m[16], const float lo[3], const float hi[3], 
     }
 }
 
-uint64_t upload(const GladGLContext& gl, antumbra::gl::Buffer& buffer, const void* data, size_t bytes) {
+// Immutable storage; at least 4 bytes so an empty edge list is still a valid buffer.
+// `flags` GL_DYNAMIC_STORAGE_BIT for positions, which antumbra_mesh_update_positions
+// rewrites in place (so plugins' vertex arrays that name the buffer stay valid).
+uint64_t upload(const GladGLContext& gl, antumbra::gl::Buffer& buffer, const void* data, size_t bytes,
+                GLbitfield flags = 0) {
     buffer = antumbra::gl::make_buffer(gl);
-    // Immutable storage; at least 4 bytes so an empty edge list is still a valid buffer.
-    gl.NamedBufferStorage(buffer.get(), static_cast<GLsizeiptr>(bytes ? bytes : 4), bytes ? data : nullptr, 0);
+    gl.NamedBufferStorage(buffer.get(), static_cast<GLsizeiptr>(bytes ? bytes : 4), bytes ? data : nullptr, flags);
     return bytes ? bytes : 4;
 }
 
@@ -65,6 +68,61 @@ bool read_host_buffer(antumbra_context& ctx, GLuint name, uint64_t offset, uint6
     }
     gl.GetNamedBufferSubData(name, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), out);
     return true;
+}
+
+// Where a mesh's positions come from: CPU memory when `cpu` is set, else a host buffer.
+struct PositionSource {
+    const float* cpu;
+    uint32_t cpu_stride;
+    uint32_t gl_buffer;
+    uint32_t gl_stride;
+    uint64_t gl_offset;
+};
+
+// Reads `nv` xyz positions from `src` into `out`; on failure `error` says why (without
+// the caller's prefix) and the status is returned.
+antumbra_status read_positions(antumbra_context& ctx, const PositionSource& src, size_t nv, std::vector<float>& out,
+                               std::string& error) {
+    out.resize(nv * 3);
+    if (src.cpu) {
+        const size_t stride = src.cpu_stride ? src.cpu_stride : 12;
+        if (stride < 12) {
+            error = "position_stride is below 12 bytes";
+            return ANTUMBRA_ERROR_OUT_OF_RANGE;
+        }
+        const auto* base = reinterpret_cast<const unsigned char*>(src.cpu);
+        for (size_t v = 0; v < nv; ++v) std::memcpy(&out[3 * v], base + v * stride, 12);
+        return ANTUMBRA_OK;
+    }
+    if (src.gl_buffer == 0) {
+        error = "neither positions nor gl_position_buffer given";
+        return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    }
+    const size_t stride = src.gl_stride ? src.gl_stride : 12;
+    if (stride < 12) {
+        error = "gl_position_stride is below 12 bytes";
+        return ANTUMBRA_ERROR_OUT_OF_RANGE;
+    }
+    std::vector<unsigned char> raw((nv - 1) * stride + 12);
+    if (!read_host_buffer(ctx, src.gl_buffer, src.gl_offset, raw.size(), raw.data(), "gl_position_buffer", error))
+        return ANTUMBRA_ERROR_GL;
+    for (size_t v = 0; v < nv; ++v) std::memcpy(&out[3 * v], raw.data() + v * stride, 12);
+    return ANTUMBRA_OK;
+}
+
+// Bounds of xyz positions; returns the index of a vertex with a NaN or Inf coordinate,
+// or -1 when every one is finite.
+long position_bounds(const std::vector<float>& p, float lo[3], float hi[3]) {
+    for (int k = 0; k < 3; ++k) {
+        lo[k] = std::numeric_limits<float>::infinity();
+        hi[k] = -std::numeric_limits<float>::infinity();
+    }
+    for (size_t i = 0; i < p.size(); ++i) {
+        if (!std::isfinite(p[i])) return long(i / 3);
+        lo[i % 3] = std::min(lo[i % 3], p[i]);
+        hi[i % 3] = std::max(hi[i % 3], p[i]);
+    }
+    return -1;
 }
 
 antumbra_status check_instance_desc(antumbra_scene& s, const antumbra_instance_desc* d, const char* fn) {
@@ -245,27 +303,21 @@ ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const a
     auto mesh = std::make_unique<Mesh>();
     mesh->label = desc->label ? desc->label : "";
     const size_t nv = desc->vertex_count;
-    mesh->positions.resize(nv * 3);
     const bool indexed_cpu = desc->positions && desc->indices;
+    {
+        std::string error;
+        if (antumbra_status st = read_positions(ctx, PositionSource{desc->positions, desc->position_stride,
+                                                                    desc->gl_position_buffer, desc->gl_position_stride,
+                                                                    desc->gl_position_offset},
+                                                nv, mesh->positions, error))
+            return ctx.fail(st, who + error);
+    }
     if (desc->positions) {
-        const size_t stride = desc->position_stride ? desc->position_stride : 12;
-        if (stride < 12) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "position_stride is below 12 bytes");
-        const auto* base = reinterpret_cast<const unsigned char*>(desc->positions);
-        for (size_t v = 0; v < nv; ++v) std::memcpy(&mesh->positions[3 * v], base + v * stride, 12);
         if (desc->index_count > 0 && !desc->indices)
             return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "index_count > 0 but indices is NULL");
         if (indexed_cpu) mesh->indices.assign(desc->indices, desc->indices + desc->index_count);
     } else {
-        if (desc->gl_position_buffer == 0)
-            return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "neither positions nor gl_position_buffer given");
-        const size_t stride = desc->gl_position_stride ? desc->gl_position_stride : 12;
-        if (stride < 12) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "gl_position_stride is below 12 bytes");
-        std::vector<unsigned char> raw((nv - 1) * stride + 12);
         std::string error;
-        if (!read_host_buffer(ctx, desc->gl_position_buffer, desc->gl_position_offset, raw.size(), raw.data(),
-                              "gl_position_buffer", error))
-            return ctx.fail(ANTUMBRA_ERROR_GL, who + error);
-        for (size_t v = 0; v < nv; ++v) std::memcpy(&mesh->positions[3 * v], raw.data() + v * stride, 12);
         if (desc->gl_index_buffer != 0) {
             if (desc->index_count == 0)
                 return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "gl_index_buffer given with index_count 0");
@@ -295,24 +347,17 @@ ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const a
             return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "index " + std::to_string(i) + " is " +
                                                                  std::to_string(mesh->indices[i]) +
                                                                  ", vertex_count is " + std::to_string(nv));
-    float lo[3] = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
-                   std::numeric_limits<float>::infinity()};
-    float hi[3] = {-lo[0], -lo[1], -lo[2]};
-    for (size_t v = 0; v < nv; ++v) {
-        for (int k = 0; k < 3; ++k) {
-            const float x = mesh->positions[3 * v + k];
-            if (!std::isfinite(x))
-                return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "position of vertex " + std::to_string(v) + " is NaN or Inf");
-            lo[k] = std::min(lo[k], x);
-            hi[k] = std::max(hi[k], x);
-        }
-    }
+    float lo[3], hi[3];
+    if (const long bad = position_bounds(mesh->positions, lo, hi); bad >= 0)
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,
+                        who + "position of vertex " + std::to_string(bad) + " is NaN or Inf");
 
     antumbra::core::build_topology(*mesh);
 
     const GladGLContext& gl = ctx.gl;
     uint64_t bytes = 0;
-    bytes += upload(gl, mesh->position_buffer, mesh->positions.data(), mesh->positions.size() * 4);
+    bytes += upload(gl, mesh->position_buffer, mesh->positions.data(), mesh->positions.size() * 4,
+                    GL_DYNAMIC_STORAGE_BIT);
     bytes += upload(gl, mesh->index_buffer, mesh->indices.data(), mesh->indices.size() * 4);
     bytes += upload(gl, mesh->edge_buffer, mesh->edges.data(), mesh->edges.size() * 4);
     bytes += upload(gl, mesh->edge_face_buffer, mesh->edge_faces.data(), mesh->edge_faces.size() * 4);
@@ -369,6 +414,54 @@ ANTUMBRA_API antumbra_status antumbra_mesh_get_info(const antumbra_scene* scene,
     }
     info.gpu_memory_bytes = it->second->gpu_bytes;
     *out_info = info;
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API antumbra_status antumbra_mesh_update_positions(antumbra_scene* scene, antumbra_mesh mesh,
+                                                            const antumbra_mesh_positions_desc* desc) {
+    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    antumbra_context& ctx = *scene->context;
+    const char* fn = "antumbra_mesh_update_positions";
+    if (!desc) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": desc is NULL");
+    if (antumbra_status st = antumbra::core::check_struct_size(ctx, std::string(fn) + ": desc", desc->struct_size,
+                                                               sizeof(antumbra_mesh_positions_desc)))
+        return st;
+    auto it = scene->meshes.find(mesh.id);
+    if (it == scene->meshes.end())
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_HANDLE,
+                        std::string(fn) + ": mesh " + std::to_string(mesh.id) + " is not a mesh of this scene");
+    Mesh& m = *it->second;
+    const std::string who = std::string(fn) + (m.label.empty() ? "" : " '" + m.label + "'") + ": ";
+    if (desc->reserved != 0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "reserved must be 0");
+    if (desc->vertex_count != m.data.vertex_count)
+        return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "vertex_count is " + std::to_string(desc->vertex_count) +
+                                                         ", the mesh has " + std::to_string(m.data.vertex_count) +
+                                                         " (the topology stays: register a new mesh to change it)");
+    std::vector<float> positions;
+    std::string error;
+    if (antumbra_status st = read_positions(ctx, PositionSource{desc->positions, desc->position_stride,
+                                                                desc->gl_position_buffer, desc->gl_position_stride,
+                                                                desc->gl_position_offset},
+                                            m.data.vertex_count, positions, error))
+        return ctx.fail(st, who + error);
+    float lo[3], hi[3];
+    if (const long bad = position_bounds(positions, lo, hi); bad >= 0)
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,
+                        who + "position of vertex " + std::to_string(bad) + " is NaN or Inf");
+
+    // Checked: now change. The CPU copy keeps its address (same size), the GL buffer its name.
+    std::copy(positions.begin(), positions.end(), m.positions.begin());
+    ctx.gl.NamedBufferSubData(m.position_buffer.get(), 0, GLsizeiptr(m.positions.size() * sizeof(float)),
+                              m.positions.data());
+    for (int k = 0; k < 3; ++k) {
+        m.data.bounds_min[k] = lo[k];
+        m.data.bounds_max[k] = hi[k];
+    }
+    for (auto& [id, inst] : scene->instances)
+        if (inst.mesh_id == mesh.id)
+            transform_bounds(inst.data.model, m.data.bounds_min, m.data.bounds_max, inst.data.world_min,
+                             inst.data.world_max);
+    scene->geometry_generation++;  // every cache keyed on it (maps, silhouettes) is stale now
     return ANTUMBRA_OK;
 }
 

@@ -107,6 +107,16 @@ int main(void) {
     FIELD(antumbra_mesh_desc, gl_index_offset);
     FIELD(antumbra_mesh_desc, label);
     end_struct();
+    STRUCT(antumbra_mesh_positions_desc);
+    FIELD(antumbra_mesh_positions_desc, struct_size);
+    FIELD(antumbra_mesh_positions_desc, vertex_count);
+    FIELD(antumbra_mesh_positions_desc, positions);
+    FIELD(antumbra_mesh_positions_desc, position_stride);
+    FIELD(antumbra_mesh_positions_desc, gl_position_buffer);
+    FIELD(antumbra_mesh_positions_desc, gl_position_stride);
+    FIELD(antumbra_mesh_positions_desc, reserved);
+    FIELD(antumbra_mesh_positions_desc, gl_position_offset);
+    end_struct();
 
     STRUCT(antumbra_mesh_info);
     FIELD(antumbra_mesh_info, struct_size);

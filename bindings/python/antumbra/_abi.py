@@ -201,6 +201,19 @@ class antumbra_mesh_desc(Structure):
     ]
 
 
+class antumbra_mesh_positions_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("vertex_count", c_uint32),
+        ("positions", POINTER(c_float)),
+        ("position_stride", c_uint32),
+        ("gl_position_buffer", c_uint32),
+        ("gl_position_stride", c_uint32),
+        ("reserved", c_uint32),
+        ("gl_position_offset", c_uint64),
+    ]
+
+
 class antumbra_mesh_info(Structure):
     _fields_ = [
         ("struct_size", c_uint32),
@@ -294,7 +307,7 @@ STRUCTS: Dict[str, type] = {
     cls.__name__: cls
     for cls in (antumbra_context_desc, antumbra_technique_info, antumbra_param_info,
                 antumbra_mesh, antumbra_instance, antumbra_light, antumbra_mesh_desc,
-                antumbra_mesh_info, antumbra_instance_desc, antumbra_light_desc,
+                antumbra_mesh_positions_desc, antumbra_mesh_info, antumbra_instance_desc, antumbra_light_desc,
                 antumbra_gl_image, antumbra_frame_desc, antumbra_pass_stats, antumbra_stats)
 }
 
@@ -337,6 +350,7 @@ FUNCTIONS: List[Row] = [
     ("antumbra_scene_destroy",          None,        [ScenePtr],                                            None),
     ("antumbra_mesh_create",            c_uint32,    [ScenePtr, POINTER(antumbra_mesh_desc), POINTER(antumbra_mesh)], "owner"),
     ("antumbra_mesh_get_info",          c_uint32,    [ScenePtr, antumbra_mesh, POINTER(antumbra_mesh_info)], "owner"),
+    ("antumbra_mesh_update_positions",  c_uint32,    [ScenePtr, antumbra_mesh, POINTER(antumbra_mesh_positions_desc)], "owner"),
     ("antumbra_mesh_destroy",           c_uint32,    [ScenePtr, antumbra_mesh],                             "owner"),
     ("antumbra_instance_create",        c_uint32,    [ScenePtr, POINTER(antumbra_instance_desc), POINTER(antumbra_instance)], "owner"),
     ("antumbra_instance_update",        c_uint32,    [ScenePtr, antumbra_instance, POINTER(antumbra_instance_desc)], "owner"),
