@@ -18,7 +18,10 @@ add_library(antumbra_shadow STATIC
     map_inputs.cpp
     screen_programs.cpp
     screen_pass.cpp
-    map_technique.cpp)
+    map_technique.cpp
+    shadow_map_array.cpp
+    array_lookup.cpp
+    area_light.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
 target_link_libraries(antumbra_shadow
     PUBLIC antumbra_plugin_support glm::glm

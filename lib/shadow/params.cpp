@@ -49,7 +49,7 @@ std::vector<antumbra_param_info> common_params(const ParamDefaults& d) {
     };
 }
 
-MapSettings read_settings(const double* p) {
+MapSettings read_map_settings(const double* p) {
     MapSettings s;
     s.resolution = int(p[0]);
     s.format = DepthFormat(int(p[1]));
@@ -57,6 +57,12 @@ MapSettings read_settings(const double* p) {
     s.bias.constant_texels = p[3];
     s.bias.slope_factor = p[4];
     s.bias.normal_offset_texels = p[5];
+    s.filter = Filter::none;
+    return s;
+}
+
+MapSettings read_settings(const double* p) {
+    MapSettings s = read_map_settings(p);
     s.filter = Filter(int(p[6]));
     s.filter_radius = p[7];
     s.poisson_samples = int(p[8]);

@@ -28,6 +28,9 @@ enum ParamId : uint32_t {
     kFirstPluginParamId = 100
 };
 constexpr uint32_t kCommonParamCount = 9;
+// The leading parameters that say how a map is stored and biased (resolution .. normal
+// offset), for techniques that filter in their own way (arealight, pcss).
+constexpr uint32_t kMapParamCount = 6;
 
 struct ParamDefaults {
     int resolution = 2048;
@@ -50,6 +53,9 @@ struct MapSettings {
 
 // Reads the shared parameters from a call's values (the first kCommonParamCount).
 MapSettings read_settings(const double* params);
+// Reads only the first kMapParamCount (a table that starts with those and not the
+// filter's); the filter is left at none.
+MapSettings read_map_settings(const double* params);
 
 // The map layout these settings ask for: resolution, the depth convention of the format,
 // and a margin for the filter's footprint and for receivers the bias moves sideways.

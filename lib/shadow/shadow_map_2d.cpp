@@ -19,13 +19,6 @@ void main() { gl_Position = u_clip_from_object * vec4(a_position, 1.0); }
 )";
 const char* const kCasterFragment = "void main() {}\n";
 
-Box instance_box(const antumbra_instance_data& inst) {
-    Box b;
-    b.min = glm::dvec3(inst.world_min[0], inst.world_min[1], inst.world_min[2]);
-    b.max = glm::dvec3(inst.world_max[0], inst.world_max[1], inst.world_max[2]);
-    return b;
-}
-
 }  // namespace
 
 bool ShadowMap2D::build_program(const GladGLContext& gl, std::string& error) {
@@ -81,7 +74,7 @@ ShadowMap2D::Counts ShadowMap2D::render(const GladGLContext& gl, const antumbra_
     for (uint32_t i = 0; i < scene.instance_count; ++i) {
         const antumbra_instance_data& inst = scene.instances[i];
         if (!casts_shadow(scene, inst)) continue;
-        if (outside(frustum, instance_box(inst))) {
+        if (outside(frustum, world_box(inst))) {
             ++counts.culled;
             continue;
         }

@@ -43,15 +43,19 @@ void ShadowScene::add(const Box& box, bool casts, bool receives) {
     if (receives) receivers.add(box);
 }
 
+Box world_box(const antumbra_instance_data& inst) {
+    Box b;
+    b.min = glm::dvec3(inst.world_min[0], inst.world_min[1], inst.world_min[2]);
+    b.max = glm::dvec3(inst.world_max[0], inst.world_max[1], inst.world_max[2]);
+    return b;
+}
+
 ShadowScene shadow_scene_from(const antumbra_scene_data& scene) {
     ShadowScene s;
     s.instances.reserve(scene.instance_count);
     for (uint32_t i = 0; i < scene.instance_count; ++i) {
         const antumbra_instance_data& inst = scene.instances[i];
-        Box b;
-        b.min = glm::dvec3(inst.world_min[0], inst.world_min[1], inst.world_min[2]);
-        b.max = glm::dvec3(inst.world_max[0], inst.world_max[1], inst.world_max[2]);
-        s.add(b, !(inst.flags & ANTUMBRA_INSTANCE_NO_CAST), !(inst.flags & ANTUMBRA_INSTANCE_NO_RECEIVE));
+        s.add(world_box(inst), !(inst.flags & ANTUMBRA_INSTANCE_NO_CAST), !(inst.flags & ANTUMBRA_INSTANCE_NO_RECEIVE));
     }
     // NO_RECEIVE is advisory: with no receiver at all, fit to everything rather than nothing.
     if (s.receivers.empty()) {

@@ -43,4 +43,7 @@ struct ShadowScene {
 
 ShadowScene shadow_scene_from(const antumbra_scene_data& scene);
 
+// The world bounds the library computed for an instance.
+Box world_box(const antumbra_instance_data& instance);
+
 }  // namespace antumbra::shadow

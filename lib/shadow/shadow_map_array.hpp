@@ -1,0 +1,74 @@
+// N shadow maps of one technique instance in one GL_TEXTURE_2D_ARRAY (one layer per map),
+// filled by a layered caster pass and read from one texture unit (array_lookup.hpp). What
+// a technique with many lights or many samples of one light builds on: N is bounded by
+// GL_MAX_ARRAY_TEXTURE_LAYERS (2048 or more in GL 4.5) and by memory, never by texture
+// units.
+//
+// The caster pass draws each casting instance once per batch, instanced over the layers
+// whose frustum its bounds meet (a per-instance list, so culling stays per layer); a
+// geometry shader routes each instance to its layer through gl_Layer. Draw calls per
+// pass = casting instances that some layer sees, whatever N.
+#pragma once
+
+#include "shadow/bias.hpp"
+#include "shadow/caster_geometry.hpp"
+#include "shadow/depth_format.hpp"
+#include "shadow/light_space.hpp"
+
+#include "gl/objects.hpp"
+#include "gl/profiler.hpp"
+
+#include <antumbra/plugin.h>
+
+#include <string>
+#include <vector>
+
+namespace antumbra::shadow {
+
+class ShadowMapArray {
+public:
+    // (Re)allocates `layers` maps of resolution^2 (nothing when unchanged). False with
+    // `error` when GL cannot make them or `layers` exceeds GL_MAX_ARRAY_TEXTURE_LAYERS.
+    bool ensure(const GladGLContext& gl, int resolution, int layers, DepthFormat format, std::string& error);
+
+    struct Counts {
+        uint32_t draws = 0;      // instanced draw calls
+        uint32_t instances = 0;  // (instance, layer) pairs drawn
+        uint32_t culled = 0;     // (instance, layer) pairs left out by the layer's frustum
+    };
+    // Clears every layer, then draws every casting instance into layer i for each
+    // frustums[i] its bounds meet (frustums.size() <= layers(); a frustum marked empty gets
+    // nothing). Every frustum must use this array's depth convention. Leaves GL state for
+    // the caller's state guard to restore; uses SSBO binding 0.
+    Counts render(const GladGLContext& gl, const antumbra_scene_data& scene, const std::vector<LightSpace>& frustums,
+                  const BiasSettings& bias, gl::PassProfiler& profiler);
+
+    // Binds the array with its comparison sampler (bilinear; border = nothing there) to
+    // `compare_unit`, and, when `depth_unit` >= 0, the same texture with a plain nearest
+    // sampler to `depth_unit` (for reading stored depth, e.g. a blocker search).
+    void bind_for_lookup(const GladGLContext& gl, GLuint compare_unit, int depth_unit = -1) const;
+
+    bool allocated() const { return bool(texture_); }
+    uint64_t memory_bytes() const;
+    int resolution() const { return resolution_; }
+    int layers() const { return layers_; }
+    DepthFormat format() const { return format_; }
+    GLuint texture() const { return texture_.get(); }
+
+private:
+    bool build_program(const GladGLContext& gl, std::string& error);
+
+    gl::Texture texture_;
+    gl::Framebuffer fbo_;
+    gl::Sampler compare_;
+    gl::Sampler depth_;
+    gl::Program program_;
+    gl::Buffer entries_;
+    size_t entries_capacity_ = 0;
+    CasterGeometry geometry_;
+    int resolution_ = 0;
+    int layers_ = 0;
+    DepthFormat format_ = DepthFormat::depth32f;
+};
+
+}  // namespace antumbra::shadow

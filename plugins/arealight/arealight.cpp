@@ -1,0 +1,247 @@
+// `arealight`: soft shadows of rect, disc and sphere lights, simulated by N point samples
+// spread over the light (grid, stratified jitter or Halton), each with a shadow map.
+//
+// All N maps live in one 2D-array texture (lib/shadow ShadowMapArray), drawn in one
+// layered pass: one instanced draw per casting instance, whatever N. The resolve reads
+// every map from one texture unit and sums in float in one screen pass, giving the
+// fraction of the light's samples that see each pixel: the quantity the reference
+// estimates (docs/accuracy.md). When N maps at the chosen resolution exceed the memory
+// budget, they are drawn and resolved in batches that add into a float target of the
+// technique's own, then one pass divides. See docs/arealight.md.
+#include "resolve.hpp"
+#include "sample_set.hpp"
+
+#include "shadow/frame_math.hpp"
+#include "shadow/map_inputs.hpp"
+#include "shadow/params.hpp"
+#include "shadow/shadow_map_array.hpp"
+
+#include "plugin/negotiation.hpp"
+#include "plugin/technique_base.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <optional>
+#include <vector>
+
+namespace {
+
+using namespace antumbra;
+
+enum ParamId : uint32_t {
+    kParamSamples = shadow::kFirstPluginParamId,
+    kParamPattern,
+    kParamSeed,
+    kParamMemoryBudget,
+};
+// Index of each parameter in call.params: the map parameters come first.
+constexpr uint32_t kIndexSamples = shadow::kMapParamCount;
+constexpr uint32_t kIndexPattern = kIndexSamples + 1;
+constexpr uint32_t kIndexSeed = kIndexSamples + 2;
+constexpr uint32_t kIndexMemoryBudget = kIndexSamples + 3;
+
+// What the maps drawn last depend on: when all of this is as it was, they are reused.
+struct MapKey {
+    shadow::MapInputs inputs;
+    arealight::SampleSettings samples;
+    std::vector<glm::dmat4> frusta;
+    bool operator==(const MapKey& o) const {
+        return inputs == o.inputs && samples.count == o.samples.count && samples.pattern == o.samples.pattern &&
+               samples.seed == o.samples.seed && frusta.size() == o.frusta.size() &&
+               std::memcmp(frusta.data(), o.frusta.data(), frusta.size() * sizeof(glm::dmat4)) == 0;
+    }
+};
+
+class AreaLightTechnique final : public plugin::Technique {
+public:
+    using Technique::Technique;
+
+protected:
+    antumbra_status prepare(const antumbra_call& call) override {
+        plan(call);
+        // Only a frame whose maps fit at once can be kept for render.
+        if (!casts_ || batch_ < int(layers_.size())) return ANTUMBRA_OK;
+        return draw_maps(call, 0, int(layers_.size()), true);
+    }
+
+    antumbra_status render(const antumbra_call& call) override {
+        plan(call);
+        const int n = int(layers_.size());
+        std::string error;
+        if (!casts_ || batch_ >= n) {
+            if (casts_)
+                if (antumbra_status st = draw_maps(call, 0, n, true)) return st;
+            if (antumbra_status st = bind_output(*call.frame, false)) return st;
+            return resolve_pass(call, {0, n, n, casts_, false});
+        }
+        // Batches: each adds its (lit, counted) into the float target, then one division.
+        if (antumbra_status st = ensure_accumulator(*call.frame)) return st;
+        const int* vp = call.frame->viewport;
+        const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        gl().ClearNamedFramebufferfv(accumulator_fbo_.get(), GL_COLOR, 0, zero);
+        for (int first = 0; first < n; first += batch_) {
+            const int count = std::min(batch_, n - first);
+            if (antumbra_status st = draw_maps(call, first, count, false)) return st;
+            gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, accumulator_fbo_.get());
+            gl().ViewportIndexedf(0, float(vp[0]), float(vp[1]), float(vp[2]), float(vp[3]));
+            gl().Enable(GL_SCISSOR_TEST);
+            gl().ScissorIndexed(0, vp[0], vp[1], vp[2], vp[3]);
+            gl().ColorMaski(0, GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
+            gl().Disable(GL_DEPTH_TEST);
+            gl().Disable(GL_STENCIL_TEST);
+            gl().Disable(GL_CULL_FACE);
+            gl().Enablei(GL_BLEND, 0);
+            gl().BlendEquationi(0, GL_FUNC_ADD);
+            gl().BlendFunci(0, GL_ONE, GL_ONE);
+            if (antumbra_status st = resolve_pass(call, {0, count, n, true, true})) return st;
+            gl().Disablei(GL_BLEND, 0);
+        }
+        if (antumbra_status st = bind_output(*call.frame, false)) return st;
+        profiler().begin_pass("normalize");
+        const bool ok = resolve_.normalize(gl(), call, accumulator_.get(), n, error);
+        profiler().count_draw(1);
+        profiler().end_pass();
+        if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
+        return ANTUMBRA_OK;
+    }
+
+    uint64_t gpu_memory() const override {
+        return maps_.memory_bytes() + uint64_t(accumulator_size_[0]) * uint64_t(accumulator_size_[1]) * 8u;
+    }
+
+private:
+    // The frame's samples, their frusta, and how many maps one batch may hold.
+    void plan(const antumbra_call& call) {
+        settings_ = shadow::read_map_settings(call.params);
+        samples_.count = int(call.params[kIndexSamples]);
+        samples_.pattern = shadow::SamplePattern(int(call.params[kIndexPattern]));
+        samples_.seed = uint32_t(call.params[kIndexSeed]);
+        const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
+        layers_ = arealight::sample_layers(call.light->desc, scene, samples_, settings_);
+        casts_ = shadow::needs_map(*call.light, scene);
+        const uint64_t budget = uint64_t(call.params[kIndexMemoryBudget]) << 20;
+        const uint64_t per_map = uint64_t(settings_.resolution) * uint64_t(settings_.resolution) *
+                                 shadow::depth_format_info(settings_.format).bytes_per_texel;
+        batch_ = int(std::clamp<uint64_t>(budget / per_map, 1, layers_.size()));
+    }
+
+    // Draws the maps of layers [first, first + count) into array layers [0, count).
+    antumbra_status draw_maps(const antumbra_call& call, int first, int count, bool cacheable) {
+        MapKey key{shadow::MapInputs::of(call, settings_), samples_, {}};
+        for (const shadow::MapLayerInfo& l : layers_) key.frusta.push_back(l.light.view_proj);
+        if (cacheable && maps_.allocated() && key_ && *key_ == key) {
+            if (call.stats) call.stats->cached = 1;
+            return ANTUMBRA_OK;
+        }
+        key_.reset();
+        std::string error;
+        if (!maps_.ensure(gl(), settings_.resolution, batch_, settings_.format, error))
+            return fail(ANTUMBRA_ERROR_GL, error);
+        std::vector<shadow::LightSpace> frusta;
+        for (int i = first; i < first + count; ++i) frusta.push_back(layers_[size_t(i)].light);
+        profiler().begin_pass("shadow_maps");
+        maps_.render(gl(), *call.scene, frusta, settings_.bias, profiler());
+        profiler().end_pass();
+        batch_layers_.assign(layers_.begin() + first, layers_.begin() + first + count);
+        if (cacheable) key_ = key;
+        return ANTUMBRA_OK;
+    }
+
+    antumbra_status resolve_pass(const antumbra_call& call, const arealight::ResolveRange& range) {
+        std::string error;
+        const std::vector<shadow::MapLayerInfo>& layers = range.has_maps ? batch_layers_ : layers_;
+        layer_buffer_.upload(gl(), layers, shadow::to_dmat4(call.frame->view));
+        layer_buffer_.bind(gl());
+        if (range.has_maps) maps_.bind_for_lookup(gl(), shadow::kUnitShadowArray);
+        profiler().begin_pass("resolve");
+        const bool ok = resolve_.draw(gl(), call, settings_, range, error);
+        profiler().count_draw(1);
+        profiler().end_pass();
+        if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
+        return ANTUMBRA_OK;
+    }
+
+    antumbra_status ensure_accumulator(const antumbra_frame_desc& frame) {
+        const int w = frame.viewport[0] + frame.viewport[2], h = frame.viewport[1] + frame.viewport[3];
+        if (accumulator_ && accumulator_size_[0] == w && accumulator_size_[1] == h) return ANTUMBRA_OK;
+        accumulator_ = gl::make_texture(gl(), GL_TEXTURE_2D);
+        gl().TextureStorage2D(accumulator_.get(), 1, GL_RG32F, w, h);
+        if (!accumulator_fbo_) accumulator_fbo_ = gl::make_framebuffer(gl());
+        gl().NamedFramebufferTexture(accumulator_fbo_.get(), GL_COLOR_ATTACHMENT0, accumulator_.get(), 0);
+        gl().NamedFramebufferDrawBuffer(accumulator_fbo_.get(), GL_COLOR_ATTACHMENT0);
+        if (gl().CheckNamedFramebufferStatus(accumulator_fbo_.get(), GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+            accumulator_.reset();
+            return fail(ANTUMBRA_ERROR_GL, "the RG32F accumulation target (" + std::to_string(w) + "x" +
+                                               std::to_string(h) + ") is incomplete");
+        }
+        accumulator_size_[0] = w;
+        accumulator_size_[1] = h;
+        return ANTUMBRA_OK;
+    }
+
+    shadow::MapSettings settings_;
+    arealight::SampleSettings samples_;
+    std::vector<shadow::MapLayerInfo> layers_;
+    std::vector<shadow::MapLayerInfo> batch_layers_;  // the layers the array holds now
+    bool casts_ = false;
+    int batch_ = 1;
+    shadow::ShadowMapArray maps_;
+    shadow::MapLayerBuffer layer_buffer_;
+    arealight::Resolve resolve_;
+    std::optional<MapKey> key_;
+    gl::Texture accumulator_;
+    gl::Framebuffer accumulator_fbo_;
+    int accumulator_size_[2] = {0, 0};
+};
+
+const double kSampleSweep[] = {1, 4, 16, 64, 256};
+const double kPatternSweep[] = {0, 1, 2};
+const char* const kPatternLabels[] = {"grid", "stratified", "halton"};
+const double kResolutionSweep[] = {256, 512, 1024};
+
+const std::vector<antumbra_param_info>& params() {
+    static const std::vector<antumbra_param_info> p = [] {
+        shadow::ParamDefaults d;
+        d.resolution = 512;
+        d.max_resolution = 4096;
+        d.resolution_sweep = kResolutionSweep;
+        d.resolution_sweep_count = uint32_t(std::size(kResolutionSweep));
+        std::vector<antumbra_param_info> all = shadow::common_params(d);
+        all.resize(shadow::kMapParamCount);
+        using namespace antumbra::plugin;
+        all.push_back(param_int(kParamSamples, "samples",
+                                "Point samples on the light, each with its own shadow map (layers of one array).", 1,
+                                1024, 16, ANTUMBRA_PARAM_SWEEP | ANTUMBRA_PARAM_LOG_SCALE, kSampleSweep,
+                                uint32_t(std::size(kSampleSweep))));
+        all.push_back(param_enum(kParamPattern, "pattern",
+                                 "How samples spread over the light: regular grid, stratified jitter (one random "
+                                 "point per grid cell), or the Halton (2, 3) sequence. Deterministic for a seed.",
+                                 kPatternLabels, 3, uint32_t(shadow::SamplePattern::stratified), ANTUMBRA_PARAM_SWEEP,
+                                 kPatternSweep, 3));
+        all.push_back(param_int(kParamSeed, "seed", "Seed of the stratified jitter and the Halton rotation.", 0,
+                                1 << 30, 0));
+        all.push_back(param_int(kParamMemoryBudget, "map_memory_mb",
+                                "Most memory the maps of one batch may hold; more samples are drawn and resolved in "
+                                "batches into a float target.",
+                                1, 4096, 256));
+        return all;
+    }();
+    return p;
+}
+
+plugin::Description description() {
+    return {"arealight",
+            "Soft shadows of rect, disc and sphere lights from N point samples, one shadow map each in one 2D "
+            "array, resolved in one float-accumulating pass.",
+            "1.0.0",
+            ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_RECT) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_DISC) |
+                ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_SPHERE),
+            ANTUMBRA_OUTPUT_VISIBILITY,
+            ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
+            params().data(),
+            uint32_t(params().size())};
+}
+
+}  // namespace
+
+ANTUMBRA_PLUGIN(AreaLightTechnique, description())

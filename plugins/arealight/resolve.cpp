@@ -1,0 +1,133 @@
+#include "resolve.hpp"
+
+#include "shadow/bias.hpp"
+#include "shadow/frame_math.hpp"
+#include "shadow/glsl.hpp"
+
+#include "gl/shader.hpp"
+
+namespace antumbra::arealight {
+
+namespace {
+
+const char* const kResolveMain = R"(
+layout(location = 0) out vec4 o_result;
+uniform int u_first_layer;
+uniform int u_layer_count;
+uniform float u_total_samples;
+uniform int u_sphere;         // the denominator is the samples facing the pixel
+uniform int u_has_maps;
+uniform int u_accumulate;
+uniform float u_range;        // 0 = unlimited
+
+// Per sample, the reference's conditions (docs/accuracy.md): it emits towards p, it is
+// above p's horizon, within range, and its map sees p unoccluded.
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    float depth = scene_depth(px);
+    if (is_background(depth)) {
+        o_result = u_accumulate != 0 ? vec4(1.0, 1.0, 0.0, 0.0) : vec4(1.0, 0.0, 0.0, 1.0);
+        return;
+    }
+    vec3 p = view_position(gl_FragCoord.xy, depth);
+    vec3 n = geometric_normal(px, p);
+    vec3 bias_normal = offset_normal(px, p);
+    float lit = 0.0, facing = 0.0;
+    for (int k = 0; k < u_layer_count; ++k) {
+        int i = u_first_layer + k;
+        vec3 d = p - u_map_layers[i].origin.xyz;
+        if (!(dot(u_map_layers[i].facing.xyz, d) > 0.0)) continue;
+        facing += 1.0;
+        if (!(dot(n, d) < 0.0)) continue;
+        float dist = length(d);
+        if (u_range > 0.0 && dist > u_range) continue;
+        if (u_has_maps == 0) {
+            lit += 1.0;
+            continue;
+        }
+        vec4 c = layer_clip(i, p);
+        vec3 q = offset_receiver(p, bias_normal, -d / dist, layer_texel_world(i, c));
+        vec4 clip = layer_clip(i, q);
+        if (!(clip.w > 0.0)) {
+            lit += 1.0;
+            continue;
+        }
+        vec3 m = layer_map_position(i, clip);
+        lit += layer_compare(i, m.xy, m.z);
+    }
+    if (u_accumulate != 0) {
+        o_result = vec4(lit, facing, 0.0, 0.0);
+        return;
+    }
+    float denominator = u_sphere != 0 ? facing : u_total_samples;
+    o_result = vec4(denominator > 0.0 ? lit / denominator : 0.0, 0.0, 0.0, 1.0);
+}
+)";
+
+const char* const kNormalizeFragment = R"(
+layout(binding = 4) uniform sampler2D u_accumulated;
+layout(location = 0) out vec4 o_visibility;
+uniform float u_total_samples;
+uniform int u_sphere;
+void main() {
+    vec2 s = texelFetch(u_accumulated, ivec2(gl_FragCoord.xy), 0).rg;
+    float denominator = u_sphere != 0 ? s.g : u_total_samples;
+    o_visibility = vec4(denominator > 0.0 ? s.r / denominator : 0.0, 0.0, 0.0, 1.0);
+}
+)";
+
+}  // namespace
+
+void Resolve::draw_fullscreen(const GladGLContext& gl) {
+    if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
+    gl.BindVertexArray(empty_vao_.get());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
+                   const ResolveRange& range, std::string& error) {
+    using shadow::set_uniform;
+    if (!resolve_) {
+        const std::string fragment = std::string(shadow::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
+                                     shadow::kGlslLookupArray + kResolveMain;
+        resolve_ = gl::build_program(
+            gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, "", error);
+        if (!resolve_) return false;
+    }
+    const GLuint program = resolve_.get();
+    gl.UseProgram(program);
+    frame_.bind(gl, program, *call.frame);
+    const shadow::ReceiverOffset offset = shadow::receiver_offset(settings.bias);
+    set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
+    set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);
+    set_uniform(gl, program, "u_map_resolution", double(settings.resolution));
+    set_uniform(gl, program, "u_first_layer", range.first_layer);
+    set_uniform(gl, program, "u_layer_count", range.layer_count);
+    set_uniform(gl, program, "u_total_samples", double(range.total_samples));
+    set_uniform(gl, program, "u_sphere", call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE ? 1 : 0);
+    set_uniform(gl, program, "u_has_maps", range.has_maps ? 1 : 0);
+    set_uniform(gl, program, "u_accumulate", range.accumulate ? 1 : 0);
+    set_uniform(gl, program, "u_range", call.light->desc.range);
+    draw_fullscreen(gl);
+    return true;
+}
+
+bool Resolve::normalize(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int total_samples,
+                        std::string& error) {
+    using shadow::set_uniform;
+    if (!normalize_) {
+        normalize_ = gl::build_program(
+            gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, kNormalizeFragment}}, "", error);
+        if (!normalize_) return false;
+    }
+    const GLuint program = normalize_.get();
+    gl.UseProgram(program);
+    gl.BindTextureUnit(4, accumulated);
+    gl.BindSampler(4, 0);
+    set_uniform(gl, program, "u_total_samples", double(total_samples));
+    set_uniform(gl, program, "u_sphere", call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE ? 1 : 0);
+    draw_fullscreen(gl);
+    return true;
+}
+
+}  // namespace antumbra::arealight

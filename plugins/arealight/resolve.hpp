@@ -1,0 +1,48 @@
+// The screen passes of the arealight technique. The resolve reads every sample's map
+// from one texture unit (a sampler2DArrayShadow) and sums in float inside the shader, so
+// N dim contributions never round in an 8-bit target and no texture-unit limit applies.
+// When the maps of one frame do not fit the memory budget at once, each batch's resolve
+// adds (lit, counted) into a float target of the technique's own and a last pass divides.
+#pragma once
+
+#include "shadow/array_lookup.hpp"
+#include "shadow/params.hpp"
+#include "shadow/screen_frame.hpp"
+
+#include "gl/objects.hpp"
+
+#include <antumbra/plugin.h>
+
+#include <string>
+
+namespace antumbra::arealight {
+
+struct ResolveRange {
+    int first_layer = 0;
+    int layer_count = 0;
+    int total_samples = 0;  // N of the whole frame (the denominator for rect and disc)
+    bool has_maps = true;   // false: nothing casts (a NO_SHADOWS light): geometry only
+    bool accumulate = false;
+};
+
+class Resolve {
+public:
+    // Draws into the bound framebuffer (viewport and scissor set by the caller); the maps
+    // and layers must be bound. With range.accumulate, writes (lit, counted) for additive
+    // blending; else the visible fraction into red.
+    bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
+              const ResolveRange& range, std::string& error);
+    // The last pass of accumulation: reads `accumulated` (RG32F) and writes the fraction.
+    bool normalize(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int total_samples,
+                   std::string& error);
+
+private:
+    void draw_fullscreen(const GladGLContext& gl);
+
+    gl::Program resolve_;
+    gl::Program normalize_;
+    gl::VertexArray empty_vao_;
+    shadow::ScreenFrame frame_;
+};
+
+}  // namespace antumbra::arealight
