@@ -26,7 +26,7 @@ add_subdirectory(bench)
 add_subdirectory(accuracy)
 add_subdirectory(samples)
 
-foreach(dir IN ITEMS reference shadow volumes)
+foreach(dir IN ITEMS reference shadow volumes arealight)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

@@ -64,13 +64,9 @@ void MapLayerBuffer::upload(const GladGLContext& gl, const std::vector<MapLayerI
         g.facing = glm::vec4(glm::vec3(rotation * layers[i].facing), perspective ? 1.0f : 0.0f);
         g.depth = glm::vec4(float(l.near_plane), float(l.far_plane), l.reversed_depth ? 1.0f : 0.0f, 0.0f);
     }
-    const size_t bytes = data.size() * sizeof(GpuLayer);
-    if (!buffer_ || capacity_ < bytes) {
-        buffer_ = gl::make_buffer(gl);
-        capacity_ = bytes;
-        gl.NamedBufferData(buffer_.get(), GLsizeiptr(bytes), nullptr, GL_DYNAMIC_DRAW);
-    }
-    gl.NamedBufferSubData(buffer_.get(), 0, GLsizeiptr(bytes), data.data());
+    // New storage every upload (orphaning): a previous pass may still read the old.
+    if (!buffer_) buffer_ = gl::make_buffer(gl);
+    gl.NamedBufferData(buffer_.get(), GLsizeiptr(data.size() * sizeof(GpuLayer)), data.data(), GL_STREAM_DRAW);
 }
 
 void MapLayerBuffer::bind(const GladGLContext& gl) const {

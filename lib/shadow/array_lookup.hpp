@@ -47,7 +47,6 @@ public:
 
 private:
     gl::Buffer buffer_;
-    size_t capacity_ = 0;
 };
 
 }  // namespace antumbra::shadow

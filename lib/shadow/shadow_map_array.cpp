@@ -108,6 +108,8 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
     gl.DepthMask(GL_TRUE);
+    // The host's (or a previous pass's) scissor would limit the clear and the draws.
+    gl.Disable(GL_SCISSOR_TEST);
     const GLfloat clear = reversed ? 0.0f : 1.0f;
     gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
     gl.Enable(GL_POLYGON_OFFSET_FILL);
@@ -142,13 +144,9 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
     }
     if (entries.empty()) return counts;
 
-    const size_t bytes = entries.size() * sizeof(Entry);
-    if (!entries_ || entries_capacity_ < bytes) {
-        entries_ = gl::make_buffer(gl);
-        entries_capacity_ = bytes + bytes / 2;
-        gl.NamedBufferData(entries_.get(), GLsizeiptr(entries_capacity_), nullptr, GL_DYNAMIC_DRAW);
-    }
-    gl.NamedBufferSubData(entries_.get(), 0, GLsizeiptr(bytes), entries.data());
+    // New storage every pass (orphaning): a previous pass's draws may still read the old.
+    if (!entries_) entries_ = gl::make_buffer(gl);
+    gl.NamedBufferData(entries_.get(), GLsizeiptr(entries.size() * sizeof(Entry)), entries.data(), GL_STREAM_DRAW);
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, entries_.get());
     gl.UseProgram(program_.get());
     const GLint u_first = gl.GetUniformLocation(program_.get(), "u_first_entry");

@@ -64,7 +64,6 @@ private:
     gl::Sampler depth_;
     gl::Program program_;
     gl::Buffer entries_;
-    size_t entries_capacity_ = 0;
     CasterGeometry geometry_;
     int resolution_ = 0;
     int layers_ = 0;

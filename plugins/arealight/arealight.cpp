@@ -76,23 +76,10 @@ protected:
         }
         // Batches: each adds its (lit, counted) into the float target, then one division.
         if (antumbra_status st = ensure_accumulator(*call.frame)) return st;
-        const int* vp = call.frame->viewport;
-        const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-        gl().ClearNamedFramebufferfv(accumulator_fbo_.get(), GL_COLOR, 0, zero);
         for (int first = 0; first < n; first += batch_) {
             const int count = std::min(batch_, n - first);
             if (antumbra_status st = draw_maps(call, first, count, false)) return st;
-            gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, accumulator_fbo_.get());
-            gl().ViewportIndexedf(0, float(vp[0]), float(vp[1]), float(vp[2]), float(vp[3]));
-            gl().Enable(GL_SCISSOR_TEST);
-            gl().ScissorIndexed(0, vp[0], vp[1], vp[2], vp[3]);
-            gl().ColorMaski(0, GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
-            gl().Disable(GL_DEPTH_TEST);
-            gl().Disable(GL_STENCIL_TEST);
-            gl().Disable(GL_CULL_FACE);
-            gl().Enablei(GL_BLEND, 0);
-            gl().BlendEquationi(0, GL_FUNC_ADD);
-            gl().BlendFunci(0, GL_ONE, GL_ONE);
+            bind_accumulator(*call.frame, first == 0);
             if (antumbra_status st = resolve_pass(call, {0, count, n, true, true})) return st;
             gl().Disablei(GL_BLEND, 0);
         }
@@ -139,8 +126,15 @@ private:
             return fail(ANTUMBRA_ERROR_GL, error);
         std::vector<shadow::LightSpace> frusta;
         for (int i = first; i < first + count; ++i) frusta.push_back(layers_[size_t(i)].light);
+        // Not bound for sampling while drawn into (the previous batch's resolve read it).
+        gl().BindTextureUnit(shadow::kUnitShadowArray, 0);
         profiler().begin_pass("shadow_maps");
         maps_.render(gl(), *call.scene, frusta, settings_.bias, profiler());
+        // Batches redraw the array the previous batch's resolve sampled. Mesa llvmpipe
+        // 22.3 then lets the next resolve read maps before they are complete (neither
+        // glFlush, fences on the reader nor two alternating arrays cured it; only waiting
+        // here did), so batching, the path beyond the memory budget, waits.
+        if (!cacheable) gl().Finish();
         profiler().end_pass();
         batch_layers_.assign(layers_.begin() + first, layers_.begin() + first + count);
         if (cacheable) key_ = key;
@@ -159,6 +153,26 @@ private:
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
         return ANTUMBRA_OK;
+    }
+
+    // Draws into the float target from here on, adding (the first batch clears it).
+    void bind_accumulator(const antumbra_frame_desc& frame, bool clear) {
+        const int* vp = frame.viewport;
+        gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, accumulator_fbo_.get());
+        gl().ViewportIndexedf(0, float(vp[0]), float(vp[1]), float(vp[2]), float(vp[3]));
+        gl().Enable(GL_SCISSOR_TEST);
+        gl().ScissorIndexed(0, vp[0], vp[1], vp[2], vp[3]);
+        gl().ColorMaski(0, GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
+        gl().Disable(GL_DEPTH_TEST);
+        gl().Disable(GL_STENCIL_TEST);
+        gl().Disable(GL_CULL_FACE);
+        if (clear) {
+            const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+            gl().ClearNamedFramebufferfv(accumulator_fbo_.get(), GL_COLOR, 0, zero);
+        }
+        gl().Enablei(GL_BLEND, 0);
+        gl().BlendEquationi(0, GL_FUNC_ADD);
+        gl().BlendFunci(0, GL_ONE, GL_ONE);
     }
 
     antumbra_status ensure_accumulator(const antumbra_frame_desc& frame) {

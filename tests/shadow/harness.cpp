@@ -20,9 +20,15 @@ Gl& Gl::get() {
     return g;
 }
 
+// Tests of other map techniques (arealight, pcss) built on this harness name theirs here,
+// each with a leading comma.
+#ifndef ANTUMBRA_EXTRA_TEST_PLUGINS
+#define ANTUMBRA_EXTRA_TEST_PLUGINS
+#endif
+
 Gl::Gl() {
     library = std::make_unique<antumbra::host::Library>(0, ANTUMBRA_LOG_ERROR);
-    for (const char* path : {ANTUMBRA_SHADOWMAP_PLUGIN, ANTUMBRA_CUBEMAP_PLUGIN, ANTUMBRA_NONE_PLUGIN}) {
+    for (const char* path : {ANTUMBRA_SHADOWMAP_PLUGIN, ANTUMBRA_CUBEMAP_PLUGIN, ANTUMBRA_NONE_PLUGIN ANTUMBRA_EXTRA_TEST_PLUGINS}) {
         if (!*path) continue;
         antumbra_plugin* p = nullptr;
         check(antumbra_plugin_load(library->get(), path, &p), library->get(), std::string("loading ") + path);

@@ -1,0 +1,15 @@
+# Tests of the area-light techniques (arealight, pcss) against the ray-traced reference and
+# closed forms, on the shadow tests' harness.
+if(TARGET antumbra_host_reference)
+    antumbra_add_test(antumbra-arealight-tests
+        SOURCES ${PROJECT_SOURCE_DIR}/tests/shadow/harness.cpp ${PROJECT_SOURCE_DIR}/tests/shadow/scenes.cpp
+                soft_compare.cpp test_arealight.cpp
+        LIBRARIES antumbra_host_reference antumbra_shadow antumbra_test_support)
+    target_include_directories(antumbra-arealight-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/shadow)
+    target_compile_definitions(antumbra-arealight-tests PRIVATE
+        ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"
+        ANTUMBRA_CUBEMAP_PLUGIN="$<TARGET_FILE:cubemap>"
+        ANTUMBRA_NONE_PLUGIN="$<TARGET_FILE:none>"
+        "ANTUMBRA_EXTRA_TEST_PLUGINS=,\"$<TARGET_FILE:arealight>\",\"$<TARGET_FILE:volumes>\"")
+    add_dependencies(antumbra-arealight-tests shadowmap cubemap none arealight volumes)
+endif()

@@ -1,0 +1,246 @@
+// The arealight technique against the ray-traced reference and closed forms (issue 13):
+// error falling with samples, a bound at 64 samples, batching that changes nothing,
+// exact umbra and exact light, the disc-over-disc penumbra, and a tiny light matching
+// the hard shadow of the exact `volumes` technique.
+#include <catch2/catch.hpp>
+
+#include "scenes.hpp"
+#include "soft_compare.hpp"
+
+#include "host/default_scene.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+using namespace arealighttest;
+using antumbra::host::Mesh;
+using antumbra::test_support::blank_light;
+using antumbra::test_support::set3;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kImage = 128;
+
+Scene spot_with_light(antumbra_light_type type, double size_scale = 1.0) {
+    Scene s = model_on_ground("spot/spot.glb", "spot");
+    antumbra_light_desc l = antumbra::host::area_light_for(s.bounds(), type);
+    l.size[0] *= size_scale;
+    l.size[1] *= size_scale;
+    s.lights = {l};
+    return s;
+}
+
+Camera front_view(const Scene& s) { return antumbra::host::standard_views(s.bounds(), kImage, kImage).at(0); }
+
+// Halfway-occluder scenes as in tests/reference/test_area_lights.cpp: a 6 x 6 floor, an
+// occluder parallel to it at height 2, the light at height 4 facing down.
+constexpr double kLightHeight = 4.0, kOccluderHeight = 2.0;
+
+Mesh horizontal_disc_mesh(double radius, int segments) {
+    Mesh m;
+    m.name = "disc";
+    m.positions = {0.0f, 0.0f, 0.0f};
+    m.normals = {0.0f, 1.0f, 0.0f};
+    for (int i = 0; i < segments; ++i) {
+        const double a = 2.0 * kPi * i / segments;
+        m.positions.insert(m.positions.end(), {float(radius * std::cos(a)), 0.0f, float(radius * std::sin(a))});
+        m.normals.insert(m.normals.end(), {0.0f, 1.0f, 0.0f});
+        m.indices.insert(m.indices.end(), {0u, uint32_t(1 + (i + 1) % segments), uint32_t(1 + i)});
+    }
+    return m;
+}
+
+Scene floor_with(Mesh occluder, const glm::dvec3& at, const antumbra_light_desc& light) {
+    Scene s;
+    s.name = "halfway";
+    s.add_instance(s.add_mesh(antumbra::host::make_plane(3.0, 4)), glm::dmat4(1.0), glm::vec3(0.8f), "floor");
+    s.add_instance(s.add_mesh(std::move(occluder)), glm::translate(glm::dmat4(1.0), at), glm::vec3(0.5f), "occluder");
+    s.lights = {light};
+    return s;
+}
+
+antumbra_light_desc facing_down(antumbra_light_type type, double w, double h) {
+    antumbra_light_desc l = blank_light(type);
+    set3(l.position, {0.0, kLightHeight, 0.0});
+    set3(l.direction, {0.0, -1.0, 0.0});
+    l.size[0] = w;
+    l.size[1] = h;
+    return l;
+}
+
+double lens_area(double r1, double r2, double d) {
+    if (d >= r1 + r2) return 0.0;
+    if (d <= std::fabs(r1 - r2)) return kPi * std::pow(std::min(r1, r2), 2);
+    const double a1 = std::acos((d * d + r1 * r1 - r2 * r2) / (2.0 * d * r1));
+    const double a2 = std::acos((d * d + r2 * r2 - r1 * r1) / (2.0 * d * r2));
+    const double kite = 0.5 * std::sqrt((-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2));
+    return r1 * r1 * a1 + r2 * r2 * a2 - kite;
+}
+
+}  // namespace
+
+TEST_CASE("spot + rect light: MAE falls with samples, and 64 samples stay within 0.01", "[arealight][reference]") {
+    SoftWorld sw(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT));
+    const Camera cam = front_view(sw.scene());
+    double previous = 1.0, mae64 = 1.0, mae256 = 1.0;
+    for (int n : {4, 16, 64, 256}) {
+        Technique t("arealight");
+        t.set("samples", n);
+        const Soft s = sw.compare(t, 0, cam, "arealight_spot_rect_" + std::to_string(n));
+        INFO(n << " samples: MAE " << s.metrics.mean_absolute_error << ", max " << s.metrics.max_error);
+        CHECK(s.metrics.mean_absolute_error < previous);
+        previous = s.metrics.mean_absolute_error;
+        if (n == 64) mae64 = previous;
+        if (n == 256) mae256 = previous;
+        // The layered pass: one instanced draw per caster, whatever the sample count.
+        CHECK(s.frame.stats.draw_calls <= 3);
+    }
+    CHECK(mae64 <= 0.01);
+    // Reference noise: two references of different seeds differ far less than the error
+    // the test compares (at 256 samples, the smallest one).
+    const ref::VisibilityImage& a = sw.reference(0, cam, kReferenceSamples, 1);
+    const ref::VisibilityImage& b = sw.reference(0, cam, kReferenceSamples, 2);
+    const ref::SoftMetrics noise = ref::compare_soft(a, b.value);
+    INFO("reference noise MAE " << noise.mean_absolute_error << " vs technique at 256 samples " << mae256);
+    CHECK(noise.mean_absolute_error < 0.25 * mae256);
+}
+
+TEST_CASE("disc and sphere lights on spot: 64 samples within 0.015 MAE", "[arealight][reference]") {
+    for (antumbra_light_type type : {ANTUMBRA_LIGHT_AREA_DISC, ANTUMBRA_LIGHT_AREA_SPHERE}) {
+        SoftWorld sw(spot_with_light(type, 2.0));
+        Technique t("arealight");
+        t.set("samples", 64);
+        const Soft s = sw.compare(t, 0, front_view(sw.scene()), "arealight_spot_type" + std::to_string(type));
+        INFO("type " << type << ": MAE " << s.metrics.mean_absolute_error << ", max " << s.metrics.max_error);
+        CHECK(s.metrics.mean_absolute_error <= 0.015);
+    }
+}
+
+TEST_CASE("maps resolved in batches through the float target equal one pass", "[arealight]") {
+    World world(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT));
+    const Camera cam = front_view(world.scene());
+    Technique one("arealight"), batched("arealight");
+    one.set("samples", 48);
+    batched.set("samples", 48).set("map_memory_mb", 1);  // 1 MiB = one 512^2 float map per batch
+    const Frame a = render(world, one, world.light(0), cam);
+    const Frame b = render(world, batched, world.light(0), cam);
+    CHECK(a.stats.pass_count == 2);
+    CHECK(b.stats.pass_count == 48 * 2 + 1);
+    double worst = 0.0;
+    for (size_t i = 0; i < a.visibility.size(); ++i) worst = std::max(worst, double(std::fabs(a.visibility[i] - b.visibility[i])));
+    CHECK(worst <= 1e-5);
+}
+
+TEST_CASE("rect light over a square: the umbra reads 0 and beyond the penumbra reads 1, exactly", "[arealight]") {
+    const double w = 2.0, h = 1.0, half = 0.8;
+    const glm::dvec3 centre(0.3, kOccluderHeight, 0.1);
+    Mesh square = antumbra::host::make_plane(half);
+    World world(floor_with(square, centre, facing_down(ANTUMBRA_LIGHT_AREA_RECT, w, h)));
+    // From low at the side: the floor under the occluder is in view.
+    const Camera cam = look_camera({6.0, 1.2, 1.0}, {0.0, 0.0, 0.0}, kImage);
+    for (const char* pattern : {"grid", "stratified", "halton"}) {
+        Technique t("arealight");
+        t.set("samples", 64).set("pattern", pattern == std::string("grid") ? 0 : pattern == std::string("stratified") ? 1 : 2);
+        const Frame f = render(world, t, world.light(0), cam);
+        const double s = kOccluderHeight / kLightHeight;  // where a floor point's segment crosses the occluder
+        const double margin = 0.08;
+        int umbra = 0, lit = 0;
+        for (size_t i = 0; i < f.visibility.size(); ++i) {
+            if (f.instance[i] != 0) continue;
+            const glm::dvec3 p = f.world[i];
+            const double dx = std::fabs(p.x * (1.0 - s) - centre.x), dz = std::fabs(p.z * (1.0 - s) - centre.z);
+            // Every light point's segment passes inside the square / outside it.
+            const bool in_umbra = dx + 0.5 * w * s <= half - margin && dz + 0.5 * h * s <= half - margin;
+            const bool outside = dx - 0.5 * w * s >= half + margin || dz - 0.5 * h * s >= half + margin;
+            INFO(pattern << " pixel " << i << " at " << p.x << ", " << p.z << ": " << f.visibility[i]);
+            if (in_umbra) {
+                ++umbra;
+                CHECK(f.visibility[i] == 0.0f);
+            } else if (outside) {
+                ++lit;
+                CHECK(f.visibility[i] == 1.0f);
+            }
+        }
+        INFO(pattern);
+        CHECK(umbra > 100);
+        CHECK(lit > 300);
+    }
+}
+
+TEST_CASE("disc light over a disc: the penumbra follows the lens-area closed form", "[arealight]") {
+    const double light_radius = 1.0, occluder_radius = 0.6;
+    const glm::dvec3 centre(0.2, kOccluderHeight, -0.1);
+    const int segments = 128;
+    World world(floor_with(horizontal_disc_mesh(occluder_radius, segments), centre,
+                           facing_down(ANTUMBRA_LIGHT_AREA_DISC, light_radius, 0.0)));
+    const Camera cam = look_camera({0.0, 9.0, 0.01}, {0.0, 0.0, 0.0}, kImage, 0.75);
+    Technique t("arealight");
+    t.set("samples", 256).set("resolution", 1024);
+    const Frame f = render(world, t, world.light(0), cam);
+    save_mask("arealight_disc_over_disc", f);
+    const double scale = kLightHeight / kOccluderHeight;
+    // Tessellation (the 128-gon falls short of the circle, as in the reference's test).
+    const double gap = occluder_radius * scale * (1.0 - std::cos(kPi / segments));
+    const double tessellation = 2.0 * occluder_radius * scale * gap / (light_radius * light_radius);
+    double sum = 0.0, worst = 0.0;
+    int penumbra = 0;
+    for (size_t i = 0; i < f.visibility.size(); ++i) {
+        if (f.instance[i] != 0) continue;
+        const glm::dvec3 q = f.world[i] + (centre - f.world[i]) * scale;
+        const double expected =
+            1.0 - lens_area(light_radius, occluder_radius * scale, std::hypot(q.x, q.z)) / (kPi * light_radius * light_radius);
+        if (!(expected > 0.0 && expected < 1.0)) continue;
+        ++penumbra;
+        const double e = std::fabs(f.visibility[i] - expected);
+        sum += e;
+        worst = std::max(worst, e);
+    }
+    const double mean = sum / std::max(penumbra, 1);
+    INFO("penumbra pixels " << penumbra << ", mean error " << mean << ", worst " << worst << ", tessellation "
+                            << tessellation);
+    CHECK(penumbra > 1000);
+    // 256 stratified samples of a disc: a few 1/256 steps per pixel on average, plus the
+    // maps' texel steps and the tessellation.
+    CHECK(mean <= 0.02 + tessellation);
+    CHECK(worst <= 0.1 + tessellation);
+}
+
+TEST_CASE("a tiny rect light casts the hard shadow of volumes with a point light there", "[arealight][reference]") {
+    Scene s = spot_with_light(ANTUMBRA_LIGHT_AREA_RECT, 1e-4);
+    antumbra_light_desc point = blank_light(ANTUMBRA_LIGHT_POINT);
+    for (int k = 0; k < 3; ++k) point.position[k] = s.lights[0].position[k];
+    s.lights.push_back(point);
+    SoftWorld sw(s);
+    const Camera cam = front_view(sw.scene());
+    Technique area("arealight"), volumes("volumes");
+    area.set("samples", 4).set("resolution", 2048);
+    const Frame a = render(sw.world(), area, sw.world().light(0), cam);
+    const Frame v = render(sw.world(), volumes, sw.world().light(1), cam);
+    const ref::VisibilityImage& hard = sw.reference(1, cam, 1);
+    const ref::RasterSurfaces raster = raster_of(a);
+    size_t compared = 0, differ = 0;
+    for (size_t i = 0; i < a.visibility.size(); ++i) {
+        if (ref::compared_as(hard, &raster, i) != ref::ComparedAs::compared) continue;
+        ++compared;
+        differ += (a.visibility[i] >= 0.5f) != (v.visibility[i] >= 0.5f);
+    }
+    INFO(differ << " of " << compared << " compared pixels differ");
+    CHECK(compared > 5000);
+    CHECK(double(differ) <= 0.001 * double(compared));
+}
+
+TEST_CASE("each pattern is deterministic, and the seed moves the jitter", "[arealight]") {
+    World world(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT));
+    const Camera cam = front_view(world.scene());
+    auto frame = [&](int pattern, int seed) {
+        Technique t("arealight");
+        t.set("samples", 16).set("pattern", pattern).set("seed", seed);
+        return render(world, t, world.light(0), cam).visibility;
+    };
+    for (int pattern : {0, 1, 2}) CHECK(frame(pattern, 3) == frame(pattern, 3));
+    CHECK(frame(1, 3) != frame(1, 4));
+    CHECK(frame(0, 3) == frame(0, 4));  // the grid has no jitter
+}
+
