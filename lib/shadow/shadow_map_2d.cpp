@@ -60,7 +60,7 @@ ShadowMap2D::Counts ShadowMap2D::render(const GladGLContext& gl, const antumbra_
     gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
     gl.DepthMask(GL_TRUE);
     // The host's (or a previous pass's) scissor would limit the clear and the draws.
-    gl.Disable(GL_SCISSOR_TEST);
+    gl.Disablei(GL_SCISSOR_TEST, 0);
     const GLfloat clear = reversed ? 0.0f : 1.0f;
     gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
     // An orthographic map keeps casters nearer than its near plane by clamping their depth

@@ -109,7 +109,7 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
     gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
     gl.DepthMask(GL_TRUE);
     // The host's (or a previous pass's) scissor would limit the clear and the draws.
-    gl.Disable(GL_SCISSOR_TEST);
+    gl.Disablei(GL_SCISSOR_TEST, 0);
     const GLfloat clear = reversed ? 0.0f : 1.0f;
     gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
     gl.Enable(GL_POLYGON_OFFSET_FILL);

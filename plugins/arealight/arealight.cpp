@@ -160,7 +160,7 @@ private:
         const int* vp = frame.viewport;
         gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, accumulator_fbo_.get());
         gl().ViewportIndexedf(0, float(vp[0]), float(vp[1]), float(vp[2]), float(vp[3]));
-        gl().Enable(GL_SCISSOR_TEST);
+        gl().Enablei(GL_SCISSOR_TEST, 0);
         gl().ScissorIndexed(0, vp[0], vp[1], vp[2], vp[3]);
         gl().ColorMaski(0, GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
         gl().Disable(GL_DEPTH_TEST);

@@ -10,6 +10,6 @@ if(TARGET antumbra_host_reference)
         ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"
         ANTUMBRA_CUBEMAP_PLUGIN="$<TARGET_FILE:cubemap>"
         ANTUMBRA_NONE_PLUGIN="$<TARGET_FILE:none>"
-        "ANTUMBRA_EXTRA_TEST_PLUGINS=,\"$<TARGET_FILE:arealight>\",\"$<TARGET_FILE:volumes>\"")
-    add_dependencies(antumbra-arealight-tests shadowmap cubemap none arealight volumes)
+        "ANTUMBRA_EXTRA_TEST_PLUGINS=,\"$<TARGET_FILE:arealight>\",\"$<TARGET_FILE:pcss>\",\"$<TARGET_FILE:volumes>\"")
+    add_dependencies(antumbra-arealight-tests shadowmap cubemap none arealight pcss volumes)
 endif()

@@ -32,7 +32,12 @@ Scene spot_with_light(antumbra_light_type type, double size_scale = 1.0) {
     return s;
 }
 
-Camera front_view(const Scene& s) { return antumbra::host::standard_views(s.bounds(), kImage, kImage).at(0); }
+// Close to the model, where its penumbrae cover many pixels (the ground plane is 3 model
+// diagonals wide, so the bounds' radius is about 2.1 diagonals).
+Camera front_view(const Scene& s) {
+    const double d = s.bounds().radius() / 2.1;
+    return look_camera({1.1 * d, 0.8 * d, 1.5 * d}, {0.0, 0.25 * d, 0.0}, kImage, 0.9, 0.01 * d, 20.0 * d);
+}
 
 // Halfway-occluder scenes as in tests/reference/test_area_lights.cpp: a 6 x 6 floor, an
 // occluder parallel to it at height 2, the light at height 4 facing down.
@@ -244,3 +249,46 @@ TEST_CASE("each pattern is deterministic, and the seed moves the jitter", "[area
     CHECK(frame(0, 3) == frame(0, 4));  // the grid has no jitter
 }
 
+
+TEST_CASE("pcss: within its approximation of the reference, and exact far from any caster", "[pcss][reference]") {
+    for (antumbra_light_type type : {ANTUMBRA_LIGHT_AREA_RECT, ANTUMBRA_LIGHT_AREA_DISC, ANTUMBRA_LIGHT_AREA_SPHERE}) {
+        SoftWorld sw(spot_with_light(type));
+        Technique pcss("pcss"), area("arealight");
+        area.set("samples", 64);
+        const Camera cam = front_view(sw.scene());
+        const Soft p = sw.compare(pcss, 0, cam, "pcss_spot_type" + std::to_string(type));
+        const Soft a = sw.compare(area, 0, cam);
+        INFO("type " << type << ": pcss MAE " << p.metrics.mean_absolute_error << ", arealight 64 MAE "
+                     << a.metrics.mean_absolute_error);
+        CHECK(p.metrics.mean_absolute_error <= 0.02);
+        // One viewpoint cannot see around casters: many samples are closer to the truth.
+        CHECK(a.metrics.mean_absolute_error < p.metrics.mean_absolute_error);
+    }
+}
+
+TEST_CASE("pcss over a square: lit far from the penumbra, dark deep in the umbra", "[pcss]") {
+    const double w = 2.0, h = 1.0, half = 0.8;
+    const glm::dvec3 centre(0.3, kOccluderHeight, 0.1);
+    World world(floor_with(antumbra::host::make_plane(half), centre, facing_down(ANTUMBRA_LIGHT_AREA_RECT, w, h)));
+    const Camera cam = look_camera({6.0, 1.2, 1.0}, {0.0, 0.0, 0.0}, kImage);
+    Technique t("pcss");
+    const Frame f = render(world, t, world.light(0), cam);
+    const double s = kOccluderHeight / kLightHeight;
+    int umbra = 0, lit = 0;
+    for (size_t i = 0; i < f.visibility.size(); ++i) {
+        if (f.instance[i] != 0) continue;
+        const glm::dvec3 p = f.world[i];
+        const double dx = std::fabs(p.x * (1.0 - s) - centre.x), dz = std::fabs(p.z * (1.0 - s) - centre.z);
+        INFO("pixel at " << p.x << ", " << p.z << ": " << f.visibility[i]);
+        // PCSS's filter reaches a little past the true penumbra: wider margins than arealight's.
+        if (dx + 0.5 * w * s <= half - 0.25 && dz + 0.5 * h * s <= half - 0.25) {
+            ++umbra;
+            CHECK(f.visibility[i] == 0.0f);
+        } else if (dx - 0.5 * w * s >= half + 0.25 || dz - 0.5 * h * s >= half + 0.25) {
+            ++lit;
+            CHECK(f.visibility[i] == 1.0f);
+        }
+    }
+    CHECK(umbra > 20);
+    CHECK(lit > 150);
+}

@@ -1,0 +1,154 @@
+// `pcss`: percentage-closer soft shadows (Fernando 2005) of rect, disc and sphere lights
+// from one shadow map seen from the light's centre: what engines ship instead of many
+// maps. Approximate by construction (one viewpoint: no light seen around a caster, a
+// mean blocker distance per pixel); docs/arealight.md shows how far from the reference
+// it is beside `arealight`, and at what cost.
+//
+// The map is one layer of a lib/shadow ShadowMapArray (the same storage, frustum fit and
+// lookups as arealight's samples), read both by comparison and as stored depth.
+#include "pcss_resolve.hpp"
+
+#include "shadow/area_light.hpp"
+#include "shadow/array_lookup.hpp"
+#include "shadow/frame_math.hpp"
+#include "shadow/map_inputs.hpp"
+#include "shadow/params.hpp"
+#include "shadow/shadow_map_array.hpp"
+
+#include "plugin/negotiation.hpp"
+#include "plugin/technique_base.hpp"
+
+#include <cstring>
+#include <optional>
+
+namespace {
+
+using namespace antumbra;
+
+enum ParamId : uint32_t {
+    kParamBlockerSamples = shadow::kFirstPluginParamId,
+    kParamFilterSamples,
+    kParamMaxFilter,
+};
+constexpr uint32_t kIndexBlockerSamples = shadow::kMapParamCount;
+constexpr uint32_t kIndexFilterSamples = kIndexBlockerSamples + 1;
+constexpr uint32_t kIndexMaxFilter = kIndexBlockerSamples + 2;
+
+struct MapKey {
+    shadow::MapInputs inputs;
+    glm::dmat4 view_proj{0.0};
+    bool operator==(const MapKey& o) const {
+        return inputs == o.inputs && std::memcmp(&view_proj, &o.view_proj, sizeof view_proj) == 0;
+    }
+};
+
+class PcssTechnique final : public plugin::Technique {
+public:
+    using Technique::Technique;
+
+protected:
+    antumbra_status prepare(const antumbra_call& call) override { return update_map(call); }
+
+    antumbra_status render(const antumbra_call& call) override {
+        if (antumbra_status st = update_map(call)) return st;
+        if (antumbra_status st = bind_output(*call.frame, false)) return st;
+        pcss::PcssSettings pcss;
+        pcss.blocker_samples = int(call.params[kIndexBlockerSamples]);
+        pcss.filter_samples = int(call.params[kIndexFilterSamples]);
+        pcss.max_filter_texels = call.params[kIndexMaxFilter];
+        layers_.upload(gl(), {layer_}, shadow::to_dmat4(call.frame->view));
+        layers_.bind(gl());
+        if (has_map_) map_.bind_for_lookup(gl(), shadow::kUnitShadowArray, shadow::kUnitShadowArrayDepth);
+        profiler().begin_pass("resolve");
+        std::string error;
+        const bool ok = resolve_.draw(gl(), call, settings_, pcss, has_map_, error);
+        profiler().count_draw(1);
+        profiler().end_pass();
+        if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
+        return ANTUMBRA_OK;
+    }
+
+    uint64_t gpu_memory() const override { return map_.memory_bytes(); }
+
+private:
+    antumbra_status update_map(const antumbra_call& call) {
+        settings_ = shadow::read_map_settings(call.params);
+        const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
+        const shadow::AreaLight light = shadow::AreaLight::from(call.light->desc);
+        // A sphere's centre sees all around; a rect's or disc's the side it emits to.
+        const glm::dvec3 facing = light.type == ANTUMBRA_LIGHT_AREA_SPHERE ? glm::dvec3(0.0) : light.normal;
+        layer_.origin = light.centre;
+        layer_.facing = facing;
+        layer_.light = shadow::fit_hemisphere(scene, light.centre, facing, light.range, shadow::map_layout(settings_),
+                                              shadow::depth_format_info(settings_.format).min_near_ratio);
+        has_map_ = shadow::needs_map(*call.light, scene) && !layer_.light.empty;
+        if (!has_map_) return ANTUMBRA_OK;
+        const MapKey key{shadow::MapInputs::of(call, settings_), layer_.light.view_proj};
+        if (map_.allocated() && key_ && *key_ == key) {
+            if (call.stats) call.stats->cached = 1;
+            return ANTUMBRA_OK;
+        }
+        key_.reset();
+        std::string error;
+        if (!map_.ensure(gl(), settings_.resolution, 1, settings_.format, error)) return fail(ANTUMBRA_ERROR_GL, error);
+        profiler().begin_pass("shadow_map");
+        map_.render(gl(), *call.scene, {layer_.light}, settings_.bias, profiler());
+        profiler().end_pass();
+        key_ = key;
+        return ANTUMBRA_OK;
+    }
+
+    shadow::MapSettings settings_;
+    shadow::MapLayerInfo layer_;
+    bool has_map_ = false;
+    shadow::ShadowMapArray map_;
+    shadow::MapLayerBuffer layers_;
+    pcss::Resolve resolve_;
+    std::optional<MapKey> key_;
+};
+
+const double kResolutionSweep[] = {512, 1024, 2048};
+const double kFilterSweep[] = {8, 16, 32, 64};
+
+const std::vector<antumbra_param_info>& params() {
+    static const std::vector<antumbra_param_info> p = [] {
+        shadow::ParamDefaults d;
+        d.resolution = 1024;
+        d.resolution_sweep = kResolutionSweep;
+        d.resolution_sweep_count = uint32_t(std::size(kResolutionSweep));
+        std::vector<antumbra_param_info> all = shadow::common_params(d);
+        all.resize(shadow::kMapParamCount);
+        using namespace antumbra::plugin;
+        const pcss::PcssSettings def;
+        all.push_back(param_int(kParamBlockerSamples, "blocker_samples",
+                                "Depth reads of the blocker search (a Poisson disc over the region through which "
+                                "the receiver sees the light).",
+                                4, 64, def.blocker_samples));
+        all.push_back(param_int(kParamFilterSamples, "filter_samples",
+                                "Depth comparisons of the penumbra filter (a rotated Poisson disc).", 4, 64,
+                                def.filter_samples, ANTUMBRA_PARAM_SWEEP, kFilterSweep,
+                                uint32_t(std::size(kFilterSweep))));
+        all.push_back(param_float(kParamMaxFilter, "max_filter_texels",
+                                  "Widest search and filter radius, in texels (bounds the cost of wide penumbrae).",
+                                  1.0, 256.0, def.max_filter_texels));
+        return all;
+    }();
+    return p;
+}
+
+plugin::Description description() {
+    return {"pcss",
+            "Percentage-closer soft shadows of rect, disc and sphere lights: one map from the light's centre, blocker "
+            "search, penumbra estimate, variable-width PCF. Approximate.",
+            "1.0.0",
+            ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_RECT) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_DISC) |
+                ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_SPHERE),
+            ANTUMBRA_OUTPUT_VISIBILITY,
+            ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
+            params().data(),
+            uint32_t(params().size())};
+}
+
+}  // namespace
+
+ANTUMBRA_PLUGIN(PcssTechnique, description())

@@ -1,0 +1,40 @@
+// The screen pass of pcss (Fernando 2005) for one map seen from the light's centre:
+// a blocker search over the region of the map through which the receiver could see the
+// light, the penumbra width from the mean blocker distance by similar triangles, and
+// percentage-closer filtering over that width (a rotated Poisson disc, with
+// receiver-plane depth so wide kernels do not shadow sloped receivers).
+#pragma once
+
+#include "shadow/area_light.hpp"
+#include "shadow/params.hpp"
+#include "shadow/screen_frame.hpp"
+
+#include "gl/objects.hpp"
+
+#include <antumbra/plugin.h>
+
+#include <string>
+
+namespace antumbra::pcss {
+
+struct PcssSettings {
+    int blocker_samples = 16;
+    int filter_samples = 32;
+    double max_filter_texels = 48.0;
+};
+
+class Resolve {
+public:
+    // Draws into the bound output; the map (layer 0 of the array, compare and depth units)
+    // and its layer data must be bound. has_map false: nothing casts.
+    bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& map,
+              const PcssSettings& pcss, bool has_map, std::string& error);
+
+private:
+    gl::Program program_;
+    int program_samples_[2] = {0, 0};
+    gl::VertexArray empty_vao_;
+    shadow::ScreenFrame frame_;
+};
+
+}  // namespace antumbra::pcss
