@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace antumbra::shadow {
 
@@ -114,6 +115,26 @@ std::vector<glm::dvec2> unit_square_points(SamplePattern pattern, int count, uin
             out.emplace_back((double(c) + jitter.x) / double(cols), (double(r) + jitter.y) / double(rows));
         }
     return out;
+}
+
+void order_coarse_first(std::vector<glm::dvec2>& points) {
+    const size_t n = points.size();
+    if (n < 3) return;
+    std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
+    size_t first = 0;
+    for (size_t i = 1; i < n; ++i)
+        if (glm::length(points[i] - glm::dvec2(0.5)) < glm::length(points[first] - glm::dvec2(0.5))) first = i;
+    std::swap(points[0], points[first]);
+    for (size_t k = 1; k < n; ++k) {
+        size_t best = k;
+        for (size_t i = k; i < n; ++i) {
+            const glm::dvec2 d = points[i] - points[k - 1];
+            nearest[i] = std::min(nearest[i], glm::dot(d, d));
+            if (nearest[i] > nearest[best]) best = i;
+        }
+        std::swap(points[k], points[best]);
+        std::swap(nearest[k], nearest[best]);
+    }
 }
 
 LightPoint light_point(const AreaLight& l, const glm::dvec2& u) {

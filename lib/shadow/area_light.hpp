@@ -43,6 +43,11 @@ constexpr int kSamplePatternCount = 3;
 //               rotated by a hash of seed (seed 0: unrotated)
 std::vector<glm::dvec2> unit_square_points(SamplePattern pattern, int count, uint32_t seed);
 
+// Reorders `points` so that every prefix is spread over the square: greedy farthest
+// point first (from the point nearest the centre). An adaptive resolve reads a prefix
+// as its coarse estimate; the set itself is unchanged.
+void order_coarse_first(std::vector<glm::dvec2>& points);
+
 // A point of the light and the normal of its emitting surface there.
 struct LightPoint {
     glm::dvec3 position{0.0};

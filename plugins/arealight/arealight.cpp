@@ -33,12 +33,16 @@ enum ParamId : uint32_t {
     kParamPattern,
     kParamSeed,
     kParamMemoryBudget,
+    kParamAdaptive,
+    kParamCoarseSamples,
 };
 // Index of each parameter in call.params: the map parameters come first.
 constexpr uint32_t kIndexSamples = shadow::kMapParamCount;
 constexpr uint32_t kIndexPattern = kIndexSamples + 1;
 constexpr uint32_t kIndexSeed = kIndexSamples + 2;
 constexpr uint32_t kIndexMemoryBudget = kIndexSamples + 3;
+constexpr uint32_t kIndexAdaptive = kIndexSamples + 4;
+constexpr uint32_t kIndexCoarseSamples = kIndexSamples + 5;
 
 // What the maps drawn last depend on: when all of this is as it was, they are reused.
 struct MapKey {
@@ -47,7 +51,8 @@ struct MapKey {
     std::vector<glm::dmat4> frusta;
     bool operator==(const MapKey& o) const {
         return inputs == o.inputs && samples.count == o.samples.count && samples.pattern == o.samples.pattern &&
-               samples.seed == o.samples.seed && frusta.size() == o.frusta.size() &&
+               samples.seed == o.samples.seed && samples.coarse_first == o.samples.coarse_first &&
+               frusta.size() == o.frusta.size() &&
                std::memcmp(frusta.data(), o.frusta.data(), frusta.size() * sizeof(glm::dmat4)) == 0;
     }
 };
@@ -72,7 +77,7 @@ protected:
             if (casts_)
                 if (antumbra_status st = draw_maps(call, 0, n, true)) return st;
             if (antumbra_status st = bind_output(*call.frame, false)) return st;
-            return resolve_pass(call, {0, n, n, casts_, false});
+            return resolve_pass(call, {0, n, n, casts_, false, coarse_});
         }
         // Batches: each adds its (lit, counted) into the float target, then one division.
         if (antumbra_status st = ensure_accumulator(*call.frame)) return st;
@@ -80,7 +85,7 @@ protected:
             const int count = std::min(batch_, n - first);
             if (antumbra_status st = draw_maps(call, first, count, false)) return st;
             bind_accumulator(*call.frame, first == 0);
-            if (antumbra_status st = resolve_pass(call, {0, count, n, true, true})) return st;
+            if (antumbra_status st = resolve_pass(call, {0, count, n, true, true, 0})) return st;
             gl().Disablei(GL_BLEND, 0);
         }
         if (antumbra_status st = bind_output(*call.frame, false)) return st;
@@ -103,6 +108,10 @@ private:
         samples_.count = int(call.params[kIndexSamples]);
         samples_.pattern = shadow::SamplePattern(int(call.params[kIndexPattern]));
         samples_.seed = uint32_t(call.params[kIndexSeed]);
+        const bool adaptive = call.params[kIndexAdaptive] != 0.0;
+        samples_.coarse_first = adaptive;
+        coarse_ = adaptive ? std::min(int(call.params[kIndexCoarseSamples]), samples_.count) : 0;
+        if (coarse_ >= samples_.count) coarse_ = 0;
         const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
         layers_ = arealight::sample_layers(call.light->desc, scene, samples_, settings_);
         casts_ = shadow::needs_map(*call.light, scene);
@@ -199,6 +208,7 @@ private:
     std::vector<shadow::MapLayerInfo> batch_layers_;  // the layers the array holds now
     bool casts_ = false;
     int batch_ = 1;
+    int coarse_ = 0;  // adaptive: layers of the coarse estimate (0 = off)
     shadow::ShadowMapArray maps_;
     shadow::MapLayerBuffer layer_buffer_;
     arealight::Resolve resolve_;
@@ -210,16 +220,16 @@ private:
 
 const double kSampleSweep[] = {1, 4, 16, 64, 256};
 const double kPatternSweep[] = {0, 1, 2};
+const double kBoolSweep[] = {0, 1};
 const char* const kPatternLabels[] = {"grid", "stratified", "halton"};
-const double kResolutionSweep[] = {256, 512, 1024};
 
 const std::vector<antumbra_param_info>& params() {
     static const std::vector<antumbra_param_info> p = [] {
         shadow::ParamDefaults d;
         d.resolution = 512;
         d.max_resolution = 4096;
-        d.resolution_sweep = kResolutionSweep;
-        d.resolution_sweep_count = uint32_t(std::size(kResolutionSweep));
+        // Resolution is not swept: the benchmark's full sweep covers samples x pattern x
+        // adaptive, the axes of the error-vs-cost curve.
         std::vector<antumbra_param_info> all = shadow::common_params(d);
         all.resize(shadow::kMapParamCount);
         using namespace antumbra::plugin;
@@ -238,6 +248,15 @@ const std::vector<antumbra_param_info>& params() {
                                 "Most memory the maps of one batch may hold; more samples are drawn and resolved in "
                                 "batches into a float target.",
                                 1, 4096, 256));
+        all.push_back(param_bool(kParamAdaptive, "adaptive",
+                                 "Read every sample only where a well-spread coarse subset of them disagrees (a "
+                                 "penumbra); elsewhere the coarse estimate stands (all lit or all shadowed).",
+                                 false, ANTUMBRA_PARAM_SWEEP));
+        all.back().sweep_values = kBoolSweep;
+        all.back().sweep_count = 2;
+        all.push_back(param_int(kParamCoarseSamples, "coarse_samples",
+                                "adaptive: samples of the coarse estimate (the first of the coarse-first order).", 1,
+                                256, 16));
         return all;
     }();
     return p;

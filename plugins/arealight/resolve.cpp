@@ -19,6 +19,7 @@ uniform int u_sphere;         // the denominator is the samples facing the pixel
 uniform int u_has_maps;
 uniform int u_accumulate;
 uniform float u_range;        // 0 = unlimited
+uniform int u_coarse;         // adaptive: layers of the coarse estimate, 0 = off
 
 // Per sample, the reference's conditions (docs/accuracy.md): it emits towards p, it is
 // above p's horizon, within range, and its map sees p unoccluded.
@@ -33,7 +34,17 @@ void main() {
     vec3 n = geometric_normal(px, p);
     vec3 bias_normal = offset_normal(px, p);
     float lit = 0.0, facing = 0.0;
+    int count = u_coarse > 0 ? u_coarse : u_layer_count;
     for (int k = 0; k < u_layer_count; ++k) {
+        // Adaptive: past the coarse prefix, stop where it agreed.
+        if (k == count) {
+            float seen = u_sphere != 0 ? facing : float(count);
+            if (lit == 0.0 || lit == seen) {
+                o_result = vec4(seen > 0.0 ? lit / seen : 0.0, 0.0, 0.0, 1.0);
+                return;
+            }
+            count = u_layer_count;
+        }
         int i = u_first_layer + k;
         vec3 d = p - u_map_layers[i].origin.xyz;
         if (!(dot(u_map_layers[i].facing.xyz, d) > 0.0)) continue;
@@ -108,6 +119,7 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     set_uniform(gl, program, "u_has_maps", range.has_maps ? 1 : 0);
     set_uniform(gl, program, "u_accumulate", range.accumulate ? 1 : 0);
     set_uniform(gl, program, "u_range", call.light->desc.range);
+    set_uniform(gl, program, "u_coarse", range.accumulate ? 0 : range.coarse);
     draw_fullscreen(gl);
     return true;
 }

@@ -23,6 +23,9 @@ struct ResolveRange {
     int total_samples = 0;  // N of the whole frame (the denominator for rect and disc)
     bool has_maps = true;   // false: nothing casts (a NO_SHADOWS light): geometry only
     bool accumulate = false;
+    // Adaptive: the first `coarse` layers decide alone where they agree (all see the light
+    // or none does); only where they disagree are the rest read. 0 = read every layer.
+    int coarse = 0;
 };
 
 class Resolve {

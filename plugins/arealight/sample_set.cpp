@@ -8,7 +8,9 @@ std::vector<shadow::MapLayerInfo> sample_layers(const antumbra_light_desc& desc,
     const shadow::MapLayout layout = shadow::map_layout(map);
     const double min_near_ratio = shadow::depth_format_info(map.format).min_near_ratio;
     std::vector<shadow::MapLayerInfo> layers;
-    for (const glm::dvec2& u : shadow::unit_square_points(samples.pattern, samples.count, samples.seed)) {
+    std::vector<glm::dvec2> points = shadow::unit_square_points(samples.pattern, samples.count, samples.seed);
+    if (samples.coarse_first) shadow::order_coarse_first(points);
+    for (const glm::dvec2& u : points) {
         const shadow::LightPoint p = shadow::light_point(light, u);
         shadow::MapLayerInfo layer;
         layer.origin = p.position;

@@ -16,6 +16,7 @@ struct SampleSettings {
     int count = 16;
     shadow::SamplePattern pattern = shadow::SamplePattern::stratified;
     uint32_t seed = 0;
+    bool coarse_first = false;  // order the layers so every prefix spreads over the light
 };
 
 // One layer per light point: a rect or disc point lights the half-space in front of the

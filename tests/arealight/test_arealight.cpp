@@ -292,3 +292,28 @@ TEST_CASE("pcss over a square: lit far from the penumbra, dark deep in the umbra
     CHECK(umbra > 20);
     CHECK(lit > 150);
 }
+
+TEST_CASE("adaptive: the coarse estimate stands only where it is unanimous", "[arealight][reference]") {
+    SoftWorld sw(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT, 2.0));
+    const Camera cam = front_view(sw.scene());
+    Technique full("arealight"), adaptive("arealight"), coarse("arealight");
+    full.set("samples", 256);
+    adaptive.set("samples", 256).set("adaptive", 1).set("coarse_samples", 16);
+    coarse.set("samples", 16);
+    const Soft f = sw.compare(full, 0, cam);
+    const Soft a = sw.compare(adaptive, 0, cam, "arealight_adaptive");
+    const Soft c = sw.compare(coarse, 0, cam);
+    INFO("MAE 256 fixed " << f.metrics.mean_absolute_error << ", adaptive 16/256 " << a.metrics.mean_absolute_error
+                          << ", 16 fixed " << c.metrics.mean_absolute_error);
+    // Close to the full set (it differs only where 16 spread samples all agree and the
+    // other 240 would not), and clearly better than the coarse set alone.
+    CHECK(a.metrics.mean_absolute_error <= f.metrics.mean_absolute_error * 1.1 + 1e-4);
+    CHECK(a.metrics.mean_absolute_error < c.metrics.mean_absolute_error);
+    size_t exact = 0, covered = 0;
+    for (size_t i = 0; i < a.frame.visibility.size(); ++i) {
+        if (a.frame.instance[i] < 0) continue;
+        ++covered;
+        exact += a.frame.visibility[i] == 0.0f || a.frame.visibility[i] == 1.0f;
+    }
+    CHECK(exact > covered / 2);  // most pixels end at the coarse stage
+}
