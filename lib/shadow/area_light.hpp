@@ -16,6 +16,11 @@
 
 namespace antumbra::shadow {
 
+// The light types these helpers handle (a technique's light_types).
+constexpr uint32_t kAreaLightTypes = ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_RECT) |
+                                     ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_DISC) |
+                                     ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_SPHERE);
+
 struct AreaLight {
     antumbra_light_type type = ANTUMBRA_LIGHT_AREA_RECT;
     glm::dvec3 centre{0.0};

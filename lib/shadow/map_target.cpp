@@ -9,6 +9,18 @@ bool attach_depth_only(const GladGLContext& gl, GLuint fbo, GLuint texture) {
     return gl.CheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
+void begin_depth_pass(const GladGLContext& gl, GLuint fbo, int resolution, bool reversed) {
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+    gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution), float(resolution));
+    gl.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    gl.Disablei(GL_SCISSOR_TEST, 0);
+    const GLfloat clear = reversed ? 0.0f : 1.0f;
+    gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &clear);
+}
+
 gl::Sampler make_compare_sampler(const GladGLContext& gl, GLenum func, GLenum wrap, float border) {
     gl::Sampler sampler = gl::make_sampler(gl);
     const GLuint s = sampler.get();

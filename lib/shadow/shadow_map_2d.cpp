@@ -53,16 +53,7 @@ ShadowMap2D::Counts ShadowMap2D::render(const GladGLContext& gl, const antumbra_
                                         gl::PassProfiler& profiler) {
     Counts counts;
     const bool reversed = light.reversed_depth;
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.get());
-    gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution_), float(resolution_));
-    gl.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
-    gl.DepthMask(GL_TRUE);
-    // The host's (or a previous pass's) scissor would limit the clear and the draws.
-    gl.Disablei(GL_SCISSOR_TEST, 0);
-    const GLfloat clear = reversed ? 0.0f : 1.0f;
-    gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
+    begin_depth_pass(gl, fbo_.get(), resolution_, reversed);
     // An orthographic map keeps casters nearer than its near plane by clamping their depth
     // to it ("pancaking"): they still lie in front of every receiver.
     const bool ortho = light.projection == LightProjection::orthographic;

@@ -102,16 +102,7 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
                                               gl::PassProfiler& profiler) {
     Counts counts;
     const bool reversed = depth_format_info(format_).reversed;
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.get());
-    gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution_), float(resolution_));
-    gl.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
-    gl.DepthMask(GL_TRUE);
-    // The host's (or a previous pass's) scissor would limit the clear and the draws.
-    gl.Disablei(GL_SCISSOR_TEST, 0);
-    const GLfloat clear = reversed ? 0.0f : 1.0f;
-    gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
+    begin_depth_pass(gl, fbo_.get(), resolution_, reversed);
     gl.Enable(GL_POLYGON_OFFSET_FILL);
 
     // Which layers see which instance, as one list of entries (instance-major).

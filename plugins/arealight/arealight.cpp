@@ -267,8 +267,7 @@ plugin::Description description() {
             "Soft shadows of rect, disc and sphere lights from N point samples, one shadow map each in one 2D "
             "array, resolved in one float-accumulating pass.",
             "1.0.0",
-            ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_RECT) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_DISC) |
-                ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_SPHERE),
+            shadow::kAreaLightTypes,
             ANTUMBRA_OUTPUT_VISIBILITY,
             ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
             params().data(),

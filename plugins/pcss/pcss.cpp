@@ -141,8 +141,7 @@ plugin::Description description() {
             "Percentage-closer soft shadows of rect, disc and sphere lights: one map from the light's centre, blocker "
             "search, penumbra estimate, variable-width PCF. Approximate.",
             "1.0.0",
-            ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_RECT) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_DISC) |
-                ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_AREA_SPHERE),
+            shadow::kAreaLightTypes,
             ANTUMBRA_OUTPUT_VISIBILITY,
             ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
             params().data(),

@@ -11,6 +11,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace arealighttest;
@@ -174,42 +175,55 @@ TEST_CASE("rect light over a square: the umbra reads 0 and beyond the penumbra r
     }
 }
 
-TEST_CASE("disc light over a disc: the penumbra follows the lens-area closed form", "[arealight]") {
+TEST_CASE("disc light over a disc: the penumbra follows the lens-area closed form, ever closer with samples",
+          "[arealight]") {
     const double light_radius = 1.0, occluder_radius = 0.6;
     const glm::dvec3 centre(0.2, kOccluderHeight, -0.1);
     const int segments = 128;
     World world(floor_with(horizontal_disc_mesh(occluder_radius, segments), centre,
                            facing_down(ANTUMBRA_LIGHT_AREA_DISC, light_radius, 0.0)));
     const Camera cam = look_camera({0.0, 9.0, 0.01}, {0.0, 0.0, 0.0}, kImage, 0.75);
-    Technique t("arealight");
-    t.set("samples", 256).set("resolution", 1024);
-    const Frame f = render(world, t, world.light(0), cam);
-    save_mask("arealight_disc_over_disc", f);
     const double scale = kLightHeight / kOccluderHeight;
     // Tessellation (the 128-gon falls short of the circle, as in the reference's test).
     const double gap = occluder_radius * scale * (1.0 - std::cos(kPi / segments));
     const double tessellation = 2.0 * occluder_radius * scale * gap / (light_radius * light_radius);
-    double sum = 0.0, worst = 0.0;
-    int penumbra = 0;
-    for (size_t i = 0; i < f.visibility.size(); ++i) {
-        if (f.instance[i] != 0) continue;
-        const glm::dvec3 q = f.world[i] + (centre - f.world[i]) * scale;
-        const double expected =
-            1.0 - lens_area(light_radius, occluder_radius * scale, std::hypot(q.x, q.z)) / (kPi * light_radius * light_radius);
-        if (!(expected > 0.0 && expected < 1.0)) continue;
-        ++penumbra;
-        const double e = std::fabs(f.visibility[i] - expected);
-        sum += e;
-        worst = std::max(worst, e);
+    double previous = 1.0;
+    for (int n : {16, 64, 256}) {
+        Technique t("arealight");
+        t.set("samples", n).set("resolution", 1024);
+        const Frame f = render(world, t, world.light(0), cam);
+        save_mask("arealight_disc_over_disc_" + std::to_string(n), f);
+        double sum = 0.0, worst = 0.0;
+        int penumbra = 0;
+        std::vector<float> levels;
+        for (size_t i = 0; i < f.visibility.size(); ++i) {
+            if (f.instance[i] != 0) continue;
+            const glm::dvec3 q = f.world[i] + (centre - f.world[i]) * scale;
+            const double expected = 1.0 - lens_area(light_radius, occluder_radius * scale, std::hypot(q.x, q.z)) /
+                                              (kPi * light_radius * light_radius);
+            if (!(expected > 0.0 && expected < 1.0)) continue;
+            ++penumbra;
+            const double e = std::fabs(f.visibility[i] - expected);
+            sum += e;
+            worst = std::max(worst, e);
+            levels.push_back(f.visibility[i]);
+        }
+        std::sort(levels.begin(), levels.end());
+        const size_t distinct = size_t(std::unique(levels.begin(), levels.end()) - levels.begin());
+        const double mean = sum / std::max(penumbra, 1);
+        INFO(n << " samples: penumbra pixels " << penumbra << ", mean error " << mean << ", worst " << worst
+               << ", distinct values " << distinct << ", tessellation " << tessellation);
+        CHECK(penumbra > 1000);
+        // Float sums: the error keeps falling with N (an 8-bit target would round each
+        // 1/256 contribution away and plateau), and the penumbra takes many levels.
+        CHECK(mean < 0.8 * previous);
+        previous = mean;
+        CHECK(distinct >= size_t(std::min(n, 200)) / 2);
+        if (n == 256) {
+            CHECK(mean <= 0.01 + tessellation);
+            CHECK(worst <= 0.08 + tessellation);
+        }
     }
-    const double mean = sum / std::max(penumbra, 1);
-    INFO("penumbra pixels " << penumbra << ", mean error " << mean << ", worst " << worst << ", tessellation "
-                            << tessellation);
-    CHECK(penumbra > 1000);
-    // 256 stratified samples of a disc: a few 1/256 steps per pixel on average, plus the
-    // maps' texel steps and the tessellation.
-    CHECK(mean <= 0.02 + tessellation);
-    CHECK(worst <= 0.1 + tessellation);
 }
 
 TEST_CASE("a tiny rect light casts the hard shadow of volumes with a point light there", "[arealight][reference]") {
