@@ -55,7 +55,7 @@ glm::dvec2 concentric_disc(const glm::dvec2& u) {
 
 }  // namespace
 
-AreaLight AreaLight::from(const antumbra_light_desc& d) {
+AreaLight AreaLight::from(const antumbra_plugin_light_desc& d) {
     AreaLight l;
     l.type = d.type;
     l.centre = vec3_of(d.position);

@@ -31,7 +31,7 @@ struct AreaLight {
     double radius = 0.5;               // disc, sphere
     double range = 0.0;
 
-    static AreaLight from(const antumbra_light_desc& desc);
+    static AreaLight from(const antumbra_plugin_light_desc& desc);
     // Radius of the smallest sphere about the centre holding the light.
     double extent() const;
 };

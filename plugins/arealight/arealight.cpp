@@ -28,21 +28,12 @@ namespace {
 
 using namespace antumbra;
 
-enum ParamId : uint32_t {
-    kParamSamples = shadow::kFirstPluginParamId,
-    kParamPattern,
-    kParamSeed,
-    kParamMemoryBudget,
-    kParamAdaptive,
-    kParamCoarseSamples,
-};
-// Index of each parameter in call.params: the map parameters come first.
-constexpr uint32_t kIndexSamples = shadow::kMapParamCount;
-constexpr uint32_t kIndexPattern = kIndexSamples + 1;
-constexpr uint32_t kIndexSeed = kIndexSamples + 2;
-constexpr uint32_t kIndexMemoryBudget = kIndexSamples + 3;
-constexpr uint32_t kIndexAdaptive = kIndexSamples + 4;
-constexpr uint32_t kIndexCoarseSamples = kIndexSamples + 5;
+constexpr plugin::Param<int> kParamSamples{shadow::kFirstPluginParamId};
+constexpr plugin::Param<shadow::SamplePattern> kParamPattern{shadow::kFirstPluginParamId + 1};
+constexpr plugin::Param<int> kParamSeed{shadow::kFirstPluginParamId + 2};
+constexpr plugin::Param<int> kParamMemoryBudget{shadow::kFirstPluginParamId + 3};
+constexpr plugin::Param<bool> kParamAdaptive{shadow::kFirstPluginParamId + 4};
+constexpr plugin::Param<int> kParamCoarseSamples{shadow::kFirstPluginParamId + 5};
 
 // What the maps drawn last depend on: when all of this is as it was, they are reused.
 struct MapKey {
@@ -104,18 +95,19 @@ protected:
 private:
     // The frame's samples, their frusta, and how many maps one batch may hold.
     void plan(const antumbra_call& call) {
-        settings_ = shadow::read_map_settings(call.params);
-        samples_.count = int(call.params[kIndexSamples]);
-        samples_.pattern = shadow::SamplePattern(int(call.params[kIndexPattern]));
-        samples_.seed = uint32_t(call.params[kIndexSeed]);
-        const bool adaptive = call.params[kIndexAdaptive] != 0.0;
+        using plugin::param;
+        settings_ = shadow::read_map_settings(call);
+        samples_.count = param(call, kParamSamples);
+        samples_.pattern = param(call, kParamPattern);
+        samples_.seed = uint32_t(param(call, kParamSeed));
+        const bool adaptive = param(call, kParamAdaptive);
         samples_.coarse_first = adaptive;
-        coarse_ = adaptive ? std::min(int(call.params[kIndexCoarseSamples]), samples_.count) : 0;
+        coarse_ = adaptive ? std::min(param(call, kParamCoarseSamples), samples_.count) : 0;
         if (coarse_ >= samples_.count) coarse_ = 0;
         const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
         layers_ = arealight::sample_layers(call.light->desc, scene, samples_, settings_);
         casts_ = shadow::needs_map(*call.light, scene);
-        const uint64_t budget = uint64_t(call.params[kIndexMemoryBudget]) << 20;
+        const uint64_t budget = uint64_t(param(call, kParamMemoryBudget)) << 20;
         const uint64_t per_map = uint64_t(settings_.resolution) * uint64_t(settings_.resolution) *
                                  shadow::depth_format_info(settings_.format).bytes_per_texel;
         batch_ = int(std::clamp<uint64_t>(budget / per_map, 1, layers_.size()));
@@ -165,7 +157,7 @@ private:
     }
 
     // Draws into the float target from here on, adding (the first batch clears it).
-    void bind_accumulator(const antumbra_frame_desc& frame, bool clear) {
+    void bind_accumulator(const antumbra_plugin_frame& frame, bool clear) {
         const int* vp = frame.viewport;
         gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, accumulator_fbo_.get());
         gl().ViewportIndexedf(0, float(vp[0]), float(vp[1]), float(vp[2]), float(vp[3]));
@@ -184,7 +176,7 @@ private:
         gl().BlendFunci(0, GL_ONE, GL_ONE);
     }
 
-    antumbra_status ensure_accumulator(const antumbra_frame_desc& frame) {
+    antumbra_status ensure_accumulator(const antumbra_plugin_frame& frame) {
         const int w = frame.viewport[0] + frame.viewport[2], h = frame.viewport[1] + frame.viewport[3];
         if (accumulator_ && accumulator_size_[0] == w && accumulator_size_[1] == h) return ANTUMBRA_OK;
         accumulator_ = gl::make_texture(gl(), GL_TEXTURE_2D);
@@ -235,13 +227,12 @@ const std::vector<antumbra_param_info>& params() {
         using namespace antumbra::plugin;
         all.push_back(param_int(kParamSamples, "samples",
                                 "Point samples on the light, each with its own shadow map (layers of one array).", 1,
-                                1024, 16, ANTUMBRA_PARAM_SWEEP | ANTUMBRA_PARAM_LOG_SCALE, kSampleSweep,
-                                uint32_t(std::size(kSampleSweep))));
+                                1024, 16, ANTUMBRA_PARAM_SWEEP | ANTUMBRA_PARAM_LOG_SCALE, kSampleSweep));
         all.push_back(param_enum(kParamPattern, "pattern",
                                  "How samples spread over the light: regular grid, stratified jitter (one random "
                                  "point per grid cell), or the Halton (2, 3) sequence. Deterministic for a seed.",
-                                 kPatternLabels, 3, uint32_t(shadow::SamplePattern::stratified), ANTUMBRA_PARAM_SWEEP,
-                                 kPatternSweep, 3));
+                                 kPatternLabels, uint32_t(shadow::SamplePattern::stratified), ANTUMBRA_PARAM_SWEEP,
+                                 kPatternSweep));
         all.push_back(param_int(kParamSeed, "seed", "Seed of the stratified jitter and the Halton rotation.", 0,
                                 1 << 30, 0));
         all.push_back(param_int(kParamMemoryBudget, "map_memory_mb",
@@ -270,8 +261,7 @@ plugin::Description description() {
             shadow::kAreaLightTypes,
             ANTUMBRA_OUTPUT_VISIBILITY,
             ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
-            params().data(),
-            uint32_t(params().size())};
+            params()};
 }
 
 }  // namespace

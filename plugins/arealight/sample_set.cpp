@@ -2,7 +2,7 @@
 
 namespace antumbra::arealight {
 
-std::vector<shadow::MapLayerInfo> sample_layers(const antumbra_light_desc& desc, const shadow::ShadowScene& scene,
+std::vector<shadow::MapLayerInfo> sample_layers(const antumbra_plugin_light_desc& desc, const shadow::ShadowScene& scene,
                                                 const SampleSettings& samples, const shadow::MapSettings& map) {
     const shadow::AreaLight light = shadow::AreaLight::from(desc);
     const shadow::MapLayout layout = shadow::map_layout(map);

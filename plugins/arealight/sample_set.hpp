@@ -24,7 +24,7 @@ struct SampleSettings {
 // kMaxHalfAngle wide); a sphere point is a point light, but the reference counts it only
 // for receivers its outward normal faces, so it gets the same one-sided frustum about its
 // normal (half the sphere's points then see nothing of a scene below it and are empty).
-std::vector<shadow::MapLayerInfo> sample_layers(const antumbra_light_desc& light, const shadow::ShadowScene& scene,
+std::vector<shadow::MapLayerInfo> sample_layers(const antumbra_plugin_light_desc& light, const shadow::ShadowScene& scene,
                                                 const SampleSettings& samples, const shadow::MapSettings& map);
 
 }  // namespace antumbra::arealight

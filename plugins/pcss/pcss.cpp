@@ -25,14 +25,9 @@ namespace {
 
 using namespace antumbra;
 
-enum ParamId : uint32_t {
-    kParamBlockerSamples = shadow::kFirstPluginParamId,
-    kParamFilterSamples,
-    kParamMaxFilter,
-};
-constexpr uint32_t kIndexBlockerSamples = shadow::kMapParamCount;
-constexpr uint32_t kIndexFilterSamples = kIndexBlockerSamples + 1;
-constexpr uint32_t kIndexMaxFilter = kIndexBlockerSamples + 2;
+constexpr plugin::Param<int> kParamBlockerSamples{shadow::kFirstPluginParamId};
+constexpr plugin::Param<int> kParamFilterSamples{shadow::kFirstPluginParamId + 1};
+constexpr plugin::Param<double> kParamMaxFilter{shadow::kFirstPluginParamId + 2};
 
 struct MapKey {
     shadow::MapInputs inputs;
@@ -53,9 +48,9 @@ protected:
         if (antumbra_status st = update_map(call)) return st;
         if (antumbra_status st = bind_output(*call.frame, false)) return st;
         pcss::PcssSettings pcss;
-        pcss.blocker_samples = int(call.params[kIndexBlockerSamples]);
-        pcss.filter_samples = int(call.params[kIndexFilterSamples]);
-        pcss.max_filter_texels = call.params[kIndexMaxFilter];
+        pcss.blocker_samples = plugin::param(call, kParamBlockerSamples);
+        pcss.filter_samples = plugin::param(call, kParamFilterSamples);
+        pcss.max_filter_texels = plugin::param(call, kParamMaxFilter);
         layers_.upload(gl(), {layer_}, shadow::to_dmat4(call.frame->view));
         layers_.bind(gl());
         if (has_map_) map_.bind_for_lookup(gl(), shadow::kUnitShadowArray, shadow::kUnitShadowArrayDepth);
@@ -72,7 +67,7 @@ protected:
 
 private:
     antumbra_status update_map(const antumbra_call& call) {
-        settings_ = shadow::read_map_settings(call.params);
+        settings_ = shadow::read_map_settings(call);
         const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
         const shadow::AreaLight light = shadow::AreaLight::from(call.light->desc);
         // A sphere's centre sees all around; a rect's or disc's the side it emits to.
@@ -115,7 +110,6 @@ const std::vector<antumbra_param_info>& params() {
         shadow::ParamDefaults d;
         d.resolution = 1024;
         d.resolution_sweep = kResolutionSweep;
-        d.resolution_sweep_count = uint32_t(std::size(kResolutionSweep));
         std::vector<antumbra_param_info> all = shadow::common_params(d);
         all.resize(shadow::kMapParamCount);
         using namespace antumbra::plugin;
@@ -126,8 +120,7 @@ const std::vector<antumbra_param_info>& params() {
                                 4, 64, def.blocker_samples));
         all.push_back(param_int(kParamFilterSamples, "filter_samples",
                                 "Depth comparisons of the penumbra filter (a rotated Poisson disc).", 4, 64,
-                                def.filter_samples, ANTUMBRA_PARAM_SWEEP, kFilterSweep,
-                                uint32_t(std::size(kFilterSweep))));
+                                def.filter_samples, ANTUMBRA_PARAM_SWEEP, kFilterSweep));
         all.push_back(param_float(kParamMaxFilter, "max_filter_texels",
                                   "Widest search and filter radius, in texels (bounds the cost of wide penumbrae).",
                                   1.0, 256.0, def.max_filter_texels));
@@ -144,8 +137,7 @@ plugin::Description description() {
             shadow::kAreaLightTypes,
             ANTUMBRA_OUTPUT_VISIBILITY,
             ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
-            params().data(),
-            uint32_t(params().size())};
+            params()};
 }
 
 }  // namespace

@@ -136,7 +136,7 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     const GLuint program = program_.get();
     gl.UseProgram(program);
     frame_.bind(gl, program, *call.frame);
-    const antumbra_light_desc& desc = call.light->desc;
+    const antumbra_plugin_light_desc& desc = call.light->desc;
     const shadow::AreaLight light = shadow::AreaLight::from(desc);
     const glm::dmat4 view = shadow::to_dmat4(call.frame->view);
     const shadow::ReceiverOffset offset = shadow::receiver_offset(map.bias);
