@@ -331,3 +331,27 @@ TEST_CASE("adaptive: the coarse estimate stands only where it is unanimous", "[a
     }
     CHECK(exact > covered / 2);  // most pixels end at the coarse stage
 }
+
+TEST_CASE("a moved light redraws the maps: the same image as a fresh technique", "[arealight][pcss]") {
+    World world(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT));
+    const Camera cam = front_view(world.scene());
+    const antumbra_light_desc original = world.scene().lights[0];
+    antumbra_light_desc moved = original;
+    moved.position[0] += 0.3 * moved.size[0];
+    for (const char* plugin : {"arealight", "pcss"}) {
+        Technique reused(plugin), fresh(plugin);
+        world.update_light(0, original);
+        const Frame first = render(world, reused, world.light(0), cam);
+        world.update_light(0, moved);
+        const Frame again = render(world, reused, world.light(0), cam);
+        const Frame reference = render(world, fresh, world.light(0), cam);
+        INFO(plugin);
+        CHECK(first.visibility != again.visibility);
+        CHECK(again.visibility == reference.visibility);
+        CHECK(again.stats.cached == 0);
+        // And an unchanged light reuses the maps.
+        const Frame cached = render(world, reused, world.light(0), cam, {true, true});
+        CHECK(cached.prepare_stats.cached == 1);
+        CHECK(cached.visibility == reference.visibility);
+    }
+}
