@@ -73,6 +73,10 @@ std::vector<antumbra_light_desc> lights_for(const Scene& scene, const Options& o
         const antumbra_light_type t = light_type_from_name(name);
         if (t == ANTUMBRA_LIGHT_NONE) throw std::runtime_error("unknown light type '" + name + "'");
         antumbra_light_desc d = light_of_type(t, b);
+        if (t >= ANTUMBRA_LIGHT_AREA_RECT) {
+            d.size[0] *= o.area_size;
+            d.size[1] *= o.area_size;
+        }
         if (o.light_position_given && t != ANTUMBRA_LIGHT_DIRECTIONAL) {
             const glm::dvec3 p(o.light_position[0], o.light_position[1], o.light_position[2]);
             const glm::dvec3 to_centre = b.center() - p;

@@ -20,6 +20,8 @@ const char* kUsage =
     "                           of the first type it handles\n"
     "  --light-position X,Y,Z   put the spot, point and area lights of --light there (in the\n"
     "                           scene after --ground), aimed at the scene's centre\n"
+    "  --area-size F            size of the area lights of --light, times their default (a\n"
+    "                           quarter of the scene's radius); e.g. 0.2 small, 3 large\n"
     "  --resolution WxH         frame size (default 640x360)\n"
     "  --frames N               timed frames per configuration (default 9)\n"
     "  --views N                camera views per scene (default 2, at most 4)\n"
@@ -71,6 +73,13 @@ Options parse_options(int argc, char** argv) {
                 std::exit(2);
             }
             o.light_position_given = true;
+        }
+        else if (a == "--area-size") {
+            const std::string v = next();
+            if (std::sscanf(v.c_str(), "%lf", &o.area_size) != 1 || !(o.area_size > 0.0) || o.area_size > 1e6) {
+                std::fprintf(stderr, "--area-size takes a positive factor, not '%s'\n", v.c_str());
+                std::exit(2);
+            }
         }
         else if (a == "--technique") o.techniques.push_back(next());
         else if (a == "--light") o.lights.push_back(next());

@@ -13,6 +13,7 @@ struct Options {
     bool ground = false;                  // stand each --scene on a ground plane (host::stand_on_ground)
     bool light_position_given = false;    // --light-position: where --light puts positioned lights
     double light_position[3] = {0, 0, 0};
+    double area_size = 1.0;               // --area-size: factor on the area lights' default size
     int width = 640, height = 360;
     int frames = 9;                       // timed frames per configuration (median, min, max)
     int warmup = 2;
