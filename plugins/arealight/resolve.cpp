@@ -20,6 +20,7 @@ uniform int u_has_maps;
 uniform int u_accumulate;
 uniform float u_range;        // 0 = unlimited
 uniform int u_coarse;         // adaptive: layers of the coarse estimate, 0 = off
+uniform vec3 u_light_centre;  // view space (the sphere's centre)
 
 // Per sample, the reference's conditions (docs/accuracy.md): it emits towards p, it is
 // above p's horizon, within range, and its map sees p unoccluded.
@@ -71,6 +72,14 @@ void main() {
         return;
     }
     float denominator = u_sphere != 0 ? facing : u_total_samples;
+    // A sphere's few samples may all lie off the cap p sees (one sample on its far side):
+    // then nothing is known of that cap's shadow, and p reads lit when the centre is above
+    // its horizon, rather than dark everywhere the one sample does not face.
+    // (Batches only run with many samples, where every cap holds some.)
+    if (u_sphere != 0 && facing == 0.0) {
+        lit = dot(n, p - u_light_centre) < 0.0 ? 1.0 : 0.0;
+        denominator = 1.0;
+    }
     o_result = vec4(denominator > 0.0 ? lit / denominator : 0.0, 0.0, 0.0, 1.0);
 }
 )";
@@ -120,6 +129,9 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     set_uniform(gl, program, "u_accumulate", range.accumulate ? 1 : 0);
     set_uniform(gl, program, "u_range", call.light->desc.range);
     set_uniform(gl, program, "u_coarse", range.accumulate ? 0 : range.coarse);
+    const antumbra_plugin_light_desc& d = call.light->desc;
+    set_uniform(gl, program, "u_light_centre",
+                glm::dvec3(shadow::to_dmat4(call.frame->view) * glm::dvec4(d.position[0], d.position[1], d.position[2], 1.0)));
     draw_fullscreen(gl);
     return true;
 }

@@ -355,3 +355,13 @@ TEST_CASE("a moved light redraws the maps: the same image as a fresh technique",
         CHECK(cached.visibility == reference.visibility);
     }
 }
+
+TEST_CASE("a sphere sampled by one point off the visible cap still reads lit where nothing casts", "[arealight][reference]") {
+    SoftWorld sw(spot_with_light(ANTUMBRA_LIGHT_AREA_SPHERE));
+    Technique t("arealight");
+    t.set("samples", 1).set("pattern", 0);  // the grid's one point lies on the equator
+    const Soft s = sw.compare(t, 0, front_view(sw.scene()), "arealight_sphere_one_sample");
+    INFO("MAE " << s.metrics.mean_absolute_error);
+    // Without the fallback the pixels that point does not face read 0 (MAE about 0.5).
+    CHECK(s.metrics.mean_absolute_error <= 0.05);
+}
