@@ -21,7 +21,9 @@ add_library(antumbra_shadow STATIC
     map_technique.cpp
     shadow_map_array.cpp
     array_lookup.cpp
-    area_light.cpp)
+    area_light.cpp
+    render_target.cpp
+    second_depth_layer.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
 target_link_libraries(antumbra_shadow
     PUBLIC antumbra_plugin_support glm::glm

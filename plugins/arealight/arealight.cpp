@@ -14,6 +14,7 @@
 #include "shadow/frame_math.hpp"
 #include "shadow/map_inputs.hpp"
 #include "shadow/params.hpp"
+#include "shadow/render_target.hpp"
 #include "shadow/shadow_map_array.hpp"
 
 #include "plugin/negotiation.hpp"
@@ -81,7 +82,7 @@ protected:
         }
         if (antumbra_status st = bind_output(*call.frame, false)) return st;
         profiler().begin_pass("normalize");
-        const bool ok = resolve_.normalize(gl(), call, accumulator_.get(), n, error);
+        const bool ok = resolve_.normalize(gl(), call, accumulator_.texture(), n, error);
         profiler().count_draw(1);
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
@@ -89,7 +90,7 @@ protected:
     }
 
     uint64_t gpu_memory() const override {
-        return maps_.memory_bytes() + uint64_t(accumulator_size_[0]) * uint64_t(accumulator_size_[1]) * 8u;
+        return maps_.memory_bytes() + accumulator_.bytes();
     }
 
 private:
@@ -159,7 +160,7 @@ private:
     // Draws into the float target from here on, adding (the first batch clears it).
     void bind_accumulator(const antumbra_plugin_frame& frame, bool clear) {
         const int* vp = frame.viewport;
-        gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, accumulator_fbo_.get());
+        accumulator_.bind(gl());
         gl().ViewportIndexedf(0, float(vp[0]), float(vp[1]), float(vp[2]), float(vp[3]));
         gl().Enablei(GL_SCISSOR_TEST, 0);
         gl().ScissorIndexed(0, vp[0], vp[1], vp[2], vp[3]);
@@ -169,7 +170,7 @@ private:
         gl().Disable(GL_CULL_FACE);
         if (clear) {
             const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-            gl().ClearNamedFramebufferfv(accumulator_fbo_.get(), GL_COLOR, 0, zero);
+            gl().ClearNamedFramebufferfv(accumulator_.framebuffer(), GL_COLOR, 0, zero);
         }
         gl().Enablei(GL_BLEND, 0);
         gl().BlendEquationi(0, GL_FUNC_ADD);
@@ -178,19 +179,9 @@ private:
 
     antumbra_status ensure_accumulator(const antumbra_plugin_frame& frame) {
         const int w = frame.viewport[0] + frame.viewport[2], h = frame.viewport[1] + frame.viewport[3];
-        if (accumulator_ && accumulator_size_[0] == w && accumulator_size_[1] == h) return ANTUMBRA_OK;
-        accumulator_ = gl::make_texture(gl(), GL_TEXTURE_2D);
-        gl().TextureStorage2D(accumulator_.get(), 1, GL_RG32F, w, h);
-        if (!accumulator_fbo_) accumulator_fbo_ = gl::make_framebuffer(gl());
-        gl().NamedFramebufferTexture(accumulator_fbo_.get(), GL_COLOR_ATTACHMENT0, accumulator_.get(), 0);
-        gl().NamedFramebufferDrawBuffer(accumulator_fbo_.get(), GL_COLOR_ATTACHMENT0);
-        if (gl().CheckNamedFramebufferStatus(accumulator_fbo_.get(), GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-            accumulator_.reset();
+        if (!accumulator_.ensure(gl(), w, h, GL_RG32F, false))
             return fail(ANTUMBRA_ERROR_GL, "the RG32F accumulation target (" + std::to_string(w) + "x" +
                                                std::to_string(h) + ") is incomplete");
-        }
-        accumulator_size_[0] = w;
-        accumulator_size_[1] = h;
         return ANTUMBRA_OK;
     }
 
@@ -205,9 +196,7 @@ private:
     shadow::MapLayerBuffer layer_buffer_;
     arealight::Resolve resolve_;
     std::optional<MapKey> key_;
-    gl::Texture accumulator_;
-    gl::Framebuffer accumulator_fbo_;
-    int accumulator_size_[2] = {0, 0};
+    shadow::RenderTarget accumulator_;  // (lit, counted) of batches, at the host's pixel positions
 };
 
 const double kSampleSweep[] = {1, 4, 16, 64, 256};
