@@ -21,6 +21,9 @@ add_library(antumbra_shadow STATIC
     screen_pass.cpp
     map_technique.cpp
     light_fit.cpp
+    shadow_map_array.cpp
+    array_lookup.cpp
+    area_light.cpp
     render_target.cpp
     second_depth_layer.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)

@@ -50,7 +50,7 @@ std::vector<antumbra_param_info> common_params(const ParamDefaults& d) {
     };
 }
 
-MapSettings read_settings(const antumbra_call& call) {
+MapSettings read_map_settings(const antumbra_call& call) {
     using plugin::param;
     MapSettings s;
     s.resolution = param(call, kParamResolution);
@@ -59,6 +59,13 @@ MapSettings read_settings(const antumbra_call& call) {
     s.bias.constant_texels = param(call, kParamConstantBias);
     s.bias.slope_factor = param(call, kParamSlopeBias);
     s.bias.normal_offset_texels = param(call, kParamNormalOffset);
+    s.filter = Filter::none;
+    return s;
+}
+
+MapSettings read_settings(const antumbra_call& call) {
+    using plugin::param;
+    MapSettings s = read_map_settings(call);
     s.filter = param(call, kParamFilter);
     s.filter_radius = param(call, kParamFilterRadius);
     s.poisson_samples = param(call, kParamPoissonSamples);

@@ -49,6 +49,11 @@ struct MapSettings {
 
 // Reads the shared parameters of a call.
 MapSettings read_settings(const antumbra_call& call);
+// Reads only the map's storage and bias (resolution .. normal_offset), for techniques that
+// filter in their own way and declare only those (arealight, pcss); the filter is none.
+MapSettings read_map_settings(const antumbra_call& call);
+// The first parameters of common_params(): the map's storage and bias.
+constexpr size_t kMapParamCount = 6;
 
 // The map layout these settings ask for: resolution, the depth convention of the format,
 // and a margin for the filter's footprint and for receivers the bias moves sideways.

@@ -19,13 +19,6 @@ void main() { gl_Position = u_clip_from_object * vec4(a_position, 1.0); }
 )";
 const char* const kCasterFragment = "void main() {}\n";
 
-Box instance_box(const antumbra_instance_data& inst) {
-    Box b;
-    b.min = glm::dvec3(inst.world_min[0], inst.world_min[1], inst.world_min[2]);
-    b.max = glm::dvec3(inst.world_max[0], inst.world_max[1], inst.world_max[2]);
-    return b;
-}
-
 }  // namespace
 
 bool ShadowMap2D::build_program(const GladGLContext& gl, std::string& error) {
@@ -60,14 +53,7 @@ ShadowMap2D::Counts ShadowMap2D::render(const GladGLContext& gl, const antumbra_
                                         gl::PassProfiler& profiler) {
     Counts counts;
     const bool reversed = light.reversed_depth;
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.get());
-    gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution_), float(resolution_));
-    gl.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
-    gl.DepthMask(GL_TRUE);
-    const GLfloat clear = reversed ? 0.0f : 1.0f;
-    gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
+    begin_depth_pass(gl, fbo_.get(), resolution_, reversed);
     // An orthographic map keeps casters nearer than its near plane by clamping their depth
     // to it ("pancaking"): they still lie in front of every receiver.
     const bool ortho = light.projection == LightProjection::orthographic;
@@ -81,7 +67,7 @@ ShadowMap2D::Counts ShadowMap2D::render(const GladGLContext& gl, const antumbra_
     for (uint32_t i = 0; i < scene.instance_count; ++i) {
         const antumbra_instance_data& inst = scene.instances[i];
         if (!casts_shadow(scene, inst)) continue;
-        if (outside(frustum, instance_box(inst))) {
+        if (outside(frustum, world_box(inst))) {
             ++counts.culled;
             continue;
         }
