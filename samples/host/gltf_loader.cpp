@@ -70,6 +70,58 @@ struct Loader {
     const tinygltf::Model& model;
     Scene& scene;
     std::map<std::pair<int, int>, uint32_t> primitive_mesh;  // (mesh, primitive) -> host mesh
+    std::map<int, int> material_index;                       // glTF material -> Scene::materials
+    std::map<int, int> texture_index;                        // glTF image -> Scene::textures
+
+    // The glTF image behind texture `index` as RGBA8 (tinygltf decoded it), or -1.
+    int texture_for(int index) {
+        if (index < 0 || size_t(index) >= model.textures.size()) return -1;
+        const int source = model.textures[size_t(index)].source;
+        if (source < 0 || size_t(source) >= model.images.size()) return -1;
+        if (auto it = texture_index.find(source); it != texture_index.end()) return it->second;
+        const tinygltf::Image& img = model.images[size_t(source)];
+        int id = -1;
+        if (img.width > 0 && img.height > 0 && img.bits == 8 && img.component >= 1 && img.component <= 4 &&
+            img.image.size() >= size_t(img.width) * size_t(img.height) * size_t(img.component)) {
+            TextureImage t;
+            t.name = img.name.empty() ? img.uri : img.name;
+            t.width = img.width;
+            t.height = img.height;
+            const size_t n = size_t(img.width) * size_t(img.height);
+            t.rgba.resize(n * 4);
+            for (size_t i = 0; i < n; ++i) {
+                const unsigned char* p = &img.image[i * size_t(img.component)];
+                const bool grey = img.component < 3;
+                t.rgba[4 * i + 0] = p[0];
+                t.rgba[4 * i + 1] = grey ? p[0] : p[1];
+                t.rgba[4 * i + 2] = grey ? p[0] : p[2];
+                t.rgba[4 * i + 3] = img.component == 4 ? p[3] : img.component == 2 ? p[1] : 255;
+            }
+            scene.textures.push_back(std::move(t));
+            id = int(scene.textures.size() - 1);
+        }
+        texture_index[source] = id;
+        return id;
+    }
+
+    int material_for(int index) {
+        if (index < 0 || size_t(index) >= model.materials.size()) return -1;
+        if (auto it = material_index.find(index); it != material_index.end()) return it->second;
+        const tinygltf::Material& gm = model.materials[size_t(index)];
+        const tinygltf::PbrMetallicRoughness& pbr = gm.pbrMetallicRoughness;
+        Material m;
+        m.name = gm.name;
+        if (pbr.baseColorFactor.size() == 4)
+            m.base_color = glm::vec4(float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]),
+                                     float(pbr.baseColorFactor[2]), float(pbr.baseColorFactor[3]));
+        m.base_color_texture = texture_for(pbr.baseColorTexture.index);
+        m.metallic = float(pbr.metallicFactor);
+        m.roughness = float(pbr.roughnessFactor);
+        scene.materials.push_back(std::move(m));
+        const int id = int(scene.materials.size() - 1);
+        material_index[index] = id;
+        return id;
+    }
 
     uint32_t mesh_for(int mesh_index, int prim_index) {
         auto key = std::make_pair(mesh_index, prim_index);
@@ -84,6 +136,9 @@ struct Loader {
         m.positions = read_floats(model, pos->second, 3);
         if (auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end())
             m.normals = read_floats(model, nrm->second, 3);
+        if (auto uv = prim.attributes.find("TEXCOORD_0"); uv != prim.attributes.end() &&
+            model.accessors.at(size_t(uv->second)).componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
+            m.uvs = read_floats(model, uv->second, 2);
         if (prim.indices >= 0) {
             m.indices = read_indices(model, prim.indices);
         } else {
@@ -105,6 +160,7 @@ struct Loader {
                 if (mode != -1 && mode != TINYGLTF_MODE_TRIANGLES) continue;  // lines, points, strips: not casters
                 const uint32_t mesh = mesh_for(node.mesh, int(p));
                 scene.add_instance(mesh, world, glm::vec3(0.8f), node.name.empty() ? scene.meshes[mesh].name : node.name);
+                scene.instances.back().material = material_for(gm.primitives[p].material);
             }
         }
         if (auto ext = node.extensions.find("KHR_lights_punctual"); ext != node.extensions.end()) {
@@ -152,7 +208,7 @@ void load_gltf(const std::string& path, Scene& scene) {
                            : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok) throw std::runtime_error("cannot load glTF '" + path + "': " + (err.empty() ? "unknown error" : err));
     try {
-        Loader loader{model, scene, {}};
+        Loader loader{model, scene, {}, {}, {}};
         const int si = model.defaultScene >= 0 ? model.defaultScene : 0;
         if (model.scenes.empty()) {
             for (size_t n = 0; n < model.nodes.size(); ++n) loader.visit(int(n), glm::dmat4(1.0));

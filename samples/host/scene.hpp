@@ -16,6 +16,7 @@ struct Mesh {
     std::vector<float> positions;  // xyz
     std::vector<float> normals;    // xyz per vertex, unit length
     std::vector<uint32_t> indices; // triangle list
+    std::vector<float> uvs;        // TEXCOORD_0 per vertex (glTF), or empty
     size_t triangle_count() const { return indices.size() / 3; }
 };
 
@@ -25,6 +26,25 @@ struct Instance {
     glm::dmat4 model{1.0};
     uint32_t flags = 0;                 // ANTUMBRA_INSTANCE_*
     glm::vec3 color{0.8f, 0.8f, 0.8f};  // diffuse albedo for the host's shading
+    int material = -1;                  // index into Scene::materials (glTF), -1 = none
+};
+
+// An RGBA8 image of a glTF material, rows top first as glTF stores them.
+struct TextureImage {
+    std::string name;
+    int width = 0;
+    int height = 0;
+    std::vector<unsigned char> rgba;
+};
+
+// A glTF metallic-roughness material (what the viewer shades with; the headless host
+// shades with Instance::color).
+struct Material {
+    std::string name;
+    glm::vec4 base_color{1.0f};     // baseColorFactor, linear
+    int base_color_texture = -1;    // index into Scene::textures, -1 = none (sampled with TEXCOORD_0)
+    float metallic = 1.0f;          // metallicFactor
+    float roughness = 1.0f;         // roughnessFactor
 };
 
 struct Bounds {
@@ -40,6 +60,8 @@ struct Scene {
     std::vector<Mesh> meshes;
     std::vector<Instance> instances;
     std::vector<antumbra_light_desc> lights;  // from KHR_lights_punctual, or placed by the caller
+    std::vector<Material> materials;          // glTF materials, if any
+    std::vector<TextureImage> textures;       // their base colour images
 
     Bounds bounds() const;
     size_t triangle_count() const;

@@ -1,5 +1,32 @@
-# antumbra-viewer: a windowed GLFW host (its own context, its own loader, GLFW's
-# get_proc_address), the way an engine with a window drives the plugins.
+# antumbra-viewer: a windowed GLFW host with a Dear ImGui interface (its own context, its
+# own loader, GLFW's get_proc_address), the way an engine with a window drives the plugins.
 find_package(glfw3 3.3 REQUIRED CONFIG)
-add_executable(antumbra-viewer viewer.cpp)
-target_link_libraries(antumbra-viewer PRIVATE antumbra_host glfw antumbra_warnings)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+# Dear ImGui's GLFW and OpenGL 3 backends, unmodified copies of what libimgui-dev ships as
+# examples (third_party/imgui_backends/README.md): their own target, so our warning flags
+# do not judge third-party code.
+add_library(antumbra_viewer_imgui STATIC
+    third_party/imgui_backends/imgui_impl_glfw.cpp
+    third_party/imgui_backends/imgui_impl_opengl3.cpp)
+target_include_directories(antumbra_viewer_imgui PUBLIC /usr/include/imgui/backends)
+target_link_libraries(antumbra_viewer_imgui PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+
+add_executable(antumbra-viewer
+    main.cpp
+    options.cpp
+    technique_set.cpp
+    param_widgets.cpp
+    light_rig.cpp
+    material_renderer.cpp
+    lighting.cpp
+    light_masks.cpp
+    cost_history.cpp
+    demo_tour.cpp
+    accuracy_job.cpp)
+target_link_libraries(antumbra-viewer PRIVATE antumbra_host antumbra_viewer_imgui glfw Threads::Threads antumbra_warnings)
+if(TARGET antumbra_host_reference)
+    target_link_libraries(antumbra-viewer PRIVATE antumbra_host_reference)
+    target_compile_definitions(antumbra-viewer PRIVATE ANTUMBRA_VIEWER_REFERENCE=1)
+endif()
