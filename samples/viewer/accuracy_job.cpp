@@ -57,6 +57,7 @@ void AccuracyJob::run(AccuracyRequest request) {
     AccuracyResult result;
     result.label = request.label;
     result.signature = request.signature;
+    result.light_index = request.light_index;
     result.width = request.camera.width;
     result.height = request.camera.height;
     const auto started = std::chrono::steady_clock::now();

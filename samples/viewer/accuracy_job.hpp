@@ -27,6 +27,7 @@ struct AccuracyRequest {
     std::vector<float> technique;       // the mask, width * height, row 0 at the bottom
     std::vector<int32_t> raster_instance;   // the G-buffer's ids (see reference::RasterSurfaces)
     std::vector<uint32_t> raster_triangle;
+    int light_index = 0;                // which light of the rig
     uint64_t signature = 0;             // what the overlay was computed for (stale when it changes)
 };
 
@@ -40,6 +41,7 @@ struct AccuracyResult {
     double seconds = 0.0;
     int width = 0, height = 0;
     std::vector<unsigned char> overlay;  // RGBA8, row 0 at the bottom; alpha 0 on background
+    int light_index = 0;
     uint64_t signature = 0;
 };
 

@@ -123,12 +123,13 @@ uniform bool u_has_overlay;
 uniform float u_opacity;
 uniform ivec2 u_origin;
 uniform int u_wipe_x;
+uniform float u_exposure;
 out vec4 o_color;
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy) - u_origin;
     vec3 c = texelFetch(u_color, p, 0).rgb;
-    c = pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2));
-    if (u_has_overlay) {
+    c = pow(1.0 - exp(-u_exposure * max(c, vec3(0.0))), vec3(1.0 / 2.2));
+    if (u_has_overlay && (u_wipe_x < 0 || p.x < u_wipe_x)) {
         vec4 e = texelFetch(u_overlay, p, 0);
         c = mix(c, e.rgb, u_opacity * e.a);
     }
@@ -231,7 +232,7 @@ void Lighting::shade(const ShadingInputs& in) {
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void Lighting::compose(const int viewport[4], GLuint overlay, float opacity, int wipe_x) const {
+void Lighting::compose(const int viewport[4], GLuint overlay, float opacity, int wipe_x, float exposure) const {
     const GladGLContext& gl = gl_;
     gl.Viewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     gl.Disable(GL_DEPTH_TEST);
@@ -248,6 +249,7 @@ void Lighting::compose(const int viewport[4], GLuint overlay, float opacity, int
     gl.Uniform1f(gl.GetUniformLocation(prog, "u_opacity"), opacity);
     gl.Uniform2i(gl.GetUniformLocation(prog, "u_origin"), viewport[0], viewport[1]);
     uniform_i(gl, prog, "u_wipe_x", wipe_x);
+    gl.Uniform1f(gl.GetUniformLocation(prog, "u_exposure"), exposure);
     gl.BindVertexArray(empty_vao_.get());
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.BindVertexArray(0);

@@ -41,8 +41,10 @@ public:
 
     // Draws color() into the bound draw framebuffer at `viewport` (x, y, w, h: the view's
     // rectangle in the window), with `overlay` (RGBA8 of the same size, 0 = none) blended
-    // at `opacity` and a line at wipe_x (< 0 = none).
-    void compose(const int viewport[4], GLuint overlay, float opacity, int wipe_x) const;
+    // at `opacity` over the left technique's side (the whole view without a wipe), a line
+    // at wipe_x (< 0 = none), and radiance mapped by 1 - exp(-exposure * c) so that
+    // several lights do not clip to white.
+    void compose(const int viewport[4], GLuint overlay, float opacity, int wipe_x, float exposure) const;
 
 private:
     const GladGLContext& gl_;

@@ -61,6 +61,7 @@ struct ViewState {
     bool measure = true;    // query GPU time and fragments per pass every frame
     ShadingModel model = ShadingModel::metallic_roughness;
     float ambient_level = 0.18f;
+    float exposure = 1.6f;
     bool tour = false;
     float overlay_opacity = 0.85f;
 };
@@ -125,6 +126,22 @@ void save_screenshot(const GladGLContext& gl, int width, int height, const std::
     host::write_png(path, width, height, 4, pixels.data());
     std::printf("screenshot: %s (%dx%d)\n", path.c_str(), width, height);
     std::fflush(stdout);
+}
+
+// "name=value" from the command line, through the same checked setter as the widgets.
+void set_param_by_name(TechniqueEntry& t, antumbra_context* ctx, const std::string& assignment) {
+    const size_t eq = assignment.find('=');
+    const std::string name = assignment.substr(0, eq), text = eq == std::string::npos ? "" : assignment.substr(eq + 1);
+    for (const antumbra_param_info& p : t.params) {
+        if (name != p.name) continue;
+        double value = std::atof(text.c_str());
+        for (uint32_t i = 0; i < p.enum_count; ++i)
+            if (text == p.enum_labels[i]) value = double(i);
+        if (antumbra_technique_set_param(t.handle, p.id, value) != ANTUMBRA_OK)
+            throw std::runtime_error("--at param: " + std::string(antumbra_get_error_message(ctx)));
+        return;
+    }
+    throw std::runtime_error("--at param: " + t.name() + " has no parameter '" + name + "'");
 }
 
 void light_type_chips(const TechniqueEntry& t) {
@@ -254,7 +271,11 @@ int main(int argc, char** argv) {
             if (!options.compare.empty()) choose(options.compare, true);
             overlay.wanted = options.accuracy;
             state.tour = options.demo;
-            DemoTour tour(shadow_techniques(techniques));
+            // The tour shows the techniques that shadow the first light (and `none`, the control).
+            std::vector<int> toured;
+            for (int i : shadow_techniques(techniques))
+                if (rig.lights().empty() || techniques.all()[size_t(i)].handles(rig.lights()[0].desc.type)) toured.push_back(i);
+            DemoTour tour(toured);
             const antumbra_light_desc tour_light = rig.lights().empty() ? antumbra_light_desc{} : rig.lights()[0].desc;
 
             bool orbiting = false;
@@ -289,6 +310,7 @@ int main(int argc, char** argv) {
                     else if (a.verb == "restore") glfwRestoreWindow(window);
                     else if (a.verb == "accuracy") overlay.wanted = true;
                     else if (a.verb == "screenshot") pending_screenshots.push_back(a.argument);
+                    else if (a.verb == "param") set_param_by_name(techniques.all()[size_t(state.technique)], ctx, a.argument);
                 }
 
                 int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
@@ -416,8 +438,12 @@ int main(int argc, char** argv) {
 
                 // The accuracy overlay: request with this frame's mask, show while current.
                 const int selected = std::clamp(rig.selected(), 0, std::max(0, int(rig.lights().size()) - 1));
-                const uint64_t signature =
-                    rig.lights().empty() ? 0 : view_signature(camera, rig.lights()[size_t(selected)].desc, shadow);
+                // An overlay is current while camera, its light and the technique's settings are.
+                auto signature_of = [&](int light) -> uint64_t {
+                    return light >= 0 && size_t(light) < rig.lights().size()
+                               ? view_signature(camera, rig.lights()[size_t(light)].desc, shadow)
+                               : 0;
+                };
                 if (overlay.wanted && !accuracy.busy()) {
                     overlay.wanted = false;
                     if (rig.lights().empty() || !left.shadowed(size_t(selected))) {
@@ -437,7 +463,8 @@ int main(int argc, char** argv) {
                         r.raster_triangle.resize(prim.size());
                         for (size_t i = 0; i < prim.size(); ++i)
                             r.raster_triangle[i] = prim[i] < 0 ? 0xFFFFFFFFu : uint32_t(prim[i]);
-                        r.signature = signature;
+                        r.light_index = selected;
+                        r.signature = signature_of(selected);
                         overlay.message.clear();
                         overlay.printed = false;
                         accuracy.start(std::move(r));
@@ -464,7 +491,7 @@ int main(int argc, char** argv) {
                     std::fflush(stdout);
                 }
                 const bool overlay_current = overlay.result && overlay.result->error.empty() && overlay.texture &&
-                                             overlay.result->signature == signature &&
+                                             overlay.result->signature == signature_of(overlay.result->light_index) &&
                                              overlay.result->width == view_w && overlay.result->height == view_h;
 
                 gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -473,7 +500,7 @@ int main(int argc, char** argv) {
                 gl.Clear(GL_COLOR_BUFFER_BIT);
                 const int view_rect[4] = {view_x, 0, view_w, view_h};
                 lighting.compose(view_rect, overlay_current ? overlay.texture.get() : 0, state.overlay_opacity,
-                                 compare ? wipe_x : -1);
+                                 compare ? wipe_x : -1, state.exposure);
                 if (compare) {
                     ImDrawList* bg = ImGui::GetBackgroundDrawList();
                     const float x = panel_w + float(wipe_x) / fb_scale;
@@ -526,6 +553,7 @@ int main(int argc, char** argv) {
                     ImGui::RadioButton("Blinn-Phong", &model, 1);
                     state.model = ShadingModel(model);
                     ImGui::SliderFloat("ambient", &state.ambient_level, 0.0f, 1.0f);
+                    ImGui::SliderFloat("exposure", &state.exposure, 0.1f, 8.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
                     ImGui::Text("%zu materials, %zu textures", scene.materials.size(), scene.textures.size());
                     const char* ao_preview = state.ambient >= 0 ? techniques.all()[size_t(state.ambient)].info.name : "off";
                     if (ImGui::BeginCombo("ambient occlusion", ao_preview)) {

@@ -9,7 +9,8 @@ namespace viewer {
 
 // `--at FRAME:VERB[=ARGUMENT]`: what a person would do, at a frame, so a test under Xvfb
 // can drive the window without a person: technique=NAME, compare=NAME (wipe against NAME),
-// ao=NAME, light=TYPE (add one), resize=WxH, iconify, restore, accuracy, screenshot=FILE.
+// ao=NAME, light=TYPE (add one), param=NAME=VALUE (of the shown technique; enum values
+// by label or number), resize=WxH, iconify, restore, accuracy, screenshot=FILE.
 struct ScriptedAction {
     int frame = 0;
     std::string verb;

@@ -1,9 +1,17 @@
 # The samples run as a user would run them.
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN AND TARGET antumbra-viewer)
-    add_test(NAME viewer_under_xvfb
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
-                     $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer.png)
+    # The viewer driven by scripted input under Xvfb (check_viewer.py says what each checks).
+    foreach(mode interface record resize)
+        add_test(NAME viewer_${mode}
+                 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
+                         $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer ${mode})
+    endforeach()
+    if(TARGET antumbra_host_reference)
+        add_test(NAME viewer_accuracy
+                 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
+                         $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer accuracy)
+    endif()
 endif()
 add_test(NAME render_sample
          COMMAND antumbra-render --resolution 160x120 --out ${PROJECT_BINARY_DIR}/samples-test/render)

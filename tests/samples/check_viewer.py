@@ -1,31 +1,166 @@
 #!/usr/bin/env python3
-"""Runs the windowed GLFW viewer under Xvfb for a few frames with every technique and
-checks the screenshot shows the scene (not a blank or cleared window)."""
+"""Drives the windowed viewer under Xvfb with scripted input (--at FRAME:ACTION) and checks
+what a person would see: the interface and a shadowed scene in the screenshot, shadow
+pixels that change with the technique, --record rows, the accuracy overlay of an exact
+technique, and a window that survives being resized to 1x1 and minimised.
+
+    check_viewer.py VIEWER OUT_DIR MODE    (MODE: interface, record, accuracy, resize)
+"""
+import csv
+import math
 import os
+import re
 import subprocess
 import sys
 
 import matplotlib.image as mpimg
 import numpy as np
 
+SIZE = (800, 450)          # window, in pixels (Xvfb has no high-DPI scaling)
+PANEL = 360                # the interface panel's width at content scale 1 (main.cpp)
+BACKGROUND = np.array([0.09, 0.09, 0.11])  # the window clear colour, under nothing
+
+
+def run(viewer, args, timeout=600):
+    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x720x24", viewer,
+           "--size", f"{SIZE[0]}x{SIZE[1]}"] + args
+    print("$", " ".join(cmd))
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    print(r.stdout, r.stderr)
+    if r.returncode != 0:
+        raise AssertionError(f"the viewer exited with {r.returncode}")
+    return r.stdout
+
+
+def image(path):
+    a = mpimg.imread(path)[:, :, :3].astype(np.float64)
+    if a.shape[:2] != (SIZE[1], SIZE[0]):
+        raise AssertionError(f"{path} is {a.shape[1]}x{a.shape[0]}, expected {SIZE[0]}x{SIZE[1]}")
+    return a
+
+
+def luminance(a):
+    return a @ np.array([0.2126, 0.7152, 0.0722])
+
+
+def check(condition, message):
+    print(("ok:   " if condition else "FAIL: ") + message)
+    if not condition:
+        raise AssertionError(message)
+
+
+def scene_shown(a, what):
+    view = a[:, PANEL + 4:]
+    differs = np.any(np.abs(view - view[0, -1]) > 0.05, axis=2).mean()
+    check(differs > 0.3, f"{what}: {differs:.1%} of the view shows the scene (> 30 %)")
+
+
+def interface(viewer, out):
+    lit, shadowed = os.path.join(out, "none.png"), os.path.join(out, "volumes.png")
+    for p in (lit, shadowed):
+        if os.path.exists(p):
+            os.remove(p)
+    run(viewer, ["--technique", "none", "--frames", "8", "--at", f"3:screenshot={lit}",
+                 "--at", "4:technique=volumes", "--screenshot", shadowed])
+    a, b = image(lit), image(shadowed)
+    # The panel: ImGui's dark window with text on it (bright glyph pixels in many rows).
+    panel = b[:, 4:PANEL - 4]
+    text = luminance(panel) > 0.55
+    rows_with_text = text.any(axis=1).mean()
+    check(np.median(luminance(panel)) < 0.2, f"the panel is dark (median {np.median(luminance(panel)):.2f})")
+    check(rows_with_text > 0.3, f"the panel has text in {rows_with_text:.0%} of its rows (> 30 %)")
+    check(0.005 < text.mean() < 0.4, f"glyph pixels cover {text.mean():.1%} of the panel")
+    scene_shown(b, "volumes")
+    # Shadows: the same view, lights and shading; only the technique changed. Volumes can
+    # only darken pixels (visibility 1 -> 0); a real shadow is a sizeable darker region.
+    view_a, view_b = luminance(a[:, PANEL + 4:]), luminance(b[:, PANEL + 4:])
+    darker = (view_a - view_b > 0.1).mean()
+    brighter = (view_b - view_a > 0.1).mean()
+    check(darker > 0.015, f"switching none -> volumes darkens {darker:.1%} of the view (> 1.5 %): the shadows")
+    check(brighter < 0.002, f"and brightens {brighter:.2%} (< 0.2 %)")
+    # The shadow lies on the ground, in the lower part of the view, not only on the models.
+    lower = (view_a - view_b > 0.1)[SIZE[1] // 2:].mean()
+    check(lower > 0.015, f"{lower:.1%} of the lower half is shadowed (> 1.5 %)")
+
+
+def record(viewer, out):
+    path = os.path.join(out, "record.csv")
+    if os.path.exists(path):
+        os.remove(path)
+    frames = 12
+    run(viewer, ["--demo", "--frames", str(frames), "--record", path, "--at", "2:light=spot"])
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    check(len(rows) == frames, f"{len(rows)} rows for {frames} frames")
+    check([int(r["frame"]) for r in rows] == list(range(frames)), "one row per frame, in order")
+    for r in rows:
+        for key in ("frame_ms", "gpu_ms", "time_s"):
+            v = float(r[key])
+            if not (math.isfinite(v) and v >= 0):
+                check(False, f"frame {r['frame']}: {key} = {r[key]} is not a finite time")
+        check(float(r["frame_ms"]) > 0, f"frame {r['frame']}: frame_ms {r['frame_ms']} > 0")
+        passes = [p for p in r["pass_gpu_ms"].split(";") if p]
+        total = sum(float(p.split("=")[1]) for p in passes)
+        check(all(math.isfinite(float(p.split("=")[1])) for p in passes), f"frame {r['frame']}: per-pass times finite")
+        check(abs(total - float(r["gpu_ms"])) <= 1e-3 * max(1.0, total) + 2e-4 * len(passes),
+              f"frame {r['frame']} ({r['technique']}): passes {total:.4f} ms sum to gpu_ms {r['gpu_ms']}")
+        check(r["settings"] != "" or r["technique"] == "none", f"frame {r['frame']}: settings '{r['settings'][:40]}'")
+    techniques = {r["technique"] for r in rows}
+    check(len(techniques) >= 3, f"the tour showed {sorted(techniques)}")
+    check(any(r["compare"] for r in rows), "the tour wiped two techniques in some shot")
+    timed = [r for r in rows if r["technique"] != "none" and float(r["gpu_ms"]) > 0]
+    check(len(timed) > 0, "shadowing frames report GPU time per pass")
+    check(any("spot" in r["lights"] for r in rows[3:]), "the added spot light is recorded")
+
+
+def accuracy_line(stdout, technique):
+    m = re.search(r"accuracy: " + technique + r", light \d+ \((\w+)\): ([0-9.]+) % misclassified \((\d+) of (\d+)",
+                  stdout)
+    check(m is not None, f"the viewer printed the overlay's figures for {technique}")
+    return float(m.group(2)), int(m.group(4))
+
+
+def accuracy(viewer, out):
+    before, shot = os.path.join(out, "accuracy_before.png"), os.path.join(out, "accuracy.png")
+    stdout = run(viewer, ["--technique", "volumes", "--accuracy", "--frames", "3", "--at", f"0:screenshot={before}",
+                          "--screenshot", shot])
+    percent, compared = accuracy_line(stdout, "volumes")
+    check(compared > 50000, f"{compared} pixels compared (> 50000)")
+    check(percent <= 0.05, f"volumes: {percent} % misclassified (<= 0.05 %)")
+    # The same view before the overlay arrived and with it: only the error map differs, and it
+    # is drawn in the error image's greys (agreement) over the surfaces.
+    a, b = image(before)[:, PANEL + 4:], image(shot)[:, PANEL + 4:]
+    changed = np.any(np.abs(a - b) > 0.05, axis=2)
+    check(changed.mean() > 0.2, f"the error overlay changes {changed.mean():.0%} of the view (> 20 %)")
+    saturation = b.max(axis=2) - b.min(axis=2)
+    check(np.median(saturation[changed]) < 0.08, "where it is drawn it is grey: technique and reference agree")
+    # The same measurement must see an unshadowed technique as wrong: the check can fail.
+    stdout = run(viewer, ["--technique", "none", "--accuracy", "--frames", "3"])
+    percent_none, _ = accuracy_line(stdout, "none")
+    check(percent_none > 1.0, f"none (no shadows at all): {percent_none} % misclassified (> 1 %)")
+
+
+def resize(viewer, out):
+    shot = os.path.join(out, "resized.png")
+    if os.path.exists(shot):
+        os.remove(shot)
+    tiny = os.path.join(out, "one_pixel.png")
+    run(viewer, ["--technique", "shadowmap", "--frames", "12", "--at", "2:resize=1x1", "--at", f"3:screenshot={tiny}",
+                 "--at", "4:resize=1x300",
+                 "--at", "5:iconify", "--at", "7:restore", "--at", f"8:resize={SIZE[0]}x{SIZE[1]}",
+                 "--screenshot", shot])
+    a = mpimg.imread(tiny)
+    check(a.shape[:2] == (1, 1), f"the window really was 1x1 (its screenshot is {a.shape[1]}x{a.shape[0]})")
+    scene_shown(image(shot), "after 1x1, 1x300 and minimise")
+
 
 def main():
-    viewer, out = sys.argv[1], sys.argv[2]
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    if os.path.exists(out):
-        os.remove(out)
-    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x720x24", viewer, "--frames", "3", "--screenshot", out]
-    run = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
-    print(run.stdout, run.stderr)
-    if run.returncode != 0:
-        print("FAIL: the viewer exited with", run.returncode)
-        return 1
-    image = mpimg.imread(out)[:, :, :3]
-    background = image[0, 0]
-    differs = np.any(np.abs(image - background) > 0.05, axis=2).mean()
-    print(f"{differs:.1%} of the window shows the scene")
-    if differs < 0.2:
-        print("FAIL: the screenshot is (nearly) all background")
+    viewer, out, mode = sys.argv[1], sys.argv[2], sys.argv[3]
+    os.makedirs(out, exist_ok=True)
+    try:
+        {"interface": interface, "record": record, "accuracy": accuracy, "resize": resize}[mode](viewer, out)
+    except AssertionError as e:
+        print("FAIL:", e)
         return 1
     return 0
 
