@@ -8,9 +8,11 @@ if(XVFB_RUN AND TARGET antumbra-viewer)
                          $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer ${mode})
     endforeach()
     if(TARGET antumbra_host_reference)
-        add_test(NAME viewer_accuracy
-                 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
-                         $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer accuracy)
+        foreach(mode accuracy gltf)
+            add_test(NAME viewer_${mode}
+                     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
+                             $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer ${mode})
+        endforeach()
     endif()
 endif()
 add_test(NAME render_sample

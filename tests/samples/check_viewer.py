@@ -4,7 +4,7 @@ what a person would see: the interface and a shadowed scene in the screenshot, s
 pixels that change with the technique, --record rows, the accuracy overlay of an exact
 technique, and a window that survives being resized to 1x1 and minimised.
 
-    check_viewer.py VIEWER OUT_DIR MODE    (MODE: interface, record, accuracy, resize)
+    check_viewer.py VIEWER OUT_DIR MODE    (MODE: interface, record, accuracy, resize, gltf)
 """
 import csv
 import math
@@ -18,7 +18,7 @@ import numpy as np
 
 SIZE = (800, 450)          # window, in pixels (Xvfb has no high-DPI scaling)
 PANEL = 360                # the interface panel's width at content scale 1 (main.cpp)
-BACKGROUND = np.array([0.09, 0.09, 0.11])  # the window clear colour, under nothing
+ASSETS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "assets", "models")
 
 
 def run(viewer, args, timeout=600):
@@ -154,11 +154,103 @@ def resize(viewer, out):
     scene_shown(image(shot), "after 1x1, 1x300 and minimise")
 
 
+def write_gltf(path):
+    """A red box over a green ground, lit by one KHR_lights_punctual spot light from the side."""
+    import base64
+    import json
+    import struct
+    plane = [(-3, 0, -3), (3, 0, -3), (3, 0, 3), (-3, 0, 3)]
+    plane_idx = [0, 2, 1, 0, 3, 2]   # counter-clockwise seen from above
+    box = [(x, y, z) for x in (-0.5, 0.5) for y in (0.2, 1.2) for z in (-0.5, 0.5)]
+    faces = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    box_idx = []
+    for a, b, c, d in faces:
+        box_idx += [a, b, c, a, c, d]
+    blob = b""
+    views, accessors = [], []
+
+    def add(data, fmt, count, target, acc_type, component, minmax=None):
+        nonlocal blob
+        views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(data), "target": target})
+        a = {"bufferView": len(views) - 1, "componentType": component, "count": count, "type": acc_type}
+        if minmax:
+            a["min"], a["max"] = minmax
+        accessors.append(a)
+        blob += data + b"\0" * ((4 - len(data) % 4) % 4)
+        return len(accessors) - 1
+
+    def mesh_accessors(vertices, indices):
+        pos = add(struct.pack(f"<{3 * len(vertices)}f", *[c for v in vertices for c in v]), None, len(vertices),
+                  34962, "VEC3", 5126, ([min(v[i] for v in vertices) for i in range(3)],
+                                        [max(v[i] for v in vertices) for i in range(3)]))
+        idx = add(struct.pack(f"<{len(indices)}I", *indices), None, len(indices), 34963, "SCALAR", 5125)
+        return pos, idx
+
+    pp, pi = mesh_accessors(plane, plane_idx)
+    bp, bi = mesh_accessors(box, box_idx)
+    d = np.array([-1.5, -3.0, 0.6])
+    d /= np.linalg.norm(d)
+    axis = np.cross([0, 0, -1], d)
+    angle = math.acos(float(np.dot([0, 0, -1], d)))
+    axis /= np.linalg.norm(axis)
+    q = list(axis * math.sin(angle / 2)) + [math.cos(angle / 2)]
+    gltf = {
+        "asset": {"version": "2.0"},
+        "extensionsUsed": ["KHR_lights_punctual"],
+        "extensions": {"KHR_lights_punctual": {"lights": [
+            {"type": "spot", "color": [1, 1, 1], "intensity": 10, "spot": {"outerConeAngle": 0.9}}]}},
+        "scene": 0,
+        "scenes": [{"nodes": [0, 1, 2]}],
+        "nodes": [{"mesh": 0, "name": "ground"}, {"mesh": 1, "name": "box"},
+                  {"name": "lamp", "translation": [1.5, 3.0, -0.6], "rotation": q,
+                   "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": pp}, "indices": pi, "material": 0}]},
+                   {"primitives": [{"attributes": {"POSITION": bp}, "indices": bi, "material": 1}]}],
+        "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.15, 0.7, 0.15, 1], "metallicFactor": 0,
+                                                "roughnessFactor": 0.8}},
+                      {"pbrMetallicRoughness": {"baseColorFactor": [0.85, 0.1, 0.1, 1], "metallicFactor": 0,
+                                                "roughnessFactor": 0.5}}],
+        "buffers": [{"byteLength": len(blob),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}],
+        "bufferViews": views,
+        "accessors": accessors,
+    }
+    with open(path, "w") as f:
+        json.dump(gltf, f)
+
+
+def gltf(viewer, out):
+    scene, shot, rec = (os.path.join(out, n) for n in ("lamp.gltf", "lamp.png", "lamp.csv"))
+    write_gltf(scene)
+    # The colours are checked before the overlay arrives (the overlay paints the error image).
+    stdout = run(viewer, ["--scene", scene, "--technique", "volumes", "--accuracy", "--frames", "3",
+                          "--record", rec, "--at", f"0:screenshot={shot}"])
+    with open(rec, newline="") as f:
+        rows = list(csv.DictReader(f))
+    check(all(r["lights"] == "spot" for r in rows), f"the file's KHR_lights_punctual spot is the rig's light: "
+                                                  f"{rows[0]['lights']}")
+    view = image(shot)[:, PANEL + 4:]
+    red = (view[:, :, 0] > view[:, :, 1] + 0.25).mean()
+    green = (view[:, :, 1] > view[:, :, 0] + 0.15).mean()
+    check(red > 0.01, f"the box's base colour factor shows: {red:.1%} of the view is red")
+    check(green > 0.1, f"the ground's shows: {green:.1%} of the view is green")
+    percent, compared = accuracy_line(stdout, "volumes")
+    check(percent <= 0.05 and compared > 10000, f"volumes under the file's spot light: {percent} % misclassified")
+    # A base colour texture (Cesium's BoxTextured: white factor, a blue and green logo).
+    textured = os.path.join(out, "box_textured.png")
+    run(viewer, ["--scene", os.path.join(ASSETS, "simple", "BoxTextured_khronos.glb"), "--technique", "volumes",
+                 "--frames", "2", "--screenshot", textured])
+    view = image(textured)[:, PANEL + 4:]
+    r, g, b = view[:, :, 0], view[:, :, 1], view[:, :, 2]
+    blue, green = ((b > r + 0.2) & (b > g)).mean(), ((g > r + 0.05) & (g > b + 0.1)).mean()
+    check(blue > 0.003 and green > 0.003, f"the texture shows on the box: {blue:.1%} blue, {green:.1%} green pixels")
+
+
 def main():
     viewer, out, mode = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(out, exist_ok=True)
     try:
-        {"interface": interface, "record": record, "accuracy": accuracy, "resize": resize}[mode](viewer, out)
+        {"interface": interface, "record": record, "accuracy": accuracy, "resize": resize, "gltf": gltf}[mode](viewer, out)
     except AssertionError as e:
         print("FAIL:", e)
         return 1
