@@ -145,6 +145,12 @@ void uniform_i(const GladGLContext& gl, GLuint prog, const std::string& name, in
 }  // namespace
 
 Lighting::Lighting(const GladGLContext& gl) : gl_(gl) {
+    GLint units = 0;
+    gl.GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+    if (units <= kAmbientRightUnit)
+        throw std::runtime_error("the shading pass needs " + std::to_string(kAmbientRightUnit + 1) +
+                                 " fragment texture units (8 lights per side of the wipe); this GL offers " +
+                                 std::to_string(units));
     std::string error;
     shade_ = agl::build_program(gl, {{GL_VERTEX_SHADER, agl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, kShadeFragment}},
                                 "", error);
