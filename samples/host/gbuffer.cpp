@@ -101,35 +101,36 @@ SceneRenderer::SceneRenderer(const GladGLContext& gl, const Scene& scene) : gl_(
     program_ = gl::build_program(gl, {{GL_VERTEX_SHADER, kGBufferVertex}, {GL_FRAGMENT_SHADER, kGBufferFragment}}, "",
                                  error);
     if (!program_) throw std::runtime_error("G-buffer shader: " + error);
-    for (const Mesh& m : scene.meshes) {
-        GpuMesh g;
-        g.positions = gl::make_buffer(gl);
-        gl.NamedBufferStorage(g.positions.get(), GLsizeiptr(m.positions.size() * 4), m.positions.data(), 0);
-        g.normals = gl::make_buffer(gl);
-        gl.NamedBufferStorage(g.normals.get(), GLsizeiptr(m.normals.size() * 4), m.normals.data(), 0);
-        g.indices = gl::make_buffer(gl);
-        gl.NamedBufferStorage(g.indices.get(), GLsizeiptr(std::max<size_t>(m.indices.size(), 1) * 4),
-                              m.indices.empty() ? nullptr : m.indices.data(), 0);
-        g.vao = gl::make_vertex_array(gl);
-        const GLuint vao = g.vao.get();
-        gl.VertexArrayVertexBuffer(vao, 0, g.positions.get(), 0, 12);
-        gl.VertexArrayVertexBuffer(vao, 1, g.normals.get(), 0, 12);
-        gl.VertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
-        gl.VertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, 0);
-        gl.VertexArrayAttribBinding(vao, 0, 0);
-        gl.VertexArrayAttribBinding(vao, 1, 1);
-        gl.EnableVertexArrayAttrib(vao, 0);
-        gl.EnableVertexArrayAttrib(vao, 1);
-        gl.VertexArrayElementBuffer(vao, g.indices.get());
-        g.index_count = GLsizei(m.indices.size());
-        meshes_.push_back(std::move(g));
-    }
+    for (const Mesh& m : scene.meshes) meshes_.push_back(upload_mesh(gl, m));
     triangles_ = scene.triangle_count();
 }
 
-void SceneRenderer::draw_gbuffer(const GBuffer& target, const Camera& camera, const int viewport[4]) const {
-    const GladGLContext& gl = gl_;
-    gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer());
+MeshBuffers upload_mesh(const GladGLContext& gl, const Mesh& m) {
+    MeshBuffers g;
+    g.positions = gl::make_buffer(gl);
+    gl.NamedBufferStorage(g.positions.get(), GLsizeiptr(m.positions.size() * 4), m.positions.data(), 0);
+    g.normals = gl::make_buffer(gl);
+    gl.NamedBufferStorage(g.normals.get(), GLsizeiptr(m.normals.size() * 4), m.normals.data(), 0);
+    g.indices = gl::make_buffer(gl);
+    gl.NamedBufferStorage(g.indices.get(), GLsizeiptr(std::max<size_t>(m.indices.size(), 1) * 4),
+                          m.indices.empty() ? nullptr : m.indices.data(), 0);
+    g.vao = gl::make_vertex_array(gl);
+    const GLuint vao = g.vao.get();
+    gl.VertexArrayVertexBuffer(vao, 0, g.positions.get(), 0, 12);
+    gl.VertexArrayVertexBuffer(vao, 1, g.normals.get(), 0, 12);
+    gl.VertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+    gl.VertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, 0);
+    gl.VertexArrayAttribBinding(vao, 0, 0);
+    gl.VertexArrayAttribBinding(vao, 1, 1);
+    gl.EnableVertexArrayAttrib(vao, 0);
+    gl.EnableVertexArrayAttrib(vao, 1);
+    gl.VertexArrayElementBuffer(vao, g.indices.get());
+    g.index_count = GLsizei(m.indices.size());
+    return g;
+}
+
+void begin_gbuffer_pass(const GladGLContext& gl, GLuint framebuffer, const Camera& camera, int colour_attachments) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     gl.Disable(GL_SCISSOR_TEST);
     gl.Disable(GL_BLEND);
     gl.Disable(GL_CULL_FACE);  // open meshes are seen from both sides
@@ -143,10 +144,24 @@ void SceneRenderer::draw_gbuffer(const GBuffer& target, const Camera& camera, co
     gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
     const GLfloat zero[4] = {0, 0, 0, 0};
     const GLuint zero_ids[4] = {0, 0, 0, 0};
-    gl.ClearBufferfv(GL_COLOR, 0, zero);
-    gl.ClearBufferuiv(GL_COLOR, 1, zero_ids);
-    gl.ClearBufferfv(GL_COLOR, 2, zero);
+    for (int i = 0; i < colour_attachments; ++i) {
+        if (i == 1) gl.ClearBufferuiv(GL_COLOR, i, zero_ids);
+        else gl.ClearBufferfv(GL_COLOR, i, zero);
+    }
     gl.ClearBufferfi(GL_DEPTH_STENCIL, 0, reversed ? 0.0f : 1.0f, 0);
+}
+
+void end_gbuffer_pass(const GladGLContext& gl) {
+    gl.BindVertexArray(0);
+    gl.UseProgram(0);
+    gl.ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    gl.DepthFunc(GL_LESS);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void SceneRenderer::draw_gbuffer(const GBuffer& target, const Camera& camera, const int viewport[4]) const {
+    const GladGLContext& gl = gl_;
+    begin_gbuffer_pass(gl, target.framebuffer(), camera, 3);
     if (viewport)
         gl.Viewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     else
@@ -169,15 +184,11 @@ void SceneRenderer::draw_gbuffer(const GBuffer& target, const Camera& camera, co
         gl.UniformMatrix3fv(u_n, 1, GL_FALSE, glm::value_ptr(nm));
         gl.Uniform1ui(u_id, GLuint(i));
         gl.Uniform3fv(u_albedo, 1, glm::value_ptr(inst.color));
-        const GpuMesh& g = meshes_[inst.mesh];
+        const MeshBuffers& g = meshes_[inst.mesh];
         gl.BindVertexArray(g.vao.get());
         gl.DrawElements(GL_TRIANGLES, g.index_count, GL_UNSIGNED_INT, nullptr);
     }
-    gl.BindVertexArray(0);
-    gl.UseProgram(0);
-    gl.ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
-    gl.DepthFunc(GL_LESS);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    end_gbuffer_pass(gl);
 }
 
 }  // namespace antumbra::host

@@ -45,6 +45,23 @@ private:
     gl::Framebuffer fbo_;
 };
 
+// A host mesh in GL buffers: positions at attribute 0, normals at 1, its indices bound.
+struct MeshBuffers {
+    gl::Buffer positions, normals, indices;
+    gl::VertexArray vao;
+    GLsizei index_count = 0;
+};
+MeshBuffers upload_mesh(const GladGLContext& gl, const Mesh& mesh);
+
+// What every G-buffer pass into `framebuffer` starts with: no blend, scissor, culling
+// (open meshes are seen from both sides) or stencil test; depth test and writes; the
+// camera's clip control and depth function; colour attachment 1 (ids) cleared as unsigned
+// integers, the others of the first `colour_attachments` as floats, depth to the camera's
+// far value, stencil 0. end_gbuffer_pass puts back the defaults the host keeps between
+// passes (clip control, depth function, no program, VAO or framebuffer).
+void begin_gbuffer_pass(const GladGLContext& gl, GLuint framebuffer, const Camera& camera, int colour_attachments);
+void end_gbuffer_pass(const GladGLContext& gl);
+
 // Draws a host Scene: its own GL buffers and VAOs, a G-buffer pass, nothing of antumbra.
 class SceneRenderer {
 public:
@@ -58,14 +75,9 @@ public:
     size_t triangle_count() const { return triangles_; }
 
 private:
-    struct GpuMesh {
-        gl::Buffer positions, normals, indices;
-        gl::VertexArray vao;
-        GLsizei index_count = 0;
-    };
     const GladGLContext& gl_;
     const Scene& scene_;
-    std::vector<GpuMesh> meshes_;
+    std::vector<MeshBuffers> meshes_;
     gl::Program program_;
     size_t triangles_ = 0;
 };

@@ -55,12 +55,6 @@ void main() {
 }
 )";
 
-agl::Buffer upload(const GladGLContext& gl, const void* data, size_t bytes) {
-    agl::Buffer b = agl::make_buffer(gl);
-    gl.NamedBufferStorage(b.get(), GLsizeiptr(std::max<size_t>(bytes, 4)), bytes ? data : nullptr, 0);
-    return b;
-}
-
 }  // namespace
 
 MaterialRenderer::MaterialRenderer(const GladGLContext& gl, const host::Scene& scene) : gl_(gl), scene_(scene) {
@@ -69,30 +63,17 @@ MaterialRenderer::MaterialRenderer(const GladGLContext& gl, const host::Scene& s
     if (!program_) throw std::runtime_error("material G-buffer shader: " + error);
     for (const host::Mesh& m : scene.meshes) {
         GpuMesh g;
-        const size_t vertices = m.positions.size() / 3;
-        g.has_uvs = m.uvs.size() == vertices * 2;
-        g.positions = upload(gl, m.positions.data(), m.positions.size() * 4);
-        g.normals = upload(gl, m.normals.data(), m.normals.size() * 4);
-        g.uvs = upload(gl, g.has_uvs ? m.uvs.data() : nullptr, g.has_uvs ? m.uvs.size() * 4 : 0);
-        g.indices = upload(gl, m.indices.data(), m.indices.size() * 4);
-        g.vao = agl::make_vertex_array(gl);
-        const GLuint vao = g.vao.get();
-        gl.VertexArrayVertexBuffer(vao, 0, g.positions.get(), 0, 12);
-        gl.VertexArrayVertexBuffer(vao, 1, g.normals.get(), 0, 12);
-        gl.VertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
-        gl.VertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, 0);
-        gl.VertexArrayAttribBinding(vao, 0, 0);
-        gl.VertexArrayAttribBinding(vao, 1, 1);
-        gl.EnableVertexArrayAttrib(vao, 0);
-        gl.EnableVertexArrayAttrib(vao, 1);
+        g.buffers = host::upload_mesh(gl, m);
+        g.has_uvs = m.uvs.size() == m.positions.size() / 3 * 2;
         if (g.has_uvs) {
+            const GLuint vao = g.buffers.vao.get();
+            g.uvs = agl::make_buffer(gl);
+            gl.NamedBufferStorage(g.uvs.get(), GLsizeiptr(m.uvs.size() * 4), m.uvs.data(), 0);
             gl.VertexArrayVertexBuffer(vao, 2, g.uvs.get(), 0, 8);
             gl.VertexArrayAttribFormat(vao, 2, 2, GL_FLOAT, GL_FALSE, 0);
             gl.VertexArrayAttribBinding(vao, 2, 2);
             gl.EnableVertexArrayAttrib(vao, 2);
         }
-        gl.VertexArrayElementBuffer(vao, g.indices.get());
-        g.index_count = GLsizei(m.indices.size());
         meshes_.push_back(std::move(g));
     }
     for (const host::TextureImage& img : scene.textures) {
@@ -136,25 +117,7 @@ void MaterialRenderer::attach(const host::GBuffer& g) {
 
 void MaterialRenderer::draw(const host::Camera& camera) const {
     const GladGLContext& gl = gl_;
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
-    gl.Disable(GL_SCISSOR_TEST);
-    gl.Disable(GL_BLEND);
-    gl.Disable(GL_CULL_FACE);
-    gl.Disable(GL_STENCIL_TEST);
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthMask(GL_TRUE);
-    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    gl.StencilMask(0xFF);
-    const bool reversed = camera.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
-    gl.ClipControl(GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
-    gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
-    const GLfloat zero[4] = {0, 0, 0, 0};
-    const GLuint zero_ids[4] = {0, 0, 0, 0};
-    gl.ClearBufferfv(GL_COLOR, 0, zero);
-    gl.ClearBufferuiv(GL_COLOR, 1, zero_ids);
-    gl.ClearBufferfv(GL_COLOR, 2, zero);
-    gl.ClearBufferfv(GL_COLOR, 3, zero);
-    gl.ClearBufferfi(GL_DEPTH_STENCIL, 0, reversed ? 0.0f : 1.0f, 0);
+    host::begin_gbuffer_pass(gl, fbo_.get(), camera, 4);
     gl.Viewport(0, 0, width_, height_);
 
     const GLuint prog = program_.get();
@@ -191,15 +154,11 @@ void MaterialRenderer::draw(const host::Camera& camera) const {
         gl.Uniform4fv(u_color, 1, glm::value_ptr(base));
         gl.Uniform1i(u_textured, textured);
         gl.Uniform2fv(u_mr, 1, glm::value_ptr(mr));
-        gl.BindVertexArray(g.vao.get());
-        gl.DrawElements(GL_TRIANGLES, g.index_count, GL_UNSIGNED_INT, nullptr);
+        gl.BindVertexArray(g.buffers.vao.get());
+        gl.DrawElements(GL_TRIANGLES, g.buffers.index_count, GL_UNSIGNED_INT, nullptr);
     }
     gl.BindTextureUnit(0, 0);
-    gl.BindVertexArray(0);
-    gl.UseProgram(0);
-    gl.ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
-    gl.DepthFunc(GL_LESS);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    host::end_gbuffer_pass(gl);
 }
 
 }  // namespace viewer

@@ -28,9 +28,8 @@ public:
 
 private:
     struct GpuMesh {
-        antumbra::gl::Buffer positions, normals, uvs, indices;
-        antumbra::gl::VertexArray vao;
-        GLsizei index_count = 0;
+        antumbra::host::MeshBuffers buffers;  // positions (0), normals (1), indices
+        antumbra::gl::Buffer uvs;             // attribute 2 when the mesh has TEXCOORD_0
         bool has_uvs = false;
     };
     const GladGLContext& gl_;
