@@ -56,12 +56,13 @@ def scene_shown(a, what):
 
 
 def interface(viewer, out):
-    lit, shadowed = os.path.join(out, "none.png"), os.path.join(out, "volumes.png")
-    for p in (lit, shadowed):
+    lit, shadowed, wiped = (os.path.join(out, n) for n in ("none.png", "volumes.png", "wipe.png"))
+    for p in (lit, shadowed, wiped):
         if os.path.exists(p):
             os.remove(p)
-    run(viewer, ["--technique", "none", "--frames", "8", "--at", f"3:screenshot={lit}",
-                 "--at", "4:technique=volumes", "--screenshot", shadowed])
+    run(viewer, ["--technique", "none", "--frames", "10", "--at", f"3:screenshot={lit}",
+                 "--at", "4:technique=volumes", "--at", f"6:screenshot={shadowed}", "--at", "7:compare=none",
+                 "--screenshot", wiped])
     a, b = image(lit), image(shadowed)
     # The panel: ImGui's dark window with text on it (bright glyph pixels in many rows).
     panel = b[:, 4:PANEL - 4]
@@ -81,6 +82,19 @@ def interface(viewer, out):
     # The shadow lies on the ground, in the lower part of the view, not only on the models.
     lower = (view_a - view_b > 0.1)[SIZE[1] // 2:].mean()
     check(lower > 0.015, f"{lower:.1%} of the lower half is shadowed (> 1.5 %)")
+    # The wipe: volumes left of the line (at the middle of the view), none right of it, in
+    # one frame. Below the technique labels at the top, each side matches its own shot.
+    w = image(wiped)
+    line = PANEL + (SIZE[0] - PANEL) // 2
+    left, right = slice(PANEL + 4, line - 2), slice(line + 2, SIZE[0])
+    rows = slice(30, SIZE[1])
+    left_err = np.abs(w[rows, left] - b[rows, left]).max()
+    right_err = np.abs(w[rows, right] - a[rows, right]).max()
+    check(left_err < 0.02, f"left of the wipe is volumes (max difference {left_err:.3f})")
+    check(right_err < 0.02, f"right of the wipe is none (max difference {right_err:.3f})")
+    for side, name in ((left, "left"), (right, "right")):
+        differs = np.abs(a[rows, side] - b[rows, side]).max()
+        check(differs > 0.1, f"the two techniques differ {name} of the line ({differs:.2f}): the wipe shows both")
 
 
 def record(viewer, out):
