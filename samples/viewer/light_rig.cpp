@@ -195,7 +195,7 @@ bool LightRig::handles(const host::Camera& camera, const ImVec2& origin, float p
     // point up-light of the scene centre), and a point along its direction.
     auto handle_point = [&](const antumbra_light_desc& d, int kind) -> glm::dvec3 {
         const glm::dvec3 dir = vec(d.direction);
-        if (d.type == ANTUMBRA_LIGHT_DIRECTIONAL) return kind == 0 ? centre - dir * reach : centre;
+        if (d.type == ANTUMBRA_LIGHT_DIRECTIONAL) return kind == 0 ? centre - dir * (0.6 * reach) : centre;
         return kind == 0 ? vec(d.position) : vec(d.position) + dir * (0.35 * reach);
     };
     auto to_screen = [&](const glm::dvec3& w, double* ndc_z) -> ImVec2 {
@@ -211,6 +211,7 @@ bool LightRig::handles(const host::Camera& camera, const ImVec2& origin, float p
     const float radius = 7.0f;
     int hover_light = -1, hover_kind = 0;
     double hover_z = 0.0;
+    spots_.clear();
     for (size_t i = 0; i < lights_.size(); ++i) {
         const antumbra_light_desc& d = lights_[i].desc;
         double z0 = 0.0;
@@ -221,9 +222,11 @@ bool LightRig::handles(const host::Camera& camera, const ImVec2& origin, float p
             double z1 = 0.0;
             const ImVec2 q = to_screen(handle_point(d, 1), &z1);
             draw->AddLine(p, q, IM_COL32(255, 220, 120, 200), 1.5f);
+            spots_.push_back({int(i), 1, q.x, q.y});
             draw->AddCircle(q, radius * 0.7f, IM_COL32(255, 220, 120, 230), 12, 2.0f);
             if (std::hypot(io.MousePos.x - q.x, io.MousePos.y - q.y) < radius) hover_light = int(i), hover_kind = 1, hover_z = z1;
         }
+        spots_.push_back({int(i), 0, p.x, p.y});
         draw->AddCircleFilled(p, radius, colour, 16);
         draw->AddCircle(p, radius + 1.5f, int(i) == selected_ ? IM_COL32(255, 255, 255, 255) : IM_COL32(0, 0, 0, 200), 16,
                         2.0f);

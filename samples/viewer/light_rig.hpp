@@ -53,6 +53,14 @@ public:
     // pixels per ImGui unit (high-DPI). Returns true while a handle is held.
     bool handles(const antumbra::host::Camera& camera, const ImVec2& view_origin, float pixels_per_unit);
 
+    // Where handles() drew each handle, in ImGui coordinates (scripted tests aim the mouse
+    // with these): light index, 0 = position / 1 = aim, x, y.
+    struct HandleSpot {
+        int light = 0, kind = 0;
+        float x = 0.0f, y = 0.0f;
+    };
+    const std::vector<HandleSpot>& handle_spots() const { return spots_; }
+
 private:
     bool light_editor(ViewerLight& light, antumbra_light_desc& desc);
 
@@ -66,6 +74,7 @@ private:
     // The handle being dragged: light index, 0 = position, 1 = aim; and its NDC depth.
     int drag_light_ = -1, drag_kind_ = 0;
     double drag_ndc_z_ = 0.0;
+    std::vector<HandleSpot> spots_;
 };
 
 }  // namespace viewer

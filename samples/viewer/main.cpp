@@ -128,6 +128,20 @@ void save_screenshot(const GladGLContext& gl, int width, int height, const std::
     std::fflush(stdout);
 }
 
+// High-DPI: ImGui works in window coordinates; sizes and the font follow the monitor's
+// content scale (re-applied when the window moves to a monitor of another scale).
+void apply_content_scale(GLFWwindow* window, float& current) {
+    float sx = 1.0f, sy = 1.0f;
+    glfwGetWindowContentScale(window, &sx, &sy);
+    const float scale = std::max(1.0f, std::max(sx, sy));
+    if (scale == current) return;
+    current = scale;
+    ImGui::GetStyle() = ImGuiStyle();
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().ScaleAllSizes(scale);
+    ImGui::GetIO().FontGlobalScale = scale;
+}
+
 // "name=value" from the command line, through the same checked setter as the widgets.
 void set_param_by_name(TechniqueEntry& t, antumbra_context* ctx, const std::string& assignment) {
     const size_t eq = assignment.find('=');
@@ -195,15 +209,8 @@ int main(int argc, char** argv) {
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is the program's, not a file's in the working folder
-    float content_scale = 1.0f;
-    {
-        float sx = 1.0f, sy = 1.0f;
-        glfwGetWindowContentScale(window, &sx, &sy);
-        content_scale = std::max(1.0f, std::max(sx, sy));
-    }
-    ImGui::StyleColorsDark();
-    ImGui::GetStyle().ScaleAllSizes(content_scale);
-    io.FontGlobalScale = content_scale;
+    float content_scale = 0.0f;
+    apply_content_scale(window, content_scale);
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 450 core");
 
@@ -283,6 +290,7 @@ int main(int argc, char** argv) {
             const Clock::time_point started = Clock::now();
             std::vector<std::string> pending_screenshots;
             bool wipe_dragging = false;
+            struct { bool active = false, down = false; float x = 0, y = 0; } scripted_mouse;
             long frame = 0;
             for (;; ++frame) {
                 glfwPollEvents();
@@ -310,7 +318,19 @@ int main(int argc, char** argv) {
                     else if (a.verb == "restore") glfwRestoreWindow(window);
                     else if (a.verb == "accuracy") overlay.wanted = true;
                     else if (a.verb == "screenshot") pending_screenshots.push_back(a.argument);
-                    else if (a.verb == "param") set_param_by_name(techniques.all()[size_t(state.technique)], ctx, a.argument);
+                    else if (a.verb == "mouse") {
+                        scripted_mouse.active = a.argument != "off";
+                        if (scripted_mouse.active) {
+                            float x = 0, y = 0;
+                            char button[8] = "";
+                            if (std::sscanf(a.argument.c_str(), "%f,%f,%7s", &x, &y, button) < 2)
+                                throw std::runtime_error("--at mouse wants X,Y[,down|up], got '" + a.argument + "'");
+                            scripted_mouse.x = x;
+                            scripted_mouse.y = y;
+                            if (std::strcmp(button, "down") == 0) scripted_mouse.down = true;
+                            if (std::strcmp(button, "up") == 0) scripted_mouse.down = false;
+                        }
+                    } else if (a.verb == "param") set_param_by_name(techniques.all()[size_t(state.technique)], ctx, a.argument);
                 }
 
                 int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
@@ -322,6 +342,7 @@ int main(int argc, char** argv) {
                     continue;
                 }
                 const float fb_scale = win_w > 0 ? float(fb_w) / float(win_w) : 1.0f;
+                apply_content_scale(window, content_scale);
 
                 // The tour drives camera, first light and techniques.
                 if (state.tour) {
@@ -350,6 +371,10 @@ int main(int argc, char** argv) {
 
                 ImGui_ImplOpenGL3_NewFrame();
                 ImGui_ImplGlfw_NewFrame();
+                if (scripted_mouse.active) {
+                    io.MousePos = ImVec2(scripted_mouse.x, scripted_mouse.y);
+                    io.MouseDown[0] = scripted_mouse.down;
+                }
                 ImGui::NewFrame();
 
                 // The panel on the left; the view takes the rest of the window.
@@ -399,6 +424,10 @@ int main(int argc, char** argv) {
                     }
                     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
                 }
+
+                if (options.frames > 0 && frame == 0)
+                    for (const LightRig::HandleSpot& h : rig.handle_spots())
+                        std::printf("handle: light %d %s at %.1f,%.1f\n", h.light, h.kind == 0 ? "position" : "aim", h.x, h.y);
 
                 // The frame: G-buffer, masks of every light, shading, composition.
                 const host::Camera camera =

@@ -63,7 +63,7 @@ Options parse_options(int argc, char** argv) {
             act.verb = rest.substr(0, eq);
             if (eq != std::string::npos) act.argument = rest.substr(eq + 1);
             static const char* const verbs[] = {"technique", "compare", "ao",      "light",      "resize",
-                                                "iconify",   "restore", "accuracy", "screenshot", "param"};
+                                                "iconify",   "restore", "accuracy", "screenshot", "param", "mouse"};
             bool known = false;
             for (const char* v : verbs) known = known || act.verb == v;
             if (!known) throw UsageError("--at: unknown action '" + act.verb + "'");

@@ -10,7 +10,9 @@ namespace viewer {
 // `--at FRAME:VERB[=ARGUMENT]`: what a person would do, at a frame, so a test under Xvfb
 // can drive the window without a person: technique=NAME, compare=NAME (wipe against NAME),
 // ao=NAME, light=TYPE (add one), param=NAME=VALUE (of the shown technique; enum values
-// by label or number), resize=WxH, iconify, restore, accuracy, screenshot=FILE.
+// by label or number), resize=WxH, iconify, restore, accuracy, screenshot=FILE,
+// mouse=X,Y[,down|up] (the left button, in window coordinates; mouse=off gives the mouse
+// back). With --frames, frame 0 prints where each light's handles are.
 struct ScriptedAction {
     int frame = 0;
     std::string verb;

@@ -63,17 +63,24 @@ TechniqueSet::TechniqueSet(antumbra_context* context) {
     using antumbra::host::check;
     check(antumbra_plugin_scan(context, nullptr, nullptr), context, "antumbra_plugin_scan");
     for (uint32_t i = 0; i < antumbra_plugin_count(context); ++i) {
+        // A plugin that cannot describe itself or make a technique is left out, with its
+        // reason, rather than taking the viewer down with it.
         TechniqueEntry e;
-        e.plugin = antumbra_plugin_get(context, i);
-        e.info.struct_size = sizeof e.info;
-        check(antumbra_plugin_get_info(e.plugin, &e.info), context, "antumbra_plugin_get_info");
-        for (uint32_t p = 0; p < e.info.param_count; ++p) {
-            antumbra_param_info pi{};
-            pi.struct_size = sizeof pi;
-            check(antumbra_plugin_get_param_info(e.plugin, p, &pi), context, "antumbra_plugin_get_param_info");
-            e.params.push_back(pi);
+        try {
+            e.plugin = antumbra_plugin_get(context, i);
+            e.info.struct_size = sizeof e.info;
+            check(antumbra_plugin_get_info(e.plugin, &e.info), context, "antumbra_plugin_get_info");
+            for (uint32_t p = 0; p < e.info.param_count; ++p) {
+                antumbra_param_info pi{};
+                pi.struct_size = sizeof pi;
+                check(antumbra_plugin_get_param_info(e.plugin, p, &pi), context, "antumbra_plugin_get_param_info");
+                e.params.push_back(pi);
+            }
+            check(antumbra_technique_create(context, e.plugin, &e.handle), context, "antumbra_technique_create");
+        } catch (const antumbra::host::AntumbraError& error) {
+            std::fprintf(stderr, "antumbra-viewer: plugin %u left out: %s\n", i, error.what());
+            continue;
         }
-        check(antumbra_technique_create(context, e.plugin, &e.handle), context, "antumbra_technique_create");
         entries_.push_back(std::move(e));
     }
 }

@@ -4,7 +4,7 @@ what a person would see: the interface and a shadowed scene in the screenshot, s
 pixels that change with the technique, --record rows, the accuracy overlay of an exact
 technique, and a window that survives being resized to 1x1 and minimised.
 
-    check_viewer.py VIEWER OUT_DIR MODE    (MODE: interface, record, accuracy, resize, gltf)
+    check_viewer.py VIEWER OUT_DIR MODE    (MODE: interface, record, accuracy, resize, gltf, drag)
 """
 import csv
 import math
@@ -260,11 +260,50 @@ def gltf(viewer, out):
     check(blue > 0.003 and green > 0.003, f"the texture shows on the box: {blue:.1%} blue, {green:.1%} green pixels")
 
 
+def sky(a):
+    """Pixels showing the background (the view's top-right colour): where the camera looks."""
+    view = a[:, PANEL + 4:]
+    return np.all(np.abs(view - view[0, -1]) < 0.01, axis=2)
+
+
+def drag(viewer, out):
+    """Drags the directional light's handle with the (scripted) mouse: its shadows move and
+    the camera does not; dragging empty sky instead orbits the camera (so the check can fail)."""
+    before, after, orbited = (os.path.join(out, n) for n in ("drag_before.png", "drag_after.png", "orbit.png"))
+    probe = run(viewer, ["--technique", "volumes", "--frames", "1"])
+    m = re.search(r"handle: light 0 position at ([0-9.-]+),([0-9.-]+)", probe)
+    aim = re.search(r"handle: light 0 aim at ([0-9.-]+),([0-9.-]+)", probe)
+    check(m is not None and aim is not None, "the viewer told where light 0's handles are")
+    x, y = float(m.group(1)), float(m.group(2))
+    # The handles and the line between them move with the drag: the camera is judged
+    # outside the box they can cover.
+    xs, ys = [x, x + 90, float(aim.group(1))], [y, y + 40, float(aim.group(2))]
+    keep = np.ones((SIZE[1], SIZE[0] - PANEL - 4), bool)
+    keep[max(0, int(min(ys)) - 15):int(max(ys)) + 15, max(0, int(min(xs)) - 15 - PANEL - 4):int(max(xs)) + 15 - PANEL - 4] = False
+    check(PANEL < x < SIZE[0] and 0 < y < SIZE[1], f"the handle ({x:.0f}, {y:.0f}) is inside the view")
+    def gesture(x0, y0, dx, dy):
+        steps = [f"2:mouse={x0},{y0}", f"3:mouse={x0},{y0},down"]
+        steps += [f"{4 + k}:mouse={x0 + dx * (k + 1) / 4},{y0 + dy * (k + 1) / 4}" for k in range(4)]
+        steps += [f"8:mouse={x0 + dx},{y0 + dy},up", "9:mouse=off"]
+        return [arg for s in steps for arg in ("--at", s)]
+    run(viewer, ["--technique", "volumes", "--frames", "11", "--at", f"1:screenshot={before}", "--screenshot", after]
+        + gesture(x, y, 90, 40))
+    a, b = image(before), image(after)
+    moved = np.any(np.abs(a[:, PANEL + 4:] - b[:, PANEL + 4:]) > 0.1, axis=2).mean()
+    camera_moved = (sky(a) ^ sky(b))[keep].mean()
+    check(moved > 0.01, f"dragging the light handle changed {moved:.1%} of the view (> 1 %): its shadows moved")
+    check(camera_moved < 0.002, f"and the camera stayed ({camera_moved:.2%} of the sky changed, < 0.2 %)")
+    run(viewer, ["--technique", "volumes", "--frames", "11", "--screenshot", orbited]
+        + gesture(SIZE[0] - 30, 20, -90, 0))
+    orbit_moved = (sky(a) ^ sky(image(orbited)))[keep].mean()
+    check(orbit_moved > 0.01, f"dragging the empty sky orbits instead ({orbit_moved:.1%} of the sky changed)")
+
+
 def main():
     viewer, out, mode = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(out, exist_ok=True)
     try:
-        {"interface": interface, "record": record, "accuracy": accuracy, "resize": resize, "gltf": gltf}[mode](viewer, out)
+        {"interface": interface, "record": record, "accuracy": accuracy, "resize": resize, "gltf": gltf, "drag": drag}[mode](viewer, out)
     except AssertionError as e:
         print("FAIL:", e)
         return 1
