@@ -30,16 +30,22 @@ void CostHistory::push(const FrameRecord& r) {
 void CostHistory::draw() const {
     // Pass names of the visible window, each with its own colour, stacked bottom up.
     std::vector<std::string> names;
-    double top = 1.0;
+    std::vector<double> heights;
     for (const Sample& s : samples_) {
         double stacked = 0.0;
         for (const TechniqueCost::Pass& p : s.passes) {
             if (std::find(names.begin(), names.end(), p.name) == names.end()) names.push_back(p.name);
             stacked += p.gpu_ms;
         }
-        top = std::max({top, s.frame_ms, stacked});
+        heights.push_back(std::max(s.frame_ms, stacked));
     }
-    top *= 1.1;
+    // The scale follows the 95th percentile, so one slow frame (a shader compile, a
+    // re-created shadow map) does not flatten the rest; taller samples are clipped.
+    double top = 1.0;
+    if (!heights.empty()) {
+        std::sort(heights.begin(), heights.end());
+        top = std::max(top, heights[std::min(heights.size() - 1, heights.size() * 95 / 100)] * 1.2);
+    }
     const float width = ImGui::GetContentRegionAvail().x;
     const float height = ImGui::GetFontSize() * 7.0f;
     const ImVec2 a = ImGui::GetCursorScreenPos();
@@ -48,7 +54,7 @@ void CostHistory::draw() const {
     draw->AddRectFilled(a, b, IM_COL32(20, 22, 28, 255));
     const double n = double(CostHistory::kFrames);
     auto x_of = [&](size_t i) { return a.x + float(double(i + (kFrames - samples_.size())) / (n - 1.0)) * width; };
-    auto y_of = [&](double ms) { return b.y - float(ms / top) * height; };
+    auto y_of = [&](double ms) { return b.y - float(std::min(ms, top) / top) * height; };
     for (size_t i = 0; i < samples_.size(); ++i) {
         double base = 0.0;
         for (size_t k = 0; k < names.size(); ++k) {

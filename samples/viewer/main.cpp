@@ -549,7 +549,11 @@ int main(int argc, char** argv) {
                         if (ImGui::RadioButton(t.info.name, state.technique == int(i))) state.technique = int(i);
                         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", t.info.description, t.info.version);
                         light_type_chips(t);
-                        ImGui::TextDisabled("    %s", t.capabilities().c_str());
+                        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+                        ImGui::Indent();
+                        ImGui::TextWrapped("%s", t.capabilities().c_str());
+                        ImGui::Unindent();
+                        ImGui::PopStyleColor();
                     }
                     ImGui::Separator();
                     ImGui::Text("%s parameters", shadow.info.name);
@@ -614,7 +618,11 @@ int main(int argc, char** argv) {
                                                 static_cast<unsigned long long>(a.silhouette), a.seconds);
                             if (!overlay_current) ImGui::TextDisabled("(stale: the view, light or settings changed)");
                             ImGui::SliderFloat("overlay", &state.overlay_opacity, 0.0f, 1.0f);
-                            ImGui::TextDisabled("red missed shadow, blue false shadow, amber silhouette");
+                            ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+                            ImGui::TextWrapped(a.hard ? "greys agree (lit, shadowed); red missed shadow, blue false shadow, "
+                                                        "amber silhouette, dark green light behind the surface"
+                                                      : "grey of the reference; red brighter than it, blue darker");
+                            ImGui::PopStyleColor();
                         }
                     }
                 }
