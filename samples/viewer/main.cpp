@@ -240,6 +240,14 @@ int main(int argc, char** argv) {
         host::check(antumbra_context_create(&cd, &ctx), nullptr, "antumbra_context_create");
         {
             TechniqueSet techniques(ctx);
+            if (options.print_widgets)
+                for (const TechniqueEntry& t : techniques.all())
+                    for (const antumbra_param_info& p : t.params) {
+                        std::string labels;
+                        for (uint32_t i = 0; i < p.enum_count; ++i) labels += std::string(i ? "|" : " ") + p.enum_labels[i];
+                        std::printf("widget %s.%s %s%s\n", t.info.name, p.name, widget_for(p).describe().c_str(),
+                                    labels.c_str());
+                    }
             if (shadow_techniques(techniques).empty()) throw std::runtime_error("no shadow technique found");
             host::RegisteredScene registered(ctx, scene);
             LightRig rig(ctx, registered.get(), bounds);

@@ -7,10 +7,11 @@ namespace viewer {
 const char* const kUsage =
     "usage: antumbra-viewer [--scene FILE.glb] [--technique NAME] [--compare NAME] [--demo]\n"
     "                       [--frames N] [--size WxH] [--screenshot FILE.png] [--record FILE.csv]\n"
-    "                       [--accuracy] [--at FRAME:VERB[=ARG]]...\n"
+    "                       [--accuracy] [--print-widgets] [--at FRAME:VERB[=ARG]]...\n"
     "  --demo        a scripted tour of camera, lights and techniques (with --frames N it fits N frames)\n"
     "  --record      per frame: technique, settings, frame ms and per-pass GPU ms as CSV\n"
     "  --accuracy    trace the reference for the first view and show the error overlay\n"
+    "  --print-widgets  print the widget generated for every parameter of every plugin\n"
     "  --at          scripted input: technique=NAME compare=NAME ao=NAME light=TYPE resize=WxH\n"
     "                iconify restore accuracy screenshot=FILE\n"
     "keys: Tab/Shift-Tab technique, A accuracy overlay, W wipe, F12 or P screenshot, Esc quit;\n"
@@ -52,6 +53,7 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--size") parse_size(value(), o.width, o.height, "--size");
         else if (a == "--demo") o.demo = true;
         else if (a == "--accuracy") o.accuracy = true;
+        else if (a == "--print-widgets") o.print_widgets = true;
         else if (a == "--at") {
             const std::string s = value();
             const size_t colon = s.find(':');

@@ -29,6 +29,7 @@ struct Options {
     int width = 1280, height = 720;  // --size WxH: the window, in screen coordinates
     bool demo = false;           // --demo: the scripted camera, light and technique tour
     bool accuracy = false;       // --accuracy: compute the error overlay once at start
+    bool print_widgets = false;  // --print-widgets: the widget chosen for every parameter, on stdout
     std::vector<ScriptedAction> actions;
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace viewer {
@@ -43,16 +44,16 @@ bool reset_menu(TechniqueEntry& t, antumbra_context* context, const antumbra_par
 
 bool one_widget(TechniqueEntry& t, antumbra_context* context, const antumbra_param_info& p) {
     const double current = t.param_value(p.id);
-    const bool log_scale = (p.flags & ANTUMBRA_PARAM_LOG_SCALE) != 0;
-    const ImGuiSliderFlags slider_flags = ImGuiSliderFlags_AlwaysClamp | (log_scale ? ImGuiSliderFlags_Logarithmic : 0);
+    const WidgetChoice w = widget_for(p);
+    const ImGuiSliderFlags slider_flags = ImGuiSliderFlags_AlwaysClamp | (w.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
     bool changed = false;
-    switch (p.type) {
-    case ANTUMBRA_PARAM_BOOL: {
+    switch (w.kind) {
+    case WidgetChoice::checkbox: {
         bool v = current != 0.0;
         if (ImGui::Checkbox(p.name, &v)) changed = set_value(t, context, p, v ? 1.0 : 0.0);
         break;
     }
-    case ANTUMBRA_PARAM_ENUM: {
+    case WidgetChoice::combo: {
         const int v = int(current);
         const char* preview = v >= 0 && uint32_t(v) < p.enum_count ? p.enum_labels[v] : "?";
         if (ImGui::BeginCombo(p.name, preview)) {
@@ -64,17 +65,15 @@ bool one_widget(TechniqueEntry& t, antumbra_context* context, const antumbra_par
         }
         break;
     }
-    case ANTUMBRA_PARAM_INT: {
-        // ImGui's int slider is 32-bit: clamp a description's wider range to what it can show.
-        const int lo = int(std::max(p.min_value, -2147483647.0));
-        const int hi = int(std::min(p.max_value, 2147483647.0));
+    case WidgetChoice::slider_int: {
         int v = int(current);
-        if (ImGui::SliderInt(p.name, &v, lo, hi, "%d", slider_flags)) changed = set_value(t, context, p, double(v));
+        if (ImGui::SliderInt(p.name, &v, int(w.min), int(w.max), "%d", slider_flags))
+            changed = set_value(t, context, p, double(v));
         break;
     }
-    default: {
+    case WidgetChoice::slider_float: {
         double v = current;
-        if (ImGui::SliderScalar(p.name, ImGuiDataType_Double, &v, &p.min_value, &p.max_value, "%.4g", slider_flags))
+        if (ImGui::SliderScalar(p.name, ImGuiDataType_Double, &v, &w.min, &w.max, "%.4g", slider_flags))
             changed = set_value(t, context, p, v);
         break;
     }
@@ -84,6 +83,33 @@ bool one_widget(TechniqueEntry& t, antumbra_context* context, const antumbra_par
 }
 
 }  // namespace
+
+WidgetChoice widget_for(const antumbra_param_info& p) {
+    WidgetChoice w;
+    w.min = p.min_value;
+    w.max = p.max_value;
+    switch (p.type) {
+    case ANTUMBRA_PARAM_BOOL: w.kind = WidgetChoice::checkbox; break;
+    case ANTUMBRA_PARAM_ENUM: w.kind = WidgetChoice::combo; break;
+    case ANTUMBRA_PARAM_INT:
+        w.kind = WidgetChoice::slider_int;
+        // ImGui's int slider is 32-bit: a wider declared range is clamped to what it can show.
+        w.min = std::max(p.min_value, -2147483647.0);
+        w.max = std::min(p.max_value, 2147483647.0);
+        break;
+    default: w.kind = WidgetChoice::slider_float; break;
+    }
+    w.logarithmic = (w.kind == WidgetChoice::slider_int || w.kind == WidgetChoice::slider_float) &&
+                    (p.flags & ANTUMBRA_PARAM_LOG_SCALE) != 0;
+    return w;
+}
+
+std::string WidgetChoice::describe() const {
+    static const char* const names[] = {"checkbox", "combo", "slider_int", "slider_float"};
+    char range[96] = "";
+    if (kind == slider_int || kind == slider_float) std::snprintf(range, sizeof range, " %.9g..%.9g", min, max);
+    return std::string(names[kind]) + range + (logarithmic ? " log" : "");
+}
 
 bool parameter_widgets(TechniqueEntry& t, antumbra_context* context) {
     bool changed = false;

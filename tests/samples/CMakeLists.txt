@@ -7,6 +7,10 @@ if(XVFB_RUN AND TARGET antumbra-viewer)
                  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
                          $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer ${mode})
     endforeach()
+    add_test(NAME viewer_widgets
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
+                     $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer widgets)
+    set_tests_properties(viewer_widgets PROPERTIES ENVIRONMENT "ANTUMBRA_LIBRARY=$<TARGET_FILE:antumbra>")
     if(TARGET antumbra_host_reference)
         foreach(mode accuracy gltf)
             add_test(NAME viewer_${mode}

@@ -4,7 +4,7 @@ what a person would see: the interface and a shadowed scene in the screenshot, s
 pixels that change with the technique, --record rows, the accuracy overlay of an exact
 technique, and a window that survives being resized to 1x1 and minimised.
 
-    check_viewer.py VIEWER OUT_DIR MODE    (MODE: interface, record, accuracy, resize, gltf, drag)
+    check_viewer.py VIEWER OUT_DIR MODE    (MODE: interface, record, accuracy, resize, gltf, drag, widgets)
 """
 import csv
 import math
@@ -299,11 +299,44 @@ def drag(viewer, out):
     check(orbit_moved > 0.01, f"dragging the empty sky orbits instead ({orbit_moved:.1%} of the sky changed)")
 
 
+def widgets(viewer, out):
+    """Every parameter of every plugin gets the widget its description calls for, checked
+    against the plugins' declarations as the Python binding reads them (another reader of
+    the same ABI): bool -> checkbox, enum -> combo of its labels, int/float -> slider over
+    [min, max], logarithmic exactly where LOG_SCALE is declared."""
+    import json
+    stdout = run(viewer, ["--frames", "1", "--print-widgets"])
+    shown = {}
+    for line in stdout.splitlines():
+        if line.startswith("widget "):
+            key, rest = line[len("widget "):].split(" ", 1)
+            shown[key] = rest
+    env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                                  "bindings", "python"))
+    info = json.loads(subprocess.run([sys.executable, "-m", "antumbra", "info", "--json"], env=env, check=True,
+                                     capture_output=True, text=True, timeout=120).stdout)
+    expected = {}
+    for plugin in info["plugins"]:
+        for p in plugin["parameters"]:
+            kind = {"bool": "checkbox", "enum": "combo", "int": "slider_int", "float": "slider_float"}[p["type"]]
+            text = kind
+            if kind.startswith("slider"):
+                text += f" {p['min']:.9g}..{p['max']:.9g}" + (" log" if "log_scale" in p["flags"] else "")
+            if kind == "combo":
+                text += " " + "|".join(p["enum_labels"])
+            expected[f"{plugin['name']}.{p['name']}"] = text
+    check(len(expected) > 0, f"{len(expected)} parameters declared by {len(info['plugins'])} plugins")
+    check(set(shown) == set(expected), f"the viewer shows a widget for each of them ({len(shown)} widgets)")
+    for key in sorted(expected):
+        check(shown[key] == expected[key], f"{key}: {shown[key]}")
+    check(any(v.endswith(" log") for v in shown.values()), "some slider is logarithmic (a LOG_SCALE parameter)")
+
+
 def main():
     viewer, out, mode = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(out, exist_ok=True)
     try:
-        {"interface": interface, "record": record, "accuracy": accuracy, "resize": resize, "gltf": gltf, "drag": drag}[mode](viewer, out)
+        {"interface": interface, "record": record, "accuracy": accuracy, "resize": resize, "gltf": gltf, "drag": drag, "widgets": widgets}[mode](viewer, out)
     except AssertionError as e:
         print("FAIL:", e)
         return 1
