@@ -517,11 +517,17 @@ int main(int argc, char** argv) {
                         gl.TextureSubImage2D(overlay.texture.get(), 0, 0, 0, a.width, a.height, GL_RGBA, GL_UNSIGNED_BYTE,
                                              a.overlay.data());
                         gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-                        std::printf("accuracy: %s: %.4f %% misclassified (%llu of %llu compared pixels, %llu silhouette), "
-                                    "MAE %.5f, RMSE %.5f, traced in %.2f s\n",
-                                    a.label.c_str(), 100.0 * a.misclassified, static_cast<unsigned long long>(a.wrong),
-                                    static_cast<unsigned long long>(a.compared),
-                                    static_cast<unsigned long long>(a.silhouette), a.mae, a.rmse, a.seconds);
+                        if (a.hard)
+                            std::printf("accuracy: %s: %.4f %% misclassified (%llu of %llu compared pixels, %llu "
+                                        "silhouette), MAE %.5f, RMSE %.5f, traced in %.2f s\n",
+                                        a.label.c_str(), 100.0 * a.misclassified, static_cast<unsigned long long>(a.wrong),
+                                        static_cast<unsigned long long>(a.compared),
+                                        static_cast<unsigned long long>(a.silhouette), a.mae, a.rmse, a.seconds);
+                        else
+                            std::printf("accuracy: %s: MAE %.5f, RMSE %.5f over %llu compared pixels (%llu silhouette; "
+                                        "soft light: no lit/shadowed classes), traced in %.2f s\n",
+                                        a.label.c_str(), a.mae, a.rmse, static_cast<unsigned long long>(a.compared),
+                                        static_cast<unsigned long long>(a.silhouette), a.seconds);
                     } else {
                         std::printf("accuracy: %s: %s\n", a.label.c_str(), a.error.c_str());
                     }

@@ -152,6 +152,12 @@ def accuracy(viewer, out):
     stdout = run(viewer, ["--technique", "none", "--accuracy", "--frames", "3"])
     percent_none, _ = accuracy_line(stdout, "none")
     check(percent_none > 1.0, f"none (no shadows at all): {percent_none} % misclassified (> 1 %)")
+    # A soft (area) light: the reference averages the emitter; MAE is what is reported.
+    stdout = run(viewer, ["--technique", "none", "--at", "0:light=rect", "--at", "1:accuracy", "--frames", "3"])
+    m = re.search(r"accuracy: none, light 1 \(area rect\): MAE ([0-9.]+), RMSE ([0-9.]+) over (\d+)", stdout)
+    check(m is not None, "the overlay of a rect light reports MAE and RMSE")
+    check(float(m.group(1)) > 0.005 and int(m.group(3)) > 50000,
+          f"none under a rect light: MAE {m.group(1)} over {m.group(3)} px (unshadowed, so > 0.005)")
 
 
 def resize(viewer, out):
