@@ -193,7 +193,13 @@ struct Loader {
         } else {
             return;
         }
+        Scene::LightEmission e;
+        if (gl.color.size() == 3) e.color = glm::vec3(float(gl.color[0]), float(gl.color[1]), float(gl.color[2]));
+        e.intensity = gl.intensity;
+        // Keep emission index for index with the lights (earlier lights may have none).
+        scene.light_emission.resize(scene.lights.size());
         scene.lights.push_back(d);
+        scene.light_emission.push_back(e);
     }
 };
 

@@ -60,6 +60,13 @@ struct Scene {
     std::vector<Mesh> meshes;
     std::vector<Instance> instances;
     std::vector<antumbra_light_desc> lights;  // from KHR_lights_punctual, or placed by the caller
+    // glTF KHR_lights_punctual colour (linear) and intensity (candela or lux) of lights[i],
+    // index for index; shorter than `lights` when the caller placed lights of its own.
+    struct LightEmission {
+        glm::vec3 color{1.0f};
+        double intensity = 1.0;
+    };
+    std::vector<LightEmission> light_emission;
     std::vector<Material> materials;          // glTF materials, if any
     std::vector<TextureImage> textures;       // their base colour images
 

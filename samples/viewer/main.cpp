@@ -251,8 +251,21 @@ int main(int argc, char** argv) {
             if (shadow_techniques(techniques).empty()) throw std::runtime_error("no shadow technique found");
             host::RegisteredScene registered(ctx, scene);
             LightRig rig(ctx, registered.get(), bounds);
-            for (const antumbra_light_desc& d : initial)
-                if (!rig.add(d)) std::fprintf(stderr, "antumbra-viewer: %s\n", rig.message().c_str());
+            // The file's colours; intensities relative to its brightest light (the viewer's
+            // shading has no physical units: the brightest glTF light shades as 1).
+            double brightest = 0.0;
+            for (const host::Scene::LightEmission& e : scene.light_emission) brightest = std::max(brightest, e.intensity);
+            for (size_t i = 0; i < initial.size(); ++i) {
+                if (!rig.add(initial[i])) {
+                    std::fprintf(stderr, "antumbra-viewer: %s\n", rig.message().c_str());
+                    continue;
+                }
+                if (i < scene.light_emission.size() && brightest > 0.0) {
+                    rig.lights().back().color = scene.light_emission[i].color;
+                    rig.lights().back().intensity =
+                        float(std::clamp(scene.light_emission[i].intensity / brightest, 0.0, 4.0));
+                }
+            }
             MaterialRenderer materials(gl, scene);
             Lighting lighting(gl);
             LightMasks left(gl), right(gl), ambient_masks(gl);

@@ -174,7 +174,7 @@ def resize(viewer, out):
     scene_shown(image(shot), "after 1x1, 1x300 and minimise")
 
 
-def write_gltf(path):
+def write_gltf(path, light_color=(1, 1, 1)):
     """A red box over a green ground, lit by one KHR_lights_punctual spot light from the side."""
     import base64
     import json
@@ -218,7 +218,7 @@ def write_gltf(path):
         "asset": {"version": "2.0"},
         "extensionsUsed": ["KHR_lights_punctual"],
         "extensions": {"KHR_lights_punctual": {"lights": [
-            {"type": "spot", "color": [1, 1, 1], "intensity": 10, "spot": {"outerConeAngle": 0.9}}]}},
+            {"type": "spot", "color": list(light_color), "intensity": 10, "spot": {"outerConeAngle": 0.9}}]}},
         "scene": 0,
         "scenes": [{"nodes": [0, 1, 2]}],
         "nodes": [{"mesh": 0, "name": "ground"}, {"mesh": 1, "name": "box"},
@@ -256,6 +256,17 @@ def gltf(viewer, out):
     check(green > 0.1, f"the ground's shows: {green:.1%} of the view is green")
     percent, compared = accuracy_line(stdout, "volumes")
     check(percent <= 0.05 and compared > 10000, f"volumes under the file's spot light: {percent} % misclassified")
+    # The light's KHR_lights_punctual colour reaches the shading: an orange lamp (blue 0.2)
+    # takes most of the blue out of the lit ground.
+    orange_scene, orange_shot = os.path.join(out, "lamp_orange.gltf"), os.path.join(out, "lamp_orange.png")
+    write_gltf(orange_scene, (1.0, 0.6, 0.2))
+    run(viewer, ["--scene", orange_scene, "--technique", "volumes", "--frames", "2", "--screenshot", orange_shot])
+    white = image(shot)[:, PANEL + 4:]
+    orange = image(orange_shot)[:, PANEL + 4:]
+    lit = (white[:, :, 1] > 0.5) & (white[:, :, 1] > white[:, :, 0] + 0.15)
+    check(lit.mean() > 0.05, f"{lit.mean():.0%} of the view is lit ground")
+    ratio = orange[lit][:, 2].mean() / white[lit][:, 2].mean()
+    check(ratio < 0.8, f"under the orange lamp the lit ground keeps {ratio:.0%} of its blue (< 80 %; 100 % if the colour were lost)")
     # A base colour texture (Cesium's BoxTextured: white factor, a blue and green logo).
     textured = os.path.join(out, "box_textured.png")
     run(viewer, ["--scene", os.path.join(ASSETS, "simple", "BoxTextured_khronos.glb"), "--technique", "volumes",
