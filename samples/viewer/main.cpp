@@ -58,6 +58,7 @@ struct ViewState {
     int compare = -1;       // technique right of the wipe, -1 = none
     int ambient = -1;       // ambient-occlusion technique, -1 = none
     float wipe = 0.5f;      // wipe position as a fraction of the view's width
+    bool side_by_side = false;  // compare in two half-width views of the same camera instead
     bool measure = true;    // query GPU time and fragments per pass every frame
     ShadingModel model = ShadingModel::metallic_roughness;
     float ambient_level = 0.18f;
@@ -297,6 +298,7 @@ int main(int argc, char** argv) {
             };
             if (!options.technique.empty()) choose(options.technique, false);
             if (!options.compare.empty()) choose(options.compare, true);
+            state.side_by_side = options.side_by_side;
             overlay.wanted = options.accuracy;
             state.tour = options.demo;
             // The tour shows the techniques that shadow the first light (and `none`, the control).
@@ -327,6 +329,7 @@ int main(int argc, char** argv) {
                     if (a.frame != frame) continue;
                     if (a.verb == "technique") choose(a.argument, false);
                     else if (a.verb == "compare") choose(a.argument, true);
+                    else if (a.verb == "side-by-side") state.side_by_side = a.argument != "off";
                     else if (a.verb == "ao") state.ambient = a.argument.empty() ? -1 : technique_named(a.argument);
                     else if (a.verb == "light") {
                         const antumbra_light_type t = host::light_type_from_name(a.argument);
@@ -402,23 +405,26 @@ int main(int argc, char** argv) {
                 const float panel_w = std::min(float(win_w), 360.0f * content_scale);
                 const int view_x = int(std::lround(panel_w * fb_scale));
                 const int view_w = std::max(1, fb_w - view_x), view_h = std::max(1, fb_h);
-                if (!gbuffer || gbuffer->width() != view_w || gbuffer->height() != view_h) {
-                    gbuffer = std::make_unique<host::GBuffer>(gl, view_w, view_h);
+                // Side by side, each technique gets half the view, seen by the same camera.
+                const bool side_by_side = state.compare >= 0 && state.side_by_side;
+                const int scene_w = side_by_side ? std::max(1, view_w / 2) : view_w;
+                if (!gbuffer || gbuffer->width() != scene_w || gbuffer->height() != view_h) {
+                    gbuffer = std::make_unique<host::GBuffer>(gl, scene_w, view_h);
                     materials.attach(*gbuffer);
                 }
 
                 // Input in the view: the wipe line and light handles first, then orbit and zoom.
-                if (state.compare >= 0) {
+                if (state.compare >= 0 && !side_by_side) {
                     const float line_x = panel_w + state.wipe * float(view_w) / fb_scale;
                     if (!io.WantCaptureMouse && ImGui::IsMouseClicked(ImGuiMouseButton_Left) &&
                         std::abs(io.MousePos.x - line_x) < 6.0f)
                         wipe_dragging = true;
                 }
-                if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) || state.compare < 0) wipe_dragging = false;
+                if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) || state.compare < 0 || side_by_side) wipe_dragging = false;
                 if (wipe_dragging)
                     state.wipe = std::clamp((io.MousePos.x - panel_w) * fb_scale / float(view_w), 0.0f, 1.0f);
                 const bool dragging_light = rig.handles(
-                    host::orbit_camera(bounds, state.azimuth, state.elevation, view_w, view_h, state.zoom),
+                    host::orbit_camera(bounds, state.azimuth, state.elevation, scene_w, view_h, state.zoom),
                     ImVec2(panel_w, 0.0f), fb_scale);
                 if (!io.WantCaptureMouse && !dragging_light && !wipe_dragging) {
                     if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && orbiting) {
@@ -452,22 +458,22 @@ int main(int argc, char** argv) {
 
                 // The frame: G-buffer, masks of every light, shading, composition.
                 const host::Camera camera =
-                    host::orbit_camera(bounds, state.azimuth, state.elevation, view_w, view_h, state.zoom);
+                    host::orbit_camera(bounds, state.azimuth, state.elevation, scene_w, view_h, state.zoom);
                 materials.draw(camera);
                 const antumbra_frame_desc fd = gbuffer->frame(camera);
                 TechniqueEntry& shadow = techniques.all()[size_t(state.technique)];
                 const size_t light_count = std::max<size_t>(rig.lights().size(), 1);
-                left.ensure(view_w, view_h, light_count);
+                left.ensure(scene_w, view_h, light_count);
                 TechniqueCost cost, compare_cost, ambient_cost;
                 left.render(shadow, ctx, registered.get(), rig.lights(), fd, state.measure, cost);
                 TechniqueEntry* compare = state.compare >= 0 ? &techniques.all()[size_t(state.compare)] : nullptr;
                 if (compare) {
-                    right.ensure(view_w, view_h, light_count);
+                    right.ensure(scene_w, view_h, light_count);
                     right.render(*compare, ctx, registered.get(), rig.lights(), fd, state.measure, compare_cost);
                 }
                 GLuint ao = 0;
                 if (state.ambient >= 0) {
-                    ambient_masks.ensure(view_w, view_h, 1);
+                    ambient_masks.ensure(scene_w, view_h, 1);
                     ambient_masks.render_ambient(techniques.all()[size_t(state.ambient)], ctx, registered.get(), fd,
                                                  state.measure, ambient_cost);
                     ao = ambient_masks.shadowed(0) ? ambient_masks.mask(0) : 0;
@@ -478,12 +484,13 @@ int main(int argc, char** argv) {
                 in.camera = &camera;
                 in.lights = &rig.lights();
                 in.left = &left;
-                in.right = compare ? &right : nullptr;
-                const int wipe_x = int(std::lround(state.wipe * float(view_w)));
+                in.right = compare && !side_by_side ? &right : nullptr;
+                const int wipe_x = int(std::lround(state.wipe * float(scene_w)));
                 in.wipe_x = wipe_x;
                 in.ambient_left = in.ambient_right = ao;
                 in.model = state.model;
                 in.ambient = state.ambient_level;
+                // Side by side the second view is shaded after the first is composed (below).
                 lighting.shade(in);
 
                 // The accuracy overlay: request with this frame's mask, show while current.
@@ -506,9 +513,9 @@ int main(int argc, char** argv) {
                                   light_type_label(rig.lights()[size_t(selected)].desc.type) + ")";
                         r.camera = camera;
                         r.light = rig.lights()[size_t(selected)].desc;
-                        r.technique = host::read_red_float(gl, left.mask(size_t(selected)), view_w, view_h);
+                        r.technique = host::read_red_float(gl, left.mask(size_t(selected)), scene_w, view_h);
                         std::vector<int> inst, prim;
-                        host::read_ids(gl, gbuffer->ids(), view_w, view_h, inst, prim);
+                        host::read_ids(gl, gbuffer->ids(), scene_w, view_h, inst, prim);
                         r.raster_instance.assign(inst.begin(), inst.end());
                         r.raster_triangle.resize(prim.size());
                         for (size_t i = 0; i < prim.size(); ++i)
@@ -548,16 +555,26 @@ int main(int argc, char** argv) {
                 }
                 const bool overlay_current = overlay.result && overlay.result->error.empty() && overlay.texture &&
                                              overlay.result->signature == signature_of(overlay.result->light_index) &&
-                                             overlay.result->width == view_w && overlay.result->height == view_h;
+                                             overlay.result->width == scene_w && overlay.result->height == view_h;
 
                 gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
                 gl.Viewport(0, 0, fb_w, fb_h);
                 gl.ClearColor(0.09f, 0.09f, 0.11f, 1.0f);
                 gl.Clear(GL_COLOR_BUFFER_BIT);
-                const int view_rect[4] = {view_x, 0, view_w, view_h};
+                const int view_rect[4] = {view_x, 0, scene_w, view_h};
                 lighting.compose(view_rect, overlay_current ? overlay.texture.get() : 0, state.overlay_opacity,
-                                 compare ? wipe_x : -1, state.exposure);
-                if (compare) {
+                                 compare && !side_by_side ? wipe_x : -1, state.exposure);
+                if (side_by_side) {
+                    in.left = &right;
+                    lighting.shade(in);
+                    const int right_rect[4] = {view_x + scene_w, 0, scene_w, view_h};
+                    lighting.compose(right_rect, 0, 0.0f, -1, state.exposure);
+                    ImDrawList* bg = ImGui::GetBackgroundDrawList();
+                    const float half = float(scene_w) / fb_scale;
+                    bg->AddText(ImVec2(panel_w + 8, 8), IM_COL32(255, 230, 150, 255), shadow.info.name);
+                    bg->AddText(ImVec2(panel_w + half + 8, 8), IM_COL32(255, 230, 150, 255), compare->info.name);
+                    bg->AddLine(ImVec2(panel_w + half, 0), ImVec2(panel_w + half, float(win_h)), IM_COL32(20, 20, 24, 255), 2.0f);
+                } else if (compare) {
                     ImDrawList* bg = ImGui::GetBackgroundDrawList();
                     const float x = panel_w + float(wipe_x) / fb_scale;
                     bg->AddText(ImVec2(x - ImGui::CalcTextSize(shadow.info.name).x - 8, 8), IM_COL32(255, 230, 150, 255),
@@ -587,7 +604,7 @@ int main(int argc, char** argv) {
                     parameter_widgets(shadow, ctx);
                     if (!shadow.last_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", shadow.last_error.c_str());
                 }
-                if (ImGui::CollapsingHeader("Compare (wipe)")) {
+                if (ImGui::CollapsingHeader("Compare")) {
                     const char* preview = compare ? compare->info.name : "off";
                     if (ImGui::BeginCombo("right of the line", preview)) {
                         if (ImGui::Selectable("off", !compare)) state.compare = -1;
@@ -597,7 +614,12 @@ int main(int argc, char** argv) {
                                 state.compare = int(i);
                         ImGui::EndCombo();
                     }
-                    ImGui::SliderFloat("wipe", &state.wipe, 0.0f, 1.0f, "%.2f");
+                    ImGui::Checkbox("side by side", &state.side_by_side);
+                    if (!state.side_by_side) {
+                        ImGui::SameLine();
+                        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
+                        ImGui::SliderFloat("wipe", &state.wipe, 0.0f, 1.0f, "%.2f");
+                    }
                     if (compare) {
                         ImGui::Text("%s parameters", compare->info.name);
                         parameter_widgets(*compare, ctx);

@@ -5,9 +5,10 @@
 namespace viewer {
 
 const char* const kUsage =
-    "usage: antumbra-viewer [--scene FILE.glb] [--technique NAME] [--compare NAME] [--demo]\n"
+    "usage: antumbra-viewer [--scene FILE.glb] [--technique NAME] [--compare NAME [--side-by-side]] [--demo]\n"
     "                       [--frames N] [--size WxH] [--screenshot FILE.png] [--record FILE.csv]\n"
     "                       [--accuracy] [--print-widgets] [--at FRAME:VERB[=ARG]]...\n"
+    "  --compare     a second technique: a wipe, or with --side-by-side two half views of one camera\n"
     "  --demo        a scripted tour of camera, lights and techniques (with --frames N it fits N frames)\n"
     "  --record      per frame: technique, settings, frame ms and per-pass GPU ms as CSV\n"
     "  --accuracy    trace the reference for the first view and show the error overlay\n"
@@ -47,6 +48,7 @@ Options parse_options(int argc, char** argv) {
         if (a == "--scene") o.scene_file = value();
         else if (a == "--technique") o.technique = value();
         else if (a == "--compare") o.compare = value();
+        else if (a == "--side-by-side") o.side_by_side = true;
         else if (a == "--screenshot") o.screenshot = value();
         else if (a == "--record") o.record = value();
         else if (a == "--frames") o.frames = to_int(value(), "--frames");
@@ -65,7 +67,7 @@ Options parse_options(int argc, char** argv) {
             act.verb = rest.substr(0, eq);
             if (eq != std::string::npos) act.argument = rest.substr(eq + 1);
             static const char* const verbs[] = {"technique", "compare", "ao",      "light",      "resize",
-                                                "iconify",   "restore", "accuracy", "screenshot", "param", "mouse"};
+                                                "iconify",   "restore", "accuracy", "screenshot", "param", "mouse", "side-by-side"};
             bool known = false;
             for (const char* v : verbs) known = known || act.verb == v;
             if (!known) throw UsageError("--at: unknown action '" + act.verb + "'");

@@ -9,6 +9,7 @@ namespace viewer {
 
 // `--at FRAME:VERB[=ARGUMENT]`: what a person would do, at a frame, so a test under Xvfb
 // can drive the window without a person: technique=NAME, compare=NAME (wipe against NAME),
+// side-by-side[=off],
 // ao=NAME, light=TYPE (add one), param=NAME=VALUE (of the shown technique; enum values
 // by label or number), resize=WxH, iconify, restore, accuracy, screenshot=FILE,
 // mouse=X,Y[,down|up] (the left button, in window coordinates; mouse=off gives the mouse
@@ -23,6 +24,7 @@ struct Options {
     std::string scene_file;      // --scene FILE.glb (default: the built-in scene)
     std::string technique;       // --technique NAME: the first technique shown
     std::string compare;         // --compare NAME: wipe between --technique and NAME
+    bool side_by_side = false;   // --side-by-side: the comparison in two half views instead
     std::string screenshot;      // --screenshot FILE.png: saved after the last frame
     std::string record;          // --record FILE.csv: one row per frame
     int frames = -1;             // --frames N: render N frames and exit (-1 = until closed)

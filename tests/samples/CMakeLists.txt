@@ -2,7 +2,7 @@
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN AND TARGET antumbra-viewer)
     # The viewer driven by scripted input under Xvfb (check_viewer.py says what each checks).
-    foreach(mode interface record resize drag)
+    foreach(mode interface side_by_side record resize drag)
         add_test(NAME viewer_${mode}
                  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
                          $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer ${mode})

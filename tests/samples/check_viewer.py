@@ -4,7 +4,8 @@ what a person would see: the interface and a shadowed scene in the screenshot, s
 pixels that change with the technique, --record rows, the accuracy overlay of an exact
 technique, and a window that survives being resized to 1x1 and minimised.
 
-    check_viewer.py VIEWER OUT_DIR MODE    (MODE: interface, record, accuracy, resize, gltf, drag, widgets)
+    check_viewer.py VIEWER OUT_DIR MODE    (MODE: interface, side_by_side, record, accuracy, resize,
+                                           gltf, drag, widgets)
 """
 import csv
 import math
@@ -95,6 +96,26 @@ def interface(viewer, out):
     for side, name in ((left, "left"), (right, "right")):
         differs = np.abs(a[rows, side] - b[rows, side]).max()
         check(differs > 0.1, f"the two techniques differ {name} of the line ({differs:.2f}): the wipe shows both")
+
+
+def side_by_side(viewer, out):
+    """Two half views of one camera: volumes left, none right; the same geometry in both
+    halves, the shadows in the left one only."""
+    shot = os.path.join(out, "side_by_side.png")
+    run(viewer, ["--technique", "volumes", "--compare", "none", "--at", "0:side-by-side", "--frames", "3",
+                 "--screenshot", shot])
+    v = image(shot)[30:, PANEL:]          # below the technique labels
+    half = v.shape[1] // 2
+    left, right = v[:, 4:half - 4], v[:, half + 4:2 * half - 4]   # away from the separating line
+    sky_l = np.all(np.abs(left - left[0, 0]) < 0.01, axis=2)
+    sky_r = np.all(np.abs(right - right[0, 0]) < 0.01, axis=2)
+    check(0.05 < sky_r.mean() < 0.95, f"the right half shows sky and scene ({sky_r.mean():.0%} sky)")
+    check((sky_l ^ sky_r).mean() < 0.01, f"both halves see the same scene ({(sky_l ^ sky_r).mean():.2%} of the sky differs;"
+                                         f" the light handle is drawn on the left)")
+    darker = (luminance(right) - luminance(left) > 0.1).mean()
+    brighter = (luminance(left) - luminance(right) > 0.1).mean()
+    check(darker > 0.015, f"the left half (volumes) is darker in {darker:.1%} of its pixels: its shadows")
+    check(brighter < 0.01, f"and brighter in {brighter:.2%} (< 1 %: the handle)")
 
 
 def record(viewer, out):
@@ -353,7 +374,8 @@ def main():
     viewer, out, mode = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(out, exist_ok=True)
     try:
-        {"interface": interface, "record": record, "accuracy": accuracy, "resize": resize, "gltf": gltf, "drag": drag, "widgets": widgets}[mode](viewer, out)
+        {"interface": interface, "record": record, "accuracy": accuracy, "resize": resize, "gltf": gltf, "drag": drag, "widgets": widgets,
+         "side_by_side": side_by_side}[mode](viewer, out)
     except AssertionError as e:
         print("FAIL:", e)
         return 1
