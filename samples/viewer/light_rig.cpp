@@ -212,25 +212,48 @@ bool LightRig::handles(const host::Camera& camera, const ImVec2& origin, float p
     int hover_light = -1, hover_kind = 0;
     double hover_z = 0.0;
     spots_.clear();
+    // A handle outside the view is pinned to its edge (drawn hollow) so it can still be
+    // grabbed: dragging it brings the light into view at its own depth.
+    const ImVec2 lo(origin.x + radius + 2, origin.y + radius + 2);
+    const ImVec2 hi(origin.x + float(camera.width / scale) - radius - 2, origin.y + float(camera.height / scale) - radius - 2);
+    auto pin = [&](ImVec2 v, bool& outside) {
+        const ImVec2 c(std::clamp(v.x, lo.x, std::max(lo.x, hi.x)), std::clamp(v.y, lo.y, std::max(lo.y, hi.y)));
+        outside = c.x != v.x || c.y != v.y;
+        return c;
+    };
     for (size_t i = 0; i < lights_.size(); ++i) {
         const antumbra_light_desc& d = lights_[i].desc;
         double z0 = 0.0;
-        const ImVec2 p = to_screen(handle_point(d, 0), &z0);
+        const ImVec2 raw = to_screen(handle_point(d, 0), &z0);
+        if (raw.x < -1e8f) continue;  // behind the camera
+        bool outside = false;
+        const ImVec2 p = pin(raw, outside);
         const ImU32 colour = ImGui::ColorConvertFloat4ToU32(
             ImVec4(lights_[i].color.r, lights_[i].color.g, lights_[i].color.b, lights_[i].enabled ? 1.0f : 0.35f));
         if (has_direction(d.type)) {
             double z1 = 0.0;
-            const ImVec2 q = to_screen(handle_point(d, 1), &z1);
-            draw->AddLine(p, q, IM_COL32(255, 220, 120, 200), 1.5f);
-            spots_.push_back({int(i), 1, q.x, q.y});
-            draw->AddCircle(q, radius * 0.7f, IM_COL32(255, 220, 120, 230), 12, 2.0f);
-            if (std::hypot(io.MousePos.x - q.x, io.MousePos.y - q.y) < radius) hover_light = int(i), hover_kind = 1, hover_z = z1;
+            const ImVec2 q_raw = to_screen(handle_point(d, 1), &z1);
+            if (q_raw.x > -1e8f) {
+                bool q_outside = false;
+                const ImVec2 q = pin(q_raw, q_outside);
+                draw->AddLine(p, q, IM_COL32(255, 220, 120, 200), 1.5f);
+                spots_.push_back({int(i), 1, q.x, q.y});
+                draw->AddCircle(q, radius * 0.7f, IM_COL32(255, 220, 120, 230), 12, 2.0f);
+                if (std::hypot(io.MousePos.x - q.x, io.MousePos.y - q.y) < radius)
+                    hover_light = int(i), hover_kind = 1, hover_z = z1;
+            }
         }
         spots_.push_back({int(i), 0, p.x, p.y});
-        draw->AddCircleFilled(p, radius, colour, 16);
+        if (outside)
+            draw->AddCircle(p, radius, colour, 16, 3.0f);
+        else
+            draw->AddCircleFilled(p, radius, colour, 16);
         draw->AddCircle(p, radius + 1.5f, int(i) == selected_ ? IM_COL32(255, 255, 255, 255) : IM_COL32(0, 0, 0, 200), 16,
                         2.0f);
-        draw->AddText(ImVec2(p.x + radius + 3, p.y - radius), IM_COL32(255, 255, 255, 230), std::to_string(i).c_str());
+        const std::string label = std::to_string(i) + (outside ? " (off view)" : "");
+        const float text_w = ImGui::CalcTextSize(label.c_str()).x;
+        const float text_x = p.x + radius + 3 + text_w > hi.x + radius ? p.x - radius - 3 - text_w : p.x + radius + 3;
+        draw->AddText(ImVec2(text_x, p.y - radius), IM_COL32(255, 255, 255, 230), label.c_str());
         if (std::hypot(io.MousePos.x - p.x, io.MousePos.y - p.y) < radius + 2) hover_light = int(i), hover_kind = 0, hover_z = z0;
     }
     if (drag_light_ < 0 && hover_light >= 0 && !io.WantCaptureMouse && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
