@@ -10,7 +10,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(antumbra_viewer_imgui STATIC
     third_party/imgui_backends/imgui_impl_glfw.cpp
     third_party/imgui_backends/imgui_impl_opengl3.cpp)
-target_include_directories(antumbra_viewer_imgui PUBLIC /usr/include/imgui/backends)
+target_include_directories(antumbra_viewer_imgui PUBLIC ${IMGUI_INCLUDEDIR}/backends)
 target_link_libraries(antumbra_viewer_imgui PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 
 add_executable(antumbra-viewer
