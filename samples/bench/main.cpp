@@ -24,6 +24,8 @@
 #include <filesystem>
 #include <map>
 
+#include <nlohmann/json.hpp>
+
 using namespace antumbra::host;
 
 namespace bench {
@@ -46,7 +48,7 @@ std::vector<Technique> find_techniques(const Library& lib, const Options& o) {
                             std::find(o.techniques.begin(), o.techniques.end(), name) != o.techniques.end();
         if (!wanted) continue;
         t.configurations = configurations(
-            p, o.quick ? SweepMode::Quick : o.full_sweep ? SweepMode::Full : SweepMode::OneAtATime);
+            p, o.quick ? SweepMode::Quick : o.full_sweep ? SweepMode::Full : SweepMode::OneAtATime, o.sweep_only);
         out.push_back(std::move(t));
     }
     // `none` first: every ratio of a view and light is taken against its frame time.
@@ -103,6 +105,19 @@ std::vector<antumbra_light_desc> lights_for(const Scene& scene, const Options& o
     return out;
 }
 
+// An AO technique's `radius` parameter (world units) is the reference's ao_radius: the
+// benchmark sets it, so technique and reference count the same occluders.
+Configuration with_ao_radius(Configuration c, double radius) {
+    for (ParamValue& p : c.params)
+        if (p.name == "radius") {
+            p.value = radius;
+            char text[32];
+            std::snprintf(text, sizeof text, "%g", radius);
+            p.text = text;
+        }
+    return c;
+}
+
 void apply(antumbra_technique* t, const Configuration& c, antumbra_context* ctx) {
     for (const ParamValue& p : c.params)
         check(antumbra_technique_set_param(t, p.id, p.value), ctx, "set " + c.technique + "." + p.name);
@@ -128,7 +143,8 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
     Accuracy accuracy(with_lights, o.area_samples, o.ao_samples, 0.1 * with_lights.bounds().radius());
     std::vector<Camera> views = standard_views(with_lights.bounds(), o.width, o.height);
     views.resize(std::min<size_t>(views.size(), size_t(o.views)));
-    const FrameSetup setup{lib.get(), registered, renderer, gbuffer, shader, gl};
+    const FrameSetup setup{lib.get(), registered, renderer, gbuffer, shader, gl,
+                           o.gpu_timing ? TimingBasis::Gpu : TimingBasis::Wall};
     const std::string images_dir = o.report + "/images";
     std::filesystem::create_directories(images_dir);
 
@@ -157,7 +173,8 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
             for (Technique& t : techniques) {
                 const bool ao = t.info.output == ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION;
                 if (light ? ao || !(t.info.light_types & ANTUMBRA_LIGHT_BIT(light->type)) : !ao) continue;
-                for (const Configuration& c : t.configurations) {
+                for (const Configuration& configured : t.configurations) {
+                    const Configuration c = ao ? with_ao_radius(configured, accuracy.ao_radius()) : configured;
                     progress.step(scene.name + " " + view.name + " " + light_name + " " + t.info.name + " " + c.label());
                     antumbra_technique* tech = nullptr;
                     check(antumbra_technique_create(lib.get(), t.plugin, &tech), lib.get(), "antumbra_technique_create");
@@ -185,6 +202,8 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                     r.frame_median = m.frame.median_ms;
                     r.frame_min = m.frame.min_ms;
                     r.frame_max = m.frame.max_ms;
+                    r.wall_median = m.wall.median_ms;
+                    r.gpu_median = m.gpu.median_ms;
                     r.ratio_to_none = none_ms > 0.0 ? m.frame.median_ms / none_ms : 0.0;
                     r.samples_passed = m.stats.samples_passed;
                     r.passes = m.stats.pass_count;
@@ -218,12 +237,37 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                      accuracy.from_cache());
 }
 
+// One JSON line per technique: what scripts (scripts/gpu-benchmark) choose phases from
+// without knowing the plugins by name.
+void list_techniques(const std::vector<Technique>& techniques) {
+    for (const Technique& t : techniques) {
+        nlohmann::json lights = nlohmann::json::array();
+        for (uint32_t type = ANTUMBRA_LIGHT_DIRECTIONAL; type < ANTUMBRA_LIGHT_TYPE_COUNT; ++type)
+            if (t.info.light_types & ANTUMBRA_LIGHT_BIT(type)) lights.push_back(light_type_name(antumbra_light_type(type)));
+        const nlohmann::json j = {{"name", t.info.name},
+                                  {"lights", lights},
+                                  {"ambient_occlusion", t.info.output == ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION},
+                                  {"exact", (t.info.flags & ANTUMBRA_TECHNIQUE_EXACT) != 0},
+                                  {"fractional", (t.info.flags & ANTUMBRA_TECHNIQUE_FRACTIONAL) != 0},
+                                  {"configurations", t.configurations.size()},
+                                  {"path", t.info.path ? t.info.path : ""}};
+        std::printf("%s\n", j.dump().c_str());
+    }
+}
+
 int run(const Options& o) {
-    EglContext egl(false);
+    EglContext egl(false, o.require_gpu ? DevicePolicy::RequireHardware : DevicePolicy::PreferHardware);
+    if (o.gpu_timing && !GpuClock(egl.gl()).available())
+        throw std::runtime_error("--timing gpu: GL_TIMESTAMP has no counter bits on " + egl.renderer());
     Library lib;
     lib.scan_plugins(o.plugin_folder.empty() ? nullptr : o.plugin_folder.c_str());
     std::vector<Technique> techniques = find_techniques(lib, o);
-    std::printf("antumbra-bench on %s\n", egl.renderer().c_str());
+    if (o.list) {
+        list_techniques(techniques);
+        return 0;
+    }
+    std::printf("antumbra-bench on %s (%s), %s timing\n", egl.renderer().c_str(), egl.device().c_str(),
+                o.gpu_timing ? "GPU-timestamp" : "wall-clock");
     for (const Technique& t : techniques)
         std::printf("  %-12s %zu configuration(s)\n", t.info.name, t.configurations.size());
 
@@ -244,7 +288,8 @@ int run(const Options& o) {
     for (const Scene& s : scenes) run_scene(s, o, lib, techniques, egl, records);
 
     print_table(records);
-    write_json(o.json, records, egl.renderer(), o.quick ? "quick" : o.full_sweep ? "full" : "default");
+    write_json(o.json, records, {egl.renderer(), egl.device(), o.gpu_timing ? "gpu" : "wall",
+                                 o.quick ? "quick" : o.full_sweep ? "full" : "default", o.warmup, o.frames});
     write_csv(o.csv, records);
     std::printf("\nresults: %s, %s\n", o.json.c_str(), o.csv.c_str());
     if (!o.no_report) {

@@ -18,7 +18,7 @@ struct Options {
     int warmup = 2;
     int views = 2;                        // camera views per scene (of host::standard_views)
     int area_samples = 64;                // reference Monte Carlo samples per pixel for area lights
-    int ao_samples = 64;
+    int ao_samples = 256;                 // reference hemisphere samples per pixel for AO
     std::string json;                     // default: <report>/results.json
     std::string csv;                      // default: <report>/results.csv
     std::string report = "out/report";
@@ -26,7 +26,11 @@ struct Options {
     bool quick = false;
     bool scaling = false;
     bool full_sweep = false;              // every combination of swept values, not one at a time
+    std::vector<std::string> sweep_only;  // --sweep: sweep only these parameters (by name)
     bool no_report = false;               // skip the Python report step
+    bool gpu_timing = false;              // --timing gpu: ratios from GPU timestamps, not the wall clock
+    bool require_gpu = false;             // refuse a software renderer (llvmpipe)
+    bool list = false;                    // print the techniques found (JSON lines) and stop
 };
 
 // Parses argv; prints usage and exits on --help or a malformed option.
