@@ -7,10 +7,15 @@ if(XVFB_RUN AND TARGET antumbra-viewer)
                  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
                          $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer ${mode})
     endforeach()
-    add_test(NAME viewer_widgets
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
-                     $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer widgets)
-    set_tests_properties(viewer_widgets PROPERTIES ENVIRONMENT "ANTUMBRA_LIBRARY=$<TARGET_FILE:antumbra>")
+    # These two read the plugins' declarations through the Python binding too; `ambient`
+    # skips (77) when no ambient-occlusion plugin is built.
+    foreach(mode widgets ambient)
+        add_test(NAME viewer_${mode}
+                 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
+                         $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer ${mode})
+        set_tests_properties(viewer_${mode} PROPERTIES ENVIRONMENT "ANTUMBRA_LIBRARY=$<TARGET_FILE:antumbra>"
+                             SKIP_RETURN_CODE 77)
+    endforeach()
     if(TARGET antumbra_host_reference)
         foreach(mode accuracy gltf)
             add_test(NAME viewer_${mode}

@@ -5,7 +5,7 @@ pixels that change with the technique, --record rows, the accuracy overlay of an
 technique, and a window that survives being resized to 1x1 and minimised.
 
     check_viewer.py VIEWER OUT_DIR MODE    (MODE: interface, side_by_side, record, accuracy, resize,
-                                           gltf, drag, widgets)
+                                           gltf, drag, widgets, ambient)
 """
 import csv
 import math
@@ -337,6 +337,34 @@ def drag(viewer, out):
     check(orbit_moved > 0.01, f"dragging the empty sky orbits instead ({orbit_moved:.1%} of the sky changed)")
 
 
+class Skip(Exception):
+    pass
+
+
+def plugin_info():
+    """The plugins' declarations as the Python binding reads them."""
+    import json
+    env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                                  "bindings", "python"))
+    return json.loads(subprocess.run([sys.executable, "-m", "antumbra", "info", "--json"], env=env, check=True,
+                                     capture_output=True, text=True, timeout=120).stdout)
+
+
+def ambient(viewer, out):
+    """An ambient-occlusion technique's mask scales the ambient term only: switching it on
+    darkens creases and contacts and brightens nothing."""
+    ao = [p["name"] for p in plugin_info()["plugins"] if p["output"] == "ambient_occlusion"]
+    if not ao:
+        raise Skip("no ambient-occlusion plugin is loaded")
+    plain, occluded = os.path.join(out, "no_ao.png"), os.path.join(out, "ao.png")
+    run(viewer, ["--technique", "volumes", "--frames", "6", "--at", f"2:screenshot={plain}", "--at", f"3:ao={ao[0]}",
+                 "--screenshot", occluded])
+    a, b = luminance(image(plain)[:, PANEL + 4:]), luminance(image(occluded)[:, PANEL + 4:])
+    darker, brighter = ((a - b) > 0.02).mean(), ((b - a) > 0.02).mean()
+    check(darker > 0.003, f"{ao[0]} darkens {darker:.1%} of the view (> 0.3 %)")
+    check(brighter < 0.001, f"and brightens {brighter:.2%} (< 0.1 %)")
+
+
 def widgets(viewer, out):
     """Every parameter of every plugin gets the widget its description calls for, checked
     against the plugins' declarations as the Python binding reads them (another reader of
@@ -349,10 +377,7 @@ def widgets(viewer, out):
         if line.startswith("widget "):
             key, rest = line[len("widget "):].split(" ", 1)
             shown[key] = rest
-    env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
-                                                  "bindings", "python"))
-    info = json.loads(subprocess.run([sys.executable, "-m", "antumbra", "info", "--json"], env=env, check=True,
-                                     capture_output=True, text=True, timeout=120).stdout)
+    info = plugin_info()
     expected = {}
     for plugin in info["plugins"]:
         for p in plugin["parameters"]:
@@ -375,10 +400,13 @@ def main():
     os.makedirs(out, exist_ok=True)
     try:
         {"interface": interface, "record": record, "accuracy": accuracy, "resize": resize, "gltf": gltf, "drag": drag, "widgets": widgets,
-         "side_by_side": side_by_side}[mode](viewer, out)
+         "side_by_side": side_by_side, "ambient": ambient}[mode](viewer, out)
     except AssertionError as e:
         print("FAIL:", e)
         return 1
+    except Skip as e:
+        print("skipped:", e)
+        return 77
     return 0
 
 
