@@ -43,6 +43,7 @@ endif()
 
 include(cmake/Glad.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
 
 # The public C headers, usable by every target of the build.
 add_library(antumbra_headers INTERFACE)
@@ -60,6 +61,11 @@ if(ANTUMBRA_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
     add_subdirectory(bindings/python)
+endif()
+
+# A fuzzing build (tests/fuzz/run_fuzzers.py) needs only the fuzz targets, not the tests.
+if(ANTUMBRA_BUILD_FUZZERS AND NOT ANTUMBRA_BUILD_TESTS)
+    add_subdirectory(tests/fuzz)
 endif()
 
 include(cmake/Install.cmake)

@@ -1,13 +1,14 @@
 # The two commands of the README, and the steps they are made of.
 #   make demo   installs what is missing, builds, runs the main job on the built-in scene
 #   make test   installs what is missing, builds, runs every test
+#   make sanitize  the whole suite again in build-sanitize, under ASan + UBSan + LSan
 BUILD ?= build
 BUILD_TYPE ?= Release
 # Debian's interpreter: the one the Debian packages (numpy, moderngl, glad) belong to.
 PYTHON ?= /usr/bin/python3
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps configure build test demo install clean
+.PHONY: all deps configure build test demo install clean sanitize
 
 all: build
 
@@ -28,6 +29,18 @@ test: build
 # spot and a point light, four views, against the ray-traced reference (a few minutes).
 demo: build
 	@$(BUILD)/bin/antumbra-bench --views 4 --light directional --light spot --light point
+
+# ASan + UBSan (any finding aborts its test) and LSan with Mesa/llvmpipe suppressed; the
+# Python test preloads the runtimes (bindings/python/CMakeLists.txt). docs/reliability.md.
+SANITIZE_BUILD ?= build-sanitize
+SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:detect_stack_use_after_return=0 \
+    LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+sanitize: deps
+	@cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTUMBRA_SANITIZE=ON \
+	    -DPython3_EXECUTABLE=$(PYTHON) >/dev/null
+	@cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure
 
 install: build
 	@cmake --install $(BUILD)

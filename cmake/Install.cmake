@@ -22,5 +22,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/antumbraConfigVersion.cma
 install(FILES ${PROJECT_BINARY_DIR}/antumbraConfig.cmake ${PROJECT_BINARY_DIR}/antumbraConfigVersion.cmake
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/antumbra)
 
+# The way from <libdir>/pkgconfig back up to the prefix, independent of the prefix itself.
+file(RELATIVE_PATH ANTUMBRA_PC_PREFIX_FROM_PCFILEDIR /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 configure_file(cmake/antumbra.pc.in ${PROJECT_BINARY_DIR}/antumbra.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/antumbra.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -26,7 +26,9 @@ add_subdirectory(bench)
 add_subdirectory(accuracy)
 add_subdirectory(samples)
 
-foreach(dir IN ITEMS reference shadow volumes)
+add_subdirectory(fuzz)
+
+foreach(dir IN ITEMS reference shadow volumes reliability)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

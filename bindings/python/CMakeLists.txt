@@ -15,3 +15,9 @@ set_tests_properties(python.bindings PROPERTIES
     # Scans with no folder must find this build's plugins through the library's own rule.
     ENVIRONMENT_MODIFICATION "ANTUMBRA_PLUGIN_PATH=unset:"
     TIMEOUT 300)
+if(ANTUMBRA_SANITIZE)
+    # python3 is not built with ASan: the runtimes go first; Python's own allocations are
+    # not ours to judge, so leak checking is off in this one test (docs/reliability.md).
+    set_property(TEST python.bindings APPEND PROPERTY ENVIRONMENT
+        "LD_PRELOAD=${ANTUMBRA_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:allocator_may_return_null=1")
+endif()

@@ -14,7 +14,12 @@
  *   scenes) may be used from one thread at a time, the thread on which the GL context
  *   given to antumbra_context_create is current. Functions marked [gl] issue GL calls and
  *   require that GL context (or one sharing its objects) to be current; functions marked
- *   [no-gl] never touch GL and may be called with no context current.
+ *   [no-gl] never touch GL and may be called with no context current. A [gl] function that
+ *   returns a status checks this first: with no GL context current it fails with
+ *   ANTUMBRA_ERROR_UNSUPPORTED, with an unrelated (unshared) one with
+ *   ANTUMBRA_ERROR_INVALID_STATE, in both cases without a GL call that could change
+ *   anything. The void [gl] destroy functions cannot report it: call them with the right
+ *   context current.
  * - Errors: every fallible function returns an antumbra_status. On failure it changes
  *   nothing (no output written, no object created, the host's GL state as it was) and
  *   sets the message returned by antumbra_get_error_message. Handles of 0 are invalid.
@@ -26,6 +31,13 @@
  * - Matrices are 4x4, column-major (OpenGL/GLM order), in double precision so that hosts
  *   with large world coordinates keep their precision: the library forms camera- and
  *   light-relative products in double before anything is converted to float.
+ * - World coordinates (light positions and sizes, instance world bounds, i.e. mesh
+ *   positions after the model matrix) must lie within +-ANTUMBRA_MAX_WORLD_COORDINATE;
+ *   beyond it they are refused with ANTUMBRA_ERROR_OUT_OF_RANGE, since their squares and
+ *   camera-relative products would overflow single precision or keep no precision at all.
+ *   Directions may have any finite non-zero length. Matrices may have any scale: they are
+ *   refused as singular only when their columns are (nearly) linearly dependent, not when
+ *   their determinant under- or overflows.
  * - Pointers passed in are read during the call only, unless a comment says the library
  *   keeps them. Strings and arrays returned by the library stay valid for the lifetime
  *   of the object they came from (a plugin's strings until its context is destroyed).
@@ -58,6 +70,9 @@ extern "C" {
 #define ANTUMBRA_VERSION_MAJOR 0
 #define ANTUMBRA_VERSION_MINOR 1
 #define ANTUMBRA_VERSION_PATCH 0
+
+/* The largest magnitude of a world coordinate the library accepts (see the conventions). */
+#define ANTUMBRA_MAX_WORLD_COORDINATE 1e15
 
 /* ------------------------------------------------------------------------------------ */
 /* Status codes                                                                          */
@@ -195,7 +210,9 @@ ANTUMBRA_API antumbra_status antumbra_context_create(const antumbra_context_desc
 ANTUMBRA_API void antumbra_context_destroy(antumbra_context* context);
 
 /* Returns the message of the most recent failed call on `context`, or, with NULL, of the
- * most recent failed antumbra_context_create on this thread. "" when there is none.
+ * most recent failed call on this thread that had no context to hold it: a failed
+ * antumbra_context_create, or a call whose first argument (context, scene, plugin or
+ * technique) was NULL ("antumbra_mesh_create: scene is NULL"). "" when there is none.
  * [no-gl] The string is valid until the next call on the same context (or thread). */
 ANTUMBRA_API const char* antumbra_get_error_message(const antumbra_context* context);
 
@@ -331,7 +348,10 @@ typedef struct antumbra_mesh_desc {
  * triangles are kept (techniques skip them). [gl]
  * Errors: INVALID_ARGUMENT (NULL, NaN/Inf position, index >= vertex_count), STRUCT_SIZE,
  *         OUT_OF_RANGE (vertex_count 0, index_count not a multiple of 3), GL (a host buffer
- *         name that is not a buffer or is too small). */
+ *         name that is not a buffer or is too small for vertex_count/index_count from its
+ *         offset; checked before anything is allocated), OUT_OF_MEMORY (the copies of CPU
+ *         arrays could not be allocated), UNSUPPORTED / INVALID_STATE (no or the wrong GL
+ *         context current). */
 ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene,
                                                   const antumbra_mesh_desc* desc,
                                                   antumbra_mesh* out_mesh);
@@ -365,7 +385,8 @@ typedef struct antumbra_mesh_info {
 ANTUMBRA_API antumbra_status antumbra_mesh_get_info(const antumbra_scene* scene, antumbra_mesh mesh,
                                                     antumbra_mesh_info* out_info);
 
-/* Destroys a mesh; fails with INVALID_STATE while an instance still uses it. [gl] */
+/* Destroys a mesh; fails with INVALID_STATE while an instance still uses it (or while the
+ * wrong GL context is current, UNSUPPORTED with none). [gl] */
 ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumbra_mesh mesh);
 
 /* antumbra_instance_desc.flags */
@@ -385,8 +406,11 @@ typedef struct antumbra_instance_desc {
 } antumbra_instance_desc;
 
 /* Places a mesh in the world. [no-gl]
- * Errors: INVALID_ARGUMENT (NULL, NaN/Inf in model, a singular model matrix),
- *         STRUCT_SIZE, INVALID_HANDLE (mesh). */
+ * Errors: INVALID_ARGUMENT (NULL, NaN/Inf in model, a singular model matrix: one whose
+ *         columns are linearly dependent; any uniform or per-axis scale is accepted),
+ *         STRUCT_SIZE, INVALID_HANDLE (mesh, also a mesh handle of another scene),
+ *         OUT_OF_RANGE (the mesh's bounds in the world reach beyond
+ *         ANTUMBRA_MAX_WORLD_COORDINATE). */
 ANTUMBRA_API antumbra_status antumbra_instance_create(antumbra_scene* scene,
                                                       const antumbra_instance_desc* desc,
                                                       antumbra_instance* out_instance);
@@ -426,7 +450,8 @@ typedef struct antumbra_light_desc {
 
 /* Adds a light. [no-gl] The description is copied (normalized); `desc` may go at once.
  * Errors: INVALID_ARGUMENT (NULL, NaN/Inf, zero direction, bad type), STRUCT_SIZE,
- *         OUT_OF_RANGE (spot_angle, size, range < 0). */
+ *         OUT_OF_RANGE (spot_angle, size, range < 0, a position or size beyond
+ *         ANTUMBRA_MAX_WORLD_COORDINATE). */
 ANTUMBRA_API antumbra_status antumbra_light_create(antumbra_scene* scene,
                                                    const antumbra_light_desc* desc,
                                                    antumbra_light* out_light);
@@ -551,7 +576,10 @@ typedef struct antumbra_stats {
  * not change issues nothing and reports stats->cached = 1. light is {0} for
  * ambient-occlusion techniques. Leaves the host's GL state unchanged. [gl]
  * Errors: INVALID_ARGUMENT (NULL, NaN/Inf in a matrix, a singular matrix), STRUCT_SIZE,
- *         INVALID_HANDLE (light), UNSUPPORTED (light type), MISSING_TARGET, GL, PLUGIN. */
+ *         INVALID_HANDLE (light), UNSUPPORTED (light type; no GL context current),
+ *         INVALID_STATE (scene of another antumbra context, the message then stored on both;
+ *         a GL context current that is not this context's and shares nothing with it),
+ *         MISSING_TARGET, GL, PLUGIN. */
 ANTUMBRA_API antumbra_status antumbra_technique_prepare(antumbra_technique* technique,
                                                         antumbra_scene* scene,
                                                         antumbra_light light,

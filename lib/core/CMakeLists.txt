@@ -9,7 +9,9 @@ add_library(antumbra SHARED
     mesh_topology.cpp
     technique.cpp
     frame_validation.cpp
-    status.cpp)
+    status.cpp
+    input_checks.cpp
+    gl_binding.cpp)
 add_library(antumbra::antumbra ALIAS antumbra)
 target_compile_definitions(antumbra PRIVATE ANTUMBRA_BUILDING_LIBRARY
     ANTUMBRA_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${ANTUMBRA_INSTALL_PLUGIN_DIR}")

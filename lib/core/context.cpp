@@ -3,9 +3,19 @@
 #include "gl/loader.hpp"
 
 namespace {
-// Failures of antumbra_context_create have no context to hold their message.
+// Failures of antumbra_context_create, and calls whose first argument is NULL, have no
+// context to hold their message.
 thread_local std::string g_create_error;
 }  // namespace
+
+namespace antumbra::core {
+
+antumbra_status null_object(const char* function, const char* argument) {
+    g_create_error = std::string(function) + ": " + argument + " is NULL";
+    return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+}
+
+}  // namespace antumbra::core
 
 antumbra_status antumbra_context::fail(antumbra_status status, const std::string& message) {
     error = message;
@@ -51,6 +61,7 @@ ANTUMBRA_API antumbra_status antumbra_context_create(const antumbra_context_desc
     ctx->get_proc_address_user = desc->get_proc_address_user;
     ctx->log_fn = desc->log;
     ctx->log_user = desc->log_user;
+    antumbra::core::create_gl_sentinel(*ctx);
     // Optional extensions are probed at run time (glad sets a flag per extension); say which
     // this context has, since techniques pick faster paths with them.
     const GladGLContext& gl = ctx->gl;
@@ -77,6 +88,7 @@ ANTUMBRA_API void antumbra_context_destroy(antumbra_context* context) {
     while (!context->scenes.empty()) antumbra_scene_destroy(context->scenes.back());
     for (auto& p : context->plugins) antumbra::core::unload_plugin(p.get());
     context->plugins.clear();
+    antumbra::core::delete_gl_sentinel(*context);
     delete context;
 }
 

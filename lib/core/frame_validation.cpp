@@ -8,7 +8,7 @@ namespace antumbra::core {
 
 namespace {
 
-std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+std::string size_text(int64_t w, int64_t h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 }  // namespace
 
@@ -29,8 +29,8 @@ antumbra_status validate_frame(antumbra_context& context, const antumbra_plugin_
     if (!all_finite(f->view, 16)) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "frame->view has NaN or Inf");
     if (!all_finite(f->projection, 16))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "frame->projection has NaN or Inf");
-    if (determinant4(f->view) == 0.0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "frame->view is singular");
-    if (determinant4(f->projection) == 0.0)
+    if (is_singular(f->view)) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "frame->view is singular");
+    if (is_singular(f->projection))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "frame->projection is singular");
     if (f->depth_range > ANTUMBRA_DEPTH_ZERO_TO_ONE)
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "frame->depth_range is not an ANTUMBRA_DEPTH_* value");
@@ -41,7 +41,8 @@ antumbra_status validate_frame(antumbra_context& context, const antumbra_plugin_
         return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, "frame->viewport is empty (" + size_text(vp[2], vp[3]) + ")");
     if (vp[0] < 0 || vp[1] < 0)
         return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, "frame->viewport starts at a negative offset");
-    const int need_w = vp[0] + vp[2], need_h = vp[1] + vp[3];
+    // In 64 bits: x + width of two int32 may not fit in one.
+    const int64_t need_w = int64_t(vp[0]) + vp[2], need_h = int64_t(vp[1]) + vp[3];
 
     const GladGLContext& gl = context.gl;
     if (f->depth_texture == 0)

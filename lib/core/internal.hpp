@@ -11,6 +11,8 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,11 @@ struct antumbra_context {
     std::vector<std::unique_ptr<antumbra_plugin>> plugins;
     std::vector<antumbra_technique*> techniques;
     std::vector<antumbra_scene*> scenes;
+    // A buffer made on the GL context this context was created on, labelled with this
+    // context's address: a [gl] call proves the current GL context is that one (or shares
+    // its objects) by finding it (see require_own_gl).
+    GLuint gl_sentinel = 0;
+    std::string gl_sentinel_label;
 
     // Records the message of a failing call (and logs it) and returns the status.
     antumbra_status fail(antumbra_status status, const std::string& message);
@@ -71,7 +78,6 @@ struct antumbra_scene {
     antumbra_context* context = nullptr;
     uint64_t uid = 0;
     uint64_t geometry_generation = 1;
-    uint32_t next_id = 1;
     std::map<uint32_t, std::unique_ptr<antumbra::core::Mesh>> meshes;
     std::map<uint32_t, antumbra::core::Instance> instances;
     std::map<uint32_t, antumbra::core::Light> lights;
@@ -124,8 +130,49 @@ inline bool all_finite(const double* v, size_t n) {
     return true;
 }
 
-// Determinant of a column-major 4x4 matrix.
-double determinant4(const double m[16]);
+// Whether a column-major 4x4 matrix is singular, judged scale-free: each column is scaled
+// to unit length before the determinant is taken (of the 3x3 linear part for an affine
+// matrix, whose translation cannot make it singular), so uniformly tiny or huge scales are
+// invertible and only (nearly) dependent columns are refused.
+bool is_singular(const double m[16]);
+
+// Normalizes a finite vector without overflow or underflow (scaled by its largest
+// component first); false for the zero vector.
+bool normalize3(const double in[3], double out[3]);
+
+// The largest world coordinate magnitude the library accepts (antumbra.h states it).
+constexpr double kMaxWorldCoordinate = ANTUMBRA_MAX_WORLD_COORDINATE;
+
+// The name of a light type ("point"), or "unknown" for a value outside the enum.
+const char* light_type_name(uint32_t type);
+
+// Records the message of a call whose first argument (the object that would hold it) was
+// NULL; antumbra_get_error_message(NULL) returns it. Returns INVALID_ARGUMENT.
+antumbra_status null_object(const char* function, const char* argument);
+
+// Fails with INVALID_STATE unless the GL context current on this thread is the one `ctx`
+// was created on or shares its objects; UNSUPPORTED when no GL context is current.
+// With function == NULL it only answers, recording no message.
+antumbra_status require_own_gl(antumbra_context& ctx, const char* function);
+// The labelled buffer require_own_gl looks for, made at context creation, deleted at
+// destruction (only when the right GL context is current).
+void create_gl_sentinel(antumbra_context& ctx);
+void delete_gl_sentinel(antumbra_context& ctx);
+
+// Runs an ABI function's body, turning an exception (std::bad_alloc above all) into a status
+// and a message instead of letting it cross the C boundary.
+template <typename Body>
+antumbra_status guarded(antumbra_context& ctx, const char* function, Body&& body) noexcept {
+    try {
+        return body();
+    } catch (const std::bad_alloc&) {
+        return ctx.fail(ANTUMBRA_ERROR_OUT_OF_MEMORY, std::string(function) + ": out of memory");
+    } catch (const std::length_error&) {
+        return ctx.fail(ANTUMBRA_ERROR_OUT_OF_MEMORY, std::string(function) + ": out of memory (size too large)");
+    } catch (const std::exception& e) {
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_STATE, std::string(function) + ": internal error: " + e.what());
+    }
+}
 
 // Checks a frame against the technique's declared needs and the host's GL objects.
 antumbra_status validate_frame(antumbra_context& ctx, const antumbra_plugin_api& api,

@@ -74,14 +74,20 @@ ANTUMBRA_API const char* antumbra_default_plugin_folder(void) {
 
 ANTUMBRA_API antumbra_status antumbra_plugin_load(antumbra_context* context, const char* path,
                                                   antumbra_plugin** out_plugin) {
-    if (!context) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!context) return antumbra::core::null_object("antumbra_plugin_load", "context");
     if (!path || !out_plugin)
         return context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,
                              "antumbra_plugin_load: path and out_plugin must not be NULL");
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec))
-        return context->fail(ANTUMBRA_ERROR_NOT_FOUND,
-                             std::string("antumbra_plugin_load: no plugin file at '") + path + "'");
+    if (!fs::is_regular_file(path, ec)) {
+        // Say why: a symlink loop or an unreadable folder is not a missing file.
+        std::string why = "no plugin file at '" + std::string(path) + "'";
+        if (ec && ec != std::errc::no_such_file_or_directory)
+            why = "cannot reach plugin file '" + std::string(path) + "': " + ec.message();
+        else if (!ec && fs::exists(path, ec))
+            why = "'" + std::string(path) + "' is not a regular file";
+        return context->fail(ANTUMBRA_ERROR_NOT_FOUND, "antumbra_plugin_load: " + why);
+    }
     const std::string canonical = canonical_or_same(path);
     for (auto& p : context->plugins) {
         if (p->path == canonical) {
@@ -92,7 +98,13 @@ ANTUMBRA_API antumbra_status antumbra_plugin_load(antumbra_context* context, con
 
     // RTLD_LOCAL: a plugin's symbols never resolve another's (or the host's), and with
     // hidden visibility it exports nothing but its entry point anyway.
+#if defined(ANTUMBRA_SANITIZE)
+    // Under LeakSanitizer a plugin stays mapped after dlclose, so a leak it made is reported
+    // with its own symbols instead of as "<unknown module>".
+    void* lib = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
+#else
     void* lib = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
+#endif
     if (!lib) {
         const char* why = dlerror();
         return context->fail(ANTUMBRA_ERROR_LOAD_FAILED, "cannot open plugin '" + canonical +
@@ -147,10 +159,11 @@ ANTUMBRA_API antumbra_status antumbra_plugin_load(antumbra_context* context, con
     }
     for (auto& p : context->plugins) {
         if (std::strcmp(p->api.name, api.name) == 0) {
+            // The message first: api.name points into the library dlclose unmaps.
+            const std::string message = "plugin '" + canonical + "' names its technique '" + api.name +
+                                        "', already loaded from '" + p->path + "'";
             dlclose(lib);
-            return context->fail(ANTUMBRA_ERROR_PLUGIN,
-                                 "plugin '" + canonical + "' names its technique '" + api.name +
-                                     "', already loaded from '" + p->path + "'");
+            return context->fail(ANTUMBRA_ERROR_PLUGIN, message);
         }
     }
 
@@ -167,7 +180,7 @@ ANTUMBRA_API antumbra_status antumbra_plugin_load(antumbra_context* context, con
 
 ANTUMBRA_API antumbra_status antumbra_plugin_scan(antumbra_context* context, const char* folder,
                                                   uint32_t* out_loaded_count) {
-    if (!context) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!context) return antumbra::core::null_object("antumbra_plugin_scan", "context");
     std::vector<std::string> folders;
     if (folder) {
         folders.emplace_back(folder);
@@ -185,12 +198,20 @@ ANTUMBRA_API antumbra_status antumbra_plugin_scan(antumbra_context* context, con
     } else {
         folders.emplace_back(antumbra_default_plugin_folder());
     }
+    if (folders.empty())
+        return context->fail(ANTUMBRA_ERROR_NOT_FOUND,
+                             "antumbra_plugin_scan: ANTUMBRA_PLUGIN_PATH ('" + std::string(getenv("ANTUMBRA_PLUGIN_PATH")) +
+                                 "') names no folder");
 
     std::error_code ec;
     bool any_folder = false;
     for (const std::string& f : folders) {
         if (!fs::is_directory(f, ec)) {
-            context->log(ANTUMBRA_LOG_WARNING, "plugin folder '" + f + "' does not exist");
+            context->log(ANTUMBRA_LOG_WARNING,
+                         "plugin folder '" + f + "' " +
+                             (ec && ec != std::errc::no_such_file_or_directory ? "cannot be reached: " + ec.message()
+                              : fs::exists(f, ec)                              ? std::string("is not a folder")
+                                                                               : std::string("does not exist")));
             continue;
         }
         any_folder = true;
@@ -231,7 +252,7 @@ ANTUMBRA_API antumbra_plugin* antumbra_plugin_get(antumbra_context* context, uin
 
 ANTUMBRA_API antumbra_status antumbra_plugin_find(antumbra_context* context, const char* name,
                                                   antumbra_plugin** out_plugin) {
-    if (!context) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!context) return antumbra::core::null_object("antumbra_plugin_find", "context");
     if (!name || !out_plugin)
         return context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,
                              "antumbra_plugin_find: name and out_plugin must not be NULL");
@@ -250,7 +271,7 @@ ANTUMBRA_API antumbra_status antumbra_plugin_find(antumbra_context* context, con
 
 ANTUMBRA_API antumbra_status antumbra_plugin_get_info(const antumbra_plugin* plugin,
                                                       antumbra_technique_info* out_info) {
-    if (!plugin) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!plugin) return antumbra::core::null_object("antumbra_plugin_get_info", "plugin");
     antumbra_context* ctx = plugin->context;
     if (!out_info)
         return ctx->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_plugin_get_info: out_info is NULL");
@@ -276,7 +297,7 @@ ANTUMBRA_API antumbra_status antumbra_plugin_get_info(const antumbra_plugin* plu
 ANTUMBRA_API antumbra_status antumbra_plugin_get_param_info(const antumbra_plugin* plugin,
                                                             uint32_t index,
                                                             antumbra_param_info* out_info) {
-    if (!plugin) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!plugin) return antumbra::core::null_object("antumbra_plugin_get_param_info", "plugin");
     antumbra_context* ctx = plugin->context;
     if (!out_info)
         return ctx->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,
@@ -295,7 +316,7 @@ ANTUMBRA_API antumbra_status antumbra_plugin_get_param_info(const antumbra_plugi
 
 ANTUMBRA_API antumbra_status antumbra_plugin_find_param(const antumbra_plugin* plugin,
                                                         const char* name, uint32_t* out_id) {
-    if (!plugin) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!plugin) return antumbra::core::null_object("antumbra_plugin_find_param", "plugin");
     antumbra_context* ctx = plugin->context;
     if (!name || !out_id)
         return ctx->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <limits>
 
 using antumbra::core::Instance;
@@ -15,6 +16,15 @@ using antumbra::core::Mesh;
 namespace {
 
 std::atomic<uint64_t> g_next_scene_uid{1};
+// Handles are numbered across all scenes, so a handle of scene A is never a valid handle of
+// scene B (a host mixing them up gets INVALID_HANDLE, not some other object).
+std::atomic<uint32_t> g_next_handle{1};
+
+uint32_t next_handle() {
+    uint32_t id = g_next_handle++;
+    while (id == 0) id = g_next_handle++;  // 0 is the invalid handle, skipped on wrap-around
+    return id;
+}
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -43,8 +53,9 @@ uint64_t upload(const GladGLContext& gl, antumbra::gl::Buffer& buffer, const voi
     return bytes ? bytes : 4;
 }
 
+// Reads `bytes` from a host buffer into `out`, sized only once the buffer is known to hold them.
 bool read_host_buffer(antumbra_context& ctx, GLuint name, uint64_t offset, uint64_t bytes,
-                      void* out, const char* what, std::string& error) {
+                      std::vector<unsigned char>& out, const char* what, std::string& error) {
     const GladGLContext& gl = ctx.gl;
     if (name == 0 || !gl.IsBuffer(name)) {
         error = std::string(what) + " " + std::to_string(name) + " is not a GL buffer";
@@ -52,9 +63,10 @@ bool read_host_buffer(antumbra_context& ctx, GLuint name, uint64_t offset, uint6
     }
     GLint64 size = 0;
     gl.GetNamedBufferParameteri64v(name, GL_BUFFER_SIZE, &size);
-    if (offset + bytes > static_cast<uint64_t>(size)) {
+    // offset + bytes may wrap: compare without forming it.
+    if (offset > static_cast<uint64_t>(size) || bytes > static_cast<uint64_t>(size) - offset) {
         error = std::string(what) + " holds " + std::to_string(size) + " bytes, the layout needs " +
-                std::to_string(offset + bytes);
+                std::to_string(bytes) + " from offset " + std::to_string(offset);
         return false;
     }
     GLint mapped = 0;
@@ -63,9 +75,20 @@ bool read_host_buffer(antumbra_context& ctx, GLuint name, uint64_t offset, uint6
         error = std::string(what) + " is mapped; unmap it before registering the mesh";
         return false;
     }
-    gl.GetNamedBufferSubData(name, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), out);
+    out.resize(bytes);
+    gl.GetNamedBufferSubData(name, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), out.data());
     return true;
 }
+
+void fill_instance(antumbra_scene& s, Instance& inst, uint32_t id, const antumbra_instance_desc& d);
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+const char* const kWorldLimitText = "the +-1e+15 of ANTUMBRA_MAX_WORLD_COORDINATE";
 
 antumbra_status check_instance_desc(antumbra_scene& s, const antumbra_instance_desc* d, const char* fn) {
     antumbra_context& ctx = *s.context;
@@ -81,8 +104,16 @@ antumbra_status check_instance_desc(antumbra_scene& s, const antumbra_instance_d
                         std::string(fn) + ": mesh " + std::to_string(d->mesh.id) + " is not a mesh of this scene");
     if (!antumbra::core::all_finite(d->model, 16))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": model matrix has NaN or Inf");
-    if (!antumbra::core::is_zero_matrix(d->model) && antumbra::core::determinant4(d->model) == 0.0)
+    if (!antumbra::core::is_zero_matrix(d->model) && antumbra::core::is_singular(d->model))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": model matrix is singular");
+    Instance probe;
+    fill_instance(s, probe, 0, *d);
+    for (int k = 0; k < 3; ++k) {
+        const double reach = std::max(std::fabs(probe.data.world_min[k]), std::fabs(probe.data.world_max[k]));
+        if (!(reach <= antumbra::core::kMaxWorldCoordinate))
+            return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, std::string(fn) + ": the instance's world bounds reach " +
+                                                             number(reach) + ", beyond " + kWorldLimitText);
+    }
     return ANTUMBRA_OK;
 }
 
@@ -106,7 +137,10 @@ antumbra_status check_light_desc(antumbra_context& ctx, const antumbra_light_des
         return st;
     const std::string who = std::string(fn) + ": ";
     if (d->type == ANTUMBRA_LIGHT_NONE || d->type >= ANTUMBRA_LIGHT_TYPE_COUNT)
-        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "unknown light type " + std::to_string(d->type));
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,
+                        who + "type " + std::to_string(d->type) +
+                            (d->type == ANTUMBRA_LIGHT_NONE ? " (ANTUMBRA_LIGHT_NONE) is not a light"
+                                                            : " is not an ANTUMBRA_LIGHT_* type"));
     if (d->flags & ~uint32_t(ANTUMBRA_LIGHT_NO_SHADOWS))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "unknown bits in flags");
     if (d->reserved != 0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "reserved must be 0");
@@ -118,10 +152,17 @@ antumbra_status check_light_desc(antumbra_context& ctx, const antumbra_light_des
     out.struct_size = sizeof(antumbra_light_desc);
     const bool uses_direction = d->type == ANTUMBRA_LIGHT_DIRECTIONAL || d->type == ANTUMBRA_LIGHT_SPOT ||
                                 d->type == ANTUMBRA_LIGHT_AREA_RECT || d->type == ANTUMBRA_LIGHT_AREA_DISC;
-    const double len = length3(d->direction);
-    if (uses_direction) {
-        if (!(len > 0.0)) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "direction is zero");
-        for (int k = 0; k < 3; ++k) out.direction[k] = d->direction[k] / len;
+    if (uses_direction && !antumbra::core::normalize3(d->direction, out.direction))
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "direction is zero");
+    if (d->type != ANTUMBRA_LIGHT_DIRECTIONAL) {
+        for (int k = 0; k < 3; ++k)
+            if (!(std::fabs(d->position[k]) <= antumbra::core::kMaxWorldCoordinate))
+                return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "position " + number(d->position[k]) +
+                                                                 " is beyond " + kWorldLimitText);
+        for (int k = 0; k < 2; ++k)
+            if (!(std::fabs(d->size[k]) <= antumbra::core::kMaxWorldCoordinate))
+                return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "size " + number(d->size[k]) +
+                                                                 " is beyond " + kWorldLimitText);
     }
     if (d->range < 0.0) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "range is negative");
     if (d->type == ANTUMBRA_LIGHT_SPOT && !(d->spot_angle > 0.0 && d->spot_angle < kPi / 2))
@@ -132,8 +173,8 @@ antumbra_status check_light_desc(antumbra_context& ctx, const antumbra_light_des
         return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "an area light needs size[0] > 0");
     if (d->type == ANTUMBRA_LIGHT_AREA_RECT) {
         if (!(d->size[1] > 0.0)) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "a rect light needs size[1] > 0");
-        double up[3] = {d->up[0], d->up[1], d->up[2]};
-        if (length3(up) == 0.0) {
+        double up[3];
+        if (!antumbra::core::normalize3(d->up, up)) {
             // The fixed rule: world +Y, or +Z when the light faces along Y.
             const bool along_y = std::fabs(out.direction[1]) > 0.9;
             up[0] = 0.0;
@@ -150,15 +191,6 @@ antumbra_status check_light_desc(antumbra_context& ctx, const antumbra_light_des
 }
 
 }  // namespace
-
-namespace antumbra::core {
-
-double determinant4(const double m[16]) {
-    glm::dmat4 g = glm::make_mat4(m);
-    return glm::determinant(g);
-}
-
-}  // namespace antumbra::core
 
 const antumbra_scene_data& antumbra_scene::plugin_view() {
     if (built_generation == geometry_generation) return data;
@@ -207,7 +239,7 @@ const antumbra_scene_data& antumbra_scene::plugin_view() {
 extern "C" {
 
 ANTUMBRA_API antumbra_status antumbra_scene_create(antumbra_context* context, antumbra_scene** out_scene) {
-    if (!context) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!context) return antumbra::core::null_object("antumbra_scene_create", "context");
     if (!out_scene) return context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_scene_create: out_scene is NULL");
     auto* s = new antumbra_scene();
     s->context = context;
@@ -224,15 +256,14 @@ ANTUMBRA_API void antumbra_scene_destroy(antumbra_scene* scene) {
     delete scene;  // the meshes' GL buffers go with it
 }
 
-ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const antumbra_mesh_desc* desc,
-                                                  antumbra_mesh* out_mesh) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+}  // extern "C"
+
+namespace {
+
+// antumbra_mesh_create after its NULL, struct_size and GL-context checks; may throw
+// std::bad_alloc (a huge vertex_count from CPU arrays), which the caller turns into a status.
+antumbra_status create_mesh(antumbra_scene* scene, const antumbra_mesh_desc* desc, antumbra_mesh* out_mesh) {
     antumbra_context& ctx = *scene->context;
-    if (!desc || !out_mesh)
-        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_mesh_create: desc and out_mesh must not be NULL");
-    if (antumbra_status st = antumbra::core::check_struct_size(ctx, "antumbra_mesh_create: desc", desc->struct_size,
-                                                               sizeof(antumbra_mesh_desc)))
-        return st;
     const std::string who = std::string("antumbra_mesh_create") + (desc->label ? std::string(" '") + desc->label + "'" : "") + ": ";
     if (desc->vertex_count == 0) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "vertex_count is 0");
     if (desc->index_count % 3 != 0)
@@ -245,26 +276,27 @@ ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const a
     auto mesh = std::make_unique<Mesh>();
     mesh->label = desc->label ? desc->label : "";
     const size_t nv = desc->vertex_count;
-    mesh->positions.resize(nv * 3);
     const bool indexed_cpu = desc->positions && desc->indices;
     if (desc->positions) {
         const size_t stride = desc->position_stride ? desc->position_stride : 12;
         if (stride < 12) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "position_stride is below 12 bytes");
-        const auto* base = reinterpret_cast<const unsigned char*>(desc->positions);
-        for (size_t v = 0; v < nv; ++v) std::memcpy(&mesh->positions[3 * v], base + v * stride, 12);
         if (desc->index_count > 0 && !desc->indices)
             return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "index_count > 0 but indices is NULL");
+        const auto* base = reinterpret_cast<const unsigned char*>(desc->positions);
+        mesh->positions.resize(nv * 3);
+        for (size_t v = 0; v < nv; ++v) std::memcpy(&mesh->positions[3 * v], base + v * stride, 12);
         if (indexed_cpu) mesh->indices.assign(desc->indices, desc->indices + desc->index_count);
     } else {
         if (desc->gl_position_buffer == 0)
             return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "neither positions nor gl_position_buffer given");
         const size_t stride = desc->gl_position_stride ? desc->gl_position_stride : 12;
         if (stride < 12) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "gl_position_stride is below 12 bytes");
-        std::vector<unsigned char> raw((nv - 1) * stride + 12);
+        std::vector<unsigned char> raw;
         std::string error;
-        if (!read_host_buffer(ctx, desc->gl_position_buffer, desc->gl_position_offset, raw.size(), raw.data(),
+        if (!read_host_buffer(ctx, desc->gl_position_buffer, desc->gl_position_offset, (nv - 1) * stride + 12, raw,
                               "gl_position_buffer", error))
             return ctx.fail(ANTUMBRA_ERROR_GL, who + error);
+        mesh->positions.resize(nv * 3);
         for (size_t v = 0; v < nv; ++v) std::memcpy(&mesh->positions[3 * v], raw.data() + v * stride, 12);
         if (desc->gl_index_buffer != 0) {
             if (desc->index_count == 0)
@@ -272,8 +304,8 @@ ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const a
             const GLenum type = desc->gl_index_type ? desc->gl_index_type : GL_UNSIGNED_INT;
             const size_t size = type == GL_UNSIGNED_INT ? 4 : type == GL_UNSIGNED_SHORT ? 2 : type == GL_UNSIGNED_BYTE ? 1 : 0;
             if (size == 0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "gl_index_type is not an unsigned GL type");
-            std::vector<unsigned char> idx(desc->index_count * size);
-            if (!read_host_buffer(ctx, desc->gl_index_buffer, desc->gl_index_offset, idx.size(), idx.data(),
+            std::vector<unsigned char> idx;
+            if (!read_host_buffer(ctx, desc->gl_index_buffer, desc->gl_index_offset, uint64_t(desc->index_count) * size, idx,
                                   "gl_index_buffer", error))
                 return ctx.fail(ANTUMBRA_ERROR_GL, who + error);
             mesh->indices.resize(desc->index_count);
@@ -318,7 +350,7 @@ ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const a
     bytes += upload(gl, mesh->edge_face_buffer, mesh->edge_faces.data(), mesh->edge_faces.size() * 4);
     mesh->gpu_bytes = bytes;
 
-    const uint32_t id = scene->next_id++;
+    const uint32_t id = next_handle();
     antumbra_mesh_data& d = mesh->data;
     d.id = id;
     d.vertex_count = static_cast<uint32_t>(nv);
@@ -341,9 +373,26 @@ ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const a
     return ANTUMBRA_OK;
 }
 
+}  // namespace
+
+extern "C" {
+
+ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const antumbra_mesh_desc* desc,
+                                                  antumbra_mesh* out_mesh) {
+    if (!scene) return antumbra::core::null_object("antumbra_mesh_create", "scene");
+    antumbra_context& ctx = *scene->context;
+    if (!desc || !out_mesh)
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_mesh_create: desc and out_mesh must not be NULL");
+    if (antumbra_status st = antumbra::core::check_struct_size(ctx, "antumbra_mesh_create: desc", desc->struct_size,
+                                                               sizeof(antumbra_mesh_desc)))
+        return st;
+    if (antumbra_status st = antumbra::core::require_own_gl(ctx, "antumbra_mesh_create")) return st;
+    return antumbra::core::guarded(ctx, "antumbra_mesh_create", [&] { return create_mesh(scene, desc, out_mesh); });
+}
+
 ANTUMBRA_API antumbra_status antumbra_mesh_get_info(const antumbra_scene* scene, antumbra_mesh mesh,
                                                     antumbra_mesh_info* out_info) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_mesh_get_info", "scene");
     antumbra_context& ctx = *scene->context;
     if (!out_info) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_mesh_get_info: out_info is NULL");
     if (antumbra_status st = antumbra::core::check_struct_size(ctx, "antumbra_mesh_get_info: out_info",
@@ -373,7 +422,7 @@ ANTUMBRA_API antumbra_status antumbra_mesh_get_info(const antumbra_scene* scene,
 }
 
 ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumbra_mesh mesh) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_mesh_destroy", "scene");
     auto it = scene->meshes.find(mesh.id);
     if (it == scene->meshes.end())
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
@@ -382,6 +431,8 @@ ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumb
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_STATE,
                                     "antumbra_mesh_destroy: " + std::to_string(it->second->users) +
                                         " instance(s) still use mesh " + std::to_string(mesh.id));
+    // Deleting its buffers with another GL context current would delete the host's objects.
+    if (antumbra_status st = antumbra::core::require_own_gl(*scene->context, "antumbra_mesh_destroy")) return st;
     scene->meshes.erase(it);
     scene->geometry_generation++;
     return ANTUMBRA_OK;
@@ -389,11 +440,11 @@ ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumb
 
 ANTUMBRA_API antumbra_status antumbra_instance_create(antumbra_scene* scene, const antumbra_instance_desc* desc,
                                                       antumbra_instance* out_instance) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_instance_create", "scene");
     if (!out_instance)
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_instance_create: out_instance is NULL");
     if (antumbra_status st = check_instance_desc(*scene, desc, "antumbra_instance_create")) return st;
-    const uint32_t id = scene->next_id++;
+    const uint32_t id = next_handle();
     Instance inst;
     fill_instance(*scene, inst, id, *desc);
     scene->meshes.at(desc->mesh.id)->users++;
@@ -405,7 +456,7 @@ ANTUMBRA_API antumbra_status antumbra_instance_create(antumbra_scene* scene, con
 
 ANTUMBRA_API antumbra_status antumbra_instance_update(antumbra_scene* scene, antumbra_instance instance,
                                                       const antumbra_instance_desc* desc) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_instance_update", "scene");
     auto it = scene->instances.find(instance.id);
     if (it == scene->instances.end())
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
@@ -419,7 +470,7 @@ ANTUMBRA_API antumbra_status antumbra_instance_update(antumbra_scene* scene, ant
 }
 
 ANTUMBRA_API antumbra_status antumbra_instance_destroy(antumbra_scene* scene, antumbra_instance instance) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_instance_destroy", "scene");
     auto it = scene->instances.find(instance.id);
     if (it == scene->instances.end())
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
@@ -432,11 +483,11 @@ ANTUMBRA_API antumbra_status antumbra_instance_destroy(antumbra_scene* scene, an
 
 ANTUMBRA_API antumbra_status antumbra_light_create(antumbra_scene* scene, const antumbra_light_desc* desc,
                                                    antumbra_light* out_light) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_light_create", "scene");
     if (!out_light) return scene->context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_light_create: out_light is NULL");
     antumbra_light_desc normalized{};
     if (antumbra_status st = check_light_desc(*scene->context, desc, "antumbra_light_create", normalized)) return st;
-    const uint32_t id = scene->next_id++;
+    const uint32_t id = next_handle();
     Light light;
     light.data.desc = normalized;
     light.data.id = id;
@@ -448,7 +499,7 @@ ANTUMBRA_API antumbra_status antumbra_light_create(antumbra_scene* scene, const 
 
 ANTUMBRA_API antumbra_status antumbra_light_update(antumbra_scene* scene, antumbra_light light,
                                                    const antumbra_light_desc* desc) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_light_update", "scene");
     auto it = scene->lights.find(light.id);
     if (it == scene->lights.end())
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
@@ -461,7 +512,7 @@ ANTUMBRA_API antumbra_status antumbra_light_update(antumbra_scene* scene, antumb
 }
 
 ANTUMBRA_API antumbra_status antumbra_light_destroy(antumbra_scene* scene, antumbra_light light) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_light_destroy", "scene");
     if (!scene->lights.erase(light.id))
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
                                     "antumbra_light_destroy: light " + std::to_string(light.id) + " is not in this scene");

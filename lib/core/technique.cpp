@@ -50,14 +50,26 @@ std::string number(double v) {
     return buf;
 }
 
+std::string handled_light_types(const antumbra_plugin_api& api) {
+    std::string list;
+    for (uint32_t t = 0; t < ANTUMBRA_LIGHT_TYPE_COUNT; ++t)
+        if (api.light_types & ANTUMBRA_LIGHT_BIT(t))
+            list += (list.empty() ? "" : ", ") + std::string(antumbra::core::light_type_name(t));
+    return list;
+}
+
 antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, antumbra_light light,
                          const antumbra_frame_desc* frame, antumbra_stats* stats, bool render) {
-    if (!technique) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!technique) return antumbra::core::null_object(render ? "antumbra_technique_render" : "antumbra_technique_prepare", "technique");
     antumbra_context& ctx = *technique->context;
     const char* fn = render ? "antumbra_technique_render" : "antumbra_technique_prepare";
     if (!scene) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": scene is NULL");
-    if (scene->context != &ctx)
-        return ctx.fail(ANTUMBRA_ERROR_INVALID_STATE, std::string(fn) + ": scene belongs to another context");
+    if (scene->context != &ctx) {
+        // Both hosts' contexts hear of it: the technique's and the scene's.
+        const std::string message = std::string(fn) + ": the scene belongs to another antumbra context than the technique";
+        scene->context->fail(ANTUMBRA_ERROR_INVALID_STATE, message);
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_STATE, message);
+    }
     const antumbra_plugin_api& api = technique->plugin->api;
     if (stats)
         if (antumbra_status st = antumbra::core::check_struct_size(ctx, std::string(fn) + ": stats", stats->struct_size,
@@ -79,9 +91,11 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
         light_data = &it->second.data;
         if (!(api.light_types & ANTUMBRA_LIGHT_BIT(light_data->desc.type)))
             return ctx.fail(ANTUMBRA_ERROR_UNSUPPORTED, std::string(fn) + ": technique '" + api.name +
-                                                            "' does not handle light type " +
-                                                            std::to_string(light_data->desc.type));
+                                                            "' does not handle light type '" +
+                                                            antumbra::core::light_type_name(light_data->desc.type) +
+                                                            "' (it handles: " + handled_light_types(api) + ")");
     }
+    if (antumbra_status st = antumbra::core::require_own_gl(ctx, fn)) return st;
     if (antumbra_status st = antumbra::core::validate_frame(ctx, api, frame, fn)) return st;
 
     if (technique->recreate_pending) {
@@ -128,12 +142,13 @@ extern "C" {
 
 ANTUMBRA_API antumbra_status antumbra_technique_create(antumbra_context* context, antumbra_plugin* plugin,
                                                        antumbra_technique** out_technique) {
-    if (!context) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!context) return antumbra::core::null_object("antumbra_technique_create", "context");
     if (!plugin || !out_technique)
         return context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,
                              "antumbra_technique_create: plugin and out_technique must not be NULL");
     if (plugin->context != context)
         return context->fail(ANTUMBRA_ERROR_INVALID_STATE, "antumbra_technique_create: plugin belongs to another context");
+    if (antumbra_status st = antumbra::core::require_own_gl(*context, "antumbra_technique_create")) return st;
     auto t = std::make_unique<antumbra_technique>();
     t->context = context;
     t->plugin = plugin;
@@ -166,7 +181,7 @@ ANTUMBRA_API antumbra_plugin* antumbra_technique_plugin(const antumbra_technique
 
 ANTUMBRA_API antumbra_status antumbra_technique_get_param(const antumbra_technique* technique, uint32_t id,
                                                           double* out_value) {
-    if (!technique) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!technique) return antumbra::core::null_object("antumbra_technique_get_param", "technique");
     antumbra_context& ctx = *technique->context;
     if (!out_value) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_technique_get_param: out_value is NULL");
     const int i = find_param_index(technique->plugin->api, id);
@@ -178,7 +193,7 @@ ANTUMBRA_API antumbra_status antumbra_technique_get_param(const antumbra_techniq
 }
 
 ANTUMBRA_API antumbra_status antumbra_technique_set_param(antumbra_technique* technique, uint32_t id, double value) {
-    if (!technique) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!technique) return antumbra::core::null_object("antumbra_technique_set_param", "technique");
     antumbra_context& ctx = *technique->context;
     const antumbra_plugin_api& api = technique->plugin->api;
     const int i = find_param_index(api, id);

@@ -55,6 +55,18 @@ std::vector<Technique> find_techniques(const Library& lib, const Options& o) {
     });
     if (out.empty() || std::string(out.front().info.name) != "none")
         throw std::runtime_error("the `none` plugin was not found: it is the control of every cost ratio");
+    for (const std::string& wanted : o.techniques) {
+        bool found = false;
+        std::string names;
+        for (antumbra_plugin* p : lib.plugins()) {
+            antumbra_technique_info info{};
+            info.struct_size = sizeof info;
+            check(antumbra_plugin_get_info(p, &info), lib.get(), "antumbra_plugin_get_info");
+            found = found || wanted == info.name;
+            names += (names.empty() ? "" : ", ") + std::string(info.name);
+        }
+        if (!found) throw std::runtime_error("--technique '" + wanted + "' is not a loaded plugin (loaded: " + names + ")");
+    }
     return out;
 }
 
@@ -108,6 +120,26 @@ void apply(antumbra_technique* t, const Configuration& c, antumbra_context* ctx)
         check(antumbra_technique_set_param(t, p.id, p.value), ctx, "set " + c.technique + "." + p.name);
 }
 
+const char* const kPartialImages = "images.partial";
+
+std::string stem_of(const std::string& image) { return image.substr(image.find('/') + 1); }
+
+// The partial images folder of a run that failed is removed, so a report folder never holds
+// images without the results.json that describes them.
+struct PartialImages {
+    explicit PartialImages(const std::string& report) : path(report + "/" + kPartialImages) {}
+    ~PartialImages() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+    void commit(const std::string& report) const {
+        const std::string final_dir = report + "/images";
+        std::filesystem::remove_all(final_dir);
+        if (std::filesystem::exists(path)) std::filesystem::rename(path, final_dir);
+    }
+    std::string path;
+};
+
 std::string safe(std::string s) {
     for (char& c : s)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
@@ -129,7 +161,8 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
     std::vector<Camera> views = standard_views(with_lights.bounds(), o.width, o.height);
     views.resize(std::min<size_t>(views.size(), size_t(o.views)));
     const FrameSetup setup{lib.get(), registered, renderer, gbuffer, shader, gl};
-    const std::string images_dir = o.report + "/images";
+    // Images go to a partial folder that becomes images/ only when the whole run succeeded.
+    const std::string images_dir = o.report + "/" + kPartialImages;
     std::filesystem::create_directories(images_dir);
 
     size_t steps = 0;
@@ -201,11 +234,11 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                         const std::string stem = safe(scene.name + "_" + view.name + "_" + light_name + "_" + t.info.name);
                         r.image = "images/" + stem + ".png";
                         r.error_image = "images/" + stem + "_error.png";
-                        write_png(o.report + "/" + r.image, o.width, o.height, 4,
+                        write_png(images_dir + "/" + stem + ".png", o.width, o.height, 4,
                                   read_rgba8(gl, gbuffer.color(), o.width, o.height).data());
                     }
                     r.error = accuracy.evaluate(view.name + "/" + light_name, view, light, m.visibility, raster,
-                                                c.is_default ? o.report + "/" + r.error_image : std::string());
+                                                c.is_default ? images_dir + "/" + stem_of(r.error_image) : std::string());
                     records.push_back(std::move(r));
                 }
             }
@@ -236,16 +269,21 @@ int run(const Options& o) {
         for (const std::string& f : o.scenes) {
             Scene s;
             load_gltf(f, s);
+            if (s.triangle_count() == 0)
+                throw std::runtime_error("scene '" + f + "' has no triangles to measure (no mesh node with "
+                                         "triangle primitives)");
             if (o.ground) stand_on_ground(s);
             scenes.push_back(std::move(s));
         }
     }
     std::vector<Record> records;
+    const PartialImages images(o.report);
     for (const Scene& s : scenes) run_scene(s, o, lib, techniques, egl, records);
 
     print_table(records);
     write_json(o.json, records, egl.renderer(), o.quick ? "quick" : o.full_sweep ? "full" : "default");
     write_csv(o.csv, records);
+    images.commit(o.report);
     std::printf("\nresults: %s, %s\n", o.json.c_str(), o.csv.c_str());
     if (!o.no_report) {
         const std::string cmd = std::string(ANTUMBRA_PYTHON) + " " + ANTUMBRA_REPORT_SCRIPT + " --json '" + o.json +

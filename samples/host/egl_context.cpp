@@ -53,6 +53,10 @@ void EglContext::make_current() const {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
 }
 
+void EglContext::release_current() const {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
+
 std::string EglContext::renderer() const {
     const auto* r = reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
     const auto* v = reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));

@@ -19,6 +19,9 @@ public:
     EglContext& operator=(const EglContext&) = delete;
 
     void make_current() const;
+    // Leaves this thread with no GL context current (what a host does between frames on a
+    // worker thread; the tests use it to call the library without a context).
+    void release_current() const;
     // The host's own GL entry points (separate from the library's and each plugin's).
     const GladGLContext& gl() const { return gl_; }
     std::string renderer() const;

@@ -59,6 +59,12 @@ glm::mat4 to_float(const glm::dmat4& m) { return glm::mat4(m); }
 
 GBuffer::GBuffer(const GladGLContext& gl, int width, int height, GBufferOptions options)
     : gl_(gl), width_(width), height_(height) {
+    GLint max_size = 0;
+    gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    if (width < 1 || height < 1 || width > max_size || height > max_size)
+        throw std::runtime_error("a " + std::to_string(width) + "x" + std::to_string(height) +
+                                 " G-buffer does not fit this GL's texture size limit (1 to " +
+                                 std::to_string(max_size) + " per side)");
     depth_stencil_ = make_2d(gl, options.depth_format, width, height);
     normals_ = make_2d(gl, GL_RGBA16F, width, height);
     ids_ = make_2d(gl, GL_RG32UI, width, height);

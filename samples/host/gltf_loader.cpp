@@ -16,16 +16,43 @@ namespace antumbra::host {
 namespace {
 
 // Reads accessor `index` as `components` floats per element.
+// glTF requires count >= 1; an empty accessor would make a mesh of no triangles that a
+// consumer reading index_count 0 as "non-indexed" registers differently, so it is refused.
+void require_elements(const tinygltf::Accessor& acc, int index) {
+    if (acc.count == 0) throw std::runtime_error("accessor " + std::to_string(index) + " has count 0 (glTF needs >= 1)");
+    if (acc.sparse.isSparse) throw std::runtime_error("accessor " + std::to_string(index) + " is sparse (not supported)");
+}
+
+// Where an accessor's elements start in its buffer, checked to lie inside its buffer view
+// and buffer with arithmetic that cannot wrap (counts and offsets come from the file).
+size_t checked_start(const tinygltf::Model& model, const tinygltf::Accessor& acc, int index, size_t stride,
+                     size_t element_bytes) {
+    const tinygltf::BufferView& view = model.bufferViews.at(size_t(acc.bufferView));
+    const tinygltf::Buffer& buf = model.buffers.at(size_t(view.buffer));
+    const size_t size = buf.data.size();
+    const std::string what = "accessor " + std::to_string(index);
+    if (view.byteOffset > size || view.byteLength > size - view.byteOffset)
+        throw std::runtime_error(what + ": its buffer view runs past its buffer");
+    const size_t end = view.byteOffset + view.byteLength;
+    if (acc.byteOffset > view.byteLength) throw std::runtime_error(what + " starts past its buffer view");
+    const size_t start = view.byteOffset + acc.byteOffset;
+    if (element_bytes > end - start || (acc.count - 1) > (end - start - element_bytes) / stride)
+        throw std::runtime_error(what + " runs past its buffer view");
+    return start;
+}
+
 std::vector<float> read_floats(const tinygltf::Model& model, int index, int components) {
     const tinygltf::Accessor& acc = model.accessors.at(size_t(index));
+    require_elements(acc, index);
     if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
         throw std::runtime_error("accessor " + std::to_string(index) + " is not float");
+    if (tinygltf::GetNumComponentsInType(uint32_t(acc.type)) != components)
+        throw std::runtime_error("accessor " + std::to_string(index) + " does not have " + std::to_string(components) +
+                                 " components");
     const tinygltf::BufferView& view = model.bufferViews.at(size_t(acc.bufferView));
     const tinygltf::Buffer& buf = model.buffers.at(size_t(view.buffer));
     const size_t stride = view.byteStride ? view.byteStride : size_t(components) * 4;
-    const size_t start = view.byteOffset + acc.byteOffset;
-    if (start + (acc.count ? (acc.count - 1) * stride + size_t(components) * 4 : 0) > buf.data.size())
-        throw std::runtime_error("accessor " + std::to_string(index) + " runs past its buffer");
+    const size_t start = checked_start(model, acc, index, stride, size_t(components) * 4);
     std::vector<float> out(acc.count * size_t(components));
     for (size_t i = 0; i < acc.count; ++i)
         std::memcpy(&out[i * size_t(components)], &buf.data[start + i * stride], size_t(components) * 4);
@@ -34,17 +61,18 @@ std::vector<float> read_floats(const tinygltf::Model& model, int index, int comp
 
 std::vector<uint32_t> read_indices(const tinygltf::Model& model, int index) {
     const tinygltf::Accessor& acc = model.accessors.at(size_t(index));
+    require_elements(acc, index);
+    if (acc.type != TINYGLTF_TYPE_SCALAR)
+        throw std::runtime_error("index accessor " + std::to_string(index) + " is not SCALAR");
     const tinygltf::BufferView& view = model.bufferViews.at(size_t(acc.bufferView));
     const tinygltf::Buffer& buf = model.buffers.at(size_t(view.buffer));
     const size_t size = acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT     ? 4
                         : acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
                         : acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE  ? 1
                                                                                       : 0;
-    if (size == 0) throw std::runtime_error("index accessor " + std::to_string(index) + " has an unsigned type");
+    if (size == 0) throw std::runtime_error("index accessor " + std::to_string(index) + " has no unsigned integer type");
     const size_t stride = view.byteStride ? view.byteStride : size;
-    const size_t start = view.byteOffset + acc.byteOffset;
-    if (start + (acc.count ? (acc.count - 1) * stride + size : 0) > buf.data.size())
-        throw std::runtime_error("index accessor " + std::to_string(index) + " runs past its buffer");
+    const size_t start = checked_start(model, acc, index, stride, size);
     std::vector<uint32_t> out(acc.count);
     for (size_t i = 0; i < acc.count; ++i) {
         const unsigned char* p = &buf.data[start + i * stride];
@@ -82,21 +110,43 @@ struct Loader {
         auto pos = prim.attributes.find("POSITION");
         if (pos == prim.attributes.end()) throw std::runtime_error("primitive without POSITION in mesh '" + m.name + "'");
         m.positions = read_floats(model, pos->second, 3);
-        if (auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end())
+        const size_t vertex_count = m.positions.size() / 3;
+        if (auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end()) {
             m.normals = read_floats(model, nrm->second, 3);
+            if (m.normals.size() != m.positions.size())
+                throw std::runtime_error("mesh '" + m.name + "': NORMAL has " + std::to_string(m.normals.size() / 3) +
+                                         " elements, POSITION " + std::to_string(vertex_count));
+        }
         if (prim.indices >= 0) {
             m.indices = read_indices(model, prim.indices);
+            for (size_t i = 0; i < m.indices.size(); ++i)
+                if (m.indices[i] >= vertex_count)
+                    throw std::runtime_error("mesh '" + m.name + "': index " + std::to_string(i) + " is " +
+                                             std::to_string(m.indices[i]) + ", POSITION has " +
+                                             std::to_string(vertex_count) + " vertices");
         } else {
-            m.indices.resize(m.positions.size() / 3);
+            m.indices.resize(vertex_count);
             for (size_t i = 0; i < m.indices.size(); ++i) m.indices[i] = uint32_t(i);
         }
+        if (m.indices.size() % 3 != 0)
+            throw std::runtime_error("mesh '" + m.name + "': " + std::to_string(m.indices.size()) +
+                                     " vertex indices do not make whole triangles");
         const uint32_t id = scene.add_mesh(std::move(m));  // computes normals when absent
         primitive_mesh[key] = id;
         return id;
     }
 
+    // glTF nodes form disjoint trees: a node reached twice is its own ancestor (a cycle,
+    // which would recurse until the stack overflows) or has two parents (which can make
+    // the walk exponential); both are refused.
+    std::vector<char> state = std::vector<char>(model.nodes.size(), 0);  // 0 new, 1 on the path, 2 done
+
     void visit(int node_index, const glm::dmat4& parent) {
         const tinygltf::Node& node = model.nodes.at(size_t(node_index));
+        char& seen = state[size_t(node_index)];
+        if (seen == 1) throw std::runtime_error("node " + std::to_string(node_index) + " is its own ancestor (a cycle)");
+        if (seen == 2) throw std::runtime_error("node " + std::to_string(node_index) + " has more than one parent");
+        seen = 1;
         const glm::dmat4 world = parent * node_matrix(node);
         if (node.mesh >= 0) {
             const tinygltf::Mesh& gm = model.meshes.at(size_t(node.mesh));
@@ -112,6 +162,7 @@ struct Loader {
             if (v.IsInt()) add_light(v.Get<int>(), world);
         }
         for (int child : node.children) visit(child, world);
+        seen = 2;
     }
 
     void add_light(int index, const glm::dmat4& world) {
@@ -143,19 +194,26 @@ struct Loader {
 
 }  // namespace
 
-void load_gltf(const std::string& path, Scene& scene) {
-    tinygltf::TinyGLTF gltf;
-    tinygltf::Model model;
-    std::string err, warn;
-    const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
-    const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
-                           : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
-    if (!ok) throw std::runtime_error("cannot load glTF '" + path + "': " + (err.empty() ? "unknown error" : err));
+namespace {
+
+// Textures are not used by the host: images are neither decoded nor checked.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+    return true;
+}
+
+// The scene of a parsed model; `path` names it in messages and gives the scene its name.
+void build_scene(const tinygltf::Model& model, const std::string& path, Scene& scene) {
     try {
         Loader loader{model, scene, {}};
         const int si = model.defaultScene >= 0 ? model.defaultScene : 0;
         if (model.scenes.empty()) {
-            for (size_t n = 0; n < model.nodes.size(); ++n) loader.visit(int(n), glm::dmat4(1.0));
+            // No scene: every node that is no node's child is a root.
+            std::vector<char> is_child(model.nodes.size(), 0);
+            for (const tinygltf::Node& n : model.nodes)
+                for (int c : n.children)
+                    if (c >= 0 && size_t(c) < is_child.size()) is_child[size_t(c)] = 1;
+            for (size_t n = 0; n < model.nodes.size(); ++n)
+                if (!is_child[n]) loader.visit(int(n), glm::dmat4(1.0));
         } else {
             for (int n : model.scenes.at(size_t(si)).nodes) loader.visit(n, glm::dmat4(1.0));
         }
@@ -163,12 +221,43 @@ void load_gltf(const std::string& path, Scene& scene) {
         throw std::runtime_error("glTF '" + path + "' refers to a missing accessor, view, node or mesh");
     } catch (const std::runtime_error& e) {
         throw std::runtime_error("glTF '" + path + "': " + e.what());
+    } catch (const std::bad_alloc&) {
+        throw std::runtime_error("glTF '" + path + "': out of memory (an accessor count too large?)");
     }
     if (scene.name.empty()) {
         const size_t slash = path.find_last_of('/');
         std::string base = path.substr(slash == std::string::npos ? 0 : slash + 1);
         scene.name = base.substr(0, base.find_last_of('.'));
     }
+}
+
+}  // namespace
+
+void load_gltf(const std::string& path, Scene& scene) {
+    tinygltf::TinyGLTF gltf;
+    tinygltf::Model model;
+    std::string err, warn;
+    gltf.SetImageLoader(skip_image, nullptr);
+    const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
+    const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
+                           : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (!ok) throw std::runtime_error("cannot load glTF '" + path + "': " + (err.empty() ? "unknown error" : err));
+    build_scene(model, path, scene);
+}
+
+void load_gltf_memory(const unsigned char* data, size_t size, const std::string& name, Scene& scene) {
+    tinygltf::TinyGLTF gltf;
+    tinygltf::Model model;
+    std::string err, warn;
+    // No base folder: a buffer or image URI naming a file is refused, not read.
+    gltf.SetFsCallbacks({nullptr, nullptr, nullptr, nullptr, nullptr});
+    gltf.SetImageLoader(skip_image, nullptr);
+    const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
+    const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(size), "")
+                           : gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data),
+                                                      unsigned(size), "");
+    if (!ok) throw std::runtime_error("cannot load glTF '" + name + "': " + (err.empty() ? "unknown error" : err));
+    build_scene(model, name, scene);
 }
 
 }  // namespace antumbra::host

@@ -13,4 +13,9 @@ namespace antumbra::host {
 // and the problem when it cannot be read.
 void load_gltf(const std::string& path, Scene& scene);
 
+// The same from bytes in memory (a .glb when they start with "glTF", else glTF JSON), with
+// no file access: external buffer URIs fail. `name` stands for the file in messages.
+// For the fuzz target (tests/fuzz) and hosts that read files themselves.
+void load_gltf_memory(const unsigned char* data, size_t size, const std::string& name, Scene& scene);
+
 }  // namespace antumbra::host

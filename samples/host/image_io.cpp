@@ -6,6 +6,7 @@
 #include <stb_image_write.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -68,8 +69,16 @@ void write_png(const std::string& path, int w, int h, int channels, const unsign
     std::vector<unsigned char> top_down(stride * size_t(h));
     for (int y = 0; y < h; ++y)
         std::memcpy(&top_down[size_t(h - 1 - y) * stride], bottom_up + size_t(y) * stride, stride);
-    if (!stbi_write_png(path.c_str(), w, h, channels, top_down.data(), int(stride)))
+    // Written beside and renamed into place: a failure never leaves a truncated PNG.
+    const std::string partial = path + ".partial";
+    if (!stbi_write_png(partial.c_str(), w, h, channels, top_down.data(), int(stride))) {
+        std::remove(partial.c_str());
         throw std::runtime_error("cannot write PNG '" + path + "'");
+    }
+    if (std::rename(partial.c_str(), path.c_str()) != 0) {
+        std::remove(partial.c_str());
+        throw std::runtime_error("cannot write PNG '" + path + "'");
+    }
 }
 
 void write_png_gray(const std::string& path, int w, int h, const std::vector<float>& values) {

@@ -100,6 +100,7 @@ void compute_normals(Mesh& mesh) {
     std::vector<glm::dvec3> acc(nv, glm::dvec3(0.0));
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+        if (i0 >= nv || i1 >= nv || i2 >= nv) continue;  // a bad index is the registration's to refuse
         auto p = [&](uint32_t i) {
             return glm::dvec3(mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]);
         };

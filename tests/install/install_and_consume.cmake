@@ -36,3 +36,17 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${prefix}/lib/pk
 if(NOT rc EQUAL 0 OR NOT out MATCHES "-lantumbra")
     message(FATAL_ERROR "pkg-config antumbra failed: ${out}")
 endif()
+# Relocatable: the paths it gives lie under the --prefix the install was made with.
+file(REAL_PATH "${prefix}" real_prefix)
+foreach(var IN ITEMS libdir includedir plugindir)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${prefix}/lib/pkgconfig
+                            pkg-config --variable=${var} antumbra
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE dir OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT rc EQUAL 0 OR dir STREQUAL "")
+        message(FATAL_ERROR "pkg-config --variable=${var} antumbra failed")
+    endif()
+    file(REAL_PATH "${dir}" real)
+    if(NOT real MATCHES "^${real_prefix}/" OR NOT IS_DIRECTORY "${real}")
+        message(FATAL_ERROR "antumbra.pc's ${var} points outside the install prefix ${prefix}: ${dir}")
+    endif()
+endforeach()

@@ -1,0 +1,193 @@
+// libFuzzer target: the C ABI's inputs. The bytes drive a sequence of calls with
+// arbitrary descriptors: meshes (CPU arrays sized to what they claim, GL buffers with any
+// offsets and counts), instances (any matrix bits), lights (any struct bytes), parameters
+// (any id and value) and frames (any viewport, matrices, texture names) rendered by every
+// plugin. Every call must return a status; none may crash, leak or touch memory it was
+// not given, and the GL context must hold no error afterwards.
+#include "host/antumbra_bridge.hpp"
+#include "host/egl_context.hpp"
+#include "host/gbuffer.hpp"
+
+#include <fuzzer/FuzzedDataProvider.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+namespace {
+
+using namespace antumbra::host;
+
+struct World {
+    EglContext gl{false};
+    Library lib{0, kLogSilent};
+    GBuffer gbuffer{gl.gl(), 16, 16};
+    std::vector<antumbra_technique*> techniques;
+    World() {
+        lib.scan_plugins();
+        for (antumbra_plugin* p : lib.plugins()) {
+            antumbra_technique* t = nullptr;
+            if (antumbra_technique_create(lib.get(), p, &t) == ANTUMBRA_OK) techniques.push_back(t);
+        }
+    }
+};
+World* g_world = nullptr;
+
+double any_double(FuzzedDataProvider& in) {
+    switch (in.ConsumeIntegralInRange<int>(0, 3)) {
+    case 0: return in.ConsumeFloatingPointInRange<double>(-4.0, 4.0);
+    case 1: return double(in.ConsumeIntegralInRange<int>(-2, 2));
+    case 2: return in.ConsumeFloatingPoint<double>();  // any magnitude
+    default: {
+        uint64_t bits = in.ConsumeIntegral<uint64_t>();  // NaN, Inf, subnormals too
+        double d;
+        std::memcpy(&d, &bits, sizeof d);
+        return d;
+    }
+    }
+}
+
+void fill_doubles(FuzzedDataProvider& in, double* v, int n) {
+    const bool sane = in.ConsumeBool();
+    for (int i = 0; i < n; ++i) v[i] = sane ? ((i % 5 == 0) ? 1.0 : 0.0) + 0.25 * in.ConsumeFloatingPointInRange<double>(-1, 1)
+                                            : any_double(in);
+}
+
+void add_mesh(FuzzedDataProvider& in, antumbra_scene* scene, std::vector<antumbra_mesh>& meshes) {
+    const GladGLContext& gl = g_world->gl.gl();
+    antumbra_mesh_desc d{};
+    d.struct_size = in.ConsumeBool() ? sizeof d : in.ConsumeIntegral<uint32_t>();
+    const uint32_t vertices = in.ConsumeIntegralInRange<uint32_t>(0, 64);
+    const uint32_t stride = in.ConsumeBool() ? 0 : in.ConsumeIntegralInRange<uint32_t>(0, 40);
+    const uint32_t indices = in.ConsumeIntegralInRange<uint32_t>(0, 96);
+    // CPU arrays hold exactly what the descriptor claims (a host that lies about its own
+    // arrays is beyond any library's checking); their contents are arbitrary.
+    std::vector<float> positions(size_t(vertices) * std::max<uint32_t>(stride, 12) / 4 + 3);
+    for (float& f : positions) f = float(any_double(in));
+    std::vector<uint32_t> index_data(indices);
+    for (uint32_t& i : index_data) i = in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, vertices) : in.ConsumeIntegral<uint32_t>();
+    d.vertex_count = vertices;
+    d.index_count = indices;
+    d.position_stride = stride;
+    GLuint buffers[2] = {};
+    if (in.ConsumeBool()) {
+        d.positions = positions.data();
+        d.indices = in.ConsumeBool() ? index_data.data() : nullptr;
+    } else {
+        // GL source: the library must check counts, strides and offsets against the buffers.
+        gl.CreateBuffers(2, buffers);
+        gl.NamedBufferStorage(buffers[0], GLsizeiptr(positions.size() * 4), positions.data(), 0);
+        gl.NamedBufferStorage(buffers[1], GLsizeiptr(index_data.size() * 4 + 4), nullptr, GL_DYNAMIC_STORAGE_BIT);
+        if (!index_data.empty()) gl.NamedBufferSubData(buffers[1], 0, GLsizeiptr(index_data.size() * 4), index_data.data());
+        d.gl_position_buffer = in.ConsumeBool() ? buffers[0] : in.ConsumeIntegral<uint32_t>();
+        d.gl_position_stride = stride;
+        d.gl_position_offset = in.ConsumeBool() ? in.ConsumeIntegralInRange<uint64_t>(0, 64) : in.ConsumeIntegral<uint64_t>();
+        d.gl_index_buffer = in.ConsumeBool() ? buffers[1] : 0;
+        d.gl_index_type = in.PickValueInArray<uint32_t>({0u, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_UNSIGNED_BYTE, GL_FLOAT});
+        d.gl_index_offset = in.ConsumeBool() ? in.ConsumeIntegralInRange<uint64_t>(0, 64) : in.ConsumeIntegral<uint64_t>();
+    }
+    // Only a GL source may claim more vertices than it has: the library checks that one.
+    if (!d.positions && in.ConsumeBool()) d.vertex_count = in.ConsumeIntegral<uint32_t>();
+    antumbra_mesh m{};
+    if (antumbra_mesh_create(scene, &d, &m) == ANTUMBRA_OK) meshes.push_back(m);
+    if (buffers[0]) gl.DeleteBuffers(2, buffers);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    g_world = new World();
+    return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    FuzzedDataProvider in(data, size);
+    World& w = *g_world;
+    antumbra_context* ctx = w.lib.get();
+    antumbra_scene* scene = nullptr;
+    if (antumbra_scene_create(ctx, &scene) != ANTUMBRA_OK) std::abort();
+    std::vector<antumbra_mesh> meshes;
+    std::vector<antumbra_instance> instances;
+    std::vector<antumbra_light> lights;
+    auto pick_id = [&](auto& list) -> uint32_t {
+        if (!list.empty() && in.ConsumeBool()) return list[in.ConsumeIntegralInRange<size_t>(0, list.size() - 1)].id;
+        return in.ConsumeIntegral<uint32_t>();
+    };
+    for (int step = 0; step < 24 && in.remaining_bytes() > 0; ++step) {
+        switch (in.ConsumeIntegralInRange<int>(0, 6)) {
+        case 0: add_mesh(in, scene, meshes); break;
+        case 1: case 2: {
+            antumbra_instance_desc d{};
+            d.struct_size = sizeof d;
+            d.flags = in.ConsumeBool() ? 0u : in.ConsumeIntegral<uint32_t>();
+            d.mesh.id = pick_id(meshes);
+            fill_doubles(in, d.model, 16);
+            if (in.ConsumeBool()) std::memset(d.model, 0, sizeof d.model);
+            antumbra_instance inst{};
+            if (!instances.empty() && in.ConsumeBool())
+                antumbra_instance_update(scene, antumbra_instance{pick_id(instances)}, &d);
+            else if (antumbra_instance_create(scene, &d, &inst) == ANTUMBRA_OK)
+                instances.push_back(inst);
+            break;
+        }
+        case 3: {
+            antumbra_light_desc d{};
+            if (in.ConsumeBool()) {
+                const std::vector<uint8_t> raw = in.ConsumeBytes<uint8_t>(sizeof d);
+                std::memcpy(&d, raw.data(), raw.size());
+            } else {
+                d.type = in.ConsumeIntegralInRange<uint32_t>(0, ANTUMBRA_LIGHT_TYPE_COUNT);
+                fill_doubles(in, d.position, 3);
+                fill_doubles(in, d.direction, 3);
+                fill_doubles(in, d.up, 3);
+                d.range = any_double(in);
+                d.spot_angle = in.ConsumeFloatingPointInRange<double>(-1.0, 2.0);
+                fill_doubles(in, d.size, 2);
+            }
+            if (in.ConsumeBool()) d.struct_size = sizeof d;
+            antumbra_light l{};
+            if (antumbra_light_create(scene, &d, &l) == ANTUMBRA_OK) lights.push_back(l);
+            break;
+        }
+        case 4: {
+            antumbra_technique* t = w.techniques[in.ConsumeIntegralInRange<size_t>(0, w.techniques.size() - 1)];
+            const double value = any_double(in);
+            antumbra_technique_set_param(t, in.ConsumeIntegralInRange<uint32_t>(0, 40), value);
+            break;
+        }
+        case 5: {
+            antumbra_technique* t = w.techniques[in.ConsumeIntegralInRange<size_t>(0, w.techniques.size() - 1)];
+            antumbra_frame_desc f{};
+            f.struct_size = in.ConsumeBool() ? sizeof f : in.ConsumeIntegral<uint32_t>();
+            fill_doubles(in, f.view, 16);
+            fill_doubles(in, f.projection, 16);
+            if (in.ConsumeBool()) { f.projection[11] = -1.0; f.projection[15] = 0.0; }  // perspective-like
+            for (int k = 0; k < 4; ++k)
+                f.viewport[k] = in.ConsumeBool() ? in.ConsumeIntegralInRange<int32_t>(0, 16) : in.ConsumeIntegral<int32_t>();
+            const antumbra_frame_desc good = w.gbuffer.frame(Camera{});
+            f.depth_texture = in.ConsumeBool() ? good.depth_texture : in.ConsumeIntegralInRange<uint32_t>(0, 64);
+            f.output_texture = in.ConsumeBool() ? good.output_texture : in.ConsumeIntegralInRange<uint32_t>(0, 64);
+            f.normal_texture = in.ConsumeBool() ? good.normal_texture : in.ConsumeIntegralInRange<uint32_t>(0, 64);
+            f.depth_stencil = in.ConsumeBool() ? good.depth_stencil : antumbra_gl_image{in.ConsumeIntegralInRange<uint32_t>(0, 64), in.ConsumeIntegral<uint32_t>()};
+            f.stencil_mask = in.ConsumeIntegral<uint32_t>();
+            f.depth_range = in.ConsumeIntegralInRange<uint32_t>(0, 2);
+            f.normal_encoding = in.ConsumeIntegralInRange<uint32_t>(0, 2);
+            antumbra_stats stats{};
+            stats.struct_size = sizeof stats;
+            stats.flags = in.ConsumeIntegralInRange<uint32_t>(0, 4);
+            const antumbra_light light{lights.empty() || in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, 2) : pick_id(lights)};
+            antumbra_technique_render(t, scene, light, &f, in.ConsumeBool() ? &stats : nullptr);
+            break;
+        }
+        default:
+            if (!meshes.empty()) antumbra_mesh_destroy(scene, antumbra_mesh{pick_id(meshes)});
+            if (!lights.empty()) antumbra_light_destroy(scene, antumbra_light{pick_id(lights)});
+            if (!instances.empty()) antumbra_instance_destroy(scene, antumbra_instance{pick_id(instances)});
+            break;
+        }
+    }
+    antumbra_scene_destroy(scene);
+    // The library's calls leave the host's context as they found it: no error raised.
+    if (w.gl.gl().GetError() != GL_NO_ERROR) std::abort();
+    return 0;
+}
