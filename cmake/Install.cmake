@@ -24,5 +24,6 @@ install(FILES ${PROJECT_BINARY_DIR}/antumbraConfig.cmake ${PROJECT_BINARY_DIR}/a
 
 # The way from <libdir>/pkgconfig back up to the prefix, independent of the prefix itself.
 file(RELATIVE_PATH ANTUMBRA_PC_PREFIX_FROM_PCFILEDIR /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+string(REGEX REPLACE "/$" "" ANTUMBRA_PC_PREFIX_FROM_PCFILEDIR "${ANTUMBRA_PC_PREFIX_FROM_PCFILEDIR}")
 configure_file(cmake/antumbra.pc.in ${PROJECT_BINARY_DIR}/antumbra.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/antumbra.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

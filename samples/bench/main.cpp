@@ -55,18 +55,7 @@ std::vector<Technique> find_techniques(const Library& lib, const Options& o) {
     });
     if (out.empty() || std::string(out.front().info.name) != "none")
         throw std::runtime_error("the `none` plugin was not found: it is the control of every cost ratio");
-    for (const std::string& wanted : o.techniques) {
-        bool found = false;
-        std::string names;
-        for (antumbra_plugin* p : lib.plugins()) {
-            antumbra_technique_info info{};
-            info.struct_size = sizeof info;
-            check(antumbra_plugin_get_info(p, &info), lib.get(), "antumbra_plugin_get_info");
-            found = found || wanted == info.name;
-            names += (names.empty() ? "" : ", ") + std::string(info.name);
-        }
-        if (!found) throw std::runtime_error("--technique '" + wanted + "' is not a loaded plugin (loaded: " + names + ")");
-    }
+    lib.require_plugins(o.techniques);
     return out;
 }
 

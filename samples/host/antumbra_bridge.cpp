@@ -91,6 +91,23 @@ antumbra_light RegisteredScene::add_light(const antumbra_light_desc& desc) {
     return h;
 }
 
+void Library::require_plugins(const std::vector<std::string>& names) const {
+    for (const std::string& wanted : names) {
+        std::string loaded;
+        bool found = false;
+        for (antumbra_plugin* p : plugins()) {
+            antumbra_technique_info info{};
+            info.struct_size = sizeof info;
+            check(antumbra_plugin_get_info(p, &info), context_, "antumbra_plugin_get_info");
+            found = found || wanted == info.name;
+            loaded += (loaded.empty() ? "" : ", ") + std::string(info.name);
+        }
+        if (!found)
+            throw AntumbraError(ANTUMBRA_ERROR_NOT_FOUND, "--technique '" + wanted + "' is not a loaded plugin (loaded: " +
+                                                              (loaded.empty() ? "none" : loaded) + ")");
+    }
+}
+
 std::string describe_plugin(const antumbra_plugin* plugin) {
     antumbra_technique_info info{};
     info.struct_size = sizeof info;

@@ -40,6 +40,9 @@ public:
     void scan_plugins(const char* folder = nullptr);
     std::vector<antumbra_plugin*> plugins() const;
     antumbra_plugin* plugin(const std::string& name) const;
+    // Throws AntumbraError naming the loaded techniques when one of `names` is not loaded
+    // (a host's --technique typo must not quietly measure or render nothing).
+    void require_plugins(const std::vector<std::string>& names) const;
     // Every message logged so far (tests look for GL debug errors here).
     const std::vector<std::string>& log() const { return log_; }
     void clear_log() { log_.clear(); }

@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
         Scene scene;
         if (scene_file.empty()) scene = default_scene();
         else load_gltf(scene_file, scene);
+        if (scene.triangle_count() == 0)
+            throw std::runtime_error("scene '" + scene_file + "' has no triangles to render");
         const Bounds bounds = scene.bounds();
         if (!light_name.empty()) {
             const antumbra_light_type t = light_type_from_name(light_name);
@@ -69,6 +71,7 @@ int main(int argc, char** argv) {
 
         Library lib;
         lib.scan_plugins();
+        lib.require_plugins(techniques);
         RegisteredScene registered(lib.get(), scene);
         SceneRenderer renderer(gl, scene);
         GBuffer gbuffer(gl, width, height);
