@@ -94,15 +94,32 @@ void main() { emit_to_face(gl_InvocationID); }
 // Unlike depth, distance curves even over a plane facing the light: around its nearest
 // point the slope is zero and a receiver one texel off lies d * 2 / resolution^2 farther
 // (diagonally twice that), which u_curvature adds.
+//
+// The slope is also taken from the triangle's plane, exactly, one texel further out: near
+// grazing incidence (a light 1e-3 above a large floor) distance grows like 1 / cos of the
+// angle to the plane's normal, so the next texel out lies many times farther than the
+// 2x2-quad difference says, and the floor shadows itself in a band over all of it.
 const char* const kDistanceFragment = R"(
 in vec3 f_position;
 uniform float u_far;
 uniform float u_offset_factor;  // times the stored value's slope per texel
 uniform float u_offset_units;   // in stored units
 uniform float u_curvature;      // relative
+uniform float u_texel_angle;    // 2 / resolution: one texel at a face's centre, in radians
 void main() {
-    float d = length(f_position) / u_far;
+    float len = length(f_position);
+    float d = len / u_far;
     float slope = max(abs(dFdx(d)), abs(dFdy(d)));
+    vec3 normal = cross(dFdx(f_position), dFdy(f_position));
+    if (u_offset_factor > 0.0 && len > 0.0 && dot(normal, normal) > 0.0) {
+        vec3 w = f_position / len;
+        float cos_phi = abs(dot(normalize(normal), w));                  // ray against the plane's normal
+        vec3 a = abs(w);
+        float texel = u_texel_angle * max(a.x, max(a.y, a.z));            // this direction's texel, radians
+        float phi_next = min(acos(clamp(cos_phi, 0.0, 1.0)) + texel, 1.5707);
+        float next = len * cos_phi / max(cos(phi_next), 1e-7);           // the plane one texel further out
+        slope = max(slope, (next - len) / u_far);
+    }
     gl_FragDepth = clamp(d * (1.0 + u_curvature) + u_offset_factor * slope + u_offset_units, 0.0, 1.0);
 }
 )";
@@ -201,6 +218,7 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_far"), float(light.range.far_plane));
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_curvature"),
                         float(4.0 / (double(resolution_) * double(resolution_))));
+    gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_texel_angle"), float(2.0 / double(resolution_)));
     const GLfloat clear = 1.0f;  // the far distance: nothing there
 
     // Instances entirely beyond the far distance would only write 1 over 1: skipped by

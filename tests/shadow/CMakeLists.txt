@@ -13,11 +13,12 @@ add_dependencies(antumbra-shadow-tests shadowmap cubemap none)
 # Against the ray-traced reference (when it is built).
 if(TARGET antumbra_host_reference)
     antumbra_add_test(antumbra-shadow-accuracy-tests
-        SOURCES harness.cpp scenes.cpp accuracy.cpp test_accuracy.cpp
+        SOURCES harness.cpp scenes.cpp accuracy.cpp test_accuracy.cpp test_near_light.cpp
         LIBRARIES antumbra_host_reference antumbra_shadow antumbra_test_support)
     target_compile_definitions(antumbra-shadow-accuracy-tests PRIVATE
         ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"
         ANTUMBRA_CUBEMAP_PLUGIN="$<TARGET_FILE:cubemap>"
-        ANTUMBRA_NONE_PLUGIN="$<TARGET_FILE:none>")
-    add_dependencies(antumbra-shadow-accuracy-tests shadowmap cubemap none)
+        ANTUMBRA_NONE_PLUGIN="$<TARGET_FILE:none>"
+        ANTUMBRA_VOLUMES_PLUGIN="$<TARGET_FILE:volumes>")
+    add_dependencies(antumbra-shadow-accuracy-tests shadowmap cubemap none volumes)
 endif()

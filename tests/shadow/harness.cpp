@@ -22,7 +22,11 @@ Gl& Gl::get() {
 
 Gl::Gl() {
     library = std::make_unique<antumbra::host::Library>(0, ANTUMBRA_LOG_ERROR);
-    for (const char* path : {ANTUMBRA_SHADOWMAP_PLUGIN, ANTUMBRA_CUBEMAP_PLUGIN, ANTUMBRA_NONE_PLUGIN}) {
+#ifndef ANTUMBRA_VOLUMES_PLUGIN
+#define ANTUMBRA_VOLUMES_PLUGIN ""
+#endif
+    for (const char* path : {ANTUMBRA_SHADOWMAP_PLUGIN, ANTUMBRA_CUBEMAP_PLUGIN, ANTUMBRA_NONE_PLUGIN,
+                             ANTUMBRA_VOLUMES_PLUGIN}) {
         if (!*path) continue;
         antumbra_plugin* p = nullptr;
         check(antumbra_plugin_load(library->get(), path, &p), library->get(), std::string("loading ") + path);
