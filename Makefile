@@ -37,7 +37,7 @@ SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:detect_s
     LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 sanitize: deps
-	@cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTUMBRA_SANITIZE=ON \
+	@cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Sanitize -DANTUMBRA_SANITIZE=ON \
 	    -DPython3_EXECUTABLE=$(PYTHON) >/dev/null
 	@cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure

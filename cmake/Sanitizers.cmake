@@ -3,6 +3,10 @@
 # with it and runs the whole suite there, LeakSanitizer included (docs/reliability.md).
 option(ANTUMBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(ANTUMBRA_SANITIZE)
+    # Build type "Sanitize": -O1 with line tables. Compiling under UBSan at -O2 takes many
+    # times longer (Catch2 test files: minutes each on 2 cores) and finds nothing more.
+    set(CMAKE_C_FLAGS_SANITIZE "-O1 -g1" CACHE STRING "" FORCE)
+    set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g1" CACHE STRING "" FORCE)
     # Any finding fails its test: UBSan aborts instead of printing and going on.
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)

@@ -31,7 +31,7 @@ def main():
         print("fuzz: clang is not installed (scripts/install-deps installs clang and libclang-rt-14-dev)")
         return 77
     build = os.path.join(args.work, "build")
-    configure = ["cmake", "-S", args.source, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=RelWithDebInfo",
+    configure = ["cmake", "-S", args.source, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Sanitize",
                  "-DCMAKE_C_COMPILER=" + clang, "-DCMAKE_CXX_COMPILER=" + clangxx,
                  "-DANTUMBRA_SANITIZE=ON", "-DANTUMBRA_BUILD_FUZZERS=ON", "-DANTUMBRA_BUILD_TESTS=OFF",
                  "-DPython3_EXECUTABLE=" + args.python]
