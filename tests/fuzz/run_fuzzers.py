@@ -45,6 +45,10 @@ def main():
     env["LSAN_OPTIONS"] = "suppressions=" + os.path.join(args.source, "tests/sanitizers/lsan.supp")
     env["UBSAN_OPTIONS"] = "print_stacktrace=1:halt_on_error=1"
     env.pop("ANTUMBRA_PLUGIN_PATH", None)
+    # The shared ASan runtime (-shared-libsan) must come before libc's allocator.
+    runtime = subprocess.run([clang, "-print-file-name=libclang_rt.asan-x86_64.so"], check=True,
+                             stdout=subprocess.PIPE, text=True).stdout.strip()
+    env["LD_PRELOAD"] = runtime
     failed = False
     for name in [args.only] if args.only else FUZZERS:
         corpus = os.path.join(args.work, "corpus", name)
