@@ -10,6 +10,7 @@
 
 #include <fuzzer/FuzzedDataProvider.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -20,7 +21,7 @@ using namespace antumbra::host;
 
 struct World {
     EglContext gl{false};
-    Library lib{0, kLogSilent};
+    Library lib{0, ANTUMBRA_LOG_WARNING};
     GBuffer gbuffer{gl.gl(), 16, 16};
     std::vector<antumbra_technique*> techniques;
     World() {
@@ -97,6 +98,10 @@ void add_mesh(FuzzedDataProvider& in, antumbra_scene* scene, std::vector<antumbr
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
     g_world = new World();
+    if (g_world->techniques.empty()) {
+        std::fprintf(stderr, "fuzz_abi: no technique could be created (plugins not found?)\n");
+        std::abort();
+    }
     return 0;
 }
 
