@@ -21,7 +21,7 @@ using namespace antumbra::host;
 
 struct World {
     EglContext gl{false};
-    Library lib{0, ANTUMBRA_LOG_WARNING};
+    Library lib{0, kLogSilent};
     GBuffer gbuffer{gl.gl(), 16, 16};
     std::vector<antumbra_technique*> techniques;
     World() {
