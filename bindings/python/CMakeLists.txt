@@ -27,3 +27,9 @@ set_tests_properties(python.wheel PROPERTIES
     ENVIRONMENT "ANTUMBRA_PLUGIN_DIR=${ANTUMBRA_PLUGIN_DIR};ANTUMBRA_WHEEL_PYTHON=${Python3_EXECUTABLE};PYTHONDONTWRITEBYTECODE=1"
     LABELS "wheel"
     TIMEOUT 2400)
+if(ANTUMBRA_SANITIZE)
+    # python3 is not built with ASan: the runtimes go first; Python's own allocations are
+    # not ours to judge, so leak checking is off in this one test (docs/reliability.md).
+    set_property(TEST python.bindings APPEND PROPERTY ENVIRONMENT
+        "LD_PRELOAD=${ANTUMBRA_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:allocator_may_return_null=1")
+endif()

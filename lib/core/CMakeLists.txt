@@ -11,7 +11,9 @@ add_library(antumbra SHARED
     plugin_views.cpp
     frame_validation.cpp
     stencil_budget.cpp
-    status.cpp)
+    status.cpp
+    input_checks.cpp
+    gl_binding.cpp)
 add_library(antumbra::antumbra ALIAS antumbra)
 target_compile_definitions(antumbra PRIVATE ANTUMBRA_BUILDING_LIBRARY
     ANTUMBRA_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${ANTUMBRA_INSTALL_PLUGIN_DIR}")

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <limits>
 
 using antumbra::core::Instance;
@@ -15,6 +16,15 @@ using antumbra::core::Mesh;
 namespace {
 
 std::atomic<uint64_t> g_next_scene_uid{1};
+// Handles are numbered across all scenes, so a handle of scene A is never a valid handle of
+// scene B (a host mixing them up gets INVALID_HANDLE, not some other object).
+std::atomic<uint32_t> g_next_handle{1};
+
+uint32_t next_handle() {
+    uint32_t id = g_next_handle++;
+    while (id == 0) id = g_next_handle++;  // 0 is the invalid handle, skipped on wrap-around
+    return id;
+}
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -46,8 +56,9 @@ uint64_t upload(const GladGLContext& gl, antumbra::gl::Buffer& buffer, const voi
     return bytes ? bytes : 4;
 }
 
+// Reads `bytes` from a host buffer into `out`, sized only once the buffer is known to hold them.
 bool read_host_buffer(antumbra_context& ctx, GLuint name, uint64_t offset, uint64_t bytes,
-                      void* out, const char* what, std::string& error) {
+                      std::vector<unsigned char>& out, const char* what, std::string& error) {
     const GladGLContext& gl = ctx.gl;
     if (name == 0 || !gl.IsBuffer(name)) {
         error = std::string(what) + " " + std::to_string(name) + " is not a GL buffer";
@@ -55,9 +66,10 @@ bool read_host_buffer(antumbra_context& ctx, GLuint name, uint64_t offset, uint6
     }
     GLint64 size = 0;
     gl.GetNamedBufferParameteri64v(name, GL_BUFFER_SIZE, &size);
-    if (offset + bytes > static_cast<uint64_t>(size)) {
+    // offset + bytes may wrap: compare without forming it.
+    if (offset > static_cast<uint64_t>(size) || bytes > static_cast<uint64_t>(size) - offset) {
         error = std::string(what) + " holds " + std::to_string(size) + " bytes, the layout needs " +
-                std::to_string(offset + bytes);
+                std::to_string(bytes) + " from offset " + std::to_string(offset);
         return false;
     }
     GLint mapped = 0;
@@ -66,7 +78,8 @@ bool read_host_buffer(antumbra_context& ctx, GLuint name, uint64_t offset, uint6
         error = std::string(what) + " is mapped; unmap it before registering the mesh";
         return false;
     }
-    gl.GetNamedBufferSubData(name, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), out);
+    out.resize(bytes);
+    gl.GetNamedBufferSubData(name, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), out.data());
     return true;
 }
 
@@ -83,7 +96,6 @@ struct PositionSource {
 // the caller's prefix) and the status is returned.
 antumbra_status read_positions(antumbra_context& ctx, const PositionSource& src, size_t nv, std::vector<float>& out,
                                std::string& error) {
-    out.resize(nv * 3);
     if (src.cpu) {
         const size_t stride = src.cpu_stride ? src.cpu_stride : 12;
         if (stride < 12) {
@@ -91,6 +103,7 @@ antumbra_status read_positions(antumbra_context& ctx, const PositionSource& src,
             return ANTUMBRA_ERROR_OUT_OF_RANGE;
         }
         const auto* base = reinterpret_cast<const unsigned char*>(src.cpu);
+        out.resize(nv * 3);
         for (size_t v = 0; v < nv; ++v) std::memcpy(&out[3 * v], base + v * stride, 12);
         return ANTUMBRA_OK;
     }
@@ -103,9 +116,12 @@ antumbra_status read_positions(antumbra_context& ctx, const PositionSource& src,
         error = "gl_position_stride is below 12 bytes";
         return ANTUMBRA_ERROR_OUT_OF_RANGE;
     }
-    std::vector<unsigned char> raw((nv - 1) * stride + 12);
-    if (!read_host_buffer(ctx, src.gl_buffer, src.gl_offset, raw.size(), raw.data(), "gl_position_buffer", error))
+    // The buffer's size is checked before anything of the layout's size is allocated.
+    std::vector<unsigned char> raw;
+    if (!read_host_buffer(ctx, src.gl_buffer, src.gl_offset, uint64_t(nv - 1) * stride + 12, raw, "gl_position_buffer",
+                          error))
         return ANTUMBRA_ERROR_GL;
+    out.resize(nv * 3);
     for (size_t v = 0; v < nv; ++v) std::memcpy(&out[3 * v], raw.data() + v * stride, 12);
     return ANTUMBRA_OK;
 }
@@ -125,6 +141,16 @@ long position_bounds(const std::vector<float>& p, float lo[3], float hi[3]) {
     return -1;
 }
 
+void fill_instance(antumbra_scene& s, Instance& inst, uint32_t id, const antumbra_instance_desc& d);
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+const char* const kWorldLimitText = "the +-1e+15 of ANTUMBRA_MAX_WORLD_COORDINATE";
+
 antumbra_status check_instance_desc(antumbra_scene& s, const antumbra_instance_desc* d, const char* fn) {
     antumbra_context& ctx = *s.context;
     if (!d) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": desc is NULL");
@@ -139,8 +165,16 @@ antumbra_status check_instance_desc(antumbra_scene& s, const antumbra_instance_d
                         std::string(fn) + ": mesh " + std::to_string(d->mesh.id) + " is not a mesh of this scene");
     if (!antumbra::core::all_finite(d->model, 16))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": model matrix has NaN or Inf");
-    if (!antumbra::core::is_zero_matrix(d->model) && antumbra::core::determinant4(d->model) == 0.0)
+    if (!antumbra::core::is_zero_matrix(d->model) && antumbra::core::is_singular(d->model))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": model matrix is singular");
+    Instance probe;
+    fill_instance(s, probe, 0, *d);
+    for (int k = 0; k < 3; ++k) {
+        const double reach = std::max(std::fabs(probe.data.world_min[k]), std::fabs(probe.data.world_max[k]));
+        if (!(reach <= antumbra::core::kMaxWorldCoordinate))
+            return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, std::string(fn) + ": the instance's world bounds reach " +
+                                                             number(reach) + ", beyond " + kWorldLimitText);
+    }
     return ANTUMBRA_OK;
 }
 
@@ -164,7 +198,10 @@ antumbra_status check_light_desc(antumbra_context& ctx, const antumbra_light_des
         return st;
     const std::string who = std::string(fn) + ": ";
     if (d->type == ANTUMBRA_LIGHT_NONE || d->type >= ANTUMBRA_LIGHT_TYPE_COUNT)
-        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "unknown light type " + std::to_string(d->type));
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,
+                        who + "type " + std::to_string(d->type) +
+                            (d->type == ANTUMBRA_LIGHT_NONE ? " (ANTUMBRA_LIGHT_NONE) is not a light"
+                                                            : " is not an ANTUMBRA_LIGHT_* type"));
     if (d->flags & ~uint32_t(ANTUMBRA_LIGHT_NO_SHADOWS))
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "unknown bits in flags");
     if (d->reserved != 0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "reserved must be 0");
@@ -176,10 +213,17 @@ antumbra_status check_light_desc(antumbra_context& ctx, const antumbra_light_des
     out.struct_size = sizeof(antumbra_light_desc);
     const bool uses_direction = d->type == ANTUMBRA_LIGHT_DIRECTIONAL || d->type == ANTUMBRA_LIGHT_SPOT ||
                                 d->type == ANTUMBRA_LIGHT_AREA_RECT || d->type == ANTUMBRA_LIGHT_AREA_DISC;
-    const double len = length3(d->direction);
-    if (uses_direction) {
-        if (!(len > 0.0)) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "direction is zero");
-        for (int k = 0; k < 3; ++k) out.direction[k] = d->direction[k] / len;
+    if (uses_direction && !antumbra::core::normalize3(d->direction, out.direction))
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "direction is zero");
+    if (d->type != ANTUMBRA_LIGHT_DIRECTIONAL) {
+        for (int k = 0; k < 3; ++k)
+            if (!(std::fabs(d->position[k]) <= antumbra::core::kMaxWorldCoordinate))
+                return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "position " + number(d->position[k]) +
+                                                                 " is beyond " + kWorldLimitText);
+        for (int k = 0; k < 2; ++k)
+            if (!(std::fabs(d->size[k]) <= antumbra::core::kMaxWorldCoordinate))
+                return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "size " + number(d->size[k]) +
+                                                                 " is beyond " + kWorldLimitText);
     }
     if (d->range < 0.0) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "range is negative");
     if (d->type == ANTUMBRA_LIGHT_SPOT && !(d->spot_angle > 0.0 && d->spot_angle < kPi / 2))
@@ -190,8 +234,8 @@ antumbra_status check_light_desc(antumbra_context& ctx, const antumbra_light_des
         return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "an area light needs size[0] > 0");
     if (d->type == ANTUMBRA_LIGHT_AREA_RECT) {
         if (!(d->size[1] > 0.0)) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "a rect light needs size[1] > 0");
-        double up[3] = {d->up[0], d->up[1], d->up[2]};
-        if (length3(up) == 0.0) {
+        double up[3];
+        if (!antumbra::core::normalize3(d->up, up)) {
             // The fixed rule: world +Y, or +Z when the light faces along Y.
             const bool along_y = std::fabs(out.direction[1]) > 0.9;
             up[0] = 0.0;
@@ -208,15 +252,6 @@ antumbra_status check_light_desc(antumbra_context& ctx, const antumbra_light_des
 }
 
 }  // namespace
-
-namespace antumbra::core {
-
-double determinant4(const double m[16]) {
-    glm::dmat4 g = glm::make_mat4(m);
-    return glm::determinant(g);
-}
-
-}  // namespace antumbra::core
 
 const antumbra_scene_data& antumbra_scene::plugin_view() {
     if (built_generation == geometry_generation) return data;
@@ -265,7 +300,7 @@ const antumbra_scene_data& antumbra_scene::plugin_view() {
 extern "C" {
 
 ANTUMBRA_API antumbra_status antumbra_scene_create(antumbra_context* context, antumbra_scene** out_scene) {
-    if (!context) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!context) return antumbra::core::null_object("antumbra_scene_create", "context");
     if (!out_scene) return context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_scene_create: out_scene is NULL");
     auto* s = new antumbra_scene();
     s->context = context;
@@ -282,15 +317,14 @@ ANTUMBRA_API void antumbra_scene_destroy(antumbra_scene* scene) {
     delete scene;  // the meshes' GL buffers go with it
 }
 
-ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const antumbra_mesh_desc* desc,
-                                                  antumbra_mesh* out_mesh) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+}  // extern "C"
+
+namespace {
+
+// antumbra_mesh_create after its NULL, struct_size and GL-context checks; may throw
+// std::bad_alloc (a huge vertex_count from CPU arrays), which the caller turns into a status.
+antumbra_status create_mesh(antumbra_scene* scene, const antumbra_mesh_desc* desc, antumbra_mesh* out_mesh) {
     antumbra_context& ctx = *scene->context;
-    if (!desc || !out_mesh)
-        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_mesh_create: desc and out_mesh must not be NULL");
-    if (antumbra_status st = antumbra::core::check_struct_size(ctx, "antumbra_mesh_create: desc", desc->struct_size,
-                                                               sizeof(antumbra_mesh_desc)))
-        return st;
     const std::string who = std::string("antumbra_mesh_create") + (desc->label ? std::string(" '") + desc->label + "'" : "") + ": ";
     if (desc->vertex_count == 0) return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "vertex_count is 0");
     if (desc->index_count % 3 != 0)
@@ -324,8 +358,8 @@ ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const a
             const GLenum type = desc->gl_index_type ? desc->gl_index_type : GL_UNSIGNED_INT;
             const size_t size = type == GL_UNSIGNED_INT ? 4 : type == GL_UNSIGNED_SHORT ? 2 : type == GL_UNSIGNED_BYTE ? 1 : 0;
             if (size == 0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "gl_index_type is not an unsigned GL type");
-            std::vector<unsigned char> idx(desc->index_count * size);
-            if (!read_host_buffer(ctx, desc->gl_index_buffer, desc->gl_index_offset, idx.size(), idx.data(),
+            std::vector<unsigned char> idx;
+            if (!read_host_buffer(ctx, desc->gl_index_buffer, desc->gl_index_offset, uint64_t(desc->index_count) * size, idx,
                                   "gl_index_buffer", error))
                 return ctx.fail(ANTUMBRA_ERROR_GL, who + error);
             mesh->indices.resize(desc->index_count);
@@ -363,7 +397,7 @@ ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const a
     bytes += upload(gl, mesh->edge_face_buffer, mesh->edge_faces.data(), mesh->edge_faces.size() * 4);
     mesh->gpu_bytes = bytes;
 
-    const uint32_t id = scene->next_id++;
+    const uint32_t id = next_handle();
     antumbra_mesh_data& d = mesh->data;
     d.id = id;
     d.vertex_count = static_cast<uint32_t>(nv);
@@ -386,9 +420,26 @@ ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const a
     return ANTUMBRA_OK;
 }
 
+}  // namespace
+
+extern "C" {
+
+ANTUMBRA_API antumbra_status antumbra_mesh_create(antumbra_scene* scene, const antumbra_mesh_desc* desc,
+                                                  antumbra_mesh* out_mesh) {
+    if (!scene) return antumbra::core::null_object("antumbra_mesh_create", "scene");
+    antumbra_context& ctx = *scene->context;
+    if (!desc || !out_mesh)
+        return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_mesh_create: desc and out_mesh must not be NULL");
+    if (antumbra_status st = antumbra::core::check_struct_size(ctx, "antumbra_mesh_create: desc", desc->struct_size,
+                                                               sizeof(antumbra_mesh_desc)))
+        return st;
+    if (antumbra_status st = antumbra::core::require_own_gl(ctx, "antumbra_mesh_create")) return st;
+    return antumbra::core::guarded(ctx, "antumbra_mesh_create", [&] { return create_mesh(scene, desc, out_mesh); });
+}
+
 ANTUMBRA_API antumbra_status antumbra_mesh_get_info(const antumbra_scene* scene, antumbra_mesh mesh,
                                                     antumbra_mesh_info* out_info) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_mesh_get_info", "scene");
     antumbra_context& ctx = *scene->context;
     if (!out_info) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_mesh_get_info: out_info is NULL");
     if (antumbra_status st = antumbra::core::check_struct_size(ctx, "antumbra_mesh_get_info: out_info",
@@ -417,31 +468,28 @@ ANTUMBRA_API antumbra_status antumbra_mesh_get_info(const antumbra_scene* scene,
     return ANTUMBRA_OK;
 }
 
-ANTUMBRA_API antumbra_status antumbra_mesh_update_positions(antumbra_scene* scene, antumbra_mesh mesh,
-                                                            const antumbra_mesh_positions_desc* desc) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
-    antumbra_context& ctx = *scene->context;
+namespace {
+
+// antumbra_mesh_update_positions once its arguments are known to be there.
+antumbra_status update_positions(antumbra_scene& sc, antumbra_mesh mesh, const antumbra_mesh_positions_desc& d) {
+    antumbra_context& ctx = *sc.context;
     const char* fn = "antumbra_mesh_update_positions";
-    if (!desc) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": desc is NULL");
-    if (antumbra_status st = antumbra::core::check_struct_size(ctx, std::string(fn) + ": desc", desc->struct_size,
-                                                               sizeof(antumbra_mesh_positions_desc)))
-        return st;
-    auto it = scene->meshes.find(mesh.id);
-    if (it == scene->meshes.end())
+    auto it = sc.meshes.find(mesh.id);
+    if (it == sc.meshes.end())
         return ctx.fail(ANTUMBRA_ERROR_INVALID_HANDLE,
                         std::string(fn) + ": mesh " + std::to_string(mesh.id) + " is not a mesh of this scene");
     Mesh& m = *it->second;
     const std::string who = std::string(fn) + (m.label.empty() ? "" : " '" + m.label + "'") + ": ";
-    if (desc->reserved != 0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "reserved must be 0");
-    if (desc->vertex_count != m.data.vertex_count)
-        return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "vertex_count is " + std::to_string(desc->vertex_count) +
+    if (d.reserved != 0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, who + "reserved must be 0");
+    if (d.vertex_count != m.data.vertex_count)
+        return ctx.fail(ANTUMBRA_ERROR_OUT_OF_RANGE, who + "vertex_count is " + std::to_string(d.vertex_count) +
                                                          ", the mesh has " + std::to_string(m.data.vertex_count) +
                                                          " (the topology stays: register a new mesh to change it)");
     std::vector<float> positions;
     std::string error;
-    if (antumbra_status st = read_positions(ctx, PositionSource{desc->positions, desc->position_stride,
-                                                                desc->gl_position_buffer, desc->gl_position_stride,
-                                                                desc->gl_position_offset},
+    if (antumbra_status st = read_positions(ctx, PositionSource{d.positions, d.position_stride,
+                                                                d.gl_position_buffer, d.gl_position_stride,
+                                                                d.gl_position_offset},
                                             m.data.vertex_count, positions, error))
         return ctx.fail(st, who + error);
     float lo[3], hi[3];
@@ -457,16 +505,31 @@ ANTUMBRA_API antumbra_status antumbra_mesh_update_positions(antumbra_scene* scen
         m.data.bounds_min[k] = lo[k];
         m.data.bounds_max[k] = hi[k];
     }
-    for (auto& [id, inst] : scene->instances)
+    for (auto& [id, inst] : sc.instances)
         if (inst.mesh_id == mesh.id)
             transform_bounds(inst.data.model, m.data.bounds_min, m.data.bounds_max, inst.data.world_min,
                              inst.data.world_max);
-    scene->geometry_generation++;  // every cache keyed on it (maps, silhouettes) is stale now
+    sc.geometry_generation++;  // every cache keyed on it (maps, silhouettes) is stale now
     return ANTUMBRA_OK;
 }
 
+}  // namespace
+
+ANTUMBRA_API antumbra_status antumbra_mesh_update_positions(antumbra_scene* scene, antumbra_mesh mesh,
+                                                            const antumbra_mesh_positions_desc* desc) {
+    const char* fn = "antumbra_mesh_update_positions";
+    if (!scene) return antumbra::core::null_object(fn, "scene");
+    antumbra_context& ctx = *scene->context;
+    if (!desc) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": desc is NULL");
+    if (antumbra_status st = antumbra::core::check_struct_size(ctx, std::string(fn) + ": desc", desc->struct_size,
+                                                               sizeof(antumbra_mesh_positions_desc)))
+        return st;
+    if (antumbra_status st = antumbra::core::require_own_gl(ctx, fn)) return st;
+    return antumbra::core::guarded(ctx, fn, [&] { return update_positions(*scene, mesh, *desc); });
+}
+
 ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumbra_mesh mesh) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_mesh_destroy", "scene");
     auto it = scene->meshes.find(mesh.id);
     if (it == scene->meshes.end())
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
@@ -475,6 +538,8 @@ ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumb
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_STATE,
                                     "antumbra_mesh_destroy: " + std::to_string(it->second->users) +
                                         " instance(s) still use mesh " + std::to_string(mesh.id));
+    // Deleting its buffers with another GL context current would delete the host's objects.
+    if (antumbra_status st = antumbra::core::require_own_gl(*scene->context, "antumbra_mesh_destroy")) return st;
     scene->meshes.erase(it);
     scene->geometry_generation++;
     return ANTUMBRA_OK;
@@ -482,11 +547,11 @@ ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumb
 
 ANTUMBRA_API antumbra_status antumbra_instance_create(antumbra_scene* scene, const antumbra_instance_desc* desc,
                                                       antumbra_instance* out_instance) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_instance_create", "scene");
     if (!out_instance)
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_instance_create: out_instance is NULL");
     if (antumbra_status st = check_instance_desc(*scene, desc, "antumbra_instance_create")) return st;
-    const uint32_t id = scene->next_id++;
+    const uint32_t id = next_handle();
     Instance inst;
     fill_instance(*scene, inst, id, *desc);
     scene->meshes.at(desc->mesh.id)->users++;
@@ -498,7 +563,7 @@ ANTUMBRA_API antumbra_status antumbra_instance_create(antumbra_scene* scene, con
 
 ANTUMBRA_API antumbra_status antumbra_instance_update(antumbra_scene* scene, antumbra_instance instance,
                                                       const antumbra_instance_desc* desc) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_instance_update", "scene");
     auto it = scene->instances.find(instance.id);
     if (it == scene->instances.end())
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
@@ -512,7 +577,7 @@ ANTUMBRA_API antumbra_status antumbra_instance_update(antumbra_scene* scene, ant
 }
 
 ANTUMBRA_API antumbra_status antumbra_instance_destroy(antumbra_scene* scene, antumbra_instance instance) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_instance_destroy", "scene");
     auto it = scene->instances.find(instance.id);
     if (it == scene->instances.end())
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
@@ -525,11 +590,11 @@ ANTUMBRA_API antumbra_status antumbra_instance_destroy(antumbra_scene* scene, an
 
 ANTUMBRA_API antumbra_status antumbra_light_create(antumbra_scene* scene, const antumbra_light_desc* desc,
                                                    antumbra_light* out_light) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_light_create", "scene");
     if (!out_light) return scene->context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_light_create: out_light is NULL");
     antumbra_light_desc normalized{};
     if (antumbra_status st = check_light_desc(*scene->context, desc, "antumbra_light_create", normalized)) return st;
-    const uint32_t id = scene->next_id++;
+    const uint32_t id = next_handle();
     Light light;
     light.desc = normalized;
     light.id = id;
@@ -541,7 +606,7 @@ ANTUMBRA_API antumbra_status antumbra_light_create(antumbra_scene* scene, const 
 
 ANTUMBRA_API antumbra_status antumbra_light_update(antumbra_scene* scene, antumbra_light light,
                                                    const antumbra_light_desc* desc) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_light_update", "scene");
     auto it = scene->lights.find(light.id);
     if (it == scene->lights.end())
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
@@ -554,7 +619,7 @@ ANTUMBRA_API antumbra_status antumbra_light_update(antumbra_scene* scene, antumb
 }
 
 ANTUMBRA_API antumbra_status antumbra_light_destroy(antumbra_scene* scene, antumbra_light light) {
-    if (!scene) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+    if (!scene) return antumbra::core::null_object("antumbra_light_destroy", "scene");
     if (!scene->lights.erase(light.id))
         return scene->context->fail(ANTUMBRA_ERROR_INVALID_HANDLE,
                                     "antumbra_light_destroy: light " + std::to_string(light.id) + " is not in this scene");
