@@ -83,7 +83,9 @@ void check_stencil_budget(antumbra_technique& technique, const antumbra_scene& s
     const uint32_t bits = counting_bits(frame.stencil_mask);
     if (bits == 0 || bits >= 32) return;  // none granted is refused by validation
     uint64_t need = 0;
-    for (const auto& [id, inst] : scene.instances) {
+    for (const auto& entry : scene.instances) {
+        // A named reference, not a structured binding: C++17 lambdas (clang) cannot capture those.
+        const auto& inst = entry.second;
         if (inst.hidden || (inst.data.flags & ANTUMBRA_INSTANCE_NO_CAST)) continue;
         auto mesh = scene.meshes.find(inst.mesh_id);
         if (mesh == scene.meshes.end()) continue;

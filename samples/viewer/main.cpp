@@ -72,6 +72,8 @@ struct Overlay {
     std::optional<AccuracyResult> result;
     antumbra::gl::Texture texture;
     bool wanted = false;     // a request is waiting for the next rendered frame
+    bool awaiting = false;   // a job was started and its result not yet taken (a job that
+                             // has finished is no longer busy, but its result is unread)
     bool printed = false;
     std::string message;
 };
@@ -321,7 +323,7 @@ int main(int argc, char** argv) {
                 const Clock::time_point frame_start = Clock::now();
                 const bool frames_done = options.frames > 0 && frame >= options.frames;
                 // --frames ends the run, but not before a requested overlay has arrived.
-                if (frames_done && !overlay.wanted && !accuracy.busy()) break;
+                if (frames_done && !overlay.wanted && !overlay.awaiting) break;
                 if (frames_done && std::chrono::duration<double>(Clock::now() - started).count() > 900.0)
                     throw std::runtime_error("the accuracy overlay did not finish in 15 minutes");
 
@@ -525,9 +527,11 @@ int main(int argc, char** argv) {
                         overlay.message.clear();
                         overlay.printed = false;
                         accuracy.start(std::move(r));
+                        overlay.awaiting = true;
                     }
                 }
                 if (std::optional<AccuracyResult> res = accuracy.take()) {
+                    overlay.awaiting = false;
                     overlay.result = std::move(res);
                     const AccuracyResult& a = *overlay.result;
                     if (a.error.empty()) {
@@ -692,7 +696,7 @@ int main(int argc, char** argv) {
                 gl.Viewport(0, 0, fb_w, fb_h);
                 ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
-                const bool last = options.frames > 0 && frame + 1 >= options.frames && !overlay.wanted && !accuracy.busy();
+                const bool last = options.frames > 0 && frame + 1 >= options.frames && !overlay.wanted && !overlay.awaiting;
                 if (last && !options.screenshot.empty()) pending_screenshots.push_back(options.screenshot);
                 for (const std::string& path : pending_screenshots) save_screenshot(gl, fb_w, fb_h, path);
                 pending_screenshots.clear();

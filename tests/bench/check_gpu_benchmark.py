@@ -88,7 +88,11 @@ def main():
             fail(f"phase {name} traced references on the benchmark side ({phases[name]['references_traced_here']}): "
                  "the bundle's cache does not match what the phase measures")
     records = data["records"]
-    declared = {t["name"] for t in data["techniques"] if not t["ambient_occlusion"]}
+    # Every declared technique that handles one of the phase's lights must be measured
+    # (area-light techniques are not part of the Table 3.1 comparison's point-like lights).
+    phase_lights = {r["light"] for r in records if r["phase"] == "table31"}
+    declared = {t["name"] for t in data["techniques"]
+                if not t["ambient_occlusion"] and phase_lights & set(t["lights"])}
     measured = {r["technique"] for r in records if r["phase"] == "table31"}
     if declared - measured:
         fail(f"techniques declared but not measured in table31: {sorted(declared - measured)}")
