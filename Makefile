@@ -26,9 +26,11 @@ test: build
 	@ctest --test-dir $(BUILD) --output-on-failure
 
 # The main job: every technique and setting on the built-in scene under a directional, a
-# spot and a point light, four views, against the ray-traced reference (a few minutes).
+# spot, a point and a rect area light (arealight and pcss handle only area lights), four
+# views, against the ray-traced reference (minutes).
 demo: build
-	@$(BUILD)/bin/antumbra-bench --views 4 --light directional --light spot --light point
+	@$(BUILD)/bin/antumbra-bench --views 4 --light directional --light spot --light point \
+	    --light rect
 
 # ASan + UBSan (any finding aborts its test) and LSan with Mesa/llvmpipe suppressed; the
 # Python test preloads the runtimes (bindings/python/CMakeLists.txt). docs/reliability.md.
