@@ -14,6 +14,7 @@ add_library(antumbra_shadow STATIC
     screen_frame.cpp
     caster_geometry.cpp
     shadow_map_2d.cpp
+    shadow_map_cube.cpp
     map_export.cpp
     map_target.cpp
     map_inputs.cpp

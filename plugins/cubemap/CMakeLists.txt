@@ -1,1 +1,1 @@
-antumbra_add_plugin(cubemap SOURCES cubemap.cpp cube_shadow_map.cpp cube_resolve.cpp LIBRARIES antumbra_shadow)
+antumbra_add_plugin(cubemap SOURCES cubemap.cpp cube_resolve.cpp LIBRARIES antumbra_shadow)

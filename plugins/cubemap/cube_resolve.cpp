@@ -46,7 +46,7 @@ void main() { o_visibility = vec4(visibility(), 0.0, 0.0, 1.0); }
 CubeResolve::CubeResolve() : pass_(shadow::kGlslLookupCube, kResolveMain) {}
 
 bool CubeResolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
-                       const CubeLight& light, const CubeShadowMap* map, std::string& error) {
+                       const shadow::CubeLight& light, const shadow::CubeShadowMap* map, std::string& error) {
     using shadow::set_uniform;
     const antumbra_plugin_frame& frame = *call.frame;
     const GLuint program = pass_.begin(gl, frame, settings, map != nullptr, error);

@@ -2,10 +2,9 @@
 // the range, move the receiver by the bias, and filter the cube map in direction space.
 #pragma once
 
-#include "cube_shadow_map.hpp"
-
 #include "shadow/params.hpp"
 #include "shadow/screen_pass.hpp"
+#include "shadow/shadow_map_cube.hpp"
 
 #include <antumbra/plugin.h>
 
@@ -18,7 +17,7 @@ public:
     CubeResolve();
     // `map` is null when nothing can shadow: then only the range decides.
     bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
-              const CubeLight& light, const CubeShadowMap* map, std::string& error);
+              const shadow::CubeLight& light, const shadow::CubeShadowMap* map, std::string& error);
 
 private:
     shadow::ScreenPass pass_;

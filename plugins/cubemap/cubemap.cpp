@@ -1,15 +1,15 @@
 // `cubemap`: omnidirectional shadow maps for point lights.
 //
 // prepare fits near and far to the light's range and the scene and fills the six faces of
-// a cube map of distance to the light (cube_shadow_map.hpp: three fill methods with the
-// same result), unless light, casters and settings are unchanged (stats->cached = 1).
+// a cube map of distance to the light (lib/shadow/shadow_map_cube.hpp: three fill methods
+// with the same result), unless light, casters and settings are unchanged (stats->cached = 1).
 // render prepares if needed and runs the screen pass (cube_resolve.hpp). Bias modes and
 // filters are lib/shadow's, shared with the shadowmap plugin.
 #include "cube_resolve.hpp"
-#include "cube_shadow_map.hpp"
 
 #include "shadow/map_inputs.hpp"
 #include "shadow/params.hpp"
+#include "shadow/shadow_map_cube.hpp"
 
 #include "shadow/map_technique.hpp"
 
@@ -21,12 +21,12 @@ namespace {
 
 using namespace antumbra;
 
-constexpr plugin::Param<cubemap::FillMethod> kParamFillMethod{shadow::kFirstPluginParamId};
+constexpr plugin::Param<shadow::CubeFillMethod> kParamFillMethod{shadow::kFirstPluginParamId};
 
 // The map is reused while its inputs, the fill method and near/far are as they were.
 struct MapKey {
     shadow::MapInputs inputs;
-    cubemap::FillMethod method = cubemap::FillMethod::six_passes;
+    shadow::CubeFillMethod method = shadow::CubeFillMethod::six_passes;
     double near_plane = 0.0, far_plane = 0.0;
     bool operator==(const MapKey& o) const {
         return inputs == o.inputs && method == o.method && near_plane == o.near_plane && far_plane == o.far_plane;
@@ -34,7 +34,7 @@ struct MapKey {
 };
 
 using CubeMapTechniqueBase =
-    shadow::MapTechniqueOf<cubemap::CubeShadowMap, cubemap::CubeResolve, cubemap::CubeLight, MapKey>;
+    shadow::MapTechniqueOf<shadow::CubeShadowMap, cubemap::CubeResolve, shadow::CubeLight, MapKey>;
 
 class CubeMapTechnique final : public CubeMapTechniqueBase {
 public:
@@ -43,15 +43,10 @@ public:
 protected:
     antumbra_status update_map(const antumbra_call& call) override {
         const shadow::MapSettings settings = shadow::read_settings(call);
-        const cubemap::FillMethod method = plugin::param(call, kParamFillMethod);
-        const antumbra_plugin_light& light = *call.light;
+        const shadow::CubeFillMethod method = plugin::param(call, kParamFillMethod);
         const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
-        const glm::dvec3 position(light.desc.position[0], light.desc.position[1], light.desc.position[2]);
-        light_.position = position;
-        // The map stores distance, so the near plane only clips: it may come as close to the
-        // light as float clip coordinates allow.
-        light_.range = shadow::fit_point(scene, position, light.desc.range, 1e-6);
-        has_map_ = shadow::needs_map(light, scene) && !light_.range.empty;
+        light_ = shadow::fit_cube_light(*call.light, scene);
+        has_map_ = shadow::needs_map(*call.light, scene) && !light_.range.empty;
         if (!has_map_) return ANTUMBRA_OK;
 
         const MapKey key{shadow::MapInputs::of(call, settings), method, light_.range.near_plane,

@@ -1,4 +1,4 @@
-#include "cube_shadow_map.hpp"
+#include "shadow/shadow_map_cube.hpp"
 
 #include "shadow/convex.hpp"
 #include "shadow/frame_math.hpp"
@@ -10,7 +10,7 @@
 
 #include <algorithm>
 
-namespace antumbra::cubemap {
+namespace antumbra::shadow {
 
 namespace {
 
@@ -124,20 +124,39 @@ void main() {
 }
 )";
 
-shadow::Box instance_box(const antumbra_instance_data& inst) {
-    shadow::Box b;
+Box instance_box(const antumbra_instance_data& inst) {
+    Box b;
     b.min = glm::dvec3(inst.world_min[0], inst.world_min[1], inst.world_min[2]);
     b.max = glm::dvec3(inst.world_max[0], inst.world_max[1], inst.world_max[2]);
     return b;
 }
 
 // Bounds that miss a plane by more than float rounding of the positions can be skipped.
-double cull_tolerance(const shadow::Box& b, const glm::dvec3& light) {
+double cull_tolerance(const Box& b, const glm::dvec3& light) {
     const glm::dvec3 e = glm::max(glm::abs(b.min - light), glm::abs(b.max - light));
     return 1e-5 * std::max({e.x, e.y, e.z, 1e-30});
 }
 
 }  // namespace
+
+const char* const kGlslCubeDistance = R"(
+layout(binding = 3) uniform samplerCube u_cube_distance;  // nearest, no comparison
+uniform float u_cube_distance_far;                        // stored value = distance / far
+uniform float u_cube_distance_resolution;                 // per face
+float cube_caster_distance(vec3 p) { return texture(u_cube_distance, p).r * u_cube_distance_far; }
+// A face texel spans 2 / resolution on the face plane at unit distance along its axis.
+float cube_texel_footprint(vec3 p) {
+    vec3 a = abs(p);
+    return 2.0 * max(a.x, max(a.y, a.z)) / u_cube_distance_resolution;
+}
+)";
+
+CubeLight fit_cube_light(const antumbra_plugin_light& light, const ShadowScene& scene) {
+    CubeLight fitted;
+    fitted.position = glm::dvec3(light.desc.position[0], light.desc.position[1], light.desc.position[2]);
+    fitted.range = fit_point(scene, fitted.position, light.desc.range, 1e-6);
+    return fitted;
+}
 
 bool CubeShadowMap::build_programs(const GladGLContext& gl, std::string& error) {
     if (programs_[0]) return true;
@@ -163,19 +182,23 @@ bool CubeShadowMap::build_programs(const GladGLContext& gl, std::string& error) 
     return true;
 }
 
-bool CubeShadowMap::ensure(const GladGLContext& gl, int resolution, shadow::DepthFormat format, std::string& error) {
+bool CubeShadowMap::ensure(const GladGLContext& gl, int resolution, DepthFormat format, std::string& error) {
     if (!build_programs(gl, error)) return false;
     if (texture_ && resolution == resolution_ && format == format_) return true;
-    const shadow::DepthFormatInfo& info = shadow::depth_format_info(format);
+    const DepthFormatInfo& info = depth_format_info(format);
     texture_ = gl::make_texture(gl, GL_TEXTURE_CUBE_MAP);
     gl.TextureStorage2D(texture_.get(), 1, info.internal_format, resolution, resolution);
     if (!fbo_) fbo_ = gl::make_framebuffer(gl);
-    if (!shadow::attach_depth_only(gl, fbo_.get(), texture_.get())) {
+    if (!attach_depth_only(gl, fbo_.get(), texture_.get())) {
         texture_.reset();
         error = "the cube-map framebuffer (6 x " + std::to_string(resolution) + "^2) is incomplete";
         return false;
     }
-    compare_ = shadow::make_compare_sampler(gl, GL_LEQUAL, GL_CLAMP_TO_EDGE);
+    compare_ = make_compare_sampler(gl, GL_LEQUAL, GL_CLAMP_TO_EDGE);
+    nearest_ = gl::make_sampler(gl);
+    for (const GLenum filter : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
+        gl.SamplerParameteri(nearest_.get(), filter, GL_NEAREST);
+    gl.SamplerParameteri(nearest_.get(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
     resolution_ = resolution;
     format_ = format;
     return true;
@@ -183,21 +206,21 @@ bool CubeShadowMap::ensure(const GladGLContext& gl, int resolution, shadow::Dept
 
 void CubeShadowMap::draw_instance(const GladGLContext& gl, GLuint program, const antumbra_scene_data& scene,
                                   const antumbra_instance_data& inst, const CubeLight& light,
-                                  const shadow::BiasSettings& bias, gl::PassProfiler& profiler) {
+                                  const BiasSettings& bias, gl::PassProfiler& profiler) {
     const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
-    const shadow::CasterRaster raster = shadow::caster_raster(bias, mesh.flags);
+    const CasterRaster raster = caster_raster(bias, mesh.flags);
     if (raster.cull_front_faces) {
         gl.Enable(GL_CULL_FACE);
         gl.CullFace(GL_FRONT);
     } else {
         gl.Disable(GL_CULL_FACE);
     }
-    const double step = shadow::depth_format_info(format_).resolution;
+    const double step = depth_format_info(format_).resolution;
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_offset_factor"), float(raster.offset_factor));
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_offset_units"), float(raster.offset_units * step));
     glm::dmat4 light_from_world(1.0);
     light_from_world[3] = glm::dvec4(-light.position, 1.0);
-    const glm::mat4 m(light_from_world * shadow::to_dmat4(inst.model));
+    const glm::mat4 m(light_from_world * to_dmat4(inst.model));
     gl.ProgramUniformMatrix4fv(program, gl.GetUniformLocation(program, "u_light_from_object"), 1, GL_FALSE,
                                glm::value_ptr(m));
     geometry_.bind(gl, mesh);
@@ -205,7 +228,7 @@ void CubeShadowMap::draw_instance(const GladGLContext& gl, GLuint program, const
 }
 
 void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
-                           const shadow::BiasSettings& bias, FillMethod method, gl::PassProfiler& profiler) {
+                           const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler) {
     const GLuint program = programs_[size_t(method)].get();
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.get());
     gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution_), float(resolution_));
@@ -226,13 +249,13 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
     std::vector<const antumbra_instance_data*> casters;
     for (uint32_t i = 0; i < scene.instance_count; ++i) {
         const antumbra_instance_data& inst = scene.instances[i];
-        if (!shadow::casts_shadow(scene, inst)) continue;
-        const shadow::Box box = instance_box(inst);
+        if (!casts_shadow(scene, inst)) continue;
+        const Box box = instance_box(inst);
         if (box.distance(light.position) > light.range.far_plane * (1.0 + 1e-5)) continue;
         casters.push_back(&inst);
     }
 
-    if (method == FillMethod::six_passes) {
+    if (method == CubeFillMethod::six_passes) {
         static const char* const kFaceNames[6] = {"cube_face_+x", "cube_face_-x", "cube_face_+y",
                                                   "cube_face_-y", "cube_face_+z", "cube_face_-z"};
         for (int face = 0; face < 6; ++face) {
@@ -240,11 +263,11 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
             gl.NamedFramebufferTextureLayer(fbo_.get(), GL_DEPTH_ATTACHMENT, texture_.get(), 0, face);
             gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
             gl.ProgramUniform1i(program, gl.GetUniformLocation(program, "u_face"), face);
-            const glm::dmat4 clip = shadow::cube_face_clip_from_world(face, light.position, light.range.near_plane);
-            const std::vector<shadow::Plane> planes = shadow::clip_volume_planes(clip, true, true, false);
+            const glm::dmat4 clip = cube_face_clip_from_world(face, light.position, light.range.near_plane);
+            const std::vector<Plane> planes = clip_volume_planes(clip, true, true, false);
             for (const antumbra_instance_data* inst : casters) {
-                const shadow::Box box = instance_box(*inst);
-                if (shadow::outside(planes, box, cull_tolerance(box, light.position))) continue;
+                const Box box = instance_box(*inst);
+                if (outside(planes, box, cull_tolerance(box, light.position))) continue;
                 draw_instance(gl, program, scene, *inst, light, bias, profiler);
             }
             profiler.end_pass();
@@ -253,7 +276,7 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
         gl.NamedFramebufferTexture(fbo_.get(), GL_DEPTH_ATTACHMENT, texture_.get(), 0);
         return;
     }
-    profiler.begin_pass(method == FillMethod::geometry_fanout ? "cube_fanout" : "cube_invocations");
+    profiler.begin_pass(method == CubeFillMethod::geometry_fanout ? "cube_fanout" : "cube_invocations");
     gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
     for (const antumbra_instance_data* inst : casters) draw_instance(gl, program, scene, *inst, light, bias, profiler);
     profiler.end_pass();
@@ -264,9 +287,16 @@ void CubeShadowMap::bind_for_lookup(const GladGLContext& gl, GLuint unit) const 
     gl.BindSampler(unit, compare_.get());
 }
 
-uint64_t CubeShadowMap::memory_bytes() const {
-    if (!texture_) return 0;
-    return 6ull * uint64_t(resolution_) * uint64_t(resolution_) * shadow::depth_format_info(format_).bytes_per_texel;
+void CubeShadowMap::bind_for_distance_read(const GladGLContext& gl, GLuint program, const CubeLight& light) const {
+    gl.BindTextureUnit(kUnitCubeDistance, texture_.get());
+    gl.BindSampler(kUnitCubeDistance, nearest_.get());
+    gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_cube_distance_far"), float(light.range.far_plane));
+    gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_cube_distance_resolution"), float(resolution_));
 }
 
-}  // namespace antumbra::cubemap
+uint64_t CubeShadowMap::memory_bytes() const {
+    if (!texture_) return 0;
+    return 6ull * uint64_t(resolution_) * uint64_t(resolution_) * depth_format_info(format_).bytes_per_texel;
+}
+
+}  // namespace antumbra::shadow

@@ -1,0 +1,115 @@
+// A cube shadow map of a point light: the block every technique with point lights builds
+// on (cubemap; the hybrid's point lights). Its interface, in the order a technique uses it:
+//
+//   fit_cube_light(light, scene)     near/far fitted to the light's range and the scene
+//                                    (CubeLight; range.empty: nothing there can be
+//                                    shadowed, draw no map)
+//   ensure(gl, resolution, format)   the GL_TEXTURE_CUBE_MAP, six resolution^2 faces
+//   render(gl, scene, light, ...)    clears and fills the six faces (three methods, below)
+//   bind_for_lookup(gl, unit)        the map with its comparison sampler, for
+//                                    kGlslLookupCube (glsl.hpp: filtered receiver-plane tests)
+//   bind_for_distance_read(gl, ...)  the map with a nearest, non-comparing sampler on
+//                                    kUnitCubeDistance and the uniforms kGlslCubeDistance
+//                                    reads. For a light-relative point p (world position
+//                                    minus the light's), that GLSL gives
+//                                      cube_caster_distance(p)  world distance from the light
+//                                                               to the nearest caster along
+//                                                               p's direction (the far
+//                                                               distance where there is none)
+//                                      cube_texel_footprint(p)  world size of one texel at p
+//
+// The map stores distance to the light divided by the far distance (linear, so every face
+// stores the same quantity, seamless filtering across face borders compares like with like,
+// and precision does not depend on how close the near plane is; see docs/shadowmap.md).
+// Three ways to fill it:
+//
+//   six_passes            one pass per face; instances whose bounds miss a face's frustum
+//                         are not drawn into it
+//   geometry_fanout       one pass; a geometry shader emits each triangle to every face
+//                         whose frustum it may touch (gl_Layer)
+//   geometry_invocations  one pass; a geometry shader with invocations = 6, invocation i
+//                         emitting the triangle to face i when it may touch it
+//
+// All three produce the same texels bit for bit: positions are the same float products in
+// every stage (`precise`), face projections are exact permutations, and a triangle or
+// instance is skipped only when it lies wholly outside one plane of a face (so clipping
+// would have removed all of it anyway).
+//
+// Context rule: every member that takes `gl` runs on the thread where that context is
+// current, inside a plugin call's state scope; GL objects live until the map is destroyed
+// (with its technique instance).
+#pragma once
+
+#include "shadow/bias.hpp"
+#include "shadow/caster_geometry.hpp"
+#include "shadow/depth_format.hpp"
+#include "shadow/light_space.hpp"
+#include "shadow/shadow_scene.hpp"
+
+#include "gl/objects.hpp"
+#include "gl/profiler.hpp"
+
+#include <antumbra/plugin.h>
+
+#include <array>
+#include <string>
+
+namespace antumbra::shadow {
+
+// The unit bind_for_distance_read uses (the lookup's comparison sampler is on kUnitShadowMap).
+constexpr int kUnitCubeDistance = 3;
+
+// GLSL, after build_program's #version. Independent of kGlslLookupCube (its own uniform
+// names), so one shader may hold both.
+extern const char* const kGlslCubeDistance;
+
+enum class CubeFillMethod : int { six_passes = 0, geometry_fanout = 1, geometry_invocations = 2 };
+
+struct CubeLight {
+    glm::dvec3 position{0.0};
+    CubeRange range;
+};
+
+// Position and near/far of a point light over `scene`. The map stores distance, so the
+// near plane only clips: it comes as close to the light as float clip coordinates allow.
+CubeLight fit_cube_light(const antumbra_plugin_light& light, const ShadowScene& scene);
+
+class CubeShadowMap {
+public:
+    // (Re)allocates the cube for this size and format (nothing when unchanged). False with
+    // `error` set when GL cannot make it.
+    bool ensure(const GladGLContext& gl, int resolution, DepthFormat format, std::string& error);
+    // Fills the map; records one profiler pass per face (six_passes) or one in all. Leaves
+    // GL state for the caller's state scope to restore.
+    void render(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
+                const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler);
+    // Binds the map with its comparison sampler (bilinear, LEQUAL) to `unit`.
+    void bind_for_lookup(const GladGLContext& gl, GLuint unit) const;
+    // Binds the map with a nearest, non-comparing sampler to kUnitCubeDistance and sets
+    // kGlslCubeDistance's uniforms of `program` for `light` (the light it was drawn for).
+    void bind_for_distance_read(const GladGLContext& gl, GLuint program, const CubeLight& light) const;
+
+    bool allocated() const { return bool(texture_); }
+    uint64_t memory_bytes() const;
+    GLuint texture() const { return texture_.get(); }
+    GLuint sampler() const { return compare_.get(); }
+    int resolution() const { return resolution_; }
+    DepthFormat format() const { return format_; }
+
+private:
+    bool build_programs(const GladGLContext& gl, std::string& error);
+    void draw_instance(const GladGLContext& gl, GLuint program, const antumbra_scene_data& scene,
+                       const antumbra_instance_data& inst, const CubeLight& light, const BiasSettings& bias,
+                       gl::PassProfiler& profiler);
+
+    gl::Texture texture_;
+    gl::Framebuffer fbo_;
+    gl::Sampler compare_;
+    gl::Sampler nearest_;
+    std::array<gl::Program, 3> programs_;  // by CubeFillMethod
+    CasterGeometry geometry_;
+    int resolution_ = 0;
+    DepthFormat format_ = DepthFormat::depth32f;
+};
+
+}  // namespace antumbra::shadow
