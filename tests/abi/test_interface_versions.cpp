@@ -3,26 +3,15 @@
 // on lib/plugin negotiate version 2; extensions answer NULL for ids nobody offers.
 #include <catch2/catch.hpp>
 
-#include "gl_fixture.hpp"
-#include "host/antumbra_bridge.hpp"
-#include "host/gbuffer.hpp"
-#include "host/image_io.hpp"
+#include "one_box_fixture.hpp"
 
 #include <cstring>
 
 using namespace antumbra::host;
 
 namespace {
-struct VersionFixture {
-    explicit VersionFixture(const std::string& path) {
-        check(antumbra_plugin_load(lib.get(), path.c_str(), &plugin), lib.get(), "load");
-        check(antumbra_technique_create(lib.get(), plugin, &tech), lib.get(), "create");
-        scene.name = "one box";
-        scene.add_instance(scene.add_mesh(make_box(glm::dvec3(0.5))), glm::dmat4(1.0), glm::vec3(1.0f));
-        scene.lights.push_back(directional_light_for(scene.bounds()));
-        registered = std::make_unique<RegisteredScene>(lib.get(), scene);
-    }
-    ~VersionFixture() { antumbra_technique_destroy(tech); }
+struct VersionFixture : OneBoxFixture {
+    explicit VersionFixture(const std::string& path) : OneBoxFixture(path) {}
     uint32_t interface_version() const {
         antumbra_technique_info info{};
         info.struct_size = sizeof info;
@@ -30,17 +19,8 @@ struct VersionFixture {
         return info.interface_version;
     }
     antumbra_status render(antumbra_stats* stats = nullptr) {
-        antumbra_frame_desc f = gbuffer.frame(camera);
-        return antumbra_technique_render(tech, registered->get(), registered->lights()[0], &f, stats);
+        return OneBoxFixture::render(registered->lights()[0], stats);
     }
-    EglContext& egl = test_gl();
-    Library lib{0, kLogSilent};
-    antumbra_plugin* plugin = nullptr;
-    antumbra_technique* tech = nullptr;
-    Scene scene;
-    std::unique_ptr<RegisteredScene> registered;
-    GBuffer gbuffer{egl.gl(), 16, 16};
-    Camera camera = orbit_camera(scene.bounds(), 0.3, 0.3, 16, 16);
 };
 }  // namespace
 

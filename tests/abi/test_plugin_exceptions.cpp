@@ -6,10 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "gl/state.hpp"
-#include "gl_fixture.hpp"
-#include "host/antumbra_bridge.hpp"
-#include "host/gbuffer.hpp"
-#include "host/image_io.hpp"
+#include "one_box_fixture.hpp"
 
 #include <cstdlib>
 
@@ -17,22 +14,8 @@ using namespace antumbra::host;
 
 namespace {
 
-struct ThrowerFixture {
-    ThrowerFixture() {
-        const std::string path = test_plugin_dir() + "/thrower.so";
-        check(antumbra_plugin_load(lib.get(), path.c_str(), &plugin), lib.get(), "load thrower");
-        check(antumbra_technique_create(lib.get(), plugin, &tech), lib.get(), "create thrower");
-        scene.name = "one box";
-        scene.add_instance(scene.add_mesh(make_box(glm::dvec3(0.5))), glm::dmat4(1.0), glm::vec3(1.0f));
-        scene.lights.push_back(directional_light_for(scene.bounds()));
-        registered = std::make_unique<RegisteredScene>(lib.get(), scene);
-    }
-    ~ThrowerFixture() { antumbra_technique_destroy(tech); }
-    uint32_t id(const char* name) const {
-        uint32_t i = 0;
-        REQUIRE(antumbra_plugin_find_param(plugin, name, &i) == ANTUMBRA_OK);
-        return i;
-    }
+struct ThrowerFixture : OneBoxFixture {
+    ThrowerFixture() : OneBoxFixture(test_plugin_dir() + "/thrower.so") {}
     void throw_at(double where) { REQUIRE(antumbra_technique_set_param(tech, id("throw_at"), where) == ANTUMBRA_OK); }
     antumbra_status call(bool render) {
         antumbra_frame_desc f = gbuffer.frame(camera);
@@ -52,14 +35,6 @@ struct ThrowerFixture {
         egl.gl().GetQueryiv(target, GL_CURRENT_QUERY, &q);
         return q;
     }
-    EglContext& egl = test_gl();
-    Library lib{0, kLogSilent};
-    antumbra_plugin* plugin = nullptr;
-    antumbra_technique* tech = nullptr;
-    Scene scene;
-    std::unique_ptr<RegisteredScene> registered;
-    GBuffer gbuffer{egl.gl(), 16, 16};
-    Camera camera = orbit_camera(scene.bounds(), 0.3, 0.3, 16, 16);
 };
 
 }  // namespace

@@ -2,49 +2,19 @@
 // values reaching the plugin, re-creation for NEEDS_RECREATE parameters, light types.
 #include <catch2/catch.hpp>
 
-#include "gl_fixture.hpp"
-#include "host/antumbra_bridge.hpp"
-#include "host/gbuffer.hpp"
-#include "host/image_io.hpp"
+#include "one_box_fixture.hpp"
 
 #include <algorithm>
 
 using namespace antumbra::host;
 
 namespace {
-struct ProbeFixture {
-    ProbeFixture() {
-        const std::string path = test_plugin_dir() + "/probe.so";
-        check(antumbra_plugin_load(lib.get(), path.c_str(), &plugin), lib.get(), "load probe");
-        check(antumbra_technique_create(lib.get(), plugin, &tech), lib.get(), "create probe");
-        scene.name = "one box";
-        scene.add_instance(scene.add_mesh(make_box(glm::dvec3(0.5))), glm::dmat4(1.0), glm::vec3(1.0f));
-        scene.lights.push_back(directional_light_for(scene.bounds()));
-        scene.lights.push_back(point_light_for(scene.bounds()));
-        registered = std::make_unique<RegisteredScene>(lib.get(), scene);
-    }
-    ~ProbeFixture() { antumbra_technique_destroy(tech); }
-    uint32_t id(const char* name) {
-        uint32_t i = 0;
-        REQUIRE(antumbra_plugin_find_param(plugin, name, &i) == ANTUMBRA_OK);
-        return i;
-    }
-    antumbra_status render(antumbra_light light) {
-        antumbra_frame_desc f = gbuffer.frame(camera);
-        return antumbra_technique_render(tech, registered->get(), light, &f, nullptr);
-    }
+struct ProbeFixture : OneBoxFixture {
+    ProbeFixture() : OneBoxFixture(test_plugin_dir() + "/probe.so") {}
     size_t creations() const {
         return size_t(std::count_if(lib.log().begin(), lib.log().end(),
                                     [](const std::string& s) { return s.find("probe created") != std::string::npos; }));
     }
-    EglContext& egl = test_gl();
-    Library lib{0, kLogSilent};
-    antumbra_plugin* plugin = nullptr;
-    antumbra_technique* tech = nullptr;
-    Scene scene;
-    std::unique_ptr<RegisteredScene> registered;
-    GBuffer gbuffer{egl.gl(), 16, 16};
-    Camera camera = orbit_camera(scene.bounds(), 0.3, 0.3, 16, 16);
 };
 }  // namespace
 
