@@ -1,9 +1,17 @@
 # antumbra_plugin_support: what every technique plugin is built from (negotiation, GL
-# loading, state capture/restore around each call, the output framebuffer, statistics).
+# loading, state capture/restore around each call, the output framebuffer, statistics,
+# the screen frame, plugin-owned render targets and the second depth layer).
 add_library(antumbra_plugin_support STATIC
     technique_base.cpp
     params.cpp
-    negotiation.cpp)
+    negotiation.cpp
+    passes.cpp
+    frame_math.cpp
+    screen_frame.cpp
+    screen_frame_glsl.cpp
+    scene_geometry.cpp
+    render_target.cpp
+    second_depth_layer.cpp)
 target_link_libraries(antumbra_plugin_support
     PUBLIC antumbra_gl
     PRIVATE antumbra_warnings)

@@ -10,8 +10,6 @@ add_library(antumbra_shadow STATIC
     filter.cpp
     params.cpp
     glsl.cpp
-    frame_math.cpp
-    screen_frame.cpp
     caster_geometry.cpp
     shadow_map_2d.cpp
     shadow_map_cube.cpp
@@ -20,13 +18,10 @@ add_library(antumbra_shadow STATIC
     map_inputs.cpp
     screen_programs.cpp
     screen_pass.cpp
-    map_technique.cpp
     light_fit.cpp
     shadow_map_array.cpp
     array_lookup.cpp
-    area_light.cpp
-    render_target.cpp
-    second_depth_layer.cpp)
+    area_light.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
 target_link_libraries(antumbra_shadow
     PUBLIC antumbra_plugin_support glm::glm

@@ -1,26 +1,13 @@
-// Drawing the scene's meshes from the library's own GL buffers (antumbra_mesh_data), with
-// a vertex array of the technique's own: what every shadow pass draws casters with.
+// What a shadow pass draws: the casting instances, with lib/plugin's SceneGeometry.
 #pragma once
 
-#include "gl/objects.hpp"
-#include "gl/profiler.hpp"
+#include "plugin/scene_geometry.hpp"
 
 #include <antumbra/plugin.h>
 
-#include <cstdint>
-
 namespace antumbra::shadow {
 
-class CasterGeometry {
-public:
-    // Binds the vertex array with `mesh`'s positions (attribute 0, vec3) and indices.
-    void bind(const GladGLContext& gl, const antumbra_mesh_data& mesh);
-    // One indexed draw of the bound mesh's triangles (counted by `profiler`).
-    void draw(const GladGLContext& gl, const antumbra_mesh_data& mesh, gl::PassProfiler& profiler) const;
-
-private:
-    gl::VertexArray vao_;
-};
+using CasterGeometry = plugin::SceneGeometry;
 
 // True for instances a shadow pass draws: casting, and with triangles.
 bool casts_shadow(const antumbra_scene_data& scene, const antumbra_instance_data& instance);

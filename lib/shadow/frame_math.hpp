@@ -1,26 +1,16 @@
-// The frame's matrices as the shadow code uses them: double precision, and what they say
-// about the depth convention.
+// Moved to lib/plugin/frame_math.hpp (the screen frame and the plugin-owned targets are not
+// shadow-map code). These names stay for the plugins that still spell them shadow::
+// (arealight, pcss, hybrid, ssao, lib/volumes, edited on other branches now); new code
+// includes "plugin/frame_math.hpp". Remove once every user says plugin::.
 #pragma once
 
-#include <antumbra/antumbra.h>
-#include <glad/gl.h>
-
-#include <glm/glm.hpp>
+#include "plugin/frame_math.hpp"
 
 namespace antumbra::shadow {
 
-glm::dmat4 to_dmat4(const double m[16]);
-
-// True when the projection maps the far plane to window depth 0 (reversed-Z): then the
-// background (cleared) depth is 0, else 1.
-bool is_reversed_depth(const glm::dmat4& projection);
-bool is_orthographic(const glm::dmat4& projection);
-
-// glProgramUniform wrappers converting double matrices to float at the last moment.
-void set_uniform(const GladGLContext& gl, GLuint program, const char* name, const glm::dmat4& m);
-void set_uniform(const GladGLContext& gl, GLuint program, const char* name, const glm::dmat3& m);
-void set_uniform(const GladGLContext& gl, GLuint program, const char* name, const glm::dvec3& v);
-void set_uniform(const GladGLContext& gl, GLuint program, const char* name, double v);
-void set_uniform(const GladGLContext& gl, GLuint program, const char* name, int v);
+using plugin::is_orthographic;
+using plugin::is_reversed_depth;
+using plugin::set_uniform;
+using plugin::to_dmat4;
 
 }  // namespace antumbra::shadow

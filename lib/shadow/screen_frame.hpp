@@ -1,21 +1,16 @@
-// The host's frame as the screen passes read it: its depth (and normals, when given) bound
-// to the kGlslScreenFrame units through sampler objects of our own (the host's texture
-// parameters stay as they are), and the uniforms that reconstruct view-space positions.
+// Moved to lib/plugin/screen_frame.hpp (the screen frame and the plugin-owned targets are not
+// shadow-map code). These names stay for the plugins that still spell them shadow::
+// (arealight, pcss, hybrid, ssao, lib/volumes, edited on other branches now); new code
+// includes "plugin/screen_frame.hpp". Remove once every user says plugin::.
 #pragma once
 
-#include "gl/objects.hpp"
-
-#include <antumbra/plugin.h>
+#include "plugin/screen_frame.hpp"
 
 namespace antumbra::shadow {
 
-class ScreenFrame {
-public:
-    // Binds textures and sets the kGlslScreenFrame uniforms of `program` for `frame`.
-    void bind(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame);
-
-private:
-    gl::Sampler nearest_;
-};
+using plugin::kGlslScreenFrame;
+using plugin::kUnitSceneDepth;
+using plugin::kUnitSceneNormals;
+using plugin::ScreenFrame;
 
 }  // namespace antumbra::shadow

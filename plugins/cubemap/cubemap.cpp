@@ -1,10 +1,10 @@
 // `cubemap`: omnidirectional shadow maps for point lights.
 //
-// prepare fits near and far to the light's range and the scene and fills the six faces of
-// a cube map of distance to the light (lib/shadow/shadow_map_cube.hpp: three fill methods
-// with the same result), unless light, casters and settings are unchanged (stats->cached = 1).
-// render prepares if needed and runs the screen pass (cube_resolve.hpp). Bias modes and
-// filters are lib/shadow's, shared with the shadowmap plugin.
+// Two passes (lib/shadow/map_technique.hpp). The map pass fits near and far to the light's
+// range and the scene and fills the six faces of a cube map of distance to the light
+// (lib/shadow/shadow_map_cube.hpp: three fill methods with the same result), unless light,
+// casters and settings are unchanged (stats->cached = 1). The resolve is the screen pass
+// (cube_resolve.hpp). Bias modes and filters are lib/shadow's, shared with shadowmap.
 #include "cube_resolve.hpp"
 
 #include "shadow/map_inputs.hpp"
@@ -41,20 +41,20 @@ public:
     using CubeMapTechniqueBase::CubeMapTechniqueBase;
 
 protected:
-    antumbra_status update_map(const antumbra_call& call) override {
-        const shadow::MapSettings settings = shadow::read_settings(call);
-        const shadow::CubeFillMethod method = plugin::param(call, kParamFillMethod);
+    MapKey fit(const antumbra_call& call, const shadow::MapSettings& settings) override {
         const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
         light_ = shadow::fit_cube_light(*call.light, scene);
         has_map_ = shadow::needs_map(*call.light, scene) && !light_.range.empty;
-        if (!has_map_) return ANTUMBRA_OK;
-
-        const MapKey key{shadow::MapInputs::of(call, settings), method, light_.range.near_plane,
-                         light_.range.far_plane};
-        return draw_unless_cached(key, call, settings, [&] {
-            map_.render(gl(), *call.scene, light_, settings.bias, method, profiler());
-        });
+        return MapKey{shadow::MapInputs::of(call, settings), plugin::param(call, kParamFillMethod),
+                      light_.range.near_plane, light_.range.far_plane};
     }
+
+    void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
+        map_.render(gl(), *call.scene, light_, settings.bias, plugin::param(call, kParamFillMethod), profiler());
+    }
+
+    // The cube map names its own passes: one per face, or one for the geometry-shader fill.
+    const char* map_pass_name() const override { return nullptr; }
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048};

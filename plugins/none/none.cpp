@@ -2,25 +2,27 @@
 // the simplest subject of the conformance suite. It runs no shadow pass at all: one clear
 // of the output's red channel inside the viewport.
 #include "plugin/negotiation.hpp"
-#include "plugin/technique_base.hpp"
+#include "plugin/passes.hpp"
 
 namespace {
 
-class NoShadows final : public antumbra::plugin::Technique {
+class NoShadows final : public antumbra::plugin::PassTechnique {
 public:
-    using Technique::Technique;
+    using PassTechnique::PassTechnique;
 
 protected:
-    antumbra_status prepare(const antumbra_call&) override { return ANTUMBRA_OK; }
-
-    antumbra_status render(const antumbra_call& call) override {
-        if (antumbra_status st = bind_output(*call.frame, false)) return st;
-        profiler().begin_pass("clear");
-        const GLfloat lit[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-        gl().ClearBufferfv(GL_COLOR, 0, lit);  // honours the scissor and the red-only mask
-        profiler().count_draw();
-        profiler().end_pass();
-        return ANTUMBRA_OK;
+    // One pass, in render only: prepare has nothing to bring up to date.
+    std::vector<antumbra::plugin::Pass> assemble() override {
+        antumbra::plugin::Pass clear;
+        clear.name = "clear";
+        clear.writes = antumbra::plugin::kOutput;
+        clear.run = [](antumbra::plugin::PassContext& c) -> antumbra_status {
+            const GLfloat lit[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+            c.gl().ClearBufferfv(GL_COLOR, 0, lit);  // honours the scissor and the red-only mask
+            c.profiler().count_draw();
+            return ANTUMBRA_OK;
+        };
+        return {clear};
     }
 };
 

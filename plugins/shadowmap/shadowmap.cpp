@@ -1,11 +1,12 @@
 // `shadowmap`: 2D shadow maps for directional and spot lights (Williams 1978).
 //
-// prepare fits the light's frustum (directional: to what the camera sees of the receivers
-// and the casters that can shadow it; spot: the cone), and draws the casters' depth into
-// the map unless the light, the casters, the map settings and the fitted matrix are all
-// as they were (then it issues nothing and reports stats->cached = 1). render prepares if
-// needed and runs the screen pass (resolve_pass.hpp). Everything a cube-map, hybrid or
-// area-light technique would share lives in lib/shadow.
+// Two passes (lib/shadow/map_technique.hpp). The map pass fits the light's frustum
+// (directional: to what the camera sees of the receivers and the casters that can shadow
+// it; spot: the cone), and draws the casters' depth into the map unless the light, the
+// casters, the map settings and the fitted matrix are all as they were (then it issues
+// nothing and reports stats->cached = 1). The resolve is the screen pass
+// (resolve_pass.hpp). Everything a cube-map, hybrid or area-light technique would share
+// lives in lib/shadow.
 #include "resolve_pass.hpp"
 
 #include "shadow/frame_math.hpp"
@@ -43,31 +44,23 @@ public:
     using ShadowMapTechniqueBase::ShadowMapTechniqueBase;
 
 protected:
-    antumbra_status update_map(const antumbra_call& call) override {
+    MapKey fit(const antumbra_call& call, const shadow::MapSettings& settings) override {
         exported_ = false;  // until this call's map is known good
-        const shadow::MapSettings settings = shadow::read_settings(call);
-        const antumbra_plugin_light& light = *call.light;
         const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
-        light_ = fit(call, settings, scene);
+        light_ = shadow::fit_map_light(call, scene, shadow::map_layout(settings),
+                                       shadow::depth_format_info(settings.format).min_near_ratio);
         // Nothing to draw: the light casts no shadow, nothing casts, or no receiver is lit.
-        has_map_ = shadow::needs_map(light, scene) && !light_.empty;
-        if (!has_map_) {
-            export_ = {};
-            exported_ = true;
-            return ANTUMBRA_OK;
-        }
+        has_map_ = shadow::needs_map(*call.light, scene) && !light_.empty;
+        return MapKey{shadow::MapInputs::of(call, settings), light_.view_proj};
+    }
 
-        const MapKey key{shadow::MapInputs::of(call, settings), light_.view_proj};
-        const antumbra_status st = draw_unless_cached(key, call, settings, [&] {
-            profiler().begin_pass("shadow_map");
-            map_.render(gl(), *call.scene, light_, settings.bias, profiler());
-            profiler().end_pass();
-        });
-        if (st == ANTUMBRA_OK) {
-            export_ = shadow::export_2d(&map_, light_, settings, call);
-            exported_ = true;
-        }
-        return st;
+    void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
+        map_.render(gl(), *call.scene, light_, settings.bias, profiler());
+    }
+
+    void map_ready(const antumbra_call& call, const shadow::MapSettings& settings) override {
+        export_ = has_map_ ? shadow::export_2d(&map_, light_, settings, call) : antumbra_shadow_map_export_info{};
+        exported_ = true;
     }
 
     const void* extension(const char* id) override {
@@ -86,12 +79,6 @@ private:
 
     antumbra_shadow_map_export_info export_{};
     bool exported_ = false;
-
-    shadow::LightSpace fit(const antumbra_call& call, const shadow::MapSettings& settings,
-                           const shadow::ShadowScene& scene) const {
-        return shadow::fit_map_light(call, scene, shadow::map_layout(settings),
-                                     shadow::depth_format_info(settings.format).min_near_ratio);
-    }
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048, 4096, 8192};

@@ -4,10 +4,10 @@
 // by compute passes) and three ways to count (z-pass, z-fail, or per instance whichever is
 // exact and cheaper). docs/volumes.md gives the argument for why the count is exact on open,
 // non-manifold and inconsistently wound meshes, and the measured cost.
-#include "volumes/volume_technique.hpp"
+#include "volumes/volume_renderer.hpp"
 
 #include "plugin/negotiation.hpp"
-#include "plugin/technique_base.hpp"
+#include "plugin/passes.hpp"
 
 #include <vector>
 
@@ -36,43 +36,95 @@ const antumbra_param_info kParams[] = {
                                  kCountingLabels, kAutomatic, ANTUMBRA_PARAM_SWEEP, kCountingSweep),
 };
 
-class ShadowVolumes final : public VolumeTechnique {
+using antumbra::plugin::Pass;
+using antumbra::plugin::PassContext;
+using antumbra::plugin::PassPlan;
+using antumbra::plugin::PassProfiling;
+using antumbra::plugin::PassStage;
+
+// Five passes: the volume geometry (light- and caster-dependent, kept across calls), the
+// light's reach into the output, the count in the host's stencil, the statistics-only fill
+// probe, and the resolve of the count into the output. The last three run only when some
+// instance casts a volume into the view.
+class ShadowVolumes final : public antumbra::plugin::PassTechnique {
 public:
-    using VolumeTechnique::VolumeTechnique;
+    using PassTechnique::PassTechnique;
 
 protected:
-    antumbra_status render(const antumbra_call& call) override {
-        bool issued = false;
-        if (antumbra_status st = update(call, issued)) return st;
-        const antumbra_plugin_frame& frame = *call.frame;
-        const DepthConvention depth = depth_convention(frame);
-        if (antumbra_status st = bind_output(frame, false)) return st;
-        std::string error;
-        if (!volumes_.light_reach_pass(gl(), profiler(), frame, call.light->desc, error))
-            return fail(ANTUMBRA_ERROR_MISSING_TARGET, "volumes: " + error);
-        if (call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS) return ANTUMBRA_OK;
+    std::vector<Pass> assemble() override {
+        Pass geometry;
+        geometry.name = "volume_geometry";
+        geometry.writes = antumbra::plugin::kVolumeGeometry;
+        geometry.stage = PassStage::prepare_and_render;
+        geometry.profiling = PassProfiling::own_passes;
+        geometry.run = [this](PassContext& c) -> antumbra_status {
+            std::string error;
+            if (!volumes_.ensure_resources(c.gl(), error)) return c.fail(ANTUMBRA_ERROR_GL, "volumes: " + error);
+            bool issued = false;
+            volumes_.prepare(c.gl(), c.profiler(), c.call, construction(c.call), issued);
+            if (!c.rendering && !issued && c.call.stats) c.call.stats->cached = 1;
+            return ANTUMBRA_OK;
+        };
 
-        const std::vector<InstancePlan> plans =
-            volumes_.plan(gl(), call, depth, construction(call), counting(call));
-        if (plans.empty()) return ANTUMBRA_OK;
-        if (antumbra_status st = bind_output(frame, true)) return st;
-        const uint32_t bits = counting_bits(frame.stencil_mask);
-        volumes_.begin_volumes(gl(), depth);
+        Pass reach;
+        reach.name = "light_reach";
+        reach.reads = antumbra::plugin::kHostDepth;
+        reach.writes = antumbra::plugin::kOutput;
+        reach.profiling = PassProfiling::own_passes;
+        reach.run = [this](PassContext& c) -> antumbra_status {
+            std::string error;
+            if (!volumes_.light_reach_pass(c.gl(), c.profiler(), *c.call.frame, c.call.light->desc, error))
+                return c.fail(ANTUMBRA_ERROR_MISSING_TARGET, "volumes: " + error);
+            return ANTUMBRA_OK;
+        };
 
-        profiler().begin_pass("volumes");
-        gl().StencilMask(bits);
-        const GLint zero = 0;
-        gl().ClearBufferiv(GL_STENCIL, 0, &zero);  // only the counting bits, only in the viewport
-        profiler().count_draw();
-        gl().Enable(GL_STENCIL_TEST);
-        gl().StencilFunc(GL_ALWAYS, 0, bits);
-        volumes_.draw(gl(), profiler(), call, plans, depth, false);
-        profiler().end_pass();
+        Pass count;
+        count.name = "volumes";
+        count.reads = antumbra::plugin::kVolumeGeometry | antumbra::plugin::kHostDepth;
+        count.writes = antumbra::plugin::kHostStencil;
+        count.plan = [this](PassContext& c) -> PassPlan {
+            plans_.clear();
+            depth_ = depth_convention(*c.call.frame);
+            if (!(c.call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS))
+                plans_ = volumes_.plan(c.gl(), c.call, depth_, construction(c.call), counting(c.call));
+            return {ANTUMBRA_OK, !plans_.empty()};
+        };
+        count.run = [this](PassContext& c) -> antumbra_status {
+            const GladGLContext& gl = c.gl();
+            volumes_.begin_volumes(gl, depth_);
+            const uint32_t bits = counting_bits(c.call.frame->stencil_mask);
+            gl.StencilMask(bits);
+            const GLint zero = 0;
+            gl.ClearBufferiv(GL_STENCIL, 0, &zero);  // only the counting bits, only in the viewport
+            c.profiler().count_draw();
+            gl.Enable(GL_STENCIL_TEST);
+            gl.StencilFunc(GL_ALWAYS, 0, bits);
+            volumes_.draw(gl, c.profiler(), c.call, plans_, depth_, false);
+            return ANTUMBRA_OK;
+        };
 
-        volumes_.fill_probe_pass(gl(), profiler(), call, plans, depth);
+        const auto after_count = [this](PassContext&) { return PassPlan{ANTUMBRA_OK, !plans_.empty()}; };
+        Pass probe;
+        probe.name = "volume_fill";
+        probe.reads = antumbra::plugin::kVolumeGeometry | antumbra::plugin::kHostDepth;
+        probe.profiling = PassProfiling::own_passes;
+        probe.plan = after_count;
+        probe.run = [this](PassContext& c) -> antumbra_status {
+            volumes_.fill_probe_pass(c.gl(), c.profiler(), c.call, plans_, depth_);
+            return ANTUMBRA_OK;
+        };
 
-        volumes_.resolve_pass(gl(), profiler(), depth, bits);
-        return ANTUMBRA_OK;
+        Pass resolve;
+        resolve.name = "resolve";
+        resolve.reads = antumbra::plugin::kHostStencil;
+        resolve.writes = antumbra::plugin::kOutput;
+        resolve.profiling = PassProfiling::own_passes;
+        resolve.plan = after_count;
+        resolve.run = [this](PassContext& c) -> antumbra_status {
+            volumes_.resolve_pass(c.gl(), c.profiler(), depth_, counting_bits(c.call.frame->stencil_mask));
+            return ANTUMBRA_OK;
+        };
+        return {geometry, reach, count, probe, resolve};
     }
 
     uint64_t gpu_memory() const override { return volumes_.gpu_bytes(); }
@@ -85,12 +137,10 @@ private:
         return antumbra::plugin::param(call, kCountingId);
     }
 
-    antumbra_status update(const antumbra_call& call, bool& issued) override {
-        std::string error;
-        if (!volumes_.ensure_resources(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "volumes: " + error);
-        volumes_.prepare(gl(), profiler(), call, construction(call), issued);
-        return ANTUMBRA_OK;
-    }
+    VolumeRenderer volumes_;
+    // This call's: the host's depth convention and the instances whose volumes are counted.
+    DepthConvention depth_{};
+    std::vector<InstancePlan> plans_;
 };
 
 const antumbra::plugin::Description kDescription = {

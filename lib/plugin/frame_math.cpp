@@ -1,10 +1,10 @@
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cstring>
 
-namespace antumbra::shadow {
+namespace antumbra::plugin {
 
 glm::dmat4 to_dmat4(const double m[16]) {
     glm::dmat4 r;
@@ -41,4 +41,4 @@ void set_uniform(const GladGLContext& gl, GLuint program, const char* name, int 
     gl.ProgramUniform1i(program, gl.GetUniformLocation(program, name), v);
 }
 
-}  // namespace antumbra::shadow
+}  // namespace antumbra::plugin

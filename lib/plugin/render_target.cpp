@@ -1,6 +1,6 @@
-#include "shadow/render_target.hpp"
+#include "plugin/render_target.hpp"
 
-namespace antumbra::shadow {
+namespace antumbra::plugin {
 
 namespace {
 uint64_t bytes_per_texel(GLenum format) {
@@ -55,4 +55,4 @@ uint64_t RenderTarget::bytes() const {
     return texels * (bytes_per_texel(format_) + (with_depth_ ? 4 : 0));
 }
 
-}  // namespace antumbra::shadow
+}  // namespace antumbra::plugin

@@ -1,11 +1,10 @@
-#include "shadow/second_depth_layer.hpp"
+#include "plugin/second_depth_layer.hpp"
 
-#include "shadow/frame_math.hpp"
-#include "shadow/glsl.hpp"
+#include "plugin/frame_math.hpp"
 
 #include "gl/shader.hpp"
 
-namespace antumbra::shadow {
+namespace antumbra::plugin {
 
 namespace {
 
@@ -99,4 +98,4 @@ GLuint SecondDepthLayer::render(const GladGLContext& gl, gl::PassProfiler& profi
     return target_.texture();
 }
 
-}  // namespace antumbra::shadow
+}  // namespace antumbra::plugin

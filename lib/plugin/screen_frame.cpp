@@ -1,9 +1,8 @@
-#include "shadow/screen_frame.hpp"
+#include "plugin/screen_frame.hpp"
 
-#include "shadow/frame_math.hpp"
-#include "shadow/glsl.hpp"
+#include "plugin/frame_math.hpp"
 
-namespace antumbra::shadow {
+namespace antumbra::plugin {
 
 void ScreenFrame::bind(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame) {
     if (!nearest_) {
@@ -37,4 +36,4 @@ void ScreenFrame::bind(const GladGLContext& gl, GLuint program, const antumbra_p
     set_uniform(gl, program, "u_normal_source", normal_source);
 }
 
-}  // namespace antumbra::shadow
+}  // namespace antumbra::plugin

@@ -1,0 +1,80 @@
+#include "plugin/screen_frame.hpp"
+
+namespace antumbra::plugin {
+
+const char* const kGlslScreenFrame = R"(
+layout(binding = 0) uniform sampler2D u_scene_depth;
+layout(binding = 1) uniform sampler2D u_scene_normals;
+uniform mat4 u_clip_to_view;          // inverse(frame.projection)
+uniform mat3 u_world_to_view;         // inverse transpose of frame.view (for normals)
+uniform ivec4 u_viewport;             // x, y, width, height
+uniform int u_depth_zero_to_one;      // frame.depth_range
+uniform float u_background_depth;     // window depth of the far plane: 1, or 0 reversed
+uniform int u_camera_orthographic;
+uniform int u_normal_source;          // 0 reconstruct, 1 signed texture, 2 unsigned texture
+
+float scene_depth(ivec2 px) { return texelFetch(u_scene_depth, px, 0).r; }
+bool is_background(float depth) { return depth == u_background_depth; }
+
+vec3 view_position(vec2 window_xy, float depth) {
+    vec2 ndc = (window_xy - vec2(u_viewport.xy)) / vec2(u_viewport.zw) * 2.0 - 1.0;
+    float z = u_depth_zero_to_one != 0 ? depth : depth * 2.0 - 1.0;
+    vec4 v = u_clip_to_view * vec4(ndc, z, 1.0);
+    return v.xyz / v.w;
+}
+vec3 view_position_at(ivec2 px) { return view_position(vec2(px) + 0.5, scene_depth(px)); }
+
+vec3 towards_camera(vec3 p) { return u_camera_orthographic != 0 ? vec3(0.0, 0.0, 1.0) : -p; }
+
+// The one-sided difference along `step` that stays on the centre's surface: of the two
+// neighbours, the one whose depth continues the centre's best (silhouettes pick the side
+// of the same surface). Zero when neither neighbour has a surface.
+vec3 surface_difference(ivec2 px, vec3 p, ivec2 step) {
+    ivec2 lo = u_viewport.xy, hi = u_viewport.xy + u_viewport.zw - 1;
+    ivec2 a = clamp(px + step, lo, hi), b = clamp(px - step, lo, hi);
+    bool use_a = a != px && !is_background(scene_depth(a));
+    bool use_b = b != px && !is_background(scene_depth(b));
+    vec3 da = use_a ? view_position_at(a) - p : vec3(0.0);
+    vec3 db = use_b ? p - view_position_at(b) : vec3(0.0);
+    if (use_a && use_b) return abs(da.z) <= abs(db.z) ? da : db;
+    return use_a ? da : db;
+}
+
+vec3 reconstructed_normal(ivec2 px, vec3 p) {
+    return cross(surface_difference(px, p, ivec2(1, 0)), surface_difference(px, p, ivec2(0, 1)));
+}
+
+vec3 facing_camera(vec3 n, vec3 p) {
+    n = normalize(n);
+    return dot(n, towards_camera(p)) < 0.0 ? -n : n;
+}
+
+// The normal of the surface as rasterised (a mesh's facet), from the depth around the
+// pixel: what receiver-plane depth extrapolates along, since the map stores the facets.
+vec3 geometric_normal(ivec2 px, vec3 p) {
+    vec3 n = reconstructed_normal(px, p);
+    if (!(dot(n, n) > 1e-20)) n = towards_camera(p);
+    return facing_camera(n, p);
+}
+
+// Unit view-space normal facing the camera: the host's (smooth) normal when it gave one,
+// else the geometric one. The bias's normal offset moves along it.
+vec3 receiver_normal(ivec2 px, vec3 p) {
+    vec3 n = vec3(0.0);
+    if (u_normal_source != 0) {
+        vec3 t = texelFetch(u_scene_normals, px, 0).xyz;
+        if (u_normal_source == 2) t = t * 2.0 - 1.0;
+        n = u_world_to_view * t;
+    }
+    if (!(dot(n, n) > 1e-6)) n = reconstructed_normal(px, p);
+    if (!(dot(n, n) > 1e-20)) n = towards_camera(p);
+    return facing_camera(n, p);
+}
+
+// Jimenez's interleaved gradient noise: a per-pixel value in [0, 1), the same every run.
+float interleaved_gradient_noise(vec2 window_xy) {
+    return fract(52.9829189 * fract(dot(floor(window_xy), vec2(0.06711056, 0.00583715))));
+}
+)";
+
+}  // namespace antumbra::plugin
