@@ -55,6 +55,15 @@ const char* resource_name(Resources bit) {
     }
 }
 
+Pass make_pass(std::string name, Resources reads, Resources writes, std::function<antumbra_status(PassContext&)> run) {
+    Pass pass;
+    pass.name = std::move(name);
+    pass.reads = reads;
+    pass.writes = writes;
+    pass.run = std::move(run);
+    return pass;
+}
+
 const GladGLContext& PassContext::gl() const { return technique_.gl(); }
 gl::PassProfiler& PassContext::profiler() const { return technique_.profiler(); }
 antumbra_status PassContext::fail(antumbra_status status, const std::string& message) const {

@@ -84,6 +84,10 @@ struct Pass {
     std::function<antumbra_status(PassContext&)> run;  // required
 };
 
+// A render-only pass profiled as one statistics pass of its name (set stage, profiling
+// and plan on the result for anything else).
+Pass make_pass(std::string name, Resources reads, Resources writes, std::function<antumbra_status(PassContext&)> run);
+
 class PassTechnique : public Technique {
 public:
     using Technique::Technique;

@@ -2,6 +2,18 @@
 
 namespace antumbra::shadow {
 
+const char* const kGlslVisibilityMain = R"(
+layout(location = 0) out vec4 o_visibility;
+uniform int u_has_map;
+// The technique's: visibility of the surface the host drew at `px`, of window depth `depth`.
+float surface_visibility(ivec2 px, float depth);
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    float depth = scene_depth(px);
+    o_visibility = vec4(is_background(depth) ? 1.0 : surface_visibility(px, depth), 0.0, 0.0, 1.0);
+}
+)";
+
 const char* const kGlslReceiverOffset = R"(
 // Receiver planes steeper than this (depth per texel over texel size: lit at under 1.2
 // degrees) are treated as this steep by receiver-plane depth.

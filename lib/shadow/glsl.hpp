@@ -2,6 +2,10 @@
 // plugin concatenates into its own fragment shader (after build_program's #version and
 // lib/plugin's kGlslScreenFrame, which they read):
 //
+//   kGlslVisibilityMain  main() of a map technique's screen pass: writes the visibility
+//                        (1 on the background) and leaves the surface to the technique's
+//                        `float surface_visibility(ivec2 px, float depth)`; declares
+//                        u_has_map (0: no map, nothing can shadow)
 //   kGlslReceiverOffset  the screen-pass bias (towards the light, along the normal)
 //   kGlslFilterKernels   none / PCF K x K / Poisson, written against `float
 //                        shadow_tap(vec2 texel_position)`, which a lookup below defines
@@ -22,6 +26,7 @@ using plugin::kGlslScreenFrame;
 using plugin::kUnitSceneDepth;
 using plugin::kUnitSceneNormals;
 
+extern const char* const kGlslVisibilityMain;
 extern const char* const kGlslReceiverOffset;
 extern const char* const kGlslFilterKernels;
 extern const char* const kGlslLookup2D;

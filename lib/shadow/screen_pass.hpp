@@ -16,9 +16,9 @@ namespace antumbra::shadow {
 
 class ScreenPass {
 public:
-    // As ScreenPrograms: `lookup` is kGlslLookup2D or kGlslLookupCube, `main` the
-    // technique's main(); both strings are static.
-    ScreenPass(const char* lookup, const char* main) : programs_(lookup, main) {}
+    // As ScreenPrograms: `lookup` is kGlslLookup2D or kGlslLookupCube, `surface` the
+    // technique's surface_visibility() (glsl.hpp); both strings are static.
+    ScreenPass(const char* lookup, const char* surface) : programs_(lookup, surface) {}
 
     // The program with the frame bound and u_has_map set; 0 with `error` set when it does
     // not build.

@@ -15,7 +15,7 @@ GLuint ScreenPrograms::get(const GladGLContext& gl, const MapSettings& settings,
     auto it = programs_.find(key);
     if (it != programs_.end()) return it->second.get();
     const std::string fragment =
-        std::string(kGlslScreenFrame) + kGlslReceiverOffset + lookup_ + kGlslFilterKernels + main_;
+        std::string(kGlslScreenFrame) + kGlslReceiverOffset + lookup_ + kGlslFilterKernels + kGlslVisibilityMain + surface_;
     gl::Program program = gl::build_program(
         gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}},
         filter_defines(settings.filter, samples), error);

@@ -1,7 +1,7 @@
 // The screen-pass programs of a map technique: one per filter variant (PCF kernel size,
 // Poisson sample count), built on first use from the shared GLSL (kGlslScreenFrame,
-// kGlslReceiverOffset, the technique's lookup, kGlslFilterKernels) and the technique's own
-// main(), and the full-screen draw.
+// kGlslReceiverOffset, the technique's lookup, kGlslFilterKernels, kGlslVisibilityMain) and
+// the technique's surface_visibility(), and the full-screen draw.
 #pragma once
 
 #include "shadow/params.hpp"
@@ -16,8 +16,9 @@ namespace antumbra::shadow {
 
 class ScreenPrograms {
 public:
-    // `lookup` is kGlslLookup2D or kGlslLookupCube; both strings are static.
-    ScreenPrograms(const char* lookup, const char* main) : lookup_(lookup), main_(main) {}
+    // `lookup` is kGlslLookup2D or kGlslLookupCube, `surface` the technique's
+    // surface_visibility() (glsl.hpp); both strings are static.
+    ScreenPrograms(const char* lookup, const char* surface) : lookup_(lookup), surface_(surface) {}
 
     // The program for the settings' filter; 0 with `error` set when it does not build.
     GLuint get(const GladGLContext& gl, const MapSettings& settings, std::string& error);
@@ -28,7 +29,7 @@ public:
 
 private:
     const char* lookup_;
-    const char* main_;
+    const char* surface_;
     std::map<std::pair<int, int>, gl::Program> programs_;  // by (filter, Poisson samples)
     gl::VertexArray empty_vao_;
 };

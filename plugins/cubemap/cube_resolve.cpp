@@ -5,17 +5,10 @@
 
 namespace antumbra::cubemap {
 
-namespace {
-
-const char* const kResolveMain = R"(
-layout(location = 0) out vec4 o_visibility;
-uniform int u_has_map;
+const char* const kCubeResolveSurface = R"(
 uniform float u_range;  // 0 = unlimited
 
-float visibility() {
-    ivec2 px = ivec2(gl_FragCoord.xy);
-    float depth = scene_depth(px);
-    if (is_background(depth)) return 1.0;
+float surface_visibility(ivec2 px, float depth) {
     vec3 p_view = view_position(gl_FragCoord.xy, depth);
     vec3 p = (u_view_to_light * vec4(p_view, 1.0)).xyz;
     float dist = length(p);
@@ -37,20 +30,13 @@ float visibility() {
     g_ref_per_texel_limit = kMaxReceiverSlope * texel / u_far_distance;
     return clamp(shadow_filter(g_center), 0.0, 1.0);
 }
-
-void main() { o_visibility = vec4(visibility(), 0.0, 0.0, 1.0); }
 )";
 
-}  // namespace
-
-CubeResolve::CubeResolve() : pass_(shadow::kGlslLookupCube, kResolveMain) {}
-
-bool CubeResolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
-                       const shadow::CubeLight& light, const shadow::CubeShadowMap* map, std::string& error) {
+void set_cube_resolve_uniforms(const GladGLContext& gl, GLuint program, const antumbra_call& call,
+                               const shadow::MapSettings& settings, const shadow::CubeLight& light,
+                               const shadow::CubeShadowMap* map) {
     using shadow::set_uniform;
     const antumbra_plugin_frame& frame = *call.frame;
-    const GLuint program = pass_.begin(gl, frame, settings, map != nullptr, error);
-    if (!program) return false;
     if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);
     // Filtering across face borders blends texels of both faces.
     gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
@@ -62,8 +48,6 @@ bool CubeResolve::draw(const GladGLContext& gl, const antumbra_call& call, const
     set_uniform(gl, program, "u_map_resolution", double(settings.resolution));
     set_uniform(gl, program, "u_far_distance", light.range.far_plane);
     set_uniform(gl, program, "u_range", call.light->desc.range);
-    pass_.finish(gl, program, settings);
-    return true;
 }
 
 }  // namespace antumbra::cubemap

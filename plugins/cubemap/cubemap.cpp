@@ -7,6 +7,7 @@
 // (cube_resolve.hpp). Bias modes and filters are lib/shadow's, shared with shadowmap.
 #include "cube_resolve.hpp"
 
+#include "shadow/glsl.hpp"
 #include "shadow/map_inputs.hpp"
 #include "shadow/params.hpp"
 #include "shadow/shadow_map_cube.hpp"
@@ -33,24 +34,27 @@ struct MapKey {
     }
 };
 
-using CubeMapTechniqueBase =
-    shadow::MapTechniqueOf<shadow::CubeShadowMap, cubemap::CubeResolve, shadow::CubeLight, MapKey>;
-
-class CubeMapTechnique final : public CubeMapTechniqueBase {
+class CubeMapTechnique final : public shadow::MapTechniqueOf<shadow::CubeShadowMap, shadow::CubeLight, MapKey> {
 public:
-    using CubeMapTechniqueBase::CubeMapTechniqueBase;
+    explicit CubeMapTechnique(const antumbra_host& host)
+        : MapTechniqueOf(host, shadow::kGlslLookupCube, cubemap::kCubeResolveSurface) {}
 
 protected:
-    MapKey fit(const antumbra_call& call, const shadow::MapSettings& settings) override {
-        const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
+    std::optional<MapKey> fit(const antumbra_call& call, const shadow::MapSettings& settings,
+                              const shadow::ShadowScene& scene) override {
         light_ = shadow::fit_cube_light(*call.light, scene);
-        has_map_ = shadow::needs_map(*call.light, scene) && !light_.range.empty;
+        if (light_.range.empty) return std::nullopt;
         return MapKey{shadow::MapInputs::of(call, settings), plugin::param(call, kParamFillMethod),
                       light_.range.near_plane, light_.range.far_plane};
     }
 
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
         map_.render(gl(), *call.scene, light_, settings.bias, plugin::param(call, kParamFillMethod), profiler());
+    }
+
+    void set_resolve_uniforms(GLuint program, const antumbra_call& call,
+                              const shadow::MapSettings& settings) override {
+        cubemap::set_cube_resolve_uniforms(gl(), program, call, settings, light_, has_map_ ? &map_ : nullptr);
     }
 
     // The cube map names its own passes: one per face, or one for the geometry-shader fill.

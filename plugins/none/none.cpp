@@ -13,16 +13,14 @@ public:
 protected:
     // One pass, in render only: prepare has nothing to bring up to date.
     std::vector<antumbra::plugin::Pass> assemble() override {
-        antumbra::plugin::Pass clear;
-        clear.name = "clear";
-        clear.writes = antumbra::plugin::kOutput;
-        clear.run = [](antumbra::plugin::PassContext& c) -> antumbra_status {
-            const GLfloat lit[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-            c.gl().ClearBufferfv(GL_COLOR, 0, lit);  // honours the scissor and the red-only mask
-            c.profiler().count_draw();
-            return ANTUMBRA_OK;
-        };
-        return {clear};
+        return {antumbra::plugin::make_pass("clear", 0, antumbra::plugin::kOutput,
+                                            [](antumbra::plugin::PassContext& c) -> antumbra_status {
+                                                const GLfloat lit[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+                                                // Honours the scissor and the red-only mask.
+                                                c.gl().ClearBufferfv(GL_COLOR, 0, lit);
+                                                c.profiler().count_draw();
+                                                return ANTUMBRA_OK;
+                                            })};
     }
 };
 

@@ -8,21 +8,14 @@
 
 namespace antumbra::shadowmap {
 
-namespace {
-
-const char* const kResolveMain = R"(
-layout(location = 0) out vec4 o_visibility;
-uniform int u_has_map;
+const char* const kResolveSurface = R"(
 uniform int u_spot;
 uniform vec3 u_light_position;   // view space (spot)
 uniform vec3 u_light_direction;  // view space: the direction light travels
 uniform float u_cos_cone;
 uniform float u_range;           // 0 = unlimited
 
-float visibility() {
-    ivec2 px = ivec2(gl_FragCoord.xy);
-    float depth = scene_depth(px);
-    if (is_background(depth)) return 1.0;
+float surface_visibility(ivec2 px, float depth) {
     vec3 p = view_position(gl_FragCoord.xy, depth);
     vec3 to_light = -u_light_direction;
     if (u_spot != 0) {
@@ -46,20 +39,12 @@ float visibility() {
 #endif
     return clamp(shadow_filter(g_receiver.xy), 0.0, 1.0);
 }
-
-void main() { o_visibility = vec4(visibility(), 0.0, 0.0, 1.0); }
 )";
 
-}  // namespace
-
-ResolvePass::ResolvePass() : pass_(shadow::kGlslLookup2D, kResolveMain) {}
-
-bool ResolvePass::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
-                       const shadow::LightSpace& light, const shadow::ShadowMap2D* map, std::string& error) {
+void set_resolve_uniforms(const GladGLContext& gl, GLuint program, const antumbra_call& call,
+                          const shadow::LightSpace& light, const shadow::ShadowMap2D* map) {
     using shadow::set_uniform;
     const antumbra_plugin_frame& frame = *call.frame;
-    const GLuint program = pass_.begin(gl, frame, settings, map != nullptr, error);
-    if (!program) return false;
     const antumbra_plugin_light_desc& desc = call.light->desc;
     const glm::dmat4 view = shadow::to_dmat4(frame.view);
     const glm::dmat4 inv_view = glm::inverse(view);
@@ -80,9 +65,6 @@ bool ResolvePass::draw(const GladGLContext& gl, const antumbra_call& call, const
     set_uniform(gl, program, "u_light_position", glm::dvec3(view * glm::dvec4(position, 1.0)));
     set_uniform(gl, program, "u_cos_cone", spot ? std::cos(desc.spot_angle) : -2.0);
     set_uniform(gl, program, "u_range", spot ? desc.range : 0.0);
-
-    pass_.finish(gl, program, settings);
-    return true;
 }
 
 }  // namespace antumbra::shadowmap

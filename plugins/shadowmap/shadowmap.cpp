@@ -10,6 +10,7 @@
 #include "resolve_pass.hpp"
 
 #include "shadow/frame_math.hpp"
+#include "shadow/glsl.hpp"
 #include "shadow/light_fit.hpp"
 #include "shadow/map_export.hpp"
 #include "shadow/map_inputs.hpp"
@@ -36,22 +37,23 @@ struct MapKey {
     }
 };
 
-using ShadowMapTechniqueBase =
-    shadow::MapTechniqueOf<shadow::ShadowMap2D, shadowmap::ResolvePass, shadow::LightSpace, MapKey>;
-
-class ShadowMapTechnique final : public ShadowMapTechniqueBase {
+class ShadowMapTechnique final : public shadow::MapTechniqueOf<shadow::ShadowMap2D, shadow::LightSpace, MapKey> {
 public:
-    using ShadowMapTechniqueBase::ShadowMapTechniqueBase;
+    explicit ShadowMapTechnique(const antumbra_host& host)
+        : MapTechniqueOf(host, shadow::kGlslLookup2D, shadowmap::kResolveSurface) {}
 
 protected:
-    MapKey fit(const antumbra_call& call, const shadow::MapSettings& settings) override {
+    std::optional<MapKey> fit(const antumbra_call& call, const shadow::MapSettings& settings,
+                              const shadow::ShadowScene& scene) override {
         exported_ = false;  // until this call's map is known good
-        const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
         light_ = shadow::fit_map_light(call, scene, shadow::map_layout(settings),
                                        shadow::depth_format_info(settings.format).min_near_ratio);
-        // Nothing to draw: the light casts no shadow, nothing casts, or no receiver is lit.
-        has_map_ = shadow::needs_map(*call.light, scene) && !light_.empty;
+        if (light_.empty) return std::nullopt;
         return MapKey{shadow::MapInputs::of(call, settings), light_.view_proj};
+    }
+
+    void set_resolve_uniforms(GLuint program, const antumbra_call& call, const shadow::MapSettings&) override {
+        shadowmap::set_resolve_uniforms(gl(), program, call, light_, has_map_ ? &map_ : nullptr);
     }
 
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {

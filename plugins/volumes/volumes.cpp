@@ -39,8 +39,6 @@ const antumbra_param_info kParams[] = {
 using antumbra::plugin::Pass;
 using antumbra::plugin::PassContext;
 using antumbra::plugin::PassPlan;
-using antumbra::plugin::PassProfiling;
-using antumbra::plugin::PassStage;
 
 // Five passes: the volume geometry (light- and caster-dependent, kept across calls), the
 // light's reach into the output, the count in the host's stencil, the statistics-only fill
@@ -52,84 +50,74 @@ public:
 
 protected:
     std::vector<Pass> assemble() override {
-        Pass geometry;
-        geometry.name = "volume_geometry";
-        geometry.writes = antumbra::plugin::kVolumeGeometry;
+        using namespace antumbra::plugin;
+        Pass geometry = make_pass("volume_geometry", 0, kVolumeGeometry,
+                                  [this](PassContext& c) { return update_geometry(c); });
         geometry.stage = PassStage::prepare_and_render;
         geometry.profiling = PassProfiling::own_passes;
-        geometry.run = [this](PassContext& c) -> antumbra_status {
-            std::string error;
-            if (!volumes_.ensure_resources(c.gl(), error)) return c.fail(ANTUMBRA_ERROR_GL, "volumes: " + error);
-            bool issued = false;
-            volumes_.prepare(c.gl(), c.profiler(), c.call, construction(c.call), issued);
-            if (!c.rendering && !issued && c.call.stats) c.call.stats->cached = 1;
-            return ANTUMBRA_OK;
-        };
-
-        Pass reach;
-        reach.name = "light_reach";
-        reach.reads = antumbra::plugin::kHostDepth;
-        reach.writes = antumbra::plugin::kOutput;
+        Pass reach = make_pass("light_reach", kHostDepth, kOutput, [this](PassContext& c) { return light_reach(c); });
         reach.profiling = PassProfiling::own_passes;
-        reach.run = [this](PassContext& c) -> antumbra_status {
-            std::string error;
-            if (!volumes_.light_reach_pass(c.gl(), c.profiler(), *c.call.frame, c.call.light->desc, error))
-                return c.fail(ANTUMBRA_ERROR_MISSING_TARGET, "volumes: " + error);
-            return ANTUMBRA_OK;
-        };
-
-        Pass count;
-        count.name = "volumes";
-        count.reads = antumbra::plugin::kVolumeGeometry | antumbra::plugin::kHostDepth;
-        count.writes = antumbra::plugin::kHostStencil;
-        count.plan = [this](PassContext& c) -> PassPlan {
-            plans_.clear();
-            depth_ = depth_convention(*c.call.frame);
-            if (!(c.call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS))
-                plans_ = volumes_.plan(c.gl(), c.call, depth_, construction(c.call), counting(c.call));
-            return {ANTUMBRA_OK, !plans_.empty()};
-        };
-        count.run = [this](PassContext& c) -> antumbra_status {
-            const GladGLContext& gl = c.gl();
-            volumes_.begin_volumes(gl, depth_);
-            const uint32_t bits = counting_bits(c.call.frame->stencil_mask);
-            gl.StencilMask(bits);
-            const GLint zero = 0;
-            gl.ClearBufferiv(GL_STENCIL, 0, &zero);  // only the counting bits, only in the viewport
-            c.profiler().count_draw();
-            gl.Enable(GL_STENCIL_TEST);
-            gl.StencilFunc(GL_ALWAYS, 0, bits);
-            volumes_.draw(gl, c.profiler(), c.call, plans_, depth_, false);
-            return ANTUMBRA_OK;
-        };
-
+        Pass count = make_pass("volumes", kVolumeGeometry | kHostDepth, kHostStencil,
+                               [this](PassContext& c) { return count_volumes(c); });
+        count.plan = [this](PassContext& c) { return plan_volumes(c); };
         const auto after_count = [this](PassContext&) { return PassPlan{ANTUMBRA_OK, !plans_.empty()}; };
-        Pass probe;
-        probe.name = "volume_fill";
-        probe.reads = antumbra::plugin::kVolumeGeometry | antumbra::plugin::kHostDepth;
+        Pass probe = make_pass("volume_fill", kVolumeGeometry | kHostDepth, 0, [this](PassContext& c) {
+            volumes_.fill_probe_pass(c.gl(), c.profiler(), c.call, plans_, depth_);
+            return antumbra_status(ANTUMBRA_OK);
+        });
         probe.profiling = PassProfiling::own_passes;
         probe.plan = after_count;
-        probe.run = [this](PassContext& c) -> antumbra_status {
-            volumes_.fill_probe_pass(c.gl(), c.profiler(), c.call, plans_, depth_);
-            return ANTUMBRA_OK;
-        };
-
-        Pass resolve;
-        resolve.name = "resolve";
-        resolve.reads = antumbra::plugin::kHostStencil;
-        resolve.writes = antumbra::plugin::kOutput;
+        Pass resolve = make_pass("resolve", kHostStencil, kOutput, [this](PassContext& c) {
+            volumes_.resolve_pass(c.gl(), c.profiler(), depth_, counting_bits(c.call.frame->stencil_mask));
+            return antumbra_status(ANTUMBRA_OK);
+        });
         resolve.profiling = PassProfiling::own_passes;
         resolve.plan = after_count;
-        resolve.run = [this](PassContext& c) -> antumbra_status {
-            volumes_.resolve_pass(c.gl(), c.profiler(), depth_, counting_bits(c.call.frame->stencil_mask));
-            return ANTUMBRA_OK;
-        };
         return {geometry, reach, count, probe, resolve};
     }
 
     uint64_t gpu_memory() const override { return volumes_.gpu_bytes(); }
 
 private:
+    antumbra_status update_geometry(PassContext& c) {
+        std::string error;
+        if (!volumes_.ensure_resources(c.gl(), error)) return c.fail(ANTUMBRA_ERROR_GL, "volumes: " + error);
+        bool issued = false;
+        volumes_.prepare(c.gl(), c.profiler(), c.call, construction(c.call), issued);
+        if (!c.rendering && !issued && c.call.stats) c.call.stats->cached = 1;
+        return ANTUMBRA_OK;
+    }
+
+    antumbra_status light_reach(PassContext& c) {
+        std::string error;
+        if (!volumes_.light_reach_pass(c.gl(), c.profiler(), *c.call.frame, c.call.light->desc, error))
+            return c.fail(ANTUMBRA_ERROR_MISSING_TARGET, "volumes: " + error);
+        return ANTUMBRA_OK;
+    }
+
+    // No count when the light casts nothing or no instance's volume reaches the view.
+    PassPlan plan_volumes(PassContext& c) {
+        plans_.clear();
+        depth_ = depth_convention(*c.call.frame);
+        if (!(c.call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS))
+            plans_ = volumes_.plan(c.gl(), c.call, depth_, construction(c.call), counting(c.call));
+        return {ANTUMBRA_OK, !plans_.empty()};
+    }
+
+    antumbra_status count_volumes(PassContext& c) {
+        const GladGLContext& gl = c.gl();
+        volumes_.begin_volumes(gl, depth_);
+        const uint32_t bits = counting_bits(c.call.frame->stencil_mask);
+        gl.StencilMask(bits);
+        const GLint zero = 0;
+        gl.ClearBufferiv(GL_STENCIL, 0, &zero);  // only the counting bits, only in the viewport
+        c.profiler().count_draw();
+        gl.Enable(GL_STENCIL_TEST);
+        gl.StencilFunc(GL_ALWAYS, 0, bits);
+        volumes_.draw(gl, c.profiler(), c.call, plans_, depth_, false);
+        return ANTUMBRA_OK;
+    }
+
     static Construction construction(const antumbra_call& call) {
         return antumbra::plugin::param(call, kConstructionId);
     }
