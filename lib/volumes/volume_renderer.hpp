@@ -33,6 +33,12 @@ namespace antumbra::volumes {
 enum Construction { kPerTriangle = 0, kSilhouette = 1 };
 enum Counting { kZPass = 0, kZFail = 1, kAutomatic = 2 };
 
+// What every volume technique declares: the lights volumes can be extruded from, exact
+// output, and the host's stencil to count in.
+constexpr uint32_t kVolumeLightTypes = ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_DIRECTIONAL) |
+                                       ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_SPOT) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_POINT);
+constexpr uint32_t kVolumeTechniqueFlags = ANTUMBRA_TECHNIQUE_EXACT | ANTUMBRA_TECHNIQUE_NEEDS_STENCIL;
+
 // One casting instance as this frame draws it.
 struct InstancePlan {
     const antumbra_instance_data* instance;

@@ -135,10 +135,9 @@ const antumbra::plugin::Description kDescription = {
     "volumes",
     "Stencil shadow volumes: exact hard shadows, per-triangle or silhouette volumes, z-pass, z-fail or automatic.",
     "1.0.0",
-    ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_DIRECTIONAL) | ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_SPOT) |
-        ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_POINT),
+    kVolumeLightTypes,
     ANTUMBRA_OUTPUT_VISIBILITY,
-    ANTUMBRA_TECHNIQUE_EXACT | ANTUMBRA_TECHNIQUE_NEEDS_STENCIL,
+    kVolumeTechniqueFlags,
     kParams,
 };
 
