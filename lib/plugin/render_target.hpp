@@ -1,6 +1,12 @@
 // A colour target a plugin owns (a 2D texture of any colour-renderable format, with an
 // optional depth attachment of its own), sized on demand: the intermediate images of
-// multi-pass screen techniques (SSAO's occlusion and blur images, the second depth layer).
+// multi-pass screen techniques (SSAO's occlusion and blur images, the second depth layer,
+// an area light's float accumulator).
+//
+// Lifetime: the technique instance owns it; its texture, renderbuffer and framebuffer
+// live until the next ensure() with another size or format, or until the instance is
+// destroyed (in the host's context, as every plugin call). Nothing of the host's is
+// attached to it. Context rule: every member runs inside a plugin call.
 #pragma once
 
 #include "gl/objects.hpp"

@@ -13,6 +13,11 @@
 // the host's pixel viewport.xy + s * (i, j), and is rasterized at exactly that pixel's
 // centre (a fractional viewport origin), so its depth and the host's depth describe
 // the same ray.
+//
+// Lifetime: the technique instance owns it; the texture render() returns stays valid until
+// the next render() (which may re-make it at another size) or until the instance goes.
+// Context rule: render() runs inside a plugin call, with the frame's host textures only
+// read.
 #pragma once
 
 #include "plugin/scene_geometry.hpp"
