@@ -8,34 +8,58 @@
 
 namespace antumbra::reference {
 
+namespace {
+
+// How far `point` lies in front of the surface at pixel `i` (along its camera-facing
+// normal): above `separation`, it is out of that surface's AO reach and cannot be a
+// continuation of it (a plane receding at a grazing angle lies in its own tangent plane).
+double height_above(const SurfaceImage& s, size_t i, const glm::dvec3& point) {
+    return glm::dot(s.normal[i], point - s.position[i]);
+}
+
+}  // namespace
+
 std::vector<uint8_t> halo_pixels(const SurfaceImage& surfaces, const Camera& camera, const HaloSettings& settings) {
     const int w = surfaces.width, h = surfaces.height;
-    std::vector<double> view_depth(size_t(w) * size_t(h), 0.0);
-    for (size_t i = 0; i < view_depth.size(); ++i)
+    const size_t n = size_t(w) * size_t(h);
+    const double sep = settings.separation;
+    std::vector<double> view_depth(n, 0.0);
+    for (size_t i = 0; i < n; ++i)
         if (surfaces.covered(i)) view_depth[i] = -(camera.view * glm::dvec4(surfaces.position[i], 1.0)).z;
-    // The nearest covered depth within the band, separably: rows, then columns.
-    const double none = INFINITY;
-    std::vector<double> row_min(view_depth.size(), none), band_min(view_depth.size(), none);
-    const int b = std::max(0, settings.band);
+    auto index = [w](int x, int y) { return size_t(y) * size_t(w) + size_t(x); };
+    // An overhang's outline: a pixel whose surface is nearer than a 4-neighbour's by more
+    // than `separation` and lies more than `separation` in front of that neighbour's
+    // surface. The second condition leaves out planes seen at grazing angles, whose
+    // neighbouring pixels can be far apart in depth while lying on one surface.
+    std::vector<uint8_t> outline(n, 0);
+    const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            double m = none;
-            for (int k = std::max(0, x - b); k <= std::min(w - 1, x + b); ++k) {
-                const size_t j = size_t(y) * size_t(w) + size_t(k);
-                if (surfaces.covered(j)) m = std::min(m, view_depth[j]);
+            const size_t q = index(x, y);
+            if (!surfaces.covered(q)) continue;
+            for (int k = 0; k < 4 && !outline[q]; ++k) {
+                const int ax = x + dx[k], ay = y + dy[k];
+                if (ax < 0 || ay < 0 || ax >= w || ay >= h) continue;
+                const size_t a = index(ax, ay);
+                outline[q] = surfaces.covered(a) && view_depth[a] > view_depth[q] + sep &&
+                             height_above(surfaces, a, surfaces.position[q]) > sep;
             }
-            row_min[size_t(y) * size_t(w) + size_t(x)] = m;
         }
+    // Halo pixels: the farther surfaces within the band of an outline that the outline's
+    // surface overhangs: nearer by more than `separation` and more than that in front of them.
+    const int b = std::max(0, settings.band);
+    std::vector<uint8_t> out(n, 0);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            double m = none;
-            for (int k = std::max(0, y - b); k <= std::min(h - 1, y + b); ++k)
-                m = std::min(m, row_min[size_t(k) * size_t(w) + size_t(x)]);
-            band_min[size_t(y) * size_t(w) + size_t(x)] = m;
+            const size_t p = index(x, y);
+            if (!surfaces.covered(p)) continue;
+            for (int qy = std::max(0, y - b); qy <= std::min(h - 1, y + b) && !out[p]; ++qy)
+                for (int qx = std::max(0, x - b); qx <= std::min(w - 1, x + b) && !out[p]; ++qx) {
+                    const size_t q = index(qx, qy);
+                    out[p] = outline[q] && view_depth[q] < view_depth[p] - sep &&
+                             height_above(surfaces, p, surfaces.position[q]) > sep;
+                }
         }
-    std::vector<uint8_t> out(view_depth.size(), 0);
-    for (size_t i = 0; i < out.size(); ++i)
-        out[i] = surfaces.covered(i) && band_min[i] < view_depth[i] - settings.separation ? 1 : 0;
     return out;
 }
 

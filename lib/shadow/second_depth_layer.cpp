@@ -17,7 +17,9 @@ void main() { gl_Position = u_model_view_projection * vec4(a_position, 1.0); }
 
 const char* const kLayerFragment = R"(
 uniform int u_scale;
-uniform float u_min_separation;
+uniform float u_min_separation;    // front faces: at least this far behind the host's surface
+uniform float u_back_separation;   // back faces: just behind it (the first surface's own far side)
+uniform float u_background;        // the window depth of nothing, the blend's identity
 out vec4 o_depth;
 void main() {
     ivec2 px = u_viewport.xy + ivec2(gl_FragCoord.xy) * u_scale;
@@ -26,16 +28,18 @@ void main() {
     vec2 centre = vec2(px) + 0.5;
     // Both positions lie on the same pixel ray: the separation is their view-depth gap.
     float gap = view_position(centre, host).z - view_position(centre, gl_FragCoord.z).z;
-    if (!(gap >= u_min_separation)) discard;
-    o_depth = vec4(gl_FragCoord.z);
+    if (!(gap >= (gl_FrontFacing ? u_min_separation : u_back_separation))) discard;
+    // Min (max for reversed depth) blending keeps the nearest of each kind per texel.
+    o_depth = gl_FrontFacing ? vec4(gl_FragCoord.z, u_background, 0.0, 0.0)
+                             : vec4(u_background, gl_FragCoord.z, 0.0, 0.0);
 }
 )";
 
 }  // namespace
 
 GLuint SecondDepthLayer::render(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_scene_data& scene,
-                                const antumbra_plugin_frame& frame, int scale, double min_separation,
-                                bool front_faces_only, std::string& error) {
+                                const antumbra_plugin_frame& frame, int scale, double min_separation, double back_separation,
+                                bool back_faces, std::string& error) {
     if (!program_) {
         program_ = gl::build_program(
             gl, {{GL_VERTEX_SHADER, kLayerVertex}, {GL_FRAGMENT_SHADER, std::string(kGlslScreenFrame) + kLayerFragment}},
@@ -44,7 +48,7 @@ GLuint SecondDepthLayer::render(const GladGLContext& gl, gl::PassProfiler& profi
     }
     const int w = frame.viewport[2], h = frame.viewport[3];
     const int gw = (w + scale - 1) / scale, gh = (h + scale - 1) / scale;
-    if (!target_.ensure(gl, gw, gh, GL_R32F, true)) {
+    if (!target_.ensure(gl, gw, gh, GL_RG32F, false)) {
         error = "the second depth layer's framebuffer is incomplete";
         return 0;
     }
@@ -64,11 +68,10 @@ GLuint SecondDepthLayer::render(const GladGLContext& gl, gl::PassProfiler& profi
     const float background = reversed ? 0.0f : 1.0f;
     const GLfloat clear_colour[4] = {background, background, background, background};
     gl.ClearNamedFramebufferfv(target_.framebuffer(), GL_COLOR, 0, clear_colour);
-    gl.ClearNamedFramebufferfv(target_.framebuffer(), GL_DEPTH, 0, &background);
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
-    gl.DepthMask(GL_TRUE);
-    if (front_faces_only) {
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Enable(GL_BLEND);
+    gl.BlendEquation(reversed ? GL_MAX : GL_MIN);
+    if (!back_faces) {
         gl.Enable(GL_CULL_FACE);
         gl.CullFace(GL_BACK);
     }
@@ -76,6 +79,8 @@ GLuint SecondDepthLayer::render(const GladGLContext& gl, gl::PassProfiler& profi
     screen_frame_.bind(gl, program, frame);
     set_uniform(gl, program, "u_scale", scale);
     set_uniform(gl, program, "u_min_separation", min_separation);
+    set_uniform(gl, program, "u_back_separation", back_separation);
+    set_uniform(gl, program, "u_background", background);
     gl.UseProgram(program);
     const GLint mvp_location = gl.GetUniformLocation(program, "u_model_view_projection");
     for (uint32_t i = 0; i < scene.instance_count; ++i) {
@@ -93,7 +98,8 @@ GLuint SecondDepthLayer::render(const GladGLContext& gl, gl::PassProfiler& profi
     }
     gl.FrontFace(GL_CCW);
     gl.Disable(GL_CULL_FACE);
-    gl.Disable(GL_DEPTH_TEST);
+    gl.BlendEquation(GL_FUNC_ADD);
+    gl.Disable(GL_BLEND);
     gl.ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     profiler.end_pass();
     return target_.texture();

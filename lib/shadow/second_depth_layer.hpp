@@ -1,13 +1,13 @@
 // The second depth layer of a deep G-buffer (Mara, McGuire, Nowrouzezahrai, Luebke 2016,
-// "Deep G-Buffers for Stable Global Illumination Approximation"): per pixel, the window
-// depth of the nearest surface lying at least a minimum separation behind the host's
-// depth, rendered by the plugin from the scene's meshes (the host gives one depth buffer).
-//
-// What "surface" means, by default: front faces only (GL's counter-clockwise rule,
-// flipped for mirroring model matrices). A closed figure in front of a wall then has the wall, not
-// its own back, as its second layer, which is what a screen-space sample that missed the
-// figure needs to see. The minimum separation keeps the first layer's own surface (and
-// whatever lies within that distance behind it) out.
+// "Deep G-Buffers for Stable Global Illumination Approximation"), rendered by the plugin
+// from the scene's meshes (the host gives one depth buffer). Per pixel, two window depths
+// behind the host's surface on the same ray:
+//   r  the nearest front face at least a minimum separation behind: the next visible
+//      surface were the first one taken away (for a figure before a wall, the wall);
+//   g  the nearest back face just behind (with back faces on): where the first surface's
+//      solid ends, so [first, g] is that solid's thickness along the ray.
+// Front and back follow GL's counter-clockwise rule, flipped for mirroring model matrices.
+// Where no surface qualifies, a channel holds the background depth.
 //
 // The layer may be made at a lower resolution: grid pixel (i, j) at scale s stands for
 // the host's pixel viewport.xy + s * (i, j), and is rasterized at exactly that pixel's
@@ -30,17 +30,15 @@ namespace antumbra::shadow {
 
 class SecondDepthLayer {
 public:
-    // Renders the layer for `frame` into an R32F texture of ceil(viewport / scale) texels
-    // (the background depth where no surface qualifies) and returns its name; 0 with
-    // `error` set when a program does not build or the target is incomplete.
-    // `min_separation` is in view-space units (world units for a rigid view). Binds the
-    // host's depth to unit kUnitSceneDepth; leaves its own framebuffer bound.
-    // `front_faces_only` false keeps back faces too (Mara's form: then a closed figure's
-    // second layer is its own far side, the surface a point under it is occluded by).
+    // Renders the layer for `frame` into an RG32F texture of ceil(viewport / scale)
+    // texels and returns its name; 0 with `error` set when a program does not build or
+    // the target is incomplete. `min_separation` (front faces) and `back_separation` (back
+    // faces) are in view-space units (world units for a rigid view). With `back_faces`
+    // false the g channel stays background (back faces are culled). Binds the host's depth
+    // to unit kUnitSceneDepth; leaves its own framebuffer bound; blending is off after.
     GLuint render(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_scene_data& scene,
-                  const antumbra_plugin_frame& frame, int scale, double min_separation, bool front_faces_only,
-                  std::string& error);
-
+                  const antumbra_plugin_frame& frame, int scale, double min_separation, double back_separation,
+                  bool back_faces, std::string& error);
     uint64_t bytes() const { return target_.bytes(); }
 
 private:

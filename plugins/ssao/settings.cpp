@@ -45,8 +45,8 @@ const antumbra_param_info kParams[] = {
                 "two_layer: the second layer lies at least this fraction of the radius behind the first", 0.0, 4.0,
                 kDefaults.min_separation),
     param_enum(kParamLayerFaces, "layer_faces",
-               "two_layer: the second layer from front faces only (a figure's layer is the wall behind it) or from "
-               "front and back faces (its own far side, which occludes what is under it)",
+               "two_layer: front faces only (the next surface behind, e.g. the wall behind a figure) or front and "
+               "back faces (also the figure's own far side: its thickness, which occludes what is under it)",
                kLayerFaces, kDefaults.layer_back_faces ? 1u : 0u),
 };
 

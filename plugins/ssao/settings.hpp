@@ -19,7 +19,7 @@ struct Settings {
     int blur = 2;                  // bilateral radius in AO-grid pixels, 0 = off
     int scale = 2;                 // 1 full resolution, 2 half
     double min_separation = 0.25;  // second layer: at least this fraction of the radius behind
-    bool layer_back_faces = false; // second layer: back faces too (Mara's form)
+    bool layer_back_faces = true;  // second layer: back faces too, which bound the first surface's solid
 };
 
 // Parameter ids (stable).

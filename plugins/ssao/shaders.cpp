@@ -3,7 +3,7 @@
 namespace ssao {
 
 const char* const kOcclusionPass = R"(
-layout(binding = 2) uniform sampler2D u_second_layer;  // window depth per grid pixel (HALO 3)
+layout(binding = 2) uniform sampler2D u_second_layer;  // per grid pixel (HALO 3): next front face, back face
 uniform mat4 u_view_to_clip;        // frame.projection
 uniform int u_scale;                // 1 full resolution, 2 half
 uniform ivec2 u_grid_size;
@@ -41,9 +41,14 @@ float pixels_per_unit(vec3 p) {
 // interpolated bilinearly between the four pixel centres around w. On a plane that is
 // exact (window depth is affine in window position), so a sample lies on the line it was
 // taken along; snapping it to a pixel centre instead moves it off that line by up to half
-// a pixel, which raises horizons and darkens planes seen at grazing angles. Where one of
-// the four is background, the sample sees no surface: any point put there would lie off
-// its line (the same error), and a surface's outline against the sky occludes little.
+// a pixel, which raises horizons and darkens planes seen at grazing angles. Across a
+// figure's outline, though, interpolation invents a surface in the gap between the figure
+// and the wall behind it, and that phantom occludes receivers near it (a dark fringe
+// around the figure). Where the four depths spread over more than half the radius, one
+// more pixel beyond them along the axis of the spread tells the two apart: on a plane it
+// continues the four affinely, across an outline it does not, and there the sample takes
+// the nearest pixel's own surface. Where one of the four is background, the sample sees
+// no surface: an outline against the sky occludes little.
 bool first_layer(vec2 w, out vec3 q) {
     q = vec3(0.0);
     ivec2 lo = u_viewport.xy, hi = u_viewport.xy + u_viewport.zw - 1;
@@ -53,15 +58,33 @@ bool first_layer(vec2 w, out vec3 q) {
     // textureGather's order: (0, 1), (1, 1), (1, 0), (0, 0) about the centre it is given.
     vec4 d = textureGather(u_scene_depth, (vec2(b) + 1.0) / vec2(textureSize(u_scene_depth, 0)), 0);
     if (is_background(d.x) || is_background(d.y) || is_background(d.z) || is_background(d.w)) return false;
-    q = view_position(w, mix(mix(d.w, d.z, f.x), mix(d.x, d.y, f.x), f.y));
-    return true;
-}
-
-bool second_layer(ivec2 g, out vec3 q) {
-    float d = texelFetch(u_second_layer, g, 0).r;
-    q = vec3(0.0);
-    if (is_background(d)) return false;
-    q = view_position(vec2(host_pixel(g)) + 0.5, d);
+    vec4 z = vec4(view_position(w, d.x).z, view_position(w, d.y).z, view_position(w, d.z).z, view_position(w, d.w).z);
+    float spread = max(max(z.x, z.y), max(z.z, z.w)) - min(min(z.x, z.y), min(z.z, z.w));
+    bool planar = true;
+    if (spread > 0.5 * u_radius) {
+        // Window depth steps across the columns (x) and rows (y) of the four.
+        vec2 step_xy = vec2(d.y + d.z - d.x - d.w, d.x + d.y - d.z - d.w) * 0.5;
+        bool along_x = abs(step_xy.x) >= abs(step_xy.y);
+        // The pixel past the far column (row), in the nearer row (column) of w.
+        int across = along_x ? int(f.y >= 0.5) : int(f.x >= 0.5);
+        ivec2 beyond = along_x ? ivec2(b.x + 2, b.y + across) : ivec2(b.x + across, b.y + 2);
+        float near_edge = along_x ? (across == 1 ? d.x : d.w) : (across == 1 ? d.z : d.w);
+        float far_edge = along_x ? (across == 1 ? d.y : d.z) : (across == 1 ? d.y : d.x);
+        if (all(lessThanEqual(beyond, hi))) {
+            float d3 = scene_depth(beyond);
+            float step = far_edge - near_edge;
+            // Half a step, or a few units of the depth buffer's precision, allows for rounding.
+            // Past the surface's end (background) there is nothing to tell: keep the four.
+            planar = is_background(d3) || abs(d3 - (far_edge + step)) <= 0.5 * abs(step) + 1e-6;
+        }
+    }
+    if (planar) {
+        q = view_position(w, mix(mix(d.w, d.z, f.x), mix(d.x, d.y, f.x), f.y));
+    } else {
+        bvec2 upper = greaterThanEqual(f, vec2(0.5));
+        float nearest = upper.y ? (upper.x ? d.y : d.x) : (upper.x ? d.z : d.w);
+        q = view_position(vec2(b + ivec2(upper)) + 0.5, nearest);
+    }
     return true;
 }
 
@@ -76,22 +99,90 @@ float range_weight(float dist) {
 #endif
 }
 
-// The surface seen at grid pixel g that may occlude the receiver p, and its weight. With
-// two layers, a first-layer surface out of range (a figure far in front of a wall) gives
-// way to the second layer, the surface behind it, when that one is in range.
-bool occluder(vec2 w, vec3 p, out vec3 q, out float weight) {
+#if HALO == 3
+// What the second layer says lies behind the first surface along the ray of window
+// position w (read at w's grid pixel, put on w's own ray at the same depth): `back`, where
+// the first surface's solid ends (its back faces), and `next`, the next front-facing
+// surface. A back depth that is not behind `first` (the grid pixel saw another surface)
+// says nothing.
+void layers_behind(vec2 w, ivec2 g, vec3 first, out bool has_back, out vec3 back, out bool has_next,
+                   out vec3 next) {
+    vec2 d = texelFetch(u_second_layer, g, 0).rg;
+    back = view_position(w, d.g);
+    next = view_position(w, d.r);
+    has_back = !is_background(d.g) && back.z < first.z;
+    has_next = !is_background(d.r) && next.z < first.z;
+}
+
+// The point of the segment a..b (both on one eye ray) within the radius of p whose
+// direction from p has the largest cosine to `towards`; false when none is in reach.
+// Along a line the angle seen from p is monotonic, so the best point is an end of the
+// part inside the sphere.
+bool best_in_reach(vec3 a, vec3 b, vec3 p, vec3 towards, inout float best_cos, inout vec3 best) {
+    vec3 d = b - a, m = a - p;
+    float dd = max(dot(d, d), 1e-30), md = dot(m, d);
+    float disc = md * md - dd * (dot(m, m) - u_radius * u_radius);
+    if (disc < 0.0) return false;
+    float root = sqrt(disc);
+    float t0 = max((-md - root) / dd, 0.0), t1 = min((-md + root) / dd, 1.0);
+    if (t0 > t1) return false;
+    bool found = false;
+    for (int k = 0; k < 2; ++k) {
+        vec3 x = a + (k == 0 ? t0 : t1) * d;
+        vec3 v = x - p;
+        float len = length(v);
+        if (!(len > 1e-6 * u_radius)) continue;
+        float c = dot(v / len, towards);
+        if (c > best_cos) { best_cos = c; best = x; found = true; }
+    }
+    return found;
+}
+#endif
+
+// The surface seen along window position w that may occlude the receiver p, and its
+// weight. With two layers, the occluders there are the first surface's solid (from it
+// to its back faces, where the layer has them; the first surface alone where not) and
+// the next surface behind it, each where it lies within the radius; of those, the point
+// whose direction has the largest cosine to `towards` (the view vector for horizons, the
+// normal for the disc), which is the one that raises a horizon most or occludes most.
+bool occluder(vec2 w, vec3 p, vec3 towards, out vec3 q, out float weight) {
     weight = 0.0;
     ivec2 g;
     if (!grid_pixel(w, g) || !first_layer(w, q)) return false;
-    weight = range_weight(distance(q, p));
 #if HALO == 3
-    vec3 q2;
-    if (weight == 0.0 && second_layer(g, q2) && distance(q2, p) <= u_radius) {
-        q = q2;
-        weight = 1.0;
-    }
+    bool has_back, has_next;
+    vec3 back, next;
+    layers_behind(w, g, q, has_back, back, has_next, next);
+    float best_cos = -2.0;
+    vec3 best = q;
+    bool found = best_in_reach(q, has_back ? back : q, p, towards, best_cos, best);
+    if (has_next) found = best_in_reach(next, next, p, towards, best_cos, best) || found;
+    q = best;
+    weight = found ? 1.0 : 0.0;
+#else
+    weight = range_weight(distance(q, p));
 #endif
     return weight > 0.0;
+}
+
+// Whether the kernel point s is inside what the depth buffer shows at its projection w:
+// behind the first surface seen there (by `bias`), and, with two layers, in front of that
+// surface's back faces (inside its solid) or behind the next surface; without them, the
+// surface counts (with its range weight) as a solid reaching to infinity.
+float occluded_weight(vec2 w, vec3 p, vec3 s, float bias) {
+    ivec2 g;
+    vec3 q;
+    if (!grid_pixel(w, g) || !first_layer(w, q)) return 0.0;
+#if HALO == 3
+    bool has_back, has_next;
+    vec3 back, next;
+    layers_behind(w, g, q, has_back, back, has_next, next);
+    bool inside_first = s.z <= q.z - bias && (has_back ? s.z >= back.z : distance(q, p) <= u_radius);
+    bool behind_next = has_next && s.z <= next.z - bias && distance(next, p) <= u_radius;
+    return inside_first || behind_next ? 1.0 : 0.0;
+#else
+    return q.z >= s.z + bias ? range_weight(distance(q, p)) : 0.0;
+#endif
 }
 
 // Two orthonormal vectors perpendicular to unit `axis`, turned by `angle` about it.
@@ -118,10 +209,7 @@ float volume_occlusion(vec3 p, vec3 n, float noise) {
         vec3 k = u_kernel[i];
         vec3 s = p + u_radius * (t * k.x + b * k.y + axis * k.z);
         vec2 w;
-        vec3 q;
-        float weight;
-        if (!project(s, w) || !occluder(w, p, q, weight)) continue;
-        if (q.z >= s.z + bias) occluded += weight;
+        if (project(s, w)) occluded += occluded_weight(w, p, s, bias);
     }
     return 1.0 - occluded / float(u_samples);
 }
@@ -140,7 +228,7 @@ float disc_occlusion(vec3 p, vec3 n, vec2 centre, float noise) {
         vec2 w = centre + turn * u_kernel[i].xy * r_px;
         vec3 q;
         float weight;
-        if (!occluder(w, p, q, weight)) continue;
+        if (!occluder(w, p, n, q, weight)) continue;
         vec3 v = q - p;
         float len = length(v);
         if (!(len > 1e-6 * u_radius)) continue;
@@ -188,7 +276,7 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
                 vec2 w = centre + (side == 0 ? offset : -offset) * omega;
                 vec3 q;
                 float weight;
-                if (!occluder(w, p, q, weight)) continue;
+                if (!occluder(w, p, v, q, weight)) continue;
                 vec3 d = q - p;
                 float len = length(d);
                 if (!(len > 1e-6 * u_radius)) continue;

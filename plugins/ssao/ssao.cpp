@@ -106,8 +106,10 @@ antumbra_status Ssao::render(const antumbra_call& call) {
 
     GLuint layer = 0;
     if (s.halo == ssao::Halo::two_layer) {
+        // Back faces just behind the first surface (a 2 % of the radius margin keeps a
+        // coplanar back side of a one-sided sheet out) bound the first surface's solid.
         layer = layer_.render(gl(), profiler(), *call.scene, frame, s.scale, s.min_separation * s.radius,
-                              !s.layer_back_faces, error);
+                              0.02 * s.radius, s.layer_back_faces, error);
         if (!layer) return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
     }
 

@@ -131,6 +131,11 @@ Comparison AoWorld::compare(const AoFrame& frame, const Camera& camera, double r
     antumbra::reference::HaloSettings halo;
     halo.separation = radius;
     out.halo = antumbra::reference::compare_halo(ref, it->second, c, frame.ao, &frame.raster, halo);
+    if (dir && *dir && !save_as.empty()) {
+        const std::vector<uint8_t> mask = antumbra::reference::halo_pixels(it->second, c, halo);
+        antumbra::host::write_png_gray(std::string(dir) + "/" + save_as + "_halo_pixels.png", frame.width,
+                                       frame.height, std::vector<float>(mask.begin(), mask.end()));
+    }
     return out;
 }
 

@@ -81,30 +81,43 @@ TEST_CASE("two layers cut the halo metric against range_discard, which cuts it a
                             look_camera({5.0, 2.6, 5.0}, {0.8, 0.6, 0.8}, kWidth, kHeight)};  // in the corner
     for (int method = 1; method < 4; ++method)
         for (int v = 0; v < 2; ++v) {
-            double halo_mae[5] = {};
-            for (int halo = 0; halo < 5; ++halo) {
-                // 4: two_layer with back faces in the second layer.
-                const AoFrame f = world.render(
-                    views[v], {{"method", method}, {"halo", std::min(halo, 3)}, {"radius", radius}, {"layer_faces", halo == 4}});
+            antumbra::reference::HaloMetrics halo[5];
+            for (int mode = 0; mode < 5; ++mode) {
+                // 4: two_layer with the next front face only (no thickness).
+                const AoFrame f = world.render(views[v], {{"method", method},
+                                                          {"halo", std::min(mode, 3)},
+                                                          {"radius", radius},
+                                                          {"layer_faces", mode == 4 ? 0 : 1}});
                 const std::string image = std::string("halo_") + kMethods[method] + (v ? "_corner_" : "_wall_") +
-                                          (halo < 4 ? kHalos[halo] : "two_layer_back_faces");
+                                          (mode < 4 ? kHalos[mode] : "two_layer_front_faces");
                 save(image, f);
                 const Comparison c = world.compare(f, views[v], radius, 256, image);
-                halo_mae[halo] = c.halo.mean_absolute_error;
+                halo[mode] = c.halo;
                 std::printf("halo scene %-6s %-12s %-20s MAE %.4f halo MAE %.4f signed %+.4f (%llu halo pixels)\n",
-                            v ? "corner" : "wall", kMethods[method], halo < 4 ? kHalos[halo] : "two_layer+back",
-                            c.soft.mean_absolute_error,
-                            c.halo.mean_absolute_error, c.halo.mean_signed_error,
+                            v ? "corner" : "wall", kMethods[method], mode < 4 ? kHalos[mode] : "two_layer front",
+                            c.soft.mean_absolute_error, c.halo.mean_absolute_error, c.halo.mean_signed_error,
                             static_cast<unsigned long long>(c.halo.halo_pixels));
                 REQUIRE(c.halo.halo_pixels > 200);
             }
-            INFO(kMethods[method] << (v ? " corner" : " wall") << ": two_layer " << halo_mae[3] << ", range_discard "
-                                  << halo_mae[2] << ", none " << halo_mae[0]);
-            // The issue's target is a cut by half; measured cuts are in docs/ssao.md. What
-            // holds for every method is that the second layer never makes it worse, and
-            // that the range test removes most of the dark halo.
-            CHECK(halo_mae[3] <= halo_mae[2] + 0.002);
-            CHECK(halo_mae[2] < halo_mae[0]);
+            const double none = halo[0].mean_absolute_error, range = halo[2].mean_absolute_error,
+                         two = halo[3].mean_absolute_error;
+            INFO(kMethods[method] << (v ? " corner" : " wall") << ": two_layer " << two << ", range_discard " << range
+                                  << ", none " << none);
+            // The range test removes the dark halo (the thesis's fix 2): most of it for the
+            // estimators that integrate directions; the volume fraction's own seam error
+            // stays (hemisphere).
+            CHECK(range < (method >= 2 ? 0.5 : 1.0) * none);
+            // Two layers are never worse than the range test.
+            CHECK(two <= range + 0.002);
+            // In the corner the range test leaves the white halo the thesis describes, and
+            // the two layers (next surface and thickness) remove it: for the estimators that
+            // integrate directions (disc, horizon), most of its bias and a large part of the
+            // metric. The issue's target is a cut by half; measured cuts: docs/ssao.md.
+            if (v == 1 && method >= 2) {
+                CHECK(halo[2].mean_signed_error > 0.04);
+                CHECK(std::fabs(halo[3].mean_signed_error) < 0.5 * halo[2].mean_signed_error);
+                CHECK(two < 0.7 * range);
+            }
         }
 }
 
