@@ -185,6 +185,22 @@ float occluded_weight(vec2 w, vec3 p, vec3 s, float bias) {
 #endif
 }
 
+// The receiver's normal. With the host's normals the program is built without the
+// reconstruction from depth: a shader runs both sides of a branch on a SIMD rasterizer
+// (and on a GPU wherever a warp diverges), so a fallback left in costs its fetches at
+// every pixel. A texel the host left without a normal faces the camera.
+vec3 normal_at(ivec2 px, vec3 p) {
+#if HOST_NORMALS
+    vec3 t = texelFetch(u_scene_normals, px, 0).xyz;
+    if (u_normal_source == 2) t = t * 2.0 - 1.0;
+    vec3 n = u_world_to_view * t;
+    if (!(dot(n, n) > 1e-6)) n = towards_camera(p);
+    return facing_camera(n, p);
+#else
+    return receiver_normal(px, p);
+#endif
+}
+
 // Two orthonormal vectors perpendicular to unit `axis`, turned by `angle` about it.
 void tangent_frame(vec3 axis, float angle, out vec3 t, out vec3 b) {
     vec3 t0 = normalize(cross(axis, abs(axis.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
@@ -305,7 +321,7 @@ void main() {
     }
     vec2 centre = vec2(px) + 0.5;
     vec3 p = view_position(centre, depth);
-    vec3 n = receiver_normal(px, p);
+    vec3 n = normal_at(px, p);
     float noise = interleaved_gradient_noise(vec2(g));
     float jitter = interleaved_gradient_noise(vec2(g) + vec2(37.0, 17.0));
 #if METHOD <= 1
@@ -372,6 +388,10 @@ uniform int u_scale;
 uniform float u_radius;
 out vec4 o_visibility;
 
+// Bilinear weights times depth similarity over the 2x2 grid pixels around the pixel, read
+// with two gathers (accessibility, view depth) rather than four fetches. The similarity
+// (1 - x^2)^2 for |x| < 1 has compact support: a grid pixel more than the tolerance away
+// in depth is on another surface and counts not at all.
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float depth = scene_depth(px);
@@ -381,24 +401,22 @@ void main() {
     }
     float z = -view_position(vec2(px) + 0.5, depth).z;
     vec2 c = vec2(px - u_viewport.xy) / float(u_scale);   // grid pixel i stands at host pixel s * i
-    ivec2 base = ivec2(floor(c));
-    vec2 f = c - vec2(base);
-    float tolerance = max(0.1 * u_radius, 0.01 * z);
-    float sum = 0.0, total = 0.0, nearest = 1.0, nearest_gap = 1e30;
-    for (int j = 0; j <= 1; ++j)
-        for (int i = 0; i <= 1; ++i) {
-            ivec2 g = min(base + ivec2(i, j), u_grid_size - 1);
-            vec2 s = texelFetch(u_occlusion, g, 0).rg;
-            if (s.g < 0.0) continue;
-            float gap = abs(s.g - z);
-            if (gap < nearest_gap) { nearest_gap = gap; nearest = s.r; }
-            float x = gap / tolerance;
-            float w = (i == 0 ? 1.0 - f.x : f.x) * (j == 0 ? 1.0 - f.y : f.y) * exp(-x * x);
-            sum += w * s.r;
-            total += w;
-        }
+    vec2 base = clamp(floor(c), vec2(0.0), vec2(max(u_grid_size - 2, ivec2(0))));
+    vec2 f = clamp(c - base, 0.0, 1.0);
+    // Gather order: (0, 1), (1, 1), (1, 0), (0, 0) about the centre given.
+    vec2 at = (base + 1.0) / vec2(textureSize(u_occlusion, 0));
+    vec4 a = textureGather(u_occlusion, at, 0);
+    vec4 d = textureGather(u_occlusion, at, 1);
+    vec4 bilinear = vec4((1.0 - f.x) * f.y, f.x * f.y, f.x * (1.0 - f.y), (1.0 - f.x) * (1.0 - f.y));
+    vec4 x = (d - z) / max(0.1 * u_radius, 0.01 * z);
+    vec4 similar = max(1.0 - x * x, 0.0);
+    vec4 w = bilinear * similar * similar * vec4(greaterThanEqual(d, vec4(0.0)));
+    float total = dot(w, vec4(1.0));
     // No grid neighbour on this pixel's surface (a thin edge): the nearest in depth.
-    o_visibility = vec4(clamp(total > 1e-4 ? sum / total : nearest, 0.0, 1.0));
+    vec4 gap = abs(d - z) + vec4(lessThan(d, vec4(0.0))) * 1e30;
+    float m = min(min(gap.x, gap.y), min(gap.z, gap.w));
+    float nearest = gap.x == m ? a.x : gap.y == m ? a.y : gap.z == m ? a.z : a.w;
+    o_visibility = vec4(clamp(total > 1e-4 ? dot(w, a) / total : nearest, 0.0, 1.0));
 }
 )";
 

@@ -25,6 +25,7 @@
 
 #include <map>
 #include <string>
+#include <tuple>
 #include <utility>
 
 namespace {
@@ -42,13 +43,13 @@ protected:
     uint64_t gpu_memory() const override { return layer_.bytes() + occlusion_.bytes() + blurred_.bytes(); }
 
 private:
-    GLuint occlusion_program(ssao::Method method, ssao::Halo halo, std::string& error);
+    GLuint occlusion_program(ssao::Method method, ssao::Halo halo, bool host_normals, std::string& error);
     GLuint program(gl::Program& slot, const char* main, std::string& error);
     // Binds `texture` to `unit` for texelFetch (no sampler: its own parameters apply).
     void bind_grid_texture(int unit, GLuint texture) const;
     void draw_fullscreen();
 
-    std::map<std::pair<int, int>, gl::Program> occlusion_programs_;
+    std::map<std::tuple<int, int, bool>, gl::Program> occlusion_programs_;
     gl::Program blur_program_, resolve_program_;
     gl::VertexArray empty_vao_;
     shadow::ScreenFrame screen_frame_;
@@ -59,12 +60,13 @@ private:
     std::vector<glm::vec3> kernel_;
 };
 
-GLuint Ssao::occlusion_program(ssao::Method method, ssao::Halo halo, std::string& error) {
-    const auto key = std::make_pair(int(method), int(halo));
+GLuint Ssao::occlusion_program(ssao::Method method, ssao::Halo halo, bool host_normals, std::string& error) {
+    const auto key = std::make_tuple(int(method), int(halo), host_normals);
     auto it = occlusion_programs_.find(key);
     if (it != occlusion_programs_.end()) return it->second.get();
-    const std::string defines =
-        "#define METHOD " + std::to_string(int(method)) + "\n#define HALO " + std::to_string(int(halo)) + "\n";
+    const std::string defines = "#define METHOD " + std::to_string(int(method)) + "\n#define HALO " +
+                                std::to_string(int(halo)) + "\n#define HOST_NORMALS " + (host_normals ? "1" : "0") +
+                                "\n";
     gl::Program p = gl::build_program(gl(),
                                       {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
                                        {GL_FRAGMENT_SHADER, std::string(shadow::kGlslScreenFrame) + ssao::kOcclusionPass}},
@@ -113,7 +115,7 @@ antumbra_status Ssao::render(const antumbra_call& call) {
         if (!layer) return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
     }
 
-    const GLuint occlusion = occlusion_program(s.method, s.halo, error);
+    const GLuint occlusion = occlusion_program(s.method, s.halo, frame.normal_texture != 0, error);
     const GLuint blur_pass = blur ? program(blur_program_, ssao::kBlurPass, error) : 0;
     const GLuint resolve = half ? program(resolve_program_, ssao::kResolvePass, error) : 0;
     if (!occlusion || (blur && !blur_pass) || (half && !resolve)) return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
