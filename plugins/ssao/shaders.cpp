@@ -58,8 +58,9 @@ bool first_layer(vec2 w, out vec3 q) {
     // textureGather's order: (0, 1), (1, 1), (1, 0), (0, 0) about the centre it is given.
     vec4 d = textureGather(u_scene_depth, (vec2(b) + 1.0) / vec2(textureSize(u_scene_depth, 0)), 0);
     if (is_background(d.x) || is_background(d.y) || is_background(d.z) || is_background(d.w)) return false;
-    vec4 z = vec4(view_position(w, d.x).z, view_position(w, d.y).z, view_position(w, d.z).z, view_position(w, d.w).z);
-    float spread = max(max(z.x, z.y), max(z.z, z.w)) - min(min(z.x, z.y), min(z.z, z.w));
+    // View depth is monotonic in window depth: the spread is that of the extremes.
+    float spread = abs(view_position(w, max(max(d.x, d.y), max(d.z, d.w))).z -
+                       view_position(w, min(min(d.x, d.y), min(d.z, d.w))).z);
     bool planar = true;
     if (spread > 0.5 * u_radius) {
         // Window depth steps across the columns (x) and rows (y) of the four.
