@@ -15,10 +15,12 @@
 namespace antumbra::reference {
 
 struct HaloSettings {
-    // A pixel is a halo pixel when a covered pixel at most `band` pixels away (in x and
-    // in y) is nearer the camera by more than `separation` view-space units. The benchmark
-    // and the tests pass the AO radius: a nearer surface more than one radius in front is
-    // out of the far surface's reach, so any occlusion it causes there is a halo.
+    // A pixel is a halo pixel when an overhang's outline pixel at most `band` pixels away
+    // (in x and in y) is nearer the camera by more than `separation` view-space units and
+    // lies more than that in front of the pixel's surface (docs/accuracy.md, "Halo
+    // metric"). The benchmark and the tests pass the AO radius: a surface more than one
+    // radius in front is out of the far surface's reach, so any occlusion it causes there
+    // is a halo.
     double separation = 1.0;
     int band = 4;
 };

@@ -121,6 +121,21 @@ TEST_CASE("two layers cut the halo metric against range_discard, which cuts it a
         }
 }
 
+TEST_CASE("the halo metric's pixels are overhangs, not planes seen at grazing angles", "[ssao][halo]") {
+    // docs/accuracy.md, "Halo metric": neighbouring pixels of a plane far away at a
+    // grazing angle differ in depth by more than the radius, yet lie on one surface.
+    AoWorld plane(open_plane());
+    const Camera grazing = look_camera({0, 0.4, 8}, {0, 0, 0}, kWidth, kHeight);
+    const AoFrame f = plane.render(grazing, {{"radius", 0.4}});
+    CHECK(plane.compare(f, grazing, 0.4).halo.halo_pixels == 0);
+    // A figure before a wall: its outline's band, on the wall and floor behind it.
+    AoWorld halo(halo_scene());
+    const Camera wall = look_camera({1.6, 1.3, 6.5}, {1.6, 0.7, 0.0}, kWidth, kHeight);
+    const auto pixels = halo.compare(halo.render(wall, {{"radius", 0.4}}), wall, 0.4).halo.halo_pixels;
+    CHECK(pixels > 200);
+    CHECK(pixels < 1500);
+}
+
 TEST_CASE("no NaN at depth discontinuities, at the far plane or at grazing views", "[ssao][robust]") {
     AoWorld halo(halo_scene());
     AoWorld plane(open_plane());
