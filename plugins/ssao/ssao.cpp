@@ -2,9 +2,9 @@
 // writing ambient accessibility (1 open, 0 occluded) into the host's output texture. The
 // thesis's variants and the modern anchor side by side, each with the four halo
 // treatments; the two-layer one renders a second depth layer from the scene's meshes
-// (lib/shadow/second_depth_layer). Passes, in order, each only when the settings call
+// (lib/plugin/second_depth_layer). Passes, in order, each only when the settings call
 // for it:
-//   second depth layer   scene meshes, front faces behind the host's depth (two_layer)
+//   second depth layer   scene meshes: next front face and back face behind the host's depth (two_layer)
 //   occlusion            AO grid (full or half resolution)
 //   blur x, blur y       depth-aware bilateral
 //   resolve              half resolution to the host's pixels, depth-aware
