@@ -120,7 +120,7 @@ protected:
 
         if (antumbra_status st = bind_output(frame, true)) return st;
         const hybrid::ClassifierSettings settings = classifier_settings(call);
-        const std::vector<uint32_t>& tiles = classifier_.classify(gl(), profiler(), call, settings);
+        const std::vector<uint32_t>& tiles = classifier_.classify(gl(), profiler(), call, settings, depth);
         if (mask_output) {
             gl().Disable(GL_STENCIL_TEST);
             classifier_.draw_unsure(gl(), frame, true);

@@ -13,6 +13,7 @@
 
 #include "gl/shader.hpp"
 
+#include <glm/gtc/matrix_access.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
@@ -51,10 +52,17 @@ bool LightClassifier::Key::operator==(const Key& o) const {
 bool LightClassifier::ensure_programs(const GladGLContext& gl, std::string& error) {
     if (mask_program_) return true;
     const std::string classify = std::string(shadow::kGlslScreenFrame) + s::kClassifyFragment;
+    // The map's depth direction is the format's, fixed for this plugin.
+    const std::string reversed =
+        std::string("#define REVERSED ") + (shadow::depth_format_info(kMapFormat).reversed ? "1\n" : "0\n");
     std::vector<gl::ProgramJob> jobs = {
         {&edge_program_, "edge map", {{GL_VERTEX_SHADER, s::kEdgeVertex}, {GL_FRAGMENT_SHADER, s::kEdgeFragment}}, ""},
-        {&classify_program_, "classification",
-         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, classify}}, ""},
+        {&classify_programs_[0], "classification (orthographic map)",
+         {{GL_VERTEX_SHADER, volumes::shaders::kResolveVertex}, {GL_FRAGMENT_SHADER, classify}},
+         "#define PERSPECTIVE 0\n" + reversed},
+        {&classify_programs_[1], "classification (perspective map)",
+         {{GL_VERTEX_SHADER, volumes::shaders::kResolveVertex}, {GL_FRAGMENT_SHADER, classify}},
+         "#define PERSPECTIVE 1\n" + reversed},
         {&mark_program_, "unsure marking",
          {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kMarkFragment}}, ""},
         {&mask_program_, "unsure mask",
@@ -182,24 +190,28 @@ void LightClassifier::ensure_screen_targets(const GladGLContext& gl, int width, 
 }
 
 const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, gl::PassProfiler& profiler,
-                                                       const antumbra_call& call, const ClassifierSettings& settings) {
+                                                       const antumbra_call& call, const ClassifierSettings& settings,
+                                                       const volumes::DepthConvention& depth) {
     const antumbra_plugin_frame& frame = *call.frame;
     const int width = frame.viewport[2], height = frame.viewport[3];
     ensure_screen_targets(gl, width, height, settings.tile_size);
     const GLuint zero = 0;
     gl.ClearNamedBufferData(tiles_.get(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    // Background pixels are never classified (below), so they must read as lit.
+    gl.ClearTexImage(class_image_.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &zero);
 
     profiler.begin_pass("classify");
-    const GLuint program = classify_program_.get();
+    const bool perspective = has_map_ && light_.projection == shadow::LightProjection::perspective;
+    const GLuint program = classify_programs_[perspective ? 1 : 0].get();
     screen_frame_.bind(gl, program, frame);
-    const glm::dmat4 light_from_view = light_.view_proj * glm::inverse(shadow::to_dmat4(frame.view));
-    const glm::mat4 m(light_from_view);
+    const glm::dmat4 view_from_clip = glm::inverse(shadow::to_dmat4(frame.projection));
+    const glm::mat4 m(light_.view_proj * glm::inverse(shadow::to_dmat4(frame.view)) * view_from_clip);
+    const glm::vec4 view_w_row(glm::row(view_from_clip, 3));
     float ulp_abs = 0.0f, ulp_rel = 0.0f;
     depth_quantum(gl, frame.depth_texture, ulp_abs, ulp_rel);
-    gl.ProgramUniformMatrix4fv(program, s::kLightFromView, 1, GL_FALSE, glm::value_ptr(m));
+    gl.ProgramUniformMatrix4fv(program, s::kLightFromClip, 1, GL_FALSE, glm::value_ptr(m));
+    gl.ProgramUniform4fv(program, s::kViewWRow, 1, glm::value_ptr(view_w_row));
     gl.ProgramUniform1i(program, s::kResolution, settings.resolution);
-    gl.ProgramUniform1i(program, s::kPerspective, light_.projection == shadow::LightProjection::perspective);
-    gl.ProgramUniform1i(program, s::kReversed, light_.reversed_depth ? 1 : 0);
     gl.ProgramUniform1f(program, s::kMargin, float(settings.margin));
     gl.ProgramUniform1f(program, s::kDepthUlpAbs, ulp_abs);
     gl.ProgramUniform1f(program, s::kDepthUlpRel, ulp_rel);
@@ -217,13 +229,22 @@ const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, 
     }
     gl.BindImageTexture(s::kClassImage, class_image_.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8UI);
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kTilesBinding, tiles_.get());
-    gl.Disable(GL_DEPTH_TEST);
+    // The triangle lies on the far plane and the depth test passes only where the host drew
+    // something: background pixels are rejected before the shader runs (early fragment
+    // tests), which a CPU rasterizer turns into skipped work, unlike a branch in the shader.
+    gl.ProgramUniform1f(program, volumes::shaders::kFarNdc, depth.far_ndc);
+    gl.ClipControl(GL_LOWER_LEFT, depth.zero_to_one ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
+    gl.Enable(GL_DEPTH_CLAMP);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthMask(GL_FALSE);
+    gl.DepthFunc(depth.reversed ? GL_LESS : GL_GREATER);
     gl.Disable(GL_STENCIL_TEST);
     gl.Disable(GL_BLEND);
     gl.UseProgram(program);
     gl.BindVertexArray(empty_vao_.get());
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     profiler.count_draw(1);
+    gl.Disable(GL_DEPTH_TEST);  // the passes after this one set their own
     gl.MemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     tile_flags_.resize(size_t(tiles_x_) * size_t(tiles_y_));
     gl.GetNamedBufferSubData(tiles_.get(), 0, GLsizeiptr(tile_flags_.size() * 4), tile_flags_.data());

@@ -6,6 +6,7 @@
 // map here yet (cube maps are still local to plugins/cubemap): every surface is unsure.
 #pragma once
 
+#include "volumes/frame_geometry.hpp"
 #include "volumes/silhouettes.hpp"
 
 #include "shadow/light_space.hpp"
@@ -45,7 +46,8 @@ public:
     // untouched elsewhere; the class image and the tile flags for the rest. Returns the
     // tile flags (read back: the volume pass's scissors are chosen on the CPU).
     const std::vector<uint32_t>& classify(const GladGLContext& gl, gl::PassProfiler& profiler,
-                                          const antumbra_call& call, const ClassifierSettings& settings);
+                                          const antumbra_call& call, const ClassifierSettings& settings,
+                                          const volumes::DepthConvention& depth);
 
     // The class image's unsure pixels, as the pass that marks them in the stencil and as
     // the debug mask (1 unsure, 0 elsewhere) reads them.
@@ -67,7 +69,8 @@ private:
                     double margin);
     void ensure_screen_targets(const GladGLContext& gl, int width, int height, int tile_size);
 
-    gl::Program edge_program_, classify_program_, mark_program_, mask_program_;
+    gl::Program edge_program_, mark_program_, mask_program_;
+    gl::Program classify_programs_[2];  // orthographic and perspective maps
     gl::VertexArray empty_vao_;
     gl::Sampler nearest_;
     shadow::ShadowMap2D map_;

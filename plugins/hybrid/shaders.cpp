@@ -60,14 +60,19 @@ void main() { o_edge = vec4(1.0); }
 // smooth), and unsure otherwise: near silhouettes, off the map, where the host depth's
 // quantum moves P by a texel's fraction, and in creases and contacts (the bias zones).
 const char* const kClassifyFragment = R"(
+// The depth test (background pixels fail it) runs before the shader, despite its stores.
+layout(early_fragment_tests) in;
+
+
+
+
 layout(binding = 2) uniform sampler2D u_map;
 layout(binding = 3) uniform sampler2D u_edges;
 layout(r8ui, binding = 0) uniform writeonly uimage2D u_class;
 layout(std430, binding = 0) buffer Tiles { uint tiles[]; };
-layout(location = 10) uniform mat4 u_light_from_view;
+layout(location = 10) uniform mat4 u_light_from_clip;
+layout(location = 22) uniform vec4 u_view_w_row;  // row 3 of inverse(projection): camera-view w of (ndc, 1)
 layout(location = 11) uniform int u_resolution;
-layout(location = 12) uniform int u_perspective;
-layout(location = 13) uniform int u_reversed;
 layout(location = 14) uniform float u_margin;
 layout(location = 15) uniform float u_depth_ulp_abs;
 layout(location = 16) uniform float u_depth_ulp_rel;
@@ -86,54 +91,71 @@ const float kDepthEps = 1e-6;
 // reference cannot resolve either (docs/hybrid.md, "Limits").
 const float kCoincident = 2e-5;
 
-struct LightPoint { vec2 uv; float d; bool valid; };
-
 // Map depth as distance from the light over the far distance (perspective), or as the
 // fraction of the depth range towards far (orthographic): one linear scale, 0 at the
 // light's side, on which every tolerance below is stated. A perspective map's window depth
 // crowds near 0 (reversed) or 1, where absolute tolerances would swallow whole distances.
+// PERSPECTIVE and REVERSED are compile-time (one program per map projection): a CPU
+// rasterizer runs both sides of a branch, and this runs 17 times per pixel.
 float linear_depth(float z) {
-    if (u_perspective == 0) return u_reversed != 0 ? 1.0 - z : z;
+#if PERSPECTIVE
     float n = u_near_far.x, f = u_near_far.y;
-    float distance = u_reversed != 0 ? n * f / (z * (f - n) + n) : n * f / (f - z * (f - n));
-    return distance / f;
+#if REVERSED
+    return n / (z * (f - n) + n);
+#else
+    return n / (f - z * (f - n));
+#endif
+#else
+#if REVERSED
+    return 1.0 - z;
+#else
+    return z;
+#endif
+#endif
 }
 
-LightPoint to_light(vec3 p) {
-    vec4 c = u_light_from_view * vec4(p, 1.0);
-    LightPoint l;
-    l.valid = true;
-    if (u_perspective != 0) {
-        if (!(c.w > 0.0)) { l.valid = false; l.uv = vec2(0.0); l.d = 0.0; return l; }
-        c.xyz /= c.w;
-    }
-    l.uv = (c.xy * 0.5 + 0.5) * float(u_resolution);
-    l.d = c.z;  // GL_ZERO_TO_ONE clip depth: the window depth the map stores
-    return l;
+// A pixel's point in the map from its window position and depth in one product:
+// u_light_from_clip is the light's clip from the camera's clip (formed in double on the
+// CPU), so light clip = M * (ndc, 1) up to a common factor, which the division removes.
+// The camera-view w (row 3 of inverse(projection)) tells whether the point lies on the
+// light's side of a perspective map (the factor's sign). Per-pixel arithmetic is what a
+// CPU rasterizer pays for most (docs/hybrid.md, "Cost"): one matrix, not four.
+vec4 clip_of(vec2 window_xy, float depth) {
+    vec2 ndc = (window_xy - vec2(u_viewport.xy)) / vec2(u_viewport.zw) * 2.0 - 1.0;
+    float z = u_depth_zero_to_one != 0 ? depth : depth * 2.0 - 1.0;
+    return vec4(ndc, z, 1.0);
 }
 
 uint classify(ivec2 px, float depth) {
     if (is_background(depth)) return kLit;
     if (u_no_map != 0) return kUnsure;
-    vec2 xy = vec2(px) + 0.5;
-    LightPoint l = to_light(view_position(xy, depth));
-    if (!l.valid) return u_outside_is_lit != 0 ? kLit : kUnsure;
+    vec4 n = clip_of(vec2(px) + 0.5, depth);
+    vec4 c = u_light_from_clip * n;
+    float view_w = dot(u_view_w_row, n);
     // Where P can be, given the host depth's quantum: the texel's projected size decides.
-    // (First order: the step to depth + quantum, taken both ways.)
-    float ulp = u_depth_ulp_abs + u_depth_ulp_rel * abs(depth);
-    LightPoint hi = to_light(view_position(xy, depth + ulp));
-    if (!hi.valid) return kUnsure;
-    float shift = 1.01 * length(hi.uv - l.uv);
-    float depth_shift = 1.01 * abs(linear_depth(hi.d) - linear_depth(l.d));
+    // (First order: the step to depth + quantum, taken both ways; a window-depth step moves
+    // clip z by it, or twice it for a [-1, 1] depth range.)
+    float ulp = (u_depth_ulp_abs + u_depth_ulp_rel * abs(depth)) * (u_depth_zero_to_one != 0 ? 1.0 : 2.0);
+    vec4 c_hi = c + ulp * u_light_from_clip[2];
+    float w_hi = view_w + ulp * u_view_w_row.z;
+    if (PERSPECTIVE != 0 && !(c.w * view_w > 0.0)) return u_outside_is_lit != 0 ? kLit : kUnsure;
+    if (PERSPECTIVE != 0 && !(c_hi.w * w_hi > 0.0)) return kUnsure;
+    float half_res = 0.5 * float(u_resolution);
+    vec3 l = c.xyz / c.w, h = c_hi.xyz / c_hi.w;
+    vec2 l_uv = (l.xy + 1.0) * half_res;
+    vec2 h_uv = (h.xy + 1.0) * half_res;
+    float l_d = l.z;  // GL_ZERO_TO_ONE clip depth: the window depth the map stores
+    float shift = 1.01 * length(h_uv - l_uv);
+    float depth_shift = 1.01 * abs(linear_depth(h.z) - linear_depth(l_d));
 
-    vec2 t = l.uv - 0.5;
+    vec2 t = l_uv - 0.5;
     ivec2 i0 = ivec2(floor(t));
     vec2 f = t - vec2(i0);
     if (any(lessThan(i0, ivec2(1))) || any(greaterThan(i0, ivec2(u_resolution - 3))))
         return u_outside_is_lit != 0 ? kLit : kUnsure;
-    if (!(l.d >= 0.0 && l.d <= 1.0)) return kUnsure;
+    if (!(l_d >= 0.0 && l_d <= 1.0)) return kUnsure;
     if (shift > 0.25) return kUnsure;
-    if (texelFetch(u_edges, ivec2(floor(l.uv)), 0).r > 0.0) return kUnsure;
+    if (texelFetch(u_edges, ivec2(floor(l_uv)), 0).r > 0.0) return kUnsure;
 
     // The 4x4 texels around P (columns i0-1 .. i0+2) in four gathers of 2x2: a gather at
     // the corner shared by texels (i, j) .. (i+1, j+1) returns them as (i, j+1), (i+1, j+1),
@@ -161,7 +183,7 @@ uint classify(ivec2 px, float depth) {
     }
     float slope = length(vec2(z10 - z00 + z11 - z01, z01 - z00 + z11 - z10) * 0.5);
     float tol = u_margin * (2.0 * depth_shift + curvature + slope * (shift + 0.01) + kDepthEps);
-    float behind = linear_depth(l.d) - zp;  // > 0: P lies behind the first surface
+    float behind = linear_depth(l_d) - zp;  // > 0: P lies behind the first surface
     if (behind > tol) return kShadowed;
     if (behind < -tol) return kLit;
     // P is on the first surface, unless that surface creases here (a contact or a crossing

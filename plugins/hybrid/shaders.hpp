@@ -19,10 +19,8 @@ enum EdgeUniform : int {
 
 // Uniform locations of the classification program (besides shadow::kGlslScreenFrame's).
 enum ClassifyUniform : int {
-    kLightFromView = 10,  // mat4, light clip from camera view space
+    kLightFromClip = 10,  // mat4, light clip from camera clip space (formed in double)
     kResolution = 11,     // int, map texels per side
-    kPerspective = 12,    // int, 1 for a spot light's map
-    kReversed = 13,       // int, 1 when the map's depth is reversed (1 = near)
     kMargin = 14,         // float, the classification margin (scales every tolerance)
     kDepthUlpAbs = 15,    // float, the host depth's quantum (fixed point)
     kDepthUlpRel = 16,    // float, the host depth's relative quantum (floating point)
@@ -30,7 +28,8 @@ enum ClassifyUniform : int {
     kTilesX = 18,         // int
     kOutsideIsLit = 19,   // int, 1: outside the map is outside the spot cone (left as the light pass made it)
     kNoMap = 20,          // int, 1: no map for this light (point light): every surface is unsure
-    kNearFar = 21         // vec2, the map's near and far planes
+    kNearFar = 21,        // vec2, the map's near and far planes
+    kViewWRow = 22        // vec4, row 3 of inverse(projection)
 };
 
 // Texture and buffer units.
