@@ -120,15 +120,25 @@ protected:
 
         if (antumbra_status st = bind_output(frame, true)) return st;
         const hybrid::ClassifierSettings settings = classifier_settings(call);
-        const std::vector<uint32_t>& tiles = classifier_.classify(gl(), profiler(), call, settings, depth);
-        if (mask_output) {
-            gl().Disable(GL_STENCIL_TEST);
-            classifier_.draw_unsure(gl(), frame, true);
-            return ANTUMBRA_OK;
+        std::vector<std::array<GLint, 4>> scissors;
+        bool marked = stencil.unsure != 0;
+        if (classifier_.has_map() || mask_output) {
+            const std::vector<uint32_t>& tiles = classifier_.classify(gl(), profiler(), call, settings, depth);
+            if (mask_output) {
+                gl().Disable(GL_STENCIL_TEST);
+                classifier_.draw_unsure(gl(), frame, true);
+                return ANTUMBRA_OK;
+            }
+            const std::vector<hybrid::TileRect> rects = cheapest_cover(tiles, plans, settings.tile_size);
+            if (rects.empty()) return ANTUMBRA_OK;
+            scissors = to_scissors(rects, frame, settings.tile_size);
+        } else {
+            // No map (a point light: no cube map here yet): every surface pixel is unsure, so
+            // classifying would only confirm it. The volumes count over the whole viewport,
+            // unmarked, as the volumes plugin does.
+            scissors.push_back({frame.viewport[0], frame.viewport[1], frame.viewport[2], frame.viewport[3]});
+            marked = false;
         }
-        const std::vector<hybrid::TileRect> rects = cheapest_cover(tiles, plans, settings.tile_size);
-        if (rects.empty()) return ANTUMBRA_OK;
-        const std::vector<std::array<GLint, 4>> scissors = to_scissors(rects, frame, settings.tile_size);
 
         // Zero the counts and mark the unsure pixels, inside the rectangles only.
         profiler().begin_pass("mark");
@@ -142,7 +152,7 @@ protected:
             gl().StencilMask(stencil.unsure | stencil.count);
             gl().ClearBufferiv(GL_STENCIL, 0, &zero);
             profiler().count_draw();
-            if (!stencil.unsure) continue;
+            if (!marked) continue;
             gl().StencilMask(stencil.unsure);
             classifier_.draw_unsure(gl(), frame, false);
             profiler().count_draw(1);
@@ -152,7 +162,7 @@ protected:
         volumes_.begin_volumes(gl(), depth);
         profiler().begin_pass("volumes");
         gl().StencilMask(stencil.count);
-        if (stencil.unsure)
+        if (marked)
             gl().StencilFunc(GL_EQUAL, int(stencil.unsure), stencil.unsure);  // count only where unsure
         else
             gl().StencilFunc(GL_ALWAYS, 0, stencil.count);

@@ -53,6 +53,9 @@ public:
     // the debug mask (1 unsure, 0 elsewhere) reads them.
     void draw_unsure(const GladGLContext& gl, const antumbra_plugin_frame& frame, bool mask_output) const;
 
+    // Whether update() drew a map for this light (none for a point light, or when no caster
+    // is in the light's view): without one every surface pixel is unsure.
+    bool has_map() const { return has_map_; }
     int tiles_x() const { return tiles_x_; }
     int tiles_y() const { return tiles_y_; }
     uint64_t gpu_bytes() const;
