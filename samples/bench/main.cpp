@@ -169,7 +169,7 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
     std::vector<Camera> views = standard_views(with_lights.bounds(), o.width, o.height);
     views.resize(std::min<size_t>(views.size(), size_t(o.views)));
     const FrameSetup setup{lib.get(), registered, renderer, gbuffer, shader, gl,
-                           o.gpu_timing ? TimingBasis::Gpu : TimingBasis::Wall};
+                           o.gpu_timing ? TimingBasis::Gpu : o.cpu_timing ? TimingBasis::Cpu : TimingBasis::Wall};
     // Images go to a partial folder that becomes images/ only when the whole run succeeded.
     const std::string images_dir = o.report + "/" + kPartialImages;
     std::filesystem::create_directories(images_dir);
@@ -230,6 +230,7 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                     r.frame_max = m.frame.max_ms;
                     r.wall_median = m.wall.median_ms;
                     r.gpu_median = m.gpu.median_ms;
+                    r.cpu_median = m.cpu.median_ms;
                     r.ratio_to_none = none_ms > 0.0 ? m.frame.median_ms / none_ms : 0.0;
                     r.samples_passed = m.stats.samples_passed;
                     r.passes = m.stats.pass_count;
@@ -296,7 +297,7 @@ int run(const Options& o) {
         return 0;
     }
     std::printf("antumbra-bench on %s (%s), %s timing\n", egl.renderer().c_str(), egl.device().c_str(),
-                o.gpu_timing ? "GPU-timestamp" : "wall-clock");
+                o.gpu_timing ? "GPU-timestamp" : o.cpu_timing ? "process-CPU-time" : "wall-clock");
     for (const Technique& t : techniques)
         std::printf("  %-12s %zu configuration(s)\n", t.info.name, t.configurations.size());
 
@@ -321,7 +322,7 @@ int run(const Options& o) {
     for (const Scene& s : scenes) run_scene(s, o, lib, techniques, egl, records);
 
     print_table(records);
-    write_json(o.json, records, {egl.renderer(), egl.device(), o.gpu_timing ? "gpu" : "wall",
+    write_json(o.json, records, {egl.renderer(), egl.device(), o.gpu_timing ? "gpu" : o.cpu_timing ? "cpu" : "wall",
                                  o.quick ? "quick" : o.full_sweep ? "full" : "default", o.warmup, o.frames});
     write_csv(o.csv, records);
     images.commit(o.report);

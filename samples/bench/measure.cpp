@@ -5,11 +5,20 @@
 #include <algorithm>
 #include <chrono>
 
+#include <sys/resource.h>
+
 namespace bench {
 
 namespace {
 double now_ms() {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double process_cpu_ms() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return (double(u.ru_utime.tv_sec) + double(u.ru_stime.tv_sec)) * 1e3 +
+           (double(u.ru_utime.tv_usec) + double(u.ru_stime.tv_usec)) * 1e-3;
 }
 
 }  // namespace
@@ -58,7 +67,7 @@ Measurement measure(const FrameSetup& s, antumbra_technique* technique, const an
     Measurement m;
     const antumbra_light light = light_index >= 0 ? s.scene.lights()[size_t(light_index)] : antumbra_light{0};
     const antumbra_light_desc shade_light = light_desc ? *light_desc : antumbra_light_desc{};
-    std::vector<double> wall_times, gpu_times;
+    std::vector<double> wall_times, gpu_times, cpu_times;
     GpuClock gpu_clock(s.gl);
 
     auto frame = [&](antumbra_stats* stats) -> bool {
@@ -76,13 +85,14 @@ Measurement measure(const FrameSetup& s, antumbra_technique* technique, const an
     };
     for (int i = 0; i < warmup + frames; ++i) {
         s.gl.Finish();
-        const double t0 = now_ms();
+        const double t0 = now_ms(), c0 = process_cpu_ms();
         gpu_clock.start();
         if (!frame(nullptr)) break;
         gpu_clock.stop();
         s.gl.Finish();
         if (i < warmup) continue;
         wall_times.push_back(now_ms() - t0);
+        cpu_times.push_back(process_cpu_ms() - c0);
         gpu_times.push_back(gpu_clock.elapsed_ms());
     }
     if (m.status == ANTUMBRA_OK) {
@@ -93,7 +103,8 @@ Measurement measure(const FrameSetup& s, antumbra_technique* technique, const an
     if (m.status != ANTUMBRA_OK) return m;
     m.wall = summary(wall_times);
     m.gpu = summary(gpu_times);
-    m.frame = s.basis == TimingBasis::Gpu ? m.gpu : m.wall;
+    m.cpu = summary(cpu_times);
+    m.frame = s.basis == TimingBasis::Gpu ? m.gpu : s.basis == TimingBasis::Cpu ? m.cpu : m.wall;
     m.visibility = antumbra::host::read_red_float(s.gl, s.gbuffer.visibility(), s.gbuffer.width(), s.gbuffer.height());
     return m;
 }

@@ -21,7 +21,10 @@ struct Timing {
 // Which clock `Measurement::frame` (and so every ratio) is taken from. The wall clock
 // includes the driver's CPU work, which on llvmpipe is the rendering itself; on a GPU the
 // frames are short and the GPU's own timestamps are the steadier figure.
-enum class TimingBasis { Wall, Gpu };
+// Cpu: the process's CPU time (user + system, every thread) between the same glFinish
+// calls: on llvmpipe the rendering is this process's threads, so a machine shared with
+// other work inflates the wall clock but hardly this one.
+enum class TimingBasis { Wall, Gpu, Cpu };
 
 // Median, min and max of frame times (ms); zeros for none.
 Timing summary(std::vector<double> times);
@@ -52,7 +55,7 @@ struct Measurement {
     antumbra_status status = ANTUMBRA_OK;
     std::string error;                // the library's message when status is not OK
     Timing frame;                     // = wall or gpu, as FrameSetup::basis says
-    Timing wall, gpu;                 // gpu stays zero where GL_TIMESTAMP has no bits
+    Timing wall, gpu, cpu;            // gpu stays zero where GL_TIMESTAMP has no bits
     antumbra_stats stats{};
     std::vector<float> visibility;    // the mask, bottom row first
 };

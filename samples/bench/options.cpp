@@ -25,9 +25,10 @@ const char* kUsage =
     "  --resolution WxH         frame size (default 640x360)\n"
     "  --frames N               timed frames per configuration (default 9)\n"
     "  --warmup N               untimed frames before them (default 2)\n"
-    "  --timing wall|gpu        the clock of frame_ms and every ratio: wall (glFinish on both\n"
-    "                           sides, the default) or gpu (GL_TIMESTAMP queries at the frame's\n"
-    "                           ends); both are recorded either way\n"
+    "  --timing wall|gpu|cpu    the clock of frame_ms and every ratio: wall (glFinish on both\n"
+    "                           sides, the default), gpu (GL_TIMESTAMP queries at the frame's\n"
+    "                           ends) or cpu (this process's CPU time between the glFinish\n"
+    "                           calls: llvmpipe on a shared machine); all are recorded\n"
     "  --require-gpu            fail unless a hardware GPU renders (no llvmpipe)\n"
     "  --views N                camera views per scene (default 2, at most 4)\n"
     "  --area-samples N         reference samples per pixel for area lights (default 64)\n"
@@ -104,11 +105,12 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--warmup") { o.warmup = to_int(a, next(), 0, 1000); warmup_given = true; }
         else if (a == "--timing") {
             const std::string v = next();
-            if (v != "wall" && v != "gpu") {
-                std::fprintf(stderr, "--timing takes wall or gpu, not '%s'\n", v.c_str());
+            if (v != "wall" && v != "gpu" && v != "cpu") {
+                std::fprintf(stderr, "--timing takes wall, gpu or cpu, not '%s'\n", v.c_str());
                 std::exit(2);
             }
             o.gpu_timing = v == "gpu";
+            o.cpu_timing = v == "cpu";
         }
         else if (a == "--require-gpu") o.require_gpu = true;
         else if (a == "--list") o.list = true;

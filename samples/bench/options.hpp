@@ -30,6 +30,7 @@ struct Options {
     std::vector<std::string> sweep_only;  // --sweep: sweep only these parameters (by name)
     bool no_report = false;               // skip the Python report step
     bool gpu_timing = false;              // --timing gpu: ratios from GPU timestamps, not the wall clock
+    bool cpu_timing = false;              // --timing cpu: ratios from the process CPU time (llvmpipe)
     bool require_gpu = false;             // refuse a software renderer (llvmpipe)
     bool list = false;                    // print the techniques found (JSON lines) and stop
 };

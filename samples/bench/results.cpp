@@ -63,6 +63,7 @@ void write_json(const std::string& path, const std::vector<Record>& records, con
         j["frame_ms"] = {{"median", r.frame_median}, {"min", r.frame_min}, {"max", r.frame_max}};
         j["wall_ms_median"] = r.wall_median;
         j["gpu_ms_median"] = r.gpu_median;
+        j["cpu_ms_median"] = r.cpu_median;
         nlohmann::json gpu = nlohmann::json::object();
         for (const auto& [name, ms] : r.gpu_ms) gpu[name] = ms;
         j["gpu_ms"] = gpu;

@@ -19,7 +19,7 @@ struct Record {
     bool is_default = true;
     bool ambient_occlusion = false;
     double frame_median = 0, frame_min = 0, frame_max = 0;  // ms, by the run's timing basis
-    double wall_median = 0, gpu_median = 0;                 // ms, by each clock
+    double wall_median = 0, gpu_median = 0, cpu_median = 0;  // ms, by each clock
     std::vector<std::pair<std::string, double>> gpu_ms;     // pass name -> ms
     std::vector<std::pair<std::string, uint64_t>> samples_by_pass;  // pass name -> samples passed
     double ratio_to_none = 0;
