@@ -196,10 +196,18 @@ LightSpace fit_spot(const ShadowScene& scene, const glm::dvec3& position, const 
     pyramid[2][3] = -1.0;
     pyramid[3][2] = 1.0;
     const std::vector<Plane> sides = clip_volume_planes(pyramid * view, true, false, false);
+    // The near plane cuts along the axis, so what bounds it is a caster's depth along the
+    // axis, not its distance: an off-axis box at distance D reaches depth D cos(angle) in
+    // the map. Both bounds below hold for every point of the box inside the pyramid (the
+    // deepest angle there is its corner's, tan = tan_half * sqrt 2; the depth's minimum
+    // over a box is at a corner); the larger is kept.
+    const double cos_corner = 1.0 / std::sqrt(1.0 + 2.0 * ls.tan_half * ls.tan_half);
     double nearest = kInf, farthest = 0.0;
     for (const InstanceBounds& ib : scene.instances) {
         if (outside(sides, ib.box, tolerance_for(ib.box))) continue;
-        nearest = std::min(nearest, ib.box.distance(position));
+        double corner_depth = kInf;
+        for (const glm::dvec3& c : ib.box.corners()) corner_depth = std::min(corner_depth, -(view * glm::dvec4(c, 1.0)).z);
+        nearest = std::min(nearest, std::max(ib.box.distance(position) * cos_corner, corner_depth));
         if (ib.receives) farthest = std::max(farthest, ib.box.max_distance(position));
     }
     ls.empty = !(farthest > 0.0);

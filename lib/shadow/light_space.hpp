@@ -59,7 +59,8 @@ LightSpace fit_directional(const ShadowScene& scene, const glm::dvec3& direction
 
 // Perspective frustum for a spot light: the cone (half angle) inscribed in the map with
 // layout.pad_texels to spare, far = the farthest receiver in the cone (at most `range` when
-// range > 0), near = the nearest instance in the cone, at least far * min_near_ratio.
+// range > 0), near = the nearest depth along the axis of an instance in the cone (not its
+// distance: an off-axis caster is nearer along the axis), at least far * min_near_ratio.
 LightSpace fit_spot(const ShadowScene& scene, const glm::dvec3& position, const glm::dvec3& direction,
                     double half_angle, double range, const MapLayout& layout, double min_near_ratio);
 

@@ -112,3 +112,42 @@ TEST_CASE("a spot light with NO_SHADOWS lights its whole cone and runs no shadow
     for (uint32_t p = 0; p < f.stats.pass_count; ++p) CHECK(std::string(f.stats.passes[p].name) != "shadow_map");
     CHECK(f.stats.gpu_memory_bytes == 0);
 }
+
+TEST_CASE("spot light: a caster near the light and off its axis stays in the map (near plane by axial depth)",
+          "[shadowmap][spot]") {
+    // A thin plate 0.3 below a wide spot pointing straight down, 0.17-0.3 off the axis: its
+    // nearest point is 0.343 from the light but only 0.298 along the axis. A near plane
+    // taken from the distance (0.9 x 0.343 = 0.309) clipped the whole plate out of the map,
+    // and its shadow on the ground with it.
+    SpotScene s;
+    s.position = {0.0, 2.5, 0.0};
+    s.angle = 0.72;
+    const glm::dvec3 target(0.0, 0.0, 0.0);
+    s.axis = glm::normalize(target - s.position);
+    const uint32_t plane = s.scene.add_mesh(antumbra::host::make_plane(3.0, 8));
+    s.scene.add_instance(plane, glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    const glm::dvec3 half(0.065, 0.002, 0.3), centre(0.235, 2.2, 0.0);
+    s.scene.add_instance(s.scene.add_mesh(antumbra::host::make_box(half)), glm::translate(glm::dmat4(1.0), centre),
+                         glm::vec3(0.7f), "plate");
+    // The exact occluder is the plate made thicker, so that shrunk by the edge margin (which
+    // would empty a 0.004-thick box) it still blocks what the plate blocks (rays from the
+    // light through it cross the plate: checked for its corners); grown it bounds the plate.
+    const glm::dvec3 analytic_half(half.x, 0.02, half.z);
+    antumbra::shadow::Box box;
+    box.add(centre - analytic_half);
+    box.add(centre + analytic_half);
+    s.occluders.boxes.push_back(box);
+    s.scene.lights.push_back(spot_light(s.position, target, s.angle, 0.0));
+    World world(s.scene);
+    Technique t("shadowmap");
+    const Camera cam = look_camera({2.5, 4.5, 3.0}, {0, 0, 0}, 160);
+    const Frame f = render(world, t, world.light(), cam);
+    save_mask("spot_near_plate", f);
+    const double texel_at_ground = 2.0 * 2.5 * std::tan(s.angle) / t.param("resolution");
+    const ConeCount c = count_cone(s, f, 2e-3, 3.0 * texel_at_ground + 2e-3, 0.0);
+    INFO("lit inside " << c.inside_lit_expected << " (wrong " << c.inside_wrong << "), shadow inside "
+                       << c.shadow_expected << " (wrong " << c.shadow_wrong << ")");
+    REQUIRE(c.shadow_expected > 300);
+    CHECK(c.shadow_wrong == 0);
+    CHECK(c.inside_wrong == 0);
+}
