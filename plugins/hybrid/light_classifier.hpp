@@ -3,7 +3,8 @@
 // silhouette edge (lib/volumes' extraction) grown by the classification margin; then the
 // screen pass that sorts every pixel into lit, shadowed or unsure, writes the map's answer
 // where it is sure and flags the screen tiles that hold unsure pixels. A point light has no
-// map here yet (cube maps are still local to plugins/cubemap): every surface is unsure.
+// map here yet: every surface is unsure, and the plugin skips the classification then
+// (has_map()), except for the unsure-mask output.
 #pragma once
 
 #include "volumes/frame_geometry.hpp"
