@@ -3,9 +3,11 @@
 // silhouette edge (lib/volumes' extraction) grown by the classification margin; then the
 // screen pass that sorts every pixel into lit, shadowed or unsure, writes the map's answer
 // where it is sure and flags the screen tiles that hold unsure pixels. A point light has no
-// map here yet (cube maps are still local to plugins/cubemap): every surface is unsure.
+// map here yet: every surface is unsure, and the plugin skips the classification then
+// (has_map()), except for the unsure-mask output.
 #pragma once
 
+#include "volumes/frame_geometry.hpp"
 #include "volumes/silhouettes.hpp"
 
 #include "shadow/light_space.hpp"
@@ -45,12 +47,16 @@ public:
     // untouched elsewhere; the class image and the tile flags for the rest. Returns the
     // tile flags (read back: the volume pass's scissors are chosen on the CPU).
     const std::vector<uint32_t>& classify(const GladGLContext& gl, gl::PassProfiler& profiler,
-                                          const antumbra_call& call, const ClassifierSettings& settings);
+                                          const antumbra_call& call, const ClassifierSettings& settings,
+                                          const volumes::DepthConvention& depth);
 
     // The class image's unsure pixels, as the pass that marks them in the stencil and as
     // the debug mask (1 unsure, 0 elsewhere) reads them.
     void draw_unsure(const GladGLContext& gl, const antumbra_plugin_frame& frame, bool mask_output) const;
 
+    // Whether update() drew a map for this light (none for a point light, or when no caster
+    // is in the light's view): without one every surface pixel is unsure.
+    bool has_map() const { return has_map_; }
     int tiles_x() const { return tiles_x_; }
     int tiles_y() const { return tiles_y_; }
     uint64_t gpu_bytes() const;
@@ -67,7 +73,8 @@ private:
                     double margin);
     void ensure_screen_targets(const GladGLContext& gl, int width, int height, int tile_size);
 
-    gl::Program edge_program_, classify_program_, mark_program_, mask_program_;
+    gl::Program edge_program_, mark_program_, mask_program_;
+    gl::Program classify_programs_[2];  // orthographic and perspective maps
     gl::VertexArray empty_vao_;
     gl::Sampler nearest_;
     shadow::ShadowMap2D map_;
