@@ -652,6 +652,139 @@ ANTUMBRA_API antumbra_status antumbra_technique_render(antumbra_technique* techn
                                                        const antumbra_frame_desc* frame,
                                                        antumbra_stats* stats);
 
+/* ------------------------------------------------------------------------------------ */
+/* Many lights in one call, and the per-light cache (docs/batch.md)                      */
+/* ------------------------------------------------------------------------------------ */
+
+/* The most lights one antumbra_technique_render_lights call takes. */
+#define ANTUMBRA_MAX_BATCH_LIGHTS 256u
+
+/* antumbra_light_outputs.kind: where the batch's per-light masks go. Each light's mask is
+ * what antumbra_technique_render would write for it alone: visibility in the red channel,
+ * inside frame->viewport; no other channel, pixel or layer is written. */
+typedef uint32_t antumbra_light_outputs_kind;
+enum {
+    /* One 2D texture per light: textures[i] receives lights[i] (colour-renderable, at
+     * least as large as the viewport needs, all distinct, none the depth or normal texture). */
+    ANTUMBRA_LIGHT_OUTPUTS_TEXTURES = 0,
+    /* Layers of one GL_TEXTURE_2D_ARRAY with immutable storage (glTextureStorage3D, so
+     * that the library can address one layer as a 2D texture view): layer first_layer + i
+     * of level 0 receives lights[i]. */
+    ANTUMBRA_LIGHT_OUTPUTS_TEXTURE_ARRAY = 1,
+    ANTUMBRA_LIGHT_OUTPUTS_KIND_FORCE_U32 = 0x7FFFFFFF
+};
+
+typedef struct antumbra_light_outputs {
+    uint32_t struct_size;
+    antumbra_light_outputs_kind kind;  /* ANTUMBRA_LIGHT_OUTPUTS_* */
+    const uint32_t* textures;          /* TEXTURES: one 2D texture name per light */
+    uint32_t array_texture;            /* TEXTURE_ARRAY: the GL_TEXTURE_2D_ARRAY name */
+    uint32_t first_layer;              /* TEXTURE_ARRAY: the layer of lights[0] */
+} antumbra_light_outputs;
+
+/* antumbra_light_stats.result: what the technique did for one light of a batch. */
+typedef uint32_t antumbra_light_result;
+enum {
+    ANTUMBRA_LIGHT_RESULT_NONE = 0,    /* not reached: the call failed before this light */
+    ANTUMBRA_LIGHT_RESULT_RAN = 1,     /* its prepared state (shadow map, ...) was made anew */
+    ANTUMBRA_LIGHT_RESULT_CACHED = 2,  /* its prepared state was reused from the cache; only
+                                          the screen pass ran */
+    ANTUMBRA_LIGHT_RESULT_SKIPPED = 3, /* no shadow pass was needed (NO_SHADOWS, nothing
+                                          casts in its reach): its mask is the lit/unlit test
+                                          alone */
+    ANTUMBRA_LIGHT_RESULT_FORCE_U32 = 0x7FFFFFFF
+};
+
+/* What one light of a batch cost and whether its cache entry was used. */
+typedef struct antumbra_light_stats {
+    uint32_t struct_size;
+    uint32_t light_id;                 /* out: lights[i].id */
+    antumbra_light_result result;      /* out: ANTUMBRA_LIGHT_RESULT_* */
+    uint32_t pass_count;               /* out: passes issued for this light alone (a batched
+                                          pass shared by every light is counted in the
+                                          call's antumbra_stats, not here) */
+    uint32_t draw_calls;               /* out */
+    uint32_t evictions;                /* out: cache entries evicted to make room for it */
+    uint64_t cache_bytes;              /* out: GPU memory its cache entry holds after the call */
+    double gpu_ms;                     /* out: with ANTUMBRA_STATS_GPU_TIME in stats->flags */
+} antumbra_light_stats;
+
+/* Renders the masks of `light_count` lights of `scene` in one call: the same masks, pixel
+ * for pixel, as one antumbra_technique_render per light with frame->output_texture set to
+ * that light's output. A plugin offering the "antumbra.light_batch/1" extension
+ * (include/antumbra/ext/light_batch.h) renders the batch itself (e.g. every shadow map of
+ * the batch, then one screen pass for all lights); for any other plugin the library runs
+ * the single-light render once per light. The whole batch is validated before anything is
+ * drawn. Leaves the host's GL state unchanged. [gl]
+ * frame: as for antumbra_technique_render, except that frame->output_texture must be 0
+ *        (the outputs are `outputs`).
+ * stats (optional): the sum over the batch (pass_count, draw_calls, samples, gpu_ms;
+ *        cached = 1 only when every light was cached).
+ * light_stats (optional): light_count entries, each with struct_size set; entry i
+ *        describes lights[i]. Written also when the call fails (lights not reached read
+ *        ANTUMBRA_LIGHT_RESULT_NONE).
+ * Errors: as antumbra_technique_render, plus INVALID_ARGUMENT (lights or outputs NULL,
+ *         light_count 0, a light twice, frame->output_texture not 0, an unknown outputs
+ *         kind, outputs->textures NULL, two outputs the same texture), OUT_OF_RANGE
+ *         (light_count above ANTUMBRA_MAX_BATCH_LIGHTS, layers beyond the array's),
+ *         MISSING_TARGET (an output that is not a colour-renderable 2D texture, or not an
+ *         immutable 2D array texture, or too small). A failure while drawing (GL, PLUGIN)
+ *         may leave the masks of lights before the failing one written; light_stats says
+ *         which.
+ * Pointer lifetime: every pointer is read during the call only. */
+ANTUMBRA_API antumbra_status antumbra_technique_render_lights(antumbra_technique* technique,
+                                                              antumbra_scene* scene,
+                                                              const antumbra_light* lights,
+                                                              uint32_t light_count,
+                                                              const antumbra_frame_desc* frame,
+                                                              const antumbra_light_outputs* outputs,
+                                                              antumbra_stats* stats,
+                                                              antumbra_light_stats* light_stats);
+
+/* The per-light cache of a technique instance (shadow maps kept per light, so that lights
+ * A, B, A reuse A's map). A technique keeps an entry per light it rendered, re-made only
+ * when what it depends on changed (the light, the casters within its reach, the map
+ * settings, and for a directional light fitted to the view the fitted frustum), and evicts
+ * the least recently used entries while their GPU memory exceeds the budget. */
+typedef struct antumbra_cache_info {
+    uint32_t struct_size;
+    uint32_t per_light;                /* 1: the technique keeps a cache entry per light
+                                          ("antumbra.light_cache/1"); 0: it keeps at most
+                                          one result and the budget does not apply */
+    uint32_t entries;                  /* cache entries held now */
+    uint32_t reserved;
+    uint64_t bytes;                    /* GPU memory the entries hold */
+    uint64_t budget_bytes;             /* the budget set (0 = unlimited) */
+    uint64_t hits;                     /* since the technique was created or re-created */
+    uint64_t misses;
+    uint64_t evictions;
+} antumbra_cache_info;
+
+/* Sets the GPU memory the technique's per-light cache may hold, in bytes (0 = unlimited,
+ * the default). Entries beyond it are evicted at once, least recently used first; the
+ * entry of the light being rendered is always made (a budget below one entry still renders
+ * correctly) and evicted after its call. The value is kept across re-creation. For a
+ * technique without a per-light cache it is stored and has no effect. [gl] (eviction
+ * deletes GL objects)
+ * Errors: INVALID_ARGUMENT (technique NULL), UNSUPPORTED / INVALID_STATE (no or the wrong
+ *         GL context current), PLUGIN. */
+ANTUMBRA_API antumbra_status antumbra_technique_set_cache_budget(antumbra_technique* technique,
+                                                                 uint64_t budget_bytes);
+
+/* Marks the cached result of one light (light.id != 0) or of every light (light.id == 0)
+ * stale: its next prepare/render re-makes it (and reports it as not cached). Works for
+ * every plugin. The scene is needed only to check the handle. [no-gl]
+ * Errors: INVALID_ARGUMENT (technique or scene NULL), INVALID_HANDLE (light not in scene),
+ *         INVALID_STATE (scene of another context), PLUGIN. */
+ANTUMBRA_API antumbra_status antumbra_technique_invalidate(antumbra_technique* technique,
+                                                           antumbra_scene* scene,
+                                                           antumbra_light light);
+
+/* What the per-light cache holds now. [no-gl]
+ * Errors: INVALID_ARGUMENT, STRUCT_SIZE, PLUGIN. */
+ANTUMBRA_API antumbra_status antumbra_technique_get_cache_info(const antumbra_technique* technique,
+                                                               antumbra_cache_info* out_info);
+
 #ifdef __cplusplus
 }
 #endif

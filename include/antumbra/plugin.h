@@ -87,7 +87,8 @@ typedef struct antumbra_mesh_data {
     uint32_t edge_buffer;            /* GL buffer: edge_count x uint32[4] =
                                         (a, b, first face reference, face reference count) */
     uint32_t edge_face_buffer;       /* GL buffer: edge_face_count x uint32 face references */
-    uint32_t reserved;
+    uint32_t positions_generation;   /* changes whenever antumbra_mesh_update_positions replaced
+                                        the positions (0 before; was `reserved`, always 0) */
     float bounds_min[3];             /* object-space bounds */
     float bounds_max[3];
     const float* positions;          /* CPU copies of the buffers above */

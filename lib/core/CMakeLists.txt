@@ -8,6 +8,8 @@ add_library(antumbra SHARED
     scene.cpp
     mesh_topology.cpp
     technique.cpp
+    light_batch.cpp
+    light_cache.cpp
     plugin_views.cpp
     frame_validation.cpp
     stencil_budget.cpp

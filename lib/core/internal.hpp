@@ -105,6 +105,11 @@ struct antumbra_technique {
     bool recreate_pending = false;
     std::string plugin_error;          // set through antumbra_host::set_error
     uint64_t stencil_warning_key = 0;  // the last stencil-budget warning logged (0: none)
+    // antumbra_technique_invalidate: counters added to the generation of the lights the
+    // plugin sees (plugin_light_for), for every light and per light id.
+    uint64_t invalidated_all = 0;
+    std::map<uint32_t, uint64_t> invalidated_lights;
+    uint64_t cache_budget_bytes = 0;   // antumbra_technique_set_cache_budget (0 = unlimited)
 };
 
 namespace antumbra::core {
@@ -202,5 +207,17 @@ uint32_t counting_bits(uint32_t stencil_mask);
 void check_stencil_budget(antumbra_technique& technique, const antumbra_scene& scene,
                           const Light* light, const antumbra_frame_desc& frame,
                           const char* function);
+
+// One prepare or render of one light, validated as the ABI says; `function` names the
+// entry point in messages (technique.cpp).
+antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, antumbra_light light,
+                         const antumbra_frame_desc* frame, antumbra_stats* stats, bool render,
+                         const char* function);
+// Re-creates the plugin instance when a NEEDS_RECREATE parameter changed since.
+antumbra_status ensure_instance(antumbra_technique& technique, const char* function);
+// The frozen view of a light as this technique's plugin sees it (invalidations included).
+antumbra_plugin_light plugin_light_for(const antumbra_technique& technique, const Light& light);
+// Hands the stored cache budget to a freshly (re-)created instance (light_cache.cpp).
+antumbra_status replay_cache_budget(antumbra_technique& technique, const char* function);
 
 }  // namespace antumbra::core

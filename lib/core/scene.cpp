@@ -509,6 +509,7 @@ antumbra_status update_positions(antumbra_scene& sc, antumbra_mesh mesh, const a
         if (inst.mesh_id == mesh.id)
             transform_bounds(inst.data.model, m.data.bounds_min, m.data.bounds_max, inst.data.world_min,
                              inst.data.world_max);
+    m.data.positions_generation++;  // lets a per-light cache tell which meshes changed
     sc.geometry_generation++;  // every cache keyed on it (maps, silhouettes) is stale now
     return ANTUMBRA_OK;
 }

@@ -78,11 +78,33 @@ std::string handled_light_types(const antumbra_plugin_api& api) {
     return list;
 }
 
+}  // namespace
+
+namespace antumbra::core {
+
+antumbra_status ensure_instance(antumbra_technique& technique, const char* function) {
+    if (!technique.recreate_pending) return ANTUMBRA_OK;
+    if (technique.instance) technique.plugin->api.destroy(technique.instance);
+    technique.instance = nullptr;
+    // Stays pending until a re-create succeeds: a failed one is tried again next call.
+    if (antumbra_status st = create_instance(technique)) return st;
+    technique.recreate_pending = false;
+    return replay_cache_budget(technique, function);
+}
+
+antumbra_plugin_light plugin_light_for(const antumbra_technique& technique, const Light& light) {
+    // An invalidated light reaches the plugin under a new generation: every cache keyed on
+    // the generation re-makes it. Sums of counters that only grow change whenever one does.
+    uint64_t generation = light.generation + technique.invalidated_all;
+    if (auto it = technique.invalidated_lights.find(light.id); it != technique.invalidated_lights.end())
+        generation += it->second;
+    return plugin_light(light.desc, light.id, generation);
+}
+
 antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, antumbra_light light,
-                         const antumbra_frame_desc* frame, antumbra_stats* stats, bool render) {
-    if (!technique) return antumbra::core::null_object(render ? "antumbra_technique_render" : "antumbra_technique_prepare", "technique");
+                         const antumbra_frame_desc* frame, antumbra_stats* stats, bool render, const char* fn) {
+    if (!technique) return antumbra::core::null_object(fn, "technique");
     antumbra_context& ctx = *technique->context;
-    const char* fn = render ? "antumbra_technique_render" : "antumbra_technique_prepare";
     if (!scene) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": scene is NULL");
     if (scene->context != &ctx) {
         // Both hosts' contexts hear of it: the technique's and the scene's.
@@ -119,18 +141,12 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
     if (antumbra_status st = antumbra::core::validate_frame(ctx, api, frame, fn)) return st;
     antumbra::core::check_stencil_budget(*technique, *scene, light_data, *frame, fn);
 
-    if (technique->recreate_pending) {
-        if (technique->instance) api.destroy(technique->instance);
-        technique->instance = nullptr;
-        // Stays pending until a re-create succeeds: a failed one is tried again next call.
-        if (antumbra_status st = create_instance(*technique)) return st;
-        technique->recreate_pending = false;
-    }
+    if (antumbra_status st = ensure_instance(*technique, fn)) return st;
 
     // The plugin sees frozen copies (plugin.h), never the host's growable structs.
     const antumbra_plugin_frame frame_view = antumbra::core::plugin_frame(*frame);
     antumbra_plugin_light light_view{};
-    if (light_data) light_view = antumbra::core::plugin_light(light_data->desc, light_data->id, light_data->generation);
+    if (light_data) light_view = antumbra::core::plugin_light_for(*technique, *light_data);
     antumbra_plugin_stats stats_view{};
     if (stats) stats_view = antumbra::core::plugin_stats(*stats);
 
@@ -166,7 +182,7 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
     return ANTUMBRA_OK;
 }
 
-}  // namespace
+}  // namespace antumbra::core
 
 extern "C" {
 
@@ -274,13 +290,13 @@ ANTUMBRA_API antumbra_status antumbra_technique_set_param(antumbra_technique* te
 ANTUMBRA_API antumbra_status antumbra_technique_prepare(antumbra_technique* technique, antumbra_scene* scene,
                                                         antumbra_light light, const antumbra_frame_desc* frame,
                                                         antumbra_stats* stats) {
-    return run_call(technique, scene, light, frame, stats, false);
+    return antumbra::core::run_call(technique, scene, light, frame, stats, false, "antumbra_technique_prepare");
 }
 
 ANTUMBRA_API antumbra_status antumbra_technique_render(antumbra_technique* technique, antumbra_scene* scene,
                                                        antumbra_light light, const antumbra_frame_desc* frame,
                                                        antumbra_stats* stats) {
-    return run_call(technique, scene, light, frame, stats, true);
+    return antumbra::core::run_call(technique, scene, light, frame, stats, true, "antumbra_technique_render");
 }
 
 }  // extern "C"

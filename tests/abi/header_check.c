@@ -17,3 +17,17 @@ int antumbra_header_check_ext_c(void) {
     antumbra_shadow_map_export_info info = {0};
     return (int)(info.resolution + sizeof(antumbra_ext_shadow_map_export));
 }
+
+#include <antumbra/ext/light_batch.h>
+#include <antumbra/ext/light_cache.h>
+int antumbra_header_check_batch_c(void);
+int antumbra_header_check_batch_c(void) {
+    antumbra_light_outputs outputs = {0};
+    antumbra_light_stats light_stats = {0};
+    antumbra_cache_info cache = {0};
+    antumbra_plugin_light_stats plugin_stats = {0};
+    outputs.struct_size = sizeof outputs;
+    return (int)(outputs.struct_size + sizeof light_stats + sizeof cache + sizeof plugin_stats +
+                 sizeof(antumbra_ext_light_batch) + sizeof(antumbra_ext_light_cache) +
+                 sizeof(antumbra_light_batch_call) + sizeof(antumbra_plugin_cache_info));
+}
