@@ -10,22 +10,18 @@ add_library(antumbra_shadow STATIC
     filter.cpp
     params.cpp
     glsl.cpp
-    frame_math.cpp
-    screen_frame.cpp
     caster_geometry.cpp
     shadow_map_2d.cpp
+    shadow_map_cube.cpp
     map_export.cpp
     map_target.cpp
     map_inputs.cpp
     screen_programs.cpp
     screen_pass.cpp
-    map_technique.cpp
     light_fit.cpp
     shadow_map_array.cpp
     array_lookup.cpp
-    area_light.cpp
-    render_target.cpp
-    second_depth_layer.cpp)
+    area_light.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
 target_link_libraries(antumbra_shadow
     PUBLIC antumbra_plugin_support glm::glm
