@@ -16,6 +16,7 @@ add_library(antumbra_shadow STATIC
     map_export.cpp
     map_target.cpp
     map_inputs.cpp
+    caster_reach.cpp
     screen_programs.cpp
     screen_pass.cpp
     light_fit.cpp

@@ -15,31 +15,24 @@
 
 #include "plugin/passes.hpp"
 
+#include <antumbra/ext/light_cache.h>
+
+#include <cstring>
+#include <map>
 #include <optional>
 #include <string>
 
 namespace antumbra::shadow {
 
-// The key of the map last drawn: reuse() tells whether a new key finds it still valid.
-template <class Key>
-class MapCache {
-public:
-    bool reuse(const Key& key, antumbra_plugin_stats* stats) const {
-        if (!key_ || !(*key_ == key)) return false;
-        if (stats) stats->cached = 1;
-        return true;
-    }
-    void store(const Key& key) { key_ = key; }
-    void invalidate() { key_.reset(); }
-
-private:
-    std::optional<Key> key_;
-};
-
-// What a map technique holds (its map, screen pass, fitted light, the key of the map last
-// drawn) and its two passes. `Map` has allocated(), ensure(gl, resolution, format, error)
-// and memory_bytes(); `Resolve::draw` takes (gl, call, settings, light, const Map* or
-// null, error).
+// What a map technique holds (a map and key per light: its per-light cache, the screen
+// pass, the fitted light of the call) and its passes. `Map` has allocated(),
+// ensure(gl, resolution, format, error) and memory_bytes(); `Resolve::draw` takes (gl,
+// call, settings, light, const Map* or null, error).
+//
+// The cache ("antumbra.light_cache/1"): lights A, B, A reuse A's map. Entries are evicted
+// least recently used first while their memory exceeds the host's budget; the entry of the
+// light being drawn is always made (a budget below one map still renders) and evicted after
+// the call when it alone is over the budget.
 template <class Map, class Resolve, class Light, class Key>
 class MapTechniqueOf : public plugin::PassTechnique {
 public:
@@ -49,16 +42,25 @@ protected:
     // Fits light_ to this call, sets has_map_ (false: nothing can shadow) and returns the
     // key the map drawn for it would have.
     virtual Key fit(const antumbra_call& call, const MapSettings& settings) = 0;
-    // Fills map_ (allocated for the settings) for light_.
+    // Fills map() (allocated for the settings) for light_.
     virtual void draw_map(const antumbra_call& call, const MapSettings& settings) = 0;
     // The map pass's statistics: one pass of this name, or the map's own passes (nullptr).
     virtual const char* map_pass_name() const { return "shadow_map"; }
-    // Called once map_ is valid for this call (drawn, reused, or not needed).
+    // Called once map() is valid for this call (drawn, reused, or not needed).
     virtual void map_ready(const antumbra_call& /*call*/, const MapSettings& /*settings*/) {}
 
-    uint64_t gpu_memory() const override { return map_.memory_bytes(); }
+    uint64_t gpu_memory() const override {
+        uint64_t bytes = 0;
+        for (const auto& [id, e] : entries_) bytes += e.map.memory_bytes();
+        return bytes;
+    }
 
-    std::vector<plugin::Pass> assemble() override { return {map_pass(), resolve_pass()}; }
+    const void* extension(const char* id) override {
+        static const antumbra_ext_light_cache kTable = {&ext_set_budget, &ext_invalidate, &ext_get_info};
+        return std::strcmp(id, ANTUMBRA_EXT_LIGHT_CACHE) == 0 ? &kTable : nullptr;
+    }
+
+    std::vector<plugin::Pass> assemble() override { return {map_pass(), resolve_pass(), budget_pass()}; }
 
     plugin::Pass map_pass() {
         plugin::Pass p;
@@ -69,20 +71,31 @@ protected:
         p.plan = [this](plugin::PassContext& c) -> plugin::PassPlan {
             settings_ = read_settings(c.call);
             key_ = fit(c.call, settings_);
-            if (!has_map_ || (map_.allocated() && cache_.reuse(key_, c.call.stats))) {
+            current_ = nullptr;
+            if (!has_map_) {
                 map_ready(c.call, settings_);
                 return {ANTUMBRA_OK, false};
             }
+            Entry& e = entries_[c.call.light->id];
+            e.last_use = ++clock_;
+            current_ = &e;
+            if (e.map.allocated() && e.key && *e.key == key_) {
+                ++hits_;
+                if (c.call.stats) c.call.stats->cached = 1;
+                map_ready(c.call, settings_);
+                return {ANTUMBRA_OK, false};
+            }
+            ++misses_;
             // Forgotten first, so a map that fails to allocate is not reused.
-            cache_.invalidate();
+            e.key.reset();
             std::string error;
-            if (!map_.ensure(c.gl(), settings_.resolution, settings_.format, error))
+            if (!e.map.ensure(c.gl(), settings_.resolution, settings_.format, error))
                 return {c.fail(ANTUMBRA_ERROR_GL, error), false};
             return {};
         };
         p.run = [this](plugin::PassContext& c) -> antumbra_status {
             draw_map(c.call, settings_);
-            cache_.store(key_);
+            current_->key = key_;
             map_ready(c.call, settings_);
             return ANTUMBRA_OK;
         };
@@ -96,8 +109,8 @@ protected:
         p.writes = plugin::kOutput;
         p.run = [this](plugin::PassContext& c) -> antumbra_status {
             std::string error;
-            const bool ok = resolve_.draw(c.gl(), c.call, read_settings(c.call), light_, has_map_ ? &map_ : nullptr,
-                                          error);
+            const bool ok = resolve_.draw(c.gl(), c.call, read_settings(c.call), light_,
+                                          has_map_ ? &current_->map : nullptr, error);
             c.profiler().count_draw(1);
             if (!ok) return c.fail(ANTUMBRA_ERROR_GL, error);
             return ANTUMBRA_OK;
@@ -105,14 +118,81 @@ protected:
         return p;
     }
 
-    Map map_;
+    // Bookkeeping, not GL work: after the call's passes, the cache is brought within its
+    // budget. It plans no pass, so it shows in no statistics.
+    plugin::Pass budget_pass() {
+        plugin::Pass p;
+        p.name = "cache_budget";
+        p.stage = plugin::PassStage::prepare_and_render;
+        p.plan = [this](plugin::PassContext&) -> plugin::PassPlan {
+            enforce_budget();
+            return {ANTUMBRA_OK, false};
+        };
+        p.run = [](plugin::PassContext&) -> antumbra_status { return ANTUMBRA_OK; };
+        return p;
+    }
+
+    // The map of this call's light (valid from fit's return when has_map_).
+    Map& map() { return current_->map; }
+    // nullptr when the call's map was evicted (a budget below one map) or none was needed.
+    const Map* current_map() const { return current_ ? &current_->map : nullptr; }
+
     Resolve resolve_;
     Light light_;
     // False when nothing can shadow (fit decided): the screen pass runs without a map.
     bool has_map_ = false;
 
 private:
-    MapCache<Key> cache_;
+    struct Entry {
+        Map map;
+        std::optional<Key> key;
+        uint64_t last_use = 0;
+    };
+
+    void enforce_budget() {
+        if (budget_ == 0) return;
+        while (!entries_.empty() && gpu_memory() > budget_) {
+            auto lru = entries_.begin();
+            for (auto it = entries_.begin(); it != entries_.end(); ++it)
+                if (it->second.last_use < lru->second.last_use) lru = it;
+            if (current_ == &lru->second) current_ = nullptr;
+            entries_.erase(lru);  // deletes the map's GL objects
+            ++evictions_;
+        }
+    }
+
+    static MapTechniqueOf* self(void* instance) {
+        return static_cast<MapTechniqueOf*>(static_cast<plugin::Technique*>(instance));
+    }
+    static antumbra_status ext_set_budget(void* instance, uint64_t bytes) {
+        if (!instance) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+        self(instance)->budget_ = bytes;
+        self(instance)->enforce_budget();  // erasing entries does not throw
+        return ANTUMBRA_OK;
+    }
+    static antumbra_status ext_invalidate(void* instance, uint32_t light_id) {
+        if (!instance) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+        for (auto& [id, e] : self(instance)->entries_)
+            if (light_id == 0 || id == light_id) e.key.reset();
+        return ANTUMBRA_OK;
+    }
+    static antumbra_status ext_get_info(void* instance, antumbra_plugin_cache_info* out) {
+        if (!instance || !out) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+        const MapTechniqueOf& t = *self(instance);
+        antumbra_plugin_cache_info info{};
+        info.struct_size = sizeof info;
+        info.entries = uint32_t(t.entries_.size());
+        info.bytes = t.gpu_memory();
+        info.hits = t.hits_;
+        info.misses = t.misses_;
+        info.evictions = t.evictions_;
+        *out = info;
+        return ANTUMBRA_OK;
+    }
+
+    std::map<uint32_t, Entry> entries_;  // by light id
+    Entry* current_ = nullptr;           // the entry of this call's light
+    uint64_t budget_ = 0, clock_ = 0, hits_ = 0, misses_ = 0, evictions_ = 0;
     MapSettings settings_;  // of this call's map pass
     Key key_{};
 };

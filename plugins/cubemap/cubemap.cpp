@@ -50,7 +50,7 @@ protected:
     }
 
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
-        map_.render(gl(), *call.scene, light_, settings.bias, plugin::param(call, kParamFillMethod), profiler());
+        map().render(gl(), *call.scene, light_, settings.bias, plugin::param(call, kParamFillMethod), profiler());
     }
 
     // The cube map names its own passes: one per face, or one for the geometry-shader fill.

@@ -9,6 +9,7 @@
 // lives in lib/shadow.
 #include "resolve_pass.hpp"
 
+#include "shadow/caster_reach.hpp"
 #include "shadow/frame_math.hpp"
 #include "shadow/light_fit.hpp"
 #include "shadow/map_export.hpp"
@@ -31,8 +32,10 @@ using namespace antumbra;
 struct MapKey {
     shadow::MapInputs inputs;
     glm::dmat4 view_proj{0.0};
+    uint64_t casters = 0;  // shadow::casters_in_reach
     bool operator==(const MapKey& o) const {
-        return inputs == o.inputs && std::memcmp(&view_proj, &o.view_proj, sizeof view_proj) == 0;
+        return inputs == o.inputs && casters == o.casters &&
+               std::memcmp(&view_proj, &o.view_proj, sizeof view_proj) == 0;
     }
 };
 
@@ -51,21 +54,26 @@ protected:
                                        shadow::depth_format_info(settings.format).min_near_ratio);
         // Nothing to draw: the light casts no shadow, nothing casts, or no receiver is lit.
         has_map_ = shadow::needs_map(*call.light, scene) && !light_.empty;
-        return MapKey{shadow::MapInputs::of(call, settings), light_.view_proj};
+        // Keyed on the casters in this light's reach, not the whole scene's generation: an
+        // instance that moves elsewhere keeps the map.
+        shadow::MapInputs inputs = shadow::MapInputs::of(call, settings);
+        inputs.geometry_generation = 0;
+        return MapKey{inputs, light_.view_proj, shadow::casters_in_reach(*call.scene, *call.light, light_)};
     }
 
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
-        map_.render(gl(), *call.scene, light_, settings.bias, profiler());
+        map().render(gl(), *call.scene, light_, settings.bias, profiler());
     }
 
     void map_ready(const antumbra_call& call, const shadow::MapSettings& settings) override {
-        export_ = has_map_ ? shadow::export_2d(&map_, light_, settings, call) : antumbra_shadow_map_export_info{};
+        export_ = has_map_ ? shadow::export_2d(&map(), light_, settings, call) : antumbra_shadow_map_export_info{};
         exported_ = true;
     }
 
     const void* extension(const char* id) override {
         static const antumbra_ext_shadow_map_export kExport = {&ShadowMapTechnique::get_export};
-        return std::strcmp(id, ANTUMBRA_EXT_SHADOW_MAP_EXPORT) == 0 ? &kExport : nullptr;
+        if (std::strcmp(id, ANTUMBRA_EXT_SHADOW_MAP_EXPORT) == 0) return &kExport;
+        return ShadowMapTechniqueBase::extension(id);  // the per-light cache
     }
 
 private:
@@ -73,6 +81,8 @@ private:
         const auto* self = static_cast<const ShadowMapTechnique*>(static_cast<plugin::Technique*>(instance));
         if (!self || !out) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
         if (!self->exported_) return ANTUMBRA_ERROR_INVALID_STATE;
+        // The budget evicted the map after the call: its texture is gone.
+        if (self->export_.has_map && !self->current_map()) return ANTUMBRA_ERROR_INVALID_STATE;
         *out = self->export_;
         return ANTUMBRA_OK;
     }

@@ -14,7 +14,7 @@ endforeach()
 
 antumbra_add_test(antumbra-abi-tests
     SOURCES test_context_and_plugins.cpp test_scene.cpp test_technique.cpp test_interface_versions.cpp
-            test_plugin_exceptions.cpp test_mesh_update.cpp test_passes.cpp
+            test_plugin_exceptions.cpp test_mesh_update.cpp test_passes.cpp test_light_batch.cpp
     LIBRARIES antumbra_host)
 set_tests_properties(antumbra-abi-tests PROPERTIES
     ENVIRONMENT "ANTUMBRA_TEST_PLUGIN_DIR=${ANTUMBRA_TEST_PLUGIN_DIR};ANTUMBRA_BUILD_PLUGIN_DIR=${ANTUMBRA_PLUGIN_DIR}")
@@ -34,7 +34,8 @@ antumbra_add_plugin(probe TEST_ONLY SOURCES plugins/probe.cpp)
 antumbra_add_plugin(bad_table TEST_ONLY SOURCES plugins/bad_table.cpp)
 antumbra_add_plugin(thrower TEST_ONLY SOURCES plugins/thrower.cpp)
 antumbra_add_plugin(pass_order TEST_ONLY SOURCES plugins/pass_order.cpp)
-add_dependencies(antumbra-abi-tests probe bad_table thrower pass_order broken_version broken_nan none shadowmap volumes)
+antumbra_add_plugin(batcher TEST_ONLY SOURCES plugins/batcher.cpp)
+add_dependencies(antumbra-abi-tests probe bad_table thrower pass_order batcher broken_version broken_nan none shadowmap volumes)
 
 # A plugin of interface version 1, compiled in C against the frozen copy of antumbra 0.1's
 # headers (v1/include) and nothing of lib/: the loader must still load and drive it, and

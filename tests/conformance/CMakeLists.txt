@@ -6,7 +6,8 @@ add_executable(antumbra-conformance
     test_loading.cpp
     test_params.cpp
     test_bad_input.cpp
-    test_rendering.cpp)
+    test_rendering.cpp
+    test_batch.cpp)
 target_link_libraries(antumbra-conformance PRIVATE antumbra_host Catch2::Catch2 antumbra_warnings ${CMAKE_DL_LIBS})
 
 # Every technique plugin built runs through the suite.
