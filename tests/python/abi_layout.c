@@ -192,6 +192,37 @@ int main(void) {
     FIELD(antumbra_stats, passes);
     end_struct();
 
+    STRUCT(antumbra_light_outputs);
+    FIELD(antumbra_light_outputs, struct_size);
+    FIELD(antumbra_light_outputs, kind);
+    FIELD(antumbra_light_outputs, textures);
+    FIELD(antumbra_light_outputs, array_texture);
+    FIELD(antumbra_light_outputs, first_layer);
+    end_struct();
+
+    STRUCT(antumbra_light_stats);
+    FIELD(antumbra_light_stats, struct_size);
+    FIELD(antumbra_light_stats, light_id);
+    FIELD(antumbra_light_stats, result);
+    FIELD(antumbra_light_stats, pass_count);
+    FIELD(antumbra_light_stats, draw_calls);
+    FIELD(antumbra_light_stats, evictions);
+    FIELD(antumbra_light_stats, cache_bytes);
+    FIELD(antumbra_light_stats, gpu_ms);
+    end_struct();
+
+    STRUCT(antumbra_cache_info);
+    FIELD(antumbra_cache_info, struct_size);
+    FIELD(antumbra_cache_info, per_light);
+    FIELD(antumbra_cache_info, entries);
+    FIELD(antumbra_cache_info, reserved);
+    FIELD(antumbra_cache_info, bytes);
+    FIELD(antumbra_cache_info, budget_bytes);
+    FIELD(antumbra_cache_info, hits);
+    FIELD(antumbra_cache_info, misses);
+    FIELD(antumbra_cache_info, evictions);
+    end_struct();
+
     printf("\n  },\n  \"constants\": {");
     CONSTANT(ANTUMBRA_OK);
     CONSTANT(ANTUMBRA_ERROR_INVALID_ARGUMENT);
@@ -252,6 +283,13 @@ int main(void) {
     CONSTANT(ANTUMBRA_MAX_PASSES);
     CONSTANT(ANTUMBRA_STATS_GPU_TIME);
     CONSTANT(ANTUMBRA_STATS_SAMPLES);
+    CONSTANT(ANTUMBRA_MAX_BATCH_LIGHTS);
+    CONSTANT(ANTUMBRA_LIGHT_OUTPUTS_TEXTURES);
+    CONSTANT(ANTUMBRA_LIGHT_OUTPUTS_TEXTURE_ARRAY);
+    CONSTANT(ANTUMBRA_LIGHT_RESULT_NONE);
+    CONSTANT(ANTUMBRA_LIGHT_RESULT_RAN);
+    CONSTANT(ANTUMBRA_LIGHT_RESULT_CACHED);
+    CONSTANT(ANTUMBRA_LIGHT_RESULT_SKIPPED);
     CONSTANT(ANTUMBRA_VERSION_MAJOR);
     CONSTANT(ANTUMBRA_VERSION_MINOR);
     printf("\n  }\n}\n");

@@ -38,12 +38,13 @@ from .lights import Light
 from .plugin import Parameter, Plugin, TechniqueInfo
 from .scene import Instance, Mesh, MeshInfo, Scene, SceneLight
 from .targets import Target, Targets
-from .technique import ParameterValues, PassStats, Stats, StencilBitsWarning, Technique
+from .technique import (CacheInfo, LightStats, ParameterValues, PassStats, Stats, StencilBitsWarning,
+                        Technique)
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "AntumbraError", "ClosedError", "Context", "DepthRange", "Frame", "GLError", "GLImage",
+    "AntumbraError", "CacheInfo", "ClosedError", "LightStats", "Context", "DepthRange", "Frame", "GLError", "GLImage",
     "GLName", "HasGLO", "PassStats", "Stats", "StencilBitsWarning", "Target", "Targets",
     "gl_name", "shapes", "IncompatibleError", "Instance", "InvalidArgumentError", "InvalidHandleError",
     "InvalidStateError", "LibraryNotFoundError", "Light", "LightType", "LoadFailedError",

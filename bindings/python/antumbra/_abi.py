@@ -93,6 +93,14 @@ MAX_PASSES = 16
 STATS_GPU_TIME = 1 << 0
 STATS_SAMPLES = 1 << 1
 
+MAX_BATCH_LIGHTS = 256
+LIGHT_OUTPUTS_TEXTURES = 0
+LIGHT_OUTPUTS_TEXTURE_ARRAY = 1
+LIGHT_RESULT_NONE = 0
+LIGHT_RESULT_RAN = 1
+LIGHT_RESULT_CACHED = 2
+LIGHT_RESULT_SKIPPED = 3
+
 # --- opaque objects and handles ---------------------------------------------------------
 
 
@@ -302,13 +310,51 @@ class antumbra_stats(Structure):
     ]
 
 
+class antumbra_light_outputs(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("kind", c_uint32),
+        ("textures", POINTER(c_uint32)),
+        ("array_texture", c_uint32),
+        ("first_layer", c_uint32),
+    ]
+
+
+class antumbra_light_stats(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("light_id", c_uint32),
+        ("result", c_uint32),
+        ("pass_count", c_uint32),
+        ("draw_calls", c_uint32),
+        ("evictions", c_uint32),
+        ("cache_bytes", c_uint64),
+        ("gpu_ms", c_double),
+    ]
+
+
+class antumbra_cache_info(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("per_light", c_uint32),
+        ("entries", c_uint32),
+        ("reserved", c_uint32),
+        ("bytes", c_uint64),
+        ("budget_bytes", c_uint64),
+        ("hits", c_uint64),
+        ("misses", c_uint64),
+        ("evictions", c_uint64),
+    ]
+
+
 # Every public struct of antumbra.h, by its C name (the layout test walks this).
 STRUCTS: Dict[str, type] = {
     cls.__name__: cls
     for cls in (antumbra_context_desc, antumbra_technique_info, antumbra_param_info,
                 antumbra_mesh, antumbra_instance, antumbra_light, antumbra_mesh_desc,
                 antumbra_mesh_positions_desc, antumbra_mesh_info, antumbra_instance_desc, antumbra_light_desc,
-                antumbra_gl_image, antumbra_frame_desc, antumbra_pass_stats, antumbra_stats)
+                antumbra_gl_image, antumbra_frame_desc, antumbra_pass_stats, antumbra_stats,
+                antumbra_light_outputs, antumbra_light_stats, antumbra_cache_info)
 }
 
 
@@ -367,6 +413,11 @@ FUNCTIONS: List[Row] = [
     ("antumbra_technique_set_param",    c_uint32,    [TechniquePtr, c_uint32, c_double],                    "owner"),
     ("antumbra_technique_prepare",      c_uint32,    [TechniquePtr, ScenePtr, antumbra_light, POINTER(antumbra_frame_desc), POINTER(antumbra_stats)], "owner"),
     ("antumbra_technique_render",       c_uint32,    [TechniquePtr, ScenePtr, antumbra_light, POINTER(antumbra_frame_desc), POINTER(antumbra_stats)], "owner"),
+    ("antumbra_technique_render_lights", c_uint32,   [TechniquePtr, ScenePtr, POINTER(antumbra_light), c_uint32, POINTER(antumbra_frame_desc),
+                                                      POINTER(antumbra_light_outputs), POINTER(antumbra_stats), POINTER(antumbra_light_stats)], "owner"),
+    ("antumbra_technique_set_cache_budget", c_uint32, [TechniquePtr, c_uint64],                              "owner"),
+    ("antumbra_technique_invalidate",   c_uint32,    [TechniquePtr, ScenePtr, antumbra_light],              "owner"),
+    ("antumbra_technique_get_cache_info", c_uint32,  [TechniquePtr, POINTER(antumbra_cache_info)],          "owner"),
 ]
 
 

@@ -123,8 +123,10 @@ class Frame:
     def __post_init__(self) -> None:
         self.to_abi()  # refuse a bad frame where it is made, not only where it is used
 
-    def to_abi(self) -> _abi.antumbra_frame_desc:
-        """The C struct, after checking every field (ValueError/TypeError naming it)."""
+    def to_abi(self, *, with_output: bool = True) -> _abi.antumbra_frame_desc:
+        """The C struct, after checking every field (ValueError/TypeError naming it).
+        with_output=False leaves output_texture 0, as Technique.render_lights needs (its
+        outputs are per light)."""
         desc: _abi.antumbra_frame_desc = _abi.new(_abi.antumbra_frame_desc)
         try:
             depth_range = DepthRange(self.depth_range)
@@ -142,8 +144,8 @@ class Frame:
         desc.depth_texture = gl_name(self.depth_texture, "Frame.depth_texture")
         if desc.depth_texture == 0:
             raise MissingTargetError("Frame.depth_texture is 0: the camera's depth texture is required")
-        desc.output_texture = gl_name(self.output_texture, "Frame.output_texture")
-        if desc.output_texture == 0:
+        desc.output_texture = gl_name(self.output_texture, "Frame.output_texture") if with_output else 0
+        if with_output and desc.output_texture == 0:
             raise MissingTargetError("Frame.output_texture is 0: a texture to write visibility to "
                              "is required")
         desc.normal_texture = gl_name(self.normal_texture, "Frame.normal_texture")

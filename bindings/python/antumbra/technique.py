@@ -4,12 +4,13 @@ from __future__ import annotations
 import ctypes
 import warnings
 from typing import (TYPE_CHECKING, Any, Iterator, List, Literal, MutableMapping, Optional,
-                    TypedDict, Union, overload)
+                    Sequence, TypedDict, Union, overload)
 
 from . import _abi
 from .enums import LightType
 from .errors import MissingTargetError, UnsupportedError
 from .frame import Frame
+from .gl_names import GLName, gl_name
 from ._owned import OwnedHandle
 from .plugin import Parameter, ParamValue, Plugin
 
@@ -57,6 +58,34 @@ def stats_dict(raw: _abi.antumbra_stats) -> Stats:
         "cached": bool(raw.cached),
         "passes": passes,
     }
+
+
+class LightStats(TypedDict):
+    """One light of a batch (antumbra_light_stats): result is "ran" (its shadow map or
+    other prepared state was made), "cached" (reused), "skipped" (no shadow pass was
+    needed) or "none" (not reached: the call failed before it)."""
+    light_id: int
+    result: str
+    pass_count: int
+    draw_calls: int
+    evictions: int
+    cache_bytes: int
+    gpu_ms: float
+
+
+class CacheInfo(TypedDict):
+    """What a technique's per-light cache holds (antumbra_cache_info)."""
+    per_light: bool
+    entries: int
+    bytes: int
+    budget_bytes: int
+    hits: int
+    misses: int
+    evictions: int
+
+
+_LIGHT_RESULTS = {_abi.LIGHT_RESULT_NONE: "none", _abi.LIGHT_RESULT_RAN: "ran",
+                  _abi.LIGHT_RESULT_CACHED: "cached", _abi.LIGHT_RESULT_SKIPPED: "skipped"}
 
 
 class ParameterValues(MutableMapping[str, Union[bool, int, float]]):
@@ -209,6 +238,91 @@ class Technique(OwnedHandle):
         few for the scene."""
         return self._run(self._lib.antumbra_technique_render, scene, light, frame,
                          stats, gpu_time, samples)
+
+    def render_lights(self, scene: "Scene", lights: Sequence["SceneLight"], frame: Frame, *,
+                      outputs: Optional[Sequence[GLName]] = None,
+                      array_texture: Optional[GLName] = None, first_layer: int = 0,
+                      gpu_time: bool = False) -> List[LightStats]:
+        """Writes the mask of every light in `lights` in one call: into ``outputs[i]`` (one
+        2D texture per light) or into layer ``first_layer + i`` of ``array_texture`` (an
+        immutable GL_TEXTURE_2D_ARRAY). frame.output_texture is not used. The masks equal
+        one render() per light; plugins that batch render all maps and resolve every light
+        in fewer passes. [gl] Returns one LightStats per light."""
+        self._require_open()
+        scene._require_open()
+        if scene.context is not self._context:
+            raise ValueError("the scene belongs to another antumbra context")
+        if not isinstance(frame, Frame):
+            raise TypeError(f"frame must be an antumbra.Frame, not {type(frame).__name__}")
+        if (outputs is None) == (array_texture is None):
+            raise ValueError("give either outputs (one 2D texture per light) or array_texture")
+        handles = (_abi.antumbra_light * max(len(lights), 1))()
+        for i, light in enumerate(lights):
+            light._require_live()
+            if light.scene is not scene:
+                raise ValueError(f"lights[{i}] belongs to another scene")
+            self._check_light(light)
+            handles[i] = light._handle
+        desc = frame.to_abi(with_output=False)
+        self._check_stencil(frame, desc)
+        out = _abi.new(_abi.antumbra_light_outputs)
+        names = None
+        if outputs is not None:
+            if len(outputs) != len(lights):
+                raise ValueError(f"{len(outputs)} outputs for {len(lights)} lights: give one per light")
+            names = (ctypes.c_uint32 * max(len(outputs), 1))(
+                *[gl_name(o, f"outputs[{i}]") for i, o in enumerate(outputs)])
+            out.kind = _abi.LIGHT_OUTPUTS_TEXTURES
+            out.textures = ctypes.cast(names, ctypes.POINTER(ctypes.c_uint32))
+        else:
+            out.kind = _abi.LIGHT_OUTPUTS_TEXTURE_ARRAY
+            out.array_texture = gl_name(array_texture, "array_texture")
+            out.first_layer = int(first_layer)
+        raw_stats = _abi.new(_abi.antumbra_stats)
+        raw_stats.flags = _abi.STATS_GPU_TIME if gpu_time else 0
+        per_light = (_abi.antumbra_light_stats * max(len(lights), 1))()
+        for entry in per_light:
+            entry.struct_size = ctypes.sizeof(_abi.antumbra_light_stats)
+        self._context._flush_deferred()
+        self._context._take_stencil_warnings()
+        self._lib.antumbra_technique_render_lights(self, scene, handles, len(lights), ctypes.byref(desc),
+                                                   ctypes.byref(out), ctypes.byref(raw_stats), per_light)
+        for text in self._context._take_stencil_warnings():
+            warnings.warn(text, StencilBitsWarning, stacklevel=2)
+        return [{"light_id": int(e.light_id), "result": _LIGHT_RESULTS.get(e.result, "none"),
+                 "pass_count": int(e.pass_count), "draw_calls": int(e.draw_calls),
+                 "evictions": int(e.evictions), "cache_bytes": int(e.cache_bytes),
+                 "gpu_ms": float(e.gpu_ms)} for e in per_light[:len(lights)]]
+
+    # -- the per-light cache -----------------------------------------------------------
+    def set_cache_budget(self, budget_bytes: int) -> None:
+        """GPU memory the per-light cache may hold (0 = unlimited); least recently used
+        entries beyond it are evicted at once. [gl]"""
+        self._require_open()
+        if budget_bytes < 0:
+            raise ValueError("budget_bytes must be >= 0 (0 = unlimited)")
+        self._lib.antumbra_technique_set_cache_budget(self, int(budget_bytes))
+
+    def invalidate(self, scene: "Scene", light: Optional["SceneLight"] = None) -> None:
+        """Marks the cached result of `light` (None: every light) stale."""
+        self._require_open()
+        scene._require_open()
+        handle = _abi.antumbra_light()
+        if light is not None:
+            light._require_live()
+            if light.scene is not scene:
+                raise ValueError("the light belongs to another scene")
+            handle = light._handle
+        self._lib.antumbra_technique_invalidate(self, scene, handle)
+
+    def cache_info(self) -> CacheInfo:
+        """What the per-light cache holds now."""
+        self._require_open()
+        raw = _abi.new(_abi.antumbra_cache_info)
+        self._lib.antumbra_technique_get_cache_info(self, ctypes.byref(raw))
+        return {"per_light": bool(raw.per_light), "entries": int(raw.entries), "bytes": int(raw.bytes),
+                "budget_bytes": int(raw.budget_bytes), "hits": int(raw.hits), "misses": int(raw.misses),
+                "evictions": int(raw.evictions)}
 
     def _check_light(self, light: Optional["SceneLight"]) -> None:
         info = self._plugin.info
