@@ -9,7 +9,9 @@
 #include "gl/targets.hpp"
 
 #include <antumbra/ext/light_batch.h>
+#include <antumbra/ext/light_cache.h>
 
+#include <algorithm>
 #include <set>
 
 namespace antumbra::core {
@@ -136,8 +138,21 @@ void add_stats(const antumbra_stats& one, antumbra_stats& sum) {
 antumbra_status render_each(antumbra_technique& t, antumbra_scene& scene, const antumbra_light* lights, uint32_t count,
                             const antumbra_frame_desc& frame, const std::vector<GLuint>& outputs,
                             antumbra_stats* stats, antumbra_light_stats* light_stats) {
+    // With the cache extension, its figures before and after each light give the light's
+    // evictions and the cache's bytes.
+    const antumbra_ext_light_cache* cache =
+        t.plugin->api.get_extension && t.instance
+            ? static_cast<const antumbra_ext_light_cache*>(t.plugin->api.get_extension(t.instance, ANTUMBRA_EXT_LIGHT_CACHE))
+            : nullptr;
+    auto cache_now = [&] {
+        antumbra_plugin_cache_info info{};
+        info.struct_size = sizeof info;
+        if (cache && cache->get_info(t.instance, &info) != ANTUMBRA_OK) info = antumbra_plugin_cache_info{};
+        return info;
+    };
     antumbra_frame_desc one_frame = frame;
     for (uint32_t i = 0; i < count; ++i) {
+        const antumbra_plugin_cache_info before = light_stats ? cache_now() : antumbra_plugin_cache_info{};
         one_frame.output_texture = outputs[i];
         antumbra_stats one{};
         one.struct_size = sizeof one;
@@ -153,6 +168,11 @@ antumbra_status render_each(antumbra_technique& t, antumbra_scene& scene, const 
             ls.draw_calls = one.draw_calls;
             ls.gpu_ms = one.gpu_ms;
             ls.cache_bytes = one.gpu_memory_bytes;
+            if (cache) {
+                const antumbra_plugin_cache_info after = cache_now();
+                ls.evictions = uint32_t(after.evictions - before.evictions);
+                ls.cache_bytes = after.bytes;
+            }
         }
     }
     return ANTUMBRA_OK;
@@ -252,6 +272,16 @@ antumbra_status render_lights(antumbra_technique& t, antumbra_scene* scene, cons
     std::map<uint32_t, uint32_t> index_of;
     for (uint32_t i = 0; i < count; ++i) {
         const std::string field = "lights[" + std::to_string(i) + "]";
+        if (auto [at, fresh] = index_of.emplace(lights[i].id, i); !fresh)
+            return fail(ctx, ANTUMBRA_ERROR_INVALID_ARGUMENT,
+                        field + " repeats lights[" + std::to_string(at->second) + "] (light " +
+                            std::to_string(lights[i].id) + "); each light may appear once");
+        if (lights[i].id == 0) {  // "no light": ambient-occlusion techniques only
+            if (!(api.light_types & ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_NONE)))
+                return fail(ctx, ANTUMBRA_ERROR_INVALID_HANDLE,
+                            field + ": technique '" + api.name + "' needs a light (light.id is 0)");
+            continue;
+        }
         auto it = scene->lights.find(lights[i].id);
         if (it == scene->lights.end())
             return fail(ctx, ANTUMBRA_ERROR_INVALID_HANDLE,
@@ -260,10 +290,6 @@ antumbra_status render_lights(antumbra_technique& t, antumbra_scene* scene, cons
             return fail(ctx, ANTUMBRA_ERROR_UNSUPPORTED, "technique '" + std::string(api.name) +
                                                              "' does not handle light type '" +
                                                              light_type_name(it->second.desc.type) + "' of " + field);
-        if (auto [at, fresh] = index_of.emplace(lights[i].id, i); !fresh)
-            return fail(ctx, ANTUMBRA_ERROR_INVALID_ARGUMENT,
-                        field + " repeats lights[" + std::to_string(at->second) + "] (light " +
-                            std::to_string(lights[i].id) + "); each light may appear once");
         light_data[i] = &it->second;
     }
     if (antumbra_status st = require_own_gl(ctx, kFn)) return st;
@@ -302,7 +328,9 @@ antumbra_status render_lights(antumbra_technique& t, antumbra_scene* scene, cons
         ext.table = static_cast<const antumbra_ext_light_batch*>(api.get_extension(t.instance, ANTUMBRA_EXT_LIGHT_BATCH));
         ext.instance = t.instance;
     }
-    if (!ext.table || !ext.table->render_lights)
+    // The extension takes lights only; a batch of "no light" (AO) goes through the loop.
+    const bool all_lights = std::find(light_data.begin(), light_data.end(), nullptr) == light_data.end();
+    if (!ext.table || !ext.table->render_lights || !all_lights)
         return render_each(t, *scene, lights, count, checked, output_names, stats, light_stats);
     for (const Light* l : light_data) check_stencil_budget(t, *scene, l, checked, kFn);
     checked.output_texture = 0;  // the plugin writes output_textures[i]
