@@ -9,7 +9,8 @@ add_executable(antumbra-bench
     accuracy.cpp
     results.cpp
     progress.cpp
-    scaling.cpp)
+    scaling.cpp
+    batch.cpp)
 target_compile_definitions(antumbra-bench PRIVATE
     ANTUMBRA_PYTHON="${Python3_EXECUTABLE}"
     ANTUMBRA_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report.py")

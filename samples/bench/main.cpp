@@ -8,6 +8,7 @@
 #include "options.hpp"
 #include "progress.hpp"
 #include "results.hpp"
+#include "batch.hpp"
 #include "scaling.hpp"
 #include "sweep.hpp"
 
@@ -301,6 +302,7 @@ int run(const Options& o) {
         std::printf("  %-12s %zu configuration(s)\n", t.info.name, t.configurations.size());
 
     if (o.scaling) return run_scaling(o, lib, egl);
+    if (o.batch) return run_batch(o, lib, egl);
 
     std::vector<Scene> scenes;
     if (o.scenes.empty()) {

@@ -40,6 +40,7 @@ const char* kUsage =
     "                           combination of the named ones)\n"
     "  --quick                  a tiny sweep that runs in seconds (for CI)\n"
     "  --scaling                how cost grows with triangles, lights and resolution\n"
+    "  --batch                  8 spot lights: one batch call vs 8 single calls, cached and not\n"
     "  --no-report              write JSON and CSV only\n"
     "  --list                   print each technique found as a JSON line and stop\n";
 
@@ -123,6 +124,7 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--sweep") o.sweep_only.push_back(next());
         else if (a == "--quick") o.quick = true;
         else if (a == "--scaling") o.scaling = true;
+        else if (a == "--batch") o.batch = true;
         else if (a == "--no-report") o.no_report = true;
         else {
             std::fprintf(stderr, "unknown option '%s'\n", a.c_str());

@@ -1,0 +1,158 @@
+#include "batch.hpp"
+
+#include "host/camera.hpp"
+#include "host/gbuffer.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+using namespace antumbra::host;
+
+namespace bench {
+
+namespace {
+
+constexpr int kLights = 8;
+
+// A plane with a row of spheres, and 8 spot lights on a circle above, each aimed at its
+// own sphere.
+Scene eight_spots_scene() {
+    Scene s;
+    s.name = "eight_spots";
+    s.add_instance(s.add_mesh(make_plane(5.0, 4)), glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    const uint32_t sphere = s.add_mesh(make_sphere_with_triangles(0.3, 4000));
+    for (int i = 0; i < kLights; ++i) {
+        const double a = 6.2831853 * i / kLights;
+        const glm::dvec3 centre(2.2 * std::cos(a), 0.6, 2.2 * std::sin(a));
+        s.add_instance(sphere, glm::translate(glm::dmat4(1.0), centre), glm::vec3(0.7f), "sphere");
+        antumbra_light_desc l{};
+        l.struct_size = sizeof l;
+        l.type = ANTUMBRA_LIGHT_SPOT;
+        const glm::dvec3 p = centre * 1.2 + glm::dvec3(0.0, 2.4, 0.0);
+        const glm::dvec3 target(centre.x, 0.0, centre.z);
+        const glm::dvec3 d = glm::normalize(target - p);
+        for (int k = 0; k < 3; ++k) {
+            l.position[k] = p[k];
+            l.direction[k] = d[k];
+        }
+        l.spot_angle = 0.55;
+        l.range = 8.0;
+        s.lights.push_back(l);
+    }
+    return s;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+void check(antumbra_status st, antumbra_context* ctx, const char* what) {
+    if (st != ANTUMBRA_OK)
+        throw std::runtime_error(std::string(what) + ": " + antumbra_get_error_message(ctx));
+}
+
+}  // namespace
+
+int run_batch(const Options& o, Library& lib, const EglContext& egl) {
+    const GladGLContext& gl = egl.gl();
+    Scene scene = eight_spots_scene();
+    RegisteredScene registered(lib.get(), scene);
+    SceneRenderer renderer(gl, scene);
+    GBuffer gbuffer(gl, o.width, o.height);
+    const Camera camera = orbit_camera(scene.bounds(), 0.6, 0.7, o.width, o.height);
+    antumbra_frame_desc frame = gbuffer.frame(camera);
+    std::vector<antumbra_light> lights = registered.lights();
+
+    GLuint masks = 0;
+    gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &masks);
+    gl.TextureStorage3D(masks, 1, GL_R8, o.width, o.height, kLights);
+    std::vector<GLuint> views(kLights);  // single calls write the same layers, as 2D views
+    gl.GenTextures(kLights, views.data());
+    for (int i = 0; i < kLights; ++i) gl.TextureView(views[i], GL_TEXTURE_2D, masks, GL_R8, 0, 1, GLuint(i), 1);
+
+    // One frame: the G-buffer, then the shadow work, finished.
+    auto time_frames = [&](const std::function<void()>& shadows) {
+        std::vector<double> ms;
+        for (int f = 0; f < o.warmup + o.frames; ++f) {
+            const auto t0 = std::chrono::steady_clock::now();
+            renderer.draw_gbuffer(gbuffer, camera);
+            shadows();
+            gl.Finish();
+            const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            if (f >= o.warmup) ms.push_back(t);
+        }
+        return median(ms);
+    };
+    auto singles = [&](antumbra_technique* t) {
+        for (int i = 0; i < kLights; ++i) {
+            antumbra_frame_desc one = frame;
+            one.output_texture = views[i];
+            check(antumbra_technique_render(t, registered.get(), lights[i], &one, nullptr), lib.get(), "render");
+        }
+    };
+    auto batch = [&](antumbra_technique* t) {
+        antumbra_frame_desc none_out = frame;
+        none_out.output_texture = 0;
+        antumbra_light_outputs out{};
+        out.struct_size = sizeof out;
+        out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURE_ARRAY;
+        out.array_texture = masks;
+        check(antumbra_technique_render_lights(t, registered.get(), lights.data(), kLights, &none_out, &out, nullptr,
+                                               nullptr),
+              lib.get(), "render_lights");
+    };
+
+    nlohmann::json records = nlohmann::json::array();
+    std::printf("batch: %d spot lights, %dx%d, median of %d frames, %s\n", kLights, o.width, o.height, o.frames,
+                egl.renderer().c_str());
+    antumbra_technique* none = nullptr;
+    check(antumbra_technique_create(lib.get(), lib.plugin("none"), &none), lib.get(), "create none");
+    const double none_ms = time_frames([&] { batch(none); });
+    antumbra_technique_destroy(none);
+    std::printf("  %-10s %-26s %9s %9s\n", "technique", "configuration", "ms", "x none");
+    std::printf("  %-10s %-26s %9.2f %9.2f\n", "none", "batch of 8", none_ms, 1.0);
+    records.push_back({{"technique", "none"}, {"configuration", "batch"}, {"lights", kLights}, {"frame_ms", none_ms},
+                       {"ratio_to_none", 1.0}});
+
+    for (antumbra_plugin* p : lib.plugins()) {
+        antumbra_technique_info info{};
+        info.struct_size = sizeof info;
+        antumbra_plugin_get_info(p, &info);
+        if (!(info.light_types & ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_SPOT)) || std::string(info.name) == "none") continue;
+        if (!o.techniques.empty() && std::find(o.techniques.begin(), o.techniques.end(), info.name) == o.techniques.end())
+            continue;
+        if (info.flags & ANTUMBRA_TECHNIQUE_NEEDS_STENCIL) continue;  // counting techniques: not map techniques
+        antumbra_technique* t = nullptr;
+        check(antumbra_technique_create(lib.get(), p, &t), lib.get(), "create");
+        const double single_ms = time_frames([&] { singles(t); });
+        const double batch_ms = time_frames([&] { batch(t); });
+        check(antumbra_technique_set_cache_budget(t, 1), lib.get(), "budget");
+        const double evicting_ms = time_frames([&] { singles(t); });
+        antumbra_technique_destroy(t);
+        const std::pair<const char*, double> rows[] = {
+            {"8 single renders", single_ms}, {"one batch call", batch_ms}, {"8 singles, 1-byte budget", evicting_ms}};
+        for (const auto& [what, ms] : rows) {
+            std::printf("  %-10s %-26s %9.2f %9.2f\n", info.name, what, ms, ms / none_ms);
+            records.push_back({{"technique", info.name}, {"configuration", what}, {"lights", kLights},
+                               {"frame_ms", ms}, {"ratio_to_none", ms / none_ms}});
+        }
+        std::printf("  %-10s batch / singles = %.3f, cached / re-made = %.3f\n", info.name, batch_ms / single_ms,
+                    single_ms / evicting_ms);
+    }
+    gl.DeleteTextures(kLights, views.data());
+    gl.DeleteTextures(1, &masks);
+    std::filesystem::create_directories(o.report);
+    std::ofstream(std::filesystem::path(o.report) / "batch.json") << records.dump(2) << "\n";
+    return 0;
+}
+
+}  // namespace bench
