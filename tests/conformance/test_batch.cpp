@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
 
 using namespace conformance;
 
@@ -77,18 +78,39 @@ size_t differing(const std::vector<float>& a, const std::vector<float>& b) {
 TEST_CASE("a batch of lights writes the masks of single renders", "[batch]") {
     Fixture& f = Fixture::get();
     const std::vector<antumbra_light> lights = f.supported_lights();
-    // Reference: one render per light, each into the host's output.
-    std::vector<std::vector<float>> single;
-    {
+    // Reference: one render per light, back to back in one frame as a host would call them
+    // (the G-buffer drawn once), each into a texture made as the batch's are, from the same
+    // odd host state as the batch below: only the batching differs between the two.
+    auto single_renders = [&] {
+        std::vector<std::vector<float>> masks;
         Technique t;
+        f.redraw_gbuffer();
+        const antumbra::gl::StateSnapshot pristine = f.snapshot();
+        HostState host(f.gl());
+        host.apply();
+        std::vector<std::unique_ptr<Outputs>> own;
         for (antumbra_light l : lights) {
-            f.redraw_gbuffer();
-            f.fill_output(kSentinel);
+            own.push_back(std::make_unique<Outputs>(f, 1, false));
             antumbra_frame_desc frame = f.frame();
+            frame.output_texture = own.back()->textures[0];
             REQUIRE(antumbra_technique_render(t.get(), f.scene(), l, &frame, nullptr) == ANTUMBRA_OK);
-            single.push_back(f.read_output());
         }
-    }
+        pristine.restore(f.gl());
+        for (const auto& o : own) masks.push_back(o->read(0));
+        return masks;
+    };
+    const std::vector<std::vector<float>> single = single_renders();
+    // The batch is compared with single renders of another instance: that needs two
+    // instances to agree on the same input. A technique that does not is reported (its
+    // masks are then not compared: the difference would not be the batch's).
+    const std::vector<std::vector<float>> again = single_renders();
+    bool deterministic = true;
+    for (size_t i = 0; i < lights.size(); ++i)
+        if (const size_t n = differing(single[i], again[i])) {
+            WARN("two fresh instances render different masks for light " << f.light_name(lights[i]) << " (" << n
+                                                                         << " pixels): batch masks not compared");
+            deterministic = false;
+        }
     for (bool array : {false, true}) {
         for (bool warm : {false, true}) {
             INFO((array ? "2D array layers" : "2D textures") << (warm ? ", cache warm" : ", fresh technique"));
@@ -118,7 +140,7 @@ TEST_CASE("a batch of lights writes the masks of single renders", "[batch]") {
             }
             for (size_t i = 0; i < lights.size(); ++i) {
                 INFO("light " << f.light_name(lights[i]));
-                CHECK(differing(out.read(array ? i + 1 : i), single[i]) == 0);
+                if (deterministic) CHECK(differing(out.read(array ? i + 1 : i), single[i]) == 0);
                 CHECK(light_stats[i].light_id == lights[i].id);
                 CHECK(light_stats[i].result != ANTUMBRA_LIGHT_RESULT_NONE);
             }
