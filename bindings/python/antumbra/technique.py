@@ -258,15 +258,11 @@ class Technique(OwnedHandle):
             raise ValueError("give either outputs (one 2D texture per light) or array_texture")
         handles = (_abi.antumbra_light * max(len(lights), 1))()
         for i, light in enumerate(lights):
-            light._require_live()
-            if light.scene is not scene:
-                raise ValueError(f"lights[{i}] belongs to another scene")
+            handles[i] = self._light_handle(scene, light, f"lights[{i}]")
             self._check_light(light)
-            handles[i] = light._handle
         desc = frame.to_abi(with_output=False)
         self._check_stencil(frame, desc)
         out = _abi.new(_abi.antumbra_light_outputs)
-        names = None
         if outputs is not None:
             if len(outputs) != len(lights):
                 raise ValueError(f"{len(outputs)} outputs for {len(lights)} lights: give one per light")
@@ -307,13 +303,7 @@ class Technique(OwnedHandle):
         """Marks the cached result of `light` (None: every light) stale."""
         self._require_open()
         scene._require_open()
-        handle = _abi.antumbra_light()
-        if light is not None:
-            light._require_live()
-            if light.scene is not scene:
-                raise ValueError("the light belongs to another scene")
-            handle = light._handle
-        self._lib.antumbra_technique_invalidate(self, scene, handle)
+        self._lib.antumbra_technique_invalidate(self, scene, self._light_handle(scene, light))
 
     def cache_info(self) -> CacheInfo:
         """What the per-light cache holds now."""
@@ -323,6 +313,16 @@ class Technique(OwnedHandle):
         return {"per_light": bool(raw.per_light), "entries": int(raw.entries), "bytes": int(raw.bytes),
                 "budget_bytes": int(raw.budget_bytes), "hits": int(raw.hits), "misses": int(raw.misses),
                 "evictions": int(raw.evictions)}
+
+    @staticmethod
+    def _light_handle(scene: "Scene", light: Optional["SceneLight"], what: str = "the light") -> Any:
+        """The C handle of a live light of `scene` ({0} for None)."""
+        if light is None:
+            return _abi.antumbra_light()
+        light._require_live()
+        if light.scene is not scene:
+            raise ValueError(f"{what} belongs to another scene")
+        return light._handle
 
     def _check_light(self, light: Optional["SceneLight"]) -> None:
         info = self._plugin.info
@@ -355,12 +355,7 @@ class Technique(OwnedHandle):
         scene._require_open()
         if scene.context is not self._context:
             raise ValueError("the scene belongs to another antumbra context")
-        handle = _abi.antumbra_light()
-        if light is not None:
-            light._require_live()
-            if light.scene is not scene:
-                raise ValueError("the light belongs to another scene")
-            handle = light._handle
+        handle = self._light_handle(scene, light)
         if not isinstance(frame, Frame):
             raise TypeError(f"frame must be an antumbra.Frame, not {type(frame).__name__}")
         self._check_light(light)
