@@ -49,7 +49,7 @@ protected:
     }
 
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
-        map_.render(gl(), *call.scene, light_, settings.bias, plugin::param(call, kParamFillMethod), profiler());
+        map().render(gl(), *call.scene, light_, settings.bias, plugin::param(call, kParamFillMethod), profiler());
     }
 
     void set_resolve_uniforms(GLuint program, const antumbra_call& call,
