@@ -64,8 +64,10 @@ def main():
         out = run.stdout
         units = re.findall(r"stat::number_of_executed_units:\s*(\d+)", out)
         speed = re.findall(r"stat::average_exec_per_sec:\s*(\d+)", out)
-        print("%s: %s executions in %d s (%s exec/s), exit %d" %
-              (name, units[-1] if units else "?", args.seconds, speed[-1] if speed else "?", run.returncode))
+        crashes = len(os.listdir(artifacts))
+        print("%s: %s executions in %d s (%s exec/s), corpus %d inputs, %d crash artifacts, exit %d" %
+              (name, units[-1] if units else "?", args.seconds, speed[-1] if speed else "?",
+               len(os.listdir(corpus)), crashes, run.returncode))
         if run.returncode != 0:
             failed = True
             print(out[-6000:])
