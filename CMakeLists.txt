@@ -69,3 +69,4 @@ if(ANTUMBRA_BUILD_FUZZERS AND NOT ANTUMBRA_BUILD_TESTS)
 endif()
 
 include(cmake/Install.cmake)
+antumbra_keep_drivers_loaded_in_executables(${PROJECT_SOURCE_DIR})

@@ -3,6 +3,13 @@
 # with it and runs the whole suite there, LeakSanitizer included (docs/reliability.md).
 option(ANTUMBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(ANTUMBRA_SANITIZE)
+    # Every executable of this build links a small library that keeps the GL driver loaded
+    # until exit (tests/sanitizers/keep_drivers_loaded.c: Mesa dlcloses it at eglTerminate,
+    # and LeakSanitizer then sees its still-referenced allocations as leaks from no module).
+    # Made before the sanitizer flags below, so it is plain C: it only forwards dlclose.
+    add_library(antumbra_keep_drivers_loaded SHARED
+                ${PROJECT_SOURCE_DIR}/tests/sanitizers/keep_drivers_loaded.c)
+    target_link_libraries(antumbra_keep_drivers_loaded PRIVATE ${CMAKE_DL_LIBS})
     # Build type "Sanitize": -O1 with line tables. Compiling under UBSan at -O2 takes many
     # times longer (Catch2 test files: minutes each on 2 cores) and finds nothing more.
     set(CMAKE_C_FLAGS_SANITIZE "-O1 -g1" CACHE STRING "" FORCE)
@@ -34,6 +41,26 @@ if(ANTUMBRA_SANITIZE)
     endforeach()
     list(JOIN ANTUMBRA_SANITIZER_PRELOAD ":" ANTUMBRA_SANITIZER_PRELOAD)
 endif()
+
+# Called once at the end of the top-level CMakeLists: links antumbra_keep_drivers_loaded into
+# every executable of the build (tests, samples, fuzzers), so a test run by a Python script
+# gets it as surely as one run by ctest, with no LD_PRELOAD into the interpreter.
+function(antumbra_keep_drivers_loaded_in_executables directory)
+    if(NOT ANTUMBRA_SANITIZE)
+        return()
+    endif()
+    get_property(targets DIRECTORY ${directory} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(target IN LISTS targets)
+        get_target_property(type ${target} TYPE)
+        if(type STREQUAL "EXECUTABLE")
+            target_link_libraries(${target} PRIVATE antumbra_keep_drivers_loaded)
+        endif()
+    endforeach()
+    get_property(subdirectories DIRECTORY ${directory} PROPERTY SUBDIRECTORIES)
+    foreach(subdirectory IN LISTS subdirectories)
+        antumbra_keep_drivers_loaded_in_executables(${subdirectory})
+    endforeach()
+endfunction()
 
 # ANTUMBRA_BUILD_FUZZERS=ON (clang only) adds the libFuzzer targets of tests/fuzz and
 # coverage instrumentation everywhere; tests/fuzz/run_fuzzers.cmake makes such a build.
