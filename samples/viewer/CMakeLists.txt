@@ -12,6 +12,14 @@ add_library(antumbra_viewer_imgui STATIC
     third_party/imgui_backends/imgui_impl_opengl3.cpp)
 target_include_directories(antumbra_viewer_imgui PUBLIC ${IMGUI_INCLUDEDIR}/backends)
 target_link_libraries(antumbra_viewer_imgui PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+# Not the GL loader Debian's 1.86 header brings (imgui_impl_opengl3_loader.h): it stores 54
+# function pointers into an array of 53, a write past a global that UBSan reports (fixed in
+# Dear ImGui 1.87). GL's core prototypes instead, resolved by glvnd's libOpenGL against the
+# current (GLFW's) context.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+target_compile_definitions(antumbra_viewer_imgui PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM GL_GLEXT_PROTOTYPES)
+target_compile_options(antumbra_viewer_imgui PRIVATE -include GL/glcorearb.h)
+target_link_libraries(antumbra_viewer_imgui PUBLIC OpenGL::OpenGL)
 
 add_executable(antumbra-viewer
     main.cpp
