@@ -18,7 +18,9 @@ set_tests_properties(python.bindings PROPERTIES
 
 # The wheel of the whole project built in a scratch folder (scikit-build-core from PyPI),
 # installed into a fresh venv and run from / with no environment variable. Minutes long and
-# needs PyPI, hence its own test.
+# needs PyPI, hence its own test. Not in a sanitizer build: the wheel is a build of its own,
+# without sanitizers, and `make test` already runs it.
+if(NOT ANTUMBRA_SANITIZE)
 add_test(NAME python.wheel
          COMMAND ${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/wheel_test -q
                  -p no:cacheprovider
@@ -27,6 +29,7 @@ set_tests_properties(python.wheel PROPERTIES
     ENVIRONMENT "ANTUMBRA_PLUGIN_DIR=${ANTUMBRA_PLUGIN_DIR};ANTUMBRA_WHEEL_PYTHON=${Python3_EXECUTABLE};PYTHONDONTWRITEBYTECODE=1"
     LABELS "wheel"
     TIMEOUT 2400)
+endif()
 if(ANTUMBRA_SANITIZE)
     # python3 is not built with ASan: the runtimes go first; Python's own allocations are
     # not ours to judge, so leak checking is off in this one test (docs/reliability.md).
