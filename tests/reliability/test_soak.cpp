@@ -32,6 +32,14 @@ constexpr int kRendersPerPlugin = 2000;
 constexpr int kWarmup = 100;
 constexpr int kCycles = 100000;
 
+// Under AddressSanitizer freed memory waits in a quarantine (up to 256 MB) before reuse, so
+// RSS grows with every free and says nothing about leaks; there LeakSanitizer checks them.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kRssMeaningful = false;
+#else
+constexpr bool kRssMeaningful = true;
+#endif
+
 }  // namespace
 
 TEST_CASE("soak: moving lights and churning scene objects keep memory flat", "[soak]") {
@@ -51,7 +59,7 @@ TEST_CASE("soak: moving lights and churning scene objects keep memory flat", "[s
     }
     const long rss_after_churn = rss_kib();
     INFO("RSS " << rss_before_churn << " -> " << rss_after_churn << " KiB over " << kCycles << " light cycles");
-    CHECK(rss_after_churn - rss_before_churn < 1024);
+    if (kRssMeaningful) CHECK(rss_after_churn - rss_before_churn < 1024);
 
     for (const char* name : {"none", "shadowmap", "cubemap", "volumes"}) {
         antumbra_technique* t = f.make(name);
@@ -93,7 +101,7 @@ TEST_CASE("soak: moving lights and churning scene objects keep memory flat", "[s
         const long rss_end = rss_kib();
         INFO(name << ": RSS " << rss_warm << " -> " << rss_end << " KiB over " << kRendersPerPlugin - kWarmup
                   << " renders; GPU memory " << gpu_warm << " bytes");
-        CHECK(rss_end - rss_warm < 2048);
+        if (kRssMeaningful) CHECK(rss_end - rss_warm < 2048);
         CHECK(antumbra_scene_gpu_memory(scene) == scene_bytes);
         CHECK(f.egl.gl().GetError() == GL_NO_ERROR);
         REQUIRE(antumbra_light_destroy(scene, handle) == ANTUMBRA_OK);
