@@ -17,6 +17,8 @@ if(test_plugins)
     message(FATAL_ERROR "test-only plugins were installed: ${test_plugins}")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/consumer -G Ninja -DCMAKE_PREFIX_PATH=${prefix}
+                        # a sanitizer build's library needs the consumer linked with its runtimes
+                        "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_LINK_FLAGS}"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
     message(FATAL_ERROR "configuring the consumer failed:\n${out}${err}")

@@ -15,6 +15,11 @@ if(XVFB_RUN AND TARGET antumbra-viewer)
                          $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer ${mode})
         set_tests_properties(viewer_${mode} PROPERTIES ENVIRONMENT "ANTUMBRA_LIBRARY=$<TARGET_FILE:antumbra>"
                              SKIP_RETURN_CODE 77)
+        if(ANTUMBRA_SANITIZE)
+            # The binding runs in Debian's python3, not built with ASan (check_viewer.py).
+            set_property(TEST viewer_${mode} APPEND PROPERTY ENVIRONMENT
+                         "ANTUMBRA_SANITIZER_PRELOAD=${ANTUMBRA_SANITIZER_PRELOAD}")
+        endif()
     endforeach()
     if(TARGET antumbra_host_reference)
         foreach(mode accuracy gltf)

@@ -346,6 +346,11 @@ def plugin_info():
     import json
     env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                                   "bindings", "python"))
+    if os.environ.get("ANTUMBRA_SANITIZER_PRELOAD"):
+        # A sanitizer build's library in an interpreter without ASan: its runtimes first, and
+        # no leak check of the interpreter's own allocations (the viewer keeps its own).
+        env["LD_PRELOAD"] = os.environ["ANTUMBRA_SANITIZER_PRELOAD"]
+        env["ASAN_OPTIONS"] = "detect_leaks=0:allocator_may_return_null=1"
     return json.loads(subprocess.run([sys.executable, "-m", "antumbra", "info", "--json"], env=env, check=True,
                                      capture_output=True, text=True, timeout=120).stdout)
 
