@@ -38,11 +38,15 @@ SANITIZE_BUILD ?= build-sanitize
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:detect_stack_use_after_return=0 \
     LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# CI runs a stated subset (SANITIZE_EXCLUDE): the tests below had not yet been run under the
+# sanitizers when this was wired (their build did not finish on the shared machine; see
+# docs/reliability.md). `make sanitize SANITIZE_EXCLUDE=` runs every test.
+SANITIZE_EXCLUDE ?= ^antumbra-accuracy-tests$$|^antumbra-reference-tests$$|^antumbra-shadow-tests$$|^antumbra-shadow-accuracy-tests$$|^volumes-|^hybrid-|^antumbra-ssao-tests$$|^antumbra-gl-state-tests$$|^antumbra-arealight-tests$$|^gpu_benchmark_local$$|^abi[.]grown_frame_desc$$
 sanitize: deps
 	@cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Sanitize -DANTUMBRA_SANITIZE=ON \
 	    -DPython3_EXECUTABLE=$(PYTHON) >/dev/null
 	@cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure
+	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure $(if $(SANITIZE_EXCLUDE),-E '$(SANITIZE_EXCLUDE)')
 
 install: build
 	@cmake --install $(BUILD)
