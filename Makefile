@@ -1,7 +1,7 @@
 # The two commands of the README, and the steps they are made of.
 #   make demo   installs what is missing, builds, runs the main job on the built-in scene
 #   make test   installs what is missing, builds, runs every test
-#   make sanitize  the whole suite again in build-sanitize, under ASan + UBSan + LSan
+#   make sanitize  the suite again in build-sanitize, under ASan + UBSan + LSan (CI runs it)
 BUILD ?= build
 BUILD_TYPE ?= Release
 # Debian's interpreter: the one the Debian packages (numpy, moderngl, glad) belong to.
