@@ -18,6 +18,12 @@ if(ANTUMBRA_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)
     add_compile_definitions(ANTUMBRA_SANITIZE=1)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        # GCC 12 with -fsanitize=address at -O1 warns "may be used uninitialized" inside
+        # libstdc++'s <regex> (std::function moves, via Catch2's main): a known false
+        # positive of the instrumented code; the Release build keeps the warning.
+        add_compile_options(-Wno-maybe-uninitialized)
+    endif()
     if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
         # clang links its runtimes statically into executables by default, which leaves the
         # library and plugins (linked with --no-undefined) unable to link: use the shared
