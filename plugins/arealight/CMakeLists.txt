@@ -1,1 +1,1 @@
-antumbra_add_plugin(arealight SOURCES arealight.cpp sample_set.cpp resolve.cpp LIBRARIES antumbra_shadow)
+antumbra_add_plugin(arealight SOURCES arealight.cpp sample_set.cpp resolve.cpp volume_samples.cpp LIBRARIES antumbra_volumes)

@@ -7,9 +7,12 @@
 // fraction of the light's samples that see each pixel: the quantity the reference
 // estimates (docs/accuracy.md). When N maps at the chosen resolution exceed the memory
 // budget, they are drawn and resolved in batches that add into a float target of the
-// technique's own, then one pass divides. See docs/arealight.md.
+// technique's own, then one pass divides. With sample_technique = volumes, each sample's
+// occlusion is counted exactly by stencil shadow volumes instead (volume_samples.hpp), in
+// the stencil bits the host grants. See docs/arealight.md.
 #include "resolve.hpp"
 #include "sample_set.hpp"
+#include "volume_samples.hpp"
 
 #include "shadow/frame_math.hpp"
 #include "shadow/map_inputs.hpp"
@@ -21,6 +24,7 @@
 #include "plugin/technique_base.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <optional>
 #include <vector>
@@ -35,6 +39,8 @@ constexpr plugin::Param<int> kParamSeed{shadow::kFirstPluginParamId + 2};
 constexpr plugin::Param<int> kParamMemoryBudget{shadow::kFirstPluginParamId + 3};
 constexpr plugin::Param<bool> kParamAdaptive{shadow::kFirstPluginParamId + 4};
 constexpr plugin::Param<int> kParamCoarseSamples{shadow::kFirstPluginParamId + 5};
+enum class SampleTechnique : uint32_t { shadow_map = 0, volumes = 1 };
+constexpr plugin::Param<SampleTechnique> kParamSampleTechnique{shadow::kFirstPluginParamId + 6};
 
 // What the maps drawn last depend on: when all of this is as it was, they are reused.
 struct MapKey {
@@ -56,6 +62,8 @@ public:
 protected:
     antumbra_status prepare(const antumbra_call& call) override {
         plan(call);
+        // Volumes are counted per frame in the host's stencil: nothing to draw ahead.
+        if (volumes_) return require_stencil(*call.frame);
         // Only a frame whose maps fit at once can be kept for render.
         if (!casts_ || batch_ < int(layers_.size())) return ANTUMBRA_OK;
         return draw_maps(call, 0, int(layers_.size()), true);
@@ -63,6 +71,7 @@ protected:
 
     antumbra_status render(const antumbra_call& call) override {
         plan(call);
+        if (volumes_) return render_volumes(call);
         const int n = int(layers_.size());
         std::string error;
         if (!casts_ || batch_ >= n) {
@@ -90,10 +99,100 @@ protected:
     }
 
     uint64_t gpu_memory() const override {
-        return maps_.memory_bytes() + accumulator_.bytes();
+        return maps_.memory_bytes() + accumulator_.bytes() + volume_samples_.gpu_bytes();
     }
 
 private:
+    antumbra_status require_stencil(const antumbra_plugin_frame& frame) const {
+        if (arealight::granted_counting_bits(frame) != 0) return ANTUMBRA_OK;
+        char mask[16];
+        std::snprintf(mask, sizeof mask, "0x%X", frame.stencil_mask);
+        return fail(ANTUMBRA_ERROR_MISSING_TARGET,
+                    std::string("arealight: sample_technique = volumes counts each sample's shadow volumes in the "
+                                "host's stencil, but the frame grants none (") +
+                        (frame.depth_stencil.name == 0 ? "depth_stencil is 0" : "stencil_mask " + std::string(mask) +
+                                                                                    " lacks bit 0") +
+                        "); grant stencil bits from bit 0 (8 for counts up to 255) or use sample_technique = "
+                        "shadow_map");
+    }
+
+    // Per sample: count its volumes in the host's stencil, then add the sample's conditions
+    // into the float target where the count is 0; one pass divides at the end.
+    antumbra_status render_volumes(const antumbra_call& call) {
+        const antumbra_plugin_frame& frame = *call.frame;
+        if (antumbra_status st = require_stencil(frame)) return st;
+        const uint32_t bits = arealight::granted_counting_bits(frame);
+        std::string error;
+        if (!volume_samples_.ensure(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "arealight: " + error);
+        if (antumbra_status st = ensure_accumulator(frame)) return st;
+        if (antumbra_status st = bind_counting_target(frame)) return st;
+        const int n = int(layers_.size());
+        layer_buffer_.upload(gl(), layers_, shadow::to_dmat4(frame.view));
+        const bool sphere = call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE;
+        // A sphere divides by the samples facing p, whatever occludes them (green); with
+        // nothing casting, the same pass gives the visible count too (red).
+        if (sphere || !casts_) {
+            gl().ColorMaski(0, casts_ ? GL_FALSE : GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
+            if (antumbra_status st = add_conditions(call, 0, n, "facing")) return st;
+        }
+        for (int i = 0; casts_ && i < n; ++i) {
+            volume_samples_.count(gl(), profiler(), call, layers_[size_t(i)].origin, bits);
+            gl().Disable(GL_DEPTH_TEST);
+            gl().StencilMask(0);
+            gl().StencilFunc(GL_EQUAL, 0, bits);
+            gl().StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+            gl().ColorMaski(0, GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
+            if (antumbra_status st = add_conditions(call, i, 1, "sample_add")) return st;
+        }
+        gl().Disable(GL_STENCIL_TEST);
+        gl().Disablei(GL_BLEND, 0);
+        if (antumbra_status st = bind_output(frame, false)) return st;
+        profiler().begin_pass("normalize");
+        const bool ok = resolve_.normalize(gl(), call, accumulator_.texture(), n, error);
+        profiler().count_draw(1);
+        profiler().end_pass();
+        if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
+        return ANTUMBRA_OK;
+    }
+
+    // Adds (conditions met, facing) of layers [first, first + count) without maps.
+    antumbra_status add_conditions(const antumbra_call& call, int first, int count, const char* pass) {
+        std::string error;
+        layer_buffer_.bind(gl());  // the volume draws use the same binding slot
+        profiler().begin_pass(pass);
+        const bool ok = resolve_.draw(gl(), call, settings_, {first, count, int(layers_.size()), false, true, 0}, error);
+        profiler().count_draw(1);
+        profiler().end_pass();
+        if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
+        return ANTUMBRA_OK;
+    }
+
+    // The float target as colour and the host's depth-stencil image (its depth tests the
+    // volumes, its granted bits count them), cleared, adding from here on.
+    antumbra_status bind_counting_target(const antumbra_plugin_frame& frame) {
+        if (!counting_fbo_) counting_fbo_ = gl::make_framebuffer(gl());
+        const GLuint fbo = counting_fbo_.get();
+        gl().NamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, accumulator_.texture(), 0);
+        if (frame.depth_stencil.target == ANTUMBRA_GL_RENDERBUFFER)
+            gl().NamedFramebufferRenderbuffer(fbo, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, frame.depth_stencil.name);
+        else
+            gl().NamedFramebufferTexture(fbo, GL_DEPTH_STENCIL_ATTACHMENT, frame.depth_stencil.name, 0);
+        gl().NamedFramebufferDrawBuffer(fbo, GL_COLOR_ATTACHMENT0);
+        const GLenum status = gl().CheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE) {
+            char hex[16];
+            std::snprintf(hex, sizeof hex, "0x%04X", status);
+            return fail(ANTUMBRA_ERROR_GL, std::string("arealight: the float target with the host's depth_stencil "
+                                                       "image is an incomplete framebuffer (status ") +
+                                               hex + ")");
+        }
+        gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+        set_accumulating_state(frame);
+        const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        gl().ClearBufferfv(GL_COLOR, 0, zero);
+        return ANTUMBRA_OK;
+    }
+
     // The frame's samples, their frusta, and how many maps one batch may hold.
     void plan(const antumbra_call& call) {
         using plugin::param;
@@ -101,7 +200,9 @@ private:
         samples_.count = param(call, kParamSamples);
         samples_.pattern = param(call, kParamPattern);
         samples_.seed = uint32_t(param(call, kParamSeed));
-        const bool adaptive = param(call, kParamAdaptive);
+        volumes_ = param(call, kParamSampleTechnique) == SampleTechnique::volumes;
+        // Adaptive refines where the maps of a coarse prefix disagree: maps only.
+        const bool adaptive = param(call, kParamAdaptive) && !volumes_;
         samples_.coarse_first = adaptive;
         coarse_ = adaptive ? std::min(param(call, kParamCoarseSamples), samples_.count) : 0;
         if (coarse_ >= samples_.count) coarse_ = 0;
@@ -159,8 +260,17 @@ private:
 
     // Draws into the float target from here on, adding (the first batch clears it).
     void bind_accumulator(const antumbra_plugin_frame& frame, bool clear) {
-        const int* vp = frame.viewport;
         accumulator_.bind(gl());
+        set_accumulating_state(frame);
+        if (clear) {
+            const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+            gl().ClearNamedFramebufferfv(accumulator_.framebuffer(), GL_COLOR, 0, zero);
+        }
+    }
+
+    // The host's viewport, red and green written, nothing tested, additive blending.
+    void set_accumulating_state(const antumbra_plugin_frame& frame) {
+        const int* vp = frame.viewport;
         gl().ViewportIndexedf(0, float(vp[0]), float(vp[1]), float(vp[2]), float(vp[3]));
         gl().Enablei(GL_SCISSOR_TEST, 0);
         gl().ScissorIndexed(0, vp[0], vp[1], vp[2], vp[3]);
@@ -168,10 +278,6 @@ private:
         gl().Disable(GL_DEPTH_TEST);
         gl().Disable(GL_STENCIL_TEST);
         gl().Disable(GL_CULL_FACE);
-        if (clear) {
-            const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-            gl().ClearNamedFramebufferfv(accumulator_.framebuffer(), GL_COLOR, 0, zero);
-        }
         gl().Enablei(GL_BLEND, 0);
         gl().BlendEquationi(0, GL_FUNC_ADD);
         gl().BlendFunci(0, GL_ONE, GL_ONE);
@@ -197,12 +303,16 @@ private:
     arealight::Resolve resolve_;
     std::optional<MapKey> key_;
     shadow::RenderTarget accumulator_;  // (lit, counted) of batches, at the host's pixel positions
+    bool volumes_ = false;              // sample_technique = volumes
+    arealight::VolumeSamples volume_samples_;
+    gl::Framebuffer counting_fbo_;      // accumulator_ + the host's depth-stencil image
 };
 
 const double kSampleSweep[] = {1, 4, 16, 64, 256};
 const double kPatternSweep[] = {0, 1, 2};
 const double kBoolSweep[] = {0, 1};
 const char* const kPatternLabels[] = {"grid", "stratified", "halton"};
+const char* const kSampleTechniqueLabels[] = {"shadow_map", "volumes"};
 
 const std::vector<antumbra_param_info>& params() {
     static const std::vector<antumbra_param_info> p = [] {
@@ -237,6 +347,14 @@ const std::vector<antumbra_param_info>& params() {
         all.push_back(param_int(kParamCoarseSamples, "coarse_samples",
                                 "adaptive: samples of the coarse estimate (the first of the coarse-first order).", 1,
                                 256, 16));
+        all.push_back(param_enum(kParamSampleTechnique, "sample_technique",
+                                 "How each sample's occlusion is found: its shadow map (approximate, any frame), or "
+                                 "its stencil shadow volumes (exact; the error left is the light's sampling). "
+                                 "volumes counts in the host's stencil: the frame must grant stencil bits from bit 0 "
+                                 "and a depth_stencil image, else render returns ANTUMBRA_ERROR_MISSING_TARGET. "
+                                 "adaptive applies to shadow_map only.",
+                                 kSampleTechniqueLabels, uint32_t(SampleTechnique::shadow_map), ANTUMBRA_PARAM_SWEEP,
+                                 kBoolSweep));
         return all;
     }();
     return p;
@@ -245,7 +363,8 @@ const std::vector<antumbra_param_info>& params() {
 plugin::Description description() {
     return {"arealight",
             "Soft shadows of rect, disc and sphere lights from N point samples, one shadow map each in one 2D "
-            "array, resolved in one float-accumulating pass.",
+            "array, resolved in one float-accumulating pass; or, with sample_technique = volumes, each sample's "
+            "shadow volumes counted in the host's stencil (then the frame must grant stencil).",
             "1.0.0",
             shadow::kAreaLightTypes,
             ANTUMBRA_OUTPUT_VISIBILITY,

@@ -28,7 +28,9 @@ void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float depth = scene_depth(px);
     if (is_background(depth)) {
-        o_result = u_accumulate != 0 ? vec4(1.0, 1.0, 0.0, 0.0) : vec4(1.0, 0.0, 0.0, 1.0);
+        // Accumulating, the normalize pass writes the background itself.
+        if (u_accumulate != 0) discard;
+        o_result = vec4(1.0, 0.0, 0.0, 1.0);
         return;
     }
     vec3 p = view_position(gl_FragCoord.xy, depth);
@@ -84,13 +86,18 @@ void main() {
 }
 )";
 
-const char* const kNormalizeFragment = R"(
+const char* const kNormalizeMain = R"(
 layout(binding = 4) uniform sampler2D u_accumulated;
 layout(location = 0) out vec4 o_visibility;
 uniform float u_total_samples;
 uniform int u_sphere;
 void main() {
-    vec2 s = texelFetch(u_accumulated, ivec2(gl_FragCoord.xy), 0).rg;
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    if (is_background(scene_depth(px))) {
+        o_visibility = vec4(1.0, 0.0, 0.0, 1.0);
+        return;
+    }
+    vec2 s = texelFetch(u_accumulated, px, 0).rg;
     float denominator = u_sphere != 0 ? s.g : u_total_samples;
     o_visibility = vec4(denominator > 0.0 ? s.r / denominator : 0.0, 0.0, 0.0, 1.0);
 }
@@ -140,12 +147,14 @@ bool Resolve::normalize(const GladGLContext& gl, const antumbra_call& call, GLui
                         std::string& error) {
     using shadow::set_uniform;
     if (!normalize_) {
+        const std::string fragment = std::string(shadow::kGlslScreenFrame) + kNormalizeMain;
         normalize_ = gl::build_program(
-            gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, kNormalizeFragment}}, "", error);
+            gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, "", error);
         if (!normalize_) return false;
     }
     const GLuint program = normalize_.get();
     gl.UseProgram(program);
+    frame_.bind(gl, program, *call.frame);
     gl.BindTextureUnit(4, accumulated);
     gl.BindSampler(4, 0);
     set_uniform(gl, program, "u_total_samples", double(total_samples));

@@ -21,7 +21,9 @@ struct ResolveRange {
     int first_layer = 0;
     int layer_count = 0;
     int total_samples = 0;  // N of the whole frame (the denominator for rect and disc)
-    bool has_maps = true;   // false: nothing casts (a NO_SHADOWS light): geometry only
+    // false: the reference's conditions without occlusion (emits towards p, above its
+    // horizon, in range): nothing casts, or the caller counts occlusion in the stencil.
+    bool has_maps = true;
     bool accumulate = false;
     // Adaptive: the first `coarse` layers decide alone where they agree (all see the light
     // or none does); only where they disagree are the rest read. 0 = read every layer.
@@ -32,10 +34,12 @@ class Resolve {
 public:
     // Draws into the bound framebuffer (viewport and scissor set by the caller); the maps
     // and layers must be bound. With range.accumulate, writes (lit, counted) for additive
-    // blending; else the visible fraction into red.
+    // blending and nothing on the background (normalize writes it); else the visible
+    // fraction into red.
     bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
               const ResolveRange& range, std::string& error);
-    // The last pass of accumulation: reads `accumulated` (RG32F) and writes the fraction.
+    // The last pass of accumulation: reads `accumulated` (RG32F) and writes the fraction
+    // (1 on the background).
     bool normalize(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int total_samples,
                    std::string& error);
 

@@ -8,6 +8,7 @@
 #include "soft_compare.hpp"
 
 #include "host/default_scene.hpp"
+#include "host/image_io.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -127,16 +128,23 @@ TEST_CASE("disc and sphere lights on spot: 64 samples within 0.015 MAE", "[areal
 TEST_CASE("maps resolved in batches through the float target equal one pass", "[arealight]") {
     World world(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT));
     const Camera cam = front_view(world.scene());
-    Technique one("arealight"), batched("arealight");
+    Technique one("arealight");
     one.set("samples", 48);
-    batched.set("samples", 48).set("map_memory_mb", 1);  // 1 MiB = one 512^2 float map per batch
     const Frame a = render(world, one, world.light(0), cam);
-    const Frame b = render(world, batched, world.light(0), cam);
     CHECK(a.stats.pass_count == 2);
-    CHECK(b.stats.pass_count == 48 * 2 + 1);
-    double worst = 0.0;
-    for (size_t i = 0; i < a.visibility.size(); ++i) worst = std::max(worst, double(std::fabs(a.visibility[i] - b.visibility[i])));
-    CHECK(worst <= 1e-5);
+    // 1 MiB = one 512^2 float map per batch; 5 MiB: batches of 5 and a last one of 3.
+    for (int mb : {1, 5}) {
+        Technique batched("arealight");
+        batched.set("samples", 48).set("map_memory_mb", mb);
+        const Frame b = render(world, batched, world.light(0), cam);
+        const int batches = (48 + mb - 1) / mb;
+        CHECK(b.stats.pass_count == uint32_t(batches * 2 + 1));
+        double worst = 0.0;
+        for (size_t i = 0; i < a.visibility.size(); ++i)
+            worst = std::max(worst, double(std::fabs(a.visibility[i] - b.visibility[i])));
+        INFO(mb << " MiB per batch: worst difference " << worst);
+        CHECK(worst <= 1e-5);
+    }
 }
 
 TEST_CASE("rect light over a square: the umbra reads 0 and beyond the penumbra reads 1, exactly", "[arealight]") {
@@ -364,4 +372,60 @@ TEST_CASE("a sphere sampled by one point off the visible cap still reads lit whe
     INFO("MAE " << s.metrics.mean_absolute_error);
     // Without the fallback the pixels that point does not face read 0 (MAE about 0.5).
     CHECK(s.metrics.mean_absolute_error <= 0.05);
+}
+
+TEST_CASE("volumes per sample: the error falls with every step 4 -> 16 -> 64 -> 256, below the maps' floor",
+          "[arealight][volumes][reference]") {
+    for (antumbra_light_type type : {ANTUMBRA_LIGHT_AREA_RECT, ANTUMBRA_LIGHT_AREA_SPHERE}) {
+        SoftWorld sw(spot_with_light(type, 2.0));
+        const Camera cam = front_view(sw.scene());
+        double previous = 1.0, mae256 = 1.0;
+        for (int n : {4, 16, 64, 256}) {
+            Technique t("arealight");
+            t.set("samples", n).set("sample_technique", 1);
+            const Soft s = sw.compare(t, 0, cam, "arealight_volumes_type" + std::to_string(type) + "_" + std::to_string(n));
+            INFO("type " << type << ", " << n << " samples with volumes: MAE " << s.metrics.mean_absolute_error
+                         << ", max " << s.metrics.max_error);
+            // Each step at least a quarter less: sampling error alone, no floor.
+            CHECK(s.metrics.mean_absolute_error < 0.75 * previous);
+            previous = s.metrics.mean_absolute_error;
+            mae256 = previous;
+        }
+        // The same 256 samples with a shadow map each stop at the maps' own error.
+        Technique maps("arealight");
+        maps.set("samples", 256);
+        const Soft m = sw.compare(maps, 0, cam);
+        INFO("type " << type << ", 256 samples: volumes MAE " << mae256 << ", shadow maps "
+                     << m.metrics.mean_absolute_error);
+        CHECK(mae256 < 0.75 * m.metrics.mean_absolute_error);
+    }
+}
+
+TEST_CASE("volumes per sample without a granted stencil: MISSING_TARGET, and nothing written", "[arealight][volumes]") {
+    World world(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT));
+    const Camera cam = front_view(world.scene());
+    Gl& g = Gl::get();
+    const GladGLContext& gl = g.gl();
+    antumbra::host::GBuffer gbuffer(gl, cam.width, cam.height);
+    world.renderer().draw_gbuffer(gbuffer, cam);
+    const float sentinel = -7.0f;
+    gl.ClearTexImage(gbuffer.visibility(), 0, GL_RED, GL_FLOAT, &sentinel);
+    Technique t("arealight");
+    t.set("samples", 4).set("sample_technique", 1);
+    for (uint32_t mask : {0x0u, 0xFEu}) {
+        antumbra_frame_desc frame = gbuffer.frame(cam, mask);
+        const antumbra_status st = antumbra_technique_render(t.get(), world.handle(), world.light(0), &frame, nullptr);
+        const std::string message = antumbra_get_error_message(g.context());
+        INFO("stencil_mask " << mask << ": " << message);
+        CHECK(st == ANTUMBRA_ERROR_MISSING_TARGET);
+        CHECK(message.find("sample_technique = volumes") != std::string::npos);
+        CHECK(message.find("stencil") != std::string::npos);
+    }
+    const std::vector<float> out = antumbra::host::read_red_float(gl, gbuffer.visibility(), cam.width, cam.height);
+    size_t written = 0;
+    for (float v : out) written += v != sentinel;
+    CHECK(written == 0);
+    // The same frame with stencil granted renders.
+    antumbra_frame_desc frame = gbuffer.frame(cam, 0xFF);
+    CHECK(antumbra_technique_render(t.get(), world.handle(), world.light(0), &frame, nullptr) == ANTUMBRA_OK);
 }
