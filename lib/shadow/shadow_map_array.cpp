@@ -20,19 +20,25 @@ struct Entry {
 };
 static_assert(sizeof(Entry) == 80, "Entry must match the std430 layout of CasterEntry");
 
+// With ARB_shader_viewport_layer_array the vertex shader picks the layer itself; without
+// it a pass-through geometry shader routes each triangle. The geometry stage is costly on
+// some drivers (llvmpipe runs it per primitive on the CPU), so it is only the fallback.
 const char* const kCasterVertex = R"(
 layout(location = 0) in vec3 a_position;
 struct CasterEntry { mat4 clip_from_object; ivec4 layer; };
 layout(std430, binding = 0) readonly buffer CasterEntries { CasterEntry u_entries[]; };
 uniform int u_first_entry;
+#ifdef LAYER_FROM_VERTEX
+#define v_layer gl_Layer
+#else
 out flat int v_layer;
+#endif
 void main() {
     CasterEntry e = u_entries[u_first_entry + gl_InstanceID];
     v_layer = e.layer.x;
     gl_Position = e.clip_from_object * vec4(a_position, 1.0);
 }
 )";
-// Routes each instance's triangles to its layer.
 const char* const kCasterGeometry = R"(
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
@@ -52,11 +58,17 @@ const char* const kCasterFragment = "void main() {}\n";
 
 bool ShadowMapArray::build_program(const GladGLContext& gl, std::string& error) {
     if (program_) return true;
-    program_ = gl::build_program(gl,
-                                 {{GL_VERTEX_SHADER, kCasterVertex},
-                                  {GL_GEOMETRY_SHADER, kCasterGeometry},
-                                  {GL_FRAGMENT_SHADER, kCasterFragment}},
-                                 "", error);
+    if (gl.ARB_shader_viewport_layer_array)
+        program_ = gl::build_program(gl, {{GL_VERTEX_SHADER, kCasterVertex}, {GL_FRAGMENT_SHADER, kCasterFragment}},
+                                     "#extension GL_ARB_shader_viewport_layer_array : require\n"
+                                     "#define LAYER_FROM_VERTEX 1\n",
+                                     error);
+    else
+        program_ = gl::build_program(gl,
+                                     {{GL_VERTEX_SHADER, kCasterVertex},
+                                      {GL_GEOMETRY_SHADER, kCasterGeometry},
+                                      {GL_FRAGMENT_SHADER, kCasterFragment}},
+                                     "", error);
     return bool(program_);
 }
 

@@ -22,6 +22,8 @@ uniform float u_range;        // 0 = unlimited
 uniform int u_coarse;         // adaptive: layers of the coarse estimate, 0 = off
 uniform vec3 u_light_centre;  // view space (the sphere's centre)
 
+vec4 row(mat4 m, int r) { return vec4(m[0][r], m[1][r], m[2][r], m[3][r]); }
+
 // Per sample, the reference's conditions (docs/accuracy.md): it emits towards p, it is
 // above p's horizon, within range, and its map sees p unoccluded.
 void main() {
@@ -59,8 +61,9 @@ void main() {
             lit += 1.0;
             continue;
         }
-        vec4 c = layer_clip(i, p);
-        vec3 q = offset_receiver(p, bias_normal, -d / dist, layer_texel_world(i, c));
+        // The texel size at p needs only the clip w: one row, not the whole matrix.
+        vec4 w_only = vec4(0.0, 0.0, 0.0, dot(vec4(p, 1.0), row(u_map_layers[i].view_to_clip, 3)));
+        vec3 q = offset_receiver(p, bias_normal, -d / dist, layer_texel_world(i, w_only));
         vec4 clip = layer_clip(i, q);
         if (!(clip.w > 0.0)) {
             lit += 1.0;
