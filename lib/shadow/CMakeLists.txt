@@ -24,6 +24,7 @@ add_library(antumbra_shadow STATIC
     shadow_map_array.cpp
     array_lookup.cpp
     area_light.cpp
+    area_technique.cpp
     render_target.cpp
     second_depth_layer.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)

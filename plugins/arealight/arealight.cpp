@@ -14,6 +14,7 @@
 #include "sample_set.hpp"
 #include "volume_samples.hpp"
 
+#include "shadow/area_technique.hpp"
 #include "shadow/frame_math.hpp"
 #include "shadow/map_inputs.hpp"
 #include "shadow/params.hpp"
@@ -73,7 +74,6 @@ protected:
         plan(call);
         if (volumes_) return render_volumes(call);
         const int n = int(layers_.size());
-        std::string error;
         if (!casts_ || batch_ >= n) {
             if (casts_)
                 if (antumbra_status st = draw_maps(call, 0, n, true)) return st;
@@ -89,13 +89,7 @@ protected:
             if (antumbra_status st = resolve_pass(call, {0, count, n, true, true, 0})) return st;
             gl().Disablei(GL_BLEND, 0);
         }
-        if (antumbra_status st = bind_output(*call.frame, false)) return st;
-        profiler().begin_pass("normalize");
-        const bool ok = resolve_.normalize(gl(), call, accumulator_.texture(), n, error);
-        profiler().count_draw(1);
-        profiler().end_pass();
-        if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
-        return ANTUMBRA_OK;
+        return normalize_pass(call, n);
     }
 
     uint64_t gpu_memory() const override {
@@ -146,9 +140,15 @@ private:
         }
         gl().Disable(GL_STENCIL_TEST);
         gl().Disablei(GL_BLEND, 0);
-        if (antumbra_status st = bind_output(frame, false)) return st;
+        return normalize_pass(call, n);
+    }
+
+    // The accumulated (lit, counted) divided into the host's output.
+    antumbra_status normalize_pass(const antumbra_call& call, int total_samples) {
+        if (antumbra_status st = bind_output(*call.frame, false)) return st;
+        std::string error;
         profiler().begin_pass("normalize");
-        const bool ok = resolve_.normalize(gl(), call, accumulator_.texture(), n, error);
+        const bool ok = resolve_.normalize(gl(), call, accumulator_.texture(), total_samples, error);
         profiler().count_draw(1);
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
@@ -321,8 +321,7 @@ const std::vector<antumbra_param_info>& params() {
         d.max_resolution = 4096;
         // Resolution is not swept: the benchmark's full sweep covers samples x pattern x
         // adaptive, the axes of the error-vs-cost curve.
-        std::vector<antumbra_param_info> all = shadow::common_params(d);
-        all.resize(shadow::kMapParamCount);
+        std::vector<antumbra_param_info> all = shadow::area_map_params(d);
         using namespace antumbra::plugin;
         all.push_back(param_int(kParamSamples, "samples",
                                 "Point samples on the light, each with its own shadow map (layers of one array).", 1,
@@ -361,15 +360,12 @@ const std::vector<antumbra_param_info>& params() {
 }
 
 plugin::Description description() {
-    return {"arealight",
-            "Soft shadows of rect, disc and sphere lights from N point samples, one shadow map each in one 2D "
-            "array, resolved in one float-accumulating pass; or, with sample_technique = volumes, each sample's "
-            "shadow volumes counted in the host's stencil (then the frame must grant stencil).",
-            "1.0.0",
-            shadow::kAreaLightTypes,
-            ANTUMBRA_OUTPUT_VISIBILITY,
-            ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
-            params()};
+    return shadow::area_light_description(
+        "arealight",
+        "Soft shadows of rect, disc and sphere lights from N point samples, one shadow map each in one 2D "
+        "array, resolved in one float-accumulating pass; or, with sample_technique = volumes, each sample's "
+        "shadow volumes counted in the host's stencil (then the frame must grant stencil).",
+        "1.0.0", params());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "pcss_resolve.hpp"
 
 #include "shadow/area_light.hpp"
+#include "shadow/area_technique.hpp"
 #include "shadow/array_lookup.hpp"
 #include "shadow/frame_math.hpp"
 #include "shadow/map_inputs.hpp"
@@ -110,8 +111,7 @@ const std::vector<antumbra_param_info>& params() {
         shadow::ParamDefaults d;
         d.resolution = 1024;
         d.resolution_sweep = kResolutionSweep;
-        std::vector<antumbra_param_info> all = shadow::common_params(d);
-        all.resize(shadow::kMapParamCount);
+        std::vector<antumbra_param_info> all = shadow::area_map_params(d);
         using namespace antumbra::plugin;
         const pcss::PcssSettings def;
         all.push_back(param_int(kParamBlockerSamples, "blocker_samples",
@@ -130,14 +130,11 @@ const std::vector<antumbra_param_info>& params() {
 }
 
 plugin::Description description() {
-    return {"pcss",
-            "Percentage-closer soft shadows of rect, disc and sphere lights: one map from the light's centre, blocker "
-            "search, penumbra estimate, variable-width PCF. Approximate.",
-            "1.0.0",
-            shadow::kAreaLightTypes,
-            ANTUMBRA_OUTPUT_VISIBILITY,
-            ANTUMBRA_TECHNIQUE_USES_NORMALS | ANTUMBRA_TECHNIQUE_FRACTIONAL,
-            params()};
+    return shadow::area_light_description(
+        "pcss",
+        "Percentage-closer soft shadows of rect, disc and sphere lights: one map from the light's centre, blocker "
+        "search, penumbra estimate, variable-width PCF. Approximate.",
+        "1.0.0", params());
 }
 
 }  // namespace
