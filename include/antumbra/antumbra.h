@@ -586,7 +586,11 @@ typedef struct antumbra_frame_desc {
                                         direction may cross more layers. */
     antumbra_gl_image depth_stencil; /* the host framebuffer's depth-stencil attachment holding
                                         the same depth as depth_texture (may be the same
-                                        texture); required by NEEDS_STENCIL techniques */
+                                        texture); required by NEEDS_STENCIL techniques, and
+                                        by a setting whose parameter description says it
+                                        counts in the stencil (arealight's sample_technique =
+                                        volumes: the flags are static per plugin); without it
+                                        such a call returns ANTUMBRA_ERROR_MISSING_TARGET */
     uint32_t output_texture;         /* required: 2D colour-renderable texture; visibility is
                                         written to its red channel inside the viewport; no
                                         other channel and nothing outside it is written */
