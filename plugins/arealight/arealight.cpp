@@ -78,15 +78,21 @@ protected:
             if (casts_)
                 if (antumbra_status st = draw_maps(call, 0, n, true)) return st;
             if (antumbra_status st = bind_output(*call.frame, false)) return st;
+            upload_layers(call);
             return resolve_pass(call, {0, n, n, casts_, false, coarse_});
         }
         // Batches: each adds its (lit, counted) into the float target, then one division.
+        // Every layer's data is uploaded once, before the first batch: re-uploading it per
+        // batch (new storage each time) let Mesa llvmpipe 22.3's queued resolve of the
+        // previous batch read the next batch's data (0.8 off without a glFinish per batch;
+        // one upload needs no wait).
         if (antumbra_status st = ensure_accumulator(*call.frame)) return st;
+        upload_layers(call);
         for (int first = 0; first < n; first += batch_) {
             const int count = std::min(batch_, n - first);
             if (antumbra_status st = draw_maps(call, first, count, false)) return st;
             bind_accumulator(*call.frame, first == 0);
-            if (antumbra_status st = resolve_pass(call, {0, count, n, true, true, 0})) return st;
+            if (antumbra_status st = resolve_pass(call, {first, count, n, true, true, 0})) return st;
             gl().Disablei(GL_BLEND, 0);
         }
         return normalize_pass(call, n);
@@ -233,21 +239,19 @@ private:
         gl().BindTextureUnit(shadow::kUnitShadowArray, 0);
         profiler().begin_pass("shadow_maps");
         maps_.render(gl(), *call.scene, frusta, settings_.bias, profiler());
-        // Batches redraw the array the previous batch's resolve sampled. Mesa llvmpipe
-        // 22.3 then lets the next resolve read maps before they are complete (neither
-        // glFlush, fences on the reader nor two alternating arrays cured it; only waiting
-        // here did), so batching, the path beyond the memory budget, waits.
-        if (!cacheable) gl().Finish();
         profiler().end_pass();
-        batch_layers_.assign(layers_.begin() + first, layers_.begin() + first + count);
         if (cacheable) key_ = key;
         return ANTUMBRA_OK;
     }
 
+    void upload_layers(const antumbra_call& call) {
+        layer_buffer_.upload(gl(), layers_, shadow::to_dmat4(call.frame->view));
+    }
+
+    // Resolves layers [range.first_layer, + layer_count), whose maps the array holds from
+    // slot 0 (the whole frame, or the current batch).
     antumbra_status resolve_pass(const antumbra_call& call, const arealight::ResolveRange& range) {
         std::string error;
-        const std::vector<shadow::MapLayerInfo>& layers = range.has_maps ? batch_layers_ : layers_;
-        layer_buffer_.upload(gl(), layers, shadow::to_dmat4(call.frame->view));
         layer_buffer_.bind(gl());
         if (range.has_maps) maps_.bind_for_lookup(gl(), shadow::kUnitShadowArray);
         profiler().begin_pass("resolve");
@@ -294,7 +298,6 @@ private:
     shadow::MapSettings settings_;
     arealight::SampleSettings samples_;
     std::vector<shadow::MapLayerInfo> layers_;
-    std::vector<shadow::MapLayerInfo> batch_layers_;  // the layers the array holds now
     bool casts_ = false;
     int batch_ = 1;
     int coarse_ = 0;  // adaptive: layers of the coarse estimate (0 = off)

@@ -70,7 +70,7 @@ void main() {
             continue;
         }
         vec3 m = layer_map_position(i, clip);
-        lit += layer_compare(i, m.xy, m.z);
+        lit += layer_compare(k, m.xy, m.z);  // the array holds this range from slot 0
     }
     if (u_accumulate != 0) {
         o_result = vec4(lit, facing, 0.0, 0.0);

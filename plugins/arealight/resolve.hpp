@@ -18,7 +18,7 @@
 namespace antumbra::arealight {
 
 struct ResolveRange {
-    int first_layer = 0;
+    int first_layer = 0;    // in the layer data; the maps of the range start at array slot 0
     int layer_count = 0;
     int total_samples = 0;  // N of the whole frame (the denominator for rect and disc)
     // false: the reference's conditions without occlusion (emits towards p, above its
