@@ -22,7 +22,8 @@ add_library(antumbra_shadow STATIC
     light_fit.cpp
     shadow_map_array.cpp
     array_lookup.cpp
-    area_light.cpp)
+    area_light.cpp
+    area_technique.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
 target_link_libraries(antumbra_shadow
     PUBLIC antumbra_plugin_support glm::glm

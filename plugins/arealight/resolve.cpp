@@ -22,13 +22,17 @@ uniform float u_range;        // 0 = unlimited
 uniform int u_coarse;         // adaptive: layers of the coarse estimate, 0 = off
 uniform vec3 u_light_centre;  // view space (the sphere's centre)
 
+vec4 row(mat4 m, int r) { return vec4(m[0][r], m[1][r], m[2][r], m[3][r]); }
+
 // Per sample, the reference's conditions (docs/accuracy.md): it emits towards p, it is
 // above p's horizon, within range, and its map sees p unoccluded.
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float depth = scene_depth(px);
     if (is_background(depth)) {
-        o_result = u_accumulate != 0 ? vec4(1.0, 1.0, 0.0, 0.0) : vec4(1.0, 0.0, 0.0, 1.0);
+        // Accumulating, the normalize pass writes the background itself.
+        if (u_accumulate != 0) discard;
+        o_result = vec4(1.0, 0.0, 0.0, 1.0);
         return;
     }
     vec3 p = view_position(gl_FragCoord.xy, depth);
@@ -57,15 +61,16 @@ void main() {
             lit += 1.0;
             continue;
         }
-        vec4 c = layer_clip(i, p);
-        vec3 q = offset_receiver(p, bias_normal, -d / dist, layer_texel_world(i, c));
+        // The texel size at p needs only the clip w: one row, not the whole matrix.
+        vec4 w_only = vec4(0.0, 0.0, 0.0, dot(vec4(p, 1.0), row(u_map_layers[i].view_to_clip, 3)));
+        vec3 q = offset_receiver(p, bias_normal, -d / dist, layer_texel_world(i, w_only));
         vec4 clip = layer_clip(i, q);
         if (!(clip.w > 0.0)) {
             lit += 1.0;
             continue;
         }
         vec3 m = layer_map_position(i, clip);
-        lit += layer_compare(i, m.xy, m.z);
+        lit += layer_compare(k, m.xy, m.z);  // the array holds this range from slot 0
     }
     if (u_accumulate != 0) {
         o_result = vec4(lit, facing, 0.0, 0.0);
@@ -84,13 +89,18 @@ void main() {
 }
 )";
 
-const char* const kNormalizeFragment = R"(
+const char* const kNormalizeMain = R"(
 layout(binding = 4) uniform sampler2D u_accumulated;
 layout(location = 0) out vec4 o_visibility;
 uniform float u_total_samples;
 uniform int u_sphere;
 void main() {
-    vec2 s = texelFetch(u_accumulated, ivec2(gl_FragCoord.xy), 0).rg;
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    if (is_background(scene_depth(px))) {
+        o_visibility = vec4(1.0, 0.0, 0.0, 1.0);
+        return;
+    }
+    vec2 s = texelFetch(u_accumulated, px, 0).rg;
     float denominator = u_sphere != 0 ? s.g : u_total_samples;
     o_visibility = vec4(denominator > 0.0 ? s.r / denominator : 0.0, 0.0, 0.0, 1.0);
 }
@@ -140,12 +150,14 @@ bool Resolve::normalize(const GladGLContext& gl, const antumbra_call& call, GLui
                         std::string& error) {
     using shadow::set_uniform;
     if (!normalize_) {
+        const std::string fragment = std::string(shadow::kGlslScreenFrame) + kNormalizeMain;
         normalize_ = gl::build_program(
-            gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, kNormalizeFragment}}, "", error);
+            gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, "", error);
         if (!normalize_) return false;
     }
     const GLuint program = normalize_.get();
     gl.UseProgram(program);
+    frame_.bind(gl, program, *call.frame);
     gl.BindTextureUnit(4, accumulated);
     gl.BindSampler(4, 0);
     set_uniform(gl, program, "u_total_samples", double(total_samples));
