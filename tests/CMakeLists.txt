@@ -28,7 +28,7 @@ add_subdirectory(samples)
 
 add_subdirectory(fuzz)
 
-foreach(dir IN ITEMS reference shadow volumes ssao hybrid gl_state arealight reliability)
+foreach(dir IN ITEMS reference shadow volumes ssao hybrid gl_state arealight reliability plan)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

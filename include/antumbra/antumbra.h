@@ -608,6 +608,26 @@ enum {
     ANTUMBRA_STATS_SAMPLES = 1u << 1   /* count fragments with GL_SAMPLES_PASSED queries */
 };
 
+/* Why the library ran no shadow pass for the light of a call (antumbra_stats.skipped).
+ * Decided by light culling (see antumbra_technique_set_culling): visible receivers are
+ * the receiving instances (not ANTUMBRA_INSTANCE_NO_RECEIVE) whose world box meets the
+ * camera frustum; geometry the host draws into its depth buffer without registering it
+ * is not known to the library and is treated as receiving no shadow. */
+typedef uint32_t antumbra_skip_reason;
+enum {
+    ANTUMBRA_SKIP_NONE = 0,        /* the technique ran its passes */
+    ANTUMBRA_SKIP_NO_SHADOWS = 1,  /* the light has ANTUMBRA_LIGHT_NO_SHADOWS */
+    ANTUMBRA_SKIP_OUT_OF_VIEW = 2, /* its reach (range, cone, the lit side of a rect or disc)
+                                      meets no visible receiver */
+    ANTUMBRA_SKIP_NO_CASTER = 3,   /* no casting instance stands between the light and a
+                                      visible receiver in its reach */
+    ANTUMBRA_SKIP_REASON_COUNT = 4,
+    ANTUMBRA_SKIP_REASON_FORCE_U32 = 0x7FFFFFFF
+};
+
+/* A short name of a skip reason ("out_of_view"; "unknown" outside the enum). [no-gl], static. */
+ANTUMBRA_API const char* antumbra_skip_reason_name(antumbra_skip_reason reason);
+
 /* Filled by prepare and render when the caller passes one. Measuring is not free: queries
  * add flushes and waits, so time frames without stats and collect stats in separate calls.
  * While measuring, the host must have no GL_TIME_ELAPSED or GL_SAMPLES_PASSED query active. */
@@ -621,9 +641,44 @@ typedef struct antumbra_stats {
     double gpu_ms;                   /* out: sum over passes (0 without ANTUMBRA_STATS_GPU_TIME) */
     uint32_t cached;                 /* out: 1 when prepare found its result still valid and
                                         issued nothing */
-    uint32_t reserved;
+    antumbra_skip_reason skipped;    /* out: why the light got no shadow work (ANTUMBRA_SKIP_*),
+                                        0 when it got its technique's full passes */
     antumbra_pass_stats passes[ANTUMBRA_MAX_PASSES];
 } antumbra_stats;
+
+/* What light culling does for a technique's prepare and render calls. */
+typedef uint32_t antumbra_culling;
+enum {
+    /* Default. A skipped light (antumbra_skip_reason) is handed to the technique as a
+     * NO_SHADOWS light, so it writes exactly its own reach mask (1 where the light reaches,
+     * 0 beyond its range or cone) with no shadow pass; for every light the technique's passes
+     * see only the instances whose box meets the light's reach (nothing outside it can
+     * shadow what the light lights). The mask is the one culling OFF writes. */
+    ANTUMBRA_CULLING_REACH = 0,
+    /* As REACH, but a skipped light runs no pass at all: the output's red channel is set
+     * to 1 inside the viewport (one clear; the host's shading applies range and cone). */
+    ANTUMBRA_CULLING_WRITE_ONE = 1,
+    /* As REACH, but a skipped light runs no pass and leaves the output untouched. */
+    ANTUMBRA_CULLING_WRITE_NOTHING = 2,
+    /* No culling: every call runs the technique on the whole scene. */
+    ANTUMBRA_CULLING_OFF = 3,
+    ANTUMBRA_CULLING_FORCE_U32 = 0x7FFFFFFF
+};
+
+/* Sets what culling does in this technique's later calls (default ANTUMBRA_CULLING_REACH).
+ * Ambient-occlusion calls (light {0}) are never culled. [no-gl]
+ * Errors: INVALID_ARGUMENT (NULL technique, a value outside the enum). */
+ANTUMBRA_API antumbra_status antumbra_technique_set_culling(antumbra_technique* technique,
+                                                            antumbra_culling culling);
+
+/* What culling decides for `light` seen by the camera of `frame`, without rendering:
+ * *out_reason receives the ANTUMBRA_SKIP_* a render would report (ANTUMBRA_SKIP_NONE when
+ * the light needs its passes). Only frame->view, projection and depth_range are read.
+ * [no-gl] Errors: INVALID_ARGUMENT (NULL, NaN/Inf in a matrix), STRUCT_SIZE,
+ * INVALID_HANDLE (light). */
+ANTUMBRA_API antumbra_status antumbra_light_cull(antumbra_scene* scene, antumbra_light light,
+                                                 const antumbra_frame_desc* frame,
+                                                 antumbra_skip_reason* out_reason);
 
 /* Prepares what the technique needs for one light and the current scene (e.g. renders the
  * shadow map), so hosts can cache it across frames and views. A prepare whose light,

@@ -13,14 +13,24 @@ add_library(antumbra SHARED
     stencil_budget.cpp
     status.cpp
     input_checks.cpp
-    gl_binding.cpp)
+    gl_binding.cpp
+    cull_geometry.cpp
+    light_culling.cpp
+    light_cull_api.cpp
+    skipped_output.cpp
+    plan_model.cpp
+    plan_decide.cpp
+    plan_penumbra.cpp
+    plan_report.cpp
+    planner.cpp)
 add_library(antumbra::antumbra ALIAS antumbra)
 target_compile_definitions(antumbra PRIVATE ANTUMBRA_BUILDING_LIBRARY
     ANTUMBRA_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${ANTUMBRA_INSTALL_PLUGIN_DIR}")
 target_include_directories(antumbra PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(antumbra PRIVATE antumbra_gl antumbra_warnings ${CMAKE_DL_LIBS} glm::glm)
+find_package(nlohmann_json REQUIRED CONFIG)
+target_link_libraries(antumbra PRIVATE antumbra_gl antumbra_warnings ${CMAKE_DL_LIBS} glm::glm nlohmann_json::nlohmann_json)
 set_target_properties(antumbra PROPERTIES
     VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR}

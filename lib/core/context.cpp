@@ -1,5 +1,7 @@
 #include "core/internal.hpp"
 
+#include <antumbra/planner.h>
+
 #include "gl/loader.hpp"
 
 namespace {
@@ -84,6 +86,8 @@ ANTUMBRA_API void antumbra_context_destroy(antumbra_context* context) {
     if (!context) return;
     // Techniques first (they may hold GL objects referring to scene buffers), then scenes,
     // then the plugins whose code the techniques ran.
+    // Planners first: they own techniques of their own.
+    while (!context->planners.empty()) antumbra_planner_destroy(context->planners.back());
     while (!context->techniques.empty()) antumbra_technique_destroy(context->techniques.back());
     while (!context->scenes.empty()) antumbra_scene_destroy(context->scenes.back());
     for (auto& p : context->plugins) antumbra::core::unload_plugin(p.get());

@@ -35,6 +35,7 @@ struct antumbra_context {
     std::vector<std::unique_ptr<antumbra_plugin>> plugins;
     std::vector<antumbra_technique*> techniques;
     std::vector<antumbra_scene*> scenes;
+    std::vector<struct antumbra_planner*> planners;
     // A buffer made on the GL context this context was created on, labelled with this
     // context's address: a [gl] call proves the current GL context is that one (or shares
     // its objects) by finding it (see require_own_gl).
@@ -82,6 +83,9 @@ struct antumbra_scene {
     antumbra_context* context = nullptr;
     uint64_t uid = 0;
     uint64_t geometry_generation = 1;
+    // Changes only when a mesh is created, destroyed or deformed (not when an instance
+    // moves): the per-light views of light_culling.cpp hash it with the instances they keep.
+    uint64_t mesh_generation = 1;
     std::map<uint32_t, std::unique_ptr<antumbra::core::Mesh>> meshes;
     std::map<uint32_t, antumbra::core::Instance> instances;
     std::map<uint32_t, antumbra::core::Light> lights;
@@ -105,6 +109,8 @@ struct antumbra_technique {
     bool recreate_pending = false;
     std::string plugin_error;          // set through antumbra_host::set_error
     uint64_t stencil_warning_key = 0;  // the last stencil-budget warning logged (0: none)
+    antumbra_culling culling = ANTUMBRA_CULLING_REACH;
+    uint64_t gpu_memory_bytes = 0;     // as the plugin last reported (for calls it is not asked)
 };
 
 namespace antumbra::core {

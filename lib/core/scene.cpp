@@ -416,6 +416,7 @@ antumbra_status create_mesh(antumbra_scene* scene, const antumbra_mesh_desc* des
     d.edge_faces = mesh->edge_faces.data();
     scene->meshes.emplace(id, std::move(mesh));
     scene->geometry_generation++;
+    scene->mesh_generation++;
     out_mesh->id = id;
     return ANTUMBRA_OK;
 }
@@ -510,6 +511,7 @@ antumbra_status update_positions(antumbra_scene& sc, antumbra_mesh mesh, const a
             transform_bounds(inst.data.model, m.data.bounds_min, m.data.bounds_max, inst.data.world_min,
                              inst.data.world_max);
     sc.geometry_generation++;  // every cache keyed on it (maps, silhouettes) is stale now
+    sc.mesh_generation++;
     return ANTUMBRA_OK;
 }
 
@@ -542,6 +544,7 @@ ANTUMBRA_API antumbra_status antumbra_mesh_destroy(antumbra_scene* scene, antumb
     if (antumbra_status st = antumbra::core::require_own_gl(*scene->context, "antumbra_mesh_destroy")) return st;
     scene->meshes.erase(it);
     scene->geometry_generation++;
+    scene->mesh_generation++;
     return ANTUMBRA_OK;
 }
 

@@ -1,7 +1,9 @@
 // Technique instances: parameters checked against their declared ranges, and prepare/render
 // calls validated before the plugin runs (so every plugin answers bad input the same way).
 #include "core/internal.hpp"
+#include "core/light_culling.hpp"
 #include "core/plugin_views.hpp"
+#include "core/skipped_output.hpp"
 
 #include "gl/debug_capture.hpp"
 
@@ -134,8 +136,37 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
     antumbra_plugin_stats stats_view{};
     if (stats) stats_view = antumbra::core::plugin_stats(*stats);
 
+    const antumbra_scene_data* scene_view = &scene->plugin_view();
+    antumbra::core::LightSceneView light_scene;
+    antumbra_skip_reason skipped = ANTUMBRA_SKIP_NONE;
+    if (light_data && technique->culling != ANTUMBRA_CULLING_OFF) {
+        const antumbra::core::LightCull cull = antumbra::core::cull_light(*scene_view, light_view.desc, frame->view,
+                                                                          frame->projection, frame->depth_range);
+        skipped = cull.reason;
+        if (skipped != ANTUMBRA_SKIP_NONE && technique->culling != ANTUMBRA_CULLING_REACH) {
+            if (render && technique->culling == ANTUMBRA_CULLING_WRITE_ONE)
+                if (antumbra_status st = antumbra::core::write_visibility_one(ctx, *frame, fn)) return st;
+            if (stats) {
+                antumbra::core::copy_stats(antumbra::core::plugin_stats(*stats), *stats);
+                stats->gpu_memory_bytes = technique->gpu_memory_bytes;
+                stats->skipped = skipped;
+            }
+            return ANTUMBRA_OK;
+        }
+        if (skipped != ANTUMBRA_SKIP_NONE) {
+            // The technique's own cheapest path writes its exact reach mask. Another
+            // generation, so no cache of the shadowing light is taken for this one.
+            light_view.desc.flags |= ANTUMBRA_LIGHT_NO_SHADOWS;
+            light_view.generation ^= 1ull << 62;
+        }
+        if (!cull.all_in_reach) {
+            antumbra::core::build_light_view(*scene_view, scene->mesh_generation, cull, light_scene);
+            scene_view = &light_scene.data;
+        }
+    }
+
     antumbra_call call{};
-    call.scene = &scene->plugin_view();
+    call.scene = scene_view;
     call.light = light_data ? &light_view : nullptr;
     call.frame = &frame_view;
     call.stats = stats ? &stats_view : nullptr;
@@ -158,7 +189,11 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
             });
         st = render ? api.render(technique->instance, plugin_call) : api.prepare(technique->instance, plugin_call);
     }
-    if (stats) antumbra::core::copy_stats(stats_view, *stats);
+    if (stats) {
+        antumbra::core::copy_stats(stats_view, *stats);
+        technique->gpu_memory_bytes = stats->gpu_memory_bytes;
+        stats->skipped = skipped;
+    }
     if (st != ANTUMBRA_OK) {
         const std::string why = technique->plugin_error.empty() ? antumbra_status_name(st) : technique->plugin_error;
         return ctx.fail(st, std::string(fn) + ": technique '" + api.name + "': " + why);
@@ -268,6 +303,16 @@ ANTUMBRA_API antumbra_status antumbra_technique_set_param(antumbra_technique* te
     }
     technique->params[i] = value;
     if (p.flags & ANTUMBRA_PARAM_NEEDS_RECREATE) technique->recreate_pending = true;
+    return ANTUMBRA_OK;
+}
+
+ANTUMBRA_API antumbra_status antumbra_technique_set_culling(antumbra_technique* technique, antumbra_culling culling) {
+    if (!technique) return antumbra::core::null_object("antumbra_technique_set_culling", "technique");
+    if (culling > ANTUMBRA_CULLING_OFF)
+        return technique->context->fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, "antumbra_technique_set_culling: culling " +
+                                                                             std::to_string(culling) +
+                                                                             " is not an ANTUMBRA_CULLING_* value (0-3)");
+    technique->culling = culling;
     return ANTUMBRA_OK;
 }
 

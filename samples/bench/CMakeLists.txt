@@ -9,9 +9,11 @@ add_executable(antumbra-bench
     accuracy.cpp
     results.cpp
     progress.cpp
-    scaling.cpp)
+    scaling.cpp
+    many_lights.cpp)
 target_compile_definitions(antumbra-bench PRIVATE
     ANTUMBRA_PYTHON="${Python3_EXECUTABLE}"
-    ANTUMBRA_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report.py")
+    ANTUMBRA_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report.py"
+    ANTUMBRA_MODEL_DIR="${PROJECT_SOURCE_DIR}/assets/models")
 target_link_libraries(antumbra-bench PRIVATE antumbra_host antumbra_host_reference nlohmann_json::nlohmann_json
     antumbra_warnings)

@@ -4,6 +4,7 @@
 // draw calls, GPU memory, and the error against the ray-traced reference. Writes a table,
 // results.json, results.csv and a report (plot, contact sheet, report.md).
 #include "accuracy.hpp"
+#include "many_lights.hpp"
 #include "measure.hpp"
 #include "options.hpp"
 #include "progress.hpp"
@@ -301,6 +302,7 @@ int run(const Options& o) {
         std::printf("  %-12s %zu configuration(s)\n", t.info.name, t.configurations.size());
 
     if (o.scaling) return run_scaling(o, lib, egl);
+    if (o.scenario == "many_lights") return run_many_lights(o, lib, egl);
 
     std::vector<Scene> scenes;
     if (o.scenes.empty()) {

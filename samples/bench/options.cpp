@@ -39,6 +39,11 @@ const char* kUsage =
     "  --sweep NAME             sweep only this parameter (repeatable; with --full-sweep, every\n"
     "                           combination of the named ones)\n"
     "  --quick                  a tiny sweep that runs in seconds (for CI)\n"
+    "  --scenario many_lights   the planner's scenario: a city of the shipped models, 32 point\n"
+    "                           and spot lights, a sun and two area lights, moving instances, a\n"
+    "                           camera path; per frame the naive plan against the planner\n"
+    "  --calibration FILE       the planner's cost/accuracy model (scripts/calibrate.py)\n"
+    "  --path-frames N          frames of the scenario's path (default 8, --quick 4)\n"
     "  --scaling                how cost grows with triangles, lights and resolution\n"
     "  --no-report              write JSON and CSV only\n"
     "  --list                   print each technique found as a JSON line and stop\n";
@@ -124,6 +129,15 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--quick") o.quick = true;
         else if (a == "--scaling") o.scaling = true;
         else if (a == "--no-report") o.no_report = true;
+        else if (a == "--scenario") {
+            o.scenario = next();
+            if (o.scenario != "many_lights") {
+                std::fprintf(stderr, "--scenario takes many_lights, not '%s'\n", o.scenario.c_str());
+                std::exit(2);
+            }
+        }
+        else if (a == "--calibration") o.calibration = next();
+        else if (a == "--path-frames") o.path_frames = to_int(a, next(), 2, 1000);
         else {
             std::fprintf(stderr, "unknown option '%s'\n", a.c_str());
             usage(2);
@@ -140,6 +154,7 @@ Options parse_options(int argc, char** argv) {
         if (!warmup_given) o.warmup = 1;
         o.area_samples = 16;
         o.ao_samples = 16;
+        if (o.path_frames == 8) o.path_frames = 4;
     }
     return o;
 }

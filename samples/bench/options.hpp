@@ -32,6 +32,9 @@ struct Options {
     bool gpu_timing = false;              // --timing gpu: ratios from GPU timestamps, not the wall clock
     bool require_gpu = false;             // refuse a software renderer (llvmpipe)
     bool list = false;                    // print the techniques found (JSON lines) and stop
+    std::string scenario;                 // --scenario many_lights: the planner's camera-path scenario
+    std::string calibration;              // --calibration FILE: the planner's cost/accuracy model
+    int path_frames = 8;                  // --path-frames: frames of the scenario's camera path
 };
 
 // Parses argv; prints usage and exits on --help or a malformed option.

@@ -89,6 +89,8 @@ void write_json(const std::string& path, const std::vector<Record>& records, con
         j["resolution"] = std::to_string(r.width) + "x" + std::to_string(r.height);
         j["image"] = r.image;
         j["error_image"] = r.error_image;
+        for (const auto& [key, text] : r.extra_text) j[key] = text;
+        for (const auto& [key, number] : r.extra_numbers) j[key] = number;
         out["records"].push_back(j);
     }
     ensure_parent(path);

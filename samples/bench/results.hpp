@@ -31,6 +31,9 @@ struct Record {
     size_t triangles = 0;
     int width = 0, height = 0;
     std::string image, error_image;  // paths relative to the report folder
+    // Keys a scenario adds to the common ones (many_lights: plan, lights, lights_skipped, cached).
+    std::vector<std::pair<std::string, std::string>> extra_text;
+    std::vector<std::pair<std::string, double>> extra_numbers;
 };
 
 // What a whole run was measured with (results.json's top-level keys).

@@ -17,3 +17,12 @@ int antumbra_header_check_ext_c(void) {
     antumbra_shadow_map_export_info info = {0};
     return (int)(info.resolution + sizeof(antumbra_ext_shadow_map_export));
 }
+
+#include <antumbra/planner.h>
+int antumbra_header_check_planner_c(void);
+int antumbra_header_check_planner_c(void) {
+    antumbra_plan_policy policy = {0};
+    antumbra_plan_entry entry = {0};
+    policy.struct_size = sizeof policy;
+    return (int)(policy.struct_size + sizeof entry + ANTUMBRA_SKIP_NO_CASTER);
+}

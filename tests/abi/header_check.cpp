@@ -2,6 +2,7 @@
 #include <antumbra/antumbra.h>
 #include <antumbra/plugin.h>
 #include <antumbra/ext/shadow_map_export.h>
+#include <antumbra/planner.h>
 
 int antumbra_header_check_cxx();
 int antumbra_header_check_cxx() {

@@ -17,3 +17,12 @@ if(TARGET antumbra-bench)
                      ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/gpu-benchmark-test)
     set_tests_properties(gpu_benchmark_local PROPERTIES TIMEOUT 900)
 endif()
+
+# The planner's scenario, small (tests/bench/check_many_lights.py says what it checks).
+if(TARGET antumbra-bench)
+    add_test(NAME bench_many_lights
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_many_lights.py
+                     $<TARGET_FILE:antumbra-bench> ${ANTUMBRA_PLUGIN_DIR} ${PROJECT_BINARY_DIR}/bench-many-lights)
+    set_tests_properties(bench_many_lights PROPERTIES TIMEOUT 900
+        ENVIRONMENT "ANTUMBRA_REFERENCE_CACHE=${PROJECT_BINARY_DIR}/bench-many-lights/reference-cache")
+endif()

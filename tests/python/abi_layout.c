@@ -7,6 +7,7 @@
  * C99, and only the public header.
  */
 #include <antumbra/antumbra.h>
+#include <antumbra/planner.h>
 
 #include <stddef.h>
 #include <stdio.h>
@@ -188,8 +189,44 @@ int main(void) {
     FIELD(antumbra_stats, gpu_memory_bytes);
     FIELD(antumbra_stats, gpu_ms);
     FIELD(antumbra_stats, cached);
-    FIELD(antumbra_stats, reserved);
+    FIELD(antumbra_stats, skipped);
     FIELD(antumbra_stats, passes);
+    end_struct();
+
+    STRUCT(antumbra_planner_desc);
+    FIELD(antumbra_planner_desc, struct_size);
+    FIELD(antumbra_planner_desc, reserved);
+    FIELD(antumbra_planner_desc, calibration_path);
+    end_struct();
+
+    STRUCT(antumbra_plan_policy);
+    FIELD(antumbra_plan_policy, struct_size);
+    FIELD(antumbra_plan_policy, kind);
+    FIELD(antumbra_plan_policy, flags);
+    FIELD(antumbra_plan_policy, reserved);
+    FIELD(antumbra_plan_policy, max_misclassified);
+    FIELD(antumbra_plan_policy, max_mae);
+    FIELD(antumbra_plan_policy, budget_ms);
+    end_struct();
+
+    STRUCT(antumbra_plan_entry);
+    FIELD(antumbra_plan_entry, struct_size);
+    FIELD(antumbra_plan_entry, action);
+    FIELD(antumbra_plan_entry, light);
+    FIELD(antumbra_plan_entry, skip_reason);
+    FIELD(antumbra_plan_entry, plugin);
+    FIELD(antumbra_plan_entry, hard_by_penumbra);
+    FIELD(antumbra_plan_entry, param_count);
+    FIELD(antumbra_plan_entry, param_ids);
+    FIELD(antumbra_plan_entry, param_values);
+    FIELD(antumbra_plan_entry, predicted_ms);
+    FIELD(antumbra_plan_entry, predicted_error);
+    FIELD(antumbra_plan_entry, penumbra_pixels);
+    FIELD(antumbra_plan_entry, executed);
+    FIELD(antumbra_plan_entry, cached);
+    FIELD(antumbra_plan_entry, pass_count);
+    FIELD(antumbra_plan_entry, reserved);
+    FIELD(antumbra_plan_entry, gpu_ms);
     end_struct();
 
     printf("\n  },\n  \"constants\": {");
@@ -252,6 +289,25 @@ int main(void) {
     CONSTANT(ANTUMBRA_MAX_PASSES);
     CONSTANT(ANTUMBRA_STATS_GPU_TIME);
     CONSTANT(ANTUMBRA_STATS_SAMPLES);
+    CONSTANT(ANTUMBRA_SKIP_NONE);
+    CONSTANT(ANTUMBRA_SKIP_NO_SHADOWS);
+    CONSTANT(ANTUMBRA_SKIP_OUT_OF_VIEW);
+    CONSTANT(ANTUMBRA_SKIP_NO_CASTER);
+    CONSTANT(ANTUMBRA_CULLING_REACH);
+    CONSTANT(ANTUMBRA_CULLING_WRITE_ONE);
+    CONSTANT(ANTUMBRA_CULLING_WRITE_NOTHING);
+    CONSTANT(ANTUMBRA_CULLING_OFF);
+    CONSTANT(ANTUMBRA_POLICY_EXACT);
+    CONSTANT(ANTUMBRA_POLICY_MAX_ERROR);
+    CONSTANT(ANTUMBRA_POLICY_BUDGET_MS);
+    CONSTANT(ANTUMBRA_PLAN_AMBIENT_OCCLUSION);
+    CONSTANT(ANTUMBRA_PLAN_NO_CULLING);
+    CONSTANT(ANTUMBRA_PLAN_NO_REUSE);
+    CONSTANT(ANTUMBRA_PLAN_KEEP_OUTPUTS);
+    CONSTANT(ANTUMBRA_PLAN_SKIP);
+    CONSTANT(ANTUMBRA_PLAN_RUN);
+    CONSTANT(ANTUMBRA_PLAN_REUSE);
+    CONSTANT(ANTUMBRA_PLAN_MAX_PARAMS);
     CONSTANT(ANTUMBRA_VERSION_MAJOR);
     CONSTANT(ANTUMBRA_VERSION_MINOR);
     printf("\n  }\n}\n");

@@ -35,6 +35,7 @@ from .errors import (AntumbraError, ClosedError, GLError, IncompatibleError,
 from .frame import Frame
 from .gl_names import GLImage, GLName, HasGLO, gl_name
 from .lights import Light
+from .planner import PlanEntry, Planner
 from .plugin import Parameter, Plugin, TechniqueInfo
 from .scene import Instance, Mesh, MeshInfo, Scene, SceneLight
 from .targets import Target, Targets
@@ -49,7 +50,7 @@ __all__ = [
     "InvalidStateError", "LibraryNotFoundError", "Light", "LightType", "LoadFailedError",
     "LogLevel", "Mesh", "MeshFlags", "MeshInfo", "MissingTargetError", "NormalEncoding",
     "NotFoundError", "OutOfMemoryError", "OutOfRangeError", "OutputKind", "ParamFlags",
-    "ParamType", "Parameter", "ParameterValues", "Plugin", "PluginError", "Scene",
+    "ParamType", "Parameter", "ParameterValues", "PlanEntry", "Planner", "Plugin", "PluginError", "Scene",
     "SceneLight", "StructSizeError", "Technique", "TechniqueFlags", "TechniqueInfo",
     "UnsupportedError", "default_plugin_folder", "library_path", "matrices", "status_name",
 ]

@@ -93,6 +93,29 @@ MAX_PASSES = 16
 STATS_GPU_TIME = 1 << 0
 STATS_SAMPLES = 1 << 1
 
+SKIP_NONE = 0
+SKIP_NO_SHADOWS = 1
+SKIP_OUT_OF_VIEW = 2
+SKIP_NO_CASTER = 3
+
+CULLING_REACH = 0
+CULLING_WRITE_ONE = 1
+CULLING_WRITE_NOTHING = 2
+CULLING_OFF = 3
+
+# planner.h
+POLICY_EXACT = 0
+POLICY_MAX_ERROR = 1
+POLICY_BUDGET_MS = 2
+PLAN_AMBIENT_OCCLUSION = 1 << 0
+PLAN_NO_CULLING = 1 << 1
+PLAN_NO_REUSE = 1 << 2
+PLAN_KEEP_OUTPUTS = 1 << 3
+PLAN_SKIP = 0
+PLAN_RUN = 1
+PLAN_REUSE = 2
+PLAN_MAX_PARAMS = 8
+
 # --- opaque objects and handles ---------------------------------------------------------
 
 
@@ -112,10 +135,15 @@ class antumbra_scene(Structure):
     pass
 
 
+class antumbra_planner(Structure):
+    pass
+
+
 ContextPtr = POINTER(antumbra_context)
 PluginPtr = POINTER(antumbra_plugin)
 TechniquePtr = POINTER(antumbra_technique)
 ScenePtr = POINTER(antumbra_scene)
+PlannerPtr = POINTER(antumbra_planner)
 
 
 class antumbra_mesh(Structure):
@@ -297,18 +325,61 @@ class antumbra_stats(Structure):
         ("gpu_memory_bytes", c_uint64),
         ("gpu_ms", c_double),
         ("cached", c_uint32),
-        ("reserved", c_uint32),
+        ("skipped", c_uint32),
         ("passes", antumbra_pass_stats * MAX_PASSES),
     ]
 
 
-# Every public struct of antumbra.h, by its C name (the layout test walks this).
+class antumbra_planner_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("reserved", c_uint32),
+        ("calibration_path", c_char_p),
+    ]
+
+
+class antumbra_plan_policy(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("kind", c_uint32),
+        ("flags", c_uint32),
+        ("reserved", c_uint32),
+        ("max_misclassified", c_double),
+        ("max_mae", c_double),
+        ("budget_ms", c_double),
+    ]
+
+
+class antumbra_plan_entry(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("action", c_uint32),
+        ("light", antumbra_light),
+        ("skip_reason", c_uint32),
+        ("plugin", PluginPtr),
+        ("hard_by_penumbra", c_uint32),
+        ("param_count", c_uint32),
+        ("param_ids", c_uint32 * PLAN_MAX_PARAMS),
+        ("param_values", c_double * PLAN_MAX_PARAMS),
+        ("predicted_ms", c_double),
+        ("predicted_error", c_double),
+        ("penumbra_pixels", c_double),
+        ("executed", c_uint32),
+        ("cached", c_uint32),
+        ("pass_count", c_uint32),
+        ("reserved", c_uint32),
+        ("gpu_ms", c_double),
+    ]
+
+
+# Every public struct of antumbra.h and planner.h, by its C name (the layout test walks this).
 STRUCTS: Dict[str, type] = {
     cls.__name__: cls
     for cls in (antumbra_context_desc, antumbra_technique_info, antumbra_param_info,
                 antumbra_mesh, antumbra_instance, antumbra_light, antumbra_mesh_desc,
                 antumbra_mesh_positions_desc, antumbra_mesh_info, antumbra_instance_desc, antumbra_light_desc,
-                antumbra_gl_image, antumbra_frame_desc, antumbra_pass_stats, antumbra_stats)
+                antumbra_gl_image, antumbra_frame_desc, antumbra_pass_stats, antumbra_stats,
+                antumbra_planner_desc, antumbra_plan_policy, antumbra_plan_entry)
 }
 
 
@@ -367,6 +438,17 @@ FUNCTIONS: List[Row] = [
     ("antumbra_technique_set_param",    c_uint32,    [TechniquePtr, c_uint32, c_double],                    "owner"),
     ("antumbra_technique_prepare",      c_uint32,    [TechniquePtr, ScenePtr, antumbra_light, POINTER(antumbra_frame_desc), POINTER(antumbra_stats)], "owner"),
     ("antumbra_technique_render",       c_uint32,    [TechniquePtr, ScenePtr, antumbra_light, POINTER(antumbra_frame_desc), POINTER(antumbra_stats)], "owner"),
+    ("antumbra_skip_reason_name",       c_char_p,    [c_uint32],                                            None),
+    ("antumbra_technique_set_culling",  c_uint32,    [TechniquePtr, c_uint32],                              "owner"),
+    ("antumbra_light_cull",             c_uint32,    [ScenePtr, antumbra_light, POINTER(antumbra_frame_desc), c_uint32_p], "owner"),
+    # planner.h
+    ("antumbra_planner_create",         c_uint32,    [ContextPtr, POINTER(antumbra_planner_desc), POINTER(PlannerPtr)], "context"),
+    ("antumbra_planner_destroy",        None,        [PlannerPtr],                                          None),
+    ("antumbra_plan",                   c_uint32,    [PlannerPtr, ScenePtr, POINTER(antumbra_light), c_uint32, POINTER(antumbra_frame_desc), POINTER(antumbra_plan_policy)], "owner"),
+    ("antumbra_plan_entry_count",       c_uint32,    [PlannerPtr],                                          None),
+    ("antumbra_plan_get_entry",         c_uint32,    [PlannerPtr, c_uint32, POINTER(antumbra_plan_entry)],  "owner"),
+    ("antumbra_plan_execute",           c_uint32,    [PlannerPtr, ScenePtr, POINTER(antumbra_frame_desc), c_uint32_p, c_uint32], "owner"),
+    ("antumbra_plan_report",            c_char_p,    [PlannerPtr],                                          None),
 ]
 
 

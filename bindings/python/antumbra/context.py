@@ -20,6 +20,7 @@ from .gl_names import GLName, gl_name
 from .plugin import Plugin
 from .scene import Scene
 from .technique import STENCIL_WARNING_MARK, Technique
+from .planner import Planner
 
 LogCallback = Callable[[LogLevel, str], None]
 LOG_MESSAGES_KEPT = 1000
@@ -248,6 +249,12 @@ class Context:
         elif plugin.context is not self:
             raise ValueError("the plugin was loaded by another antumbra context")
         return Technique(self, plugin)
+
+    def create_planner(self, calibration: Optional[Union[str, Path]] = None) -> Planner:
+        """A planner over the loaded plugins, with the cost/accuracy model of a calibration
+        file (None: $ANTUMBRA_CALIBRATION, else the documented defaults). [no-gl]"""
+        self._require_open()
+        return Planner(self, calibration)
 
     # -- reading results back --------------------------------------------------------
     def read_red(self, texture: GLName,

@@ -36,7 +36,15 @@ class Stats(TypedDict):
     gpu_memory_bytes: int
     gpu_ms: float
     cached: bool
+    skipped: str          # why culling ran no shadow pass: "none", "no_shadows", "out_of_view", "no_caster"
     passes: List[PassStats]
+
+
+SKIP_REASONS = {_abi.SKIP_NONE: "none", _abi.SKIP_NO_SHADOWS: "no_shadows",
+                _abi.SKIP_OUT_OF_VIEW: "out_of_view", _abi.SKIP_NO_CASTER: "no_caster"}
+
+CULLING_MODES = {"reach": _abi.CULLING_REACH, "write_one": _abi.CULLING_WRITE_ONE,
+                 "write_nothing": _abi.CULLING_WRITE_NOTHING, "off": _abi.CULLING_OFF}
 
 
 def stats_dict(raw: _abi.antumbra_stats) -> Stats:
@@ -55,6 +63,7 @@ def stats_dict(raw: _abi.antumbra_stats) -> Stats:
         "gpu_memory_bytes": int(raw.gpu_memory_bytes),
         "gpu_ms": float(raw.gpu_ms),
         "cached": bool(raw.cached),
+        "skipped": SKIP_REASONS.get(int(raw.skipped), "unknown"),
         "passes": passes,
     }
 
@@ -162,6 +171,16 @@ class Technique(OwnedHandle):
         self._require_open()
         for parameter in self._plugin.parameters:
             self._lib.antumbra_technique_set_param(self, parameter.id, parameter.default)
+
+    def set_culling(self, mode: str) -> None:
+        """What light culling does in later calls (antumbra_technique_set_culling):
+        "reach" (default: a skipped light gets the technique's own reach mask, no shadow
+        pass), "write_one" (no pass, red = 1), "write_nothing" (no pass, nothing written),
+        "off" (no culling). [no-gl]"""
+        self._require_open()
+        if mode not in CULLING_MODES:
+            raise ValueError(f"culling mode {mode!r} is not one of {', '.join(CULLING_MODES)}")
+        self._lib.antumbra_technique_set_culling(self, CULLING_MODES[mode])
 
     # -- frames ----------------------------------------------------------------------
     @overload

@@ -76,7 +76,7 @@ def test_every_function_of_the_table_exists_with_its_declared_types() -> None:
 
 def test_the_table_binds_every_function_of_the_header() -> None:
     """A function added to antumbra.h and not to the table fails here, not in a user's hands."""
-    header = (REPO_ROOT / "include" / "antumbra" / "antumbra.h").read_text()
+    header = "".join((REPO_ROOT / "include" / "antumbra" / name).read_text() for name in ("antumbra.h", "planner.h"))
     declared = set(re.findall(r"ANTUMBRA_API\s+[\w\s\*]+?\b(antumbra_\w+)\s*\(", header))
     assert len(declared) > 30
     assert declared == {name for name, *_ in _abi.FUNCTIONS}

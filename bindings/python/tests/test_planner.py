@@ -1,0 +1,134 @@
+"""The planner through the binding: per-light decisions with their reasons, a calibration
+file that changes them, execution into per-light outputs equal to what each light's
+technique writes alone, reuse on the next frame, and errors with messages."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import antumbra
+from antumbra import Light, matrices
+from antumbra.shapes import box, plane
+
+SIZE = 96
+
+
+def build(ctx: antumbra.Context):
+    ctx.scan_plugins()
+    scene = ctx.create_scene()
+    ground = scene.add_mesh(*plane(6.0))
+    cube = scene.add_mesh(*box(0.5, 0.5, 0.5))
+    scene.add_instance(ground)
+    scene.add_instance(cube, matrices.translation(0.0, 0.5, 0.0))
+    lights = {
+        "sun": scene.add_light(Light.directional((-0.3, -1.0, -0.2))),
+        "spot": scene.add_light(Light.spot((0.0, 4.0, 0.5), (0.0, -1.0, -0.1), 0.6, range=10.0)),
+        "behind": scene.add_light(Light.point((0.0, 3.0, 9.0), range=2.0)),
+        "dark": scene.add_light(Light.point((1.0, 2.0, 1.0), range=5.0, cast_shadows=False)),
+        "tiny": scene.add_light(Light.sphere((0.0, 6.0, 0.0), 0.0005, range=12.0)),
+    }
+    view = matrices.look_at((0.0, 3.0, 6.0), (0.0, 0.0, 0.0))
+    projection = matrices.perspective(0.8, 1.0, 0.1, 50.0)
+    return scene, lights, view, projection
+
+
+def test_plan_decides_per_light_with_reasons(ctx: antumbra.Context) -> None:
+    scene, lights, view, projection = build(ctx)
+    with antumbra.Targets(ctx, SIZE, SIZE) as targets:
+        frame = targets.frame(view, projection)
+        planner = ctx.create_planner()
+        entries = {e.light_id: e for e in planner.plan(scene, frame, "exact")}
+        assert entries[lights["behind"].id].action == "skip"
+        assert entries[lights["behind"].id].skip_reason == "out_of_view"
+        assert entries[lights["dark"].id].skip_reason == "no_shadows"
+        sun = entries[lights["sun"].id]
+        assert sun.action == "run" and sun.technique in ("volumes", "hybrid")  # the exact ones
+        tiny = entries[lights["tiny"].id]
+        assert tiny.hard_by_penumbra and 0.0 <= tiny.penumbra_pixels < 1.0
+        assert len(entries) == len(lights)  # no AO entry unless asked
+        report = planner.report
+        assert report["model"] == "defaults" and report["policy"]["kind"] == "exact"
+        assert {l["light"] for l in report["lights"]} == {l.id for l in lights.values()}
+        with_ao = planner.plan(scene, frame, "exact", ambient_occlusion=True)
+        assert with_ao[-1].light_id == 0 and with_ao[-1].technique == "ssao"
+
+
+def test_max_error_picks_the_cheapest_within_target(ctx: antumbra.Context, tmp_path: Path) -> None:
+    scene, lights, view, projection = build(ctx)
+    calibration = {
+        "format": "antumbra-calibration/1", "unshadowed_ms": 2.0,
+        "techniques": [
+            {"technique": "shadowmap", "light": "spot", "params": {"resolution": 512},
+             "cost_ratio": 1.2, "misclassified": 0.004},
+            {"technique": "shadowmap", "light": "spot", "params": {"resolution": 2048},
+             "cost_ratio": 1.6, "misclassified": 0.0004},
+            {"technique": "volumes", "light": "spot", "cost_ratio": 5.0, "misclassified": 0.0},
+        ],
+    }
+    path = tmp_path / "calibration.json"
+    path.write_text(json.dumps(calibration))
+    with antumbra.Targets(ctx, SIZE, SIZE) as targets:
+        frame = targets.frame(view, projection)
+        planner = ctx.create_planner(path)
+        spot = lights["spot"]
+        [loose] = planner.plan(scene, frame, "max_error", lights=[spot], max_misclassified=0.01)
+        assert (loose.technique, loose.params.get("resolution")) == ("shadowmap", 512.0)
+        assert loose.predicted_ms == pytest.approx(0.4)
+        [tight] = planner.plan(scene, frame, "max_error", lights=[spot], max_misclassified=0.001)
+        assert (tight.technique, tight.params.get("resolution")) == ("shadowmap", 2048.0)
+        [exact] = planner.plan(scene, frame, "max_error", lights=[spot], max_misclassified=0.0001)
+        assert exact.technique == "volumes"
+        [budget] = planner.plan(scene, frame, "budget_ms", lights=[spot], budget_ms=1.0)
+        assert budget.params.get("resolution") == 2048.0  # 1.2 ms fits, 8 ms does not
+        assert planner.report["model"] == str(path)
+
+    path.write_text(json.dumps({"format": "antumbra-calibration/1", "unshadowed_ms": 1.0,
+                                "techniques": [{"technique": "shadowmap", "light": "spot"}]}))
+    with pytest.raises(antumbra.OutOfRangeError, match=r"techniques\[0\]\.cost_ratio"):
+        ctx.create_planner(path)
+    with pytest.raises(antumbra.NotFoundError):
+        ctx.create_planner(tmp_path / "missing.json")
+
+
+def test_execute_writes_what_each_technique_writes_and_reuses(ctx: antumbra.Context) -> None:
+    scene, lights, view, projection = build(ctx)
+    order = [lights["sun"], lights["spot"], lights["behind"]]
+    with antumbra.Targets(ctx, SIZE, SIZE) as targets:
+        targets.render_depth(scene, view, projection)
+        frame = targets.frame(view, projection)
+        outputs = [antumbra.Targets(ctx, SIZE, SIZE, stencil=False) for _ in order]
+        planner = ctx.create_planner()
+        planner.plan(scene, frame, "exact", lights=order)
+        entries = planner.execute(scene, frame, [o.output for o in outputs])
+        assert all(e.executed for e in entries)
+        assert entries[2].action == "skip" and entries[2].pass_count <= 1
+        # Each output equals a fresh technique of the planned kind rendering that light.
+        for light, entry, out in zip(order, entries, outputs):
+            alone = ctx.create_technique(entry.technique)
+            alone.render(scene, light, frame)
+            expected = ctx.read_red(targets.output)
+            got = ctx.read_red(out.output)
+            assert np.array_equal(expected, got), entry
+        # Nothing moved: the next frame's plan reuses the two lights that ran.
+        again = planner.plan(scene, frame, "exact", lights=order)
+        assert [e.action for e in again] == ["reuse", "reuse", "skip"]
+        executed = planner.execute(scene, frame, [o.output for o in outputs])
+        assert executed[1].cached  # the spot's map was not re-rendered
+        for o in outputs:
+            o.close()
+
+
+def test_bad_input_is_refused_with_a_message(ctx: antumbra.Context) -> None:
+    scene, lights, view, projection = build(ctx)
+    with antumbra.Targets(ctx, SIZE, SIZE) as targets:
+        frame = targets.frame(view, projection)
+        planner = ctx.create_planner()
+        with pytest.raises(antumbra.InvalidArgumentError, match="budget_ms"):
+            planner.plan(scene, frame, "budget_ms")
+        with pytest.raises(antumbra.InvalidArgumentError, match=">= 0"):
+            planner.plan(scene, frame, "max_error", max_mae=-1.0)
+        with pytest.raises(antumbra.InvalidStateError, match="nothing planned"):
+            planner.execute(scene, frame, [])

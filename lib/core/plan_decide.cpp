@@ -1,0 +1,153 @@
+// Candidates and policy choices (plan_decide.hpp).
+#include "core/plan_decide.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace antumbra::core::plan {
+
+bool hard_metric(uint32_t light_type) {
+    return light_type == ANTUMBRA_LIGHT_DIRECTIONAL || light_type == ANTUMBRA_LIGHT_SPOT ||
+           light_type == ANTUMBRA_LIGHT_POINT;
+}
+
+std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& model, uint32_t light_type) {
+    std::vector<Candidate> out;
+    const antumbra_output_kind wanted =
+        light_type == ANTUMBRA_LIGHT_NONE ? ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION : ANTUMBRA_OUTPUT_VISIBILITY;
+    for (const auto& p : ctx.plugins) {
+        const antumbra_plugin_api& api = p->api;
+        if (!(api.light_types & ANTUMBRA_LIGHT_BIT(light_type)) || api.output != wanted) continue;
+        std::vector<ModelEntry> entries;
+        for (const ModelEntry& e : model.entries)
+            if (e.technique == api.name && e.light_type == light_type) entries.push_back(e);
+        if (entries.empty()) entries.push_back(default_entry(api, light_type));
+        for (ModelEntry& e : entries) {
+            Candidate c;
+            c.plugin = p.get();
+            c.exact = (api.flags & ANTUMBRA_TECHNIQUE_EXACT) != 0;
+            c.cost_ms = std::max(0.0, e.cost_ratio - 1.0) * model.unshadowed_ms;
+            const double cached = e.cached_ratio >= 0.0 ? e.cached_ratio : 1.0 + 0.25 * (e.cost_ratio - 1.0);
+            c.cached_ms = std::max(0.0, cached - 1.0) * model.unshadowed_ms;
+            const double err = hard_metric(light_type) ? e.misclassified : e.mae;
+            c.error = err >= 0.0 ? err : 1.0;
+            c.entry = std::move(e);
+            out.push_back(std::move(c));
+        }
+    }
+    return out;
+}
+
+size_t cheapest(const std::vector<Candidate>& c) {
+    // Among configurations with a known error: one that claims nothing (a lit-everything
+    // control) is cheapest and wrong, and is taken only when nothing else handles the light.
+    size_t best = c.size();
+    for (int known = 1; known >= 0 && best == c.size(); --known)
+        for (size_t i = 0; i < c.size(); ++i) {
+            if (known && !(c[i].error < 1.0)) continue;
+            if (best == c.size() || c[i].cost_ms < c[best].cost_ms ||
+                (c[i].cost_ms == c[best].cost_ms && c[i].error < c[best].error))
+                best = i;
+        }
+    return best == c.size() ? 0 : best;
+}
+
+namespace {
+
+size_t most_accurate(const std::vector<Candidate>& c, bool exact_only) {
+    size_t best = c.size();
+    for (size_t i = 0; i < c.size(); ++i) {
+        if (exact_only && !c[i].exact) continue;
+        if (best == c.size() || c[i].error < c[best].error ||
+            (c[i].error == c[best].error && c[i].cost_ms < c[best].cost_ms))
+            best = i;
+    }
+    return best;
+}
+
+}  // namespace
+
+Choice choose(const std::vector<Candidate>& c, const antumbra_plan_policy& policy, uint32_t light_type,
+              bool hard_by_penumbra) {
+    Choice out;
+    if (hard_by_penumbra) {
+        out.candidate = cheapest(c);
+        out.why = "penumbra below a pixel: hard shadow, cheapest configuration";
+        return out;
+    }
+    if (policy.kind == ANTUMBRA_POLICY_EXACT) {
+        if (hard_metric(light_type)) {
+            // Among exact techniques the cheapest (they agree up to ties).
+            size_t best = c.size();
+            for (size_t i = 0; i < c.size(); ++i)
+                if (c[i].exact && (best == c.size() || c[i].cost_ms < c[best].cost_ms)) best = i;
+            if (best < c.size()) {
+                out.candidate = best;
+                out.why = "exact policy: cheapest exact technique";
+                return out;
+            }
+        }
+        out.candidate = most_accurate(c, false);
+        out.why = "exact policy: no exact technique for this light type, the most accurate";
+        return out;
+    }
+    const bool hard = hard_metric(light_type);
+    const double target = hard ? (policy.max_misclassified > 0 ? policy.max_misclassified : 0.001)
+                               : (policy.max_mae > 0 ? policy.max_mae : 0.01);
+    size_t best = c.size();
+    for (size_t i = 0; i < c.size(); ++i)
+        if (c[i].error <= target && (best == c.size() || c[i].cost_ms < c[best].cost_ms ||
+                                     (c[i].cost_ms == c[best].cost_ms && c[i].error < c[best].error)))
+            best = i;
+    if (best < c.size()) {
+        out.candidate = best;
+        out.why = std::string("max_error policy: cheapest within ") + (hard ? "misclassified " : "MAE ") +
+                  std::to_string(target);
+        return out;
+    }
+    out.candidate = most_accurate(c, false);
+    out.target_met = false;
+    out.why = "max_error policy: no configuration within the target, the most accurate";
+    return out;
+}
+
+std::vector<Choice> choose_within_budget(const std::vector<std::vector<Candidate>>& per_light,
+                                         const std::vector<bool>& reuse, double budget_ms) {
+    std::vector<Choice> out(per_light.size());
+    auto cost = [&](size_t light, size_t cand) {
+        const Candidate& c = per_light[light][cand];
+        return reuse[light] ? c.cached_ms : c.cost_ms;
+    };
+    double total = 0.0;
+    for (size_t l = 0; l < per_light.size(); ++l) {
+        if (per_light[l].empty()) continue;
+        out[l].candidate = cheapest(per_light[l]);
+        out[l].why = "budget policy: cheapest";
+        total += cost(l, out[l].candidate);
+    }
+    for (;;) {
+        double best_gain = 0.0;
+        size_t best_light = 0, best_cand = 0;
+        for (size_t l = 0; l < per_light.size(); ++l)
+            for (size_t k = 0; k < per_light[l].size(); ++k) {
+                const double d_err = per_light[l][out[l].candidate].error - per_light[l][k].error;
+                const double d_ms = cost(l, k) - cost(l, out[l].candidate);
+                if (d_err <= 0.0 || total + d_ms > budget_ms) continue;
+                const double gain = d_ms <= 0.0 ? std::numeric_limits<double>::infinity() : d_err / d_ms;
+                if (gain > best_gain) {
+                    best_gain = gain;
+                    best_light = l;
+                    best_cand = k;
+                }
+            }
+        if (best_gain <= 0.0) break;
+        total += cost(best_light, best_cand) - cost(best_light, out[best_light].candidate);
+        out[best_light].candidate = best_cand;
+        out[best_light].why = "budget policy: upgraded by error gained per ms";
+    }
+    if (total > budget_ms)
+        for (Choice& c : out) c.target_met = false;
+    return out;
+}
+
+}  // namespace antumbra::core::plan

@@ -1,0 +1,49 @@
+// The planner's choices (planner.h states the rules): the candidate configurations for a
+// light type, and the one a policy picks for each light.
+#pragma once
+
+#include "core/internal.hpp"
+#include "core/plan_model.hpp"
+
+#include <antumbra/planner.h>
+
+#include <string>
+#include <vector>
+
+namespace antumbra::core::plan {
+
+struct Candidate {
+    antumbra_plugin* plugin = nullptr;
+    ModelEntry entry;
+    double cost_ms = 0.0;     // added frame time
+    double cached_ms = 0.0;   // added frame time with its result cached
+    double error = 1.0;       // in the light type's metric; 1 (worst) when unknown
+    bool exact = false;       // the plugin declares ANTUMBRA_TECHNIQUE_EXACT
+};
+
+// Whether a light type is judged by misclassified pixels (hard) or by MAE (soft, AO).
+bool hard_metric(uint32_t light_type);
+
+// Every loaded plugin's configurations for `light_type`: its calibrated entries, or its
+// default entry when it has none.
+std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& model, uint32_t light_type);
+
+struct Choice {
+    size_t candidate = 0;
+    bool target_met = true;
+    std::string why;
+};
+
+// One light's choice under EXACT or MAX_ERROR (or the cheapest, for hard_by_penumbra).
+Choice choose(const std::vector<Candidate>& c, const antumbra_plan_policy& policy, uint32_t light_type,
+              bool hard_by_penumbra);
+
+// BUDGET_MS over all lights at once: the cheapest for each, then upgrades by error gained
+// per millisecond while the sum fits. `reuse[i]`: light i's cost is its cached cost.
+std::vector<Choice> choose_within_budget(const std::vector<std::vector<Candidate>>& per_light,
+                                         const std::vector<bool>& reuse, double budget_ms);
+
+// The smallest cost (reuse or not) among a light's candidates (for SKIP entries' technique).
+size_t cheapest(const std::vector<Candidate>& c);
+
+}  // namespace antumbra::core::plan

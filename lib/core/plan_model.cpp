@@ -1,0 +1,130 @@
+// Calibration files and the default model (plan_model.hpp).
+#include "core/plan_model.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace antumbra::core::plan {
+
+namespace {
+
+// Read with exceptions off: a malformed file is a message, never a throw across the ABI.
+bool number_at(const nlohmann::json& j, const char* key, double& out) {
+    auto it = j.find(key);
+    if (it == j.end() || !it->is_number()) return false;
+    out = it->get<double>();
+    return std::isfinite(out);
+}
+
+}  // namespace
+
+bool light_type_from_name(const std::string& name, uint32_t& type) {
+    static const struct {
+        const char* name;
+        uint32_t type;
+    } table[] = {{"directional", ANTUMBRA_LIGHT_DIRECTIONAL}, {"spot", ANTUMBRA_LIGHT_SPOT},
+                 {"point", ANTUMBRA_LIGHT_POINT},             {"rect", ANTUMBRA_LIGHT_AREA_RECT},
+                 {"area", ANTUMBRA_LIGHT_AREA_RECT},          {"disc", ANTUMBRA_LIGHT_AREA_DISC},
+                 {"sphere", ANTUMBRA_LIGHT_AREA_SPHERE},      {"ao", ANTUMBRA_LIGHT_NONE}};
+    for (const auto& e : table)
+        if (name == e.name) {
+            type = e.type;
+            return true;
+        }
+    return false;
+}
+
+const char* light_type_key(uint32_t type) {
+    switch (type) {
+    case ANTUMBRA_LIGHT_DIRECTIONAL: return "directional";
+    case ANTUMBRA_LIGHT_SPOT: return "spot";
+    case ANTUMBRA_LIGHT_POINT: return "point";
+    case ANTUMBRA_LIGHT_AREA_RECT: return "rect";
+    case ANTUMBRA_LIGHT_AREA_DISC: return "disc";
+    case ANTUMBRA_LIGHT_AREA_SPHERE: return "sphere";
+    case ANTUMBRA_LIGHT_NONE: return "ao";
+    default: return "unknown";
+    }
+}
+
+std::string load_calibration(const std::string& path, Model& out, bool& not_found) {
+    not_found = false;
+    std::ifstream file(path);
+    if (!file) {
+        not_found = true;
+        return "cannot open '" + path + "'";
+    }
+    std::stringstream text;
+    text << file.rdbuf();
+    const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+    if (j.is_discarded() || !j.is_object()) return "'" + path + "' is not JSON (an object)";
+    auto format = j.find("format");
+    if (format == j.end() || !format->is_string() || format->get<std::string>() != "antumbra-calibration/1")
+        return "'" + path + "': format is not \"antumbra-calibration/1\"";
+    Model m;
+    m.source = path;
+    if (!number_at(j, "unshadowed_ms", m.unshadowed_ms) || !(m.unshadowed_ms > 0.0))
+        return "'" + path + "': unshadowed_ms is missing or not a positive number";
+    auto list = j.find("techniques");
+    if (list == j.end() || !list->is_array()) return "'" + path + "': techniques is not an array";
+    for (size_t i = 0; i < list->size(); ++i) {
+        const nlohmann::json& e = (*list)[i];
+        const std::string at = "'" + path + "': techniques[" + std::to_string(i) + "]";
+        if (!e.is_object()) return at + " is not an object";
+        ModelEntry entry;
+        entry.calibrated = true;
+        auto name = e.find("technique");
+        if (name == e.end() || !name->is_string()) return at + ".technique is missing";
+        entry.technique = name->get<std::string>();
+        auto light = e.find("light");
+        if (light == e.end() || !light->is_string() || !light_type_from_name(light->get<std::string>(), entry.light_type))
+            return at + ".light is not one of directional, spot, point, rect, disc, sphere, ao";
+        if (!number_at(e, "cost_ratio", entry.cost_ratio) || !(entry.cost_ratio > 0.0))
+            return at + ".cost_ratio is missing or not positive";
+        double v;
+        if (number_at(e, "cached_ratio", v)) entry.cached_ratio = v;
+        if (number_at(e, "misclassified", v)) entry.misclassified = v;
+        if (number_at(e, "mae", v)) entry.mae = v;
+        auto params = e.find("params");
+        if (params != e.end()) {
+            if (!params->is_object()) return at + ".params is not an object";
+            for (auto it = params->begin(); it != params->end(); ++it) {
+                if (!it->is_number()) return at + ".params." + it.key() + " is not a number";
+                entry.params.push_back({it.key(), it->get<double>()});
+            }
+        }
+        m.entries.push_back(std::move(entry));
+    }
+    out = std::move(m);
+    return "";
+}
+
+ModelEntry default_entry(const antumbra_plugin_api& api, uint32_t light_type) {
+    ModelEntry e;
+    e.technique = api.name;
+    e.light_type = light_type;
+    if (api.flags & ANTUMBRA_TECHNIQUE_EXACT) {
+        e.cost_ratio = 6.0;  // volumes-class fill rate (docs/benchmarks.md: 3-15x)
+        e.misclassified = 0.0;
+        e.mae = 0.0;
+    } else if (api.param_count == 0) {
+        // Nothing to tune and no claim of exactness: no accuracy credit without measurement
+        // (this is what keeps a lit-everything control technique from being "cheapest").
+        e.cost_ratio = 1.0;
+    } else if (api.flags & ANTUMBRA_TECHNIQUE_FRACTIONAL) {
+        e.cost_ratio = 3.0;
+        e.misclassified = 0.005;
+        e.mae = 0.02;
+    } else {
+        e.cost_ratio = 1.7;  // the thesis's 1024 shadow map
+        e.misclassified = 0.001;
+        e.mae = 0.001;
+    }
+    e.cached_ratio = 1.0 + 0.25 * (e.cost_ratio - 1.0);
+    return e;
+}
+
+}  // namespace antumbra::core::plan

@@ -1,0 +1,200 @@
+// Light culling in the library's render path: a light behind the camera with a short range
+// runs no pass; a light whose only receivers in view have no caster between them and it
+// runs no shadow pass; culled masks equal unculled ones; a light's passes see only the
+// instances in its reach, so moving an instance outside it keeps the light's cache.
+#include <catch2/catch.hpp>
+
+#include "harness.hpp"
+
+#include "gl/state.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <set>
+
+using namespace shadowtest;
+
+namespace {
+
+// A 12 x 12 ground, a unit box on it at the origin, another box far off at x = 40.
+Scene yard() {
+    Scene s;
+    const uint32_t ground = s.add_mesh(antumbra::host::make_plane(6.0));
+    const uint32_t box = s.add_mesh(antumbra::host::make_box({0.5, 0.5, 0.5}));
+    s.add_instance(ground, glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    s.add_instance(box, glm::translate(glm::dmat4(1.0), {0.0, 0.5, 0.0}), glm::vec3(0.7f), "box");
+    s.add_instance(box, glm::translate(glm::dmat4(1.0), {40.0, 0.5, 0.0}), glm::vec3(0.7f), "far box");
+    return s;
+}
+
+Camera yard_camera() { return look_camera({0.0, 3.0, 6.0}, {0.0, 0.0, 0.0}, 96); }
+
+bool only_screen_passes(const antumbra_stats& s) {
+    static const std::set<std::string> screen{"resolve", "light"};
+    for (uint32_t i = 0; i < s.pass_count && i < ANTUMBRA_MAX_PASSES; ++i)
+        if (!screen.count(s.passes[i].name)) return false;
+    return true;
+}
+
+void set_culling(Technique& t, antumbra_culling c) {
+    REQUIRE(antumbra_technique_set_culling(t.get(), c) == ANTUMBRA_OK);
+}
+
+}  // namespace
+
+TEST_CASE("a light behind the camera with a short range runs no pass", "[culling]") {
+    Scene s = yard();
+    s.lights.push_back(point_light({0.0, 3.0, 9.0}, 2.0));                          // behind the eye
+    s.lights.push_back(spot_light({0.0, 3.0, 9.0}, {0.0, 3.0, 20.0}, 0.5, 3.0));   // behind, facing away
+    s.lights.push_back(point_light({0.0, 2.0, 1.0}, 2.0));                          // in front: must run
+    World world(std::move(s));
+    const Camera cam = yard_camera();
+
+    for (const char* plugin : {"cubemap", "volumes"}) {
+        DYNAMIC_SECTION(plugin) {
+            Technique t(plugin);
+            set_culling(t, ANTUMBRA_CULLING_WRITE_ONE);
+            const Frame f = render(world, t, world.light(0), cam);
+            CHECK(f.stats.skipped == ANTUMBRA_SKIP_OUT_OF_VIEW);
+            CHECK(f.stats.pass_count == 0);
+            CHECK(f.stats.draw_calls == 0);
+            size_t not_one = 0;
+            for (float v : f.visibility) not_one += v != 1.0f;
+            CHECK(not_one == 0);
+
+            // The check can fail: the same range in front of the camera runs its passes.
+            const Frame g = render(world, t, world.light(2), cam);
+            CHECK(g.stats.skipped == ANTUMBRA_SKIP_NONE);
+            CHECK(g.stats.pass_count > 0);
+            CHECK_FALSE(only_screen_passes(g.stats));
+        }
+    }
+    SECTION("the spot facing away, with nothing written when the host asks so") {
+        Technique t("shadowmap");
+        set_culling(t, ANTUMBRA_CULLING_WRITE_NOTHING);
+        const Frame f = render(world, t, world.light(1), cam);
+        CHECK(f.stats.skipped == ANTUMBRA_SKIP_OUT_OF_VIEW);
+        CHECK(f.stats.pass_count == 0);
+        size_t untouched = 0;
+        for (float v : f.visibility) untouched += v == -7.0f;  // the harness's sentinel
+        CHECK(untouched == f.visibility.size());
+    }
+    SECTION("by default the technique writes its own reach mask, the one culling off writes") {
+        for (size_t light : {size_t(0), size_t(1)}) {
+            Technique culled(light == 0 ? "cubemap" : "shadowmap"), unculled(light == 0 ? "cubemap" : "shadowmap");
+            set_culling(unculled, ANTUMBRA_CULLING_OFF);
+            const Frame a = render(world, culled, world.light(light), cam);
+            const Frame b = render(world, unculled, world.light(light), cam);
+            CHECK(a.stats.skipped == ANTUMBRA_SKIP_OUT_OF_VIEW);
+            CHECK(b.stats.skipped == ANTUMBRA_SKIP_NONE);
+            CHECK(only_screen_passes(a.stats));
+            CHECK_FALSE(only_screen_passes(b.stats));
+            CHECK(a.visibility == b.visibility);
+        }
+    }
+}
+
+TEST_CASE("write-one culling leaves the host's GL state and other channels alone", "[culling]") {
+    Scene s = yard();
+    s.lights.push_back(point_light({0.0, 3.0, 9.0}, 2.0));
+    World world(std::move(s));
+    const Camera cam = yard_camera();
+    Gl& g = Gl::get();
+    const GladGLContext& gl = g.gl();
+    antumbra::host::GBuffer gbuffer(gl, cam.width, cam.height);
+    world.renderer().draw_gbuffer(gbuffer, cam);
+    const antumbra_frame_desc frame = gbuffer.frame(cam);
+    // An RGBA output: only red may change.
+    GLuint rgba = 0;
+    gl.CreateTextures(GL_TEXTURE_2D, 1, &rgba);
+    gl.TextureStorage2D(rgba, 1, GL_RGBA32F, cam.width, cam.height);
+    const float start[4] = {0.25f, 0.5f, 0.75f, 0.125f};
+    gl.ClearTexImage(rgba, 0, GL_RGBA, GL_FLOAT, start);
+    antumbra_frame_desc f = frame;
+    f.output_texture = rgba;
+    // Host state a careless clear would obey or leave behind.
+    gl.Enable(GL_SCISSOR_TEST);
+    gl.Scissor(1, 1, 2, 2);
+    gl.ColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE);
+    gl.Enable(GL_RASTERIZER_DISCARD);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, gbuffer.framebuffer());
+    const auto before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
+
+    Technique t("shadowmap");
+    set_culling(t, ANTUMBRA_CULLING_WRITE_ONE);
+    antumbra_stats stats{};
+    stats.struct_size = sizeof stats;
+    REQUIRE(antumbra_technique_render(t.get(), world.handle(), world.light(0), &f, &stats) == ANTUMBRA_OK);
+    const auto after = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
+    CHECK(before.differences(after).empty());
+    gl.Disable(GL_RASTERIZER_DISCARD);
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    CHECK(stats.skipped == ANTUMBRA_SKIP_OUT_OF_VIEW);
+    std::vector<float> px(size_t(cam.width) * cam.height * 4);
+    gl.GetTextureImage(rgba, 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * 4), px.data());
+    size_t wrong = 0;
+    for (size_t i = 0; i < px.size(); i += 4)
+        wrong += px[i] != 1.0f || px[i + 1] != 0.5f || px[i + 2] != 0.75f || px[i + 3] != 0.125f;
+    CHECK(wrong == 0);
+    gl.DeleteTextures(1, &rgba);
+}
+
+TEST_CASE("a light with no caster between it and the visible receivers runs no shadow pass", "[culling]") {
+    // A spot over the ground in view, away from the box: only flat ground in its cone,
+    // which cannot shadow itself.
+    Scene s = yard();
+    s.lights.push_back(spot_light({1.0, 2.0, 2.0}, {1.0, 0.0, 2.0}, 0.4, 4.0));
+    s.lights.push_back(spot_light({-1.5, 2.0, 0.0}, {0.0, 0.0, 0.0}, 0.6, 6.0));  // the box in its cone
+    World world(std::move(s));
+    const Camera cam = yard_camera();
+    Technique culled("shadowmap"), unculled("shadowmap");
+    set_culling(unculled, ANTUMBRA_CULLING_OFF);
+    const Frame a = render(world, culled, world.light(0), cam);
+    const Frame b = render(world, unculled, world.light(0), cam);
+    CHECK(a.stats.skipped == ANTUMBRA_SKIP_NO_CASTER);
+    CHECK(only_screen_passes(a.stats));
+    CHECK(a.visibility == b.visibility);
+    size_t lit = 0;
+    for (float v : a.visibility) lit += v == 1.0f;
+    CHECK(lit > 0);  // the cone reaches the view: this is not the out-of-view case
+
+    const Frame c = render(world, culled, world.light(1), cam);
+    CHECK(c.stats.skipped == ANTUMBRA_SKIP_NONE);
+    CHECK_FALSE(only_screen_passes(c.stats));
+
+    antumbra_skip_reason reason = 99;
+    antumbra::host::GBuffer gbuffer(Gl::get().gl(), cam.width, cam.height);
+    const antumbra_frame_desc frame = gbuffer.frame(cam);
+    REQUIRE(antumbra_light_cull(world.handle(), world.light(0), &frame, &reason) == ANTUMBRA_OK);
+    CHECK(reason == ANTUMBRA_SKIP_NO_CASTER);
+    CHECK(std::string(antumbra_skip_reason_name(reason)) == "no_caster");
+    CHECK(antumbra_light_cull(world.handle(), antumbra_light{999}, &frame, &reason) == ANTUMBRA_ERROR_INVALID_HANDLE);
+    CHECK(std::string(antumbra_get_error_message(Gl::get().context())).find("light 999") != std::string::npos);
+    antumbra_frame_desc bad = frame;
+    bad.view[3] = std::nan("");
+    CHECK(antumbra_light_cull(world.handle(), world.light(0), &bad, &reason) == ANTUMBRA_ERROR_INVALID_ARGUMENT);
+    CHECK(antumbra_light_cull(world.handle(), world.light(0), nullptr, &reason) == ANTUMBRA_ERROR_INVALID_ARGUMENT);
+    CHECK(antumbra_technique_set_culling(culled.get(), 7) == ANTUMBRA_ERROR_INVALID_ARGUMENT);
+}
+
+TEST_CASE("moving an instance outside a light's reach keeps its cache; moving one inside does not", "[culling]") {
+    Scene s = yard();
+    s.lights.push_back(spot_light({0.0, 3.0, 0.0}, {0.0, 0.0, 0.0}, 0.6, 5.0));
+    World world(std::move(s));
+    const Camera cam = yard_camera();
+    Technique t("shadowmap");
+    RenderOptions prepare;
+    prepare.prepare_first = true;
+    const Frame first = render(world, t, world.light(0), cam, prepare);
+    CHECK(first.prepare_stats.cached == 0);
+    world.update_instance(2, glm::translate(glm::dmat4(1.0), {41.0, 0.5, 0.0}), 0);  // the far box
+    const Frame second = render(world, t, world.light(0), cam, prepare);
+    CHECK(second.prepare_stats.cached == 1);
+    CHECK(second.visibility == first.visibility);
+    world.update_instance(1, glm::translate(glm::dmat4(1.0), {0.5, 0.5, 0.0}), 0);  // the box under the spot
+    const Frame third = render(world, t, world.light(0), cam, prepare);
+    CHECK(third.prepare_stats.cached == 0);
+    CHECK(third.visibility != first.visibility);
+}
