@@ -7,12 +7,9 @@ namespace antumbra::core {
 
 antumbra_status write_visibility_one(antumbra_context& ctx, const antumbra_frame_desc& frame, const char* function) {
     const GladGLContext& gl = ctx.gl;
-    gl::StateScope scope;
-    scope.texture_units = 0;
-    scope.image_units = 0;
-    scope.buffer_slots = 0;
-    scope.draw_buffers = 1;
-    const gl::StateSnapshot host = gl::StateSnapshot::capture(gl, scope);
+    // The plugins' scope: set_default_render_state resets indexed state (every draw
+    // buffer's colour mask and blend) that a narrower capture would not put back.
+    const gl::StateSnapshot host = gl::StateSnapshot::capture(gl, gl::StateScope{});
     gl::set_default_render_state(gl);  // no scissor of the host's, no rasterizer discard
     antumbra_status status = ANTUMBRA_OK;
     {
@@ -27,8 +24,10 @@ antumbra_status write_visibility_one(antumbra_context& ctx, const antumbra_frame
             gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo.get());
             gl.Disable(GL_FRAMEBUFFER_SRGB);
             gl.ColorMaski(0, GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);  // red only: the contract
-            gl.Enable(GL_SCISSOR_TEST);
-            gl.Scissor(frame.viewport[0], frame.viewport[1], frame.viewport[2], frame.viewport[3]);
+            // Index 0 only: glScissor and glEnable would set every viewport index's, which the
+            // snapshot (one viewport index) would not put back.
+            gl.Enablei(GL_SCISSOR_TEST, 0);
+            gl.ScissorIndexed(0, frame.viewport[0], frame.viewport[1], frame.viewport[2], frame.viewport[3]);
             const GLfloat one[4] = {1.0f, 1.0f, 1.0f, 1.0f};
             gl.ClearBufferfv(GL_COLOR, 0, one);
         }

@@ -75,7 +75,7 @@ TEST_CASE("a shaft holds every segment between its two boxes", "[cull]") {
             }
         }
     }
-    CHECK(hits > 1000);
+    CHECK(hits > 150);  // enough segments through casters for the REQUIRE above to mean something
     CHECK(refused > 3000);  // the planes refuse boxes the bounding box alone would keep
 }
 

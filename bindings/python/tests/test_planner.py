@@ -81,8 +81,10 @@ def test_max_error_picks_the_cheapest_within_target(ctx: antumbra.Context, tmp_p
         assert (tight.technique, tight.params.get("resolution")) == ("shadowmap", 2048.0)
         [exact] = planner.plan(scene, frame, "max_error", lights=[spot], max_misclassified=0.0001)
         assert exact.technique == "volumes"
-        [budget] = planner.plan(scene, frame, "budget_ms", lights=[spot], budget_ms=1.0)
+        [budget] = planner.plan(scene, frame, "budget_ms", lights=[spot], budget_ms=1.5)
         assert budget.params.get("resolution") == 2048.0  # 1.2 ms fits, 8 ms does not
+        [small] = planner.plan(scene, frame, "budget_ms", lights=[spot], budget_ms=1.0)
+        assert small.params.get("resolution") == 512.0    # 1.2 ms does not fit
         assert planner.report["model"] == str(path)
 
     path.write_text(json.dumps({"format": "antumbra-calibration/1", "unshadowed_ms": 1.0,
@@ -112,11 +114,21 @@ def test_execute_writes_what_each_technique_writes_and_reuses(ctx: antumbra.Cont
             expected = ctx.read_red(targets.output)
             got = ctx.read_red(out.output)
             assert np.array_equal(expected, got), entry
-        # Nothing moved: the next frame's plan reuses the two lights that ran.
-        again = planner.plan(scene, frame, "exact", lights=order)
+        # Nothing moved: the next frame's plan reuses the two lights that ran; with the
+        # outputs kept, nothing is rendered and the outputs keep their masks.
+        before = [ctx.read_red(o.output) for o in outputs]
+        again = planner.plan(scene, frame, "exact", lights=order, keep_outputs=True)
         assert [e.action for e in again] == ["reuse", "reuse", "skip"]
+        planner.execute(scene, frame, [o.output for o in outputs])  # records what each output holds
         executed = planner.execute(scene, frame, [o.output for o in outputs])
-        assert executed[1].cached  # the spot's map was not re-rendered
+        assert all(e.cached and e.pass_count == 0 for e in executed)
+        assert all(np.array_equal(b, ctx.read_red(o.output)) for b, o in zip(before, outputs))
+        # Moving the light invalidates it: it renders again.
+        lights["spot"].update(Light.spot((0.5, 4.0, 0.5), (0.0, -1.0, -0.1), 0.6, range=10.0))
+        moved = planner.plan(scene, frame, "exact", lights=order, keep_outputs=True)
+        assert [e.action for e in moved] == ["reuse", "run", "skip"]
+        executed = planner.execute(scene, frame, [o.output for o in outputs])
+        assert executed[1].pass_count > 0 and executed[0].pass_count == 0
         for o in outputs:
             o.close()
 
