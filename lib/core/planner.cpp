@@ -54,16 +54,11 @@ antumbra_status check_policy(antumbra_context& ctx, const antumbra_plan_policy* 
 // names it does not declare are left out.
 void resolve_params(PlannedEntry& pe, const Candidate& c, bool hard_by_penumbra) {
     const antumbra_plugin_api& api = c.plugin->api;
+    // Only measured configurations: a hard-by-penumbra light takes the cheapest one the
+    // model holds, not a parameter value guessed from its name (docs/planner.md says why).
+    (void)hard_by_penumbra;
     std::vector<std::pair<std::string, double>> wanted;
     for (const auto& p : c.entry.params) wanted.push_back({p.name, p.value});
-    if (hard_by_penumbra)
-        // One sample on the light: the declared "samples" parameter at its minimum.
-        for (uint32_t i = 0; i < api.param_count; ++i)
-            if (std::strcmp(api.params[i].name, "samples") == 0) {
-                wanted.erase(std::remove_if(wanted.begin(), wanted.end(), [](auto& w) { return w.first == "samples"; }),
-                             wanted.end());
-                wanted.push_back({"samples", api.params[i].min_value});
-            }
     pe.entry.param_count = 0;
     for (const auto& [name, value] : wanted) {
         for (uint32_t i = 0; i < api.param_count && pe.entry.param_count < ANTUMBRA_PLAN_MAX_PARAMS; ++i) {

@@ -205,7 +205,12 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
     std::vector<Record> records;
     const std::string report_dir = o.report;
     std::filesystem::create_directories(report_dir);
+    // A warm-up pass over the whole path first (o.warmup > 0): every technique instance
+    // compiles its programs at first use, which is no frame's cost. Then the measured pass,
+    // from the same start.
+    for (int pass = o.warmup > 0 ? 0 : 1; pass < 2; ++pass)
     for (int f = 0; f < o.path_frames; ++f) {
+        const bool measured = pass == 1;
         // Moving instances drive along their street until the still frames.
         const int still_from = std::max(1, o.path_frames - 2);
         const double drive = double(std::min(f, still_from - 1)) * 1.5;
@@ -239,6 +244,16 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
         std::sort(none_times.begin(), none_times.end());
         const double none_ms = none_times[none_times.size() / 2];
 
+        if (!measured) {
+            for (PlanRun* run : {&naive, &planned}) {
+                renderer.draw_gbuffer(gbuffer, camera);
+                check_call(antumbra_plan(run->planner, registered.get(), nullptr, 0, &frame, &run->policy), lib.get(),
+                           "antumbra_plan");
+                check_call(antumbra_plan_execute(run->planner, registered.get(), &frame, run->outputs.data(), 0),
+                           lib.get(), "antumbra_plan_execute");
+            }
+            continue;
+        }
         // The reference of this frame's scene (the moved instances included).
         Accuracy accuracy(scene, o.area_samples, o.ao_samples, 0.1 * scene.bounds().radius());
         renderer.draw_gbuffer(gbuffer, camera);
