@@ -36,8 +36,10 @@ for frame, plans in sorted(by_frame.items()):
         failures.append(f"frame {frame}: plans {sorted(plans)}")
         continue
     naive, planned = plans["naive"], plans["planned"]
-    if naive["lights_skipped"] != 0 or naive["cached"] != 0:
-        failures.append(f"frame {frame}: the naive plan skipped or reused ({naive['lights_skipped']}, {naive['cached']})")
+    # The naive plan skips nothing; its techniques' own caches (an area light's maps on a
+    # still frame) may still report cached, which the planner has no part in.
+    if naive["lights_skipped"] != 0:
+        failures.append(f"frame {frame}: the naive plan skipped {naive['lights_skipped']} lights")
     skipped_any |= planned["lights_skipped"] > 0
     reused_any |= planned["cached"] > 0
     hard_n, hard_p = naive["error"]["misclassified"], planned["error"]["misclassified"]
