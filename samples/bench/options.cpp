@@ -43,7 +43,7 @@ const char* kUsage =
     "                           and spot lights, a sun and two area lights, moving instances, a\n"
     "                           camera path; per frame the naive plan against the planner\n"
     "  --calibration FILE       the planner's cost/accuracy model (scripts/calibrate.py)\n"
-    "  --path-frames N          frames of the scenario's path (default 8, --quick 4)\n"
+    "  --path-frames N          frames of the scenario's path (default 8, --quick 2)\n"
     "  --scaling                how cost grows with triangles, lights and resolution\n"
     "  --no-report              write JSON and CSV only\n"
     "  --list                   print each technique found as a JSON line and stop\n";
@@ -154,7 +154,10 @@ Options parse_options(int argc, char** argv) {
         if (!warmup_given) o.warmup = 1;
         o.area_samples = 16;
         o.ao_samples = 16;
-        if (o.path_frames == 8) o.path_frames = 4;
+        // The scenario in seconds: two frames (one moving, one still) of a small image.
+        if (o.path_frames == 8) o.path_frames = 2;
+        if (!resolution_given && !o.scenario.empty()) { o.width = 96; o.height = 64; }
+        if (!warmup_given && !o.scenario.empty()) o.warmup = 0;
     }
     return o;
 }
