@@ -139,7 +139,8 @@ class Planner(OwnedHandle):
         """The plan report (antumbra_plan_report) parsed from its JSON."""
         self._require_open()
         text = self._lib.antumbra_plan_report(self)
-        return json.loads(text.decode()) if text else {}
+        report: Dict[str, Any] = json.loads(text.decode()) if text else {}
+        return report
 
     def __repr__(self) -> str:
         return f"<antumbra.Planner{' (closed)' if self.closed else ''}>"
