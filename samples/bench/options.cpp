@@ -40,6 +40,11 @@ const char* kUsage =
     "  --sweep NAME             sweep only this parameter (repeatable; with --full-sweep, every\n"
     "                           combination of the named ones)\n"
     "  --quick                  a tiny sweep that runs in seconds (for CI)\n"
+    "  --scenario many_lights   the planner's scenario: a city of the shipped models, 32 point\n"
+    "                           and spot lights, a sun and two area lights, moving instances, a\n"
+    "                           camera path; per frame the naive plan against the planner\n"
+    "  --calibration FILE       the planner's cost/accuracy model (scripts/calibrate.py)\n"
+    "  --path-frames N          frames of the scenario's path (default 8, --quick 2)\n"
     "  --scaling                how cost grows with triangles, lights and resolution\n"
     "  --batch                  8 spot lights: one batch call vs 8 single calls, cached and not\n"
     "  --no-report              write JSON and CSV only\n"
@@ -128,6 +133,15 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--scaling") o.scaling = true;
         else if (a == "--batch") o.batch = true;
         else if (a == "--no-report") o.no_report = true;
+        else if (a == "--scenario") {
+            o.scenario = next();
+            if (o.scenario != "many_lights") {
+                std::fprintf(stderr, "--scenario takes many_lights, not '%s'\n", o.scenario.c_str());
+                std::exit(2);
+            }
+        }
+        else if (a == "--calibration") o.calibration = next();
+        else if (a == "--path-frames") o.path_frames = to_int(a, next(), 2, 1000);
         else {
             std::fprintf(stderr, "unknown option '%s'\n", a.c_str());
             usage(2);
@@ -144,6 +158,10 @@ Options parse_options(int argc, char** argv) {
         if (!warmup_given) o.warmup = 1;
         o.area_samples = 16;
         o.ao_samples = 16;
+        // The scenario in seconds: two frames (one moving, one still) of a small image.
+        if (o.path_frames == 8) o.path_frames = 2;
+        if (!resolution_given && !o.scenario.empty()) { o.width = 96; o.height = 64; }
+        if (!warmup_given && !o.scenario.empty()) o.warmup = 0;
     }
     return o;
 }

@@ -31,3 +31,12 @@ int antumbra_header_check_batch_c(void) {
                  sizeof(antumbra_ext_light_batch) + sizeof(antumbra_ext_light_cache) +
                  sizeof(antumbra_light_batch_call) + sizeof(antumbra_plugin_cache_info));
 }
+
+#include <antumbra/planner.h>
+int antumbra_header_check_planner_c(void);
+int antumbra_header_check_planner_c(void) {
+    antumbra_plan_policy policy = {0};
+    antumbra_plan_entry entry = {0};
+    policy.struct_size = sizeof policy;
+    return (int)(policy.struct_size + sizeof entry + ANTUMBRA_SKIP_NO_CASTER);
+}
