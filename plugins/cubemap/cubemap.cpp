@@ -54,7 +54,7 @@ protected:
 
     void set_resolve_uniforms(GLuint program, const antumbra_call& call,
                               const shadow::MapSettings& settings) override {
-        cubemap::set_cube_resolve_uniforms(gl(), program, call, settings, light_, has_map_ ? &map_ : nullptr);
+        cubemap::set_cube_resolve_uniforms(gl(), program, call, settings, light_, has_map_ ? current_map() : nullptr);
     }
 
     // The cube map names its own passes: one per face, or one for the geometry-shader fill.
