@@ -7,6 +7,7 @@
 #include "many_lights.hpp"
 
 #include "accuracy.hpp"
+#include "measure.hpp"
 #include "results.hpp"
 
 #include "host/gbuffer.hpp"
@@ -174,6 +175,7 @@ void check_call(antumbra_status st, antumbra_context* ctx, const char* what) {
 
 int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
     const GladGLContext& gl = egl.gl();
+    GpuClock gpu_clock(gl);
     City city = build_city();
     Scene& scene = city.scene;
     RegisteredScene registered(lib.get(), scene);
@@ -262,11 +264,13 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
         for (PlanRun* run : {&naive, &planned}) {
             gl.Finish();
             const double t0 = now_ms();
+            gpu_clock.start();
             renderer.draw_gbuffer(gbuffer, camera);
             check_call(antumbra_plan(run->planner, registered.get(), nullptr, 0, &frame, &run->policy), lib.get(),
                        "antumbra_plan");
             check_call(antumbra_plan_execute(run->planner, registered.get(), &frame, run->outputs.data(), 0), lib.get(),
                        "antumbra_plan_execute");
+            gpu_clock.stop();
             gl.Finish();
             const double frame_ms = now_ms() - t0;
 
@@ -277,6 +281,7 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
             r.technique = run->name;
             r.label = run->name;
             r.frame_median = r.frame_min = r.frame_max = r.wall_median = frame_ms;
+            r.gpu_median = gpu_clock.elapsed_ms();  // GPU timestamps of the same frame, as every record has
             r.ratio_to_none = frame_ms / none_ms;
             r.renderer = egl.renderer();
             r.triangles = scene.triangle_count();
@@ -336,6 +341,7 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
         gl.DeleteTextures(GLsizei(run->outputs.size()), run->outputs.data());
     }
     write_json(o.json, records, {egl.renderer(), egl.device(), "wall", o.quick ? "quick" : "default", 0, o.frames});
+    write_csv(o.csv, records);  // the common columns, as every bench run writes them
     std::printf("\nresults: %s (the planner's report per frame: %s/plan_report_frame*.json)\n", o.json.c_str(),
                 report_dir.c_str());
     return 0;
