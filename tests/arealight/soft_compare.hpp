@@ -7,6 +7,7 @@
 
 #include "reference/reference.hpp"
 
+#include <deque>
 #include <memory>
 
 namespace arealighttest {
@@ -41,7 +42,8 @@ private:
     World world_;
     std::unique_ptr<ref::Tracer> tracer_;
     ref::ResultCache cache_;
-    std::vector<std::pair<std::string, ref::VisibilityImage>> images_;
+    // A deque: reference() hands out references that must survive later insertions.
+    std::deque<std::pair<std::string, ref::VisibilityImage>> images_;
 };
 
 ref::RasterSurfaces raster_of(const Frame& f);
