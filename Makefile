@@ -38,10 +38,9 @@ SANITIZE_BUILD ?= build-sanitize
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:detect_stack_use_after_return=0 \
     LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# CI runs a stated subset (SANITIZE_EXCLUDE): the tests below had not yet been run under the
-# sanitizers when this was wired (their build did not finish on the shared machine; see
-# docs/reliability.md). `make sanitize SANITIZE_EXCLUDE=` runs every test.
-SANITIZE_EXCLUDE ?= ^antumbra-accuracy-tests$$|^antumbra-reference-tests$$|^antumbra-shadow-tests$$|^antumbra-shadow-accuracy-tests$$|^volumes-|^hybrid-|^antumbra-ssao-tests$$|^antumbra-gl-state-tests$$|^antumbra-arealight-tests$$|^gpu_benchmark_local$$|^abi[.]grown_frame_desc$$
+# Every test of the sanitizer build runs (python.wheel is not in it: it builds its own wheel
+# without sanitizers). SANITIZE_EXCLUDE='REGEX' leaves tests out, e.g. while one is fixed.
+SANITIZE_EXCLUDE ?=
 sanitize: deps
 	@cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Sanitize -DANTUMBRA_SANITIZE=ON \
 	    -DPython3_EXECUTABLE=$(PYTHON) >/dev/null
