@@ -139,7 +139,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             antumbra_light_desc d{};
             if (in.ConsumeBool()) {
                 const std::vector<uint8_t> raw = in.ConsumeBytes<uint8_t>(sizeof d);
-                std::memcpy(&d, raw.data(), raw.size());
+                // An exhausted input gives no bytes and a null data(): memcpy must not see it.
+                if (!raw.empty()) std::memcpy(&d, raw.data(), raw.size());
             } else {
                 d.type = in.ConsumeIntegralInRange<uint32_t>(0, ANTUMBRA_LIGHT_TYPE_COUNT);
                 fill_doubles(in, d.position, 3);
