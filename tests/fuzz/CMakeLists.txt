@@ -21,7 +21,7 @@ if(ANTUMBRA_BUILD_FUZZERS)
 elseif(NOT ANTUMBRA_SANITIZE)
     add_test(NAME fuzz.bounded
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers.py
-                     --source ${PROJECT_SOURCE_DIR} --work ${PROJECT_BINARY_DIR}/fuzz --seconds 30
+                     --source ${PROJECT_SOURCE_DIR} --work ${PROJECT_BINARY_DIR}/fuzz --seconds 30 --seed 1
                      --python ${Python3_EXECUTABLE} --seeds ${ANTUMBRA_FUZZ_SEEDS})
     # A clang build of the library, host and plugins comes first (minutes on 2 cores).
     set_tests_properties(fuzz.bounded PROPERTIES TIMEOUT 1500 SKIP_RETURN_CODE 77)

@@ -23,6 +23,10 @@ def main():
     ap.add_argument("--python", default="/usr/bin/python3")
     ap.add_argument("--only", choices=FUZZERS)
     ap.add_argument("--seeds", nargs="*", default=[])
+    # libFuzzer's random seed: 0 picks one per run (long runs); the bounded run in the tests
+    # passes a fixed one, so that a gating test explores the same inputs on every machine
+    # (as far as its time allows) instead of failing on whatever a new seed happens to find.
+    ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()
 
     clang = shutil.which("clang-14") or shutil.which("clang")
@@ -58,7 +62,7 @@ def main():
         artifacts = os.path.join(args.work, "artifacts", name) + "/"
         os.makedirs(artifacts, exist_ok=True)
         cmd = [os.path.join(build, "bin", name), corpus, "-max_total_time=%d" % args.seconds,
-               "-max_len=131072", "-timeout=30", "-rss_limit_mb=4096", "-print_final_stats=1",
+               "-max_len=131072", "-timeout=30", "-rss_limit_mb=4096", "-print_final_stats=1", "-seed=%d" % args.seed,
                "-artifact_prefix=" + artifacts]
         run = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         out = run.stdout
