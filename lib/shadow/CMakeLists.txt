@@ -7,6 +7,7 @@ add_library(antumbra_shadow STATIC
     light_space.cpp
     depth_format.cpp
     bias.cpp
+    caster_raster_state.cpp
     filter.cpp
     params.cpp
     glsl.cpp

@@ -1,4 +1,5 @@
 #include "shadow/shadow_map_2d.hpp"
+#include "shadow/caster_raster_state.hpp"
 
 #include "shadow/convex.hpp"
 #include "shadow/frame_math.hpp"
@@ -63,7 +64,6 @@ ShadowMap2D::Counts ShadowMap2D::render(const GladGLContext& gl, const antumbra_
     const GLint u_matrix = gl.GetUniformLocation(program_.get(), "u_clip_from_object");
 
     const std::vector<Plane> frustum = clip_volume_planes(light.view_proj, true, !ortho, true);
-    const double sign = reversed ? -1.0 : 1.0;  // "away from the light" is smaller depth reversed
     for (uint32_t i = 0; i < scene.instance_count; ++i) {
         const antumbra_instance_data& inst = scene.instances[i];
         if (!casts_shadow(scene, inst)) continue;
@@ -72,14 +72,7 @@ ShadowMap2D::Counts ShadowMap2D::render(const GladGLContext& gl, const antumbra_
             continue;
         }
         const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
-        const CasterRaster raster = caster_raster(bias, mesh.flags);
-        gl.PolygonOffset(float(sign * raster.offset_factor), float(sign * raster.offset_units));
-        if (raster.cull_front_faces) {
-            gl.Enable(GL_CULL_FACE);
-            gl.CullFace(GL_FRONT);
-        } else {
-            gl.Disable(GL_CULL_FACE);
-        }
+        apply_caster_raster(gl, caster_raster(bias, mesh.flags), reversed);
         const glm::mat4 m(light.view_proj * to_dmat4(inst.model));
         gl.UniformMatrix4fv(u_matrix, 1, GL_FALSE, glm::value_ptr(m));
         geometry_.bind(gl, mesh);

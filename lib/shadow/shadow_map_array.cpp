@@ -1,4 +1,5 @@
 #include "shadow/shadow_map_array.hpp"
+#include "shadow/caster_raster_state.hpp"
 
 #include "shadow/convex.hpp"
 #include "shadow/frame_math.hpp"
@@ -153,18 +154,10 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, entries_.get());
     gl.UseProgram(program_.get());
     const GLint u_first = gl.GetUniformLocation(program_.get(), "u_first_entry");
-    const double sign = reversed ? -1.0 : 1.0;  // "away from the light" is smaller depth reversed
     for (const Batch& b : batches) {
         const antumbra_instance_data& inst = scene.instances[b.instance];
         const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
-        const CasterRaster raster = caster_raster(bias, mesh.flags);
-        gl.PolygonOffset(float(sign * raster.offset_factor), float(sign * raster.offset_units));
-        if (raster.cull_front_faces) {
-            gl.Enable(GL_CULL_FACE);
-            gl.CullFace(GL_FRONT);
-        } else {
-            gl.Disable(GL_CULL_FACE);
-        }
+        apply_caster_raster(gl, caster_raster(bias, mesh.flags), reversed);
         gl.Uniform1i(u_first, b.first);
         geometry_.bind(gl, mesh);
         gl.DrawElementsInstanced(GL_TRIANGLES, GLsizei(mesh.triangle_count * 3), GL_UNSIGNED_INT, nullptr,

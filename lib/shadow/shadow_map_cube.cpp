@@ -1,4 +1,5 @@
 #include "shadow/shadow_map_cube.hpp"
+#include "shadow/caster_raster_state.hpp"
 
 #include "shadow/convex.hpp"
 #include "shadow/frame_math.hpp"
@@ -209,12 +210,8 @@ void CubeShadowMap::draw_instance(const GladGLContext& gl, GLuint program, const
                                   const BiasSettings& bias, gl::PassProfiler& profiler) {
     const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
     const CasterRaster raster = caster_raster(bias, mesh.flags);
-    if (raster.cull_front_faces) {
-        gl.Enable(GL_CULL_FACE);
-        gl.CullFace(GL_FRONT);
-    } else {
-        gl.Disable(GL_CULL_FACE);
-    }
+    // The offset is applied in the shader (distance, not window depth), so only the culling here.
+    apply_caster_culling(gl, raster);
     const double step = depth_format_info(format_).resolution;
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_offset_factor"), float(raster.offset_factor));
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_offset_units"), float(raster.offset_units * step));
