@@ -29,6 +29,13 @@
 
 namespace antumbra::shadow {
 
+// What a technique's fit reads: the call, its map settings, and the scene's shadow bounds.
+struct MapFitInputs {
+    const antumbra_call& call;
+    const MapSettings& settings;
+    const ShadowScene& scene;
+};
+
 // What a map technique holds (a map and key per light: its per-light cache, the screen
 // pass, the fitted light of the call) and its passes. `Map` has allocated(),
 // ensure(gl, resolution, format, error) and memory_bytes().
@@ -40,16 +47,16 @@ namespace antumbra::shadow {
 template <class Map, class Light, class Key>
 class MapTechniqueOf : public plugin::PassTechnique {
 public:
-    // `lookup` is kGlslLookup2D or kGlslLookupCube, `surface_visibility` the technique's
-    // GLSL of that function (glsl.hpp); both strings are static.
-    MapTechniqueOf(const antumbra_host& host, const char* lookup, const char* surface_visibility)
-        : PassTechnique(host), screen_(lookup, surface_visibility) {}
+    // The screen pass reads the map through the map type's lookup GLSL (Map::kGlslLookup:
+    // kGlslLookup2D or kGlslLookupCube); `surface_visibility` is the technique's GLSL of that
+    // function (glsl.hpp), a static string.
+    MapTechniqueOf(const antumbra_host& host, const char* surface_visibility)
+        : PassTechnique(host), screen_(Map::kGlslLookup, surface_visibility) {}
 
 protected:
     // Fits light_ to this call and returns the key the map drawn for it would have; none
     // when the fitted light is empty (no receiver it lights; no map is drawn then).
-    virtual std::optional<Key> fit(const antumbra_call& call, const MapSettings& settings,
-                                   const ShadowScene& scene) = 0;
+    virtual std::optional<Key> fit(const MapFitInputs& in) = 0;
     // Fills map() (allocated for the settings) for light_.
     virtual void draw_map(const antumbra_call& call, const MapSettings& settings) = 0;
     // The map pass's statistics: one pass of this name, or the map's own passes (nullptr).
@@ -81,7 +88,7 @@ protected:
         p.plan = [this](plugin::PassContext& c) -> plugin::PassPlan {
             settings_ = read_settings(c.call);
             const ShadowScene scene = shadow_scene_from(*c.call.scene);
-            const std::optional<Key> key = fit(c.call, settings_, scene);
+            const std::optional<Key> key = fit({c.call, settings_, scene});
             // Nothing to draw: the light casts no shadow, nothing casts, or no receiver is lit.
             has_map_ = needs_map(*c.call.light, scene) && key.has_value();
             if (key) key_ = *key;

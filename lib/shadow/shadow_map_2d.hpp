@@ -6,6 +6,7 @@
 #include "shadow/bias.hpp"
 #include "shadow/caster_geometry.hpp"
 #include "shadow/depth_format.hpp"
+#include "shadow/glsl.hpp"
 #include "shadow/light_space.hpp"
 
 #include "gl/objects.hpp"
@@ -19,6 +20,9 @@ namespace antumbra::shadow {
 
 class ShadowMap2D {
 public:
+    // The screen pass GLSL that reads this map (glsl.hpp).
+    static constexpr const char* const& kGlslLookup = kGlslLookup2D;
+
     // (Re)allocates the texture for this size and format (nothing when unchanged). Returns
     // false with `error` set when GL cannot make it.
     bool ensure(const GladGLContext& gl, int resolution, DepthFormat format, std::string& error);

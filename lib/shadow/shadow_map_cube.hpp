@@ -43,6 +43,7 @@
 #include "shadow/bias.hpp"
 #include "shadow/caster_geometry.hpp"
 #include "shadow/depth_format.hpp"
+#include "shadow/glsl.hpp"
 #include "shadow/light_space.hpp"
 #include "shadow/shadow_scene.hpp"
 
@@ -76,6 +77,9 @@ CubeLight fit_cube_light(const antumbra_plugin_light& light, const ShadowScene& 
 
 class CubeShadowMap {
 public:
+    // The screen pass GLSL that reads this map (glsl.hpp).
+    static constexpr const char* const& kGlslLookup = kGlslLookupCube;
+
     // (Re)allocates the cube for this size and format (nothing when unchanged). False with
     // `error` set when GL cannot make it.
     bool ensure(const GladGLContext& gl, int resolution, DepthFormat format, std::string& error);

@@ -37,14 +37,13 @@ struct MapKey {
 class CubeMapTechnique final : public shadow::MapTechniqueOf<shadow::CubeShadowMap, shadow::CubeLight, MapKey> {
 public:
     explicit CubeMapTechnique(const antumbra_host& host)
-        : MapTechniqueOf(host, shadow::kGlslLookupCube, cubemap::kCubeResolveSurface) {}
+        : MapTechniqueOf(host, cubemap::kCubeResolveSurface) {}
 
 protected:
-    std::optional<MapKey> fit(const antumbra_call& call, const shadow::MapSettings& settings,
-                              const shadow::ShadowScene& scene) override {
-        light_ = shadow::fit_cube_light(*call.light, scene);
+    std::optional<MapKey> fit(const shadow::MapFitInputs& in) override {
+        light_ = shadow::fit_cube_light(*in.call.light, in.scene);
         if (light_.range.empty) return std::nullopt;
-        return MapKey{shadow::MapInputs::of(call, settings), plugin::param(call, kParamFillMethod),
+        return MapKey{shadow::MapInputs::of(in.call, in.settings), plugin::param(in.call, kParamFillMethod),
                       light_.range.near_plane, light_.range.far_plane};
     }
 

@@ -10,7 +10,7 @@
 #include "resolve_pass.hpp"
 
 #include "shadow/caster_reach.hpp"
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
 #include "shadow/light_fit.hpp"
 #include "shadow/map_export.hpp"
@@ -45,18 +45,18 @@ using ShadowMapTechniqueBase = shadow::MapTechniqueOf<shadow::ShadowMap2D, shado
 class ShadowMapTechnique final : public ShadowMapTechniqueBase {
 public:
     explicit ShadowMapTechnique(const antumbra_host& host)
-        : MapTechniqueOf(host, shadow::kGlslLookup2D, shadowmap::kResolveSurface) {}
+        : MapTechniqueOf(host, shadowmap::kResolveSurface) {}
 
 protected:
-    std::optional<MapKey> fit(const antumbra_call& call, const shadow::MapSettings& settings,
-                              const shadow::ShadowScene& scene) override {
+    std::optional<MapKey> fit(const shadow::MapFitInputs& in) override {
         exported_ = false;  // until this call's map is known good
-        light_ = shadow::fit_map_light(call, scene, shadow::map_layout(settings),
-                                       shadow::depth_format_info(settings.format).min_near_ratio);
+        const antumbra_call& call = in.call;
+        light_ = shadow::fit_map_light(call, in.scene, shadow::map_layout(in.settings),
+                                       shadow::depth_format_info(in.settings.format).min_near_ratio);
         if (light_.empty) return std::nullopt;
         // Keyed on the casters in this light's reach, not the whole scene's generation: an
         // instance that moves elsewhere keeps the map.
-        shadow::MapInputs inputs = shadow::MapInputs::of(call, settings);
+        shadow::MapInputs inputs = shadow::MapInputs::of(call, in.settings);
         inputs.geometry_generation = 0;
         return MapKey{inputs, light_.view_proj, shadow::casters_in_reach(*call.scene, *call.light, light_)};
     }
