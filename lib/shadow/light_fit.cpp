@@ -1,6 +1,6 @@
 #include "shadow/light_fit.hpp"
 
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 
 namespace antumbra::shadow {
 
@@ -10,8 +10,8 @@ LightSpace fit_map_light(const antumbra_call& call, const ShadowScene& scene, co
     const glm::dvec3 direction(d.direction[0], d.direction[1], d.direction[2]);
     if (d.type == ANTUMBRA_LIGHT_DIRECTIONAL) {
         CameraFrustum camera;
-        camera.view = to_dmat4(call.frame->view);
-        camera.projection = to_dmat4(call.frame->projection);
+        camera.view = plugin::to_dmat4(call.frame->view);
+        camera.projection = plugin::to_dmat4(call.frame->projection);
         camera.zero_to_one = call.frame->depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
         return fit_directional(scene, direction, camera, layout);
     }

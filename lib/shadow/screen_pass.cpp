@@ -1,6 +1,6 @@
 #include "shadow/screen_pass.hpp"
 
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 
 namespace antumbra::shadow {
 
@@ -9,7 +9,7 @@ GLuint ScreenPass::begin(const GladGLContext& gl, const antumbra_plugin_frame& f
     const GLuint program = programs_.get(gl, settings, error);
     if (!program) return 0;
     frame_.bind(gl, program, frame);
-    set_uniform(gl, program, "u_has_map", has_map ? 1 : 0);
+    plugin::set_uniform(gl, program, "u_has_map", has_map ? 1 : 0);
     return program;
 }
 

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "shadow/params.hpp"
-#include "shadow/screen_frame.hpp"
+#include "plugin/screen_frame.hpp"
 #include "shadow/screen_programs.hpp"
 
 #include <antumbra/plugin.h>
@@ -29,7 +29,7 @@ public:
 
 private:
     ScreenPrograms programs_;
-    ScreenFrame frame_;
+    plugin::ScreenFrame frame_;
 };
 
 }  // namespace antumbra::shadow

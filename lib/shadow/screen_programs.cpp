@@ -1,6 +1,6 @@
 #include "shadow/screen_programs.hpp"
 
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
 
 #include "gl/shader.hpp"
@@ -15,7 +15,7 @@ GLuint ScreenPrograms::get(const GladGLContext& gl, const MapSettings& settings,
     auto it = programs_.find(key);
     if (it != programs_.end()) return it->second.get();
     const std::string fragment =
-        std::string(kGlslScreenFrame) + kGlslReceiverOffset + lookup_ + kGlslFilterKernels + kGlslVisibilityMain + surface_;
+        std::string(plugin::kGlslScreenFrame) + kGlslReceiverOffset + lookup_ + kGlslFilterKernels + kGlslVisibilityMain + surface_;
     gl::Program program = gl::build_program(
         gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}},
         filter_defines(settings.filter, samples), error);
@@ -32,9 +32,9 @@ GLuint ScreenPrograms::get(const GladGLContext& gl, const MapSettings& settings,
 
 void ScreenPrograms::set_settings(const GladGLContext& gl, GLuint program, const MapSettings& settings) const {
     const ReceiverOffset offset = receiver_offset(settings.bias);
-    set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
-    set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);
-    if (settings.filter == Filter::poisson) set_uniform(gl, program, "u_filter_radius", settings.filter_radius);
+    plugin::set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
+    plugin::set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);
+    if (settings.filter == Filter::poisson) plugin::set_uniform(gl, program, "u_filter_radius", settings.filter_radius);
 }
 
 void ScreenPrograms::draw(const GladGLContext& gl, GLuint program) {

@@ -2,7 +2,7 @@
 #include "shadow/caster_raster_state.hpp"
 
 #include "shadow/convex.hpp"
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/map_target.hpp"
 
 #include "gl/shader.hpp"
@@ -73,7 +73,7 @@ ShadowMap2D::Counts ShadowMap2D::render(const GladGLContext& gl, const antumbra_
         }
         const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
         apply_caster_raster(gl, caster_raster(bias, mesh.flags), reversed);
-        const glm::mat4 m(light.view_proj * to_dmat4(inst.model));
+        const glm::mat4 m(light.view_proj * plugin::to_dmat4(inst.model));
         gl.UniformMatrix4fv(u_matrix, 1, GL_FALSE, glm::value_ptr(m));
         geometry_.bind(gl, mesh);
         geometry_.draw(gl, mesh, profiler);

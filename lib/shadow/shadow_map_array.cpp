@@ -2,7 +2,7 @@
 #include "shadow/caster_raster_state.hpp"
 
 #include "shadow/convex.hpp"
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/map_target.hpp"
 
 #include "gl/shader.hpp"
@@ -134,7 +134,7 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
         const antumbra_instance_data& inst = scene.instances[i];
         if (!casts_shadow(scene, inst)) continue;
         const Box box = world_box(inst);
-        const glm::dmat4 model = to_dmat4(inst.model);
+        const glm::dmat4 model = plugin::to_dmat4(inst.model);
         const int first = int(entries.size());
         for (size_t l = 0; l < frustums.size() && int(l) < layers_; ++l) {
             if (frustums[l].empty) continue;

@@ -2,7 +2,7 @@
 #include "shadow/caster_raster_state.hpp"
 
 #include "shadow/convex.hpp"
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/map_target.hpp"
 
 #include "gl/shader.hpp"
@@ -217,7 +217,7 @@ void CubeShadowMap::draw_instance(const GladGLContext& gl, GLuint program, const
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_offset_units"), float(raster.offset_units * step));
     glm::dmat4 light_from_world(1.0);
     light_from_world[3] = glm::dvec4(-light.position, 1.0);
-    const glm::mat4 m(light_from_world * to_dmat4(inst.model));
+    const glm::mat4 m(light_from_world * plugin::to_dmat4(inst.model));
     gl.ProgramUniformMatrix4fv(program, gl.GetUniformLocation(program, "u_light_from_object"), 1, GL_FALSE,
                                glm::value_ptr(m));
     geometry_.bind(gl, mesh);

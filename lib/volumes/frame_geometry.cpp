@@ -8,7 +8,7 @@ namespace antumbra::volumes {
 DepthConvention depth_convention(const antumbra_plugin_frame& frame) {
     DepthConvention d;
     d.zero_to_one = frame.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
-    d.reversed = shadow::is_reversed_depth(to_dmat4(frame.projection));
+    d.reversed = plugin::is_reversed_depth(to_dmat4(frame.projection));
     d.background = d.reversed ? 0.0f : 1.0f;
     d.far_ndc = d.reversed ? (d.zero_to_one ? 0.0f : -1.0f) : 1.0f;
     d.near_ndc = d.reversed ? 1.0f : (d.zero_to_one ? 0.0f : -1.0f);

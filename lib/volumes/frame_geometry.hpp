@@ -5,7 +5,7 @@
 // check it directly.
 #pragma once
 
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 
 #include <antumbra/plugin.h>
 
@@ -14,8 +14,8 @@
 namespace antumbra::volumes {
 
 // The matrix conversion and projection tests every shadow technique shares.
-using shadow::is_orthographic;
-using shadow::to_dmat4;
+using plugin::is_orthographic;
+using plugin::to_dmat4;
 
 // How the host's depth buffer is laid out. Derived from the projection matrix itself (depth
 // decreasing with distance = reversed-Z) and frame.depth_range (the clip control), so a

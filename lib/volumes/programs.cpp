@@ -26,7 +26,7 @@ bool Programs::build(const GladGLContext& context, std::string& error) {
          common},
         {&light, "light reach",
          {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
-          {GL_FRAGMENT_SHADER, std::string(shadow::kGlslScreenFrame) + s::kLightFragment}},
+          {GL_FRAGMENT_SHADER, std::string(plugin::kGlslScreenFrame) + s::kLightFragment}},
          ""},
         {&resolve, "resolve", {{GL_VERTEX_SHADER, s::kResolveVertex}, {GL_FRAGMENT_SHADER, s::kResolveFragment}},
          ""},

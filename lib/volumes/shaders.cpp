@@ -254,7 +254,7 @@ layout(location = 7) uniform float u_range;
 layout(location = 0) out vec4 o_visibility;
 
 // Where the light reaches at all (range, spot cone); the volumes decide the rest. The host's
-// depth and the view-space position come from shadow::kGlslScreenFrame, prepended.
+// depth and the view-space position come from plugin::kGlslScreenFrame, prepended.
 void main() {
     float depth = scene_depth(ivec2(gl_FragCoord.xy));
     if (is_background(depth)) {

@@ -20,7 +20,7 @@ enum VolumeUniform : int {
 };
 
 // Uniform locations of the full-screen passes (the light pass also has the unlocated
-// uniforms of shadow::kGlslScreenFrame, which shadow::ScreenFrame sets).
+// uniforms of plugin::kGlslScreenFrame, which plugin::ScreenFrame sets).
 enum ScreenUniform : int {
     kLightView = 4,    // vec3, light position in view space
     kSpotAxis = 5,     // vec3, spot axis in view space

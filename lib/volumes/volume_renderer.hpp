@@ -13,7 +13,7 @@
 #include "volumes/programs.hpp"
 #include "volumes/silhouettes.hpp"
 
-#include "shadow/screen_frame.hpp"
+#include "plugin/screen_frame.hpp"
 
 #include "gl/objects.hpp"
 #include "gl/profiler.hpp"
@@ -125,7 +125,7 @@ private:
 
     Programs programs_;
     gl::VertexArray empty_vao_;
-    shadow::ScreenFrame screen_frame_;  // the host depth for the light pass
+    plugin::ScreenFrame screen_frame_;  // the host depth for the light pass
     CastTriangles lists_;
     uint64_t lists_scene_ = 0, lists_generation_ = 0;
     Silhouettes silhouettes_;

@@ -15,10 +15,10 @@
 #include "volume_samples.hpp"
 
 #include "shadow/area_technique.hpp"
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/map_inputs.hpp"
 #include "shadow/params.hpp"
-#include "shadow/render_target.hpp"
+#include "plugin/render_target.hpp"
 #include "shadow/shadow_map_array.hpp"
 
 #include "plugin/negotiation.hpp"
@@ -127,7 +127,7 @@ private:
         if (antumbra_status st = ensure_accumulator(frame)) return st;
         if (antumbra_status st = bind_counting_target(frame)) return st;
         const int n = int(layers_.size());
-        layer_buffer_.upload(gl(), layers_, shadow::to_dmat4(frame.view));
+        layer_buffer_.upload(gl(), layers_, plugin::to_dmat4(frame.view));
         const bool sphere = call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE;
         // A sphere divides by the samples facing p, whatever occludes them (green); with
         // nothing casting, the same pass gives the visible count too (red).
@@ -245,7 +245,7 @@ private:
     }
 
     void upload_layers(const antumbra_call& call) {
-        layer_buffer_.upload(gl(), layers_, shadow::to_dmat4(call.frame->view));
+        layer_buffer_.upload(gl(), layers_, plugin::to_dmat4(call.frame->view));
     }
 
     // Resolves layers [range.first_layer, + layer_count), whose maps the array holds from
@@ -305,7 +305,7 @@ private:
     shadow::MapLayerBuffer layer_buffer_;
     arealight::Resolve resolve_;
     std::optional<MapKey> key_;
-    shadow::RenderTarget accumulator_;  // (lit, counted) of batches, at the host's pixel positions
+    plugin::RenderTarget accumulator_;  // (lit, counted) of batches, at the host's pixel positions
     bool volumes_ = false;              // sample_technique = volumes
     arealight::VolumeSamples volume_samples_;
     gl::Framebuffer counting_fbo_;      // accumulator_ + the host's depth-stencil image

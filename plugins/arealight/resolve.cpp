@@ -1,7 +1,7 @@
 #include "resolve.hpp"
 
 #include "shadow/bias.hpp"
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
 
 #include "gl/shader.hpp"
@@ -116,9 +116,9 @@ void Resolve::draw_fullscreen(const GladGLContext& gl) {
 
 bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
                    const ResolveRange& range, std::string& error) {
-    using shadow::set_uniform;
+    using plugin::set_uniform;
     if (!resolve_) {
-        const std::string fragment = std::string(shadow::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
+        const std::string fragment = std::string(plugin::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
                                      shadow::kGlslLookupArray + kResolveMain;
         resolve_ = gl::build_program(
             gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, "", error);
@@ -141,16 +141,16 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     set_uniform(gl, program, "u_coarse", range.accumulate ? 0 : range.coarse);
     const antumbra_plugin_light_desc& d = call.light->desc;
     set_uniform(gl, program, "u_light_centre",
-                glm::dvec3(shadow::to_dmat4(call.frame->view) * glm::dvec4(d.position[0], d.position[1], d.position[2], 1.0)));
+                glm::dvec3(plugin::to_dmat4(call.frame->view) * glm::dvec4(d.position[0], d.position[1], d.position[2], 1.0)));
     draw_fullscreen(gl);
     return true;
 }
 
 bool Resolve::normalize(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int total_samples,
                         std::string& error) {
-    using shadow::set_uniform;
+    using plugin::set_uniform;
     if (!normalize_) {
-        const std::string fragment = std::string(shadow::kGlslScreenFrame) + kNormalizeMain;
+        const std::string fragment = std::string(plugin::kGlslScreenFrame) + kNormalizeMain;
         normalize_ = gl::build_program(
             gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, "", error);
         if (!normalize_) return false;

@@ -7,7 +7,7 @@
 
 #include "shadow/array_lookup.hpp"
 #include "shadow/params.hpp"
-#include "shadow/screen_frame.hpp"
+#include "plugin/screen_frame.hpp"
 
 #include "gl/objects.hpp"
 
@@ -49,7 +49,7 @@ private:
     gl::Program resolve_;
     gl::Program normalize_;
     gl::VertexArray empty_vao_;
-    shadow::ScreenFrame frame_;
+    plugin::ScreenFrame frame_;
 };
 
 }  // namespace antumbra::arealight

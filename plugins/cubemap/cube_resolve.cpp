@@ -1,6 +1,6 @@
 #include "cube_resolve.hpp"
 
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
 
 namespace antumbra::cubemap {
@@ -35,7 +35,7 @@ float surface_visibility(ivec2 px, float depth) {
 void set_cube_resolve_uniforms(const GladGLContext& gl, GLuint program, const antumbra_call& call,
                                const shadow::MapSettings& settings, const shadow::CubeLight& light,
                                const shadow::CubeShadowMap* map) {
-    using shadow::set_uniform;
+    using plugin::set_uniform;
     const antumbra_plugin_frame& frame = *call.frame;
     if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);
     // Filtering across face borders blends texels of both faces.
@@ -44,7 +44,7 @@ void set_cube_resolve_uniforms(const GladGLContext& gl, GLuint program, const an
     // origin.
     glm::dmat4 light_from_world(1.0);
     light_from_world[3] = glm::dvec4(-light.position, 1.0);
-    set_uniform(gl, program, "u_view_to_light", light_from_world * glm::inverse(shadow::to_dmat4(frame.view)));
+    set_uniform(gl, program, "u_view_to_light", light_from_world * glm::inverse(plugin::to_dmat4(frame.view)));
     set_uniform(gl, program, "u_map_resolution", double(settings.resolution));
     set_uniform(gl, program, "u_far_distance", light.range.far_plane);
     set_uniform(gl, program, "u_range", call.light->desc.range);

@@ -6,7 +6,7 @@
 
 #include "shadow/bias.hpp"
 #include "shadow/depth_format.hpp"
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
 #include "shadow/light_fit.hpp"
 #include "shadow/shadow_scene.hpp"
@@ -51,7 +51,7 @@ bool LightClassifier::Key::operator==(const Key& o) const {
 
 bool LightClassifier::ensure_programs(const GladGLContext& gl, std::string& error) {
     if (mask_program_) return true;
-    const std::string classify = std::string(shadow::kGlslScreenFrame) + s::kClassifyFragment;
+    const std::string classify = std::string(plugin::kGlslScreenFrame) + s::kClassifyFragment;
     // The map's depth direction is the format's, fixed for this plugin.
     const std::string reversed =
         std::string("#define REVERSED ") + (shadow::depth_format_info(kMapFormat).reversed ? "1\n" : "0\n");
@@ -163,7 +163,7 @@ void LightClassifier::draw_edges(const GladGLContext& gl, const antumbra_scene_d
         const volumes::Silhouettes::Volume* volume = silhouettes.find(inst.id);
         if (!volume) continue;
         const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
-        const glm::mat4 clip(light_.view_proj * shadow::to_dmat4(inst.model));
+        const glm::mat4 clip(light_.view_proj * plugin::to_dmat4(inst.model));
         gl.ProgramUniformMatrix4fv(program, s::kClipFromObject, 1, GL_FALSE, glm::value_ptr(clip));
         gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, vs::kPositions, mesh.position_buffer);
         gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, vs::kEdges, mesh.edge_buffer);
@@ -204,8 +204,8 @@ const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, 
     const bool perspective = has_map_ && light_.projection == shadow::LightProjection::perspective;
     const GLuint program = classify_programs_[perspective ? 1 : 0].get();
     screen_frame_.bind(gl, program, frame);
-    const glm::dmat4 view_from_clip = glm::inverse(shadow::to_dmat4(frame.projection));
-    const glm::mat4 m(light_.view_proj * glm::inverse(shadow::to_dmat4(frame.view)) * view_from_clip);
+    const glm::dmat4 view_from_clip = glm::inverse(plugin::to_dmat4(frame.projection));
+    const glm::mat4 m(light_.view_proj * glm::inverse(plugin::to_dmat4(frame.view)) * view_from_clip);
     const glm::vec4 view_w_row(glm::row(view_from_clip, 3));
     float ulp_abs = 0.0f, ulp_rel = 0.0f;
     depth_quantum(gl, frame.depth_texture, ulp_abs, ulp_rel);

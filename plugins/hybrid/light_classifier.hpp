@@ -12,7 +12,7 @@
 
 #include "shadow/light_space.hpp"
 #include "shadow/map_inputs.hpp"
-#include "shadow/screen_frame.hpp"
+#include "plugin/screen_frame.hpp"
 #include "shadow/shadow_map_2d.hpp"
 
 #include "gl/objects.hpp"
@@ -84,7 +84,7 @@ private:
     gl::Framebuffer edge_fbo_;
     int edge_resolution_ = 0;
     std::optional<Key> key_;
-    shadow::ScreenFrame screen_frame_;
+    plugin::ScreenFrame screen_frame_;
     gl::Texture class_image_;
     int class_width_ = 0, class_height_ = 0;
     gl::Buffer tiles_;

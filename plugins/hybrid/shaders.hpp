@@ -17,7 +17,7 @@ enum EdgeUniform : int {
     kMinW = 3             // float, perspective maps: clip w below which an edge is cut off
 };
 
-// Uniform locations of the classification program (besides shadow::kGlslScreenFrame's).
+// Uniform locations of the classification program (besides plugin::kGlslScreenFrame's).
 enum ClassifyUniform : int {
     kLightFromClip = 10,  // mat4, light clip from camera clip space (formed in double)
     kResolution = 11,     // int, map texels per side
@@ -42,7 +42,7 @@ enum Unit : int {
 
 extern const char* const kEdgeVertex;       // after volumes::shaders::kVolumeCommon
 extern const char* const kEdgeFragment;
-extern const char* const kClassifyFragment; // after shadow::kGlslScreenFrame
+extern const char* const kClassifyFragment; // after plugin::kGlslScreenFrame
 extern const char* const kMarkFragment;     // discard unless unsure (the stencil marks the rest)
 extern const char* const kMaskFragment;     // debug output: 1 where unsure, 0 elsewhere
 

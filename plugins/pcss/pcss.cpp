@@ -11,7 +11,7 @@
 #include "shadow/area_light.hpp"
 #include "shadow/area_technique.hpp"
 #include "shadow/array_lookup.hpp"
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/map_inputs.hpp"
 #include "shadow/params.hpp"
 #include "shadow/shadow_map_array.hpp"
@@ -52,7 +52,7 @@ protected:
         pcss.blocker_samples = plugin::param(call, kParamBlockerSamples);
         pcss.filter_samples = plugin::param(call, kParamFilterSamples);
         pcss.max_filter_texels = plugin::param(call, kParamMaxFilter);
-        layers_.upload(gl(), {layer_}, shadow::to_dmat4(call.frame->view));
+        layers_.upload(gl(), {layer_}, plugin::to_dmat4(call.frame->view));
         layers_.bind(gl());
         if (has_map_) map_.bind_for_lookup(gl(), shadow::kUnitShadowArray, shadow::kUnitShadowArrayDepth);
         profiler().begin_pass("resolve");

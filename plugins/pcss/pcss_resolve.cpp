@@ -3,7 +3,7 @@
 #include "shadow/array_lookup.hpp"
 #include "shadow/bias.hpp"
 #include "shadow/filter.hpp"
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
 
 #include "gl/shader.hpp"
@@ -114,11 +114,11 @@ void main() { o_visibility = vec4(clamp(visibility(), 0.0, 1.0), 0.0, 0.0, 1.0);
 
 bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& map,
                    const PcssSettings& pcss, bool has_map, std::string& error) {
-    using shadow::set_uniform;
+    using plugin::set_uniform;
     if (!program_ || program_samples_[0] != pcss.blocker_samples || program_samples_[1] != pcss.filter_samples) {
         const std::string defines = "#define BLOCKER_SAMPLES " + std::to_string(pcss.blocker_samples) +
                                     "\n#define FILTER_SAMPLES " + std::to_string(pcss.filter_samples) + "\n";
-        const std::string fragment = std::string(shadow::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
+        const std::string fragment = std::string(plugin::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
                                      shadow::kGlslLookupArray + kPcssMain;
         program_ = gl::build_program(
             gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, defines, error);
@@ -138,7 +138,7 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     frame_.bind(gl, program, *call.frame);
     const antumbra_plugin_light_desc& desc = call.light->desc;
     const shadow::AreaLight light = shadow::AreaLight::from(desc);
-    const glm::dmat4 view = shadow::to_dmat4(call.frame->view);
+    const glm::dmat4 view = plugin::to_dmat4(call.frame->view);
     const shadow::ReceiverOffset offset = shadow::receiver_offset(map.bias);
     set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
     set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);

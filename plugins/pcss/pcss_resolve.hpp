@@ -7,7 +7,7 @@
 
 #include "shadow/area_light.hpp"
 #include "shadow/params.hpp"
-#include "shadow/screen_frame.hpp"
+#include "plugin/screen_frame.hpp"
 
 #include "gl/objects.hpp"
 
@@ -34,7 +34,7 @@ private:
     gl::Program program_;
     int program_samples_[2] = {0, 0};
     gl::VertexArray empty_vao_;
-    shadow::ScreenFrame frame_;
+    plugin::ScreenFrame frame_;
 };
 
 }  // namespace antumbra::pcss

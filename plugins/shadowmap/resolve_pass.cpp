@@ -1,6 +1,6 @@
 #include "resolve_pass.hpp"
 
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
 #include "shadow/map_export.hpp"
 
@@ -43,10 +43,10 @@ float surface_visibility(ivec2 px, float depth) {
 
 void set_resolve_uniforms(const GladGLContext& gl, GLuint program, const antumbra_call& call,
                           const shadow::LightSpace& light, const shadow::ShadowMap2D* map) {
-    using shadow::set_uniform;
+    using plugin::set_uniform;
     const antumbra_plugin_frame& frame = *call.frame;
     const antumbra_plugin_light_desc& desc = call.light->desc;
-    const glm::dmat4 view = shadow::to_dmat4(frame.view);
+    const glm::dmat4 view = plugin::to_dmat4(frame.view);
     const glm::dmat4 inv_view = glm::inverse(view);
 
     if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);

@@ -13,11 +13,11 @@
 #include "settings.hpp"
 #include "shaders.hpp"
 
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
-#include "shadow/render_target.hpp"
-#include "shadow/screen_frame.hpp"
-#include "shadow/second_depth_layer.hpp"
+#include "plugin/render_target.hpp"
+#include "plugin/screen_frame.hpp"
+#include "plugin/second_depth_layer.hpp"
 
 #include "gl/shader.hpp"
 #include "plugin/negotiation.hpp"
@@ -31,7 +31,7 @@
 namespace {
 
 using namespace antumbra;
-using shadow::set_uniform;
+using plugin::set_uniform;
 
 class Ssao final : public plugin::Technique {
 public:
@@ -52,9 +52,9 @@ private:
     std::map<std::tuple<int, int, bool>, gl::Program> occlusion_programs_;
     gl::Program blur_program_, resolve_program_;
     gl::VertexArray empty_vao_;
-    shadow::ScreenFrame screen_frame_;
-    shadow::SecondDepthLayer layer_;
-    shadow::RenderTarget occlusion_, blurred_;
+    plugin::ScreenFrame screen_frame_;
+    plugin::SecondDepthLayer layer_;
+    plugin::RenderTarget occlusion_, blurred_;
     ssao::Method kernel_method_{};
     int kernel_count_ = 0;
     std::vector<glm::vec3> kernel_;
@@ -69,7 +69,7 @@ GLuint Ssao::occlusion_program(ssao::Method method, ssao::Halo halo, bool host_n
                                 "\n";
     gl::Program p = gl::build_program(gl(),
                                       {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
-                                       {GL_FRAGMENT_SHADER, std::string(shadow::kGlslScreenFrame) + ssao::kOcclusionPass}},
+                                       {GL_FRAGMENT_SHADER, std::string(plugin::kGlslScreenFrame) + ssao::kOcclusionPass}},
                                       defines, error);
     if (!p) return 0;
     const GLuint name = p.get();
@@ -80,7 +80,7 @@ GLuint Ssao::occlusion_program(ssao::Method method, ssao::Halo halo, bool host_n
 GLuint Ssao::program(gl::Program& slot, const char* main, std::string& error) {
     if (!slot)
         slot = gl::build_program(
-            gl(), {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, std::string(shadow::kGlslScreenFrame) + main}},
+            gl(), {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, std::string(plugin::kGlslScreenFrame) + main}},
             "", error);
     return slot.get();
 }
@@ -125,7 +125,7 @@ antumbra_status Ssao::render(const antumbra_call& call) {
         return fail(ANTUMBRA_ERROR_GL, "ssao: an occlusion framebuffer is incomplete");
 
     // Draws into the host's output (origin: the viewport's corner) or a grid target.
-    auto target = [&](shadow::RenderTarget* grid, GLuint program) -> antumbra_status {
+    auto target = [&](plugin::RenderTarget* grid, GLuint program) -> antumbra_status {
         set_uniform(gl(), program, "u_final", grid ? 0 : 1);
         if (grid) {
             grid->bind(gl());
@@ -144,7 +144,7 @@ antumbra_status Ssao::render(const antumbra_call& call) {
     profiler().begin_pass("occlusion");
     if (antumbra_status st = target(grid_targets ? &occlusion_ : nullptr, occlusion)) return st;
     screen_frame_.bind(gl(), occlusion, frame);
-    const glm::dmat4 projection = shadow::to_dmat4(frame.projection);
+    const glm::dmat4 projection = plugin::to_dmat4(frame.projection);
     set_uniform(gl(), occlusion, "u_view_to_clip", projection);
     set_uniform(gl(), occlusion, "u_pixels_per_unit", 0.5 * vp[3] * projection[1][1]);
     set_uniform(gl(), occlusion, "u_samples", s.samples);
@@ -162,8 +162,8 @@ antumbra_status Ssao::render(const antumbra_call& call) {
     if (blur) {
         profiler().begin_pass("blur");
         for (int axis = 0; axis < 2; ++axis) {
-            shadow::RenderTarget* source = axis == 0 ? &occlusion_ : &blurred_;
-            shadow::RenderTarget* destination = axis == 0 ? &blurred_ : (half ? &occlusion_ : nullptr);
+            plugin::RenderTarget* source = axis == 0 ? &occlusion_ : &blurred_;
+            plugin::RenderTarget* destination = axis == 0 ? &blurred_ : (half ? &occlusion_ : nullptr);
             if (antumbra_status st = target(destination, blur_pass)) return st;
             screen_frame_.bind(gl(), blur_pass, frame);
             gl().ProgramUniform2i(blur_pass, gl().GetUniformLocation(blur_pass, "u_step"), axis == 0, axis == 1);

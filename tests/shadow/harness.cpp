@@ -2,7 +2,7 @@
 
 #include "host/image_io.hpp"
 
-#include "shadow/frame_math.hpp"
+#include "plugin/frame_math.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
