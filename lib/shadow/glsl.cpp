@@ -124,7 +124,7 @@ float shadow_tap(vec2 texel_position) {
 )";
 
 const char* const kGlslLookupCube = R"(
-layout(binding = 2) uniform samplerCubeShadow u_shadow_cube;
+layout(binding = 2) uniform samplerCube u_shadow_cube;  // nearest, not comparing: texel_test compares
 uniform mat4 u_view_to_light;        // frame view space -> world space relative to the light
 uniform float u_map_resolution;      // per face
 uniform float u_far_distance;        // stored value = distance / far
@@ -136,7 +136,6 @@ vec3 g_plane_normal;
 float g_plane_offset;                // dot(normal, receiver)
 float g_center_ref;
 vec2 g_center;
-float g_ref_per_texel_limit;
 
 // Picks the face a light-relative direction falls on, and its position on the face grid.
 vec2 cube_face_position(vec3 d) {
@@ -163,22 +162,40 @@ float texel_world_size_cube(vec3 d) {
     return 2.0 * max(a.x, max(a.y, a.z)) / u_map_resolution;
 }
 
-// Taps are directions through points of the face's texel grid; past the face's edge they
-// continue onto the neighbouring face, and GL's seamless filtering blends across it.
-// Each tap compares the distance at which its ray meets the receiver's plane where that is
-// nearer than the centre's (as for 2D maps: not where the plane recedes).
-float shadow_tap(vec2 texel_position) {
-    vec2 st = texel_position * (2.0 / u_map_resolution) - 1.0;
-    vec3 d = g_face_m + st.x * g_face_s + st.y * g_face_t;
+// The receiver plane's stored value along the light-relative direction d: where the ray
+// meets the plane nearer than the centre's own; elsewhere (the plane recedes, or the ray
+// misses it) the centre's, as for 2D maps (concave receivers).
+float receiver_ref(vec3 d) {
     float ref = g_center_ref;
     float nd = dot(g_plane_normal, d);
     if (abs(nd) > 1e-12) {
         float t = g_plane_offset / nd;  // the ray t * d meets the plane (behind the light if t < 0)
         if (t > 0.0) ref = min(ref, t * length(d) / u_far_distance);
     }
-    float limit = g_ref_per_texel_limit * length(texel_position - g_center);
-    ref = clamp(max(ref, g_center_ref - limit), 0.0, 1.0);
-    return texture(u_shadow_cube, vec4(d, ref));
+    return clamp(ref, 0.0, 1.0);
+}
+
+// One texel of the face grid (its centre at texel_centre, in texel units; past the face's
+// edge the direction lands on the neighbouring face's nearest texel): lit when the receiver
+// plane, along the ray through this texel's centre, is no farther than what the texel
+// stores. Each texel gets its own reference because near grazing incidence the plane's
+// distance changes by many times itself across one texel: one reference for a bilinear
+// footprint is right for at most one of its texels.
+float texel_test(vec2 texel_centre) {
+    vec2 st = texel_centre * (2.0 / u_map_resolution) - 1.0;
+    vec3 d = g_face_m + st.x * g_face_s + st.y * g_face_t;
+    return receiver_ref(d) <= texture(u_shadow_cube, d).r ? 1.0 : 0.0;
+}
+
+// A bilinear comparison at a position on the face's texel grid: the four texels' own tests,
+// weighted as GL's bilinear comparison weights them.
+float shadow_tap(vec2 texel_position) {
+    vec2 c = texel_position - 0.5;
+    vec2 t0 = floor(c) + 0.5;
+    vec2 f = c - floor(c);
+    float lower = mix(texel_test(t0), texel_test(t0 + vec2(1.0, 0.0)), f.x);
+    float upper = mix(texel_test(t0 + vec2(0.0, 1.0)), texel_test(t0 + vec2(1.0, 1.0)), f.x);
+    return mix(lower, upper, f.y);
 }
 )";
 

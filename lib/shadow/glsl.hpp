@@ -11,7 +11,10 @@
 //                        shadow_tap(vec2 texel_position)`, which a lookup below defines
 //   kGlslLookup2D        a 2D map: light clip from view space, receiver-plane depth
 //   kGlslLookupCube      a cube map of light distance: direction-space taps on the face
-//                        grid, exact receiver-plane distance per tap, seamless borders
+//                        grid, each tap's four texels compared one by one against the
+//                        receiver plane's exact distance along that texel's centre ray
+//                        (read with a nearest sampler, weighted bilinearly), continuing
+//                        onto the neighbouring face past an edge
 //
 // The C++ side that sets their uniforms is screen_programs.hpp and the plugins.
 #pragma once

@@ -281,7 +281,7 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
 
 void CubeShadowMap::bind_for_lookup(const GladGLContext& gl, GLuint unit) const {
     gl.BindTextureUnit(unit, texture_.get());
-    gl.BindSampler(unit, compare_.get());
+    gl.BindSampler(unit, nearest_.get());
 }
 
 void CubeShadowMap::bind_for_distance_read(const GladGLContext& gl, GLuint program, const CubeLight& light) const {

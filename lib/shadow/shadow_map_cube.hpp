@@ -6,8 +6,9 @@
 //                                    shadowed, draw no map)
 //   ensure(gl, resolution, format)   the GL_TEXTURE_CUBE_MAP, six resolution^2 faces
 //   render(gl, scene, light, ...)    clears and fills the six faces (three methods, below)
-//   bind_for_lookup(gl, unit)        the map with its comparison sampler, for
-//                                    kGlslLookupCube (glsl.hpp: filtered receiver-plane tests)
+//   bind_for_lookup(gl, unit)        the map with a nearest, non-comparing sampler, for
+//                                    kGlslLookupCube (glsl.hpp: filtered receiver-plane tests,
+//                                    each texel against its own reference)
 //   bind_for_distance_read(gl, ...)  the map with a nearest, non-comparing sampler on
 //                                    kUnitCubeDistance and the uniforms kGlslCubeDistance
 //                                    reads. For a light-relative point p (world position
@@ -87,7 +88,8 @@ public:
     // GL state for the caller's state scope to restore.
     void render(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
                 const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler);
-    // Binds the map with its comparison sampler (bilinear, LEQUAL) to `unit`.
+    // Binds the map with its nearest, non-comparing sampler to `unit`: kGlslLookupCube
+    // compares each texel itself (its own reference) and weights them bilinearly.
     void bind_for_lookup(const GladGLContext& gl, GLuint unit) const;
     // Binds the map with a nearest, non-comparing sampler to kUnitCubeDistance and sets
     // kGlslCubeDistance's uniforms of `program` for `light` (the light it was drawn for).
@@ -96,7 +98,7 @@ public:
     bool allocated() const { return bool(texture_); }
     uint64_t memory_bytes() const;
     GLuint texture() const { return texture_.get(); }
-    GLuint sampler() const { return compare_.get(); }
+    GLuint sampler() const { return compare_.get(); }  // the comparison sampler an exported map comes with
     int resolution() const { return resolution_; }
     DepthFormat format() const { return format_; }
 

@@ -18,7 +18,6 @@ float surface_visibility(ivec2 px, float depth) {
     vec3 n = mat3(u_view_to_light) * offset_normal(px, p_view);
     vec3 to_light = -p / dist;
     vec3 q = offset_receiver(p, n, to_light, texel_world_size_cube(p));
-    float texel = texel_world_size_cube(q);
     g_center = cube_face_position(q);
 #if SHADOW_OFF_CENTRE_TAPS
     g_plane_normal = normalize(mat3(u_view_to_light) * geometric_normal(px, p_view));
@@ -27,7 +26,6 @@ float surface_visibility(ivec2 px, float depth) {
 #endif
     g_plane_offset = dot(g_plane_normal, q);
     g_center_ref = length(q) / u_far_distance;
-    g_ref_per_texel_limit = kMaxReceiverSlope * texel / u_far_distance;
     return clamp(shadow_filter(g_center), 0.0, 1.0);
 }
 )";

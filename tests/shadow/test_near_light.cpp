@@ -41,32 +41,40 @@ Totals measure_views(ReferenceWorld& rw, Technique& t, const std::string& name) 
 
 TEST_CASE("near light: a point light 1e-4 to 1 above a large receiver, cubemap at its defaults and volumes",
           "[accuracy][cubemap][volumes][near-light]") {
-    for (const char* asset : {"spot/spot.glb", "simple/teapot.glb"}) {
+    struct Model {
+        const char* asset;
+        const char* name;
+    };
+    for (const Model& model : {Model{"spot/spot.glb", "spot"}, Model{"simple/teapot.glb", "teapot"},
+                               Model{"bunny_closed_144k/bunny_closed_144k.glb", "bunny"}}) {
         for (double height : {1e-4, 1e-3, 1e-2, 0.1, 1.0}) {
-            Scene scene = model_on_ground(asset, "near");
+            Scene scene = model_on_ground(model.asset, "near");
             const antumbra::host::Bounds b = scene.bounds();
             // Beside the model, over the ground: most of the plane is seen at grazing angles.
             const glm::dvec3 light(b.center().x + 0.6 * (b.max.x - b.min.x), height, b.center().z + 0.2 * (b.max.z - b.min.z));
             scene.lights = {point_light(light)};
             ReferenceWorld rw(scene);
             char name[64];
-            std::snprintf(name, sizeof name, "near_%s_%g", asset[0] == 's' && asset[1] == 'p' ? "spot" : "teapot", height);
+            std::snprintf(name, sizeof name, "near_%s_%g", model.name, height);
             Technique cube("cubemap");
             const Totals c = measure_views(rw, cube, std::string(name) + "_cube");
             Technique volumes("volumes");
             const Totals v = measure_views(rw, volumes, std::string(name) + "_volumes");
-            INFO(asset << ", light " << height << " above the ground: cubemap " << c.misclassified << " of "
-                       << c.compared << " (" << 100.0 * double(c.misclassified) / double(c.compared) << " %, "
-                       << c.false_shadow << " falsely shadowed, " << c.edges << " edge pixels); volumes "
-                       << v.misclassified << " (" << v.false_shadow << " falsely shadowed, " << v.off_edges
-                       << " off edges)");
+            INFO(model.name << ", light " << height << " above the ground: cubemap " << c.misclassified << " of "
+                            << c.compared << " (" << 100.0 * double(c.misclassified) / double(c.compared) << " %, "
+                            << c.false_shadow << " falsely shadowed, " << c.edges << " edge pixels); volumes "
+                            << v.misclassified << " (" << v.false_shadow << " falsely shadowed, " << v.off_edges
+                            << " off edges)");
             REQUIRE(c.shadowed > 100);
-            // Not yet within the bound (docs/reliability.md): a light 0.01 above the ground
-            // (and the teapot at 0.1), where PCF taps two texels out meet the receiver-plane
-            // slope limit. Held to what the analytic caster slope reached: before it, the
-            // teapot at 0.01 had 8.9 % and spot at 0.001 1.9 % wrong.
-            const bool known_open = height == 1e-2 || (height == 0.1 && asset[7] == 't');
-            const double bound = known_open ? (height == 1e-2 ? 0.025 : 0.004) : 0.003;
+            // Not yet within the bound (docs/reliability.md): where the floor's shadow edge
+            // lies within one texel row of the light's horizon (0.01 above the ground; the
+            // bunny also at 0.001), so the map cannot place it. Held to what per-texel
+            // receiver-plane references reached: before them, the teapot at 0.01 had 2.2 %
+            // and spot 0.73 % wrong (8.9 % and, at 0.001, 1.9 % before the analytic caster
+            // slope).
+            double bound = 0.003;
+            if (height == 1e-2) bound = model.name[0] == 't' ? 0.017 : model.name[0] == 'b' ? 0.008 : 0.004;
+            if (height == 1e-3 && model.name[0] == 'b') bound = 0.0065;
             CHECK(double(c.misclassified) < bound * double(c.compared));
             // Per-triangle volumes are exact up to ties: at 1e-4 the side quads of shared ground
             // edges lie within 1e-4 rad of the ground and their depth test against it is a
