@@ -30,6 +30,7 @@ add_executable(antumbra-viewer
     material_renderer.cpp
     lighting.cpp
     light_masks.cpp
+    planned_shadows.cpp
     cost_history.cpp
     demo_tour.cpp
     accuracy_job.cpp)

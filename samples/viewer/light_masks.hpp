@@ -49,11 +49,16 @@ public:
     void render_ambient(TechniqueEntry& technique, antumbra_context* context, antumbra_scene* scene,
                         antumbra_frame_desc frame, bool measure, TechniqueCost& cost);
 
+    // For a host of the masks other than a technique (the planner writes them itself):
+    // whether light `index`'s mask holds this frame's visibility, and a mask that reads lit.
+    void mark(size_t index, bool shadowed) {
+        if (index < shadowed_.size()) shadowed_[index] = shadowed;
+    }
+    void fill_lit(size_t index) const;
+
 private:
     bool render_one(TechniqueEntry& technique, antumbra_context* context, antumbra_scene* scene, antumbra_light light,
                     antumbra_frame_desc& frame, size_t index, bool measure, TechniqueCost& cost);
-    void fill_lit(size_t index) const;
-
     const GladGLContext& gl_;
     std::vector<antumbra::gl::Texture> masks_;
     std::vector<bool> shadowed_;

@@ -8,6 +8,7 @@
 #include "cost_history.hpp"
 #include "demo_tour.hpp"
 #include "light_masks.hpp"
+#include "planned_shadows.hpp"
 #include "light_rig.hpp"
 #include "lighting.hpp"
 #include "material_renderer.hpp"
@@ -55,6 +56,7 @@ antumbra_proc glfw_proc(void*, const char* name) { return reinterpret_cast<antum
 struct ViewState {
     double azimuth = 0.35, elevation = 0.45, zoom = 1.0;
     int technique = 0;      // shadow technique (left of the wipe)
+    bool planned = false;   // the planner chooses per light instead (left of the wipe)
     int compare = -1;       // technique right of the wipe, -1 = none
     int ambient = -1;       // ambient-occlusion technique, -1 = none
     float wipe = 0.5f;      // wipe position as a fraction of the view's width
@@ -272,6 +274,7 @@ int main(int argc, char** argv) {
             MaterialRenderer materials(gl, scene);
             Lighting lighting(gl);
             LightMasks left(gl), right(gl), ambient_masks(gl);
+            PlannedShadows planned(ctx);
             std::unique_ptr<host::GBuffer> gbuffer;
             AccuracyJob accuracy(scene);
             Overlay overlay;
@@ -293,10 +296,18 @@ int main(int argc, char** argv) {
                 return i;
             };
             auto choose = [&](const std::string& name, bool for_compare) {
+                if (name == "planner" && !for_compare) {
+                    if (!planned.available()) throw std::runtime_error(planned.error());
+                    state.planned = true;
+                    return;
+                }
                 const int i = technique_named(name);
                 if (techniques.all()[size_t(i)].ambient_occlusion()) state.ambient = i;
                 else if (for_compare) state.compare = i;
-                else state.technique = i;
+                else {
+                    state.technique = i;
+                    state.planned = false;
+                }
             };
             if (!options.technique.empty()) choose(options.technique, false);
             if (!options.compare.empty()) choose(options.compare, true);
@@ -356,6 +367,9 @@ int main(int argc, char** argv) {
                             if (std::strcmp(button, "down") == 0) scripted_mouse.down = true;
                             if (std::strcmp(button, "up") == 0) scripted_mouse.down = false;
                         }
+                    } else if (a.verb == "plan") {
+                        planned.set_policy(a.argument.empty() ? "exact" : a.argument);
+                        choose("planner", false);
                     } else if (a.verb == "param") set_param_by_name(techniques.all()[size_t(state.technique)], ctx, a.argument);
                 }
 
@@ -441,8 +455,10 @@ int main(int argc, char** argv) {
                 last_x = io.MousePos.x;
                 last_y = io.MousePos.y;
                 if (!io.WantCaptureKeyboard) {
-                    if (ImGui::IsKeyPressed(GLFW_KEY_TAB))
+                    if (ImGui::IsKeyPressed(GLFW_KEY_TAB)) {
                         state.technique = next_shadow_technique(techniques, state.technique, io.KeyShift ? -1 : 1);
+                        state.planned = false;
+                    }
                     if (ImGui::IsKeyPressed(GLFW_KEY_W))
                         state.compare = state.compare >= 0 ? -1 : next_shadow_technique(techniques, state.technique, 1);
                     if (ImGui::IsKeyPressed(GLFW_KEY_A)) overlay.wanted = true;
@@ -467,7 +483,14 @@ int main(int argc, char** argv) {
                 const size_t light_count = std::max<size_t>(rig.lights().size(), 1);
                 left.ensure(scene_w, view_h, light_count);
                 TechniqueCost cost, compare_cost, ambient_cost;
-                left.render(shadow, ctx, registered.get(), rig.lights(), fd, state.measure, cost);
+                if (state.planned) {
+                    planned.render(registered.get(), rig.lights(), fd, left, state.measure, cost);
+                    if (options.frames > 0) planned.print_when_changed();
+                } else {
+                    left.render(shadow, ctx, registered.get(), rig.lights(), fd, state.measure, cost);
+                }
+                // What the left of the wipe shows, as labels name it.
+                const std::string shown = state.planned ? "planner (" + planned.policy_text() + ")" : shadow.name();
                 TechniqueEntry* compare = state.compare >= 0 ? &techniques.all()[size_t(state.compare)] : nullptr;
                 if (compare) {
                     right.ensure(scene_w, view_h, light_count);
@@ -507,11 +530,11 @@ int main(int argc, char** argv) {
                     overlay.wanted = false;
                     if (rig.lights().empty() || !left.shadowed(size_t(selected))) {
                         overlay.message = rig.lights().empty() ? "no light to compare"
-                                                               : shadow.name() + " does not shadow the selected light";
+                                                               : shown + " does not shadow the selected light";
                         if (options.frames > 0) std::printf("accuracy: %s\n", overlay.message.c_str());
                     } else {
                         AccuracyRequest r;
-                        r.label = shadow.name() + ", light " + std::to_string(selected) + " (" +
+                        r.label = shown + ", light " + std::to_string(selected) + " (" +
                                   light_type_label(rig.lights()[size_t(selected)].desc.type) + ")";
                         r.camera = camera;
                         r.light = rig.lights()[size_t(selected)].desc;
@@ -575,14 +598,14 @@ int main(int argc, char** argv) {
                     lighting.compose(right_rect, 0, 0.0f, -1, state.exposure);
                     ImDrawList* bg = ImGui::GetBackgroundDrawList();
                     const float half = float(scene_w) / fb_scale;
-                    bg->AddText(ImVec2(panel_w + 8, 8), IM_COL32(255, 230, 150, 255), shadow.info.name);
+                    bg->AddText(ImVec2(panel_w + 8, 8), IM_COL32(255, 230, 150, 255), shown.c_str());
                     bg->AddText(ImVec2(panel_w + half + 8, 8), IM_COL32(255, 230, 150, 255), compare->info.name);
                     bg->AddLine(ImVec2(panel_w + half, 0), ImVec2(panel_w + half, float(win_h)), IM_COL32(20, 20, 24, 255), 2.0f);
                 } else if (compare) {
                     ImDrawList* bg = ImGui::GetBackgroundDrawList();
                     const float x = panel_w + float(wipe_x) / fb_scale;
-                    bg->AddText(ImVec2(x - ImGui::CalcTextSize(shadow.info.name).x - 8, 8), IM_COL32(255, 230, 150, 255),
-                                shadow.info.name);
+                    bg->AddText(ImVec2(x - ImGui::CalcTextSize(shown.c_str()).x - 8, 8), IM_COL32(255, 230, 150, 255),
+                                shown.c_str());
                     bg->AddText(ImVec2(x + 8, 8), IM_COL32(255, 230, 150, 255), compare->info.name);
                 }
 
@@ -591,10 +614,20 @@ int main(int argc, char** argv) {
                 ImGui::SetNextWindowSize(ImVec2(panel_w, float(win_h)));
                 ImGui::Begin("antumbra", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
                 if (ImGui::CollapsingHeader("Technique", ImGuiTreeNodeFlags_DefaultOpen)) {
+                    if (planned.available()) {
+                        if (ImGui::RadioButton("planner", state.planned)) state.planned = true;
+                        if (ImGui::IsItemHovered())
+                            ImGui::SetTooltip("antumbra_plan chooses, per light, a technique or a skip (planner.h)");
+                        ImGui::SameLine();
+                        ImGui::TextDisabled("chooses per light");
+                    }
                     for (size_t i = 0; i < techniques.all().size(); ++i) {
                         const TechniqueEntry& t = techniques.all()[i];
                         if (t.ambient_occlusion()) continue;
-                        if (ImGui::RadioButton(t.info.name, state.technique == int(i))) state.technique = int(i);
+                        if (ImGui::RadioButton(t.info.name, !state.planned && state.technique == int(i))) {
+                            state.technique = int(i);
+                            state.planned = false;
+                        }
                         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", t.info.description, t.info.version);
                         light_type_chips(t);
                         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
@@ -604,10 +637,14 @@ int main(int argc, char** argv) {
                         ImGui::PopStyleColor();
                     }
                     ImGui::Separator();
-                    ImGui::Text("%s parameters", shadow.info.name);
-                    parameter_widgets(shadow, ctx);
-                    if (!shadow.last_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", shadow.last_error.c_str());
+                    if (!state.planned) {
+                        ImGui::Text("%s parameters", shadow.info.name);
+                        parameter_widgets(shadow, ctx);
+                        if (!shadow.last_error.empty())
+                            ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", shadow.last_error.c_str());
+                    }
                 }
+                if (state.planned && ImGui::CollapsingHeader("Plan", ImGuiTreeNodeFlags_DefaultOpen)) planned.panel(rig.lights());
                 if (ImGui::CollapsingHeader("Compare")) {
                     const char* preview = compare ? compare->info.name : "off";
                     if (ImGui::BeginCombo("right of the line", preview)) {
@@ -707,8 +744,8 @@ int main(int argc, char** argv) {
                 record.frame = frame;
                 record.frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
                 record.time_s = std::chrono::duration<double>(frame_start - started).count();
-                record.technique = shadow.name();
-                record.settings = shadow.settings();
+                record.technique = state.planned ? "planner" : shadow.name();
+                record.settings = state.planned ? planned.policy_text() : shadow.settings();
                 record.lights = lights_text(rig.lights());
                 record.compare = compare ? compare->name() : "";
                 record.cost = cost;

@@ -13,8 +13,10 @@ const char* const kUsage =
     "  --record      per frame: technique, settings, frame ms and per-pass GPU ms as CSV\n"
     "  --accuracy    trace the reference for the first view and show the error overlay\n"
     "  --print-widgets  print the widget generated for every parameter of every plugin\n"
+    "  --technique   NAME, or `planner`: the planner chooses per light (policy: --at 0:plan=...)\n"
     "  --at          scripted input: technique=NAME compare=NAME ao=NAME light=TYPE resize=WxH\n"
     "                iconify restore accuracy screenshot=FILE\n"
+    "                plan=exact|max_error[:FRACTION]|budget_ms[:MS] (the planner, with that policy)\n"
     "keys: Tab/Shift-Tab technique, A accuracy overlay, W wipe, F12 or P screenshot, Esc quit;\n"
     "mouse: left-drag orbits (or drags a light handle), wheel zooms\n";
 
@@ -67,7 +69,7 @@ Options parse_options(int argc, char** argv) {
             act.verb = rest.substr(0, eq);
             if (eq != std::string::npos) act.argument = rest.substr(eq + 1);
             static const char* const verbs[] = {"technique", "compare", "ao",      "light",      "resize",
-                                                "iconify",   "restore", "accuracy", "screenshot", "param", "mouse", "side-by-side"};
+                                                "iconify",   "restore", "accuracy", "screenshot", "param", "mouse", "side-by-side", "plan"};
             bool known = false;
             for (const char* v : verbs) known = known || act.verb == v;
             if (!known) throw UsageError("--at: unknown action '" + act.verb + "'");

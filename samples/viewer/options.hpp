@@ -13,7 +13,9 @@ namespace viewer {
 // ao=NAME, light=TYPE (add one), param=NAME=VALUE (of the shown technique; enum values
 // by label or number), resize=WxH, iconify, restore, accuracy, screenshot=FILE,
 // mouse=X,Y[,down|up] (the left button, in window coordinates; mouse=off gives the mouse
-// back). With --frames, frame 0 prints where each light's handles are.
+// back), plan=exact|max_error[:FRACTION]|budget_ms[:MS] (the planner shows the shadows, with
+// that policy). With --frames, frame 0 prints where each light's handles are, and the
+// planner's decisions are printed whenever they change.
 struct ScriptedAction {
     int frame = 0;
     std::string verb;
@@ -22,7 +24,7 @@ struct ScriptedAction {
 
 struct Options {
     std::string scene_file;      // --scene FILE.glb (default: the built-in scene)
-    std::string technique;       // --technique NAME: the first technique shown
+    std::string technique;       // --technique NAME: the first technique shown ("planner": the planner)
     std::string compare;         // --compare NAME: wipe between --technique and NAME
     bool side_by_side = false;   // --side-by-side: the comparison in two half views instead
     std::string screenshot;      // --screenshot FILE.png: saved after the last frame

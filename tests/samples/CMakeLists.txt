@@ -7,9 +7,9 @@ if(XVFB_RUN AND TARGET antumbra-viewer)
                  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
                          $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer ${mode})
     endforeach()
-    # These two read the plugins' declarations through the Python binding too; `ambient`
+    # These read the plugins' declarations through the Python binding too; `ambient`
     # skips (77) when no ambient-occlusion plugin is built.
-    foreach(mode widgets ambient)
+    foreach(mode widgets ambient plan)
         add_test(NAME viewer_${mode}
                  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
                          $<TARGET_FILE:antumbra-viewer> ${PROJECT_BINARY_DIR}/samples-test/viewer ${mode})

@@ -5,7 +5,7 @@ pixels that change with the technique, --record rows, the accuracy overlay of an
 technique, and a window that survives being resized to 1x1 and minimised.
 
     check_viewer.py VIEWER OUT_DIR MODE    (MODE: interface, side_by_side, record, accuracy, resize,
-                                           gltf, drag, widgets, ambient)
+                                           gltf, drag, widgets, ambient, plan)
 """
 import csv
 import math
@@ -400,12 +400,70 @@ def widgets(viewer, out):
     check(any(v.endswith(" log") for v in shown.values()), "some slider is logarithmic (a LOG_SCALE parameter)")
 
 
+def plan_blocks(stdout):
+    """The planner's decisions as the viewer prints them when they change: a list of
+    (policy, [(light, type, action, technique, rest)])."""
+    blocks = []
+    for line in stdout.splitlines():
+        if line.startswith("plan: policy "):
+            blocks.append((line[len("plan: policy "):], []))
+        elif line.startswith("plan: light ") and blocks:
+            m = re.match(r"plan: light (\d+) \(([^)]*)\): (run|reuse|skip) (\S+)(.*)", line)
+            check(m is not None, f"a plan line reads 'light I (TYPE): ACTION TECHNIQUE ...': {line!r}")
+            blocks[-1][1].append((int(m.group(1)), m.group(2), m.group(3), m.group(4), m.group(5)))
+        elif line.startswith("plan: error"):
+            raise AssertionError(line)
+    return blocks
+
+
+def plan(viewer, out):
+    """The planner as the shadow source: every enabled light gets a decision the panel and
+    stdout show; under the exact policy each light runs an exact technique, and the image is
+    the one that technique gives when chosen by hand (the planner adds no pass of its own);
+    with the camera still, the next frames plan reuse; a tiny budget picks cheaper ones."""
+    info = {p["name"]: p for p in plugin_info()["plugins"]}
+    planned, direct = os.path.join(out, "planned.png"), os.path.join(out, "direct.png")
+    lights = ["--at", "0:light=spot"]
+    stdout = run(viewer, ["--technique", "planner", "--frames", "4", "--screenshot", planned] + lights)
+    blocks = plan_blocks(stdout)
+    check(len(blocks) >= 1 and blocks[0][0] == "exact", f"the exact policy's plan is printed ({len(blocks)} blocks)")
+    first = blocks[0][1]
+    check([e[0] for e in first] == [0, 1], f"one decision per light, in rig order: {[e[:4] for e in first]}")
+    for light, kind, action, technique, _ in first:
+        check(action == "run", f"light {light} ({kind}) runs on the first frame ({action})")
+        check(technique in info and info[technique]["exact"],
+              f"light {light} ({kind}): exact policy, exact technique ({technique})")
+    check(any(all(e[2] == "reuse" for e in b[1]) for b in blocks[1:]),
+          "a later frame, nothing moved, plans reuse for every light")
+    chosen = {e[3] for e in first}
+    check(len(chosen) == 1, f"both lights planned with one technique here ({sorted(chosen)})")
+    run(viewer, ["--technique", chosen.pop(), "--frames", "4", "--screenshot", direct] + lights)
+    a, b = image(planned)[:, PANEL + 4:], image(direct)[:, PANEL + 4:]
+    differs = (np.abs(a - b).max(axis=2) > 2.5 / 255).mean()
+    check(differs < 0.001, f"the planned view equals the view of the chosen technique ({differs:.3%} differ, < 0.1 %)")
+    none = os.path.join(out, "none.png")
+    run(viewer, ["--technique", "none", "--frames", "2", "--screenshot", none] + lights)
+    darker = ((luminance(image(none)[:, PANEL + 4:]) - luminance(a)) > 0.05).mean()
+    check(darker > 0.01, f"and it is shadowed: {darker:.1%} of the view darker than none's (> 1 %)")
+    stdout = run(viewer, ["--frames", "2", "--at", "0:plan=budget_ms:0.01"] + lights)
+    blocks = plan_blocks(stdout)
+    check(blocks and blocks[0][0] == "budget_ms 0.01", f"the budget policy is shown ({blocks[0][0] if blocks else None})")
+    cheap = [e[3] for e in blocks[0][1]]
+    check(all(t in info and kind_handled(info[t], e[1]) for t, e in zip(cheap, blocks[0][1])),
+          f"each light gets a technique that handles its type: {cheap}")
+    check(any(not info[t]["exact"] for t in cheap), f"a 0.01 ms budget plans a cheaper, non-exact technique: {cheap}")
+
+
+def kind_handled(plugin, kind):
+    return kind.replace("area ", "") in plugin["light_types"]
+
+
 def main():
     viewer, out, mode = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(out, exist_ok=True)
     try:
         {"interface": interface, "record": record, "accuracy": accuracy, "resize": resize, "gltf": gltf, "drag": drag, "widgets": widgets,
-         "side_by_side": side_by_side, "ambient": ambient}[mode](viewer, out)
+         "side_by_side": side_by_side, "ambient": ambient, "plan": plan}[mode](viewer, out)
     except AssertionError as e:
         print("FAIL:", e)
         return 1
