@@ -90,3 +90,39 @@ TEST_CASE("plugin paths that cannot be used say why", "[messages]") {
     unsetenv("ANTUMBRA_PLUGIN_PATH");
     fs::remove_all(dir);
 }
+
+// Issue 17: a counting technique granted fewer stencil bits than the casters may stack
+// returned a silently wrong mask. The header documents a warning; this is it, once per
+// grant and scene, and none when the grant is enough.
+TEST_CASE("too few stencil bits for a counting technique are warned about, with the grant that is enough",
+          "[messages]") {
+    BoxScene f;
+    antumbra_technique* volumes = f.make("volumes");
+    const antumbra_light light = f.registered->lights()[1];  // the point light
+    auto warnings = [&] {
+        std::vector<std::string> found;
+        for (const std::string& m : f.lib.log())
+            if (m.find("too few for this scene") != std::string::npos) found.push_back(m);
+        return found;
+    };
+    auto render = [&](uint32_t stencil_mask) {
+        antumbra_frame_desc frame = f.gbuffer.frame(f.camera, stencil_mask);
+        REQUIRE(antumbra_technique_render(volumes, f.registered->get(), light, &frame, nullptr) == ANTUMBRA_OK);
+    };
+    f.lib.clear_log();
+    render(0xFF);
+    CHECK(warnings().empty());
+    render(0x01);
+    render(0x01);  // the same grant and scene: not repeated every frame
+    const std::vector<std::string> one_bit = warnings();
+    REQUIRE(one_bit.size() == 1);
+    // The box is closed with the light outside (one light-facing crossing), the plane open
+    // (one more): a count of 2 wraps to 0 in one bit.
+    CHECK(one_bit[0] ==
+          "antumbra_technique_render: technique 'volumes' counts in 1 stencil bit (frame->stencil_mask 0x1), too "
+          "few for this scene: its casters may stack 2 deep along a light ray, and a count that reaches 2 reads as "
+          "lit; grant at least 2 bits (0x3)");
+    render(0x03);
+    CHECK(warnings().size() == 1);  // two bits are enough: nothing more
+    antumbra_technique_destroy(volumes);
+}

@@ -4,7 +4,7 @@
 // receiver (in texels at the default 1024) and by ground distance over light height, which is
 // how docs/reliability.md's analysis was made. Run:
 //   antumbra-shadow-accuracy-tests "[near-light-breakdown]"
-// NL_TECH (technique, default cubemap), NL_RES (resolution), NL_MODEL (substring of the
+// NL_TECH (technique, default cubemap), NL_RES (resolution), NL_PARAM (name=value,...), NL_MODEL (substring of the
 // asset), NL_H (one height), NL_ALL (every ground pixel by distance), NL_DUMP (some wrong
 // pixels with position, distance, elevation, value).
 #include <catch2/catch.hpp>
@@ -39,6 +39,14 @@ TEST_CASE("near light breakdown (diagnostic)", "[.][near-light-breakdown]") {
             ReferenceWorld rw(scene);
             Technique t(tech);
             if (const char* r = std::getenv("NL_RES")) t.set("resolution", std::atof(r));
+            if (const char* kv = std::getenv("NL_PARAM")) {  // name=value[,name=value...]
+                std::string rest(kv);
+                while (!rest.empty()) {
+                    const std::string one = rest.substr(0, rest.find(','));
+                    rest = rest.find(',') == std::string::npos ? "" : rest.substr(rest.find(',') + 1);
+                    t.set(one.substr(0, one.find('=')), std::atof(one.substr(one.find('=') + 1).c_str()));
+                }
+            }
             size_t compared = 0, wrong = 0;
             // key: (false?1:0, ground?1:0, log2 bucket of elevation angle in texels)
             std::map<std::tuple<int, int, int>, int> hist;
@@ -84,6 +92,11 @@ TEST_CASE("near light breakdown (diagnostic)", "[.][near-light-breakdown]") {
                 }
             }
             std::printf("%s h=%g: %zu of %zu wrong (%.3f %%)\n", asset, height, wrong, compared, 100.0 * wrong / compared);
+            if (std::getenv("NL_DUMP")) {
+                const antumbra::host::Bounds all = rw.scene().bounds();
+                std::printf("   scene x %.3f..%.3f z %.3f..%.3f (the ground's 8 x 8 grid), light (%.3f %g %.3f)\n", all.min.x,
+                            all.max.x, all.min.z, all.max.z, light.x, light.y, light.z);
+            }
             if (std::getenv("NL_ALL"))
                 for (auto& [k, n] : all_ground) std::printf("   ground r %.1f-%.1f %s: %d\n", k.first * 0.5, k.first * 0.5 + 0.5, k.second ? "lit" : "shadowed", n);
             for (auto& [k, n] : hist)

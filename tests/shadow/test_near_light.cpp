@@ -62,7 +62,7 @@ TEST_CASE("near light: a point light 1e-4 to 1 above a large receiver, cubemap a
             const Totals v = measure_views(rw, volumes, std::string(name) + "_volumes");
             INFO(model.name << ", light " << height << " above the ground: cubemap " << c.misclassified << " of "
                             << c.compared << " (" << 100.0 * double(c.misclassified) / double(c.compared) << " %, "
-                            << c.false_shadow << " falsely shadowed, " << c.edges << " edge pixels); volumes "
+                            << c.false_shadow << " falsely shadowed, " << c.off_edges << " off " << c.edges << " edge pixels); volumes "
                             << v.misclassified << " (" << v.false_shadow << " falsely shadowed, " << v.off_edges
                             << " off edges)");
             REQUIRE(c.shadowed > 100);
