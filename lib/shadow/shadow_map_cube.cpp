@@ -195,7 +195,6 @@ bool CubeShadowMap::ensure(const GladGLContext& gl, int resolution, DepthFormat 
         error = "the cube-map framebuffer (6 x " + std::to_string(resolution) + "^2) is incomplete";
         return false;
     }
-    compare_ = make_compare_sampler(gl, GL_LEQUAL, GL_CLAMP_TO_EDGE);
     nearest_ = gl::make_sampler(gl);
     for (const GLenum filter : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
         gl.SamplerParameteri(nearest_.get(), filter, GL_NEAREST);

@@ -98,7 +98,6 @@ public:
     bool allocated() const { return bool(texture_); }
     uint64_t memory_bytes() const;
     GLuint texture() const { return texture_.get(); }
-    GLuint sampler() const { return compare_.get(); }  // the comparison sampler an exported map comes with
     int resolution() const { return resolution_; }
     DepthFormat format() const { return format_; }
 
@@ -110,7 +109,6 @@ private:
 
     gl::Texture texture_;
     gl::Framebuffer fbo_;
-    gl::Sampler compare_;
     gl::Sampler nearest_;
     std::array<gl::Program, 3> programs_;  // by CubeFillMethod
     CasterGeometry geometry_;

@@ -36,8 +36,6 @@ void set_cube_resolve_uniforms(const GladGLContext& gl, GLuint program, const an
     using plugin::set_uniform;
     const antumbra_plugin_frame& frame = *call.frame;
     if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);
-    // Filtering across face borders blends texels of both faces.
-    gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     // Camera view space -> world relative to the light, in double: small even far from the
     // origin.
     glm::dmat4 light_from_world(1.0);
