@@ -8,6 +8,20 @@ namespace antumbra::cubemap {
 const char* const kCubeResolveSurface = R"(
 uniform float u_range;  // 0 = unlimited
 
+// The receiver plane's normal. The map stores facets, so the depth-derived (geometric)
+// normal is the one to extrapolate along, but its error (depth rounding over a pixel's
+// footprint) tilts the plane by some 1e-4 rad on a far floor: with a light 1e-4 above
+// it, 10 units off, that moves the plane past the light and every tap reads it wrong.
+// Where the host's normal agrees with it to within that error's order the surface is
+// flat there as far as depth can tell, and the host's normal (exact on a flat mesh) is
+// the better estimate of the same facet.
+const float kFlatAgreement = 0.99985;  // cos 1 degree
+vec3 receiver_plane_normal(ivec2 px, vec3 p_view) {
+    vec3 facet = geometric_normal(px, p_view);
+    vec3 host = receiver_normal(px, p_view);
+    return dot(facet, host) > kFlatAgreement ? host : facet;
+}
+
 float surface_visibility(ivec2 px, float depth) {
     vec3 p_view = view_position(gl_FragCoord.xy, depth);
     vec3 p = (u_view_to_light * vec4(p_view, 1.0)).xyz;
@@ -20,7 +34,7 @@ float surface_visibility(ivec2 px, float depth) {
     vec3 q = offset_receiver(p, n, to_light, texel_world_size_cube(p));
     g_center = cube_face_position(q);
 #if SHADOW_OFF_CENTRE_TAPS
-    g_plane_normal = normalize(mat3(u_view_to_light) * geometric_normal(px, p_view));
+    g_plane_normal = normalize(mat3(u_view_to_light) * receiver_plane_normal(px, p_view));
 #else
     g_plane_normal = vec3(0.0);
 #endif

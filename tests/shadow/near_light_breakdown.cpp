@@ -13,6 +13,8 @@
 #include "scenes.hpp"
 
 #include "host/camera.hpp"
+#include "host/default_scene.hpp"
+#include "host/gltf_loader.hpp"
 #include "reference/metrics.hpp"
 
 #include <cmath>
@@ -33,7 +35,13 @@ TEST_CASE("near light breakdown (diagnostic)", "[.][near-light-breakdown]") {
             if (std::getenv("NL_H") && std::atof(std::getenv("NL_H")) != height) continue;
             Scene scene = model_on_ground(asset, "near");
             const antumbra::host::Bounds b = scene.bounds();
-            const glm::dvec3 light(b.center().x + 0.6 * (b.max.x - b.min.x), height, b.center().z + 0.2 * (b.max.z - b.min.z));
+            glm::dvec3 light(b.center().x + 0.6 * (b.max.x - b.min.x), height, b.center().z + 0.2 * (b.max.z - b.min.z));
+            if (std::getenv("NL_OVER")) {  // beside the model, over the ground (its bounds, not the scene's)
+                Scene alone;
+                antumbra::host::load_gltf(antumbra::host::asset_path(asset), alone);
+                const antumbra::host::Bounds m = alone.bounds();
+                light = glm::dvec3(0.6 * (m.max.x - m.min.x), height, 0.2 * (m.max.z - m.min.z));
+            }
             scene.lights = {point_light(light)};
             const int ground = int(scene.instances.size()) - 1;
             ReferenceWorld rw(scene);
