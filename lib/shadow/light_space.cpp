@@ -99,6 +99,19 @@ glm::dmat3 light_rotation(const glm::dvec3& direction) {
     return glm::transpose(glm::dmat3(x, y, z));
 }
 
+std::vector<std::vector<glm::dvec3>> visible_receiver_hulls(const ShadowScene& scene, const CameraFrustum& camera) {
+    std::vector<std::vector<glm::dvec3>> hulls;
+    Polyhedron frustum;
+    const double tol = tolerance_for(scene.everything);
+    if (!camera_frustum(scene, camera, frustum)) return hulls;
+    for (const InstanceBounds& ib : scene.instances) {
+        if (!ib.receives || outside(frustum.planes, ib.box, tol)) continue;
+        std::vector<glm::dvec3> hull = intersection_vertices(polyhedron(ib.box), frustum, tol);
+        if (!hull.empty()) hulls.push_back(std::move(hull));
+    }
+    return hulls;
+}
+
 LightSpace fit_directional(const ShadowScene& scene, const glm::dvec3& direction, const CameraFrustum& camera,
                            const MapLayout& layout) {
     LightSpace ls;
@@ -110,14 +123,8 @@ LightSpace fit_directional(const ShadowScene& scene, const glm::dvec3& direction
 
     // What the camera can see of the receivers, as points whose hull it is.
     Extent seen;
-    Polyhedron frustum;
-    const double tol = tolerance_for(scene.everything);
-    if (camera_frustum(scene, camera, frustum)) {
-        for (const InstanceBounds& ib : scene.instances) {
-            if (!ib.receives || outside(frustum.planes, ib.box, tol)) continue;
-            for (const glm::dvec3& p : intersection_vertices(polyhedron(ib.box), frustum, tol)) seen.add(rot * p);
-        }
-    }
+    for (const std::vector<glm::dvec3>& hull : visible_receiver_hulls(scene, camera))
+        for (const glm::dvec3& p : hull) seen.add(rot * p);
     if (seen.empty()) {
         // The camera sees no receiver: no visible pixel needs this map, but keep a valid one.
         ls.empty = true;
@@ -142,7 +149,7 @@ LightSpace fit_directional(const ShadowScene& scene, const glm::dvec3& direction
     }
 
     const double extent = std::max({seen.max.x - seen.min.x, seen.max.y - seen.min.y, far_d - near_d});
-    const double min_size = std::max(extent * 1e-6, tol * 1e3);
+    const double min_size = std::max(extent * 1e-6, tolerance_for(scene.everything) * 1e3);
     double x0, sx, y0, sy;
     snap_interval(seen.min.x, seen.max.x, layout.resolution, layout.pad_texels, min_size, x0, sx);
     snap_interval(seen.min.y, seen.max.y, layout.resolution, layout.pad_texels, min_size, y0, sy);

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <vector>
 
 namespace antumbra::shadow {
 
@@ -48,6 +49,12 @@ struct MapLayout {
 // The rotation taking world directions to a light view looking along `direction`, with a
 // fixed rule for the up vector (world +y, or +z when the light travels nearly along y).
 glm::dmat3 light_rotation(const glm::dvec3& direction);
+
+// What the camera can see of each receiving instance: the vertices of the intersection of
+// its bounds with the camera's frustum (cut at the farthest receiver, so an infinite far
+// plane is finite), one list per instance that meets the frustum. Their convex hulls hold
+// every visible receiver point.
+std::vector<std::vector<glm::dvec3>> visible_receiver_hulls(const ShadowScene& scene, const CameraFrustum& camera);
 
 // Orthographic frustum for a directional light travelling along `direction`: tight around
 // what the camera can see of the receivers (its frustum clipped to each receiving

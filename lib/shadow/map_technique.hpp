@@ -57,6 +57,11 @@ protected:
     // Fits light_ to this call and returns the key the map drawn for it would have; none
     // when the fitted light is empty (no receiver it lights; no map is drawn then).
     virtual std::optional<Key> fit(const MapFitInputs& in) = 0;
+    // The key this call's map needs given the light's cached one (both from fit). By default
+    // the fitted key. A map whose texels serve more than one key returns the cached key when
+    // it serves this call (a cube map with undrawn faces, for a camera needing no other
+    // face), or the key of what to draw instead.
+    virtual Key key_given_cached(const Key& /*cached*/, const Key& wanted) { return wanted; }
     // Fills map() (allocated for the settings) for light_.
     virtual void draw_map(const antumbra_call& call, const MapSettings& settings) = 0;
     // The map pass's statistics: one pass of this name, or the map's own passes (nullptr).
@@ -100,6 +105,7 @@ protected:
             Entry& e = entries_[c.call.light->id];
             e.last_use = ++clock_;
             current_ = &e;
+            if (e.map.allocated() && e.key) key_ = key_given_cached(*e.key, key_);
             if (e.map.allocated() && e.key && *e.key == key_) {
                 ++hits_;
                 if (c.call.stats) c.call.stats->cached = 1;

@@ -10,6 +10,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <array>
+#include <string>
 
 namespace antumbra::shadow {
 
@@ -52,9 +54,10 @@ out vec3 v_position;
 void main() { v_position = light_relative(); }
 )";
 
-// Skipped only when wholly outside one clip plane of the face: then clipping would have
-// removed every fragment anyway.
+// Skipped only when wholly outside one clip plane of the face (clipping would have removed
+// every fragment anyway), or when the face is not asked for (it keeps its clear value).
 const char* const kOutsideFace = R"(
+uniform int u_face_mask;
 bool outside_face(vec4 a, vec4 b, vec4 c) {
     return (a.x > a.w && b.x > b.w && c.x > c.w) || (a.x < -a.w && b.x < -b.w && c.x < -c.w) ||
            (a.y > a.w && b.y > b.w && c.y > c.w) || (a.y < -a.w && b.y < -b.w && c.y < -c.w) ||
@@ -63,6 +66,7 @@ bool outside_face(vec4 a, vec4 b, vec4 c) {
 in vec3 v_position[];
 out vec3 f_position;
 void emit_to_face(int face) {
+    if (((u_face_mask >> face) & 1) == 0) return;
     vec4 c0 = face_clip(v_position[0], face), c1 = face_clip(v_position[1], face), c2 = face_clip(v_position[2], face);
     if (outside_face(c0, c1, c2)) return;
     gl_Layer = face; gl_Position = c0; f_position = v_position[0]; EmitVertex();
@@ -125,17 +129,18 @@ void main() {
 }
 )";
 
-Box instance_box(const antumbra_instance_data& inst) {
-    Box b;
-    b.min = glm::dvec3(inst.world_min[0], inst.world_min[1], inst.world_min[2]);
-    b.max = glm::dvec3(inst.world_max[0], inst.world_max[1], inst.world_max[2]);
-    return b;
-}
-
-// Bounds that miss a plane by more than float rounding of the positions can be skipped.
-double cull_tolerance(const Box& b, const glm::dvec3& light) {
-    const glm::dvec3 e = glm::max(glm::abs(b.min - light), glm::abs(b.max - light));
-    return 1e-5 * std::max({e.x, e.y, e.z, 1e-30});
+// The pass names of the geometry-shader fills, by the faces they draw (static: the
+// profiler keeps the pointer).
+const char* geometry_pass_name(CubeFillMethod method, CubeFaceMask faces) {
+    static const std::array<std::array<std::string, 64>, 2> kNames = [] {
+        std::array<std::array<std::string, 64>, 2> names;
+        for (CubeFaceMask m = 0; m < 64; ++m) {
+            names[0][m] = "cube_fanout" + cube_face_list(m);
+            names[1][m] = "cube_invocations" + cube_face_list(m);
+        }
+        return names;
+    }();
+    return kNames[method == CubeFillMethod::geometry_fanout ? 0 : 1][faces & kAllCubeFaces].c_str();
 }
 
 }  // namespace
@@ -225,7 +230,8 @@ void CubeShadowMap::draw_instance(const GladGLContext& gl, GLuint program, const
 }
 
 void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
-                           const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler) {
+                           const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler,
+                           CubeFaceMask faces) {
     const GLuint program = programs_[size_t(method)].get();
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.get());
     gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution_), float(resolution_));
@@ -243,28 +249,22 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
 
     // Instances entirely beyond the far distance would only write 1 over 1: skipped by
     // every method alike.
-    std::vector<const antumbra_instance_data*> casters;
-    for (uint32_t i = 0; i < scene.instance_count; ++i) {
-        const antumbra_instance_data& inst = scene.instances[i];
-        if (!casts_shadow(scene, inst)) continue;
-        const Box box = instance_box(inst);
-        if (box.distance(light.position) > light.range.far_plane * (1.0 + 1e-5)) continue;
-        casters.push_back(&inst);
-    }
+    const std::vector<const antumbra_instance_data*> casters = cube_casters(scene, light);
+    faces &= kAllCubeFaces;
 
     if (method == CubeFillMethod::six_passes) {
         static const char* const kFaceNames[6] = {"cube_face_+x", "cube_face_-x", "cube_face_+y",
                                                   "cube_face_-y", "cube_face_+z", "cube_face_-z"};
         for (int face = 0; face < 6; ++face) {
-            profiler.begin_pass(kFaceNames[face]);
+            const bool drawn = faces & (1u << face);
+            if (drawn) profiler.begin_pass(kFaceNames[face]);
             gl.NamedFramebufferTextureLayer(fbo_.get(), GL_DEPTH_ATTACHMENT, texture_.get(), 0, face);
             gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
+            if (!drawn) continue;
             gl.ProgramUniform1i(program, gl.GetUniformLocation(program, "u_face"), face);
-            const glm::dmat4 clip = cube_face_clip_from_world(face, light.position, light.range.near_plane);
-            const std::vector<Plane> planes = clip_volume_planes(clip, true, true, false);
+            const std::vector<Plane> planes = cube_face_planes(face, light);
             for (const antumbra_instance_data* inst : casters) {
-                const Box box = instance_box(*inst);
-                if (outside(planes, box, cull_tolerance(box, light.position))) continue;
+                if (!cube_face_may_touch(planes, *inst, light)) continue;
                 draw_instance(gl, program, scene, *inst, light, bias, profiler);
             }
             profiler.end_pass();
@@ -273,8 +273,10 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
         gl.NamedFramebufferTexture(fbo_.get(), GL_DEPTH_ATTACHMENT, texture_.get(), 0);
         return;
     }
-    profiler.begin_pass(method == CubeFillMethod::geometry_fanout ? "cube_fanout" : "cube_invocations");
     gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
+    if (!faces) return;
+    profiler.begin_pass(geometry_pass_name(method, faces));
+    gl.ProgramUniform1i(program, gl.GetUniformLocation(program, "u_face_mask"), int(faces));
     for (const antumbra_instance_data* inst : casters) draw_instance(gl, program, scene, *inst, light, bias, profiler);
     profiler.end_pass();
 }

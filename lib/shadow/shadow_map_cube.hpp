@@ -5,7 +5,9 @@
 //                                    (CubeLight; range.empty: nothing there can be
 //                                    shadowed, draw no map)
 //   ensure(gl, resolution, format)   the GL_TEXTURE_CUBE_MAP, six resolution^2 faces
-//   render(gl, scene, light, ...)    clears and fills the six faces (three methods, below)
+//   render(gl, scene, light, ...)    clears the six faces and fills those asked for (three
+//                                    methods, below; cube_face_culling.hpp says which a
+//                                    frame needs)
 //   bind_for_lookup(gl, unit)        the map with its comparison sampler, for
 //                                    kGlslLookupCube (glsl.hpp: filtered receiver-plane tests)
 //   bind_for_distance_read(gl, ...)  the map with a nearest, non-comparing sampler on
@@ -30,6 +32,9 @@
 //   geometry_invocations  one pass; a geometry shader with invocations = 6, invocation i
 //                         emitting the triangle to face i when it may touch it
 //
+// Faces left out of the mask hold the far distance (read as "no occluder"); the passes are
+// named by the faces drawn ("cube_face_+x" each, or "cube_fanout +x-y": the face list).
+//
 // All three produce the same texels bit for bit: positions are the same float products in
 // every stage (`precise`), face projections are exact permutations, and a triangle or
 // instance is skipped only when it lies wholly outside one plane of a face (so clipping
@@ -42,6 +47,7 @@
 
 #include "shadow/bias.hpp"
 #include "shadow/caster_geometry.hpp"
+#include "shadow/cube_face_culling.hpp"
 #include "shadow/depth_format.hpp"
 #include "shadow/glsl.hpp"
 #include "shadow/light_space.hpp"
@@ -83,10 +89,12 @@ public:
     // (Re)allocates the cube for this size and format (nothing when unchanged). False with
     // `error` set when GL cannot make it.
     bool ensure(const GladGLContext& gl, int resolution, DepthFormat format, std::string& error);
-    // Fills the map; records one profiler pass per face (six_passes) or one in all. Leaves
-    // GL state for the caller's state scope to restore.
+    // Clears the map and fills the faces in `faces`; records one profiler pass per face
+    // drawn (six_passes) or one in all (none when no face is asked for). Leaves GL state
+    // for the caller's state scope to restore.
     void render(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
-                const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler);
+                const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler,
+                CubeFaceMask faces = kAllCubeFaces);
     // Binds the map with its comparison sampler (bilinear, LEQUAL) to `unit`.
     void bind_for_lookup(const GladGLContext& gl, GLuint unit) const;
     // Binds the map with a nearest, non-comparing sampler to kUnitCubeDistance and sets

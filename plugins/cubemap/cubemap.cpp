@@ -7,6 +7,7 @@
 // (cube_resolve.hpp). Bias modes and filters are lib/shadow's, shared with shadowmap.
 #include "cube_resolve.hpp"
 
+#include "shadow/cube_face_culling.hpp"
 #include "shadow/glsl.hpp"
 #include "shadow/map_inputs.hpp"
 #include "shadow/params.hpp"
@@ -23,15 +24,19 @@ namespace {
 using namespace antumbra;
 
 constexpr plugin::Param<shadow::CubeFillMethod> kParamFillMethod{shadow::kFirstPluginParamId};
+constexpr plugin::Param<bool> kParamFaceCulling{shadow::kFirstPluginParamId + 1};
 
-// The map is reused while its inputs, the fill method and near/far are as they were.
+// The map is reused while its inputs, the fill method and near/far are as they were and it
+// holds every face this call needs.
 struct MapKey {
     shadow::MapInputs inputs;
     shadow::CubeFillMethod method = shadow::CubeFillMethod::six_passes;
     double near_plane = 0.0, far_plane = 0.0;
-    bool operator==(const MapKey& o) const {
+    shadow::CubeFaceMask faces = shadow::kAllCubeFaces;  // drawn; the others cleared
+    bool same_texels_drawn(const MapKey& o) const {
         return inputs == o.inputs && method == o.method && near_plane == o.near_plane && far_plane == o.far_plane;
     }
+    bool operator==(const MapKey& o) const { return same_texels_drawn(o) && faces == o.faces; }
 };
 
 class CubeMapTechnique final : public shadow::MapTechniqueOf<shadow::CubeShadowMap, shadow::CubeLight, MapKey> {
@@ -43,12 +48,27 @@ protected:
     std::optional<MapKey> fit(const shadow::MapFitInputs& in) override {
         light_ = shadow::fit_cube_light(*in.call.light, in.scene);
         if (light_.range.empty) return std::nullopt;
+        faces_ = plugin::param(in.call, kParamFaceCulling)
+                     ? shadow::cube_faces_needed(in.call, in.scene, light_, in.settings)
+                     : shadow::kAllCubeFaces;
         return MapKey{shadow::MapInputs::of(in.call, in.settings), plugin::param(in.call, kParamFillMethod),
-                      light_.range.near_plane, light_.range.far_plane};
+                      light_.range.near_plane, light_.range.far_plane, faces_};
+    }
+
+    // Faces drawn for the same texels stay valid: a camera needing only those reuses the map,
+    // one needing another face redraws the union (so a camera moving round a static light
+    // redraws it at most a few times, never back and forth).
+    MapKey key_given_cached(const MapKey& cached, const MapKey& wanted) override {
+        MapKey key = wanted;
+        if (cached.same_texels_drawn(wanted) && (wanted.faces & ~cached.faces) == 0) key.faces = cached.faces;
+        else if (cached.same_texels_drawn(wanted)) key.faces |= cached.faces;
+        faces_ = key.faces;
+        return key;
     }
 
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
-        map().render(gl(), *call.scene, light_, settings.bias, plugin::param(call, kParamFillMethod), profiler());
+        map().render(gl(), *call.scene, light_, settings.bias, plugin::param(call, kParamFillMethod), profiler(),
+                     faces_);
     }
 
     void set_resolve_uniforms(GLuint program, const antumbra_call& call,
@@ -58,6 +78,9 @@ protected:
 
     // The cube map names its own passes: one per face, or one for the geometry-shader fill.
     const char* map_pass_name() const override { return nullptr; }
+
+private:
+    shadow::CubeFaceMask faces_ = shadow::kAllCubeFaces;  // to draw in this call
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048};
@@ -76,6 +99,11 @@ const std::vector<antumbra_param_info>& params() {
             "How the six faces are drawn: six passes with per-face culling, one pass with a fan-out geometry "
             "shader, or one pass with geometry-shader invocations. All give the same image.",
             kFillLabels, 0, ANTUMBRA_PARAM_SWEEP, kFillSweep));
+        v.push_back(plugin::param_bool(
+            kParamFaceCulling, "face_culling",
+            "Draw only the faces that hold both a caster and a receiver the camera sees (the others are "
+            "cleared to no occluder). The mask is the same as with all six faces.",
+            true));
         return v;
     }();
     return p;
