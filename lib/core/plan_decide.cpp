@@ -26,6 +26,7 @@ std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& 
             Candidate c;
             c.plugin = p.get();
             c.exact = (api.flags & ANTUMBRA_TECHNIQUE_EXACT) != 0;
+            c.control = !c.exact && api.param_count == 0;
             c.cost_ms = std::max(0.0, e.cost_ratio - 1.0) * model.unshadowed_ms;
             const double cached = e.cached_ratio >= 0.0 ? e.cached_ratio : 1.0 + 0.25 * (e.cost_ratio - 1.0);
             c.cached_ms = std::max(0.0, cached - 1.0) * model.unshadowed_ms;
@@ -39,12 +40,14 @@ std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& 
 }
 
 size_t cheapest(const std::vector<Candidate>& c) {
-    // Among configurations with a known error: one that claims nothing (a lit-everything
-    // control) is cheapest and wrong, and is taken only when nothing else handles the light.
+    // A lit-everything control is cheapest and wrong (with a calibration its error is even
+    // known): it is taken only when nothing else handles the light. Then configurations
+    // with a known error come before those without.
     size_t best = c.size();
-    for (int known = 1; known >= 0 && best == c.size(); --known)
+    for (int pass = 0; pass < 3 && best == c.size(); ++pass)
         for (size_t i = 0; i < c.size(); ++i) {
-            if (known && !(c[i].error < 1.0)) continue;
+            if (pass < 2 && c[i].control) continue;
+            if (pass == 0 && !(c[i].error < 1.0)) continue;
             if (best == c.size() || c[i].cost_ms < c[best].cost_ms ||
                 (c[i].cost_ms == c[best].cost_ms && c[i].error < c[best].error))
                 best = i;

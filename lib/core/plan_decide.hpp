@@ -19,6 +19,11 @@ struct Candidate {
     double cached_ms = 0.0;   // added frame time with its result cached
     double error = 1.0;       // in the light type's metric; 1 (worst) when unknown
     bool exact = false;       // the plugin declares ANTUMBRA_TECHNIQUE_EXACT
+    // Declares nothing to tune and no exactness: a lit-everything control like `none`. It
+    // writes 1 even beyond the light's reach and draws no shadow, so it is never the
+    // "cheapest" technique while another handles the light, however well its (measured)
+    // error is known.
+    bool control = false;
 };
 
 // Whether a light type is judged by misclassified pixels (hard) or by MAE (soft, AO).
@@ -43,7 +48,10 @@ Choice choose(const std::vector<Candidate>& c, const antumbra_plan_policy& polic
 std::vector<Choice> choose_within_budget(const std::vector<std::vector<Candidate>>& per_light,
                                          const std::vector<bool>& reuse, double budget_ms);
 
-// The smallest cost (reuse or not) among a light's candidates (for SKIP entries' technique).
+// The smallest cost among a light's candidates that are no control, preferring those with a
+// known error (for SKIP entries' technique, whose reach-only call must write the reach
+// mask, and for hard-by-penumbra lights, which need a shadow); a control only when nothing
+// else handles the light.
 size_t cheapest(const std::vector<Candidate>& c);
 
 }  // namespace antumbra::core::plan

@@ -11,7 +11,8 @@ add_executable(antumbra-bench
     progress.cpp
     scaling.cpp
     batch.cpp
-    many_lights.cpp)
+    many_lights.cpp
+    plan_check.cpp)
 target_compile_definitions(antumbra-bench PRIVATE
     ANTUMBRA_PYTHON="${Python3_EXECUTABLE}"
     ANTUMBRA_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report.py"

@@ -5,6 +5,7 @@
 // results.json, results.csv and a report (plot, contact sheet, report.md).
 #include "accuracy.hpp"
 #include "many_lights.hpp"
+#include "plan_check.hpp"
 #include "measure.hpp"
 #include "options.hpp"
 #include "progress.hpp"
@@ -320,6 +321,11 @@ int run(const Options& o) {
             if (o.ground) stand_on_ground(s);
             scenes.push_back(std::move(s));
         }
+    }
+    if (o.plan_check) {
+        scenes.push_back(many_lights_city());
+        for (Scene& s : scenes) s.lights = lights_for(s, o, {});
+        return run_plan_check(o, lib, egl, scenes);
     }
     std::vector<Record> records;
     const PartialImages images(o.report);

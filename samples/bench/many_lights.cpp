@@ -1,7 +1,8 @@
 // The many-light scenario (many_lights.hpp). Per frame of the path: the host's G-buffer
 // alone (the unshadowed frame), then the naive plan (every light, the most accurate
 // technique, nothing culled or reused) and the planned one, each timed as G-buffer plus
-// every light's mask, by the wall clock between glFinish calls; then each plan's masks
+// every light's mask, by the clock --timing names (wall, or with `cpu` this process's CPU
+// time, llvmpipe's threads included) between glFinish calls; then each plan's masks
 // against the ray-traced reference of that frame. The last two frames hold everything
 // still, so they show what a frame costs when nothing moved.
 #include "many_lights.hpp"
@@ -160,6 +161,9 @@ double now_ms() {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// The clock the run's ratios use (--timing wall or cpu; the scenario has no GPU basis).
+double clock_ms(const Options& o) { return o.cpu_timing ? process_cpu_ms() : now_ms(); }
+
 struct PlanRun {
     const char* name = "";
     antumbra_planner* planner = nullptr;
@@ -172,6 +176,8 @@ void check_call(antumbra_status st, antumbra_context* ctx, const char* what) {
 }
 
 }  // namespace
+
+Scene many_lights_city() { return build_city().scene; }
 
 int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
     const GladGLContext& gl = egl.gl();
@@ -238,10 +244,10 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
         std::vector<double> none_times;
         for (int r = 0; r < std::max(1, o.frames); ++r) {
             gl.Finish();
-            const double t0 = now_ms();
+            const double t0 = clock_ms(o);
             renderer.draw_gbuffer(gbuffer, camera);
             gl.Finish();
-            none_times.push_back(now_ms() - t0);
+            none_times.push_back(clock_ms(o) - t0);
         }
         std::sort(none_times.begin(), none_times.end());
         const double none_ms = none_times[none_times.size() / 2];
@@ -263,7 +269,7 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
 
         for (PlanRun* run : {&naive, &planned}) {
             gl.Finish();
-            const double t0 = now_ms();
+            const double t0 = now_ms(), c0 = process_cpu_ms();
             gpu_clock.start();
             renderer.draw_gbuffer(gbuffer, camera);
             check_call(antumbra_plan(run->planner, registered.get(), nullptr, 0, &frame, &run->policy), lib.get(),
@@ -272,7 +278,8 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
                        "antumbra_plan_execute");
             gpu_clock.stop();
             gl.Finish();
-            const double frame_ms = now_ms() - t0;
+            const double wall_ms = now_ms() - t0, cpu_ms = process_cpu_ms() - c0;
+            const double frame_ms = o.cpu_timing ? cpu_ms : wall_ms;
 
             Record r;
             r.scene = scene.name;
@@ -280,7 +287,9 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
             r.light = "all";
             r.technique = run->name;
             r.label = run->name;
-            r.frame_median = r.frame_min = r.frame_max = r.wall_median = frame_ms;
+            r.frame_median = r.frame_min = r.frame_max = frame_ms;
+            r.wall_median = wall_ms;
+            r.cpu_median = cpu_ms;
             r.gpu_median = gpu_clock.elapsed_ms();  // GPU timestamps of the same frame, as every record has
             r.ratio_to_none = frame_ms / none_ms;
             r.renderer = egl.renderer();
@@ -340,7 +349,8 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
         antumbra_planner_destroy(run->planner);
         gl.DeleteTextures(GLsizei(run->outputs.size()), run->outputs.data());
     }
-    write_json(o.json, records, {egl.renderer(), egl.device(), "wall", o.quick ? "quick" : "default", 0, o.frames});
+    write_json(o.json, records,
+               {egl.renderer(), egl.device(), o.cpu_timing ? "cpu" : "wall", o.quick ? "quick" : "default", 0, o.frames});
     write_csv(o.csv, records);  // the common columns, as every bench run writes them
     std::printf("\nresults: %s (the planner's report per frame: %s/plan_report_frame*.json)\n", o.json.c_str(),
                 report_dir.c_str());

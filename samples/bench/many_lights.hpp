@@ -7,8 +7,12 @@
 
 #include "host/antumbra_bridge.hpp"
 #include "host/egl_context.hpp"
+#include "host/scene.hpp"
 
 namespace bench {
+
+// The scenario's city with its lights, as the path's first frame has it.
+antumbra::host::Scene many_lights_city();
 
 int run_many_lights(const Options& o, antumbra::host::Library& lib, const antumbra::host::EglContext& egl);
 

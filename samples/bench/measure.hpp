@@ -51,6 +51,10 @@ private:
     GLuint queries_[2] = {0, 0};
 };
 
+// This process's CPU time (user + system, every thread: llvmpipe's rasteriser threads
+// included), in ms. On a shared machine it counts the work done, not the waiting.
+double process_cpu_ms();
+
 struct Measurement {
     antumbra_status status = ANTUMBRA_OK;
     std::string error;                // the library's message when status is not OK

@@ -45,6 +45,11 @@ const char* kUsage =
     "                           camera path; per frame the naive plan against the planner\n"
     "  --calibration FILE       the planner's cost/accuracy model (scripts/calibrate.py)\n"
     "  --path-frames N          frames of the scenario's path (default 8, --quick 2)\n"
+    "  --plan-check             the planner's MAX_ERROR plan on every scene (the --scene files or\n"
+    "                           the built-in one, and the many_lights city) and view, each\n"
+    "                           light's error against the reference; exit 1 when one misses\n"
+    "  --plan-max-misclassified F  its target per hard light (default 0.001 = 0.1 %)\n"
+    "  --plan-max-mae F         its target per area light (default 0.01)\n"
     "  --scaling                how cost grows with triangles, lights and resolution\n"
     "  --batch                  8 spot lights: one batch call vs 8 single calls, cached and not\n"
     "  --no-report              write JSON and CSV only\n"
@@ -63,6 +68,15 @@ int to_int(const std::string& flag, const std::string& v, int lo, int hi) {
         std::exit(2);
     }
     return int(n);
+}
+double to_fraction(const std::string& flag, const std::string& v) {
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (!end || *end || !(x > 0.0) || !(x <= 1.0)) {
+        std::fprintf(stderr, "%s takes a number in (0, 1], not '%s'\n", flag.c_str(), v.c_str());
+        std::exit(2);
+    }
+    return x;
 }
 }  // namespace
 
@@ -142,6 +156,9 @@ Options parse_options(int argc, char** argv) {
         }
         else if (a == "--calibration") o.calibration = next();
         else if (a == "--path-frames") o.path_frames = to_int(a, next(), 2, 1000);
+        else if (a == "--plan-check") o.plan_check = true;
+        else if (a == "--plan-max-misclassified") o.plan_max_misclassified = to_fraction(a, next());
+        else if (a == "--plan-max-mae") o.plan_max_mae = to_fraction(a, next());
         else {
             std::fprintf(stderr, "unknown option '%s'\n", a.c_str());
             usage(2);
