@@ -26,3 +26,13 @@ if(TARGET antumbra-bench)
     set_tests_properties(bench_many_lights PROPERTIES TIMEOUT 900
         ENVIRONMENT "ANTUMBRA_REFERENCE_CACHE=${PROJECT_BINARY_DIR}/bench-many-lights/reference-cache")
 endif()
+
+# The planner's MAX_ERROR plan against the reference on every scene of the bench, and the
+# check catching a calibration that lies (tests/bench/check_plan_check.py).
+if(TARGET antumbra-bench)
+    add_test(NAME bench_plan_check
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_plan_check.py
+                     $<TARGET_FILE:antumbra-bench> ${ANTUMBRA_PLUGIN_DIR} ${PROJECT_BINARY_DIR}/bench-plan-check)
+    set_tests_properties(bench_plan_check PROPERTIES TIMEOUT 900
+        ENVIRONMENT "ANTUMBRA_REFERENCE_CACHE=${PROJECT_BINARY_DIR}/bench-plan-check/reference-cache")
+endif()
