@@ -79,7 +79,13 @@ enum {
      * ones: an entry whose light, instances in reach, technique, camera, viewport and
      * output are what they were at its last execute writes nothing (pass_count 0,
      * cached 1): its output already holds the mask. */
-    ANTUMBRA_PLAN_KEEP_OUTPUTS = 1u << 3
+    ANTUMBRA_PLAN_KEEP_OUTPUTS = 1u << 3,
+    /* MAX_ERROR: each light's target is its most accurate configuration's predicted error
+     * plus max_misclassified (hard lights) or max_mae (soft lights, AO): "no worse than the
+     * best the loaded techniques do, by this much". Where the best is exact the targets are
+     * the absolute ones; where no technique is (area lights) the planner may trade the
+     * difference between the best and the target for time. */
+    ANTUMBRA_PLAN_RELATIVE_TARGETS = 1u << 4
 };
 
 typedef struct antumbra_plan_policy {

@@ -95,8 +95,12 @@ Choice choose(const std::vector<Candidate>& c, const antumbra_plan_policy& polic
         return out;
     }
     const bool hard = hard_metric(light_type);
-    const double target = hard ? (policy.max_misclassified > 0 ? policy.max_misclassified : 0.001)
-                               : (policy.max_mae > 0 ? policy.max_mae : 0.01);
+    double target = hard ? (policy.max_misclassified > 0 ? policy.max_misclassified : 0.001)
+                         : (policy.max_mae > 0 ? policy.max_mae : 0.01);
+    if (policy.flags & ANTUMBRA_PLAN_RELATIVE_TARGETS) {
+        const size_t best = most_accurate(c, false);
+        if (best < c.size() && c[best].error < 1.0) target += c[best].error;
+    }
     size_t best = c.size();
     for (size_t i = 0; i < c.size(); ++i)
         if (c[i].error <= target && (best == c.size() || c[i].cost_ms < c[best].cost_ms ||

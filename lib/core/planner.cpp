@@ -36,7 +36,8 @@ antumbra_status check_policy(antumbra_context& ctx, const antumbra_plan_policy* 
         return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT,
                         std::string(fn) + ": policy->kind " + std::to_string(p->kind) + " is not an ANTUMBRA_POLICY_* value");
     const uint32_t known =
-        ANTUMBRA_PLAN_AMBIENT_OCCLUSION | ANTUMBRA_PLAN_NO_CULLING | ANTUMBRA_PLAN_NO_REUSE | ANTUMBRA_PLAN_KEEP_OUTPUTS;
+        ANTUMBRA_PLAN_AMBIENT_OCCLUSION | ANTUMBRA_PLAN_NO_CULLING | ANTUMBRA_PLAN_NO_REUSE | ANTUMBRA_PLAN_KEEP_OUTPUTS |
+        ANTUMBRA_PLAN_RELATIVE_TARGETS;
     if (p->flags & ~known) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": unknown bits in policy->flags");
     if (p->reserved != 0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": policy->reserved must be 0");
     for (double v : {p->max_misclassified, p->max_mae, p->budget_ms})

@@ -67,10 +67,12 @@ class Planner(OwnedHandle):
     def plan(self, scene: "Scene", frame: Frame, policy: str = "exact", *,
              lights: Optional[Sequence["SceneLight"]] = None, max_misclassified: float = 0.0,
              max_mae: float = 0.0, budget_ms: float = 0.0, ambient_occlusion: bool = False,
-             culling: bool = True, reuse: bool = True, keep_outputs: bool = False) -> List[PlanEntry]:
+             culling: bool = True, reuse: bool = True, keep_outputs: bool = False,
+             relative_targets: bool = False) -> List[PlanEntry]:
         """Plans `lights` (None = every light of the scene) for the camera of `frame`
         under a policy: "exact", "max_error" (max_misclassified for hard lights, max_mae
-        for soft ones and AO) or "budget_ms". [no-gl] Returns the entries."""
+        for soft ones and AO; with relative_targets, added to the most accurate
+        configuration's predicted error) or "budget_ms". [no-gl] Returns the entries."""
         self._require_open()
         scene._require_open()
         if policy not in POLICIES:
@@ -79,7 +81,8 @@ class Planner(OwnedHandle):
         raw.kind = POLICIES[policy]
         raw.flags = ((_abi.PLAN_AMBIENT_OCCLUSION if ambient_occlusion else 0)
                      | (0 if culling else _abi.PLAN_NO_CULLING) | (0 if reuse else _abi.PLAN_NO_REUSE)
-                     | (_abi.PLAN_KEEP_OUTPUTS if keep_outputs else 0))
+                     | (_abi.PLAN_KEEP_OUTPUTS if keep_outputs else 0)
+                     | (_abi.PLAN_RELATIVE_TARGETS if relative_targets else 0))
         raw.max_misclassified = max_misclassified
         raw.max_mae = max_mae
         raw.budget_ms = budget_ms

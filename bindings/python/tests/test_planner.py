@@ -95,6 +95,45 @@ def test_max_error_picks_the_cheapest_within_target(ctx: antumbra.Context, tmp_p
         ctx.create_planner(tmp_path / "missing.json")
 
 
+def test_a_measured_control_is_never_planned_and_relative_targets(ctx: antumbra.Context, tmp_path: Path) -> None:
+    """With a calibration the control `none` has a known error and costs nothing: it must
+    still never be the technique of a skipped light (it writes 1 beyond the reach) nor of
+    a hard-by-penumbra lamp (it draws no shadow). Relative targets are added to the most
+    accurate configuration's error."""
+    scene, lights, view, projection = build(ctx)
+    lights["panel"] = scene.add_light(Light.sphere((0.0, 3.0, 0.0), 0.8, range=12.0))
+    calibration = {"format": "antumbra-calibration/1", "unshadowed_ms": 1.0, "techniques": [
+        {"technique": "none", "light": t, "cost_ratio": 1.0, "misclassified": 0.1, "mae": 0.1}
+        for t in ("directional", "spot", "point", "sphere")] + [
+        {"technique": "arealight", "light": "sphere", "params": {"samples": 64}, "cost_ratio": 40.0, "mae": 0.030},
+        {"technique": "arealight", "light": "sphere", "params": {"samples": 16}, "cost_ratio": 12.0, "mae": 0.034},
+        {"technique": "pcss", "light": "sphere", "cost_ratio": 3.0, "mae": 0.045},
+    ]}
+    path = tmp_path / "calibration.json"
+    path.write_text(json.dumps(calibration))
+    with antumbra.Targets(ctx, SIZE, SIZE) as targets:
+        frame = targets.frame(view, projection)
+        planner = ctx.create_planner(path)
+        entries = {e.light_id: e for e in planner.plan(scene, frame, "max_error", max_mae=0.01)}
+        assert entries[lights["behind"].id].action == "skip"
+        assert entries[lights["behind"].id].technique != "none"
+        tiny = entries[lights["tiny"].id]
+        assert tiny.hard_by_penumbra and tiny.technique == "pcss"  # the cheapest that draws a shadow
+        panel = entries[lights["panel"].id]
+        assert not panel.hard_by_penumbra
+        # Absolute: nothing is within 0.01, so the most accurate.
+        assert (panel.technique, panel.params.get("samples")) == ("arealight", 64.0)
+        by_id = {e.light_id: e for e in planner.plan(scene, frame, "max_error", max_mae=0.005,
+                                                      relative_targets=True)}
+        # Relative: within 0.030 + 0.005, so 16 samples at 12x, not 64 at 40x.
+        panel = by_id[lights["panel"].id]
+        assert (panel.technique, panel.params.get("samples")) == ("arealight", 16.0)
+        by_id = {e.light_id: e for e in planner.plan(scene, frame, "max_error", max_mae=0.02, max_misclassified=0.0005,
+                                                      relative_targets=True)}
+        assert by_id[lights["panel"].id].technique == "pcss"  # 0.045 <= 0.030 + 0.02
+        assert by_id[lights["spot"].id].technique in ("volumes", "hybrid")  # exact: + 0 stays absolute
+
+
 def test_execute_writes_what_each_technique_writes_and_reuses(ctx: antumbra.Context) -> None:
     scene, lights, view, projection = build(ctx)
     order = [lights["sun"], lights["spot"], lights["behind"]]
