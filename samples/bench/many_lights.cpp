@@ -188,6 +188,7 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
     SceneRenderer renderer(gl, scene);
     GBuffer gbuffer(gl, o.width, o.height);
     const size_t light_count = scene.lights.size();
+    const bool debug = std::getenv("ANTUMBRA_MANY_LIGHTS_DEBUG") != nullptr;
 
     PlanRun naive, planned;
     naive.name = "naive";
@@ -195,11 +196,13 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
     naive.policy.struct_size = planned.policy.struct_size = sizeof(antumbra_plan_policy);
     naive.policy.kind = ANTUMBRA_POLICY_EXACT;
     naive.policy.flags = ANTUMBRA_PLAN_NO_CULLING | ANTUMBRA_PLAN_NO_REUSE;
-    // The planner at the naive plan's error plus 0.05 percentage points.
+    // The planner at the naive plan's error plus 0.05 percentage points (hard lights) or
+    // 0.01 MAE (area lights): targets relative to the most accurate configuration, which is
+    // what the naive plan runs (exact for hard lights, so there the target is absolute).
     planned.policy.kind = ANTUMBRA_POLICY_MAX_ERROR;
     planned.policy.max_misclassified = 0.0005;
     planned.policy.max_mae = 0.01;
-    planned.policy.flags = ANTUMBRA_PLAN_KEEP_OUTPUTS;
+    planned.policy.flags = ANTUMBRA_PLAN_KEEP_OUTPUTS | ANTUMBRA_PLAN_RELATIVE_TARGETS;
     for (PlanRun* run : {&naive, &planned}) {
         antumbra_planner_desc desc{};
         desc.struct_size = sizeof desc;
@@ -274,8 +277,11 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
             renderer.draw_gbuffer(gbuffer, camera);
             check_call(antumbra_plan(run->planner, registered.get(), nullptr, 0, &frame, &run->policy), lib.get(),
                        "antumbra_plan");
-            check_call(antumbra_plan_execute(run->planner, registered.get(), &frame, run->outputs.data(), 0), lib.get(),
-                       "antumbra_plan_execute");
+            // ANTUMBRA_MANY_LIGHTS_DEBUG: each light's GPU time too (timer queries add waits, so
+            // the frame times of such a run are not to be quoted).
+            check_call(antumbra_plan_execute(run->planner, registered.get(), &frame, run->outputs.data(),
+                                             debug ? ANTUMBRA_STATS_GPU_TIME : 0),
+                       lib.get(), "antumbra_plan_execute");
             gpu_clock.stop();
             gl.Finish();
             const double wall_ms = now_ms() - t0, cpu_ms = process_cpu_ms() - c0;
@@ -309,10 +315,17 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
                 const std::vector<float> mask = read_red_float(gl, run->outputs[i], o.width, o.height);
                 const ErrorFigures err = accuracy.evaluate(camera.name + "/" + std::to_string(i), camera, &light, mask,
                                                            raster, std::string());
-                if (std::getenv("ANTUMBRA_MANY_LIGHTS_DEBUG"))
-                    std::fprintf(stderr, "  %s light %u type %u action %u skip %u hard %u pen %.3f mis %.5f mae %.4f\n", run->name,
-                                 i, light.type, e.action, e.skip_reason, e.hard_by_penumbra, e.penumbra_pixels,
+                if (debug) {
+                    antumbra_technique_info info{};
+                    info.struct_size = sizeof info;
+                    if (e.plugin) antumbra_plugin_get_info(e.plugin, &info);
+                    std::fprintf(stderr,
+                                 "  %s light %u type %u %-10s action %u skip %u hard %u pen %.3f passes %u gpu %.2f ms "
+                                 "mis %.5f mae %.4f\n",
+                                 run->name, i, light.type, info.name ? info.name : "?", e.action, e.skip_reason,
+                                 e.hard_by_penumbra, e.penumbra_pixels, e.pass_count, e.gpu_ms,
                                  err.misclassified ? *err.misclassified : -1.0, err.mae ? *err.mae : -1.0);
+                }
                 if (light.type <= ANTUMBRA_LIGHT_POINT && err.misclassified) {
                     hard_sum += *err.misclassified;
                     ++hard_n;
