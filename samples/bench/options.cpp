@@ -45,6 +45,8 @@ const char* kUsage =
     "                           camera path; per frame the naive plan against the planner\n"
     "  --calibration FILE       the planner's cost/accuracy model (scripts/calibrate.py)\n"
     "  --path-frames N          frames of the scenario's path (default 8, --quick 2)\n"
+    "  --absolute-targets       the scenario's planned policy with absolute targets (0.05 %\n"
+    "                           misclassified, MAE 0.01), not relative to the naive plan's\n"
     "  --plan-check             the planner's MAX_ERROR plan on every scene (the --scene files or\n"
     "                           the built-in one, and the many_lights city) and view, each\n"
     "                           light's error against the reference; exit 1 when one misses\n"
@@ -157,6 +159,7 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--calibration") o.calibration = next();
         else if (a == "--path-frames") o.path_frames = to_int(a, next(), 2, 1000);
         else if (a == "--plan-check") o.plan_check = true;
+        else if (a == "--absolute-targets") o.absolute_targets = true;
         else if (a == "--plan-max-misclassified") o.plan_max_misclassified = to_fraction(a, next());
         else if (a == "--plan-max-mae") o.plan_max_mae = to_fraction(a, next());
         else {
