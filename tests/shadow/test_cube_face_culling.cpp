@@ -143,3 +143,46 @@ TEST_CASE("a culled cube map is reused for cameras needing no other face and red
     const Frame ref = render(world, six, world.light(), overview.camera);
     CHECK(std::memcmp(f3.visibility.data(), ref.visibility.data(), ref.visibility.size() * sizeof(float)) == 0);
 }
+
+TEST_CASE("a light inside a room seen from inside: the culled mask equals six faces across face borders",
+          "[cubemap][face_culling]") {
+    // A spherical room around the light, spheres whose shadows fall across the +x/-z and
+    // +x/+y borders of the cube, and cameras near the wall looking across the room at those
+    // shadows, the light outside their view: each sees part of the room, so some faces hold
+    // no visible receiver. (A camera that has the light in view, or stands behind it, sees a
+    // frustum that reaches round the light within the room's box, and every face is drawn:
+    // receivers are boxes.)
+    Scene s;
+    const uint32_t wall = s.add_mesh(antumbra::host::make_uv_sphere(3.0, 64, 128));
+    s.add_instance(wall, glm::dmat4(1.0), glm::vec3(0.8f), "room");
+    const uint32_t sphere = s.add_mesh(antumbra::host::make_uv_sphere(0.3, 24, 48));
+    for (const glm::dvec3& c : {glm::dvec3(1.2, 0.1, -0.3), glm::dvec3(1.1, 0.05, -1.1), glm::dvec3(1.2, 1.15, -0.6)})
+        s.add_instance(sphere, glm::translate(glm::dmat4(1.0), c), glm::vec3(0.7f), "sphere");
+    s.lights.push_back(point_light({0.0, 0.0, 0.0}));
+    World world(std::move(s));
+    size_t fewer_than_six = 0, shadow_pixels = 0;
+    const std::vector<std::pair<glm::dvec3, glm::dvec3>> eyes_targets = {
+        {{0.0, 0.0, 2.5}, {2.5, 0.0, -1.0}}, {{0.0, 0.3, 2.4}, {2.2, 1.6, -1.2}}, {{-0.5, 2.3, 1.0}, {2.4, 0.8, -1.4}}};
+    for (const auto& [eye, target] : eyes_targets) {
+        const Camera cam = look_camera(eye, target, 96, 0.7, 0.05, 20.0);
+        for (int method : {0, 1}) {
+            for (int filter : {0, 2}) {
+                INFO("eye " << eye.x << "," << eye.y << "," << eye.z << ", method " << method << ", filter " << filter);
+                Technique culled("cubemap"), six("cubemap");
+                for (Technique* t : {&culled, &six}) {
+                    t->set("fill_method", method).set("filter", filter).set("resolution", 256);
+                    without_light_culling(*t);
+                }
+                six.set("face_culling", 0);
+                const Frame a = render(world, culled, world.light(), cam);
+                const Frame b = render(world, six, world.light(), cam);
+                CHECK(std::memcmp(a.visibility.data(), b.visibility.data(), a.visibility.size() * sizeof(float)) ==
+                      0);
+                if (method == 0) fewer_than_six += face_passes(a).size() < 6;
+                shadow_pixels += shadowed(a);
+            }
+        }
+    }
+    CHECK(fewer_than_six > 0);   // the culling did cull somewhere
+    CHECK(shadow_pixels > 100);  // and the shadows across the borders are in view
+}
