@@ -277,7 +277,19 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
     if (!faces) return;
     profiler.begin_pass(geometry_pass_name(method, faces));
     gl.ProgramUniform1i(program, gl.GetUniformLocation(program, "u_face_mask"), int(faces));
-    for (const antumbra_instance_data* inst : casters) draw_instance(gl, program, scene, *inst, light, bias, profiler);
+    // With faces left out, an instance that touches none of the others is not drawn at all:
+    // the geometry shader would emit none of its triangles (each lies outside a plane of
+    // every face asked for).
+    std::vector<std::vector<Plane>> asked;
+    if (faces != kAllCubeFaces)
+        for (int face = 0; face < 6; ++face)
+            if (faces & (1u << face)) asked.push_back(cube_face_planes(face, light));
+    for (const antumbra_instance_data* inst : casters) {
+        const bool touches = asked.empty() || std::any_of(asked.begin(), asked.end(), [&](const auto& planes) {
+                                 return cube_face_may_touch(planes, *inst, light);
+                             });
+        if (touches) draw_instance(gl, program, scene, *inst, light, bias, profiler);
+    }
     profiler.end_pass();
 }
 
