@@ -1,7 +1,8 @@
 // The many-light scenario (many_lights.hpp). Per frame of the path: the host's G-buffer
 // alone (the unshadowed frame), then the naive plan (every light, the most accurate
 // technique, nothing culled or reused) and the planned one, each timed as G-buffer plus
-// every light's mask, by the wall clock between glFinish calls; then each plan's masks
+// every light's mask, by the clock --timing names (wall, or with `cpu` this process's CPU
+// time, llvmpipe's threads included) between glFinish calls; then each plan's masks
 // against the ray-traced reference of that frame. The last two frames hold everything
 // still, so they show what a frame costs when nothing moved.
 #include "many_lights.hpp"
@@ -160,6 +161,9 @@ double now_ms() {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// The clock the run's ratios use (--timing wall or cpu; the scenario has no GPU basis).
+double clock_ms(const Options& o) { return o.cpu_timing ? process_cpu_ms() : now_ms(); }
+
 struct PlanRun {
     const char* name = "";
     antumbra_planner* planner = nullptr;
@@ -173,6 +177,8 @@ void check_call(antumbra_status st, antumbra_context* ctx, const char* what) {
 
 }  // namespace
 
+Scene many_lights_city() { return build_city().scene; }
+
 int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
     const GladGLContext& gl = egl.gl();
     GpuClock gpu_clock(gl);
@@ -182,6 +188,7 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
     SceneRenderer renderer(gl, scene);
     GBuffer gbuffer(gl, o.width, o.height);
     const size_t light_count = scene.lights.size();
+    const bool debug = std::getenv("ANTUMBRA_MANY_LIGHTS_DEBUG") != nullptr;
 
     PlanRun naive, planned;
     naive.name = "naive";
@@ -189,11 +196,14 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
     naive.policy.struct_size = planned.policy.struct_size = sizeof(antumbra_plan_policy);
     naive.policy.kind = ANTUMBRA_POLICY_EXACT;
     naive.policy.flags = ANTUMBRA_PLAN_NO_CULLING | ANTUMBRA_PLAN_NO_REUSE;
-    // The planner at the naive plan's error plus 0.05 percentage points.
+    // The planner at the naive plan's error plus 0.05 percentage points (hard lights) or
+    // 0.01 MAE (area lights): targets relative to the most accurate configuration, which is
+    // what the naive plan runs (exact for hard lights, so there the target is absolute).
     planned.policy.kind = ANTUMBRA_POLICY_MAX_ERROR;
     planned.policy.max_misclassified = 0.0005;
     planned.policy.max_mae = 0.01;
-    planned.policy.flags = ANTUMBRA_PLAN_KEEP_OUTPUTS;
+    planned.policy.flags = uint32_t(ANTUMBRA_PLAN_KEEP_OUTPUTS) |
+                           (o.absolute_targets ? 0u : uint32_t(ANTUMBRA_PLAN_RELATIVE_TARGETS));
     for (PlanRun* run : {&naive, &planned}) {
         antumbra_planner_desc desc{};
         desc.struct_size = sizeof desc;
@@ -238,10 +248,10 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
         std::vector<double> none_times;
         for (int r = 0; r < std::max(1, o.frames); ++r) {
             gl.Finish();
-            const double t0 = now_ms();
+            const double t0 = clock_ms(o);
             renderer.draw_gbuffer(gbuffer, camera);
             gl.Finish();
-            none_times.push_back(now_ms() - t0);
+            none_times.push_back(clock_ms(o) - t0);
         }
         std::sort(none_times.begin(), none_times.end());
         const double none_ms = none_times[none_times.size() / 2];
@@ -263,16 +273,20 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
 
         for (PlanRun* run : {&naive, &planned}) {
             gl.Finish();
-            const double t0 = now_ms();
+            const double t0 = now_ms(), c0 = process_cpu_ms();
             gpu_clock.start();
             renderer.draw_gbuffer(gbuffer, camera);
             check_call(antumbra_plan(run->planner, registered.get(), nullptr, 0, &frame, &run->policy), lib.get(),
                        "antumbra_plan");
-            check_call(antumbra_plan_execute(run->planner, registered.get(), &frame, run->outputs.data(), 0), lib.get(),
-                       "antumbra_plan_execute");
+            // ANTUMBRA_MANY_LIGHTS_DEBUG: each light's GPU time too (timer queries add waits, so
+            // the frame times of such a run are not to be quoted).
+            check_call(antumbra_plan_execute(run->planner, registered.get(), &frame, run->outputs.data(),
+                                             debug ? ANTUMBRA_STATS_GPU_TIME : 0),
+                       lib.get(), "antumbra_plan_execute");
             gpu_clock.stop();
             gl.Finish();
-            const double frame_ms = now_ms() - t0;
+            const double wall_ms = now_ms() - t0, cpu_ms = process_cpu_ms() - c0;
+            const double frame_ms = o.cpu_timing ? cpu_ms : wall_ms;
 
             Record r;
             r.scene = scene.name;
@@ -280,7 +294,9 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
             r.light = "all";
             r.technique = run->name;
             r.label = run->name;
-            r.frame_median = r.frame_min = r.frame_max = r.wall_median = frame_ms;
+            r.frame_median = r.frame_min = r.frame_max = frame_ms;
+            r.wall_median = wall_ms;
+            r.cpu_median = cpu_ms;
             r.gpu_median = gpu_clock.elapsed_ms();  // GPU timestamps of the same frame, as every record has
             r.ratio_to_none = frame_ms / none_ms;
             r.renderer = egl.renderer();
@@ -300,10 +316,17 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
                 const std::vector<float> mask = read_red_float(gl, run->outputs[i], o.width, o.height);
                 const ErrorFigures err = accuracy.evaluate(camera.name + "/" + std::to_string(i), camera, &light, mask,
                                                            raster, std::string());
-                if (std::getenv("ANTUMBRA_MANY_LIGHTS_DEBUG"))
-                    std::fprintf(stderr, "  %s light %u type %u action %u skip %u hard %u pen %.3f mis %.5f mae %.4f\n", run->name,
-                                 i, light.type, e.action, e.skip_reason, e.hard_by_penumbra, e.penumbra_pixels,
+                if (debug) {
+                    antumbra_technique_info info{};
+                    info.struct_size = sizeof info;
+                    if (e.plugin) antumbra_plugin_get_info(e.plugin, &info);
+                    std::fprintf(stderr,
+                                 "  %s light %u type %u %-10s action %u skip %u hard %u pen %.3f passes %u gpu %.2f ms "
+                                 "mis %.5f mae %.4f\n",
+                                 run->name, i, light.type, info.name ? info.name : "?", e.action, e.skip_reason,
+                                 e.hard_by_penumbra, e.penumbra_pixels, e.pass_count, e.gpu_ms,
                                  err.misclassified ? *err.misclassified : -1.0, err.mae ? *err.mae : -1.0);
+                }
                 if (light.type <= ANTUMBRA_LIGHT_POINT && err.misclassified) {
                     hard_sum += *err.misclassified;
                     ++hard_n;
@@ -340,7 +363,8 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
         antumbra_planner_destroy(run->planner);
         gl.DeleteTextures(GLsizei(run->outputs.size()), run->outputs.data());
     }
-    write_json(o.json, records, {egl.renderer(), egl.device(), "wall", o.quick ? "quick" : "default", 0, o.frames});
+    write_json(o.json, records,
+               {egl.renderer(), egl.device(), o.cpu_timing ? "cpu" : "wall", o.quick ? "quick" : "default", 0, o.frames});
     write_csv(o.csv, records);  // the common columns, as every bench run writes them
     std::printf("\nresults: %s (the planner's report per frame: %s/plan_report_frame*.json)\n", o.json.c_str(),
                 report_dir.c_str());
