@@ -81,26 +81,39 @@ antumbra_status PassTechnique::run_passes(const antumbra_call& call, bool render
         assembled_ = true;
     }
     PassContext context(*this, call, rendering);
-    Binding bound = Binding::none;
+    int bound = int(Binding::none);
     for (const Pass& pass : passes_) {
         if (!rendering && pass.stage == PassStage::render_only) continue;
-        if (pass.plan) {
-            const PassPlan plan = pass.plan(context);
-            if (plan.status != ANTUMBRA_OK) return plan.status;
-            if (!plan.runs) continue;
-        }
-        const Binding needed = binding_for(pass);
-        if (needed != Binding::none && needed != bound) {
-            if (antumbra_status st = bind_output(*call.frame, needed == Binding::output_and_stencil)) return st;
-            bound = needed;
-        }
-        const bool profiled = pass.profiling == PassProfiling::one_pass;
-        if (profiled) profiler().begin_pass(pass.name.c_str());
-        const antumbra_status st = pass.run(context);
-        if (profiled) profiler().end_pass();
-        if (st != ANTUMBRA_OK) return st;
+        bool ran = false;
+        if (antumbra_status st = plan_and_run(pass, context, bound, ran)) return st;
     }
     return ANTUMBRA_OK;
+}
+
+antumbra_status PassTechnique::run_pass(const Pass& pass, const antumbra_call& call, bool rendering, bool& ran) {
+    PassContext context(*this, call, rendering);
+    int bound = int(Binding::none);
+    return plan_and_run(pass, context, bound, ran);
+}
+
+antumbra_status PassTechnique::plan_and_run(const Pass& pass, PassContext& context, int& bound_binding, bool& ran) {
+    ran = false;
+    if (pass.plan) {
+        const PassPlan plan = pass.plan(context);
+        if (plan.status != ANTUMBRA_OK) return plan.status;
+        if (!plan.runs) return ANTUMBRA_OK;
+    }
+    const Binding needed = binding_for(pass);
+    if (needed != Binding::none && int(needed) != bound_binding) {
+        if (antumbra_status st = bind_output(*context.call.frame, needed == Binding::output_and_stencil)) return st;
+        bound_binding = int(needed);
+    }
+    const bool profiled = pass.profiling == PassProfiling::one_pass;
+    if (profiled) profiler().begin_pass(pass.name.c_str());
+    const antumbra_status st = pass.run(context);
+    if (profiled) profiler().end_pass();
+    ran = true;
+    return st;
 }
 
 }  // namespace antumbra::plugin

@@ -100,12 +100,20 @@ protected:
     // for a map that a prepare-stage pass keeps), readable without a writer in this call.
     virtual Resources kept_resources() const { return 0; }
 
+    // Plans and runs one pass for `call` as the assembly would (binding the output when the
+    // pass writes it, profiling it when it is one_pass): for an extension's entry point that
+    // runs passes of the technique outside prepare and render (a batch's map passes). Sets
+    // `ran` to whether the pass had work.
+    antumbra_status run_pass(const Pass& pass, const antumbra_call& call, bool rendering, bool& ran);
+
     antumbra_status prepare(const antumbra_call& call) final { return run_passes(call, false); }
     antumbra_status render(const antumbra_call& call) final { return run_passes(call, true); }
 
 private:
     friend class PassContext;
     antumbra_status run_passes(const antumbra_call& call, bool rendering);
+    // `bound_binding`: the output binding made so far in this call (passes.cpp's Binding).
+    antumbra_status plan_and_run(const Pass& pass, PassContext& context, int& bound_binding, bool& ran);
 
     std::vector<Pass> passes_;
     bool assembled_ = false;

@@ -51,7 +51,7 @@ vec3 facing_camera(vec3 n, vec3 p) {
 
 // The normal of the surface as rasterised (a mesh's facet), from the depth around the
 // pixel: what receiver-plane depth extrapolates along, since the map stores the facets.
-vec3 geometric_normal(ivec2 px, vec3 p) {
+vec3 geometric_normal_of(ivec2 px, vec3 p) {
     vec3 n = reconstructed_normal(px, p);
     if (!(dot(n, n) > 1e-20)) n = towards_camera(p);
     return facing_camera(n, p);
@@ -59,7 +59,7 @@ vec3 geometric_normal(ivec2 px, vec3 p) {
 
 // Unit view-space normal facing the camera: the host's (smooth) normal when it gave one,
 // else the geometric one. The bias's normal offset moves along it.
-vec3 receiver_normal(ivec2 px, vec3 p) {
+vec3 receiver_normal_of(ivec2 px, vec3 p) {
     vec3 n = vec3(0.0);
     if (u_normal_source != 0) {
         vec3 t = texelFetch(u_scene_normals, px, 0).xyz;
@@ -70,6 +70,26 @@ vec3 receiver_normal(ivec2 px, vec3 p) {
     if (!(dot(n, n) > 1e-20)) n = towards_camera(p);
     return facing_camera(n, p);
 }
+
+#ifdef SCREEN_FRAME_ONE_SURFACE
+// Every call in this invocation asks about the pixel's own surface (a screen pass that
+// resolves many lights per pixel): each normal is computed once, with the same result.
+vec3 g_geometric_normal, g_receiver_normal;
+bool g_has_geometric_normal = false, g_has_receiver_normal = false;
+vec3 geometric_normal(ivec2 px, vec3 p) {
+    if (!g_has_geometric_normal) g_geometric_normal = geometric_normal_of(px, p);
+    g_has_geometric_normal = true;
+    return g_geometric_normal;
+}
+vec3 receiver_normal(ivec2 px, vec3 p) {
+    if (!g_has_receiver_normal) g_receiver_normal = receiver_normal_of(px, p);
+    g_has_receiver_normal = true;
+    return g_receiver_normal;
+}
+#else
+vec3 geometric_normal(ivec2 px, vec3 p) { return geometric_normal_of(px, p); }
+vec3 receiver_normal(ivec2 px, vec3 p) { return receiver_normal_of(px, p); }
+#endif
 
 // Jimenez's interleaved gradient noise: a per-pixel value in [0, 1), the same every run.
 float interleaved_gradient_noise(vec2 window_xy) {

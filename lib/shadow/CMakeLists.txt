@@ -20,6 +20,7 @@ add_library(antumbra_shadow STATIC
     caster_reach.cpp
     screen_programs.cpp
     screen_pass.cpp
+    batch_resolve.cpp
     light_fit.cpp
     shadow_map_array.cpp
     array_lookup.cpp

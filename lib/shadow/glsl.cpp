@@ -4,7 +4,7 @@ namespace antumbra::shadow {
 
 const char* const kGlslVisibilityMain = R"(
 layout(location = 0) out vec4 o_visibility;
-uniform int u_has_map;
+LIGHT_UNIFORM int u_has_map;
 // The technique's: visibility of the surface the host drew at `px`, of window depth `depth`.
 float surface_visibility(ivec2 px, float depth);
 void main() {
@@ -15,6 +15,11 @@ void main() {
 )";
 
 const char* const kGlslReceiverOffset = R"(
+// Uniforms that belong to one light: plain uniforms, or (in a batch) globals that main
+// loads from per-light arrays before each light (batch_resolve.hpp).
+#ifndef LIGHT_UNIFORM
+#define LIGHT_UNIFORM uniform
+#endif
 // Receiver planes steeper than this (depth per texel over texel size: lit at under 1.2
 // degrees) are treated as this steep by receiver-plane depth.
 const float kMaxReceiverSlope = 50.0;
@@ -76,11 +81,19 @@ float shadow_filter(vec2 center) {
 )";
 
 const char* const kGlslLookup2D = R"(
+#ifdef SHADOW_BATCH_LIGHTS
+// A batch (batch_resolve.hpp): light i's map on unit 2 + i; main sets g_light and the
+// LIGHT_UNIFORM globals before each light's surface_visibility().
+layout(binding = 2) uniform sampler2DShadow u_shadow_maps[SHADOW_BATCH_LIGHTS];
+int g_light;
+#define u_shadow_map u_shadow_maps[g_light]
+#else
 layout(binding = 2) uniform sampler2DShadow u_shadow_map;
-uniform mat4 u_view_to_light_clip;   // light view_proj * inverse(frame.view), formed in double
-uniform float u_map_resolution;
-uniform float u_texel_scale;         // texel world size = u_texel_scale * light clip w
-uniform float u_depth_towards_light; // -1: depth grows away from the light; +1 reversed
+#endif
+LIGHT_UNIFORM mat4 u_view_to_light_clip;   // light view_proj * inverse(frame.view), formed in double
+LIGHT_UNIFORM float u_map_resolution;
+LIGHT_UNIFORM float u_texel_scale;         // texel world size = u_texel_scale * light clip w
+LIGHT_UNIFORM float u_depth_towards_light; // -1: depth grows away from the light; +1 reversed
 
 // The receiver being filtered: texel position and depth, and d depth / d texel of its plane.
 vec3 g_receiver;

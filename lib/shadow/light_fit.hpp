@@ -10,8 +10,9 @@
 namespace antumbra::shadow {
 
 // call.light is directional or spot; `min_near_ratio` bounds a spot's near plane (the
-// depth format's precision, depth_format_info(format).min_near_ratio).
+// depth format's precision, depth_format_info(format).min_near_ratio). `previous`: this
+// light's last fit, which a directional light keeps while it still serves (fit_directional).
 LightSpace fit_map_light(const antumbra_call& call, const ShadowScene& scene, const MapLayout& layout,
-                         double min_near_ratio);
+                         double min_near_ratio, const LightSpace* previous = nullptr);
 
 }  // namespace antumbra::shadow

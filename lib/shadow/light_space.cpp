@@ -77,15 +77,32 @@ struct Extent {
     bool empty() const { return !(min.x <= max.x); }
 };
 
-// A light-space interval [lo, hi] grown by pad texels and one texel for snapping, its size
-// rounded up to a step and its start snapped to whole texels. Returns start and size.
-void snap_interval(double lo, double hi, int resolution, double pad_texels, double min_size, double& start,
-                   double& size) {
+// A light-space interval [lo, hi] grown by pad texels on each side and two texels for
+// snapping, its size rounded up to a step and its start snapped to whole texels, centred:
+// the rounding's slack is split between both ends, a margin that lets a later fit keep
+// this interval (SnappedInterval::holds). Returns start and size.
+struct SnappedInterval {
+    double start = 0.0, size = 0.0;
+    double lo = 0.0, hi = 0.0;  // what must be covered, margins included
+
+    // Whether `other` (a previous fit) can stand for this one: the same size, covering all
+    // this one must cover.
+    bool held_by(double other_start, double other_size) const {
+        return other_size == size && other_start <= lo && other_start + other_size >= hi;
+    }
+};
+
+SnappedInterval snap_interval(double lo, double hi, int resolution, double pad_texels, double min_size) {
+    SnappedInterval r;
     const double needed = std::max(hi - lo, min_size);
-    const double usable = double(resolution) - 2.0 * pad_texels - 1.0;
-    size = quantize_up(needed * double(resolution) / std::max(usable, 1.0));
-    const double texel = size / double(resolution);
-    start = std::floor((lo - pad_texels * texel) / texel) * texel;
+    const double usable = double(resolution) - 2.0 * pad_texels - 2.0;
+    r.size = quantize_up(needed * double(resolution) / std::max(usable, 1.0));
+    const double texel = r.size / double(resolution);
+    const double centre = 0.5 * (lo + hi);
+    r.start = std::floor((centre - 0.5 * r.size) / texel) * texel;
+    r.lo = centre - 0.5 * needed - pad_texels * texel;
+    r.hi = centre + 0.5 * needed + pad_texels * texel;
+    return r;
 }
 
 }  // namespace
@@ -100,7 +117,7 @@ glm::dmat3 light_rotation(const glm::dvec3& direction) {
 }
 
 LightSpace fit_directional(const ShadowScene& scene, const glm::dvec3& direction, const CameraFrustum& camera,
-                           const MapLayout& layout) {
+                           const MapLayout& layout, const LightSpace* previous) {
     LightSpace ls;
     ls.projection = LightProjection::orthographic;
     ls.resolution = layout.resolution;
@@ -143,15 +160,24 @@ LightSpace fit_directional(const ShadowScene& scene, const glm::dvec3& direction
 
     const double extent = std::max({seen.max.x - seen.min.x, seen.max.y - seen.min.y, far_d - near_d});
     const double min_size = std::max(extent * 1e-6, tol * 1e3);
-    double x0, sx, y0, sy;
-    snap_interval(seen.min.x, seen.max.x, layout.resolution, layout.pad_texels, min_size, x0, sx);
-    snap_interval(seen.min.y, seen.max.y, layout.resolution, layout.pad_texels, min_size, y0, sy);
+    const SnappedInterval ix = snap_interval(seen.min.x, seen.max.x, layout.resolution, layout.pad_texels, min_size);
+    const SnappedInterval iy = snap_interval(seen.min.y, seen.max.y, layout.resolution, layout.pad_texels, min_size);
     // Depth: a margin of 1/64 of the range on both sides (surfaces exactly at the ends are
     // kept), snapped the same way; the caster pass also clamps depth, so casters nearer
     // than the near plane still cast.
-    double n, depth_range;
-    snap_interval(near_d, far_d, 64, 1.0, min_size, n, depth_range);
-    const double f = n + depth_range;
+    const SnappedInterval iz = snap_interval(near_d, far_d, 64, 1.0, min_size);
+
+    if (previous && !ls.empty && !previous->empty && previous->projection == LightProjection::orthographic &&
+        previous->view == ls.view && previous->resolution == ls.resolution &&
+        previous->reversed_depth == ls.reversed_depth && ix.held_by(previous->box_start.x, previous->box_size.x) &&
+        iy.held_by(previous->box_start.y, previous->box_size.y) &&
+        iz.held_by(previous->box_start.z, previous->box_size.z))
+        return *previous;
+
+    const double x0 = ix.start, sx = ix.size, y0 = iy.start, sy = iy.size;
+    const double n = iz.start, f = iz.start + iz.size;
+    ls.box_start = glm::dvec3(x0, y0, n);
+    ls.box_size = glm::dvec3(sx, sy, iz.size);
 
     glm::dmat4 p(1.0);
     p[0][0] = 2.0 / sx;

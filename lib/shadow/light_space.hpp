@@ -30,6 +30,9 @@ struct LightSpace {
     // field of view (a texel at view distance d is 2 d tan_half / resolution wide).
     double texel_x = 0.0, texel_y = 0.0, tan_half = 0.0;
     bool empty = false;         // no receiver can be lit: the map need not be drawn
+    // orthographic (directional): the light-view box the map covers, as start and size per
+    // axis (x, y, and depth along the light); what a later fit may keep (fit_directional).
+    glm::dvec3 box_start{0.0}, box_size{0.0};
 };
 
 // The camera a directional light's frustum is fitted to.
@@ -52,10 +55,17 @@ glm::dmat3 light_rotation(const glm::dvec3& direction);
 // Orthographic frustum for a directional light travelling along `direction`: tight around
 // what the camera can see of the receivers (its frustum clipped to each receiving
 // instance's bounds), extended towards the light over every caster whose bounds overlap
-// that footprint. The footprint is snapped to whole texels and its size to steps of
-// 2^(1/8), so small camera moves leave the matrix unchanged (no crawling, cached maps).
+// that footprint. Its size is rounded up to steps of 2^(1/8) and its start snapped to whole
+// texels, the slack of the rounding split between both sides.
+//
+// Hysteresis: with `previous` (this light's last fit, e.g. the one its cached map was drawn
+// with), the previous frustum is returned unchanged while it still serves: same direction,
+// layout and size step on every axis (so the same texel size as a fresh fit: no accuracy is
+// given up), and it still holds everything needed with the filter's margin. A small camera
+// move then keeps the matrix, and the map stays cached; a move that needs another size or
+// leaves the box re-fits.
 LightSpace fit_directional(const ShadowScene& scene, const glm::dvec3& direction, const CameraFrustum& camera,
-                           const MapLayout& layout);
+                           const MapLayout& layout, const LightSpace* previous = nullptr);
 
 // Perspective frustum for a spot light: the cone (half angle) inscribed in the map with
 // layout.pad_texels to spare, far = the farthest receiver in the cone (at most `range` when

@@ -17,10 +17,15 @@
 #include "shadow/screen_pass.hpp"
 #include "shadow/shadow_scene.hpp"
 
+#include "plugin/frame_math.hpp"
 #include "plugin/passes.hpp"
 
+#include "shadow/batch_resolve.hpp"
+
+#include <antumbra/ext/light_batch.h>
 #include <antumbra/ext/light_cache.h>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 
@@ -65,6 +70,13 @@ protected:
     virtual void map_ready(const antumbra_call& /*call*/, const MapSettings& /*settings*/) {}
     // The resolve program's own uniforms, and the map bound (only when has_map_).
     virtual void set_resolve_uniforms(GLuint program, const antumbra_call& call, const MapSettings& settings) = 0;
+    // A technique that resolves a batch of lights in one screen pass (antumbra.light_batch/1)
+    // returns its BatchResolve, and sets light `index`'s uniforms of the batch program for
+    // light_ and current_map() (the map bound to kUnitShadowMap + index, when has_map_).
+    // nullptr: the library's per-light loop drives the technique.
+    virtual BatchResolve* batch_resolve() { return nullptr; }
+    virtual void set_batch_uniforms(GLuint /*program*/, const antumbra_call& /*call*/, const MapSettings& /*settings*/,
+                                    int /*index*/) {}
 
     uint64_t gpu_memory() const override {
         uint64_t bytes = 0;
@@ -74,7 +86,10 @@ protected:
 
     const void* extension(const char* id) override {
         static const antumbra_ext_light_cache kTable = {&ext_set_budget, &ext_invalidate, &ext_get_info};
-        return std::strcmp(id, ANTUMBRA_EXT_LIGHT_CACHE) == 0 ? &kTable : nullptr;
+        static const antumbra_ext_light_batch kBatch = {&ext_render_lights};
+        if (std::strcmp(id, ANTUMBRA_EXT_LIGHT_CACHE) == 0) return &kTable;
+        if (std::strcmp(id, ANTUMBRA_EXT_LIGHT_BATCH) == 0 && batch_resolve()) return &kBatch;
+        return nullptr;
     }
 
     std::vector<plugin::Pass> assemble() override { return {map_pass(), resolve_pass(), budget_pass()}; }
@@ -157,6 +172,13 @@ protected:
         return p;
     }
 
+    // The key of the map `light_id`'s entry holds now; nullptr when it has none (never
+    // drawn, invalidated, or its drawing failed). What a fit with hysteresis starts from.
+    const Key* cached_key(uint32_t light_id) const {
+        const auto it = entries_.find(light_id);
+        return it != entries_.end() && it->second.key && it->second.map.allocated() ? &*it->second.key : nullptr;
+    }
+
     // The map of this call's light (valid from fit's return when has_map_).
     Map& map() { return current_->map; }
     // nullptr when the call's map was evicted (a budget below one map) or none was needed.
@@ -184,6 +206,127 @@ private:
             entries_.erase(lru);  // deletes the map's GL objects
             ++evictions_;
         }
+    }
+
+    // One light of a batch as its single render would see it.
+    struct BatchCall {
+        BatchCall(const antumbra_light_batch_call& b, uint32_t i, antumbra_plugin_stats* stats);
+        BatchCall(const BatchCall&) = delete;  // call.frame points at frame
+        BatchCall& operator=(const BatchCall&) = delete;
+        antumbra_plugin_frame frame;
+        antumbra_call call{};
+    };
+
+
+    // The batch: each light's map pass (its cache entry reused or drawn, as in its single
+    // render), then one screen pass per kMaxBatchLights lights writing all their outputs.
+    // The budget is enforced after the batch, so no map of the batch is evicted before its
+    // resolve. Statistics: per light its map pass; the batch's sum adds the resolve pass.
+    antumbra_status render_batch(const antumbra_light_batch_call& b) {
+        BatchResolve& resolve = *batch_resolve();
+        gl::StateScope scope = state_scope();
+        scope.texture_units = std::max(scope.texture_units, int(kUnitShadowMap) + kMaxBatchLights);
+        return guarded("render_lights", scope, [&]() -> antumbra_status {
+            const uint32_t n = b.light_count;
+            const bool counting = b.stats || b.light_stats;
+            const uint32_t flags = b.stats ? b.stats->flags : 0;
+            std::vector<antumbra_plugin_stats> light_stats(counting ? n : 0);
+            struct Prepared {
+                Light light;
+                Entry* entry;
+                bool has_map;
+            };
+            std::vector<Prepared> prepared;
+            prepared.reserve(n);
+            const plugin::Pass pass = map_pass();
+            const uint64_t evictions_before = evictions_;
+            for (uint32_t i = 0; i < n; ++i) {
+                antumbra_plugin_stats* st = counting ? &light_stats[i] : nullptr;
+                if (st) {
+                    st->struct_size = sizeof *st;
+                    st->flags = flags;
+                }
+                const BatchCall one(b, i, st);
+                bool drew = false;
+                profiler().begin(gl(), st);
+                const antumbra_status status = run_pass(pass, one.call, true, drew);
+                profiler().end(gpu_memory());
+                if (status != ANTUMBRA_OK) return status;
+                prepared.push_back({light_, current_, has_map_});
+                if (b.light_stats) {
+                    antumbra_plugin_light_stats& ls = b.light_stats[i];
+                    ls.result = drew ? ANTUMBRA_LIGHT_RESULT_RAN
+                                     : has_map_ ? ANTUMBRA_LIGHT_RESULT_CACHED : ANTUMBRA_LIGHT_RESULT_SKIPPED;
+                    ls.pass_count = st->pass_count;
+                    ls.draw_calls = st->draw_calls;
+                    ls.gpu_ms = st->gpu_ms;
+                }
+            }
+
+            antumbra_plugin_stats resolve_stats{};
+            resolve_stats.struct_size = sizeof resolve_stats;
+            resolve_stats.flags = flags;
+            profiler().begin(gl(), b.stats ? &resolve_stats : nullptr);
+            profiler().begin_pass("resolve");
+            for (uint32_t first = 0; first < n; first += kMaxBatchLights) {
+                const int count = int(std::min<uint32_t>(n - first, kMaxBatchLights));
+                std::string error;
+                const GLuint program = resolve.begin(gl(), *b.frame, settings_, error);
+                if (program) {
+                    for (int k = 0; k < kMaxBatchLights; ++k) gl().BindTextureUnit(GLuint(kUnitShadowMap + k), 0);
+                    for (int k = 0; k < count; ++k) {
+                        const Prepared& p = prepared[first + uint32_t(k)];
+                        light_ = p.light;
+                        current_ = p.entry;
+                        has_map_ = p.has_map;
+                        const BatchCall one(b, first + uint32_t(k), nullptr);
+                        plugin::set_uniform(gl(), program, light_uniform_name("u_has_map", k).c_str(), has_map_ ? 1 : 0);
+                        set_batch_uniforms(program, one.call, settings_, k);
+                    }
+                }
+                if (!program || !resolve.draw(gl(), program, *b.frame, b.output_textures + first, count, error)) {
+                    profiler().end_pass();
+                    profiler().end(gpu_memory());
+                    return fail(ANTUMBRA_ERROR_GL, error);
+                }
+                profiler().count_draw(1);
+            }
+            profiler().end_pass();
+            enforce_budget();
+            profiler().end(gpu_memory());
+
+            if (b.light_stats)
+                for (uint32_t i = 0; i < n; ++i) b.light_stats[i].cache_bytes = gpu_memory();
+            if (b.light_stats && n > 0) b.light_stats[n - 1].evictions = uint32_t(evictions_ - evictions_before);
+            if (b.stats) {
+                antumbra_plugin_stats& sum = *b.stats;
+                bool all_cached = true;
+                auto add = [&sum](const antumbra_plugin_stats& one) {
+                    for (uint32_t p = 0; p < one.pass_count && p < ANTUMBRA_PLUGIN_MAX_PASSES; ++p) {
+                        const uint32_t at = sum.pass_count + p;
+                        if (at < ANTUMBRA_PLUGIN_MAX_PASSES) sum.passes[at] = one.passes[p];
+                    }
+                    sum.pass_count += one.pass_count;
+                    sum.draw_calls += one.draw_calls;
+                    sum.samples_passed += one.samples_passed;
+                    sum.gpu_ms += one.gpu_ms;
+                };
+                for (uint32_t i = 0; i < n; ++i) {
+                    add(light_stats[i]);
+                    all_cached = all_cached && light_stats[i].cached;
+                }
+                add(resolve_stats);
+                sum.cached = all_cached ? 1 : 0;
+                sum.gpu_memory_bytes = gpu_memory();
+            }
+            return ANTUMBRA_OK;
+        });
+    }
+
+    static antumbra_status ext_render_lights(void* instance, const antumbra_light_batch_call* call) {
+        if (!instance || !call || !call->lights || !call->output_textures || !call->frame)
+            return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+        return self(instance)->render_batch(*call);
     }
 
     static MapTechniqueOf* self(void* instance) {
@@ -221,5 +364,19 @@ private:
     MapSettings settings_;  // of this call's map pass
     Key key_{};
 };
+
+template <class Map, class Light, class Key>
+MapTechniqueOf<Map, Light, Key>::BatchCall::BatchCall(const antumbra_light_batch_call& b, uint32_t i,
+                                                      antumbra_plugin_stats* stats)
+    : frame(*b.frame) {
+    frame.output_texture = b.output_textures[i];
+    call.scene = b.scene;
+    call.light = &b.lights[i];
+    call.frame = &frame;
+    call.stats = stats;
+    call.params = b.params;
+    call.param_ids = b.param_ids;
+    call.param_count = b.param_count;
+}
 
 }  // namespace antumbra::shadow

@@ -16,21 +16,26 @@ GLuint ScreenPrograms::get(const GladGLContext& gl, const MapSettings& settings,
     if (it != programs_.end()) return it->second.get();
     const std::string fragment =
         std::string(plugin::kGlslScreenFrame) + kGlslReceiverOffset + lookup_ + kGlslFilterKernels + kGlslVisibilityMain + surface_;
-    gl::Program program = gl::build_program(
-        gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}},
-        filter_defines(settings.filter, samples), error);
+    gl::Program program = build(gl, fragment, filter_defines(settings.filter, samples), samples, error);
     if (!program) return 0;
-    if (samples > 0) {
-        const std::vector<glm::vec2> disc = poisson_disc(samples);
-        gl.ProgramUniform2fv(program.get(), gl.GetUniformLocation(program.get(), "u_poisson"), GLsizei(disc.size()),
-                             glm::value_ptr(disc[0]));
-    }
     const GLuint name = program.get();
     programs_.emplace(key, std::move(program));
     return name;
 }
 
-void ScreenPrograms::set_settings(const GladGLContext& gl, GLuint program, const MapSettings& settings) const {
+gl::Program ScreenPrograms::build(const GladGLContext& gl, const std::string& fragment, const std::string& defines,
+                                  int poisson_samples, std::string& error) {
+    gl::Program program = gl::build_program(
+        gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, defines, error);
+    if (program && poisson_samples > 0) {
+        const std::vector<glm::vec2> disc = poisson_disc(poisson_samples);
+        gl.ProgramUniform2fv(program.get(), gl.GetUniformLocation(program.get(), "u_poisson"), GLsizei(disc.size()),
+                             glm::value_ptr(disc[0]));
+    }
+    return program;
+}
+
+void ScreenPrograms::set_settings(const GladGLContext& gl, GLuint program, const MapSettings& settings) {
     const ReceiverOffset offset = receiver_offset(settings.bias);
     plugin::set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
     plugin::set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);

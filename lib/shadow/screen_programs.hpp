@@ -23,7 +23,11 @@ public:
     // The program for the settings' filter; 0 with `error` set when it does not build.
     GLuint get(const GladGLContext& gl, const MapSettings& settings, std::string& error);
     // Sets the uniforms the shared GLSL reads from the settings (receiver offset, disc radius).
-    void set_settings(const GladGLContext& gl, GLuint program, const MapSettings& settings) const;
+    static void set_settings(const GladGLContext& gl, GLuint program, const MapSettings& settings);
+    // Builds a screen-pass program from its fragment source and defines (filter_defines and
+    // more), with the Poisson disc of `poisson_samples` (0: none) uploaded.
+    static gl::Program build(const GladGLContext& gl, const std::string& fragment, const std::string& defines,
+                             int poisson_samples, std::string& error);
     // The full-screen triangle with `program`.
     void draw(const GladGLContext& gl, GLuint program);
 

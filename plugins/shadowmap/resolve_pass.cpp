@@ -4,16 +4,17 @@
 #include "shadow/glsl.hpp"
 #include "shadow/map_export.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace antumbra::shadowmap {
 
 const char* const kResolveSurface = R"(
-uniform int u_spot;
-uniform vec3 u_light_position;   // view space (spot)
-uniform vec3 u_light_direction;  // view space: the direction light travels
-uniform float u_cos_cone;
-uniform float u_range;           // 0 = unlimited
+LIGHT_UNIFORM int u_spot;
+LIGHT_UNIFORM vec3 u_light_position;   // view space (spot)
+LIGHT_UNIFORM vec3 u_light_direction;  // view space: the direction light travels
+LIGHT_UNIFORM float u_cos_cone;
+LIGHT_UNIFORM float u_range;           // 0 = unlimited
 
 float surface_visibility(ivec2 px, float depth) {
     vec3 p = view_position(gl_FragCoord.xy, depth);
@@ -41,30 +42,36 @@ float surface_visibility(ivec2 px, float depth) {
 }
 )";
 
+const std::vector<shadow::LightUniform> kResolveLightUniforms = {
+    {"int", "u_spot"}, {"vec3", "u_light_position"}, {"vec3", "u_light_direction"}, {"float", "u_cos_cone"},
+    {"float", "u_range"}};
+
 void set_resolve_uniforms(const GladGLContext& gl, GLuint program, const antumbra_call& call,
-                          const shadow::LightSpace& light, const shadow::ShadowMap2D* map) {
-    using plugin::set_uniform;
+                          const shadow::LightSpace& light, const shadow::ShadowMap2D* map, int light_index) {
+    auto set_uniform = [&](const char* name, const auto& value) {
+        plugin::set_uniform(gl, program, shadow::light_uniform_name(name, light_index).c_str(), value);
+    };
     const antumbra_plugin_frame& frame = *call.frame;
     const antumbra_plugin_light_desc& desc = call.light->desc;
     const glm::dmat4 view = plugin::to_dmat4(frame.view);
     const glm::dmat4 inv_view = glm::inverse(view);
 
-    if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);
+    if (map) map->bind_for_lookup(gl, GLuint(shadow::kUnitShadowMap + std::max(light_index, 0)));
     // Camera view space -> light clip in double, then float: the product is small even when
     // the world coordinates are not.
-    set_uniform(gl, program, "u_view_to_light_clip", light.view_proj * inv_view);
-    set_uniform(gl, program, "u_map_resolution", double(light.resolution));
-    set_uniform(gl, program, "u_texel_scale", shadow::texel_scale(light));
-    set_uniform(gl, program, "u_depth_towards_light", light.reversed_depth ? 1.0 : -1.0);
+    set_uniform("u_view_to_light_clip", light.view_proj * inv_view);
+    set_uniform("u_map_resolution", double(light.resolution));
+    set_uniform("u_texel_scale", shadow::texel_scale(light));
+    set_uniform("u_depth_towards_light", light.reversed_depth ? 1.0 : -1.0);
 
     const bool spot = desc.type == ANTUMBRA_LIGHT_SPOT;
-    set_uniform(gl, program, "u_spot", spot ? 1 : 0);
+    set_uniform("u_spot", spot ? 1 : 0);
     const glm::dvec3 direction(desc.direction[0], desc.direction[1], desc.direction[2]);
     const glm::dvec3 position(desc.position[0], desc.position[1], desc.position[2]);
-    set_uniform(gl, program, "u_light_direction", glm::normalize(glm::dmat3(view) * direction));
-    set_uniform(gl, program, "u_light_position", glm::dvec3(view * glm::dvec4(position, 1.0)));
-    set_uniform(gl, program, "u_cos_cone", spot ? std::cos(desc.spot_angle) : -2.0);
-    set_uniform(gl, program, "u_range", spot ? desc.range : 0.0);
+    set_uniform("u_light_direction", glm::normalize(glm::dmat3(view) * direction));
+    set_uniform("u_light_position", glm::dvec3(view * glm::dvec4(position, 1.0)));
+    set_uniform("u_cos_cone", spot ? std::cos(desc.spot_angle) : -2.0);
+    set_uniform("u_range", spot ? desc.range : 0.0);
 }
 
 }  // namespace antumbra::shadowmap

@@ -34,6 +34,7 @@ struct MapKey {
     shadow::MapInputs inputs;
     glm::dmat4 view_proj{0.0};
     uint64_t casters = 0;  // shadow::casters_in_reach
+    shadow::LightSpace fitted;  // what view_proj came from (not compared: view_proj says it)
     bool operator==(const MapKey& o) const {
         return inputs == o.inputs && casters == o.casters &&
                std::memcmp(&view_proj, &o.view_proj, sizeof view_proj) == 0;
@@ -45,24 +46,35 @@ using ShadowMapTechniqueBase = shadow::MapTechniqueOf<shadow::ShadowMap2D, shado
 class ShadowMapTechnique final : public ShadowMapTechniqueBase {
 public:
     explicit ShadowMapTechnique(const antumbra_host& host)
-        : MapTechniqueOf(host, shadowmap::kResolveSurface) {}
+        : MapTechniqueOf(host, shadowmap::kResolveSurface),
+          batch_(shadow::ShadowMap2D::kGlslLookup, shadow::kLookup2DLightUniforms, shadowmap::kResolveSurface,
+                 shadowmap::kResolveLightUniforms) {}
 
 protected:
     std::optional<MapKey> fit(const shadow::MapFitInputs& in) override {
         exported_ = false;  // until this call's map is known good
         const antumbra_call& call = in.call;
+        // A directional light keeps the frustum its cached map was drawn with while that
+        // still covers what the camera sees (fit_directional's hysteresis).
+        const MapKey* cached = cached_key(call.light->id);
         light_ = shadow::fit_map_light(call, in.scene, shadow::map_layout(in.settings),
-                                       shadow::depth_format_info(in.settings.format).min_near_ratio);
+                                       shadow::depth_format_info(in.settings.format).min_near_ratio,
+                                       cached ? &cached->fitted : nullptr);
         if (light_.empty) return std::nullopt;
         // Keyed on the casters in this light's reach, not the whole scene's generation: an
         // instance that moves elsewhere keeps the map.
         shadow::MapInputs inputs = shadow::MapInputs::of(call, in.settings);
         inputs.geometry_generation = 0;
-        return MapKey{inputs, light_.view_proj, shadow::casters_in_reach(*call.scene, *call.light, light_)};
+        return MapKey{inputs, light_.view_proj, shadow::casters_in_reach(*call.scene, *call.light, light_), light_};
     }
 
     void set_resolve_uniforms(GLuint program, const antumbra_call& call, const shadow::MapSettings&) override {
         shadowmap::set_resolve_uniforms(gl(), program, call, light_, has_map_ ? current_map() : nullptr);
+    }
+
+    shadow::BatchResolve* batch_resolve() override { return &batch_; }
+    void set_batch_uniforms(GLuint program, const antumbra_call& call, const shadow::MapSettings&, int index) override {
+        shadowmap::set_resolve_uniforms(gl(), program, call, light_, has_map_ ? current_map() : nullptr, index);
     }
 
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
@@ -91,6 +103,7 @@ private:
         return ANTUMBRA_OK;
     }
 
+    shadow::BatchResolve batch_;
     antumbra_shadow_map_export_info export_{};
     bool exported_ = false;
 };

@@ -3,6 +3,8 @@
 #include "host/camera.hpp"
 #include "host/gbuffer.hpp"
 
+#include "measure.hpp"
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
@@ -79,16 +81,20 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
     gl.GenTextures(kLights, views.data());
     for (int i = 0; i < kLights; ++i) gl.TextureView(views[i], GL_TEXTURE_2D, masks, GL_R8, 0, 1, GLuint(i), 1);
 
-    // One frame: the G-buffer, then the shadow work, finished.
+    // One frame: the G-buffer, then the shadow work, finished; timed by the wall clock or,
+    // with --timing cpu, by this process's CPU time (llvmpipe's threads included), which
+    // other processes on a shared machine disturb less.
     auto time_frames = [&](const std::function<void()>& shadows) {
         std::vector<double> ms;
         for (int f = 0; f < o.warmup + o.frames; ++f) {
+            gl.Finish();
             const auto t0 = std::chrono::steady_clock::now();
+            const double c0 = process_cpu_ms();
             renderer.draw_gbuffer(gbuffer, camera);
             shadows();
             gl.Finish();
-            const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-            if (f >= o.warmup) ms.push_back(t);
+            const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            if (f >= o.warmup) ms.push_back(o.cpu_timing ? process_cpu_ms() - c0 : wall);
         }
         return median(ms);
     };
@@ -112,8 +118,8 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
     };
 
     nlohmann::json records = nlohmann::json::array();
-    std::printf("batch: %d spot lights, %dx%d, median of %d frames, %s\n", kLights, o.width, o.height, o.frames,
-                egl.renderer().c_str());
+    std::printf("batch: %d spot lights, %dx%d, median of %d frames (%s time), %s\n", kLights, o.width, o.height,
+                o.frames, o.cpu_timing ? "process CPU" : "wall-clock", egl.renderer().c_str());
     antumbra_technique* none = nullptr;
     check(antumbra_technique_create(lib.get(), lib.plugin("none"), &none), lib.get(), "create none");
     const double none_ms = time_frames([&] { batch(none); });

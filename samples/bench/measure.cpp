@@ -14,14 +14,14 @@ double now_ms() {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+}  // namespace
+
 double process_cpu_ms() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     return (double(u.ru_utime.tv_sec) + double(u.ru_stime.tv_sec)) * 1e3 +
            (double(u.ru_utime.tv_usec) + double(u.ru_stime.tv_usec)) * 1e-3;
 }
-
-}  // namespace
 
 Timing summary(std::vector<double> times) {
     Timing t;

@@ -29,6 +29,9 @@ enum class TimingBasis { Wall, Gpu, Cpu };
 // Median, min and max of frame times (ms); zeros for none.
 Timing summary(std::vector<double> times);
 
+// CPU time of this process so far (user + system, every thread: llvmpipe's included), ms.
+double process_cpu_ms();
+
 // GPU timestamps at both ends of a frame: start() before its first command, stop() after
 // its last, elapsed_ms() once it has finished (after glFinish the results are there without
 // waiting). Timestamps, not a GL_TIME_ELAPSED range, so a technique's own per-pass queries

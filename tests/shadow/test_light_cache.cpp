@@ -198,3 +198,40 @@ TEST_CASE("invalidation re-makes one light or all", "[light_cache]") {
     CHECK(render(world, t, world.light(kSpotB), camera).stats.cached == 0);
     CHECK(render(world, t, world.light(kSpotB), camera).stats.cached == 1);
 }
+
+TEST_CASE("a directional map is kept across a small camera move and re-fitted after a large one", "[light_cache]") {
+    World world(two_spots_scene());
+    Technique warm("shadowmap");
+    warm.set("resolution", 1024);
+    const glm::dvec3 sun = glm::normalize(glm::dvec3(0.2, -1.0, 0.1));
+    const Camera start = overview();
+    REQUIRE(render(world, warm, world.light(kSun), start).stats.cached == 0);
+
+    // A step of 1 cm (under a texel of the fitted map at this size): the fitted box still
+    // holds everything the moved camera sees, with the filter's margin, at the same texel
+    // size, so the matrix and the map are kept.
+    const Camera nudged = look_camera({0.01, 5.0, 4.0}, {0.01, 0.0, 0.0}, 128);
+    const antumbra::shadow::LightSpace before = directional_fit(world, sun, start, settings_of(warm));
+    const antumbra::shadow::LightSpace fresh = directional_fit(world, sun, nudged, settings_of(warm));
+    REQUIRE(fresh.texel_x == before.texel_x);  // the step size is the same: no resolution is lost
+    const Frame kept = render(world, warm, world.light(kSun), nudged);
+    CHECK(kept.stats.cached == 1);
+    {
+        // A fresh fit snaps to another texel grid, so a few edge pixels differ; shadows do not move.
+        Technique cold("shadowmap");
+        cold.set("resolution", 1024);
+        const Frame refit = render(world, cold, world.light(kSun), nudged);
+        CHECK(differing(kept, refit) <= kept.visibility.size() / 200);
+    }
+
+    // The camera turns to another part of the scene: the box no longer holds what it sees.
+    const Camera turned = look_camera({4.0, 3.0, -2.0}, {1.0, 0.0, -1.0}, 128);
+    const Frame moved = render(world, warm, world.light(kSun), turned);
+    CHECK(moved.stats.cached == 0);
+    Technique cold("shadowmap");
+    cold.set("resolution", 1024);
+    CHECK(differing(moved, render(world, cold, world.light(kSun), turned)) == 0);  // exactly a fresh fit
+    // And back: a re-fit, kept on the next small step again.
+    CHECK(render(world, warm, world.light(kSun), start).stats.cached == 0);
+    CHECK(render(world, warm, world.light(kSun), nudged).stats.cached == 1);
+}

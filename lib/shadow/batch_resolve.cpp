@@ -1,0 +1,114 @@
+#include "shadow/batch_resolve.hpp"
+
+#include "shadow/filter.hpp"
+#include "shadow/glsl.hpp"
+#include "shadow/screen_programs.hpp"
+
+#include "gl/shader.hpp"
+#include "plugin/frame_math.hpp"
+
+#include <cstdio>
+
+namespace antumbra::shadow {
+
+const std::vector<LightUniform> kLookup2DLightUniforms = {
+    {"mat4", "u_view_to_light_clip"}, {"float", "u_map_resolution"}, {"float", "u_texel_scale"},
+    {"float", "u_depth_towards_light"}, {"int", "u_has_map"}};
+
+std::string light_uniform_name(const char* name, int index) {
+    if (index < 0) return name;
+    return std::string(name) + "_of[" + std::to_string(index) + "]";
+}
+
+namespace {
+
+// Before the technique's surface_visibility(): what kGlslVisibilityMain declares.
+const char* const kBatchHead = R"(
+LIGHT_UNIFORM int u_has_map;
+float surface_visibility(ivec2 px, float depth);
+)";
+
+}  // namespace
+
+BatchResolve::BatchResolve(const char* lookup, std::vector<LightUniform> lookup_uniforms, const char* surface,
+                           std::vector<LightUniform> surface_uniforms)
+    : lookup_(lookup), surface_(surface), uniforms_(std::move(lookup_uniforms)) {
+    uniforms_.insert(uniforms_.end(), surface_uniforms.begin(), surface_uniforms.end());
+}
+
+// After the surface: the per-light arrays, and a main unrolled over the lights (constant
+// output locations and sampler indices), each light computed as its single render's main.
+std::string BatchResolve::fragment_source() const {
+    std::string tail;
+    for (const LightUniform& u : uniforms_)
+        tail += std::string("uniform ") + u.type + " " + u.name + "_of[SHADOW_BATCH_LIGHTS];\n";
+    for (int i = 0; i < kMaxBatchLights; ++i)
+        tail += "layout(location = " + std::to_string(i) + ") out vec4 o_visibility_" + std::to_string(i) + ";\n";
+    tail += "uniform int u_light_count;\nvoid main() {\n"
+            "    ivec2 px = ivec2(gl_FragCoord.xy);\n"
+            "    float depth = scene_depth(px);\n"
+            "    bool background = is_background(depth);\n";
+    for (int i = 0; i < kMaxBatchLights; ++i) {
+        const std::string n = std::to_string(i);
+        tail += "    if (" + n + " < u_light_count) {\n        g_light = " + n + ";\n";
+        for (const LightUniform& u : uniforms_)
+            tail += std::string("        ") + u.name + " = " + u.name + "_of[" + n + "];\n";
+        tail += "        o_visibility_" + n + " = vec4(background ? 1.0 : surface_visibility(px, depth), 0.0, 0.0, 1.0);\n    }\n";
+    }
+    tail += "}\n";
+    return std::string(plugin::kGlslScreenFrame) + kGlslReceiverOffset + lookup_ + kGlslFilterKernels + kBatchHead +
+           surface_ + tail;
+}
+
+GLuint BatchResolve::begin(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
+                           std::string& error) {
+    const int samples = settings.filter == Filter::poisson ? settings.poisson_samples : 0;
+    const auto key = std::make_pair(int(settings.filter), samples);
+    auto it = programs_.find(key);
+    if (it == programs_.end()) {
+        const std::string defines = filter_defines(settings.filter, samples) + "#define SHADOW_BATCH_LIGHTS " +
+                                    std::to_string(kMaxBatchLights) +
+                                    "\n#define SCREEN_FRAME_ONE_SURFACE\n#define LIGHT_UNIFORM\n";
+        gl::Program program = ScreenPrograms::build(gl, fragment_source(), defines, samples, error);
+        if (!program) return 0;
+        it = programs_.emplace(key, std::move(program)).first;
+    }
+    const GLuint program = it->second.get();
+    frame_.bind(gl, program, frame);
+    ScreenPrograms::set_settings(gl, program, settings);
+    return program;
+}
+
+bool BatchResolve::draw(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame,
+                        const uint32_t* outputs, int count, std::string& error) {
+    if (!fbo_) fbo_ = gl::make_framebuffer(gl);
+    if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
+    const GLuint fbo = fbo_.get();
+    GLenum buffers[kMaxBatchLights];
+    for (int i = 0; i < kMaxBatchLights; ++i) {
+        // Re-attached every call: the host may have re-made a texture under the same name.
+        gl.NamedFramebufferTexture(fbo, GLenum(GL_COLOR_ATTACHMENT0 + i), i < count ? outputs[i] : 0, 0);
+        buffers[i] = i < count ? GLenum(GL_COLOR_ATTACHMENT0 + i) : GLenum(GL_NONE);
+    }
+    gl.NamedFramebufferDrawBuffers(fbo, kMaxBatchLights, buffers);
+    const GLenum status = gl.CheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        char hex[16];
+        std::snprintf(hex, sizeof hex, "0x%04X", status);
+        error = std::string("the batch's output framebuffer is incomplete (status ") + hex + ")";
+        return false;
+    }
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+    const int32_t* vp = frame.viewport;
+    gl.ViewportIndexedf(0, float(vp[0]), float(vp[1]), float(vp[2]), float(vp[3]));
+    gl.ScissorIndexed(0, vp[0], vp[1], vp[2], vp[3]);
+    gl.Enablei(GL_SCISSOR_TEST, 0);
+    for (int i = 0; i < count; ++i) gl.ColorMaski(GLuint(i), GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
+    plugin::set_uniform(gl, program, "u_light_count", count);
+    gl.UseProgram(program);
+    gl.BindVertexArray(empty_vao_.get());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    return true;
+}
+
+}  // namespace antumbra::shadow

@@ -1,0 +1,79 @@
+// The screen pass of a batch of lights (antumbra.light_batch/1): one full-screen draw
+// resolves up to kMaxBatchLights lights of one technique into as many outputs (colour
+// attachments 0 .. n-1, red only), sharing the pixel's depth fetch, its reconstructed
+// surface and its normals (SCREEN_FRAME_ONE_SURFACE) among the lights.
+//
+// The program is the single screen pass's GLSL (screen_programs.hpp) compiled with
+// SHADOW_BATCH_LIGHTS: every LIGHT_UNIFORM of the lookup and of the technique's
+// surface_visibility() becomes a global that main loads from a per-light uniform array
+// ("u_range_of[i]") before light i, and light i's map is read from unit kUnitShadowMap + i.
+// Each light runs exactly the code and values of its single render, so its mask is the
+// same bit for bit.
+//
+// Context rule: every call runs inside a plugin call (the caller's state scope must cover
+// texture units 0 .. kUnitShadowMap + kMaxBatchLights - 1 and restores what is bound
+// here). The GL objects live as long as the BatchResolve.
+#pragma once
+
+#include "shadow/params.hpp"
+
+#include "gl/objects.hpp"
+#include "plugin/screen_frame.hpp"
+
+#include <antumbra/plugin.h>
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace antumbra::shadow {
+
+// Lights per draw: GL 4.5 guarantees 8 draw buffers and colour attachments.
+constexpr int kMaxBatchLights = 8;
+
+// A uniform that belongs to one light, as declared with LIGHT_UNIFORM in the GLSL.
+struct LightUniform {
+    const char* type;  // GLSL type: "int", "float", "vec3", "mat4"
+    const char* name;
+};
+
+// The LIGHT_UNIFORMs of kGlslLookup2D and kGlslVisibilityMain (u_has_map).
+extern const std::vector<LightUniform> kLookup2DLightUniforms;
+
+// The name to set light `index`'s value of `name` under: `name` itself for a single
+// render (index < 0), else "name_of[index]".
+std::string light_uniform_name(const char* name, int index);
+
+class BatchResolve {
+public:
+    // `lookup` is kGlslLookup2D with `lookup_uniforms` its per-light uniforms, `surface`
+    // the technique's surface_visibility() and `surface_uniforms` its LIGHT_UNIFORMs;
+    // the strings are static.
+    BatchResolve(const char* lookup, std::vector<LightUniform> lookup_uniforms, const char* surface,
+                 std::vector<LightUniform> surface_uniforms);
+
+    // The program for the settings' filter with the frame bound and the settings'
+    // uniforms set; 0 with `error` when it does not build.
+    GLuint begin(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
+                 std::string& error);
+    // Binds outputs[0 .. count-1] (count <= kMaxBatchLights) as the colour attachments of
+    // a framebuffer of its own, the viewport and scissor to the frame's viewport, red
+    // writes only; then draws once with `program`, whose lights 0 .. count-1 must be set.
+    // False with `error` when the framebuffer is incomplete.
+    bool draw(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame, const uint32_t* outputs,
+              int count, std::string& error);
+
+private:
+    std::string fragment_source() const;
+
+    const char* lookup_;
+    const char* surface_;
+    std::vector<LightUniform> uniforms_;  // the lookup's, then the surface's
+    std::map<std::pair<int, int>, gl::Program> programs_;  // by (filter, Poisson samples)
+    plugin::ScreenFrame frame_;
+    gl::Framebuffer fbo_;
+    gl::VertexArray empty_vao_;
+};
+
+}  // namespace antumbra::shadow
