@@ -76,9 +76,12 @@ enum {
     ANTUMBRA_PLAN_NO_CULLING = 1u << 1,        /* never skip a light (the naive plan) */
     ANTUMBRA_PLAN_NO_REUSE = 1u << 2,          /* plan no reuse of cached results */
     /* The host keeps each output texture's contents between frames and passes the same
-     * ones: an entry whose light, instances in reach, technique, camera, viewport and
-     * output are what they were at its last execute writes nothing (pass_count 0,
-     * cached 1): its output already holds the mask. */
+     * ones: an entry whose light, technique, camera, viewport and output are what they
+     * were at its last execute, with no instance or mesh of the scene changed since (any
+     * change moves the host's depth image), writes nothing (pass_count 0, cached 1): its
+     * output already holds the mask. The host's depth must then be what the same camera
+     * and scene gave before (geometry the host draws without registering it must not
+     * change either). */
     ANTUMBRA_PLAN_KEEP_OUTPUTS = 1u << 3
 };
 

@@ -346,6 +346,9 @@ ANTUMBRA_API antumbra_status antumbra_plan_execute(antumbra_planner* planner, an
             for (int k = 0; k < 16; ++k) output_key = mix(mix(output_key, bits(f.view[k])), bits(f.projection[k]));
             for (int k = 0; k < 4; ++k) output_key = mix(output_key, uint64_t(uint32_t(f.viewport[k])));
             output_key = mix(output_key, f.depth_range);
+            // Any instance that moves changes the host's depth image where it was and is, and
+            // so the mask there, even one outside the light's reach (which keeps its map).
+            output_key = mix(output_key, scene->geometry_generation);
             if (planner->policy.flags & ANTUMBRA_PLAN_KEEP_OUTPUTS) {
                 auto kept = planner->output_keys.find({e.light.id, f.output_texture});
                 if (kept != planner->output_keys.end() && kept->second == output_key &&

@@ -266,10 +266,13 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
             const double t0 = now_ms();
             gpu_clock.start();
             renderer.draw_gbuffer(gbuffer, camera);
+            const double plan_t0 = now_ms();
             check_call(antumbra_plan(run->planner, registered.get(), nullptr, 0, &frame, &run->policy), lib.get(),
                        "antumbra_plan");
+            const double plan_ms = now_ms() - plan_t0;
             check_call(antumbra_plan_execute(run->planner, registered.get(), &frame, run->outputs.data(), 0), lib.get(),
                        "antumbra_plan_execute");
+            const double plan_and_execute_ms = now_ms() - plan_t0;  // CPU side of the calls (GL work queued, not waited for)
             gpu_clock.stop();
             gl.Finish();
             const double frame_ms = now_ms() - t0;
@@ -321,11 +324,13 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
             r.extra_numbers.push_back({"lights_skipped", skipped});
             r.extra_numbers.push_back({"cached", cached});
             r.extra_numbers.push_back({"none_ms", none_ms});
+            r.extra_numbers.push_back({"plan_ms", plan_ms});
+            r.extra_numbers.push_back({"plan_and_execute_ms", plan_and_execute_ms});
             r.extra_numbers.push_back({"moving", f < still_from ? 1.0 : 0.0});
             std::printf("frame %d %-7s %8.2f ms  %5.2fx none  lights %zu skipped %2.0f cached %2.0f passes %3.0f  "
-                        "misclassified %.4f %%  area MAE %.4f\n",
+                        "plan+execute %.2f ms  misclassified %.4f %%  area MAE %.4f\n",
                         f, run->name, frame_ms, r.ratio_to_none, light_count, skipped, cached, passes,
-                        100.0 * *r.error.misclassified, *r.error.mae);
+                        plan_and_execute_ms, 100.0 * *r.error.misclassified, *r.error.mae);
             if (run == &planned) {
                 const std::string report_path = report_dir + "/plan_report_frame" + std::to_string(f) + ".json";
                 if (FILE* out = std::fopen(report_path.c_str(), "w")) {
