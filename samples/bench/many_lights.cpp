@@ -234,14 +234,17 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
         const Camera camera = path_camera(f, o.path_frames, o.width, o.height);
         const antumbra_frame_desc frame = gbuffer.frame(camera);
 
+        // The frame's clock: wall, or with --timing cpu this process's CPU time (llvmpipe's
+        // threads included), which other processes on a shared machine disturb less.
+        const auto clock_ms = [&o] { return o.cpu_timing ? process_cpu_ms() : now_ms(); };
         // The unshadowed frame: the G-buffer alone (median of a few).
         std::vector<double> none_times;
         for (int r = 0; r < std::max(1, o.frames); ++r) {
             gl.Finish();
-            const double t0 = now_ms();
+            const double t0 = clock_ms();
             renderer.draw_gbuffer(gbuffer, camera);
             gl.Finish();
-            none_times.push_back(now_ms() - t0);
+            none_times.push_back(clock_ms() - t0);
         }
         std::sort(none_times.begin(), none_times.end());
         const double none_ms = none_times[none_times.size() / 2];
@@ -262,20 +265,29 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
         const antumbra::reference::RasterSurfaces raster = raster_surfaces(gl, gbuffer);
 
         for (PlanRun* run : {&naive, &planned}) {
+          // A still frame is the same frame again, so it is timed like none: the median of
+          // o.frames repetitions (a moving frame happens once).
+          const bool still = f >= still_from;
+          std::vector<double> repeats;
+          double plan_ms = 0.0, plan_and_execute_ms = 0.0;
+          for (int rep = 0; rep < (still ? std::max(1, o.frames) : 1); ++rep) {
             gl.Finish();
-            const double t0 = now_ms();
+            const double t0 = clock_ms();
             gpu_clock.start();
             renderer.draw_gbuffer(gbuffer, camera);
             const double plan_t0 = now_ms();
             check_call(antumbra_plan(run->planner, registered.get(), nullptr, 0, &frame, &run->policy), lib.get(),
                        "antumbra_plan");
-            const double plan_ms = now_ms() - plan_t0;
+            plan_ms = now_ms() - plan_t0;
             check_call(antumbra_plan_execute(run->planner, registered.get(), &frame, run->outputs.data(), 0), lib.get(),
                        "antumbra_plan_execute");
-            const double plan_and_execute_ms = now_ms() - plan_t0;  // CPU side of the calls (GL work queued, not waited for)
+            plan_and_execute_ms = now_ms() - plan_t0;  // CPU side of the calls (GL work queued, not waited for)
             gpu_clock.stop();
             gl.Finish();
-            const double frame_ms = now_ms() - t0;
+            repeats.push_back(clock_ms() - t0);
+          }
+          std::sort(repeats.begin(), repeats.end());
+          const double frame_ms = repeats[repeats.size() / 2];
 
             Record r;
             r.scene = scene.name;
