@@ -84,19 +84,29 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
     // One frame: the G-buffer, then the shadow work, finished; timed by the wall clock or,
     // with --timing cpu, by this process's CPU time (llvmpipe's threads included), which
     // other processes on a shared machine disturb less.
-    auto time_frames = [&](const std::function<void()>& shadows) {
-        std::vector<double> ms;
-        for (int f = 0; f < o.warmup + o.frames; ++f) {
-            gl.Finish();
-            const auto t0 = std::chrono::steady_clock::now();
-            const double c0 = process_cpu_ms();
-            renderer.draw_gbuffer(gbuffer, camera);
-            shadows();
-            gl.Finish();
-            const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-            if (f >= o.warmup) ms.push_back(o.cpu_timing ? process_cpu_ms() - c0 : wall);
-        }
-        return median(ms);
+    auto time_frame = [&](const std::function<void()>& shadows) {
+        gl.Finish();
+        const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = process_cpu_ms();
+        renderer.draw_gbuffer(gbuffer, camera);
+        shadows();
+        gl.Finish();
+        const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        return o.cpu_timing ? process_cpu_ms() - c0 : wall;
+    };
+    // The configurations of one technique take turns frame by frame, so a change of the
+    // machine's load during the run falls on all of them alike; each keeps its own instance
+    // (and cache). Returns each one's median.
+    auto time_interleaved = [&](const std::vector<std::function<void()>>& configs) {
+        std::vector<std::vector<double>> ms(configs.size());
+        for (int f = 0; f < o.warmup + o.frames; ++f)
+            for (size_t c = 0; c < configs.size(); ++c) {
+                const double t = time_frame(configs[c]);
+                if (f >= o.warmup) ms[c].push_back(t);
+            }
+        std::vector<double> medians;
+        for (auto& m : ms) medians.push_back(median(m));
+        return medians;
     };
     auto singles = [&](antumbra_technique* t) {
         for (int i = 0; i < kLights; ++i) {
@@ -122,8 +132,7 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
                 o.frames, o.cpu_timing ? "process CPU" : "wall-clock", egl.renderer().c_str());
     antumbra_technique* none = nullptr;
     check(antumbra_technique_create(lib.get(), lib.plugin("none"), &none), lib.get(), "create none");
-    const double none_ms = time_frames([&] { batch(none); });
-    antumbra_technique_destroy(none);
+    const double none_ms = time_interleaved({[&] { batch(none); }})[0];
     std::printf("  %-10s %-26s %9s %9s\n", "technique", "configuration", "ms", "x none");
     std::printf("  %-10s %-26s %9.2f %9.2f\n", "none", "batch of 8", none_ms, 1.0);
     records.push_back({{"technique", "none"}, {"configuration", "batch"}, {"lights", kLights}, {"frame_ms", none_ms},
@@ -137,23 +146,29 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         if (!o.techniques.empty() && std::find(o.techniques.begin(), o.techniques.end(), info.name) == o.techniques.end())
             continue;
         if (info.flags & ANTUMBRA_TECHNIQUE_NEEDS_STENCIL) continue;  // counting techniques: not map techniques
-        antumbra_technique* t = nullptr;
-        check(antumbra_technique_create(lib.get(), p, &t), lib.get(), "create");
-        const double single_ms = time_frames([&] { singles(t); });
-        const double batch_ms = time_frames([&] { batch(t); });
-        check(antumbra_technique_set_cache_budget(t, 1), lib.get(), "budget");
-        const double evicting_ms = time_frames([&] { singles(t); });
-        antumbra_technique_destroy(t);
+        antumbra_technique *single = nullptr, *batched = nullptr, *evicting = nullptr;
+        check(antumbra_technique_create(lib.get(), p, &single), lib.get(), "create");
+        check(antumbra_technique_create(lib.get(), p, &batched), lib.get(), "create");
+        check(antumbra_technique_create(lib.get(), p, &evicting), lib.get(), "create");
+        check(antumbra_technique_set_cache_budget(evicting, 1), lib.get(), "budget");
+        // none takes its turn too: the ratios divide medians of the same stretch of time.
+        const std::vector<double> m = time_interleaved(
+            {[&] { batch(none); }, [&] { singles(single); }, [&] { batch(batched); }, [&] { singles(evicting); }});
+        const double single_ms = m[1], batch_ms = m[2], evicting_ms = m[3];
+        const double none_here = m[0];
+        for (antumbra_technique* t : {single, batched, evicting}) antumbra_technique_destroy(t);
         const std::pair<const char*, double> rows[] = {
             {"8 single renders", single_ms}, {"one batch call", batch_ms}, {"8 singles, 1-byte budget", evicting_ms}};
+        std::printf("  %-10s %-26s %9.2f %9.2f\n", "none", "batch of 8 (interleaved)", none_here, 1.0);
         for (const auto& [what, ms] : rows) {
-            std::printf("  %-10s %-26s %9.2f %9.2f\n", info.name, what, ms, ms / none_ms);
+            std::printf("  %-10s %-26s %9.2f %9.2f\n", info.name, what, ms, ms / none_here);
             records.push_back({{"technique", info.name}, {"configuration", what}, {"lights", kLights},
-                               {"frame_ms", ms}, {"ratio_to_none", ms / none_ms}});
+                               {"frame_ms", ms}, {"ratio_to_none", ms / none_here}, {"none_ms", none_here}});
         }
         std::printf("  %-10s batch / singles = %.3f, cached / re-made = %.3f\n", info.name, batch_ms / single_ms,
                     single_ms / evicting_ms);
     }
+    antumbra_technique_destroy(none);
     gl.DeleteTextures(kLights, views.data());
     gl.DeleteTextures(1, &masks);
     std::filesystem::create_directories(o.report);
