@@ -24,7 +24,7 @@ antumbra_status Technique::run(const antumbra_call& call, bool render_call) noex
         return fail(ANTUMBRA_ERROR_PLUGIN, "the library handed views of sizes this plugin was not built for (frame " +
                                                std::to_string(call.frame->struct_size) + ", expected " +
                                                std::to_string(sizeof(antumbra_plugin_frame)) + ")");
-    return guarded(render_call ? "render" : "prepare", state_scope(), [&] {
+    return guarded(render_call ? "render" : "prepare", [this] { return state_scope(); }, [&] {
         profiler_.begin(gl_, call.stats);
         const antumbra_status st = render_call ? render(call) : prepare(call);
         profiler_.end(gpu_memory());
@@ -32,14 +32,14 @@ antumbra_status Technique::run(const antumbra_call& call, bool render_call) noex
     });
 }
 
-antumbra_status Technique::guarded(const char* where, const gl::StateScope& scope,
+antumbra_status Technique::guarded(const char* where, const std::function<gl::StateScope()>& scope,
                                    const std::function<antumbra_status()>& body) noexcept {
     antumbra_status st = ANTUMBRA_OK;
     // The snapshot's storage is allocated before it changes anything (the active texture
     // unit), so a capture that throws leaves the host's state as it was.
     std::optional<gl::StateSnapshot> host_state;
     try {
-        host_state.emplace(gl::StateSnapshot::capture(gl_, scope));
+        host_state.emplace(gl::StateSnapshot::capture(gl_, scope()));
         gl::set_default_render_state(gl_);
         st = body();
     } catch (...) {

@@ -57,11 +57,11 @@ protected:
     gl::PassProfiler& profiler() { return profiler_; }
 
     // Runs `body` as run() runs a prepare or render, for an entry point of the technique's
-    // own (an extension's batch call): the host's state of `scope` captured before and
-    // restored after, the default render state set, and whatever throws turned into
-    // ANTUMBRA_ERROR_PLUGIN ("internal error in <where>: ...") with no query left active.
-    // The body begins and ends the profiler itself.
-    antumbra_status guarded(const char* where, const gl::StateScope& scope,
+    // own (an extension's batch call): the host's state of `scope()` captured before and
+    // restored after, the default render state set, and whatever throws (scope() included)
+    // turned into ANTUMBRA_ERROR_PLUGIN ("internal error in <where>: ...") with no query
+    // left active. The body begins and ends the profiler itself.
+    antumbra_status guarded(const char* where, const std::function<gl::StateScope()>& scope,
                             const std::function<antumbra_status()>& body) noexcept;
 
     // Reports a failure to the host (the message is what antumbra_get_error_message

@@ -14,6 +14,8 @@ namespace antumbra::shadow {
 const std::vector<LightUniform> kLookup2DLightUniforms = {
     {"mat4", "u_view_to_light_clip"}, {"float", "u_map_resolution"}, {"float", "u_texel_scale"},
     {"float", "u_depth_towards_light"}, {"int", "u_has_map"}};
+const std::vector<LightUniform> kLookupCubeLightUniforms = {
+    {"mat4", "u_view_to_light"}, {"float", "u_map_resolution"}, {"float", "u_far_distance"}, {"int", "u_has_map"}};
 
 std::string light_uniform_name(const char* name, int index) {
     if (index < 0) return name;

@@ -38,8 +38,10 @@ struct LightUniform {
     const char* name;
 };
 
-// The LIGHT_UNIFORMs of kGlslLookup2D and kGlslVisibilityMain (u_has_map).
+// The LIGHT_UNIFORMs of kGlslLookup2D (or kGlslLookupCube) and kGlslVisibilityMain
+// (u_has_map).
 extern const std::vector<LightUniform> kLookup2DLightUniforms;
+extern const std::vector<LightUniform> kLookupCubeLightUniforms;
 
 // The name to set light `index`'s value of `name` under: `name` itself for a single
 // render (index < 0), else "name_of[index]".
@@ -47,7 +49,8 @@ std::string light_uniform_name(const char* name, int index);
 
 class BatchResolve {
 public:
-    // `lookup` is kGlslLookup2D with `lookup_uniforms` its per-light uniforms, `surface`
+    // `lookup` is kGlslLookup2D or kGlslLookupCube with `lookup_uniforms` its per-light
+    // uniforms, `surface`
     // the technique's surface_visibility() and `surface_uniforms` its LIGHT_UNIFORMs;
     // the strings are static.
     BatchResolve(const char* lookup, std::vector<LightUniform> lookup_uniforms, const char* surface,

@@ -137,10 +137,17 @@ float shadow_tap(vec2 texel_position) {
 )";
 
 const char* const kGlslLookupCube = R"(
+#ifdef SHADOW_BATCH_LIGHTS
+// A batch (batch_resolve.hpp): light i's cube map on unit 2 + i, as for kGlslLookup2D.
+layout(binding = 2) uniform samplerCubeShadow u_shadow_cubes[SHADOW_BATCH_LIGHTS];
+int g_light;
+#define u_shadow_cube u_shadow_cubes[g_light]
+#else
 layout(binding = 2) uniform samplerCubeShadow u_shadow_cube;
-uniform mat4 u_view_to_light;        // frame view space -> world space relative to the light
-uniform float u_map_resolution;      // per face
-uniform float u_far_distance;        // stored value = distance / far
+#endif
+LIGHT_UNIFORM mat4 u_view_to_light;        // frame view space -> world space relative to the light
+LIGHT_UNIFORM float u_map_resolution;      // per face
+LIGHT_UNIFORM float u_far_distance;        // stored value = distance / far
 
 // The receiver being filtered, in light-relative world space: the face's axes (major,
 // s, t, as unit vectors with GL's signs), its plane, and its own reference.

@@ -224,8 +224,12 @@ private:
     // resolve. Statistics: per light its map pass; the batch's sum adds the resolve pass.
     antumbra_status render_batch(const antumbra_light_batch_call& b) {
         BatchResolve& resolve = *batch_resolve();
-        gl::StateScope scope = state_scope();
-        scope.texture_units = std::max(scope.texture_units, int(kUnitShadowMap) + kMaxBatchLights);
+        // Light i's map is bound to unit kUnitShadowMap + i.
+        const auto scope = [this] {
+            gl::StateScope s = state_scope();
+            s.texture_units = std::max(s.texture_units, int(kUnitShadowMap) + kMaxBatchLights);
+            return s;
+        };
         return guarded("render_lights", scope, [&]() -> antumbra_status {
             const uint32_t n = b.light_count;
             const bool counting = b.stats || b.light_stats;

@@ -3,10 +3,12 @@
 #include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
 
+#include <algorithm>
+
 namespace antumbra::cubemap {
 
 const char* const kCubeResolveSurface = R"(
-uniform float u_range;  // 0 = unlimited
+LIGHT_UNIFORM float u_range;  // 0 = unlimited
 
 float surface_visibility(ivec2 px, float depth) {
     vec3 p_view = view_position(gl_FragCoord.xy, depth);
@@ -32,22 +34,26 @@ float surface_visibility(ivec2 px, float depth) {
 }
 )";
 
+const std::vector<shadow::LightUniform> kCubeResolveLightUniforms = {{"float", "u_range"}};
+
 void set_cube_resolve_uniforms(const GladGLContext& gl, GLuint program, const antumbra_call& call,
                                const shadow::MapSettings& settings, const shadow::CubeLight& light,
-                               const shadow::CubeShadowMap* map) {
-    using plugin::set_uniform;
+                               const shadow::CubeShadowMap* map, int light_index) {
+    auto set_uniform = [&](const char* name, const auto& value) {
+        plugin::set_uniform(gl, program, shadow::light_uniform_name(name, light_index).c_str(), value);
+    };
     const antumbra_plugin_frame& frame = *call.frame;
-    if (map) map->bind_for_lookup(gl, shadow::kUnitShadowMap);
+    if (map) map->bind_for_lookup(gl, GLuint(shadow::kUnitShadowMap + std::max(light_index, 0)));
     // Filtering across face borders blends texels of both faces.
     gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     // Camera view space -> world relative to the light, in double: small even far from the
     // origin.
     glm::dmat4 light_from_world(1.0);
     light_from_world[3] = glm::dvec4(-light.position, 1.0);
-    set_uniform(gl, program, "u_view_to_light", light_from_world * glm::inverse(plugin::to_dmat4(frame.view)));
-    set_uniform(gl, program, "u_map_resolution", double(settings.resolution));
-    set_uniform(gl, program, "u_far_distance", light.range.far_plane);
-    set_uniform(gl, program, "u_range", call.light->desc.range);
+    set_uniform("u_view_to_light", light_from_world * glm::inverse(plugin::to_dmat4(frame.view)));
+    set_uniform("u_map_resolution", double(settings.resolution));
+    set_uniform("u_far_distance", light.range.far_plane);
+    set_uniform("u_range", call.light->desc.range);
 }
 
 }  // namespace antumbra::cubemap

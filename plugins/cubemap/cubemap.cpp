@@ -37,7 +37,9 @@ struct MapKey {
 class CubeMapTechnique final : public shadow::MapTechniqueOf<shadow::CubeShadowMap, shadow::CubeLight, MapKey> {
 public:
     explicit CubeMapTechnique(const antumbra_host& host)
-        : MapTechniqueOf(host, cubemap::kCubeResolveSurface) {}
+        : MapTechniqueOf(host, cubemap::kCubeResolveSurface),
+          batch_(shadow::CubeShadowMap::kGlslLookup, shadow::kLookupCubeLightUniforms, cubemap::kCubeResolveSurface,
+                 cubemap::kCubeResolveLightUniforms) {}
 
 protected:
     std::optional<MapKey> fit(const shadow::MapFitInputs& in) override {
@@ -56,8 +58,18 @@ protected:
         cubemap::set_cube_resolve_uniforms(gl(), program, call, settings, light_, has_map_ ? current_map() : nullptr);
     }
 
+    shadow::BatchResolve* batch_resolve() override { return &batch_; }
+    void set_batch_uniforms(GLuint program, const antumbra_call& call, const shadow::MapSettings& settings,
+                            int index) override {
+        cubemap::set_cube_resolve_uniforms(gl(), program, call, settings, light_, has_map_ ? current_map() : nullptr,
+                                           index);
+    }
+
     // The cube map names its own passes: one per face, or one for the geometry-shader fill.
     const char* map_pass_name() const override { return nullptr; }
+
+private:
+    shadow::BatchResolve batch_;
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048};
