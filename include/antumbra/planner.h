@@ -82,7 +82,13 @@ enum {
      * output already holds the mask. The host's depth must then be what the same camera
      * and scene gave before (geometry the host draws without registering it must not
      * change either). */
-    ANTUMBRA_PLAN_KEEP_OUTPUTS = 1u << 3
+    ANTUMBRA_PLAN_KEEP_OUTPUTS = 1u << 3,
+    /* MAX_ERROR: each light's target is its most accurate configuration's predicted error
+     * plus max_misclassified (hard lights) or max_mae (soft lights, AO): "no worse than the
+     * best the loaded techniques do, by this much". Where the best is exact the targets are
+     * the absolute ones; where no technique is (area lights) the planner may trade the
+     * difference between the best and the target for time. */
+    ANTUMBRA_PLAN_RELATIVE_TARGETS = 1u << 4
 };
 
 typedef struct antumbra_plan_policy {
