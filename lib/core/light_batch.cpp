@@ -3,7 +3,9 @@
 // one call, and for any other plugin the library runs its single-light render per light,
 // so every technique takes a batch and gives the masks single calls give.
 #include "core/internal.hpp"
+#include "core/light_culling.hpp"
 #include "core/plugin_views.hpp"
+#include "core/skipped_output.hpp"
 
 #include "gl/debug_capture.hpp"
 #include "gl/targets.hpp"
@@ -190,26 +192,54 @@ antumbra_status render_batch(antumbra_technique& t, antumbra_scene& scene, const
                              antumbra_light_stats* light_stats) {
     antumbra_context& ctx = *t.context;
     const antumbra_plugin_api& api = t.plugin->api;
+    // Culling as a single render does it (run_call): a skipped light is the library's under
+    // WRITE_ONE and WRITE_NOTHING (its output written here, or left as it is); under REACH
+    // it goes to the plugin as a light casting no shadow, under another generation, so that
+    // it writes its reach mask and no cache of the shadowing light is taken for it.
     std::vector<antumbra_plugin_light> light_views;
-    light_views.reserve(lights.size());
-    for (const Light* l : lights) light_views.push_back(plugin_light_for(t, *l));
+    std::vector<GLuint> plugin_outputs;
+    std::vector<size_t> batch_index;  // the plugin's light k is lights[batch_index[k]]
+    for (size_t i = 0; i < lights.size(); ++i) {
+        antumbra_plugin_light view = plugin_light_for(t, *lights[i]);
+        if (t.culling != ANTUMBRA_CULLING_OFF) {
+            const LightCull cull = cull_light(scene.plugin_view(), view.desc, frame.view, frame.projection,
+                                              frame.depth_range);
+            if (cull.reason != ANTUMBRA_SKIP_NONE && t.culling != ANTUMBRA_CULLING_REACH) {
+                if (t.culling == ANTUMBRA_CULLING_WRITE_ONE) {
+                    antumbra_frame_desc one = frame;
+                    one.output_texture = outputs[i];
+                    if (antumbra_status st = write_visibility_one(ctx, one, kFn)) return st;
+                }
+                if (light_stats) light_stats[i].result = ANTUMBRA_LIGHT_RESULT_SKIPPED;
+                continue;
+            }
+            if (cull.reason != ANTUMBRA_SKIP_NONE) {
+                view.desc.flags |= ANTUMBRA_LIGHT_NO_SHADOWS;
+                view.generation ^= 1ull << 62;
+            }
+        }
+        light_views.push_back(view);
+        plugin_outputs.push_back(outputs[i]);
+        batch_index.push_back(i);
+    }
+    if (light_views.empty()) return ANTUMBRA_OK;
     const antumbra_plugin_frame frame_view = plugin_frame(frame);
     antumbra_plugin_stats stats_view{};
     if (stats) stats_view = plugin_stats(*stats);
-    std::vector<antumbra_plugin_light_stats> light_stat_views(lights.size());
+    std::vector<antumbra_plugin_light_stats> light_stat_views(light_views.size());
     for (auto& v : light_stat_views) v.struct_size = sizeof v;
 
     antumbra_light_batch_call call{};
     call.scene = &scene.plugin_view();
     call.lights = light_views.data();
-    call.output_textures = outputs.data();
+    call.output_textures = plugin_outputs.data();
     call.frame = &frame_view;
     call.stats = stats ? &stats_view : nullptr;
     call.light_stats = light_stats ? light_stat_views.data() : nullptr;
     call.params = t.params.data();
     call.param_ids = t.param_ids.data();
     call.param_count = uint32_t(t.params.size());
-    call.light_count = uint32_t(lights.size());
+    call.light_count = uint32_t(light_views.size());
 
     t.plugin_error.clear();
     antumbra_status st;
@@ -223,9 +253,9 @@ antumbra_status render_batch(antumbra_technique& t, antumbra_scene& scene, const
     }
     if (stats) copy_stats(stats_view, *stats);
     if (light_stats)
-        for (size_t i = 0; i < lights.size(); ++i) {
-            const antumbra_plugin_light_stats& from = light_stat_views[i];
-            antumbra_light_stats& to = light_stats[i];
+        for (size_t k = 0; k < light_views.size(); ++k) {
+            const antumbra_plugin_light_stats& from = light_stat_views[k];
+            antumbra_light_stats& to = light_stats[batch_index[k]];
             to.result = from.result <= uint32_t(ANTUMBRA_LIGHT_RESULT_SKIPPED) ? from.result : uint32_t(ANTUMBRA_LIGHT_RESULT_NONE);
             to.pass_count = from.pass_count;
             to.draw_calls = from.draw_calls;

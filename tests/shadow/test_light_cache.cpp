@@ -6,6 +6,8 @@
 
 #include "harness.hpp"
 
+#include "host/image_io.hpp"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 using namespace shadowtest;
@@ -234,4 +236,51 @@ TEST_CASE("a directional map is kept across a small camera move and re-fitted af
     // And back: a re-fit, kept on the next small step again.
     CHECK(render(world, warm, world.light(kSun), start).stats.cached == 0);
     CHECK(render(world, warm, world.light(kSun), nudged).stats.cached == 1);
+}
+
+TEST_CASE("a batch culls its lights as single renders do", "[light_cache][batch]") {
+    World world(two_spots_scene());
+    const int size = 96;
+    // Looking away from both spots: their cones reach no receiver the camera sees.
+    const Camera away = look_camera({0.0, 2.0, 3.0}, {0.0, 1.5, 10.0}, size);
+    const GladGLContext& gl = Gl::get().gl();
+    for (antumbra_culling mode : {ANTUMBRA_CULLING_WRITE_ONE, ANTUMBRA_CULLING_WRITE_NOTHING}) {
+        INFO("culling " << mode);
+        Technique single("shadowmap"), batched("shadowmap");
+        REQUIRE(antumbra_technique_set_culling(single.get(), mode) == ANTUMBRA_OK);
+        REQUIRE(antumbra_technique_set_culling(batched.get(), mode) == ANTUMBRA_OK);
+        antumbra::host::GBuffer gbuffer(gl, size, size);
+        world.renderer().draw_gbuffer(gbuffer, away);
+        antumbra_frame_desc frame = gbuffer.frame(away);
+        frame.output_texture = 0;
+        const float sentinel = -7.0f;
+        GLuint outputs[2];
+        gl.CreateTextures(GL_TEXTURE_2D, 2, outputs);
+        for (GLuint o : outputs) {
+            gl.TextureStorage2D(o, 1, GL_R32F, size, size);
+            gl.ClearTexImage(o, 0, GL_RED, GL_FLOAT, &sentinel);
+        }
+        const antumbra_light lights[2] = {world.light(kSpotA), world.light(kSpotB)};
+        antumbra_light_outputs out{};
+        out.struct_size = sizeof out;
+        out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURES;
+        out.textures = outputs;
+        antumbra_light_stats per_light[2];
+        for (auto& s : per_light) s.struct_size = sizeof s;
+        REQUIRE(antumbra_technique_render_lights(batched.get(), world.handle(), lights, 2, &frame, &out, nullptr,
+                                                 per_light) == ANTUMBRA_OK);
+        for (int i = 0; i < 2; ++i) {
+            const std::vector<float> got = antumbra::host::read_red_float(gl, outputs[i], size, size);
+            CHECK(per_light[i].result == ANTUMBRA_LIGHT_RESULT_SKIPPED);
+            CHECK(per_light[i].pass_count == 0);
+            const Frame alone = render(world, single, lights[i], away);
+            REQUIRE(alone.stats.skipped == ANTUMBRA_SKIP_OUT_OF_VIEW);
+            size_t wrong = 0;
+            for (size_t p = 0; p < got.size(); ++p)
+                // WRITE_NOTHING: both leave what the output held (the harness's own sentinel is -7 too).
+                wrong += got[p] != alone.visibility[p];
+            CHECK(wrong == 0);
+        }
+        gl.DeleteTextures(2, outputs);
+    }
 }
