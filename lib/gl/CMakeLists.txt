@@ -6,6 +6,7 @@ add_library(antumbra_gl STATIC
     state.cpp
     shader.cpp
     profiler.cpp
+    deferred_timer.cpp
     targets.cpp
     debug_capture.cpp)
 target_include_directories(antumbra_gl PUBLIC

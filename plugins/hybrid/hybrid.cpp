@@ -5,6 +5,7 @@
 // pixel unsure. The output equals the volumes'. docs/hybrid.md gives the argument for why
 // the unsure set covers every pixel the map can get wrong, and the measured cost.
 #include "light_classifier.hpp"
+#include "path_choice.hpp"
 #include "unsure_region.hpp"
 
 #include "volumes/volume_technique.hpp"
@@ -12,10 +13,16 @@
 #include "plugin/negotiation.hpp"
 #include "plugin/technique_base.hpp"
 
+#include "gl/deferred_timer.hpp"
+
+#include <antumbra/ext/hybrid_path.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace {
@@ -24,19 +31,23 @@ using namespace antumbra;
 using namespace antumbra::volumes;
 
 enum Output { kVisibility = 0, kUnsureMask = 1 };
+enum ClassifyMode { kAuto = 0, kAlwaysClassify = 1, kNeverClassify = 2 };
 // Stable parameter ids (the get/set keys), with the type each is read as.
 constexpr plugin::Param<int> kResolutionId{1};
 constexpr plugin::Param<int> kTileSizeId{2};
 constexpr plugin::Param<double> kMarginId{3};
 constexpr plugin::Param<Counting> kCountingId{4};
 constexpr plugin::Param<Output> kOutputId{5};
+constexpr plugin::Param<ClassifyMode> kClassifyId{6};
 
 const char* const kCountingLabels[] = {"z_pass", "z_fail", "automatic"};
 const char* const kOutputLabels[] = {"visibility", "unsure_mask"};
+const char* const kClassifyLabels[] = {"auto", "always_classify", "never_classify"};
 const double kResolutionSweep[] = {512, 1024, 2048, 4096};
 const double kTileSweep[] = {8, 16, 32, 64};
 const double kMarginSweep[] = {1.0, 2.0};
 const double kCountingSweep[] = {kZPass, kZFail, kAutomatic};
+const double kClassifySweep[] = {kAuto, kAlwaysClassify, kNeverClassify};
 
 const antumbra_param_info kParams[] = {
     plugin::param_int(kResolutionId, "resolution",
@@ -59,6 +70,13 @@ const antumbra_param_info kParams[] = {
                        "What the output texture receives: the visibility, or (debugging, the viewer) the unsure "
                        "mask, 1 where the volumes decide and 0 where the map does",
                        kOutputLabels, kVisibility),
+    plugin::param_enum(kClassifyId, "classify",
+                       "Whether a light's pixels are classified by the map: auto (per light, by the measured cost "
+                       "of each path: plain volumes where the map and the classification cost more than the fill "
+                       "they save, re-measured now and then), always_classify, or never_classify (plain volumes "
+                       "over the viewport, no map). Exact either way; the choice is reported by the extension "
+                       "antumbra.hybrid_path/1",
+                       kClassifyLabels, kAuto, ANTUMBRA_PARAM_SWEEP, kClassifySweep),
 };
 
 // Scissor rectangles: each re-submits the volume geometry, so more rectangles trade fill
@@ -97,6 +115,42 @@ public:
 
 protected:
     antumbra_status render(const antumbra_call& call) override {
+        collect_timings();
+        const hybrid::PathChooser::Decision decision = planned_path(call);
+        const bool timed = self_timed(call);
+        if (timed) timer_.begin(gl());
+        in_render_ = true;
+        antumbra_hybrid_path_info info{};
+        info.light_id = call.light->id;
+        const antumbra_status st = render_path(call, decision, info);
+        in_render_ = false;
+        if (st != ANTUMBRA_OK) {
+            timer_.cancel();
+            return st;
+        }
+        // Only a call that ran what the chooser asked for counts towards its comparison.
+        const bool chosen = plugin::param(call, kClassifyId) == kAuto && info.reason == uint32_t(decision.reason) &&
+                            info.path == uint32_t(decision.path);
+        if (chosen) {
+            LightPaths& light = paths_for(call);
+            light.chooser.ran();
+            const uint64_t tag = (uint64_t(call.light->id) << 8) | (uint64_t(kRenderTag) << 4) | info.path;
+            if (timed) timer_.end(gl(), tag);
+            if (cost_source_) light.chooser.measured(decision.path, cost_source_(cost_user_, call.light->id, info.path));
+        } else {
+            timer_.cancel();
+        }
+        const hybrid::PathChooser& chooser = paths_for(call).chooser;
+        info.classify_ms = chooser.cost(hybrid::Path::classify);
+        info.volumes_ms = chooser.cost(hybrid::Path::volumes);
+        info.calls_until_probe = chooser.calls_until_probe();
+        last_call_ = info;
+        has_last_call_ = true;
+        return ANTUMBRA_OK;
+    }
+
+    antumbra_status render_path(const antumbra_call& call, const hybrid::PathChooser::Decision& decision,
+                                antumbra_hybrid_path_info& info) {
         bool issued = false;
         if (antumbra_status st = update(call, issued)) return st;
         const antumbra_plugin_frame& frame = *call.frame;
@@ -122,7 +176,10 @@ protected:
         const hybrid::ClassifierSettings settings = classifier_settings(call);
         std::vector<std::array<GLint, 4>> scissors;
         bool marked = stencil.unsure != 0;
-        if (classifier_.has_map() || mask_output) {
+        const bool classifying = mask_output || decision.path == hybrid::Path::classify;
+        if (classifying && (classifier_.has_map() || mask_output)) {
+            info.path = ANTUMBRA_HYBRID_PATH_CLASSIFY;
+            info.reason = uint32_t(decision.reason);
             const std::vector<uint32_t>& tiles = classifier_.classify(gl(), profiler(), call, settings, depth);
             if (mask_output) {
                 gl().Disable(GL_STENCIL_TEST);
@@ -133,9 +190,12 @@ protected:
             if (rects.empty()) return ANTUMBRA_OK;
             scissors = to_scissors(rects, frame, settings.tile_size);
         } else {
-            // No map (a point light: no cube map here yet): every surface pixel is unsure, so
-            // classifying would only confirm it. The volumes count over the whole viewport,
-            // unmarked, as the volumes plugin does.
+            // Plain volumes over the whole viewport, unmarked, as the volumes plugin counts:
+            // chosen (the classification would cost more than it saves), or there is no map
+            // (a point light: no cube map here yet; no caster in the light's view), where every
+            // surface pixel is unsure and classifying would only confirm it.
+            info.path = ANTUMBRA_HYBRID_PATH_VOLUMES;
+            info.reason = classifying ? uint32_t(ANTUMBRA_HYBRID_REASON_NO_MAP) : uint32_t(decision.reason);
             scissors.push_back({frame.viewport[0], frame.viewport[1], frame.viewport[2], frame.viewport[3]});
             marked = false;
         }
@@ -205,10 +265,91 @@ private:
         if (!volumes_.ensure_resources(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
         if (!classifier_.ensure_programs(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
         if (call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS) return ANTUMBRA_OK;
+        // A prepare's map work belongs to the next render of its light: timed apart and added.
+        const bool time_prepare = !in_render_ && self_timed(call);
+        if (time_prepare) {
+            collect_timings();
+            timer_.begin(gl());
+        }
         volumes_.prepare(gl(), profiler(), call, kSilhouette, issued);
-        if (!classifier_.update(gl(), profiler(), call, classifier_settings(call), volumes_.silhouettes(), issued,
-                                error))
-            return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
+        // The map is what plain volumes save: not drawn when this call will not classify.
+        const bool classifying = plugin::param(call, kOutputId) == kUnsureMask ||
+                                 planned_path(call).path == hybrid::Path::classify;
+        const bool ok = !classifying || classifier_.update(gl(), profiler(), call, classifier_settings(call),
+                                                           volumes_.silhouettes(), issued, error);
+        if (time_prepare) timer_.end(gl(), (uint64_t(call.light->id) << 8) | (uint64_t(kPrepareTag) << 4));
+        if (!ok) return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
+        return ANTUMBRA_OK;
+    }
+
+    // The path the next render of the call's light takes (before the map and the scene
+    // tell whether there is anything to classify).
+    hybrid::PathChooser::Decision planned_path(const antumbra_call& call) {
+        switch (plugin::param(call, kClassifyId)) {
+        case kAlwaysClassify: return {hybrid::Path::classify, hybrid::Reason::forced};
+        case kNeverClassify: return {hybrid::Path::volumes, hybrid::Reason::forced};
+        case kAuto: break;
+        }
+        return paths_for(call).chooser.next();
+    }
+
+    // The chooser of the call's light, started afresh when the viewport's size changes (a
+    // new target: the costs measured before say nothing about it).
+    struct LightPaths {
+        hybrid::PathChooser chooser;
+        int width = 0, height = 0;
+    };
+    LightPaths& paths_for(const antumbra_call& call) {
+        // A host that makes and drops lights without end must not grow this without end.
+        if (lights_.size() > kMaxLightsTracked && !lights_.count(call.light->id)) lights_.clear();
+        LightPaths& light = lights_[call.light->id];
+        const int w = call.frame->viewport[2], h = call.frame->viewport[3];
+        if (light.width != w || light.height != h) light = LightPaths{hybrid::PathChooser{}, w, h};
+        return light;
+    }
+
+    bool self_timed(const antumbra_call& call) const {
+        return !cost_source_ && plugin::param(call, kClassifyId) == kAuto &&
+               plugin::param(call, kOutputId) == kVisibility;
+    }
+
+    // Hands the finished timer intervals to their lights' choosers (never waits).
+    void collect_timings() {
+        timer_.collect(gl(), [this](uint64_t tag, double ms) {
+            const uint32_t light_id = uint32_t(tag >> 8);
+            const auto found = lights_.find(light_id);
+            if (found == lights_.end()) return;
+            double& before = prepare_ms_[light_id];
+            if (((tag >> 4) & 0xF) == kPrepareTag) {
+                before += ms;
+                return;
+            }
+            found->second.chooser.measured(hybrid::Path(tag & 0xF), ms + before);
+            before = 0.0;
+        });
+    }
+
+    // antumbra.hybrid_path/1
+    const void* extension(const char* id) override {
+        static const antumbra_ext_hybrid_path kExtension = {&Hybrid::ext_last_call, &Hybrid::ext_set_cost_source};
+        if (std::strcmp(id, ANTUMBRA_EXT_HYBRID_PATH) == 0) return &kExtension;
+        return nullptr;
+    }
+    static Hybrid* self(void* instance) { return static_cast<Hybrid*>(static_cast<plugin::Technique*>(instance)); }
+    static antumbra_status ext_last_call(void* instance, antumbra_hybrid_path_info* out) {
+        if (!instance || !out) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+        const Hybrid* h = self(instance);
+        if (!h->has_last_call_) return ANTUMBRA_ERROR_INVALID_STATE;
+        *out = h->last_call_;
+        return ANTUMBRA_OK;
+    }
+    static antumbra_status ext_set_cost_source(void* instance, antumbra_hybrid_cost_fn cost, void* user) {
+        if (!instance) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+        Hybrid* h = self(instance);
+        h->cost_source_ = cost;
+        h->cost_user_ = user;
+        h->lights_.clear();
+        h->prepare_ms_.clear();
         return ANTUMBRA_OK;
     }
 
@@ -272,6 +413,19 @@ private:
     }
 
     hybrid::LightClassifier classifier_;
+
+    // The path choice: per light, its chooser and the prepare-stage cost waiting for its
+    // render's; the timer of this instance's calls, or the host's cost source.
+    static constexpr uint32_t kRenderTag = 0, kPrepareTag = 1;
+    static constexpr size_t kMaxLightsTracked = 4096;
+    std::unordered_map<uint32_t, LightPaths> lights_;
+    std::unordered_map<uint32_t, double> prepare_ms_;
+    gl::DeferredTimer timer_;
+    antumbra_hybrid_cost_fn cost_source_ = nullptr;
+    void* cost_user_ = nullptr;
+    bool in_render_ = false;
+    antumbra_hybrid_path_info last_call_{};
+    bool has_last_call_ = false;
 };
 
 const plugin::Description kDescription = {

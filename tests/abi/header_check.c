@@ -40,3 +40,10 @@ int antumbra_header_check_planner_c(void) {
     policy.struct_size = sizeof policy;
     return (int)(policy.struct_size + sizeof entry + ANTUMBRA_SKIP_NO_CASTER);
 }
+
+#include <antumbra/ext/hybrid_path.h>
+int antumbra_header_check_hybrid_c(void);
+int antumbra_header_check_hybrid_c(void) {
+    antumbra_hybrid_path_info info = {0};
+    return (int)(info.path + sizeof(antumbra_ext_hybrid_path));
+}

@@ -4,6 +4,7 @@
 #include <antumbra/ext/shadow_map_export.h>
 #include <antumbra/ext/light_batch.h>
 #include <antumbra/ext/light_cache.h>
+#include <antumbra/ext/hybrid_path.h>
 #include <antumbra/planner.h>
 
 int antumbra_header_check_cxx();

@@ -11,3 +11,6 @@ antumbra_add_test(hybrid-hard-cases SOURCES test_hard_cases.cpp LIBRARIES hybrid
 antumbra_add_test(hybrid-classification SOURCES test_classification.cpp LIBRARIES hybrid_test_support)
 antumbra_add_test(hybrid-unsure-region SOURCES test_unsure_region.cpp ${PROJECT_SOURCE_DIR}/plugins/hybrid/unsure_region.cpp)
 target_include_directories(hybrid-unsure-region PRIVATE ${PROJECT_SOURCE_DIR}/plugins/hybrid)
+antumbra_add_test(hybrid-path-choice SOURCES test_path_choice.cpp ${PROJECT_SOURCE_DIR}/plugins/hybrid/path_choice.cpp)
+target_include_directories(hybrid-path-choice PRIVATE ${PROJECT_SOURCE_DIR}/plugins/hybrid)
+antumbra_add_test(hybrid-path SOURCES test_path.cpp LIBRARIES hybrid_test_support)

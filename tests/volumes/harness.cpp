@@ -59,8 +59,10 @@ Frame SceneUnderTest::render(const Camera& camera, const RenderOptions& o) {
         gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     }
 
-    antumbra_technique* technique = nullptr;
-    check(antumbra_technique_create(w.context(), w.plugin(plugin_path_), &technique), w.context(), "technique_create");
+    antumbra_technique* technique = o.technique;
+    if (!technique)
+        check(antumbra_technique_create(w.context(), w.plugin(plugin_path_), &technique), w.context(),
+              "technique_create");
     std::vector<std::pair<std::string, double>> params = o.params;
     if (w.has_param("construction", plugin_path_)) params.emplace_back("construction", o.construction);
     if (w.has_param("counting", plugin_path_)) params.emplace_back("counting", o.counting);
@@ -77,7 +79,7 @@ Frame SceneUnderTest::render(const Camera& camera, const RenderOptions& o) {
     f.status = antumbra_technique_render(technique, registered_->get(), registered_->lights().at(o.light), &desc,
                                          &f.stats);
     f.message = antumbra_get_error_message(w.context());
-    antumbra_technique_destroy(technique);
+    if (!o.technique) antumbra_technique_destroy(technique);
 
     f.visibility = read_red_float(gl, gbuffer_->visibility(), width_, height_);
     f.stencil = read_stencil(gl, gbuffer_->depth_stencil(), width_, height_);

@@ -67,6 +67,9 @@ struct RenderOptions {
     unsigned char stencil_before = 0;  // what the host's stencil holds before the call
     // Further parameters by name (construction and counting are set where the plugin has them).
     std::vector<std::pair<std::string, double>> params;
+    // Render with this technique (the caller's, kept across calls; `params` are still set on
+    // it) instead of a fresh one made and destroyed for the call.
+    antumbra_technique* technique = nullptr;
 };
 
 // A host scene registered with the library, with a G-buffer of its own.
