@@ -3,44 +3,58 @@
 
 usage: hybrid_tables.py results.json [results.json ...]
 
-Per scene, view, light and resolution: the frame time of each technique's best counting
-mode over `none` (one run, so one load), their ratio, the volume pass's fragments
-(`volume_fill`: every fragment the volumes cost; `volumes`: the count's writes), the
-unsure pixels (the `mark` pass's samples) as a fraction of the screen, and the error.
+Per scene, view, light and resolution: the frame time over `none` (one run, so one load)
+of the hybrid in its automatic mode (`defaults`: classify=auto), of the hybrid forced to
+classify (`classify=always_classify`; its best counting mode when counting was swept too)
+and of the volumes at their best counting mode; the ratios of both hybrids to the
+volumes; which path auto ran in the statistics frame (the `classify` pass is there or
+not); the volume pass's fragments (`volume_fill`: every fragment the volumes cost;
+`volumes`: the count's writes) of the forced hybrid and the volumes; the unsure pixels
+(the forced hybrid's `mark` samples) as a fraction of the screen; and the error.
 "own ms" is each technique's frame minus `none`'s: what the technique itself costs, the
 figure the frame ratio dilutes when the host's own frame dominates (llvmpipe)."""
 import json
 import sys
 
 
-def best(records, technique):
-    rs = [r for r in records if r["technique"] == technique]
+def best(records, keep):
+    rs = [r for r in records if keep(r)]
     return min(rs, key=lambda r: r["frame_ms"]["median"]) if rs else None
 
 
+def param(r, name):
+    return r.get("params_text", {}).get(name)
+
+
 def main(paths):
-    print("| scene | view | light | size | hybrid | volumes | hybrid / volumes | own ms hybrid / volumes | volume_fill hybrid / volumes | count writes hybrid / volumes | unsure | misclassified hybrid / volumes |")
+    print("| scene | view | light | size | auto / volumes | auto ran | always / volumes | own ms auto / always / volumes "
+          "| volume_fill always / volumes | count writes always / volumes | unsure | misclassified auto / always / volumes |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for path in paths:
         groups = {}
         for r in json.load(open(path))["records"]:
             groups.setdefault((r["scene"], r["view"], r["light"], r["resolution"]), []).append(r)
         for (scene, view, light, size), rs in sorted(groups.items()):
-            none = best(rs, "none")
-            h, v = best(rs, "hybrid"), best(rs, "volumes")
-            if not (none and h and v):
+            none = best(rs, lambda r: r["technique"] == "none")
+            auto = best(rs, lambda r: r["technique"] == "hybrid" and param(r, "classify") in (None, "auto")
+                        and param(r, "counting") in (None, "automatic"))
+            always = best(rs, lambda r: r["technique"] == "hybrid" and param(r, "classify") == "always_classify")
+            v = best(rs, lambda r: r["technique"] == "volumes")
+            if not (none and auto and always and v):
                 continue
-            n = none["frame_ms"]["median"]
+            n, vm = none["frame_ms"]["median"], v["frame_ms"]["median"]
+            am, cm = auto["frame_ms"]["median"], always["frame_ms"]["median"]
             w, hh = map(int, size.split("x"))
-            hs, vs = h.get("samples_by_pass", {}), v.get("samples_by_pass", {})
+            hs, vs = always.get("samples_by_pass", {}), v.get("samples_by_pass", {})
+            ran = "classify" if "classify" in auto.get("samples_by_pass", {}) else "volumes"
             # Without a map (point lights) the hybrid marks nothing: every surface pixel is unsure.
-            unsure = "all (no map)" if "mark" not in hs else f"{100.0 * hs['mark'] / (w * hh):.1f} %"
-            print(f"| {scene[:5]} | {view} | {light} | {size} | {h['frame_ms']['median'] / n:.2f}x ({h['label']}) "
-                  f"| {v['frame_ms']['median'] / n:.2f}x ({v['label']}) | **{h['frame_ms']['median'] / v['frame_ms']['median']:.2f}** "
-                  f"| {h['frame_ms']['median'] - n:.0f} / {v['frame_ms']['median'] - n:.0f} "
+            unsure = "all (no map)" if "classify" not in hs else f"{100.0 * hs.get('mark', 0) / (w * hh):.1f} %"
+            err = lambda r: f"{100 * r['error']['misclassified']:.3f}"
+            print(f"| {scene[:5]} | {view} | {light} | {size} | **{am / vm:.2f}** | {ran} | {cm / vm:.2f} "
+                  f"| {am - n:.0f} / {cm - n:.0f} / {vm - n:.0f} "
                   f"| {hs.get('volume_fill', 0) / 1e3:.0f}k / {vs.get('volume_fill', 0) / 1e3:.0f}k "
                   f"| {hs.get('volumes', 0) / 1e3:.1f}k / {vs.get('volumes', 0) / 1e3:.1f}k | {unsure} "
-                  f"| {100 * h['error']['misclassified']:.3f} % / {100 * v['error']['misclassified']:.3f} % |")
+                  f"| {err(auto)} / {err(always)} / {err(v)} % |")
 
 
 if __name__ == "__main__":

@@ -5,15 +5,14 @@
 // pixel unsure. The output equals the volumes'. docs/hybrid.md gives the argument for why
 // the unsure set covers every pixel the map can get wrong, and the measured cost.
 #include "light_classifier.hpp"
-#include "path_choice.hpp"
+#include "path_selector.hpp"
 #include "unsure_region.hpp"
 
-#include "volumes/volume_technique.hpp"
+#include "volumes/volume_renderer.hpp"
 
 #include "plugin/negotiation.hpp"
+#include "plugin/passes.hpp"
 #include "plugin/technique_base.hpp"
-
-#include "gl/deferred_timer.hpp"
 
 #include <antumbra/ext/hybrid_path.h>
 
@@ -22,7 +21,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
-#include <unordered_map>
+#include <functional>
 #include <vector>
 
 namespace {
@@ -31,14 +30,13 @@ using namespace antumbra;
 using namespace antumbra::volumes;
 
 enum Output { kVisibility = 0, kUnsureMask = 1 };
-enum ClassifyMode { kAuto = 0, kAlwaysClassify = 1, kNeverClassify = 2 };
 // Stable parameter ids (the get/set keys), with the type each is read as.
 constexpr plugin::Param<int> kResolutionId{1};
 constexpr plugin::Param<int> kTileSizeId{2};
 constexpr plugin::Param<double> kMarginId{3};
 constexpr plugin::Param<Counting> kCountingId{4};
 constexpr plugin::Param<Output> kOutputId{5};
-constexpr plugin::Param<ClassifyMode> kClassifyId{6};
+constexpr plugin::Param<int> kClassifyId{6};  // a hybrid::ClassifyMode
 
 const char* const kCountingLabels[] = {"z_pass", "z_fail", "automatic"};
 const char* const kOutputLabels[] = {"visibility", "unsure_mask"};
@@ -47,7 +45,9 @@ const double kResolutionSweep[] = {512, 1024, 2048, 4096};
 const double kTileSweep[] = {8, 16, 32, 64};
 const double kMarginSweep[] = {1.0, 2.0};
 const double kCountingSweep[] = {kZPass, kZFail, kAutomatic};
-const double kClassifySweep[] = {kAuto, kAlwaysClassify, kNeverClassify};
+// never_classify is the volumes plugin's own path: the sweep compares auto with the forced
+// classification, and the volumes plugin stands for the rest.
+const double kClassifySweep[] = {double(hybrid::ClassifyMode::automatic), double(hybrid::ClassifyMode::always)};
 
 const antumbra_param_info kParams[] = {
     plugin::param_int(kResolutionId, "resolution",
@@ -76,7 +76,7 @@ const antumbra_param_info kParams[] = {
                        "they save, re-measured now and then), always_classify, or never_classify (plain volumes "
                        "over the viewport, no map). Exact either way; the choice is reported by the extension "
                        "antumbra.hybrid_path/1",
-                       kClassifyLabels, kAuto, ANTUMBRA_PARAM_SWEEP, kClassifySweep),
+                       kClassifyLabels, double(hybrid::ClassifyMode::automatic), ANTUMBRA_PARAM_SWEEP, kClassifySweep),
 };
 
 // Scissor rectangles: each re-submits the volume geometry, so more rectangles trade fill
@@ -109,143 +109,234 @@ StencilSplit split_stencil(uint32_t granted) {
     return s;
 }
 
-class Hybrid final : public VolumeTechnique {
+class Hybrid final : public plugin::PassTechnique {
 public:
-    using VolumeTechnique::VolumeTechnique;
+    using PassTechnique::PassTechnique;
 
 protected:
-    antumbra_status render(const antumbra_call& call) override {
-        collect_timings();
-        const hybrid::PathChooser::Decision decision = planned_path(call);
-        const bool timed = self_timed(call);
-        if (timed) timer_.begin(gl());
-        in_render_ = true;
-        antumbra_hybrid_path_info info{};
-        info.light_id = call.light->id;
-        const antumbra_status st = render_path(call, decision, info);
-        in_render_ = false;
-        if (st != ANTUMBRA_OK) {
-            timer_.cancel();
-            return st;
-        }
-        // Only a call that ran what the chooser asked for counts towards its comparison.
-        const bool chosen = plugin::param(call, kClassifyId) == kAuto && info.reason == uint32_t(decision.reason) &&
-                            info.path == uint32_t(decision.path);
-        if (chosen) {
-            LightPaths& light = paths_for(call);
-            light.chooser.ran();
-            const uint64_t tag = (uint64_t(call.light->id) << 8) | (uint64_t(kRenderTag) << 4) | info.path;
-            if (timed) timer_.end(gl(), tag);
-            if (cost_source_) light.chooser.measured(decision.path, cost_source_(cost_user_, call.light->id, info.path));
-        } else {
-            timer_.cancel();
-        }
-        const hybrid::PathChooser& chooser = paths_for(call).chooser;
-        info.classify_ms = chooser.cost(hybrid::Path::classify);
-        info.volumes_ms = chooser.cost(hybrid::Path::volumes);
-        info.calls_until_probe = chooser.calls_until_probe();
-        last_call_ = info;
-        has_last_call_ = true;
+    // The passes of docs/hybrid.md, in order. Each call starts with `path` (what this call
+    // runs, and its timer) and ends with `path_end` (what it ran, for the chooser and the
+    // report); between them the map, the light's reach, the classification, the mark, the
+    // count and the resolve, each skipped when an earlier one left nothing for it.
+    std::vector<plugin::Pass> assemble() override {
+        using plugin::Pass;
+        using plugin::PassStage;
+        using plugin::PassProfiling;
+        std::vector<Pass> passes;
+        auto add = [&](std::string name, plugin::Resources reads, plugin::Resources writes, PassStage stage,
+                       PassProfiling profiling, std::function<plugin::PassPlan(plugin::PassContext&)> plan,
+                       std::function<antumbra_status(plugin::PassContext&)> run) {
+            Pass p = plugin::make_pass(std::move(name), reads, writes, std::move(run));
+            p.stage = stage;
+            p.profiling = profiling;
+            p.plan = std::move(plan);
+            passes.push_back(std::move(p));
+        };
+        const auto both = PassStage::prepare_and_render, render = PassStage::render_only;
+        const auto own = PassProfiling::own_passes, one = PassProfiling::one_pass;
+        using plugin::kHostDepth;
+        using plugin::kHostStencil;
+        using plugin::kOutput;
+        using plugin::kPluginTarget;
+        using plugin::kShadowMap;
+        using plugin::kVolumeGeometry;
+        add("path", 0, 0, both, own, {}, [this](plugin::PassContext& c) { return begin_call(c); });
+        add("update", 0, kShadowMap | kVolumeGeometry, both, own, {},
+            [this](plugin::PassContext& c) { return update(c); });
+        add("light", kHostDepth, kOutput, render, own, [this](plugin::PassContext& c) { return check_stencil(c); },
+            [this](plugin::PassContext& c) { return light(c); });
+        // The classification reads the host's depth attachment too (its depth test), so it
+        // runs with the host's depth-stencil bound.
+        add("classify", kHostDepth | kHostStencil | kShadowMap | kVolumeGeometry, kOutput | kPluginTarget, render,
+            own, [this](plugin::PassContext& c) { return plan_classify(c); },
+            [this](plugin::PassContext& c) { return classify(c); });
+        add("mark", kPluginTarget, kHostStencil, render, one, running(),
+            [this](plugin::PassContext& c) { return mark(c); });
+        add("volumes", kVolumeGeometry | kHostStencil, kHostStencil, render, one, running(),
+            [this](plugin::PassContext& c) { return count(c); });
+        add("volume_fill", kVolumeGeometry, 0, render, own, running(), [this](plugin::PassContext& c) {
+            volumes_.fill_probe_pass(gl(), profiler(), c.call, call_.plans, call_.depth, call_.scissors);
+            return ANTUMBRA_OK;
+        });
+        add("resolve", kHostStencil, kOutput, render, one, running(), [this](plugin::PassContext& c) {
+            for (const auto& r : call_.scissors) {
+                gl().ScissorIndexed(0, r[0], r[1], r[2], r[3]);
+                volumes_.resolve(gl(), profiler(), call_.depth, call_.stencil.count);
+            }
+            (void)c;
+            return ANTUMBRA_OK;
+        });
+        add("path_end", 0, 0, both, own, {}, [this](plugin::PassContext& c) {
+            paths_.end_call(gl(), c.call, mode(c.call), c.rendering, call_.decision, call_.info);
+            return ANTUMBRA_OK;
+        });
+        return passes;
+    }
+
+    uint64_t gpu_memory() const override { return volumes_.gpu_bytes() + classifier_.gpu_bytes(); }
+
+    // antumbra.hybrid_path/1
+    const void* extension(const char* id) override {
+        static const antumbra_ext_hybrid_path kExtension = {&Hybrid::ext_last_call, &Hybrid::ext_set_cost_source};
+        if (std::strcmp(id, ANTUMBRA_EXT_HYBRID_PATH) == 0) return &kExtension;
+        return nullptr;
+    }
+
+private:
+    // What the passes of one call hand on to each other.
+    struct CallState {
+        hybrid::PathChooser::Decision decision{hybrid::Path::classify, hybrid::Reason::forced};
+        antumbra_hybrid_path_info info{};  // what the call ran (path NONE until a path runs)
+        StencilSplit stencil;
+        DepthConvention depth;
+        bool mask_output = false;
+        bool done = false;  // nothing left to draw (no shadow, no unsure tile, the mask written)
+        bool marked = false;
+        std::vector<InstancePlan> plans;
+        std::vector<std::array<GLint, 4>> scissors;
+    };
+
+    static std::function<plugin::PassPlan(plugin::PassContext&)> running_of(const CallState& state) {
+        return [&state](plugin::PassContext&) { return plugin::PassPlan{ANTUMBRA_OK, !state.done}; };
+    }
+    std::function<plugin::PassPlan(plugin::PassContext&)> running() const { return running_of(call_); }
+
+    // The unsure mask is a classification: forced, and never timed.
+    static hybrid::ClassifyMode mode(const antumbra_call& call) {
+        if (plugin::param(call, kOutputId) == kUnsureMask) return hybrid::ClassifyMode::always;
+        return hybrid::ClassifyMode(plugin::param(call, kClassifyId));
+    }
+    bool classifying() const { return call_.mask_output || call_.decision.path == hybrid::Path::classify; }
+
+    antumbra_status begin_call(plugin::PassContext& c) {
+        const antumbra_call& call = c.call;
+        call_ = CallState{};
+        call_.mask_output = plugin::param(call, kOutputId) == kUnsureMask;
+        call_.decision = paths_.planned(call, mode(call));
+        call_.stencil = split_stencil(call.frame->stencil_mask);
+        call_.depth = depth_convention(*call.frame);
+        paths_.begin_call(gl(), call, mode(call), c.rendering);
         return ANTUMBRA_OK;
     }
 
-    antumbra_status render_path(const antumbra_call& call, const hybrid::PathChooser::Decision& decision,
-                                antumbra_hybrid_path_info& info) {
-        bool issued = false;
-        if (antumbra_status st = update(call, issued)) return st;
-        const antumbra_plugin_frame& frame = *call.frame;
-        const StencilSplit stencil = split_stencil(frame.stencil_mask);
-        if (!stencil.count)
-            return fail(ANTUMBRA_ERROR_MISSING_TARGET,
-                        "hybrid: frame->stencil_mask 0x" + hex(frame.stencil_mask) +
-                            " does not grant bit 0: the hybrid counts shadow volumes in the granted run of stencil "
-                            "bits from bit 0 (1 bit at least, counts modulo 2; 8 bits give counts modulo 128 "
-                            "and a bit that confines counting to the unsure pixels)");
-        const DepthConvention depth = depth_convention(frame);
-        const bool mask_output = plugin::param(call, kOutputId) == kUnsureMask;
-        if (antumbra_status st = bind_output(frame, false)) return st;
+    antumbra_status update(plugin::PassContext& c) {
+        const antumbra_call& call = c.call;
         std::string error;
-        if (!volumes_.light_reach_pass(gl(), profiler(), frame, call.light->desc, error))
+        if (!volumes_.ensure_resources(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
+        if (!classifier_.ensure_programs(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
+        if (call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS) return ANTUMBRA_OK;
+        bool issued = false;
+        volumes_.prepare(gl(), profiler(), call, kSilhouette, issued);
+        // The map is what plain volumes save: not drawn when this call will not classify.
+        if (classifying() && !classifier_.update(gl(), profiler(), call, classifier_settings(call),
+                                                 volumes_.silhouettes(), issued, error))
+            return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
+        if (!c.rendering && !issued && call.stats) call.stats->cached = 1;
+        return ANTUMBRA_OK;
+    }
+
+    plugin::PassPlan check_stencil(plugin::PassContext& c) {
+        const antumbra_plugin_frame& frame = *c.call.frame;
+        if (call_.stencil.count) return {};
+        return {fail(ANTUMBRA_ERROR_MISSING_TARGET,
+                     "hybrid: frame->stencil_mask 0x" + hex(frame.stencil_mask) +
+                         " does not grant bit 0: the hybrid counts shadow volumes in the granted run of stencil "
+                         "bits from bit 0 (1 bit at least, counts modulo 2; 8 bits give counts modulo 128 "
+                         "and a bit that confines counting to the unsure pixels)"),
+                false};
+    }
+
+    antumbra_status light(plugin::PassContext& c) {
+        const antumbra_call& call = c.call;
+        std::string error;
+        if (!volumes_.light_reach_pass(gl(), profiler(), *call.frame, call.light->desc, error))
             return fail(ANTUMBRA_ERROR_MISSING_TARGET, "hybrid: " + error);
-        if (call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS) return nothing_casts(mask_output);
-        const std::vector<InstancePlan> plans =
-            volumes_.plan(gl(), call, depth, kSilhouette, plugin::param(call, kCountingId));
-        if (plans.empty()) return nothing_casts(mask_output);
-
-        if (antumbra_status st = bind_output(frame, true)) return st;
-        const hybrid::ClassifierSettings settings = classifier_settings(call);
-        std::vector<std::array<GLint, 4>> scissors;
-        bool marked = stencil.unsure != 0;
-        const bool classifying = mask_output || decision.path == hybrid::Path::classify;
-        if (classifying && (classifier_.has_map() || mask_output)) {
-            info.path = ANTUMBRA_HYBRID_PATH_CLASSIFY;
-            info.reason = uint32_t(decision.reason);
-            const std::vector<uint32_t>& tiles = classifier_.classify(gl(), profiler(), call, settings, depth);
-            if (mask_output) {
-                gl().Disable(GL_STENCIL_TEST);
-                classifier_.draw_unsure(gl(), frame, true);
-                return ANTUMBRA_OK;
+        if (!(call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS))
+            call_.plans = volumes_.plan(gl(), call, call_.depth, kSilhouette, plugin::param(call, kCountingId));
+        if (call_.plans.empty()) {
+            // No shadow anywhere: the light pass's visibility stands, and the mask is empty.
+            call_.done = true;
+            if (call_.mask_output) {
+                const GLfloat none[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+                gl().ClearBufferfv(GL_COLOR, 0, none);
             }
-            const std::vector<hybrid::TileRect> rects = cheapest_cover(tiles, plans, settings.tile_size);
-            if (rects.empty()) return ANTUMBRA_OK;
-            scissors = to_scissors(rects, frame, settings.tile_size);
-        } else {
-            // Plain volumes over the whole viewport, unmarked, as the volumes plugin counts:
-            // chosen (the classification would cost more than it saves), or there is no map
-            // (a point light: no cube map here yet; no caster in the light's view), where every
-            // surface pixel is unsure and classifying would only confirm it.
-            info.path = ANTUMBRA_HYBRID_PATH_VOLUMES;
-            info.reason = classifying ? uint32_t(ANTUMBRA_HYBRID_REASON_NO_MAP) : uint32_t(decision.reason);
-            scissors.push_back({frame.viewport[0], frame.viewport[1], frame.viewport[2], frame.viewport[3]});
-            marked = false;
         }
+        return ANTUMBRA_OK;
+    }
 
-        // Zero the counts and mark the unsure pixels, inside the rectangles only.
-        profiler().begin_pass("mark");
+    // Classify when this call does and there is a map; otherwise plain volumes over the
+    // whole viewport, unmarked, as the volumes plugin counts: chosen (the classification
+    // would cost more than it saves), or there is no map (a point light: no cube map here
+    // yet; no caster in the light's view), where every surface pixel is unsure and
+    // classifying would only confirm it.
+    plugin::PassPlan plan_classify(plugin::PassContext& c) {
+        if (call_.done) return {ANTUMBRA_OK, false};
+        const antumbra_plugin_frame& frame = *c.call.frame;
+        if (classifying() && (classifier_.has_map() || call_.mask_output)) {
+            call_.info.path = ANTUMBRA_HYBRID_PATH_CLASSIFY;
+            call_.info.reason = uint32_t(call_.decision.reason);
+            call_.marked = call_.stencil.unsure != 0;
+            return {};
+        }
+        call_.info.path = ANTUMBRA_HYBRID_PATH_VOLUMES;
+        call_.info.reason = classifying() ? uint32_t(ANTUMBRA_HYBRID_REASON_NO_MAP) : uint32_t(call_.decision.reason);
+        call_.scissors.push_back({frame.viewport[0], frame.viewport[1], frame.viewport[2], frame.viewport[3]});
+        call_.marked = false;
+        return {ANTUMBRA_OK, false};
+    }
+
+    antumbra_status classify(plugin::PassContext& c) {
+        const antumbra_call& call = c.call;
+        const hybrid::ClassifierSettings settings = classifier_settings(call);
+        const std::vector<uint32_t>& tiles = classifier_.classify(gl(), profiler(), call, settings, call_.depth);
+        if (call_.mask_output) {
+            gl().Disable(GL_STENCIL_TEST);
+            classifier_.draw_unsure(gl(), *call.frame, true);
+            call_.done = true;
+            return ANTUMBRA_OK;
+        }
+        const std::vector<hybrid::TileRect> rects = cheapest_cover(tiles, call_.plans, settings.tile_size);
+        call_.scissors = to_scissors(rects, *call.frame, settings.tile_size);
+        call_.done = call_.scissors.empty();  // nothing unsure: the map decided every pixel
+        return ANTUMBRA_OK;
+    }
+
+    // Zero the counts and mark the unsure pixels, inside the rectangles only.
+    antumbra_status mark(plugin::PassContext& c) {
+        const StencilSplit& stencil = call_.stencil;
         gl().ColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         gl().Enable(GL_STENCIL_TEST);
         gl().StencilFunc(GL_ALWAYS, int(stencil.unsure), stencil.unsure);
         gl().StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
         const GLint zero = 0;
-        for (const auto& r : scissors) {
+        for (const auto& r : call_.scissors) {
             gl().ScissorIndexed(0, r[0], r[1], r[2], r[3]);
             gl().StencilMask(stencil.unsure | stencil.count);
             gl().ClearBufferiv(GL_STENCIL, 0, &zero);
             profiler().count_draw();
-            if (!marked) continue;
+            if (!call_.marked) continue;
             gl().StencilMask(stencil.unsure);
-            classifier_.draw_unsure(gl(), frame, false);
+            classifier_.draw_unsure(gl(), *c.call.frame, false);
             profiler().count_draw(1);
         }
-        profiler().end_pass();
-
-        volumes_.begin_volumes(gl(), depth);
-        profiler().begin_pass("volumes");
-        gl().StencilMask(stencil.count);
-        if (marked)
-            gl().StencilFunc(GL_EQUAL, int(stencil.unsure), stencil.unsure);  // count only where unsure
-        else
-            gl().StencilFunc(GL_ALWAYS, 0, stencil.count);
-        for (const auto& r : scissors) {
-            gl().ScissorIndexed(0, r[0], r[1], r[2], r[3]);
-            volumes_.draw(gl(), profiler(), call, plans, depth, false);
-        }
-        profiler().end_pass();
-
-        volumes_.fill_probe_pass(gl(), profiler(), call, plans, depth, scissors);
-
-        profiler().begin_pass("resolve");
-        for (const auto& r : scissors) {
-            gl().ScissorIndexed(0, r[0], r[1], r[2], r[3]);
-            volumes_.resolve(gl(), profiler(), depth, stencil.count);
-        }
-        profiler().end_pass();
         return ANTUMBRA_OK;
     }
 
-    uint64_t gpu_memory() const override { return volumes_.gpu_bytes() + classifier_.gpu_bytes(); }
+    antumbra_status count(plugin::PassContext& c) {
+        const StencilSplit& stencil = call_.stencil;
+        volumes_.begin_volumes(gl(), call_.depth);
+        gl().StencilMask(stencil.count);
+        if (call_.marked)
+            gl().StencilFunc(GL_EQUAL, int(stencil.unsure), stencil.unsure);  // count only where unsure
+        else
+            gl().StencilFunc(GL_ALWAYS, 0, stencil.count);
+        for (const auto& r : call_.scissors) {
+            gl().ScissorIndexed(0, r[0], r[1], r[2], r[3]);
+            volumes_.draw(gl(), profiler(), c.call, call_.plans, call_.depth, false);
+        }
+        return ANTUMBRA_OK;
+    }
 
-private:
     static std::string hex(uint32_t v) {
         char buf[16];
         std::snprintf(buf, sizeof buf, "%02X", v);
@@ -258,108 +349,6 @@ private:
         s.tile_size = std::max(1, plugin::param(call, kTileSizeId));
         s.margin = plugin::param(call, kMarginId);
         return s;
-    }
-
-    antumbra_status update(const antumbra_call& call, bool& issued) override {
-        std::string error;
-        if (!volumes_.ensure_resources(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
-        if (!classifier_.ensure_programs(gl(), error)) return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
-        if (call.light->desc.flags & ANTUMBRA_LIGHT_NO_SHADOWS) return ANTUMBRA_OK;
-        // A prepare's map work belongs to the next render of its light: timed apart and added.
-        const bool time_prepare = !in_render_ && self_timed(call);
-        if (time_prepare) {
-            collect_timings();
-            timer_.begin(gl());
-        }
-        volumes_.prepare(gl(), profiler(), call, kSilhouette, issued);
-        // The map is what plain volumes save: not drawn when this call will not classify.
-        const bool classifying = plugin::param(call, kOutputId) == kUnsureMask ||
-                                 planned_path(call).path == hybrid::Path::classify;
-        const bool ok = !classifying || classifier_.update(gl(), profiler(), call, classifier_settings(call),
-                                                           volumes_.silhouettes(), issued, error);
-        if (time_prepare) timer_.end(gl(), (uint64_t(call.light->id) << 8) | (uint64_t(kPrepareTag) << 4));
-        if (!ok) return fail(ANTUMBRA_ERROR_GL, "hybrid: " + error);
-        return ANTUMBRA_OK;
-    }
-
-    // The path the next render of the call's light takes (before the map and the scene
-    // tell whether there is anything to classify).
-    hybrid::PathChooser::Decision planned_path(const antumbra_call& call) {
-        switch (plugin::param(call, kClassifyId)) {
-        case kAlwaysClassify: return {hybrid::Path::classify, hybrid::Reason::forced};
-        case kNeverClassify: return {hybrid::Path::volumes, hybrid::Reason::forced};
-        case kAuto: break;
-        }
-        return paths_for(call).chooser.next();
-    }
-
-    // The chooser of the call's light, started afresh when the viewport's size changes (a
-    // new target: the costs measured before say nothing about it).
-    struct LightPaths {
-        hybrid::PathChooser chooser;
-        int width = 0, height = 0;
-    };
-    LightPaths& paths_for(const antumbra_call& call) {
-        // A host that makes and drops lights without end must not grow this without end.
-        if (lights_.size() > kMaxLightsTracked && !lights_.count(call.light->id)) lights_.clear();
-        LightPaths& light = lights_[call.light->id];
-        const int w = call.frame->viewport[2], h = call.frame->viewport[3];
-        if (light.width != w || light.height != h) light = LightPaths{hybrid::PathChooser{}, w, h};
-        return light;
-    }
-
-    bool self_timed(const antumbra_call& call) const {
-        return !cost_source_ && plugin::param(call, kClassifyId) == kAuto &&
-               plugin::param(call, kOutputId) == kVisibility;
-    }
-
-    // Hands the finished timer intervals to their lights' choosers (never waits).
-    void collect_timings() {
-        timer_.collect(gl(), [this](uint64_t tag, double ms) {
-            const uint32_t light_id = uint32_t(tag >> 8);
-            const auto found = lights_.find(light_id);
-            if (found == lights_.end()) return;
-            double& before = prepare_ms_[light_id];
-            if (((tag >> 4) & 0xF) == kPrepareTag) {
-                before += ms;
-                return;
-            }
-            found->second.chooser.measured(hybrid::Path(tag & 0xF), ms + before);
-            before = 0.0;
-        });
-    }
-
-    // antumbra.hybrid_path/1
-    const void* extension(const char* id) override {
-        static const antumbra_ext_hybrid_path kExtension = {&Hybrid::ext_last_call, &Hybrid::ext_set_cost_source};
-        if (std::strcmp(id, ANTUMBRA_EXT_HYBRID_PATH) == 0) return &kExtension;
-        return nullptr;
-    }
-    static Hybrid* self(void* instance) { return static_cast<Hybrid*>(static_cast<plugin::Technique*>(instance)); }
-    static antumbra_status ext_last_call(void* instance, antumbra_hybrid_path_info* out) {
-        if (!instance || !out) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
-        const Hybrid* h = self(instance);
-        if (!h->has_last_call_) return ANTUMBRA_ERROR_INVALID_STATE;
-        *out = h->last_call_;
-        return ANTUMBRA_OK;
-    }
-    static antumbra_status ext_set_cost_source(void* instance, antumbra_hybrid_cost_fn cost, void* user) {
-        if (!instance) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
-        Hybrid* h = self(instance);
-        h->cost_source_ = cost;
-        h->cost_user_ = user;
-        h->lights_.clear();
-        h->prepare_ms_.clear();
-        return ANTUMBRA_OK;
-    }
-
-    // No shadow anywhere: the light pass's visibility stands, and the mask is empty.
-    antumbra_status nothing_casts(bool mask_output) {
-        if (mask_output) {
-            const GLfloat none[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-            gl().ClearBufferfv(GL_COLOR, 0, none);
-        }
-        return ANTUMBRA_OK;
     }
 
     // The volume vertices one draw of every plan submits (read back from the extraction's
@@ -412,20 +401,21 @@ private:
         return out;
     }
 
-    hybrid::LightClassifier classifier_;
+    static Hybrid* self(void* instance) { return static_cast<Hybrid*>(static_cast<plugin::Technique*>(instance)); }
+    static antumbra_status ext_last_call(void* instance, antumbra_hybrid_path_info* out) {
+        if (!instance) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+        return self(instance)->paths_.last_call(out);
+    }
+    static antumbra_status ext_set_cost_source(void* instance, antumbra_hybrid_cost_fn cost, void* user) {
+        if (!instance) return ANTUMBRA_ERROR_INVALID_ARGUMENT;
+        self(instance)->paths_.set_cost_source(cost, user);
+        return ANTUMBRA_OK;
+    }
 
-    // The path choice: per light, its chooser and the prepare-stage cost waiting for its
-    // render's; the timer of this instance's calls, or the host's cost source.
-    static constexpr uint32_t kRenderTag = 0, kPrepareTag = 1;
-    static constexpr size_t kMaxLightsTracked = 4096;
-    std::unordered_map<uint32_t, LightPaths> lights_;
-    std::unordered_map<uint32_t, double> prepare_ms_;
-    gl::DeferredTimer timer_;
-    antumbra_hybrid_cost_fn cost_source_ = nullptr;
-    void* cost_user_ = nullptr;
-    bool in_render_ = false;
-    antumbra_hybrid_path_info last_call_{};
-    bool has_last_call_ = false;
+    VolumeRenderer volumes_;
+    hybrid::LightClassifier classifier_;
+    hybrid::PathSelector paths_;
+    CallState call_;
 };
 
 const plugin::Description kDescription = {

@@ -38,7 +38,7 @@ const char* kUsage =
     "  --plugins DIR            plugin folder (default: the library's)\n"
     "  --full-sweep             every combination of swept values (default: one at a time)\n"
     "  --sweep NAME             sweep only this parameter (repeatable; with --full-sweep, every\n"
-    "                           combination of the named ones)\n"
+    "                           combination of the named ones); TECHNIQUE.NAME: of that one only\n"
     "  --quick                  a tiny sweep that runs in seconds (for CI)\n"
     "  --scenario many_lights   the planner's scenario: a city of the shipped models, 32 point\n"
     "                           and spot lights, a sun and two area lights, moving instances, a\n"

@@ -60,10 +60,17 @@ std::vector<Configuration> configurations(antumbra_plugin* plugin, SweepMode mod
     for (const auto& p : params) defaults.push_back(p.default_value);
     std::vector<Configuration> out{make(plugin, params, defaults)};
 
+    // An entry of `only` names a parameter of any technique ("counting") or of one
+    // ("hybrid.classify").
+    const std::string technique = out.front().technique;
+    auto named = [&](const char* param) {
+        return std::find(only.begin(), only.end(), param) != only.end() ||
+               std::find(only.begin(), only.end(), technique + "." + param) != only.end();
+    };
     std::vector<size_t> swept;
     for (size_t i = 0; i < params.size(); ++i)
         if ((params[i].flags & ANTUMBRA_PARAM_SWEEP) && params[i].sweep_count > 0 &&
-            (only.empty() || std::find(only.begin(), only.end(), params[i].name) != only.end()))
+            (only.empty() || named(params[i].name)))
             swept.push_back(i);
 
     if (mode == SweepMode::Full) {
