@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <vector>
 
 namespace antumbra::hybrid {
 
@@ -40,7 +39,7 @@ void PathChooser::measured(Path path, double ms) {
     if (!(ms >= 0.0)) return;  // NaN or negative: not a measurement
     std::deque<double>& r = recent_[index(path)];
     r.push_back(ms);
-    while (int(r.size()) > tuning_.samples) r.pop_front();
+    while (int(r.size()) > std::max(tuning_.samples, tuning_.window)) r.pop_front();
     if (phase_ == Phase::probing && path == other()) {
         if (++probe_samples_ >= tuning_.samples) finish_probe();
     } else if (phase_ == Phase::warming_up && path == current_ && int(r.size()) >= tuning_.samples) {
@@ -56,15 +55,13 @@ void PathChooser::measured(Path path, double ms) {
     }
 }
 
-double PathChooser::cost(Path path) const { return median_of_last(path, tuning_.samples); }
+double PathChooser::cost(Path path) const { return least_of_last(path, tuning_.window); }
 
-double PathChooser::median_of_last(Path path, int n) const {
+double PathChooser::least_of_last(Path path, int n) const {
     const std::deque<double>& r = recent_[index(path)];
     const size_t count = std::min(r.size(), size_t(std::max(n, 0)));
-    std::vector<double> v(r.end() - std::ptrdiff_t(count), r.end());
-    if (v.empty()) return 0.0;
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
+    if (count == 0) return 0.0;
+    return *std::min_element(r.end() - std::ptrdiff_t(count), r.end());
 }
 
 uint32_t PathChooser::calls_until_probe() const {
@@ -87,7 +84,7 @@ void PathChooser::settle_unmeasured() {
 void PathChooser::finish_probe() {
     // The other path counts only by what this probe measured (older samples are from
     // another view, another scene state).
-    const double mine = cost(current_), theirs = median_of_last(other(), probe_samples_);
+    const double mine = cost(current_), theirs = least_of_last(other(), probe_samples_);
     const bool have_mine = !recent_[index(current_)].empty(), have_theirs = probe_samples_ > 0;
     const bool switched = have_theirs && (!have_mine || theirs < mine * tuning_.switch_ratio);
     if (switched) {

@@ -7,10 +7,17 @@
 //
 // One PathChooser per light. It runs one path, keeps a few of its measured costs, and now
 // and then probes the other path for as many measured calls; it switches only when the
-// other path's median cost is below `switch_ratio` of the current one's (hysteresis: two
+// other path's cost is below `switch_ratio` of the current one's (hysteresis: two
 // paths within a few percent never flip back and forth), and probes less often each time
 // a probe confirms the current path. A change of the current path's cost by more than
 // `drift_ratio` (the view or the scene changed) probes again at once.
+//
+// A path's cost is the least of its last few measurements (8 of the current path, the
+// probe's 3 of the other), not their mean or median: what disturbs a GPU timer (the
+// machine's other work preempting a CPU rasterizer, a shader compiled on first use, a map
+// redrawn once) only ever adds time. A disturbed probe makes the other path look dearer,
+// which only delays a switch to the next probe; a wrong switch needs all 8 of the current
+// path's measurements disturbed.
 //
 // Measurements arrive late (a GPU timer read a call or more later, without waiting):
 // measured() takes them whenever they come, tagged with the path that produced them.
@@ -35,10 +42,10 @@ enum class Reason : uint32_t {
 };
 
 struct ChoiceTuning {
-    int samples = 3;                // measured calls per path in a comparison (their median)
+    int samples = 3;                // measured calls a probe (and the warm-up) takes
+    int window = 8;                 // a path's cost: the least of its last this many measurements
     double switch_ratio = 0.92;     // switch when the other path costs less than this fraction
-    double drift_ratio = 1.5;       // re-probe when the current cost moves by this factor (well
-                                    // beyond the median-of-3 noise of a loaded machine)
+    double drift_ratio = 1.5;       // re-probe when the current cost moves by this factor
     uint32_t first_interval = 32;   // calls between re-probes after a switch
     uint32_t max_interval = 512;    // ... growing to this while probes confirm the current path
     uint32_t probe_call_limit = 16; // a probe ends after this many calls even without results
@@ -59,7 +66,7 @@ public:
     // A measured cost of one call on `path`, in milliseconds (late is fine).
     void measured(Path path, double ms);
 
-    // The median of `path`'s recent measurements, 0 when there is none.
+    // The least of `path`'s last `window` measurements, 0 when there is none.
     double cost(Path path) const;
     uint32_t calls_until_probe() const;
 
@@ -70,7 +77,7 @@ private:
     void start_probe();
     void finish_probe();
     void settle_unmeasured();
-    double median_of_last(Path path, int n) const;
+    double least_of_last(Path path, int n) const;
 
     ChoiceTuning tuning_;
     Path current_ = Path::classify;
@@ -79,7 +86,7 @@ private:
     int probe_samples_ = 0;      // measurements of the probed path since the probe began
     uint32_t calls_in_phase_ = 0;
     uint32_t interval_ = 0;      // settled: calls until the next probe
-    double settled_cost_ = 0.0;  // the current path's median when the last comparison settled
+    double settled_cost_ = 0.0;  // the current path's cost when the last comparison settled
 };
 
 }  // namespace antumbra::hybrid

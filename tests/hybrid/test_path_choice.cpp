@@ -20,6 +20,7 @@ namespace {
 
 struct Run {
     int classify_calls = 0, volumes_calls = 0, switches = 0;
+    int settled_on_classify = 0, settled_on_volumes = 0;  // calls with reason "measured"
     Path last = Path::classify;
     Reason last_reason = Reason::warming_up;
 };
@@ -41,6 +42,8 @@ Run drive(PathChooser& chooser, int calls, const std::function<double(Path, int)
         run.last = d.path;
         run.last_reason = d.reason;
         (d.path == Path::classify ? run.classify_calls : run.volumes_calls) += 1;
+        if (d.reason == Reason::measured)
+            (d.path == Path::classify ? run.settled_on_classify : run.settled_on_volumes) += 1;
         chooser.ran();
         in_flight.push_back({i + latency, {d.path, cost(d.path, i)}});
         if (latency == 0) {
@@ -121,7 +124,7 @@ TEST_CASE("path choice: without measurements nothing flips", "[path]") {
 }
 
 TEST_CASE("path choice: a one-off spike does not decide", "[path]") {
-    // The first classify call of a probe redraws the map and compiles shaders: the median
+    // The first classify call of a probe redraws the map and compiles shaders: the least
     // of three leaves that one out.
     PathChooser other;
     int classify_seen = 0;
@@ -130,4 +133,23 @@ TEST_CASE("path choice: a one-off spike does not decide", "[path]") {
         return ++classify_seen == 1 ? 500.0 : 10.0;
     });
     CHECK(run.last == Path::classify);
+}
+
+TEST_CASE("path choice: a loaded machine's delays do not decide", "[path]") {
+    // A CPU rasterizer preempted by other processes: every call's time is its cost plus a
+    // delay of 0 to 150 % (fixed pseudo-random sequence). Classifying costs 10, the
+    // volumes 7: whatever the delays, the volumes must win every comparison.
+    uint32_t state = 12345u;
+    auto delay = [&state]() {
+        state = state * 1664525u + 1013904223u;
+        const double u = double(state >> 8) / double(1u << 24);
+        return u < 0.5 ? 1.0 : 1.0 + 3.0 * (u - 0.5);  // half the calls undisturbed
+    };
+    for (int trial = 0; trial < 20; ++trial) {
+        PathChooser chooser;
+        const Run run = drive(chooser, 300, [&](Path p, int) { return (p == Path::classify ? 10.0 : 7.0) * delay(); }, 1);
+        INFO("trial " << trial);
+        CHECK(run.settled_on_classify == 0);
+        CHECK(run.settled_on_volumes > 250);
+    }
 }

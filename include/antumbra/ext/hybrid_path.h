@@ -53,7 +53,7 @@ typedef struct antumbra_hybrid_path_info {
     antumbra_hybrid_path path;      /* what the call ran */
     antumbra_hybrid_reason reason;  /* why */
     uint32_t reserved;
-    double classify_ms;             /* median of this light's recent measured costs of each */
+    double classify_ms;             /* the least of this light's last 8 measured costs of each */
     double volumes_ms;              /* path, per call; 0 while none is measured */
     uint64_t calls_until_probe;     /* automatic: calls before the other path is measured again
                                        (0 while a comparison is under way) */
