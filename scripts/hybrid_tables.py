@@ -10,7 +10,10 @@ and of the volumes at their best counting mode; the ratios of both hybrids to th
 volumes; which path auto ran in the statistics frame (the `classify` pass is there or
 not); the volume pass's fragments (`volume_fill`: every fragment the volumes cost;
 `volumes`: the count's writes) of the forced hybrid and the volumes; the unsure pixels
-(the forced hybrid's `mark` samples) as a fraction of the screen; and the error.
+(the forced hybrid's `mark` samples) as a fraction of the screen; the error; and whether
+auto's statistics frame did the volumes plugin's work ("= volumes": the same draw calls and
+the same samples in every pass the two share, against the volumes at the same counting
+mode, automatic) or not.
 "own ms" is each technique's frame minus `none`'s: what the technique itself costs, the
 figure the frame ratio dilutes when the host's own frame dominates (llvmpipe)."""
 import json
@@ -28,8 +31,9 @@ def param(r, name):
 
 def main(paths):
     print("| scene | view | light | size | auto / volumes | auto ran | always / volumes | own ms auto / always / volumes "
-          "| volume_fill always / volumes | count writes always / volumes | unsure | misclassified auto / always / volumes |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| volume_fill always / volumes | count writes always / volumes | unsure | misclassified auto / always / volumes "
+          "| auto's work |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for path in paths:
         groups = {}
         for r in json.load(open(path))["records"]:
@@ -50,11 +54,18 @@ def main(paths):
             # Without a map (point lights) the hybrid marks nothing: every surface pixel is unsure.
             unsure = "all (no map)" if "classify" not in hs else f"{100.0 * hs.get('mark', 0) / (w * hh):.1f} %"
             err = lambda r: f"{100 * r['error']['misclassified']:.3f}"
+            same_mode = best(rs, lambda r: r["technique"] == "volumes" and param(r, "counting") in (None, "automatic"))
+            work = "other"
+            if same_mode:
+                a_s, v_s = auto.get("samples_by_pass", {}), same_mode.get("samples_by_pass", {})
+                shared = set(a_s) & set(v_s)
+                if auto.get("draw_calls") == same_mode.get("draw_calls") and all(a_s[k] == v_s[k] for k in shared):
+                    work = "= volumes"
             print(f"| {scene[:5]} | {view} | {light} | {size} | **{am / vm:.2f}** | {ran} | {cm / vm:.2f} "
                   f"| {am - n:.0f} / {cm - n:.0f} / {vm - n:.0f} "
                   f"| {hs.get('volume_fill', 0) / 1e3:.0f}k / {vs.get('volume_fill', 0) / 1e3:.0f}k "
                   f"| {hs.get('volumes', 0) / 1e3:.1f}k / {vs.get('volumes', 0) / 1e3:.1f}k | {unsure} "
-                  f"| {err(auto)} / {err(always)} / {err(v)} % |")
+                  f"| {err(auto)} / {err(always)} / {err(v)} % | {work} |")
 
 
 if __name__ == "__main__":
