@@ -272,21 +272,37 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
         const antumbra::reference::RasterSurfaces raster = raster_surfaces(gl, gbuffer);
 
         for (PlanRun* run : {&naive, &planned}) {
+          // A still frame is the same frame again, so it is timed like none: the median of
+          // o.frames repetitions (a moving frame happens once).
+          const bool still = f >= still_from;
+          std::vector<double> wall_repeats, cpu_repeats;
+          double plan_ms = 0.0, plan_and_execute_ms = 0.0;
+          for (int rep = 0; rep < (still ? std::max(1, o.frames) : 1); ++rep) {
             gl.Finish();
             const double t0 = now_ms(), c0 = process_cpu_ms();
             gpu_clock.start();
             renderer.draw_gbuffer(gbuffer, camera);
+            const double plan_t0 = now_ms();
             check_call(antumbra_plan(run->planner, registered.get(), nullptr, 0, &frame, &run->policy), lib.get(),
                        "antumbra_plan");
+            plan_ms = now_ms() - plan_t0;
             // ANTUMBRA_MANY_LIGHTS_DEBUG: each light's GPU time too (timer queries add waits, so
             // the frame times of such a run are not to be quoted).
             check_call(antumbra_plan_execute(run->planner, registered.get(), &frame, run->outputs.data(),
                                              debug ? ANTUMBRA_STATS_GPU_TIME : 0),
                        lib.get(), "antumbra_plan_execute");
+            plan_and_execute_ms = now_ms() - plan_t0;  // CPU side of the calls (GL work queued, not waited for)
             gpu_clock.stop();
             gl.Finish();
-            const double wall_ms = now_ms() - t0, cpu_ms = process_cpu_ms() - c0;
-            const double frame_ms = o.cpu_timing ? cpu_ms : wall_ms;
+            wall_repeats.push_back(now_ms() - t0);
+            cpu_repeats.push_back(process_cpu_ms() - c0);
+          }
+          const auto median_of = [](std::vector<double> v) {
+              std::sort(v.begin(), v.end());
+              return v[v.size() / 2];
+          };
+          const double wall_ms = median_of(wall_repeats), cpu_ms = median_of(cpu_repeats);
+          const double frame_ms = o.cpu_timing ? cpu_ms : wall_ms;
 
             Record r;
             r.scene = scene.name;
@@ -344,11 +360,13 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
             r.extra_numbers.push_back({"lights_skipped", skipped});
             r.extra_numbers.push_back({"cached", cached});
             r.extra_numbers.push_back({"none_ms", none_ms});
+            r.extra_numbers.push_back({"plan_ms", plan_ms});
+            r.extra_numbers.push_back({"plan_and_execute_ms", plan_and_execute_ms});
             r.extra_numbers.push_back({"moving", f < still_from ? 1.0 : 0.0});
             std::printf("frame %d %-7s %8.2f ms  %5.2fx none  lights %zu skipped %2.0f cached %2.0f passes %3.0f  "
-                        "misclassified %.4f %%  area MAE %.4f\n",
+                        "plan+execute %.2f ms  misclassified %.4f %%  area MAE %.4f\n",
                         f, run->name, frame_ms, r.ratio_to_none, light_count, skipped, cached, passes,
-                        100.0 * *r.error.misclassified, *r.error.mae);
+                        plan_and_execute_ms, 100.0 * *r.error.misclassified, *r.error.mae);
             if (run == &planned) {
                 const std::string report_path = report_dir + "/plan_report_frame" + std::to_string(f) + ".json";
                 if (FILE* out = std::fopen(report_path.c_str(), "w")) {
