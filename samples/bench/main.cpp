@@ -25,6 +25,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -185,6 +186,15 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
     }
     Progress progress(steps);
 
+    // The control every ratio is taken against, timed beside each configuration's frames
+    // (measure.hpp, Control) rather than once per view, so a ratio compares frames taken
+    // under the same load.
+    antumbra_technique* none_control = nullptr;
+    check(antumbra_technique_create(lib.get(), techniques.front().plugin, &none_control), lib.get(),
+          "antumbra_technique_create(none)");
+    const std::unique_ptr<antumbra_technique, void (*)(antumbra_technique*)> none_owner(none_control,
+                                                                                          antumbra_technique_destroy);
+
     for (const Camera& view : views) {
         renderer.draw_gbuffer(gbuffer, view);
         const antumbra::reference::RasterSurfaces raster = raster_surfaces(gl, gbuffer);
@@ -207,7 +217,13 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                     antumbra_technique* tech = nullptr;
                     check(antumbra_technique_create(lib.get(), t.plugin, &tech), lib.get(), "antumbra_technique_create");
                     apply(tech, c, lib.get());
-                    const Measurement m = measure(setup, tech, view, li, light, ao, o.warmup, o.frames);
+                    // AO techniques take no light; their control is `none` with the view's first light.
+                    const int control_light = li >= 0 ? li : lights.empty() ? -1 : 0;
+                    const Control control{none_control, control_light,
+                                          control_light >= 0 ? &lights[size_t(control_light)] : nullptr};
+                    const bool is_control = std::string(t.info.name) == "none";
+                    const Measurement m = measure(setup, tech, view, li, light, ao, o.warmup, o.frames,
+                                                  is_control || control_light < 0 ? nullptr : &control);
                     antumbra_technique_destroy(tech);
                     if (m.status != ANTUMBRA_OK) {
                         std::fprintf(stderr, "\nskipped %s (%s) on %s/%s/%s: %s\n", t.info.name, c.label().c_str(),
@@ -233,7 +249,11 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                     r.wall_median = m.wall.median_ms;
                     r.gpu_median = m.gpu.median_ms;
                     r.cpu_median = m.cpu.median_ms;
-                    r.ratio_to_none = none_ms > 0.0 ? m.frame.median_ms / none_ms : 0.0;
+                    r.ratio_to_none = is_control                  ? 1.0
+                                      : m.ratio_to_control > 0.0 ? m.ratio_to_control
+                                      : none_ms > 0.0            ? m.frame.median_ms / none_ms
+                                                                 : 0.0;
+                    if (m.control.median_ms > 0.0) r.extra_numbers.push_back({"none_ms_beside", m.control.median_ms});
                     r.samples_passed = m.stats.samples_passed;
                     r.passes = m.stats.pass_count;
                     r.draw_calls = m.stats.draw_calls;

@@ -62,49 +62,86 @@ double GpuClock::elapsed_ms() const {
 }
 
 
+namespace {
+// One frame's time by each clock.
+struct Sample {
+    double wall = 0, cpu = 0, gpu = 0;
+    double by(TimingBasis b) const { return b == TimingBasis::Gpu ? gpu : b == TimingBasis::Cpu ? cpu : wall; }
+};
+}  // namespace
+
 Measurement measure(const FrameSetup& s, antumbra_technique* technique, const antumbra::host::Camera& camera,
-                    int light_index, const antumbra_light_desc* light_desc, bool ao, int warmup, int frames) {
+                    int light_index, const antumbra_light_desc* light_desc, bool ao, int warmup, int frames,
+                    const Control* control) {
     Measurement m;
-    const antumbra_light light = light_index >= 0 ? s.scene.lights()[size_t(light_index)] : antumbra_light{0};
-    const antumbra_light_desc shade_light = light_desc ? *light_desc : antumbra_light_desc{};
-    std::vector<double> wall_times, gpu_times, cpu_times;
     GpuClock gpu_clock(s.gl);
 
-    auto frame = [&](antumbra_stats* stats) -> bool {
+    // One host frame with `t` and this light (index -1 = none); false (and m.status set) on failure.
+    auto frame = [&](antumbra_technique* t, int li, const antumbra_light_desc* desc, bool shade_ao,
+                     antumbra_stats* stats) -> bool {
+        const antumbra_light light = li >= 0 ? s.scene.lights()[size_t(li)] : antumbra_light{0};
+        const antumbra_light_desc shade_light = desc ? *desc : antumbra_light_desc{};
         s.renderer.draw_gbuffer(s.gbuffer, camera);
-        if (light_index >= 0) antumbra_light_update(s.scene.get(), light, light_desc);
+        if (li >= 0) antumbra_light_update(s.scene.get(), light, desc);
         antumbra_frame_desc f = s.gbuffer.frame(camera);
-        const antumbra_status st = antumbra_technique_render(technique, s.scene.get(), light, &f, stats);
+        const antumbra_status st = antumbra_technique_render(t, s.scene.get(), light, &f, stats);
         if (st != ANTUMBRA_OK) {
             m.status = st;
             m.error = antumbra_get_error_message(s.context);
             return false;
         }
-        s.shader.shade(s.gbuffer, camera, shade_light, ao ? 0 : s.gbuffer.visibility(), ao ? s.gbuffer.visibility() : 0);
+        s.shader.shade(s.gbuffer, camera, shade_light, shade_ao ? 0 : s.gbuffer.visibility(),
+                       shade_ao ? s.gbuffer.visibility() : 0);
         return true;
     };
-    for (int i = 0; i < warmup + frames; ++i) {
+    auto timed = [&](auto&& render, Sample& out) -> bool {
         s.gl.Finish();
         const double t0 = now_ms(), c0 = process_cpu_ms();
         gpu_clock.start();
-        if (!frame(nullptr)) break;
+        if (!render()) return false;
         gpu_clock.stop();
         s.gl.Finish();
+        out = {now_ms() - t0, process_cpu_ms() - c0, gpu_clock.elapsed_ms()};
+        return true;
+    };
+    auto own = [&] { return frame(technique, light_index, light_desc, ao, nullptr); };
+    auto none = [&] { return frame(control->none, control->light_index, control->light_desc, false, nullptr); };
+
+    std::vector<Sample> own_times, control_times;
+    for (int i = 0; i < warmup + frames; ++i) {
+        Sample a, b;
+        // Alternating which goes first keeps a load that rises or falls within a pair from
+        // favouring one side.
+        const bool none_first = i % 2 == 0;
+        if (control && none_first && !timed(none, b)) break;
+        if (!timed(own, a)) break;
+        if (control && !none_first && !timed(none, b)) break;
         if (i < warmup) continue;
-        wall_times.push_back(now_ms() - t0);
-        cpu_times.push_back(process_cpu_ms() - c0);
-        gpu_times.push_back(gpu_clock.elapsed_ms());
+        own_times.push_back(a);
+        if (control) control_times.push_back(b);
     }
     if (m.status == ANTUMBRA_OK) {
         m.stats.struct_size = sizeof m.stats;
         m.stats.flags = ANTUMBRA_STATS_GPU_TIME | ANTUMBRA_STATS_SAMPLES;
-        frame(&m.stats);
+        frame(technique, light_index, light_desc, ao, &m.stats);
     }
     if (m.status != ANTUMBRA_OK) return m;
-    m.wall = summary(wall_times);
-    m.gpu = summary(gpu_times);
-    m.cpu = summary(cpu_times);
+    auto column = [](const std::vector<Sample>& v, auto field) {
+        std::vector<double> out;
+        for (const Sample& x : v) out.push_back(field(x));
+        return summary(out);
+    };
+    m.wall = column(own_times, [](const Sample& x) { return x.wall; });
+    m.gpu = column(own_times, [](const Sample& x) { return x.gpu; });
+    m.cpu = column(own_times, [](const Sample& x) { return x.cpu; });
     m.frame = s.basis == TimingBasis::Gpu ? m.gpu : s.basis == TimingBasis::Cpu ? m.cpu : m.wall;
+    if (control) {
+        m.control = column(control_times, [&](const Sample& x) { return x.by(s.basis); });
+        std::vector<double> ratios;
+        for (size_t i = 0; i < own_times.size(); ++i)
+            if (control_times[i].by(s.basis) > 0.0) ratios.push_back(own_times[i].by(s.basis) / control_times[i].by(s.basis));
+        m.ratio_to_control = summary(ratios).median_ms;
+    }
     m.visibility = antumbra::host::read_red_float(s.gl, s.gbuffer.visibility(), s.gbuffer.width(), s.gbuffer.height());
     return m;
 }

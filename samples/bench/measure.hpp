@@ -2,7 +2,8 @@
 // shading), timed over N frames after warm-up, each between two glFinish calls, by the wall
 // clock and by GPU timestamps (glQueryCounter) at its ends; then one more frame with the
 // technique's statistics on (per-pass queries change timing, so they are kept out of the
-// timed frames).
+// timed frames). With a control, every timed frame has a `none` frame beside it, so a
+// ratio to none compares frames taken under the same load.
 #pragma once
 
 #include "host/antumbra_bridge.hpp"
@@ -51,10 +52,21 @@ private:
     GLuint queries_[2] = {0, 0};
 };
 
+// The `none` frame a measurement interleaves with its own: the same view, with this light
+// (-1 and null for none). Its frames alternate with the technique's (none first on even
+// frames, second on odd ones), so a drifting load weighs on both alike.
+struct Control {
+    antumbra_technique* none = nullptr;
+    int light_index = -1;
+    const antumbra_light_desc* light_desc = nullptr;
+};
+
 struct Measurement {
     antumbra_status status = ANTUMBRA_OK;
     std::string error;                // the library's message when status is not OK
     Timing frame;                     // = wall or gpu, as FrameSetup::basis says
+    Timing control;                   // the interleaved `none` frames, same basis; zero without a control
+    double ratio_to_control = 0;      // median over frames of (frame / the `none` frame beside it); 0 without
     Timing wall, gpu, cpu;            // gpu stays zero where GL_TIMESTAMP has no bits
     antumbra_stats stats{};
     std::vector<float> visibility;    // the mask, bottom row first
@@ -73,8 +85,9 @@ struct FrameSetup {
 // `light_index` indexes the registered lights; -1 = no light (ambient occlusion). The light
 // is re-submitted every frame (as a moving light would be), so cached shadow maps are
 // re-rendered and the frame time is the cost of a frame in which the light moved.
+// `control` (optional) is timed beside every frame, warm-up included.
 Measurement measure(const FrameSetup& setup, antumbra_technique* technique, const antumbra::host::Camera& camera,
                     int light_index, const antumbra_light_desc* light_desc, bool ambient_occlusion, int warmup,
-                    int frames);
+                    int frames, const Control* control = nullptr);
 
 }  // namespace bench

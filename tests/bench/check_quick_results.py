@@ -48,6 +48,10 @@ def main():
                 fail(f"record {i} ({r['technique']}): frame_ms.{k} = {r['frame_ms'][k]}")
         if not finite(r["ratio_to_none"]) or r["ratio_to_none"] <= 0:
             fail(f"record {i} ({r['technique']}): ratio_to_none = {r['ratio_to_none']}")
+        # Every ratio is against `none` frames timed beside the configuration's own
+        # (docs/benchmarks.md), not against one `none` measurement per view.
+        if r["technique"] != "none" and not (finite(r.get("none_ms_beside")) and r["none_ms_beside"] > 0):
+            fail(f"record {i} ({r['technique']}): no `none` frames timed beside it (none_ms_beside)")
         for name, ms in r["gpu_ms"].items():
             if not finite(ms) or ms < 0:
                 fail(f"record {i}: gpu_ms[{name}] = {ms}")
