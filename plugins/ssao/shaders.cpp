@@ -140,14 +140,36 @@ bool best_in_reach(vec3 a, vec3 b, vec3 p, vec3 towards, inout float best_cos, i
 }
 #endif
 
-// The surface seen along window position w that may occlude the receiver p, and its
-// weight. With two layers, the occluders there are the first surface's solid (from it
-// to its back faces, where the layer has them; the first surface alone where not) and
-// the next surface behind it, each where it lies within the radius; of those, the point
-// whose direction has the largest cosine to `towards` (the view vector for horizons, the
-// normal for the disc), which is the one that raises a horizon most or occludes most.
-bool occluder(vec2 w, vec3 p, vec3 towards, out vec3 q, out float weight) {
+#if HALO == 3
+// Whether the eye ray through x meets the sphere of reach about p, above p's tangent
+// plane (normal n), only beyond x: then the layers known on that ray end in front of the
+// reach, and what lies within it there is hidden from both layers (a third surface: the
+// figure's far legs in front of the floor behind them). Below the plane nothing occludes.
+bool reach_beyond(vec3 x, vec3 p, vec3 n) {
+    vec3 dir = u_camera_orthographic != 0 ? vec3(0.0, 0.0, -1.0) : normalize(x);
+    vec3 m = x - p;
+    float b = dot(m, dir);
+    float disc = b * b - (dot(m, m) - u_radius * u_radius);
+    if (disc < 0.0) return false;
+    float root = sqrt(disc);
+    float t_in = max(-b - root, 0.0), t_out = -b + root;
+    if (t_out <= 0.0) return false;                       // the chord lies in front of x: seen
+    return dot(m + t_in * dir, n) > 0.0 || dot(m + t_out * dir, n) > 0.0;
+}
+#endif
+
+// The surface seen along window position w that may occlude the receiver p (normal n),
+// and its weight. With two layers, the occluders there are the first surface's solid
+// (from it to its back faces, where the layer has them; the first surface alone where
+// not) and the next surface behind it, each where it lies within the radius; of those, the
+// point whose direction has the largest cosine to `towards` (the view vector for
+// horizons, the normal for the disc), which is the one that raises a horizon most or
+// occludes most. `hidden` (two layers only): nothing within reach was found because both
+// layers on this ray end in front of the reach, so the sample tells neither open nor
+// occluded.
+bool occluder(vec2 w, vec3 p, vec3 n, vec3 towards, out vec3 q, out float weight, out bool hidden) {
     weight = 0.0;
+    hidden = false;
     ivec2 g;
     if (!grid_pixel(w, g) || !first_layer(w, q)) return false;
 #if HALO == 3
@@ -158,6 +180,7 @@ bool occluder(vec2 w, vec3 p, vec3 towards, out vec3 q, out float weight) {
     vec3 best = q;
     bool found = best_in_reach(q, has_back ? back : q, p, towards, best_cos, best);
     if (has_next) found = best_in_reach(next, next, p, towards, best_cos, best) || found;
+    hidden = !found && reach_beyond(has_next ? next : has_back ? back : q, p, n);
     q = best;
     weight = found ? 1.0 : 0.0;
 #else
@@ -240,18 +263,24 @@ float disc_occlusion(vec3 p, vec3 n, vec2 centre, float noise) {
     float a = 2.0 * kPi * noise;
     mat2 turn = mat2(cos(a), sin(a), -sin(a), cos(a));
     const float kAngleBias = 0.05;   // faceted and smooth-normal surfaces: no self-occlusion
-    float occlusion = 0.0;
+    float occlusion = 0.0, counted = 0.0;
     for (int i = 0; i < u_samples; ++i) {
         vec2 w = centre + turn * u_kernel[i].xy * r_px;
         vec3 q;
         float weight;
-        if (!occluder(w, p, n, q, weight)) continue;
+        bool hidden;
+        bool found = occluder(w, p, n, n, q, weight, hidden);
+        // A hidden sample is left out of the mean rather than counted open: the directions
+        // seen stand for it. Counted open, it leaves a white halo where a figure hides the
+        // crease or the floor behind it.
+        if (!hidden) counted += 1.0;
+        if (!found) continue;
         vec3 v = q - p;
         float len = length(v);
         if (!(len > 1e-6 * u_radius)) continue;
         occlusion += weight * max(0.0, (dot(n, v) / len - kAngleBias) / (1.0 - kAngleBias));
     }
-    return 1.0 - 2.0 * occlusion / float(u_samples);
+    return 1.0 - 2.0 * occlusion / max(counted, 1.0);
 }
 
 // Horizon-based, cosine-weighted (Jimenez et al. 2016, "Practical Real-Time Strategies for
@@ -293,7 +322,11 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
                 vec2 w = centre + (side == 0 ? offset : -offset) * omega;
                 vec3 q;
                 float weight;
-                if (!occluder(w, p, v, q, weight)) continue;
+                bool hidden;
+                // A hidden step raises no horizon. A horizon is a maximum, so the steps seen
+                // decide it; weighing each side by the share of its steps seen (as the disc
+                // leaves hidden samples out of its mean) measured worse here.
+                if (!occluder(w, p, n, v, q, weight, hidden)) continue;
                 vec3 d = q - p;
                 float len = length(d);
                 if (!(len > 1e-6 * u_radius)) continue;

@@ -117,6 +117,21 @@ Comparison AoWorld::compare(const AoFrame& frame, const Camera& camera, double r
                                                     &frame.raster);
     }
     const antumbra::reference::Camera c = antumbra::host::to_reference(camera);
+    const antumbra::reference::SurfaceImage& surfaces_seen = surfaces(camera);
+    Comparison out;
+    out.soft = antumbra::reference::compare_soft(ref, frame.ao, &frame.raster);
+    antumbra::reference::HaloSettings halo;
+    halo.separation = radius;
+    out.halo = antumbra::reference::compare_halo(ref, surfaces_seen, c, frame.ao, &frame.raster, halo);
+    if (dir && *dir && !save_as.empty()) {
+        const std::vector<uint8_t> mask = antumbra::reference::halo_pixels(surfaces_seen, c, halo);
+        antumbra::host::write_png_gray(std::string(dir) + "/" + save_as + "_halo_pixels.png", frame.width,
+                                       frame.height, std::vector<float>(mask.begin(), mask.end()));
+    }
+    return out;
+}
+
+const antumbra::reference::SurfaceImage& AoWorld::surfaces(const Camera& camera) {
     const std::string key = std::to_string(camera.width) + " " + std::to_string(camera.view[3][0]) +
                             std::to_string(camera.view[3][1]) + std::to_string(camera.view[3][2]);
     auto it = surfaces_.find(key);
@@ -124,19 +139,15 @@ Comparison AoWorld::compare(const AoFrame& frame, const Camera& camera, double r
         antumbra::reference::Settings s;
         s.threads = 2;
         s.progress = false;
-        it = surfaces_.emplace(key, tracer_->surfaces(c, s)).first;
+        it = surfaces_.emplace(key, tracer_->surfaces(antumbra::host::to_reference(camera), s)).first;
     }
-    Comparison out;
-    out.soft = antumbra::reference::compare_soft(ref, frame.ao, &frame.raster);
+    return it->second;
+}
+
+std::vector<uint8_t> AoWorld::halo_mask(const Camera& camera, double radius) {
     antumbra::reference::HaloSettings halo;
     halo.separation = radius;
-    out.halo = antumbra::reference::compare_halo(ref, it->second, c, frame.ao, &frame.raster, halo);
-    if (dir && *dir && !save_as.empty()) {
-        const std::vector<uint8_t> mask = antumbra::reference::halo_pixels(it->second, c, halo);
-        antumbra::host::write_png_gray(std::string(dir) + "/" + save_as + "_halo_pixels.png", frame.width,
-                                       frame.height, std::vector<float>(mask.begin(), mask.end()));
-    }
-    return out;
+    return antumbra::reference::halo_pixels(surfaces(camera), antumbra::host::to_reference(camera), halo);
 }
 
 Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int width, int height, double fovy,

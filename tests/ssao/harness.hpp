@@ -60,7 +60,11 @@ public:
     Comparison compare(const AoFrame& frame, const Camera& camera, double radius, int samples = 256,
                        const std::string& save_as = {});
 
+    // 1 for the halo pixels of `camera` at separation `radius` (docs/accuracy.md, "Halo metric").
+    std::vector<uint8_t> halo_mask(const Camera& camera, double radius);
+
 private:
+    const antumbra::reference::SurfaceImage& surfaces(const Camera& camera);
     struct Registered;
     Scene scene_;
     std::unique_ptr<Registered> registered_;

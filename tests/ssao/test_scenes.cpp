@@ -121,6 +121,30 @@ TEST_CASE("two layers cut the halo metric against range_discard, which cuts it a
         }
 }
 
+TEST_CASE("at full resolution two layers halve the disc's halo metric in the corner", "[ssao][halo]") {
+    // The issue's target, a cut by half against range_discard. At half resolution the
+    // outline's band (4 host pixels) is 2 AO pixels wide and the upsample and blur spread
+    // the contact occlusion beside the figure: docs/ssao.md has both resolutions.
+    AoWorld world(halo_scene());
+    const double radius = 0.4;
+    const Camera corner = look_camera({5.0, 2.6, 5.0}, {0.8, 0.6, 0.8}, kWidth, kHeight);
+    double halo[4] = {0, 0, 0, 0}, mae[4] = {0, 0, 0, 0};
+    for (int mode : {2, 3}) {
+        const AoFrame f = world.render(corner, {{"method", 2}, {"halo", mode}, {"radius", radius}, {"resolution_scale", 0}});
+        const Comparison c = world.compare(f, corner, radius, 256, std::string("halo_full_thesis_disc_corner_") + kHalos[mode]);
+        halo[mode] = c.halo.mean_absolute_error;
+        mae[mode] = c.soft.mean_absolute_error;
+        std::printf("halo scene corner full resolution thesis_disc %-13s MAE %.4f halo MAE %.4f signed %+.4f\n",
+                    kHalos[mode], c.soft.mean_absolute_error, c.halo.mean_absolute_error, c.halo.mean_signed_error);
+    }
+    INFO("two_layer " << halo[3] << ", range_discard " << halo[2]);
+    CHECK(halo[3] <= 0.5 * halo[2]);
+    // And the whole image gets better by a quarter, not only its halo band: where a third
+    // surface hides what is within reach, the sample is left out of the mean instead of
+    // counted open (counted open, this reads 0.82 of range_discard's MAE).
+    CHECK(mae[3] < 0.75 * mae[2]);
+}
+
 TEST_CASE("the halo metric's pixels are overhangs, not planes seen at grazing angles", "[ssao][halo]") {
     // docs/accuracy.md, "Halo metric": neighbouring pixels of a plane far away at a
     // grazing angle differ in depth by more than the radius, yet lie on one surface.
