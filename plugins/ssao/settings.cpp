@@ -34,7 +34,7 @@ const antumbra_param_info kParams[] = {
     param_float(kParamRadius, "radius",
                 "world distance within which surfaces occlude (the reference's ao_radius)", 1e-6, 1e9,
                 kDefaults.radius),
-    param_int(kParamSamples, "samples", "samples per pixel (horizon: slices x steps x 2 sides)", 4, kMaxSamples,
+    param_int(kParamSamples, "samples", "samples per pixel (horizon: slices x steps x 2 sides; 2 steps a side below 16 samples, else 4)", 4, kMaxSamples,
               kDefaults.samples, ANTUMBRA_PARAM_SWEEP, kSampleSweep),
     param_int(kParamBlur, "blur", "depth-aware bilateral blur radius in AO pixels; 0 = off", 0, 8, kDefaults.blur,
               ANTUMBRA_PARAM_SWEEP, kBlurSweep),

@@ -11,11 +11,15 @@ namespace ssao {
 enum class Method : int { crytek = 0, hemisphere = 1, thesis_disc = 2, horizon = 3 };
 enum class Halo : int { none = 0, attenuate = 1, range_discard = 2, two_layer = 3 };
 
+// The defaults are the tuning's choice (docs/ssao.md, "Tuning"): the disc at 8 samples
+// costs about three quarters of what horizon's 16 do (ssao's own share of the frame), at
+// 1.1 times horizon's training MAE and with a lower halo error. Without its blur the disc
+// is cheaper still, but its halo error doubles.
 struct Settings {
-    Method method = Method::horizon;
+    Method method = Method::thesis_disc;
     Halo halo = Halo::range_discard;
     double radius = 0.5;           // world units: the reference's ao_radius
-    int samples = 16;
+    int samples = 8;
     int blur = 2;                  // bilateral radius in AO-grid pixels, 0 = off
     int scale = 2;                 // 1 full resolution, 2 half
     double min_separation = 0.25;  // second layer: at least this fraction of the radius behind

@@ -288,8 +288,11 @@ float disc_occlusion(vec3 p, vec3 n, vec2 centre, float noise) {
 // horizon on each side within the radius, and the exact cosine-weighted integral of the
 // visible arc about the normal projected into the slice.
 float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) {
-    int slices = max(1, u_samples / 8);
-    int steps = max(1, u_samples / (2 * slices));
+    // Below 16 samples two steps a side and more slices: with one slice a pixel's estimate
+    // scatters far about the mean on tilted planes (training MAE 0.018 at 8 samples with
+    // one slice of four steps, 0.009 with two slices of two).
+    int steps = u_samples >= 16 ? 4 : 2;
+    int slices = max(1, u_samples / (2 * steps));
     float r_px = u_radius * pixels_per_unit(p);
     vec3 v = normalize(towards_camera(p));
     // Slices turn evenly about the view vector (not about the view axis: screen-space

@@ -64,7 +64,7 @@ TEST_CASE("an open plane reads >= 0.98 for every method but crytek, which greys 
         for (int method = 0; method < 4; ++method)
             for (int halo = 0; halo < 4; ++halo)
                 for (bool normals : {true, false}) {
-                    const AoFrame f = world.render(camera, {{"method", method}, {"halo", halo}, {"radius", kRadius}, {"samples", 16}, {"resolution_scale", 0}}, normals);
+                    const AoFrame f = world.render(camera, {{"method", method}, {"halo", halo}, {"radius", kRadius}, {"samples", 16}, {"blur", 2}, {"resolution_scale", 0}}, normals);
                     save(std::string("plane_") + kMethods[method] + "_" + kHalos[halo] + (&camera == views ? "" : "_grazing"), f);
                     const Figures fig = measure(f, 0, [](const glm::dvec3&) { return 1.0; });
                     INFO(kMethods[method] << " / " << kHalos[halo] << (normals ? " host normals" : " reconstructed")
@@ -98,7 +98,7 @@ TEST_CASE("a floor beside a wall matches 1 - (acos a - a sqrt(1 - a^2)) / pi", "
     for (int method = 1; method < 4; ++method)
         for (int halo = 0; halo < 4; ++halo)
             for (bool normals : {true, false}) {
-                const AoFrame f = world.render(camera, {{"method", method}, {"halo", halo}, {"radius", kRadius}, {"samples", 16}, {"resolution_scale", 0}}, normals);
+                const AoFrame f = world.render(camera, {{"method", method}, {"halo", halo}, {"radius", kRadius}, {"samples", 16}, {"blur", 2}, {"resolution_scale", 0}}, normals);
                 save(std::string("wall_") + kMethods[method] + "_" + kHalos[halo], f);
                 const Figures fig = measure(f, 16, [](const glm::dvec3& p) {
                     const double d = std::max(0.0, p.x) + std::max(0.0, p.y);  // one of them is ~0
@@ -120,7 +120,7 @@ TEST_CASE("the corner of three planes matches its closed form", "[ssao][closed_f
     const double tolerance[4] = {1.0, 0.13, 0.06, 0.045};
     for (int method = 1; method < 4; ++method)
         for (int halo = 0; halo < 4; ++halo) {
-            const AoFrame f = world.render(camera, {{"method", method}, {"halo", halo}, {"radius", kRadius}, {"samples", 16}, {"resolution_scale", 0}});
+            const AoFrame f = world.render(camera, {{"method", method}, {"halo", halo}, {"radius", kRadius}, {"samples", 16}, {"blur", 2}, {"resolution_scale", 0}});
             save(std::string("corner_") + kMethods[method] + "_" + kHalos[halo], f);
             const Figures fig = measure(f, 16, [](const glm::dvec3& p) {
                 // The two coordinates other than the (near-zero) one of the point's own plane.

@@ -84,9 +84,13 @@ TEST_CASE("two layers cut the halo metric against range_discard, which cuts it a
             antumbra::reference::HaloMetrics halo[5];
             for (int mode = 0; mode < 5; ++mode) {
                 // 4: two_layer with the next front face only (no thickness).
+                // 16 samples and blur 2 (horizon's tuned setting) for every method, so the
+                // halo treatments are compared at one sampling; docs/ssao.md has the table.
                 const AoFrame f = world.render(views[v], {{"method", method},
                                                           {"halo", std::min(mode, 3)},
                                                           {"radius", radius},
+                                                          {"samples", 16},
+                                                          {"blur", 2},
                                                           {"layer_faces", mode == 4 ? 0 : 1}});
                 const std::string image = std::string("halo_") + kMethods[method] + (v ? "_corner_" : "_wall_") +
                                           (mode < 4 ? kHalos[mode] : "two_layer_front_faces");
@@ -130,7 +134,8 @@ TEST_CASE("at full resolution two layers halve the disc's halo metric in the cor
     const Camera corner = look_camera({5.0, 2.6, 5.0}, {0.8, 0.6, 0.8}, kWidth, kHeight);
     double halo[4] = {0, 0, 0, 0}, mae[4] = {0, 0, 0, 0};
     for (int mode : {2, 3}) {
-        const AoFrame f = world.render(corner, {{"method", 2}, {"halo", mode}, {"radius", radius}, {"resolution_scale", 0}});
+        const AoFrame f = world.render(
+            corner, {{"method", 2}, {"halo", mode}, {"radius", radius}, {"samples", 16}, {"blur", 2}, {"resolution_scale", 0}});
         const Comparison c = world.compare(f, corner, radius, 256, std::string("halo_full_thesis_disc_corner_") + kHalos[mode]);
         halo[mode] = c.halo.mean_absolute_error;
         mae[mode] = c.soft.mean_absolute_error;
