@@ -52,6 +52,10 @@ private:
     GLuint queries_[2] = {0, 0};
 };
 
+// This process's CPU time (user + system, every thread: llvmpipe's rasteriser threads
+// included), in ms. On a shared machine it counts the work done, not the waiting.
+double process_cpu_ms();
+
 // The `none` frame a measurement interleaves with its own: the same view, with this light
 // (-1 and null for none). Its frames alternate with the technique's (none first on even
 // frames, second on odd ones), so a drifting load weighs on both alike.
