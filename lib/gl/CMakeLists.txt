@@ -7,7 +7,8 @@ add_library(antumbra_gl STATIC
     shader.cpp
     profiler.cpp
     targets.cpp
-    debug_capture.cpp)
+    debug_capture.cpp
+    stream_buffer.cpp)
 target_include_directories(antumbra_gl PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
 target_link_libraries(antumbra_gl

@@ -64,13 +64,11 @@ void MapLayerBuffer::upload(const GladGLContext& gl, const std::vector<MapLayerI
         g.facing = glm::vec4(glm::vec3(rotation * layers[i].facing), perspective ? 1.0f : 0.0f);
         g.depth = glm::vec4(float(l.near_plane), float(l.far_plane), l.reversed_depth ? 1.0f : 0.0f, 0.0f);
     }
-    // New storage every upload (orphaning): a previous pass may still read the old.
-    if (!buffer_) buffer_ = gl::make_buffer(gl);
-    gl.NamedBufferData(buffer_.get(), GLsizeiptr(data.size() * sizeof(GpuLayer)), data.data(), GL_STREAM_DRAW);
+    latest_ = stream_.write(gl, data.data(), data.size() * sizeof(GpuLayer));
 }
 
 void MapLayerBuffer::bind(const GladGLContext& gl) const {
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kBindingMapLayers, buffer_.get());
+    gl::StreamBuffer::bind(gl, GL_SHADER_STORAGE_BUFFER, kBindingMapLayers, latest_);
 }
 
 }  // namespace antumbra::shadow

@@ -16,6 +16,7 @@
 #include "shadow/light_space.hpp"
 
 #include "gl/objects.hpp"
+#include "gl/stream_buffer.hpp"
 
 #include <glm/glm.hpp>
 
@@ -37,16 +38,21 @@ struct MapLayerInfo {
     glm::dvec3 facing{0.0};        // world unit direction (e.g. the emitting normal), or 0
 };
 
-// The layers' data in a storage buffer of its own.
+// The layers' data in a storage buffer of its own. Each upload goes to a region no queued
+// draw reads (gl::StreamBuffer), so a technique may upload per light or per frame while
+// the previous light's resolve is still queued; bind() binds the latest upload, which
+// stays valid for every draw issued before the next upload.
 class MapLayerBuffer {
 public:
     // Converts each layer to the camera's view space (matrices formed in double) and
     // uploads them.
     void upload(const GladGLContext& gl, const std::vector<MapLayerInfo>& layers, const glm::dmat4& camera_view);
     void bind(const GladGLContext& gl) const;
+    uint64_t gpu_bytes() const { return stream_.capacity_bytes(); }
 
 private:
-    gl::Buffer buffer_;
+    gl::StreamBuffer stream_;
+    gl::StreamBuffer::Range latest_;
 };
 
 }  // namespace antumbra::shadow

@@ -64,7 +64,7 @@ protected:
         return ANTUMBRA_OK;
     }
 
-    uint64_t gpu_memory() const override { return map_.memory_bytes(); }
+    uint64_t gpu_memory() const override { return map_.memory_bytes() + layers_.gpu_bytes(); }
 
 private:
     antumbra_status update_map(const antumbra_call& call) {

@@ -100,27 +100,15 @@ TEST_CASE("a batch of lights writes the masks of single renders", "[batch]") {
         return masks;
     };
     const std::vector<std::vector<float>> single = single_renders();
-    // The batch is compared with single renders of another instance: that needs two
-    // instances to agree on the same input. A technique that does not is reported (its
-    // masks are then not compared: the difference would not be the batch's).
+    // The batch is compared with single renders of another instance: that needs two fresh
+    // instances to agree on the same input, bit for bit (each is deterministic for a given
+    // frame). A difference here is a fault of its own (a race, an uninitialised read, state
+    // left from the previous light), reported apart from the batch's.
     const std::vector<std::vector<float>> again = single_renders();
-    bool deterministic = true;
-    // Known fault, open under issue 13: pcss's batch masks differ from its single renders in
-    // about one run in three on llvmpipe (258 pixels of the disc light), while two fresh
-    // single renders agree. Until it is found, its masks are reported, not compared.
-    antumbra_technique_info info{};
-    info.struct_size = sizeof info;
-    REQUIRE(antumbra_plugin_get_info(f.plugin(), &info) == ANTUMBRA_OK);
-    if (std::string(info.name) == "pcss") {
-        WARN("pcss: batch masks not compared (known intermittent difference, issue 13)");
-        deterministic = false;
+    for (size_t i = 0; i < lights.size(); ++i) {
+        INFO("two fresh instances, light " << f.light_name(lights[i]));
+        CHECK(differing(single[i], again[i]) == 0);
     }
-    for (size_t i = 0; i < lights.size(); ++i)
-        if (const size_t n = differing(single[i], again[i])) {
-            WARN("two fresh instances render different masks for light " << f.light_name(lights[i]) << " (" << n
-                                                                         << " pixels): batch masks not compared");
-            deterministic = false;
-        }
     for (bool array : {false, true}) {
         for (bool warm : {false, true}) {
             INFO((array ? "2D array layers" : "2D textures") << (warm ? ", cache warm" : ", fresh technique"));
@@ -150,7 +138,7 @@ TEST_CASE("a batch of lights writes the masks of single renders", "[batch]") {
             }
             for (size_t i = 0; i < lights.size(); ++i) {
                 INFO("light " << f.light_name(lights[i]));
-                if (deterministic) CHECK(differing(out.read(array ? i + 1 : i), single[i]) == 0);
+                CHECK(differing(out.read(array ? i + 1 : i), single[i]) == 0);
                 CHECK(light_stats[i].light_id == lights[i].id);
                 CHECK(light_stats[i].result != ANTUMBRA_LIGHT_RESULT_NONE);
             }
