@@ -81,7 +81,7 @@ protected:
             upload_layers(call);
             return resolve_pass(call, {0, n, n, casts_, false, coarse_});
         }
-        // Batches: each adds its (lit, counted) into the float target, then one division.
+        // Batches: each adds its sums (resolve.hpp) into the float target, then one division.
         // Every layer's data is uploaded once, before the first batch: re-uploading it per
         // batch (new storage each time) let Mesa llvmpipe 22.3's queued resolve of the
         // previous batch read the next batch's data (0.8 off without a glFinish per batch;
@@ -99,7 +99,7 @@ protected:
     }
 
     uint64_t gpu_memory() const override {
-        return maps_.memory_bytes() + accumulator_.bytes() + volume_samples_.gpu_bytes();
+        return maps_.memory_bytes() + accumulator_.bytes() + volume_samples_.gpu_bytes() + layer_buffer_.gpu_bytes();
     }
 
 private:
@@ -129,10 +129,12 @@ private:
         const int n = int(layers_.size());
         layer_buffer_.upload(gl(), layers_, plugin::to_dmat4(frame.view));
         const bool sphere = call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE;
-        // A sphere divides by the samples facing p, whatever occludes them (green); with
-        // nothing casting, the same pass gives the visible count too (red).
+        // A sphere divides by the samples facing p, whatever occludes them (green), or by its
+        // stand-ins where none faces p (alpha); with nothing casting, the same pass gives the
+        // visible counts too (red, blue).
         if (sphere || !casts_) {
-            gl().ColorMaski(0, casts_ ? GL_FALSE : GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
+            const GLboolean visible = casts_ ? GL_FALSE : GL_TRUE;
+            gl().ColorMaski(0, visible, GL_TRUE, visible, GL_TRUE);
             if (antumbra_status st = add_conditions(call, 0, n, "facing")) return st;
         }
         for (int i = 0; casts_ && i < n; ++i) {
@@ -141,7 +143,7 @@ private:
             gl().StencilMask(0);
             gl().StencilFunc(GL_EQUAL, 0, bits);
             gl().StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-            gl().ColorMaski(0, GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
+            gl().ColorMaski(0, GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);  // lit as facing or as stand-in
             if (antumbra_status st = add_conditions(call, i, 1, "sample_add")) return st;
         }
         gl().Disable(GL_STENCIL_TEST);
@@ -149,7 +151,7 @@ private:
         return normalize_pass(call, n);
     }
 
-    // The accumulated (lit, counted) divided into the host's output.
+    // The accumulated sums divided into the host's output.
     antumbra_status normalize_pass(const antumbra_call& call, int total_samples) {
         if (antumbra_status st = bind_output(*call.frame, false)) return st;
         std::string error;
@@ -161,7 +163,7 @@ private:
         return ANTUMBRA_OK;
     }
 
-    // Adds (conditions met, facing) of layers [first, first + count) without maps.
+    // Adds the sums (resolve.hpp) of layers [first, first + count) without maps.
     antumbra_status add_conditions(const antumbra_call& call, int first, int count, const char* pass) {
         std::string error;
         layer_buffer_.bind(gl());  // the volume draws use the same binding slot
@@ -272,13 +274,14 @@ private:
         }
     }
 
-    // The host's viewport, red and green written, nothing tested, additive blending.
+    // The host's viewport, (lit, faced, stand-in lit, stand-ins) written, nothing tested,
+    // additive blending.
     void set_accumulating_state(const antumbra_plugin_frame& frame) {
         const int* vp = frame.viewport;
         gl().ViewportIndexedf(0, float(vp[0]), float(vp[1]), float(vp[2]), float(vp[3]));
         gl().Enablei(GL_SCISSOR_TEST, 0);
         gl().ScissorIndexed(0, vp[0], vp[1], vp[2], vp[3]);
-        gl().ColorMaski(0, GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
+        gl().ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         gl().Disable(GL_DEPTH_TEST);
         gl().Disable(GL_STENCIL_TEST);
         gl().Disable(GL_CULL_FACE);
@@ -289,8 +292,8 @@ private:
 
     antumbra_status ensure_accumulator(const antumbra_plugin_frame& frame) {
         const int w = frame.viewport[0] + frame.viewport[2], h = frame.viewport[1] + frame.viewport[3];
-        if (!accumulator_.ensure(gl(), w, h, GL_RG32F, false))
-            return fail(ANTUMBRA_ERROR_GL, "the RG32F accumulation target (" + std::to_string(w) + "x" +
+        if (!accumulator_.ensure(gl(), w, h, GL_RGBA32F, false))
+            return fail(ANTUMBRA_ERROR_GL, "the RGBA32F accumulation target (" + std::to_string(w) + "x" +
                                                std::to_string(h) + ") is incomplete");
         return ANTUMBRA_OK;
     }
@@ -305,7 +308,7 @@ private:
     shadow::MapLayerBuffer layer_buffer_;
     arealight::Resolve resolve_;
     std::optional<MapKey> key_;
-    plugin::RenderTarget accumulator_;  // (lit, counted) of batches, at the host's pixel positions
+    plugin::RenderTarget accumulator_;  // resolve.hpp's sums of batches, at the host's pixel positions
     bool volumes_ = false;              // sample_technique = volumes
     arealight::VolumeSamples volume_samples_;
     gl::Framebuffer counting_fbo_;      // accumulator_ + the host's depth-stencil image

@@ -10,6 +10,18 @@ namespace antumbra::arealight {
 
 namespace {
 
+const char* const kGlslSphereEstimate = R"(
+// A sphere's samples that do not face p stand in for its cap only where none does (few
+// samples, or p close to the sphere): each one's segment to p enters the sphere at a point
+// p sees, so its visibility is that point's. (lit, faced) are the facing samples', (stand_in_lit,
+// stand_ins) the others'; a rect's or disc's samples behind it never count.
+float sphere_estimate(vec4 s) {
+    if (s.g > 0.0) return s.r / s.g;
+    return s.a > 0.0 ? s.b / s.a : 0.0;
+}
+
+)";
+
 const char* const kResolveMain = R"(
 layout(location = 0) out vec4 o_result;
 uniform int u_first_layer;
@@ -20,7 +32,6 @@ uniform int u_has_maps;
 uniform int u_accumulate;
 uniform float u_range;        // 0 = unlimited
 uniform int u_coarse;         // adaptive: layers of the coarse estimate, 0 = off
-uniform vec3 u_light_centre;  // view space (the sphere's centre)
 
 vec4 row(mat4 m, int r) { return vec4(m[0][r], m[1][r], m[2][r], m[3][r]); }
 
@@ -38,12 +49,14 @@ void main() {
     vec3 p = view_position(gl_FragCoord.xy, depth);
     vec3 n = geometric_normal(px, p);
     vec3 bias_normal = offset_normal(px, p);
-    float lit = 0.0, facing = 0.0;
+    vec4 sums = vec4(0.0);  // (lit, faced, stand_in_lit, stand_ins)
     int count = u_coarse > 0 ? u_coarse : u_layer_count;
     for (int k = 0; k < u_layer_count; ++k) {
         // Adaptive: past the coarse prefix, stop where it agreed.
         if (k == count) {
-            float seen = u_sphere != 0 ? facing : float(count);
+            bool stand_in = u_sphere != 0 && sums.g == 0.0;
+            float lit = stand_in ? sums.b : sums.r;
+            float seen = u_sphere != 0 ? (stand_in ? sums.a : sums.g) : float(count);
             if (lit == 0.0 || lit == seen) {
                 o_result = vec4(seen > 0.0 ? lit / seen : 0.0, 0.0, 0.0, 1.0);
                 return;
@@ -52,40 +65,31 @@ void main() {
         }
         int i = u_first_layer + k;
         vec3 d = p - u_map_layers[i].origin.xyz;
-        if (!(dot(u_map_layers[i].facing.xyz, d) > 0.0)) continue;
-        facing += 1.0;
+        bool faces = dot(u_map_layers[i].facing.xyz, d) > 0.0;
+        if (!faces && u_sphere == 0) continue;
+        if (faces) sums.g += 1.0; else sums.a += 1.0;
         if (!(dot(n, d) < 0.0)) continue;
         float dist = length(d);
         if (u_range > 0.0 && dist > u_range) continue;
-        if (u_has_maps == 0) {
-            lit += 1.0;
-            continue;
+        float lit = 1.0;
+        if (u_has_maps != 0) {
+            // The texel size at p needs only the clip w: one row, not the whole matrix.
+            vec4 w_only = vec4(0.0, 0.0, 0.0, dot(vec4(p, 1.0), row(u_map_layers[i].view_to_clip, 3)));
+            vec3 q = offset_receiver(p, bias_normal, -d / dist, layer_texel_world(i, w_only));
+            vec4 clip = layer_clip(i, q);
+            if (clip.w > 0.0) {
+                vec3 m = layer_map_position(i, clip);
+                lit = layer_compare(k, m.xy, m.z);  // the array holds this range from slot 0
+            }
         }
-        // The texel size at p needs only the clip w: one row, not the whole matrix.
-        vec4 w_only = vec4(0.0, 0.0, 0.0, dot(vec4(p, 1.0), row(u_map_layers[i].view_to_clip, 3)));
-        vec3 q = offset_receiver(p, bias_normal, -d / dist, layer_texel_world(i, w_only));
-        vec4 clip = layer_clip(i, q);
-        if (!(clip.w > 0.0)) {
-            lit += 1.0;
-            continue;
-        }
-        vec3 m = layer_map_position(i, clip);
-        lit += layer_compare(k, m.xy, m.z);  // the array holds this range from slot 0
+        if (faces) sums.r += lit; else sums.b += lit;
     }
     if (u_accumulate != 0) {
-        o_result = vec4(lit, facing, 0.0, 0.0);
+        o_result = sums;
         return;
     }
-    float denominator = u_sphere != 0 ? facing : u_total_samples;
-    // A sphere's few samples may all lie off the cap p sees (one sample on its far side):
-    // then nothing is known of that cap's shadow, and p reads lit when the centre is above
-    // its horizon, rather than dark everywhere the one sample does not face.
-    // (Batches only run with many samples, where every cap holds some.)
-    if (u_sphere != 0 && facing == 0.0) {
-        lit = dot(n, p - u_light_centre) < 0.0 ? 1.0 : 0.0;
-        denominator = 1.0;
-    }
-    o_result = vec4(denominator > 0.0 ? lit / denominator : 0.0, 0.0, 0.0, 1.0);
+    float v = u_sphere != 0 ? sphere_estimate(sums) : sums.r / u_total_samples;
+    o_result = vec4(v, 0.0, 0.0, 1.0);
 }
 )";
 
@@ -100,9 +104,8 @@ void main() {
         o_visibility = vec4(1.0, 0.0, 0.0, 1.0);
         return;
     }
-    vec2 s = texelFetch(u_accumulated, px, 0).rg;
-    float denominator = u_sphere != 0 ? s.g : u_total_samples;
-    o_visibility = vec4(denominator > 0.0 ? s.r / denominator : 0.0, 0.0, 0.0, 1.0);
+    vec4 s = texelFetch(u_accumulated, px, 0);
+    o_visibility = vec4(u_sphere != 0 ? sphere_estimate(s) : s.r / u_total_samples, 0.0, 0.0, 1.0);
 }
 )";
 
@@ -119,7 +122,7 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     using plugin::set_uniform;
     if (!resolve_) {
         const std::string fragment = std::string(plugin::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
-                                     shadow::kGlslLookupArray + kResolveMain;
+                                     shadow::kGlslLookupArray + kGlslSphereEstimate + kResolveMain;
         resolve_ = gl::build_program(
             gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, "", error);
         if (!resolve_) return false;
@@ -139,9 +142,6 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     set_uniform(gl, program, "u_accumulate", range.accumulate ? 1 : 0);
     set_uniform(gl, program, "u_range", call.light->desc.range);
     set_uniform(gl, program, "u_coarse", range.accumulate ? 0 : range.coarse);
-    const antumbra_plugin_light_desc& d = call.light->desc;
-    set_uniform(gl, program, "u_light_centre",
-                glm::dvec3(plugin::to_dmat4(call.frame->view) * glm::dvec4(d.position[0], d.position[1], d.position[2], 1.0)));
     draw_fullscreen(gl);
     return true;
 }
@@ -150,7 +150,7 @@ bool Resolve::normalize(const GladGLContext& gl, const antumbra_call& call, GLui
                         std::string& error) {
     using plugin::set_uniform;
     if (!normalize_) {
-        const std::string fragment = std::string(plugin::kGlslScreenFrame) + kNormalizeMain;
+        const std::string fragment = std::string(plugin::kGlslScreenFrame) + kGlslSphereEstimate + kNormalizeMain;
         normalize_ = gl::build_program(
             gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, "", error);
         if (!normalize_) return false;

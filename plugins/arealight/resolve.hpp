@@ -2,7 +2,7 @@
 // from one texture unit (a sampler2DArrayShadow) and sums in float inside the shader, so
 // N dim contributions never round in an 8-bit target and no texture-unit limit applies.
 // When the maps of one frame do not fit the memory budget at once, each batch's resolve
-// adds (lit, counted) into a float target of the technique's own and a last pass divides.
+// adds its sums into a float target of the technique's own and a last pass divides.
 #pragma once
 
 #include "shadow/array_lookup.hpp"
@@ -33,12 +33,14 @@ struct ResolveRange {
 class Resolve {
 public:
     // Draws into the bound framebuffer (viewport and scissor set by the caller); the maps
-    // and layers must be bound. With range.accumulate, writes (lit, counted) for additive
-    // blending and nothing on the background (normalize writes it); else the visible
-    // fraction into red.
+    // and layers must be bound. With range.accumulate, writes the sums (lit, faced,
+    // stand-in lit, stand-ins) for additive blending and nothing on the background
+    // (normalize writes it); else the visible fraction into red. A rect's or disc's
+    // fraction is lit / N; a sphere's is lit / faced, or, where no sample faces p, that of
+    // the samples standing in (each one's segment to p enters the sphere where p sees it).
     bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
               const ResolveRange& range, std::string& error);
-    // The last pass of accumulation: reads `accumulated` (RG32F) and writes the fraction
+    // The last pass of accumulation: reads `accumulated` (RGBA32F sums) and writes the fraction
     // (1 on the background).
     bool normalize(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int total_samples,
                    std::string& error);

@@ -24,6 +24,10 @@ struct SampleSettings {
 // kMaxHalfAngle wide); a sphere point is a point light, but the reference counts it only
 // for receivers its outward normal faces, so it gets the same one-sided frustum about its
 // normal (half the sphere's points then see nothing of a scene below it and are empty).
+// When the sphere's points may leave some receiver faced by none of them (few points, or
+// points bunched on one side), each point also stands in for such receivers (its segment
+// to p enters the sphere at a point p sees), so every sphere map then looks at the
+// receivers all around.
 std::vector<shadow::MapLayerInfo> sample_layers(const antumbra_plugin_light_desc& light, const shadow::ShadowScene& scene,
                                                 const SampleSettings& samples, const shadow::MapSettings& map);
 

@@ -374,6 +374,38 @@ TEST_CASE("a sphere sampled by one point off the visible cap still reads lit whe
     CHECK(s.metrics.mean_absolute_error <= 0.05);
 }
 
+// A lamp (a sphere 1/1000 of the scene across) with a range that leaves part of the ground
+// dark: one sample, wherever it lies on the sphere and whatever p it faces, must read as the
+// lamp does (in range, above p's horizon, unoccluded), as 16 samples do. A sample facing away
+// from p once made p read lit whenever the centre was above its horizon, ignoring range and
+// casters (MAE 0.83 on the many_lights lamp).
+TEST_CASE("a tiny sphere lamp sampled once reads its range, horizon and shadow as 16 samples do",
+          "[arealight][reference]") {
+    Scene scene = spot_with_light(ANTUMBRA_LIGHT_AREA_SPHERE);
+    antumbra_light_desc& lamp = scene.lights[0];
+    lamp.size[0] = 1e-3 * scene.bounds().radius();
+    lamp.range = 1.3 * lamp.position[1];  // the ground is at y = 0: its far part is out of range
+    SoftWorld sw(scene);
+    const Camera cam = front_view(sw.scene());
+    for (int sample_technique : {0, 1}) {
+        Technique many("arealight");
+        many.set("samples", 16).set("sample_technique", sample_technique);
+        const double mae16 = sw.compare(many, 0, cam).metrics.mean_absolute_error;
+        for (int pattern : {0, 1, 2}) {
+            for (int seed : {0, 7}) {
+                Technique one("arealight");
+                one.set("samples", 1).set("pattern", pattern).set("seed", seed).set("sample_technique", sample_technique);
+                const Soft s = sw.compare(one, 0, cam);
+                INFO("sample_technique " << sample_technique << ", pattern " << pattern << ", seed " << seed
+                                         << ": MAE " << s.metrics.mean_absolute_error << " (16 samples "
+                                         << mae16 << "), max " << s.metrics.max_error);
+                CHECK(s.metrics.mean_absolute_error <= mae16 + 0.005);
+                CHECK(s.metrics.mean_absolute_error <= 0.01);
+            }
+        }
+    }
+}
+
 TEST_CASE("volumes per sample: the error falls with every step 4 -> 16 -> 64 -> 256, below the maps' floor",
           "[arealight][volumes][reference]") {
     for (antumbra_light_type type : {ANTUMBRA_LIGHT_AREA_RECT, ANTUMBRA_LIGHT_AREA_SPHERE}) {
