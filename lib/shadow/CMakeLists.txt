@@ -24,6 +24,8 @@ add_library(antumbra_shadow STATIC
     shadow_map_array.cpp
     array_lookup.cpp
     area_light.cpp
+    caster_cull.cpp
+    caster_spheres.cpp
     area_technique.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
 target_link_libraries(antumbra_shadow

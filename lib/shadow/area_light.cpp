@@ -88,6 +88,13 @@ double AreaLight::extent() const {
     return type == ANTUMBRA_LIGHT_AREA_RECT ? 0.5 * std::sqrt(width * width + height * height) : radius;
 }
 
+Box AreaLight::bounds() const {
+    Box b;
+    b.add(centre - glm::dvec3(extent()));
+    b.add(centre + glm::dvec3(extent()));
+    return b;
+}
+
 std::vector<glm::dvec2> unit_square_points(SamplePattern pattern, int count, uint32_t seed) {
     std::vector<glm::dvec2> out;
     if (count <= 0) return out;

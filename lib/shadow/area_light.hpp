@@ -34,6 +34,8 @@ struct AreaLight {
     static AreaLight from(const antumbra_plugin_light_desc& desc);
     // Radius of the smallest sphere about the centre holding the light.
     double extent() const;
+    // A world box holding the whole light (the centre +- extent()).
+    Box bounds() const;
 };
 
 // How points are spread over the unit square before they are mapped onto the light.

@@ -112,7 +112,7 @@ bool ShadowMapArray::ensure(const GladGLContext& gl, int resolution, int layers,
 
 ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const antumbra_scene_data& scene,
                                               const std::vector<LightSpace>& frustums, const BiasSettings& bias,
-                                              gl::PassProfiler& profiler) {
+                                              gl::PassProfiler& profiler, const std::vector<bool>* may_cast) {
     Counts counts;
     const bool reversed = depth_format_info(format_).reversed;
     begin_depth_pass(gl, fbo_.get(), resolution_, reversed);
@@ -133,6 +133,7 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
     for (uint32_t i = 0; i < scene.instance_count; ++i) {
         const antumbra_instance_data& inst = scene.instances[i];
         if (!casts_shadow(scene, inst)) continue;
+        if (may_cast && i < may_cast->size() && !(*may_cast)[i]) continue;
         const Box box = world_box(inst);
         const glm::dmat4 model = plugin::to_dmat4(inst.model);
         const int first = int(entries.size());

@@ -38,10 +38,12 @@ public:
     };
     // Clears every layer, then draws every casting instance into layer i for each
     // frustums[i] its bounds meet (frustums.size() <= layers(); a frustum marked empty gets
-    // nothing). Every frustum must use this array's depth convention. Leaves GL state for
-    // the caller's state guard to restore; uses SSBO binding 0.
+    // nothing). With `may_cast` (one flag per scene instance, e.g. caster_cull.hpp's), only
+    // the instances flagged. Every frustum must use this array's depth convention. Leaves
+    // GL state for the caller's state guard to restore; uses SSBO binding 0.
     Counts render(const GladGLContext& gl, const antumbra_scene_data& scene, const std::vector<LightSpace>& frustums,
-                  const BiasSettings& bias, gl::PassProfiler& profiler);
+                  const BiasSettings& bias, gl::PassProfiler& profiler,
+                  const std::vector<bool>* may_cast = nullptr);
 
     // Binds the array with its comparison sampler (bilinear; border = nothing there) to
     // `compare_unit`, and, when `depth_unit` >= 0, the same texture with a plain nearest

@@ -15,6 +15,8 @@
 #include "volume_samples.hpp"
 
 #include "shadow/area_technique.hpp"
+#include "shadow/bias.hpp"
+#include "shadow/caster_cull.hpp"
 #include "plugin/frame_math.hpp"
 #include "shadow/map_inputs.hpp"
 #include "shadow/params.hpp"
@@ -168,7 +170,8 @@ private:
         std::string error;
         layer_buffer_.bind(gl());  // the volume draws use the same binding slot
         profiler().begin_pass(pass);
-        const bool ok = resolve_.draw(gl(), call, settings_, {first, count, int(layers_.size()), false, true, 0}, error);
+        const bool ok = resolve_.draw(gl(), call, settings_, {first, count, int(layers_.size()), false, true, 0}, reach_,
+                                      may_cast_, error);
         profiler().count_draw(1);
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
@@ -216,11 +219,30 @@ private:
         if (coarse_ >= samples_.count) coarse_ = 0;
         const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
         layers_ = arealight::sample_layers(call.light->desc, scene, samples_, settings_);
-        casts_ = shadow::needs_map(*call.light, scene);
+        // Casters that shadow no receiver from any point of the light (a ground plane under
+        // everything) stay out of the maps: they would fill most of every layer for nothing.
+        may_cast_ = shadow::casters_that_may_shadow(scene, shadow::AreaLight::from(call.light->desc).bounds());
+        casts_ = shadow::needs_map(*call.light, scene) &&
+                 std::find(may_cast_.begin(), may_cast_.end(), true) != may_cast_.end();
+        reach_ = caster_reach(call);
         const uint64_t budget = uint64_t(param(call, kParamMemoryBudget)) << 20;
         const uint64_t per_map = uint64_t(settings_.resolution) * uint64_t(settings_.resolution) *
                                  shadow::depth_format_info(settings_.format).bytes_per_texel;
         batch_ = int(std::clamp<uint64_t>(budget / per_map, 1, layers_.size()));
+    }
+
+    // The light's ball, and how far a lookup's receiver offset may move p per unit distance
+    // (area-light layers are perspective: a texel is 2 d tan_half / resolution wide at d).
+    shadow::CasterReach caster_reach(const antumbra_call& call) const {
+        const shadow::AreaLight light = shadow::AreaLight::from(call.light->desc);
+        double widest = 0.0;
+        for (const shadow::MapLayerInfo& l : layers_) widest = std::max(widest, l.light.tan_half);
+        const shadow::ReceiverOffset offset = shadow::receiver_offset(settings_.bias);
+        shadow::CasterReach reach;
+        reach.light_centre = light.centre;
+        reach.light_radius = light.extent();
+        reach.offset_per_distance = (offset.towards_light + offset.along_normal) * 2.0 * widest / settings_.resolution;
+        return reach;
     }
 
     // Draws the maps of layers [first, first + count) into array layers [0, count).
@@ -240,7 +262,7 @@ private:
         // Not bound for sampling while drawn into (the previous batch's resolve read it).
         gl().BindTextureUnit(shadow::kUnitShadowArray, 0);
         profiler().begin_pass("shadow_maps");
-        maps_.render(gl(), *call.scene, frusta, settings_.bias, profiler());
+        maps_.render(gl(), *call.scene, frusta, settings_.bias, profiler(), &may_cast_);
         profiler().end_pass();
         if (cacheable) key_ = key;
         return ANTUMBRA_OK;
@@ -257,7 +279,7 @@ private:
         layer_buffer_.bind(gl());
         if (range.has_maps) maps_.bind_for_lookup(gl(), shadow::kUnitShadowArray);
         profiler().begin_pass("resolve");
-        const bool ok = resolve_.draw(gl(), call, settings_, range, error);
+        const bool ok = resolve_.draw(gl(), call, settings_, range, reach_, may_cast_, error);
         profiler().count_draw(1);
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
@@ -302,6 +324,8 @@ private:
     arealight::SampleSettings samples_;
     std::vector<shadow::MapLayerInfo> layers_;
     bool casts_ = false;
+    std::vector<bool> may_cast_;  // per scene instance: may shadow a receiver (caster_cull.hpp)
+    shadow::CasterReach reach_;   // where the maps are worth reading (caster_spheres.hpp)
     int batch_ = 1;
     int coarse_ = 0;  // adaptive: layers of the coarse estimate (0 = off)
     shadow::ShadowMapArray maps_;

@@ -50,6 +50,8 @@ void main() {
     vec3 n = geometric_normal(px, p);
     vec3 bias_normal = offset_normal(px, p);
     vec4 sums = vec4(0.0);  // (lit, faced, stand_in_lit, stand_ins)
+    // Out of every caster's reach, p's samples count by their conditions alone.
+    bool read_maps = u_has_maps != 0 && in_casters_reach(p);
     int count = u_coarse > 0 ? u_coarse : u_layer_count;
     for (int k = 0; k < u_layer_count; ++k) {
         // Adaptive: past the coarse prefix, stop where it agreed.
@@ -72,7 +74,7 @@ void main() {
         float dist = length(d);
         if (u_range > 0.0 && dist > u_range) continue;
         float lit = 1.0;
-        if (u_has_maps != 0) {
+        if (read_maps) {
             // The texel size at p needs only the clip w: one row, not the whole matrix.
             vec4 w_only = vec4(0.0, 0.0, 0.0, dot(vec4(p, 1.0), row(u_map_layers[i].view_to_clip, 3)));
             vec3 q = offset_receiver(p, bias_normal, -d / dist, layer_texel_world(i, w_only));
@@ -118,11 +120,12 @@ void Resolve::draw_fullscreen(const GladGLContext& gl) {
 }
 
 bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
-                   const ResolveRange& range, std::string& error) {
+                   const ResolveRange& range, const shadow::CasterReach& reach, const std::vector<bool>& may_cast,
+                   std::string& error) {
     using plugin::set_uniform;
     if (!resolve_) {
         const std::string fragment = std::string(plugin::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
-                                     shadow::kGlslLookupArray + kGlslSphereEstimate + kResolveMain;
+                                     shadow::kGlslLookupArray + shadow::kGlslCasterReach + kGlslSphereEstimate + kResolveMain;
         resolve_ = gl::build_program(
             gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, "", error);
         if (!resolve_) return false;
@@ -142,6 +145,8 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     set_uniform(gl, program, "u_accumulate", range.accumulate ? 1 : 0);
     set_uniform(gl, program, "u_range", call.light->desc.range);
     set_uniform(gl, program, "u_coarse", range.accumulate ? 0 : range.coarse);
+    if (range.has_maps)
+        shadow::set_caster_reach(gl, program, *call.scene, may_cast, reach, plugin::to_dmat4(call.frame->view));
     draw_fullscreen(gl);
     return true;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "shadow/array_lookup.hpp"
+#include "shadow/caster_spheres.hpp"
 #include "shadow/params.hpp"
 #include "plugin/screen_frame.hpp"
 
@@ -14,6 +15,7 @@
 #include <antumbra/plugin.h>
 
 #include <string>
+#include <vector>
 
 namespace antumbra::arealight {
 
@@ -38,8 +40,11 @@ public:
     // (normalize writes it); else the visible fraction into red. A rect's or disc's
     // fraction is lit / N; a sphere's is lit / faced, or, where no sample faces p, that of
     // the samples standing in (each one's segment to p enters the sphere where p sees it).
+    // With maps, they are read only where a caster drawn into them (`may_cast`, per scene
+    // instance) may shadow p (caster_spheres.hpp); elsewhere p's samples count unoccluded.
     bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
-              const ResolveRange& range, std::string& error);
+              const ResolveRange& range, const shadow::CasterReach& reach, const std::vector<bool>& may_cast,
+              std::string& error);
     // The last pass of accumulation: reads `accumulated` (RGBA32F sums) and writes the fraction
     // (1 on the background).
     bool normalize(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int total_samples,

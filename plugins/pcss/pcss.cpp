@@ -10,6 +10,7 @@
 
 #include "shadow/area_light.hpp"
 #include "shadow/area_technique.hpp"
+#include "shadow/caster_cull.hpp"
 #include "shadow/array_lookup.hpp"
 #include "plugin/frame_math.hpp"
 #include "shadow/map_inputs.hpp"
@@ -19,6 +20,7 @@
 #include "plugin/negotiation.hpp"
 #include "plugin/technique_base.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <optional>
 
@@ -77,7 +79,11 @@ private:
         layer_.facing = facing;
         layer_.light = shadow::fit_hemisphere(scene, light.centre, facing, light.range, shadow::map_layout(settings_),
                                               shadow::depth_format_info(settings_.format).min_near_ratio);
-        has_map_ = shadow::needs_map(*call.light, scene) && !layer_.light.empty;
+        // Casters that shadow no receiver from any point of the light stay out of the map (and
+        // out of the blocker search).
+        may_cast_ = shadow::casters_that_may_shadow(scene, light.bounds());
+        has_map_ = shadow::needs_map(*call.light, scene) && !layer_.light.empty &&
+                   std::find(may_cast_.begin(), may_cast_.end(), true) != may_cast_.end();
         if (!has_map_) return ANTUMBRA_OK;
         const MapKey key{shadow::MapInputs::of(call, settings_), layer_.light.view_proj};
         if (map_.allocated() && key_ && *key_ == key) {
@@ -88,7 +94,7 @@ private:
         std::string error;
         if (!map_.ensure(gl(), settings_.resolution, 1, settings_.format, error)) return fail(ANTUMBRA_ERROR_GL, error);
         profiler().begin_pass("shadow_map");
-        map_.render(gl(), *call.scene, {layer_.light}, settings_.bias, profiler());
+        map_.render(gl(), *call.scene, {layer_.light}, settings_.bias, profiler(), &may_cast_);
         profiler().end_pass();
         key_ = key;
         return ANTUMBRA_OK;
@@ -97,6 +103,7 @@ private:
     shadow::MapSettings settings_;
     shadow::MapLayerInfo layer_;
     bool has_map_ = false;
+    std::vector<bool> may_cast_;  // per scene instance (caster_cull.hpp)
     shadow::ShadowMapArray map_;
     shadow::MapLayerBuffer layers_;
     pcss::Resolve resolve_;

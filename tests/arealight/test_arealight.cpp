@@ -125,6 +125,29 @@ TEST_CASE("disc and sphere lights on spot: 64 samples within 0.015 MAE", "[areal
     }
 }
 
+// The ground under spot shadows nothing from a light above it: arealight's and pcss's maps
+// draw spot alone (one instanced draw), and the masks stay within the bounds above.
+TEST_CASE("the ground under the model stays out of the maps; the masks stay right", "[arealight][pcss][reference]") {
+    SoftWorld sw(spot_with_light(ANTUMBRA_LIGHT_AREA_DISC, 2.0));
+    const Camera cam = front_view(sw.scene());
+    for (const char* plugin : {"arealight", "pcss"}) {
+        Technique t(plugin);
+        if (std::string(plugin) == "arealight") t.set("samples", 64);
+        const Soft s = sw.compare(t, 0, cam);
+        uint32_t map_draws = 0, map_passes = 0;
+        for (uint32_t i = 0; i < s.frame.stats.pass_count && i < ANTUMBRA_MAX_PASSES; ++i)
+            if (std::string(s.frame.stats.passes[i].name).rfind("shadow_map", 0) == 0) {
+                ++map_passes;
+                map_draws += s.frame.stats.passes[i].draw_calls;
+            }
+        INFO(plugin << ": " << map_draws << " map draws in " << map_passes << " passes, MAE "
+                    << s.metrics.mean_absolute_error);
+        CHECK(map_passes == 1);
+        CHECK(map_draws == 1);
+        CHECK(s.metrics.mean_absolute_error <= (std::string(plugin) == "pcss" ? 0.03 : 0.015));
+    }
+}
+
 TEST_CASE("maps resolved in batches through the float target equal one pass", "[arealight]") {
     World world(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT));
     const Camera cam = front_view(world.scene());
