@@ -13,15 +13,22 @@ uniform vec4 u_reach_casters[32];     // view-space centre, radius (kMaxReachCas
 uniform int u_reach_caster_count;
 uniform float u_reach_offset;         // world offset per unit distance from the light
 
+// The hull of p and the light's ball (c, R) is the union over s in [0, 1] of the balls of
+// radius s R about p + s (c - p); a caster sphere (b, r) meets it when the convex
+// f(s) = |b - p - s (c - p)| - s R falls below r somewhere on [0, 1]. Its minimum: with
+// L = |c - p|, t0 the projection of b - p on c - p and h the distance off that line,
+// f' = 0 at s = t0 + R h / (L sqrt(L^2 - R^2)), clamped to [0, 1].
 bool in_casters_reach(vec3 p) {
-    vec3 to_light = u_reach_light.xyz - p;
-    float len2 = dot(to_light, to_light);
-    float slack = u_reach_light.w + u_reach_offset * (sqrt(len2) + u_reach_light.w);
+    vec3 v = u_reach_light.xyz - p;
+    float L = length(v), R = u_reach_light.w;
+    if (!(L > R)) return true;  // p within the light's ball: anything may come between
+    float slack = u_reach_offset * (L + R);
     for (int j = 0; j < u_reach_caster_count; ++j) {
-        vec3 b = u_reach_casters[j].xyz - p;
-        float s = len2 > 0.0 ? clamp(dot(b, to_light) / len2, 0.0, 1.0) : 0.0;
-        // The hull's cross-section at s is a ball of radius s R <= R about p + s (c - p).
-        if (length(b - s * to_light) < u_reach_casters[j].w + slack) return true;
+        vec3 a = u_reach_casters[j].xyz - p;
+        float t0 = dot(a, v) / (L * L);
+        float h = length(a - t0 * v);
+        float s = clamp(t0 + R * h / (L * sqrt(L * L - R * R)), 0.0, 1.0);
+        if (length(a - s * v) - s * R < u_reach_casters[j].w + slack) return true;
     }
     return false;
 }

@@ -6,8 +6,9 @@
 // more are bounded by one sphere about all of them), the light by the ball about its
 // centre holding it (AreaLight::extent). Every segment from p to the light lies in the
 // convex hull of p and that ball; p is "in reach" when a caster sphere comes nearer that
-// hull than its radius, judged conservatively (never out of reach when it is in). The
-// margin covers the receiver offset a lookup moves p by (bias.hpp), a few texels.
+// hull than its radius (the exact distance to the hull, then a margin: never out of reach
+// when it is in). The margin covers the receiver offset a lookup moves p by (bias.hpp),
+// a few texels.
 //
 // kGlslCasterReach declares bool in_casters_reach(vec3 p) (view space) and its uniforms;
 // it depends on no other shared GLSL.

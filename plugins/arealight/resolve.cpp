@@ -1,5 +1,6 @@
 #include "resolve.hpp"
 
+#include "shadow/area_light.hpp"
 #include "shadow/bias.hpp"
 #include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
@@ -32,6 +33,19 @@ uniform int u_has_maps;
 uniform int u_accumulate;
 uniform float u_range;        // 0 = unlimited
 uniform int u_coarse;         // adaptive: layers of the coarse estimate, 0 = off
+uniform vec4 u_light_ball;    // view space: the light's centre, and the radius holding it
+uniform vec3 u_light_normal;  // view space, rect and disc: the side they emit to
+
+// Every sample of the light meets its conditions at p (in front of a rect or disc, the whole
+// light above p's horizon, all of it in range; with a little margin for float), so where no
+// caster can come between, p sees all of it: 1 exactly, without a loop.
+bool sees_whole_light(vec3 p, vec3 n) {
+    vec3 v = u_light_ball.xyz - p;
+    float L = length(v), R = u_light_ball.w, margin = 1e-5 * (L + R);
+    if (u_sphere == 0 && !(dot(u_light_normal, -v) > margin)) return false;
+    if (!(dot(n, v) > R + margin)) return false;
+    return u_range <= 0.0 || L + R < u_range - margin;
+}
 
 vec4 row(mat4 m, int r) { return vec4(m[0][r], m[1][r], m[2][r], m[3][r]); }
 
@@ -52,6 +66,15 @@ void main() {
     vec4 sums = vec4(0.0);  // (lit, faced, stand_in_lit, stand_ins)
     // Out of every caster's reach, p's samples count by their conditions alone.
     bool read_maps = u_has_maps != 0 && in_casters_reach(p);
+    if (!read_maps && u_accumulate == 0 && sees_whole_light(p, n)) {
+        o_result = vec4(1.0, 0.0, 0.0, 1.0);
+        return;
+    }
+    // Behind a rect or disc no sample counts: 0 whatever the rest says.
+    if (u_sphere == 0 && u_accumulate == 0 && !(dot(u_light_normal, p - u_light_ball.xyz) > 0.0)) {
+        o_result = vec4(0.0, 0.0, 0.0, 1.0);
+        return;
+    }
     int count = u_coarse > 0 ? u_coarse : u_layer_count;
     for (int k = 0; k < u_layer_count; ++k) {
         // Adaptive: past the coarse prefix, stop where it agreed.
@@ -145,6 +168,12 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     set_uniform(gl, program, "u_accumulate", range.accumulate ? 1 : 0);
     set_uniform(gl, program, "u_range", call.light->desc.range);
     set_uniform(gl, program, "u_coarse", range.accumulate ? 0 : range.coarse);
+    const shadow::AreaLight light = shadow::AreaLight::from(call.light->desc);
+    const glm::dmat4 view = plugin::to_dmat4(call.frame->view);
+    const glm::dvec3 centre = glm::dvec3(view * glm::dvec4(light.centre, 1.0));
+    const GLint ball = gl.GetUniformLocation(program, "u_light_ball");
+    gl.ProgramUniform4f(program, ball, float(centre.x), float(centre.y), float(centre.z), float(light.extent() * 1.0001));
+    set_uniform(gl, program, "u_light_normal", glm::dmat3(view) * light.normal);
     if (range.has_maps)
         shadow::set_caster_reach(gl, program, *call.scene, may_cast, reach, plugin::to_dmat4(call.frame->view));
     draw_fullscreen(gl);

@@ -148,6 +148,52 @@ TEST_CASE("the ground under the model stays out of the maps; the masks stay righ
     }
 }
 
+// Nothing casts: each pixel's visibility is the part of the light's samples above its
+// horizon. A 4 x 4 rect over a box whose side faces cut it: with the grid pattern the
+// samples sit at x, z in {-1.5, -0.5, 0.5, 1.5}, so the face at x = 0.6 (facing -x) sees
+// 8 of 16 and the faces at z = +-1 see 4; the top and the floor see all 16 (where the resolve
+// answers 1 without reading samples). Counted on the CPU from the G-buffer per pixel.
+TEST_CASE("with nothing casting, each pixel sees the samples above its horizon", "[arealight]") {
+    Scene scene = floor_with(antumbra::host::make_box({0.4, 1.0, 1.0}), {1.0, 1.0, 0.0},
+                             facing_down(ANTUMBRA_LIGHT_AREA_RECT, 4.0, 4.0));
+    for (auto& instance : scene.instances) instance.flags |= ANTUMBRA_INSTANCE_NO_CAST;
+    World world(scene);
+    const Camera cam = look_camera({-3.0, 3.0, 4.0}, {0.8, 0.8, 0.0}, kImage, 0.9);
+    Technique t("arealight");
+    t.set("samples", 16).set("pattern", 0);
+    const Frame f = render(world, t, world.light(0), cam);
+    // Pixels inside a face (their 3 x 3 neighbours on the same instance with the same normal):
+    // there the resolve's facet normal is the G-buffer's; on edges it may be the other face's.
+    auto inside_face = [&](int x, int y) {
+        const size_t c = f.index(x, y);
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const size_t j = f.index(x + dx, y + dy);
+                if (f.instance[j] != f.instance[c] || glm::dot(f.normal[j], f.normal[c]) < 0.9999f) return false;
+            }
+        return true;
+    };
+    size_t compared = 0, differ = 0, partial = 0;
+    for (int y = 1; y + 1 < f.height; ++y)
+        for (int x = 1; x + 1 < f.width; ++x) {
+            const size_t i = f.index(x, y);
+            if (f.background(i) || !inside_face(x, y)) continue;
+            const glm::dvec3 p = f.world[i], n = glm::dvec3(f.normal[i]);
+            int seen = 0;
+            for (double sx : {-1.5, -0.5, 0.5, 1.5})
+                for (double sz : {-1.5, -0.5, 0.5, 1.5})
+                    seen += glm::dot(n, glm::dvec3(sx, kLightHeight, sz) - p) > 1e-3;
+            ++compared;
+            partial += seen > 0 && seen < 16;
+            differ += std::fabs(double(f.visibility[i]) - seen / 16.0) > 1e-4;
+        }
+    INFO(differ << " of " << compared << " pixels inside faces differ from the count; " << partial
+                << " see part of the light");
+    CHECK(partial > 1000);
+    CHECK(compared > 5000);
+    CHECK(differ == 0);
+}
+
 TEST_CASE("maps resolved in batches through the float target equal one pass", "[arealight]") {
     World world(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT));
     const Camera cam = front_view(world.scene());
