@@ -158,7 +158,16 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
     for (const Batch& b : batches) {
         const antumbra_instance_data& inst = scene.instances[b.instance];
         const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
-        apply_caster_raster(gl, caster_raster(bias, mesh.flags), reversed);
+        const CasterRaster raster = caster_raster(bias, mesh.flags);
+        apply_caster_raster(gl, raster, reversed);
+        // A closed, consistently wound mesh is first met by each ray through a front face:
+        // its back faces never hold a map's nearest depth, so they need no setup (half the
+        // triangles of every layer, the map pass's main cost on a CPU rasteriser).
+        if (!raster.cull_front_faces && (mesh.flags & ANTUMBRA_MESH_CLOSED) &&
+            !(mesh.flags & ANTUMBRA_MESH_INCONSISTENT_WINDING)) {
+            gl.Enable(GL_CULL_FACE);
+            gl.CullFace(GL_BACK);
+        }
         gl.Uniform1i(u_first, b.first);
         geometry_.bind(gl, mesh);
         gl.DrawElementsInstanced(GL_TRIANGLES, GLsizei(mesh.triangle_count * 3), GL_UNSIGNED_INT, nullptr,
