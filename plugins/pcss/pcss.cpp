@@ -10,6 +10,7 @@
 
 #include "shadow/area_light.hpp"
 #include "shadow/area_technique.hpp"
+#include "shadow/bias.hpp"
 #include "shadow/caster_cull.hpp"
 #include "shadow/array_lookup.hpp"
 #include "plugin/frame_math.hpp"
@@ -59,7 +60,16 @@ protected:
         if (has_map_) map_.bind_for_lookup(gl(), shadow::kUnitShadowArray, shadow::kUnitShadowArrayDepth);
         profiler().begin_pass("resolve");
         std::string error;
-        const bool ok = resolve_.draw(gl(), call, settings_, pcss, has_map_, error);
+        // The map looks from the centre: its texel grows 2 tan_half / resolution per unit
+        // distance, times the receiver offset in texels.
+        shadow::CasterReach reach;
+        const shadow::AreaLight light = shadow::AreaLight::from(call.light->desc);
+        const shadow::ReceiverOffset offset = shadow::receiver_offset(settings_.bias);
+        reach.light_centre = light.centre;
+        reach.light_radius = light.extent();
+        reach.offset_per_distance =
+            (offset.towards_light + offset.along_normal) * 2.0 * layer_.light.tan_half / settings_.resolution;
+        const bool ok = resolve_.draw(gl(), call, settings_, pcss, has_map_, reach, may_cast_, error);
         profiler().count_draw(1);
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);

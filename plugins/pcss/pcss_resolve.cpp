@@ -2,6 +2,7 @@
 
 #include "shadow/array_lookup.hpp"
 #include "shadow/bias.hpp"
+#include "shadow/caster_spheres.hpp"
 #include "shadow/filter.hpp"
 #include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
@@ -65,7 +66,9 @@ float visibility() {
     if (u_one_sided != 0 && !(dot(u_light_normal, d) > 0.0)) return 0.0;
     if (!(dot(n, d) < 0.0)) return 0.0;
     if (u_range > 0.0 && dist > u_range) return 0.0;
-    if (u_has_map == 0) return 1.0;
+    // Out of every drawn caster's reach nothing can block: no search (it finds none, or
+    // only the map's own acne).
+    if (u_has_map == 0 || !in_casters_reach(p)) return 1.0;
     vec3 to_light = -d / dist;
     vec4 c = layer_clip(0, p);
     float texel = layer_texel_world(0, c);
@@ -113,13 +116,14 @@ void main() { o_visibility = vec4(clamp(visibility(), 0.0, 1.0), 0.0, 0.0, 1.0);
 }  // namespace
 
 bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& map,
-                   const PcssSettings& pcss, bool has_map, std::string& error) {
+                   const PcssSettings& pcss, bool has_map, const shadow::CasterReach& reach,
+                   const std::vector<bool>& may_cast, std::string& error) {
     using plugin::set_uniform;
     if (!program_ || program_samples_[0] != pcss.blocker_samples || program_samples_[1] != pcss.filter_samples) {
         const std::string defines = "#define BLOCKER_SAMPLES " + std::to_string(pcss.blocker_samples) +
                                     "\n#define FILTER_SAMPLES " + std::to_string(pcss.filter_samples) + "\n";
         const std::string fragment = std::string(plugin::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
-                                     shadow::kGlslLookupArray + kPcssMain;
+                                     shadow::kGlslLookupArray + shadow::kGlslCasterReach + kPcssMain;
         program_ = gl::build_program(
             gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, defines, error);
         if (!program_) return false;
@@ -153,6 +157,7 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     set_uniform(gl, program, "u_light_radius", radius);
     set_uniform(gl, program, "u_range", desc.range);
     set_uniform(gl, program, "u_max_filter_texels", pcss.max_filter_texels);
+    if (has_map) shadow::set_caster_reach(gl, program, *call.scene, may_cast, reach, view);
     if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
     gl.BindVertexArray(empty_vao_.get());
     gl.DrawArrays(GL_TRIANGLES, 0, 3);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "shadow/area_light.hpp"
+#include "shadow/caster_spheres.hpp"
 #include "shadow/params.hpp"
 #include "plugin/screen_frame.hpp"
 
@@ -14,6 +15,7 @@
 #include <antumbra/plugin.h>
 
 #include <string>
+#include <vector>
 
 namespace antumbra::pcss {
 
@@ -26,9 +28,12 @@ struct PcssSettings {
 class Resolve {
 public:
     // Draws into the bound output; the map (layer 0 of the array, compare and depth units)
-    // and its layer data must be bound. has_map false: nothing casts.
+    // and its layer data must be bound. has_map false: nothing casts. The map is searched
+    // only where a caster drawn into it (`may_cast`, per scene instance) may reach p
+    // (caster_spheres.hpp).
     bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& map,
-              const PcssSettings& pcss, bool has_map, std::string& error);
+              const PcssSettings& pcss, bool has_map, const shadow::CasterReach& reach,
+              const std::vector<bool>& may_cast, std::string& error);
 
 private:
     gl::Program program_;
