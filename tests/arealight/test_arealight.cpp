@@ -195,24 +195,31 @@ TEST_CASE("with nothing casting, each pixel sees the samples above its horizon",
 }
 
 TEST_CASE("maps resolved in batches through the float target equal one pass", "[arealight]") {
-    World world(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT));
-    const Camera cam = front_view(world.scene());
-    Technique one("arealight");
-    one.set("samples", 48);
-    const Frame a = render(world, one, world.light(0), cam);
-    CHECK(a.stats.pass_count == 2);
-    // 1 MiB = one 512^2 float map per batch; 5 MiB: batches of 5 and a last one of 3.
-    for (int mb : {1, 5}) {
-        Technique batched("arealight");
-        batched.set("samples", 48).set("map_memory_mb", mb);
-        const Frame b = render(world, batched, world.light(0), cam);
-        const int batches = (48 + mb - 1) / mb;
-        CHECK(b.stats.pass_count == uint32_t(batches * 2 + 1));
-        double worst = 0.0;
-        for (size_t i = 0; i < a.visibility.size(); ++i)
-            worst = std::max(worst, double(std::fabs(a.visibility[i] - b.visibility[i])));
-        INFO(mb << " MiB per batch: worst difference " << worst);
-        CHECK(worst <= 1e-5);
+    // A rect with 48 samples; a sphere with 2, whose receivers faced by none of them count
+    // the others as stand-ins (their own sums in the float target).
+    const std::pair<antumbra_light_type, int> cases[] = {{ANTUMBRA_LIGHT_AREA_RECT, 48}, {ANTUMBRA_LIGHT_AREA_SPHERE, 2}};
+    for (const auto& [type, samples] : cases) {
+        World world(spot_with_light(type));
+        const Camera cam = front_view(world.scene());
+        Technique one("arealight");
+        one.set("samples", samples).set("pattern", 0);  // a sphere's 2 grid points share a side
+        const Frame a = render(world, one, world.light(0), cam);
+        CHECK(a.stats.pass_count == 2);
+        // 1 MiB = one 512^2 float map per batch; 5 MiB: batches of 5 and a last one of 3.
+        for (int mb : {1, 5}) {
+            if (mb >= samples) continue;
+            Technique batched("arealight");
+            batched.set("samples", samples).set("pattern", 0).set("map_memory_mb", mb);
+            const Frame b = render(world, batched, world.light(0), cam);
+            const int batches = (samples + mb - 1) / mb;
+            CHECK(b.stats.pass_count == uint32_t(batches * 2 + 1));
+            double worst = 0.0;
+            for (size_t i = 0; i < a.visibility.size(); ++i)
+                worst = std::max(worst, double(std::fabs(a.visibility[i] - b.visibility[i])));
+            INFO("light type " << type << ", " << samples << " samples, " << mb << " MiB per batch: worst difference "
+                               << worst);
+            CHECK(worst <= 1e-5);
+        }
     }
 }
 
