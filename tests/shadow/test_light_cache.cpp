@@ -6,6 +6,8 @@
 
 #include "harness.hpp"
 
+#include "host/image_io.hpp"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 using namespace shadowtest;
@@ -197,4 +199,88 @@ TEST_CASE("invalidation re-makes one light or all", "[light_cache]") {
     CHECK(render(world, t, world.light(kSpotA), camera).stats.cached == 0);
     CHECK(render(world, t, world.light(kSpotB), camera).stats.cached == 0);
     CHECK(render(world, t, world.light(kSpotB), camera).stats.cached == 1);
+}
+
+TEST_CASE("a directional map is kept across a small camera move and re-fitted after a large one", "[light_cache]") {
+    World world(two_spots_scene());
+    Technique warm("shadowmap");
+    warm.set("resolution", 1024);
+    const glm::dvec3 sun = glm::normalize(glm::dvec3(0.2, -1.0, 0.1));
+    const Camera start = overview();
+    REQUIRE(render(world, warm, world.light(kSun), start).stats.cached == 0);
+
+    // A step of 1 cm (under a texel of the fitted map at this size): the fitted box still
+    // holds everything the moved camera sees, with the filter's margin, at the same texel
+    // size, so the matrix and the map are kept.
+    const Camera nudged = look_camera({0.01, 5.0, 4.0}, {0.01, 0.0, 0.0}, 128);
+    const antumbra::shadow::LightSpace before = directional_fit(world, sun, start, settings_of(warm));
+    const antumbra::shadow::LightSpace fresh = directional_fit(world, sun, nudged, settings_of(warm));
+    REQUIRE(fresh.texel_x == before.texel_x);  // the step size is the same: no resolution is lost
+    const Frame kept = render(world, warm, world.light(kSun), nudged);
+    CHECK(kept.stats.cached == 1);
+    {
+        // A fresh fit snaps to another texel grid, so a few edge pixels differ; shadows do not move.
+        Technique cold("shadowmap");
+        cold.set("resolution", 1024);
+        const Frame refit = render(world, cold, world.light(kSun), nudged);
+        CHECK(differing(kept, refit) <= kept.visibility.size() / 200);
+    }
+
+    // The camera turns to another part of the scene: the box no longer holds what it sees.
+    const Camera turned = look_camera({4.0, 3.0, -2.0}, {1.0, 0.0, -1.0}, 128);
+    const Frame moved = render(world, warm, world.light(kSun), turned);
+    CHECK(moved.stats.cached == 0);
+    Technique cold("shadowmap");
+    cold.set("resolution", 1024);
+    CHECK(differing(moved, render(world, cold, world.light(kSun), turned)) == 0);  // exactly a fresh fit
+    // And back: a re-fit, kept on the next small step again.
+    CHECK(render(world, warm, world.light(kSun), start).stats.cached == 0);
+    CHECK(render(world, warm, world.light(kSun), nudged).stats.cached == 1);
+}
+
+TEST_CASE("a batch culls its lights as single renders do", "[light_cache][batch]") {
+    World world(two_spots_scene());
+    const int size = 96;
+    // Looking away from both spots: their cones reach no receiver the camera sees.
+    const Camera away = look_camera({0.0, 2.0, 3.0}, {0.0, 1.5, 10.0}, size);
+    const GladGLContext& gl = Gl::get().gl();
+    for (antumbra_culling mode : {ANTUMBRA_CULLING_WRITE_ONE, ANTUMBRA_CULLING_WRITE_NOTHING}) {
+        INFO("culling " << mode);
+        Technique single("shadowmap"), batched("shadowmap");
+        REQUIRE(antumbra_technique_set_culling(single.get(), mode) == ANTUMBRA_OK);
+        REQUIRE(antumbra_technique_set_culling(batched.get(), mode) == ANTUMBRA_OK);
+        antumbra::host::GBuffer gbuffer(gl, size, size);
+        world.renderer().draw_gbuffer(gbuffer, away);
+        antumbra_frame_desc frame = gbuffer.frame(away);
+        frame.output_texture = 0;
+        const float sentinel = -7.0f;
+        GLuint outputs[2];
+        gl.CreateTextures(GL_TEXTURE_2D, 2, outputs);
+        for (GLuint o : outputs) {
+            gl.TextureStorage2D(o, 1, GL_R32F, size, size);
+            gl.ClearTexImage(o, 0, GL_RED, GL_FLOAT, &sentinel);
+        }
+        const antumbra_light lights[2] = {world.light(kSpotA), world.light(kSpotB)};
+        antumbra_light_outputs out{};
+        out.struct_size = sizeof out;
+        out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURES;
+        out.textures = outputs;
+        antumbra_light_stats per_light[2];
+        for (auto& s : per_light) s.struct_size = sizeof s;
+        REQUIRE(antumbra_technique_render_lights(batched.get(), world.handle(), lights, 2, &frame, &out, nullptr,
+                                                 per_light) == ANTUMBRA_OK);
+        for (int i = 0; i < 2; ++i) {
+            const std::vector<float> got = antumbra::host::read_red_float(gl, outputs[i], size, size);
+            CHECK(per_light[i].result == ANTUMBRA_LIGHT_RESULT_SKIPPED);
+            CHECK(per_light[i].pass_count == 0);
+            const Frame alone = render(world, single, lights[i], away);
+            REQUIRE(alone.stats.skipped == ANTUMBRA_SKIP_OUT_OF_VIEW);
+            size_t wrong = 0;
+            for (size_t p = 0; p < got.size(); ++p)
+                // WRITE_NOTHING: both leave what the output held (the harness's own sentinel is -7 too).
+                wrong += got[p] != alone.visibility[p];
+            CHECK(wrong == 0);
+        }
+        gl.DeleteTextures(2, outputs);
+    }
 }
