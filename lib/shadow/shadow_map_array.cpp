@@ -112,7 +112,7 @@ bool ShadowMapArray::ensure(const GladGLContext& gl, int resolution, int layers,
 
 ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const antumbra_scene_data& scene,
                                               const std::vector<LightSpace>& frustums, const BiasSettings& bias,
-                                              gl::PassProfiler& profiler) {
+                                              gl::PassProfiler& profiler, const std::vector<bool>* may_cast) {
     Counts counts;
     const bool reversed = depth_format_info(format_).reversed;
     begin_depth_pass(gl, fbo_.get(), resolution_, reversed);
@@ -133,6 +133,7 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
     for (uint32_t i = 0; i < scene.instance_count; ++i) {
         const antumbra_instance_data& inst = scene.instances[i];
         if (!casts_shadow(scene, inst)) continue;
+        if (may_cast && i < may_cast->size() && !(*may_cast)[i]) continue;
         const Box box = world_box(inst);
         const glm::dmat4 model = plugin::to_dmat4(inst.model);
         const int first = int(entries.size());
@@ -157,7 +158,16 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
     for (const Batch& b : batches) {
         const antumbra_instance_data& inst = scene.instances[b.instance];
         const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
-        apply_caster_raster(gl, caster_raster(bias, mesh.flags), reversed);
+        const CasterRaster raster = caster_raster(bias, mesh.flags);
+        apply_caster_raster(gl, raster, reversed);
+        // A closed, consistently wound mesh is first met by each ray through a front face:
+        // its back faces never hold a map's nearest depth, so they need no setup (half the
+        // triangles of every layer, the map pass's main cost on a CPU rasteriser).
+        if (!raster.cull_front_faces && (mesh.flags & ANTUMBRA_MESH_CLOSED) &&
+            !(mesh.flags & ANTUMBRA_MESH_INCONSISTENT_WINDING)) {
+            gl.Enable(GL_CULL_FACE);
+            gl.CullFace(GL_BACK);
+        }
         gl.Uniform1i(u_first, b.first);
         geometry_.bind(gl, mesh);
         gl.DrawElementsInstanced(GL_TRIANGLES, GLsizei(mesh.triangle_count * 3), GL_UNSIGNED_INT, nullptr,

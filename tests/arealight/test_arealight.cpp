@@ -125,25 +125,101 @@ TEST_CASE("disc and sphere lights on spot: 64 samples within 0.015 MAE", "[areal
     }
 }
 
+// The ground under spot shadows nothing from a light above it: arealight's and pcss's maps
+// draw spot alone (one instanced draw), and the masks stay within the bounds above.
+TEST_CASE("the ground under the model stays out of the maps; the masks stay right", "[arealight][pcss][reference]") {
+    SoftWorld sw(spot_with_light(ANTUMBRA_LIGHT_AREA_DISC, 2.0));
+    const Camera cam = front_view(sw.scene());
+    for (const char* plugin : {"arealight", "pcss"}) {
+        Technique t(plugin);
+        if (std::string(plugin) == "arealight") t.set("samples", 64);
+        const Soft s = sw.compare(t, 0, cam);
+        uint32_t map_draws = 0, map_passes = 0;
+        for (uint32_t i = 0; i < s.frame.stats.pass_count && i < ANTUMBRA_MAX_PASSES; ++i)
+            if (std::string(s.frame.stats.passes[i].name).rfind("shadow_map", 0) == 0) {
+                ++map_passes;
+                map_draws += s.frame.stats.passes[i].draw_calls;
+            }
+        INFO(plugin << ": " << map_draws << " map draws in " << map_passes << " passes, MAE "
+                    << s.metrics.mean_absolute_error);
+        CHECK(map_passes == 1);
+        CHECK(map_draws == 1);
+        CHECK(s.metrics.mean_absolute_error <= (std::string(plugin) == "pcss" ? 0.03 : 0.015));
+    }
+}
+
+// Nothing casts: each pixel's visibility is the part of the light's samples above its
+// horizon. A 4 x 4 rect over a box whose side faces cut it: with the grid pattern the
+// samples sit at x, z in {-1.5, -0.5, 0.5, 1.5}, so the face at x = 0.6 (facing -x) sees
+// 8 of 16 and the faces at z = +-1 see 4; the top and the floor see all 16 (where the resolve
+// answers 1 without reading samples). Counted on the CPU from the G-buffer per pixel.
+TEST_CASE("with nothing casting, each pixel sees the samples above its horizon", "[arealight]") {
+    Scene scene = floor_with(antumbra::host::make_box({0.4, 1.0, 1.0}), {1.0, 1.0, 0.0},
+                             facing_down(ANTUMBRA_LIGHT_AREA_RECT, 4.0, 4.0));
+    for (auto& instance : scene.instances) instance.flags |= ANTUMBRA_INSTANCE_NO_CAST;
+    World world(scene);
+    const Camera cam = look_camera({-3.0, 3.0, 4.0}, {0.8, 0.8, 0.0}, kImage, 0.9);
+    Technique t("arealight");
+    t.set("samples", 16).set("pattern", 0);
+    const Frame f = render(world, t, world.light(0), cam);
+    // Pixels inside a face (their 3 x 3 neighbours on the same instance with the same normal):
+    // there the resolve's facet normal is the G-buffer's; on edges it may be the other face's.
+    auto inside_face = [&](int x, int y) {
+        const size_t c = f.index(x, y);
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const size_t j = f.index(x + dx, y + dy);
+                if (f.instance[j] != f.instance[c] || glm::dot(f.normal[j], f.normal[c]) < 0.9999f) return false;
+            }
+        return true;
+    };
+    size_t compared = 0, differ = 0, partial = 0;
+    for (int y = 1; y + 1 < f.height; ++y)
+        for (int x = 1; x + 1 < f.width; ++x) {
+            const size_t i = f.index(x, y);
+            if (f.background(i) || !inside_face(x, y)) continue;
+            const glm::dvec3 p = f.world[i], n = glm::dvec3(f.normal[i]);
+            int seen = 0;
+            for (double sx : {-1.5, -0.5, 0.5, 1.5})
+                for (double sz : {-1.5, -0.5, 0.5, 1.5})
+                    seen += glm::dot(n, glm::dvec3(sx, kLightHeight, sz) - p) > 1e-3;
+            ++compared;
+            partial += seen > 0 && seen < 16;
+            differ += std::fabs(double(f.visibility[i]) - seen / 16.0) > 1e-4;
+        }
+    INFO(differ << " of " << compared << " pixels inside faces differ from the count; " << partial
+                << " see part of the light");
+    CHECK(partial > 1000);
+    CHECK(compared > 5000);
+    CHECK(differ == 0);
+}
+
 TEST_CASE("maps resolved in batches through the float target equal one pass", "[arealight]") {
-    World world(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT));
-    const Camera cam = front_view(world.scene());
-    Technique one("arealight");
-    one.set("samples", 48);
-    const Frame a = render(world, one, world.light(0), cam);
-    CHECK(a.stats.pass_count == 2);
-    // 1 MiB = one 512^2 float map per batch; 5 MiB: batches of 5 and a last one of 3.
-    for (int mb : {1, 5}) {
-        Technique batched("arealight");
-        batched.set("samples", 48).set("map_memory_mb", mb);
-        const Frame b = render(world, batched, world.light(0), cam);
-        const int batches = (48 + mb - 1) / mb;
-        CHECK(b.stats.pass_count == uint32_t(batches * 2 + 1));
-        double worst = 0.0;
-        for (size_t i = 0; i < a.visibility.size(); ++i)
-            worst = std::max(worst, double(std::fabs(a.visibility[i] - b.visibility[i])));
-        INFO(mb << " MiB per batch: worst difference " << worst);
-        CHECK(worst <= 1e-5);
+    // A rect with 48 samples; a sphere with 2, whose receivers faced by none of them count
+    // the others as stand-ins (their own sums in the float target).
+    const std::pair<antumbra_light_type, int> cases[] = {{ANTUMBRA_LIGHT_AREA_RECT, 48}, {ANTUMBRA_LIGHT_AREA_SPHERE, 2}};
+    for (const auto& [type, samples] : cases) {
+        World world(spot_with_light(type));
+        const Camera cam = front_view(world.scene());
+        Technique one("arealight");
+        one.set("samples", samples).set("pattern", 0);  // a sphere's 2 grid points share a side
+        const Frame a = render(world, one, world.light(0), cam);
+        CHECK(a.stats.pass_count == 2);
+        // 1 MiB = one 512^2 float map per batch; 5 MiB: batches of 5 and a last one of 3.
+        for (int mb : {1, 5}) {
+            if (mb >= samples) continue;
+            Technique batched("arealight");
+            batched.set("samples", samples).set("pattern", 0).set("map_memory_mb", mb);
+            const Frame b = render(world, batched, world.light(0), cam);
+            const int batches = (samples + mb - 1) / mb;
+            CHECK(b.stats.pass_count == uint32_t(batches * 2 + 1));
+            double worst = 0.0;
+            for (size_t i = 0; i < a.visibility.size(); ++i)
+                worst = std::max(worst, double(std::fabs(a.visibility[i] - b.visibility[i])));
+            INFO("light type " << type << ", " << samples << " samples, " << mb << " MiB per batch: worst difference "
+                               << worst);
+            CHECK(worst <= 1e-5);
+        }
     }
 }
 
@@ -372,6 +448,38 @@ TEST_CASE("a sphere sampled by one point off the visible cap still reads lit whe
     INFO("MAE " << s.metrics.mean_absolute_error);
     // Without the fallback the pixels that point does not face read 0 (MAE about 0.5).
     CHECK(s.metrics.mean_absolute_error <= 0.05);
+}
+
+// A lamp (a sphere 1/1000 of the scene across) with a range that leaves part of the ground
+// dark: one sample, wherever it lies on the sphere and whatever p it faces, must read as the
+// lamp does (in range, above p's horizon, unoccluded), as 16 samples do. A sample facing away
+// from p once made p read lit whenever the centre was above its horizon, ignoring range and
+// casters (MAE 0.83 on the many_lights lamp).
+TEST_CASE("a tiny sphere lamp sampled once reads its range, horizon and shadow as 16 samples do",
+          "[arealight][reference]") {
+    Scene scene = spot_with_light(ANTUMBRA_LIGHT_AREA_SPHERE);
+    antumbra_light_desc& lamp = scene.lights[0];
+    lamp.size[0] = 1e-3 * scene.bounds().radius();
+    lamp.range = 1.3 * lamp.position[1];  // the ground is at y = 0: its far part is out of range
+    SoftWorld sw(scene);
+    const Camera cam = front_view(sw.scene());
+    for (int sample_technique : {0, 1}) {
+        Technique many("arealight");
+        many.set("samples", 16).set("sample_technique", sample_technique);
+        const double mae16 = sw.compare(many, 0, cam).metrics.mean_absolute_error;
+        for (int pattern : {0, 1, 2}) {
+            for (int seed : {0, 7}) {
+                Technique one("arealight");
+                one.set("samples", 1).set("pattern", pattern).set("seed", seed).set("sample_technique", sample_technique);
+                const Soft s = sw.compare(one, 0, cam);
+                INFO("sample_technique " << sample_technique << ", pattern " << pattern << ", seed " << seed
+                                         << ": MAE " << s.metrics.mean_absolute_error << " (16 samples "
+                                         << mae16 << "), max " << s.metrics.max_error);
+                CHECK(s.metrics.mean_absolute_error <= mae16 + 0.005);
+                CHECK(s.metrics.mean_absolute_error <= 0.01);
+            }
+        }
+    }
 }
 
 TEST_CASE("volumes per sample: the error falls with every step 4 -> 16 -> 64 -> 256, below the maps' floor",
