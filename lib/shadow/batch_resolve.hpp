@@ -15,6 +15,7 @@
 // here). The GL objects live as long as the BatchResolve.
 #pragma once
 
+#include "shadow/light_uniforms.hpp"
 #include "shadow/params.hpp"
 
 #include "gl/objects.hpp"
@@ -31,17 +32,6 @@ namespace antumbra::shadow {
 
 // Lights per draw: GL 4.5 guarantees 8 draw buffers and colour attachments.
 constexpr int kMaxBatchLights = 8;
-
-// A uniform that belongs to one light, as declared with LIGHT_UNIFORM in the GLSL.
-struct LightUniform {
-    const char* type;  // GLSL type: "int", "float", "vec3", "mat4"
-    const char* name;
-};
-
-// The LIGHT_UNIFORMs of kGlslLookup2D (or kGlslLookupCube) and kGlslVisibilityMain
-// (u_has_map).
-extern const std::vector<LightUniform> kLookup2DLightUniforms;
-extern const std::vector<LightUniform> kLookupCubeLightUniforms;
 
 // The name to set light `index`'s value of `name` under: `name` itself for a single
 // render (index < 0), else "name_of[index]".

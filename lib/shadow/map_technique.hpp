@@ -54,9 +54,13 @@ class MapTechniqueOf : public plugin::PassTechnique {
 public:
     // The screen pass reads the map through the map type's lookup GLSL (Map::kGlslLookup:
     // kGlslLookup2D or kGlslLookupCube); `surface_visibility` is the technique's GLSL of that
-    // function (glsl.hpp), a static string.
-    MapTechniqueOf(const antumbra_host& host, const char* surface_visibility)
-        : PassTechnique(host), screen_(Map::kGlslLookup, surface_visibility) {}
+    // function (glsl.hpp), a static string, and `surface_light_uniforms` its LIGHT_UNIFORMs,
+    // which a batch of lights loads per light (with Map::kLookupLightUniforms).
+    MapTechniqueOf(const antumbra_host& host, const char* surface_visibility,
+                   std::vector<LightUniform> surface_light_uniforms)
+        : PassTechnique(host),
+          screen_(Map::kGlslLookup, surface_visibility),
+          batch_(Map::kGlslLookup, Map::kLookupLightUniforms, surface_visibility, std::move(surface_light_uniforms)) {}
 
 protected:
     // Fits light_ to this call and returns the key the map drawn for it would have; none
@@ -75,13 +79,11 @@ protected:
     virtual void map_ready(const antumbra_call& /*call*/, const MapSettings& /*settings*/) {}
     // The resolve program's own uniforms, and the map bound (only when has_map_).
     virtual void set_resolve_uniforms(GLuint program, const antumbra_call& call, const MapSettings& settings) = 0;
-    // A technique that resolves a batch of lights in one screen pass (antumbra.light_batch/1)
-    // returns its BatchResolve, and sets light `index`'s uniforms of the batch program for
-    // light_ and current_map() (the map bound to kUnitShadowMap + index, when has_map_).
-    // nullptr: the library's per-light loop drives the technique.
-    virtual BatchResolve* batch_resolve() { return nullptr; }
-    virtual void set_batch_uniforms(GLuint /*program*/, const antumbra_call& /*call*/, const MapSettings& /*settings*/,
-                                    int /*index*/) {}
+    // A batch of lights is resolved in one screen pass (antumbra.light_batch/1): the
+    // technique sets light `index`'s uniforms of the batch program for light_ and
+    // current_map() (the map bound to kUnitShadowMap + index, when has_map_).
+    virtual void set_batch_uniforms(GLuint program, const antumbra_call& call, const MapSettings& settings,
+                                    int index) = 0;
 
     uint64_t gpu_memory() const override {
         uint64_t bytes = 0;
@@ -93,7 +95,7 @@ protected:
         static const antumbra_ext_light_cache kTable = {&ext_set_budget, &ext_invalidate, &ext_get_info};
         static const antumbra_ext_light_batch kBatch = {&ext_render_lights};
         if (std::strcmp(id, ANTUMBRA_EXT_LIGHT_CACHE) == 0) return &kTable;
-        if (std::strcmp(id, ANTUMBRA_EXT_LIGHT_BATCH) == 0 && batch_resolve()) return &kBatch;
+        if (std::strcmp(id, ANTUMBRA_EXT_LIGHT_BATCH) == 0) return &kBatch;
         return nullptr;
     }
 
@@ -196,6 +198,7 @@ protected:
 
 private:
     ScreenPass screen_;
+    BatchResolve batch_;  // the screen pass of a batch of lights
     struct Entry {
         Map map;
         std::optional<Key> key;
@@ -229,7 +232,7 @@ private:
     // The budget is enforced after the batch, so no map of the batch is evicted before its
     // resolve. Statistics: per light its map pass; the batch's sum adds the resolve pass.
     antumbra_status render_batch(const antumbra_light_batch_call& b) {
-        BatchResolve& resolve = *batch_resolve();
+        BatchResolve& resolve = batch_;
         // Light i's map is bound to unit kUnitShadowMap + i.
         const auto scope = [this] {
             gl::StateScope s = state_scope();

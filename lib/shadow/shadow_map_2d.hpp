@@ -8,6 +8,7 @@
 #include "shadow/depth_format.hpp"
 #include "shadow/glsl.hpp"
 #include "shadow/light_space.hpp"
+#include "shadow/light_uniforms.hpp"
 
 #include "gl/objects.hpp"
 #include "gl/profiler.hpp"
@@ -22,6 +23,8 @@ class ShadowMap2D {
 public:
     // The screen pass GLSL that reads this map (glsl.hpp).
     static constexpr const char* const& kGlslLookup = kGlslLookup2D;
+    // Its per-light uniforms, for a batch of lights (batch_resolve.hpp).
+    static inline const std::vector<LightUniform>& kLookupLightUniforms = kLookup2DLightUniforms;
 
     // (Re)allocates the texture for this size and format (nothing when unchanged). Returns
     // false with `error` set when GL cannot make it.

@@ -52,6 +52,7 @@
 #include "shadow/depth_format.hpp"
 #include "shadow/glsl.hpp"
 #include "shadow/light_space.hpp"
+#include "shadow/light_uniforms.hpp"
 #include "shadow/shadow_scene.hpp"
 
 #include "gl/objects.hpp"
@@ -86,6 +87,8 @@ class CubeShadowMap {
 public:
     // The screen pass GLSL that reads this map (glsl.hpp).
     static constexpr const char* const& kGlslLookup = kGlslLookupCube;
+    // Its per-light uniforms, for a batch of lights (batch_resolve.hpp).
+    static inline const std::vector<LightUniform>& kLookupLightUniforms = kLookupCubeLightUniforms;
 
     // (Re)allocates the cube for this size and format (nothing when unchanged). False with
     // `error` set when GL cannot make it.

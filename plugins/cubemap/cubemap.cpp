@@ -42,9 +42,7 @@ struct MapKey {
 class CubeMapTechnique final : public shadow::MapTechniqueOf<shadow::CubeShadowMap, shadow::CubeLight, MapKey> {
 public:
     explicit CubeMapTechnique(const antumbra_host& host)
-        : MapTechniqueOf(host, cubemap::kCubeResolveSurface),
-          batch_(shadow::CubeShadowMap::kGlslLookup, shadow::kLookupCubeLightUniforms, cubemap::kCubeResolveSurface,
-                 cubemap::kCubeResolveLightUniforms) {}
+        : MapTechniqueOf(host, cubemap::kCubeResolveSurface, cubemap::kCubeResolveLightUniforms) {}
 
 protected:
     std::optional<MapKey> fit(const shadow::MapFitInputs& in) override {
@@ -77,8 +75,6 @@ protected:
                               const shadow::MapSettings& settings) override {
         cubemap::set_cube_resolve_uniforms(gl(), program, call, settings, light_, has_map_ ? current_map() : nullptr);
     }
-
-    shadow::BatchResolve* batch_resolve() override { return &batch_; }
     void set_batch_uniforms(GLuint program, const antumbra_call& call, const shadow::MapSettings& settings,
                             int index) override {
         cubemap::set_cube_resolve_uniforms(gl(), program, call, settings, light_, has_map_ ? current_map() : nullptr,
@@ -90,7 +86,6 @@ protected:
 
 private:
     shadow::CubeFaceMask faces_ = shadow::kAllCubeFaces;  // to draw in this call
-    shadow::BatchResolve batch_;
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048};

@@ -46,9 +46,7 @@ using ShadowMapTechniqueBase = shadow::MapTechniqueOf<shadow::ShadowMap2D, shado
 class ShadowMapTechnique final : public ShadowMapTechniqueBase {
 public:
     explicit ShadowMapTechnique(const antumbra_host& host)
-        : MapTechniqueOf(host, shadowmap::kResolveSurface),
-          batch_(shadow::ShadowMap2D::kGlslLookup, shadow::kLookup2DLightUniforms, shadowmap::kResolveSurface,
-                 shadowmap::kResolveLightUniforms) {}
+        : MapTechniqueOf(host, shadowmap::kResolveSurface, shadowmap::kResolveLightUniforms) {}
 
 protected:
     std::optional<MapKey> fit(const shadow::MapFitInputs& in) override {
@@ -71,8 +69,6 @@ protected:
     void set_resolve_uniforms(GLuint program, const antumbra_call& call, const shadow::MapSettings&) override {
         shadowmap::set_resolve_uniforms(gl(), program, call, light_, has_map_ ? current_map() : nullptr);
     }
-
-    shadow::BatchResolve* batch_resolve() override { return &batch_; }
     void set_batch_uniforms(GLuint program, const antumbra_call& call, const shadow::MapSettings&, int index) override {
         shadowmap::set_resolve_uniforms(gl(), program, call, light_, has_map_ ? current_map() : nullptr, index);
     }
@@ -102,8 +98,6 @@ private:
         *out = self->export_;
         return ANTUMBRA_OK;
     }
-
-    shadow::BatchResolve batch_;
     antumbra_shadow_map_export_info export_{};
     bool exported_ = false;
 };
