@@ -2,6 +2,7 @@
 #include "core/light_culling.hpp"
 
 #include "core/cull_geometry.hpp"
+#include "core/scene_bounds.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -95,9 +96,7 @@ void build_light_view(const antumbra_scene_data& scene, uint64_t mesh_generation
                       LightSceneView& out) {
     out.instances.clear();
     out.data = scene;
-    const double inf = std::numeric_limits<double>::infinity();
-    double wlo[3] = {inf, inf, inf}, whi[3] = {-inf, -inf, -inf};
-    double clo[3] = {inf, inf, inf}, chi[3] = {-inf, -inf, -inf};
+    SceneBounds bounds;
     // Not scene.geometry_generation: that changes when anything anywhere moves.
     uint64_t h = mix(0x616e74756d627261ull, mesh_generation);
     for (uint32_t i : cull.in_reach) {
@@ -111,25 +110,13 @@ void build_light_view(const antumbra_scene_data& scene, uint64_t mesh_generation
             std::memcpy(&bits, &m, sizeof bits);
             h = mix(h, bits);
         }
-        for (int k = 0; k < 3; ++k) {
-            wlo[k] = std::min(wlo[k], d.world_min[k]);
-            whi[k] = std::max(whi[k], d.world_max[k]);
-            if (!(d.flags & ANTUMBRA_INSTANCE_NO_CAST)) {
-                clo[k] = std::min(clo[k], d.world_min[k]);
-                chi[k] = std::max(chi[k], d.world_max[k]);
-            }
-        }
+        bounds.add(d);
     }
     out.data.instance_count = static_cast<uint32_t>(out.instances.size());
     out.data.instances = out.instances.data();
     // The top bit keeps it apart from the scene's own counter, which starts at 1.
     out.data.geometry_generation = h | (1ull << 63);
-    for (int k = 0; k < 3; ++k) {
-        out.data.world_min[k] = wlo[k] <= whi[k] ? wlo[k] : 0.0;
-        out.data.world_max[k] = wlo[k] <= whi[k] ? whi[k] : -1.0;
-        out.data.caster_min[k] = clo[k] <= chi[k] ? clo[k] : 0.0;
-        out.data.caster_max[k] = clo[k] <= chi[k] ? chi[k] : -1.0;
-    }
+    bounds.write_to(out.data);
 }
 
 }  // namespace antumbra::core

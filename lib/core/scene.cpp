@@ -1,5 +1,6 @@
 // Scenes: meshes registered once, instances, lights, and the read-only arrays plugins see.
 #include "core/internal.hpp"
+#include "core/scene_bounds.hpp"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -262,22 +263,13 @@ const antumbra_scene_data& antumbra_scene::plugin_view() {
         mesh_index[id] = static_cast<uint32_t>(mesh_array.size());
         mesh_array.push_back(mesh->data);
     }
-    double inf = std::numeric_limits<double>::infinity();
-    double wlo[3] = {inf, inf, inf}, whi[3] = {-inf, -inf, -inf};
-    double clo[3] = {inf, inf, inf}, chi[3] = {-inf, -inf, -inf};
+    antumbra::core::SceneBounds bounds;
     for (auto& [id, inst] : instances) {
         if (inst.hidden) continue;
         antumbra_instance_data d = inst.data;
         d.mesh_index = mesh_index.at(inst.mesh_id);
         instance_array.push_back(d);
-        for (int k = 0; k < 3; ++k) {
-            wlo[k] = std::min(wlo[k], d.world_min[k]);
-            whi[k] = std::max(whi[k], d.world_max[k]);
-            if (!(d.flags & ANTUMBRA_INSTANCE_NO_CAST)) {
-                clo[k] = std::min(clo[k], d.world_min[k]);
-                chi[k] = std::max(chi[k], d.world_max[k]);
-            }
-        }
+        bounds.add(d);
     }
     data = antumbra_scene_data{};
     data.uid = uid;
@@ -286,13 +278,7 @@ const antumbra_scene_data& antumbra_scene::plugin_view() {
     data.instance_count = static_cast<uint32_t>(instance_array.size());
     data.meshes = mesh_array.data();
     data.instances = instance_array.data();
-    for (int k = 0; k < 3; ++k) {
-        // An empty set has empty bounds: min > max, which plugins test for.
-        data.world_min[k] = wlo[k] <= whi[k] ? wlo[k] : 0.0;
-        data.world_max[k] = wlo[k] <= whi[k] ? whi[k] : -1.0;
-        data.caster_min[k] = clo[k] <= chi[k] ? clo[k] : 0.0;
-        data.caster_max[k] = clo[k] <= chi[k] ? chi[k] : -1.0;
-    }
+    bounds.write_to(data);
     built_generation = geometry_generation;
     return data;
 }
