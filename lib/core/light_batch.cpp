@@ -213,10 +213,7 @@ antumbra_status render_batch(antumbra_technique& t, antumbra_scene& scene, const
                 if (light_stats) light_stats[i].result = ANTUMBRA_LIGHT_RESULT_SKIPPED;
                 continue;
             }
-            if (cull.reason != ANTUMBRA_SKIP_NONE) {
-                view.desc.flags |= ANTUMBRA_LIGHT_NO_SHADOWS;
-                view.generation ^= 1ull << 62;
-            }
+            if (cull.reason != ANTUMBRA_SKIP_NONE) as_reach_only(view);
         }
         light_views.push_back(view);
         plugin_outputs.push_back(outputs[i]);

@@ -38,6 +38,14 @@ struct LightCull {
 LightCull cull_light(const antumbra_scene_data& scene, const antumbra_plugin_light_desc& light, const double view[16],
                      const double projection[16], uint32_t depth_range);
 
+// A skipped light under ANTUMBRA_CULLING_REACH goes to the plugin as a light that casts no
+// shadow, under another generation: the technique's own cheapest path writes its exact
+// reach mask, and no cache of the shadowing light is taken for it.
+inline void as_reach_only(antumbra_plugin_light& light) {
+    light.desc.flags |= ANTUMBRA_LIGHT_NO_SHADOWS;
+    light.generation ^= 1ull << 62;
+}
+
 // The scene as one light's passes see it: only the instances in its reach, bounds
 // recomputed, and a geometry generation that changes exactly when one of those instances
 // (or a mesh) changes, so moving an instance elsewhere keeps this light's cache.

@@ -169,12 +169,7 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
             }
             return ANTUMBRA_OK;
         }
-        if (skipped != ANTUMBRA_SKIP_NONE) {
-            // The technique's own cheapest path writes its exact reach mask. Another
-            // generation, so no cache of the shadowing light is taken for this one.
-            light_view.desc.flags |= ANTUMBRA_LIGHT_NO_SHADOWS;
-            light_view.generation ^= 1ull << 62;
-        }
+        if (skipped != ANTUMBRA_SKIP_NONE) antumbra::core::as_reach_only(light_view);
         if (!cull.all_in_reach) {
             antumbra::core::build_light_view(*scene_view, scene->mesh_generation, cull, light_scene);
             scene_view = &light_scene.data;
