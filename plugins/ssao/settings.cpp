@@ -17,7 +17,7 @@ const char* const kLayerFaces[] = {"front", "front_and_back"};
 const double kMethodSweep[] = {0, 1, 2, 3};
 const double kHaloSweep[] = {0, 1, 2, 3};
 const double kSampleSweep[] = {4, 8, 16, 32};
-const double kBlurSweep[] = {0, 2, 4};
+const double kBlurSweep[] = {0, 1, 2, 4};
 const double kScaleSweep[] = {0, 1};
 
 const Settings kDefaults{};

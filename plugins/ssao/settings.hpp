@@ -11,16 +11,15 @@ namespace ssao {
 enum class Method : int { crytek = 0, hemisphere = 1, thesis_disc = 2, horizon = 3 };
 enum class Halo : int { none = 0, attenuate = 1, range_discard = 2, two_layer = 3 };
 
-// The defaults are the tuning's choice (docs/ssao.md, "Tuning"): the disc at 8 samples
-// costs about three quarters of what horizon's 16 do (ssao's own share of the frame), at
-// 1.1 times horizon's training MAE and with a lower halo error. Without its blur the disc
-// is cheaper still, but its halo error doubles.
+// The defaults are the tuning's choice (docs/ssao.md, "Tuning"): the disc at 4 samples
+// with a 3x3 blur is the cheapest setting measured within a fifth of the best training
+// MAE (horizon at 16 samples); 8 samples lower the training MAE by 6 % at a higher cost.
 struct Settings {
     Method method = Method::thesis_disc;
     Halo halo = Halo::range_discard;
     double radius = 0.5;           // world units: the reference's ao_radius
-    int samples = 8;
-    int blur = 2;                  // bilateral radius in AO-grid pixels, 0 = off
+    int samples = 4;
+    int blur = 1;                  // bilateral radius in AO-grid pixels, 0 = off
     int scale = 2;                 // 1 full resolution, 2 half
     double min_separation = 0.25;  // second layer: at least this fraction of the radius behind
     bool layer_back_faces = true;  // second layer: back faces too, which bound the first surface's solid

@@ -2,6 +2,42 @@
 
 namespace ssao {
 
+const char* const kGridTexel = R"(
+// The AO grid's texel (R32UI): view depth in the high 20 bits (its float's bits 30..11:
+// the exponent and 12 mantissa bits, 2.4e-4 relative, far below the 1 % depth tolerance
+// of the blur and the resolve; the sign is 0 for a surface in front of the camera) and
+// accessibility in the low 12 (over [-0.5, 1.5] in steps of 0.0005). 0 is the background.
+// One texel holds both so the upsample reads a 2x2 with one gather. Accessibility stays
+// unclamped here: per-pixel estimates scatter about the true value (a horizon's few slices
+// read above 1 on tilted planes as often as below), and clamping them before the blur
+// would bias the mean, so only the pass that writes the host's output clamps.
+layout(binding = 3) uniform usampler2D u_grid;
+
+uint pack_grid(float a, float z) {
+    if (!(z >= 0.0)) return 0u;
+    uint depth_bits = floatBitsToUint(max(z, 1e-30)) >> 11;
+    uint a_bits = uint(clamp((a + 0.5) * 0.5, 0.0, 1.0) * 4095.0 + 0.5);
+    return (depth_bits << 12) | a_bits;
+}
+// The dropped mantissa bits come back as half their range, so rounding is unbiased.
+vec4 grid_depth4(uvec4 t) {
+    vec4 z = uintBitsToFloat(((t >> 12u) << 11u) | 0x400u);
+    return mix(z, vec4(-1.0), equal(t, uvec4(0u)));
+}
+float grid_depth(uint t) { return grid_depth4(uvec4(t)).x; }
+vec4 grid_accessibility4(uvec4 t) { return vec4(t & 0xFFFu) * (2.0 / 4095.0) - 0.5; }
+
+// GRID_OUTPUT 1: the pass writes the grid; 0: the host's output, accessibility clamped
+// to [0, 1] in every channel (the host reads red).
+#if GRID_OUTPUT
+out uint o_grid;
+void write_result(float a, float z) { o_grid = pack_grid(a, z); }
+#else
+out vec4 o_visibility;
+void write_result(float a, float z) { o_visibility = vec4(clamp(a, 0.0, 1.0)); }
+#endif
+)";
+
 const char* const kOcclusionPass = R"(
 layout(binding = 2) uniform sampler2D u_second_layer;  // per grid pixel (HALO 3): next front face, back face
 uniform mat4 u_view_to_clip;        // frame.projection
@@ -12,8 +48,6 @@ uniform float u_radius;             // view units (the world's for a rigid view)
 uniform float u_pixels_per_unit;    // window pixels per view unit at view depth 1 (orthographic: everywhere)
 uniform int u_samples;
 uniform vec3 u_kernel[64];          // crytek: unit ball; hemisphere: +z half ball; disc: unit disc (xy)
-uniform int u_final;                // 1 when this pass writes the host's output
-out vec4 o_occlusion;
 
 const float kPi = 3.14159265358979;
 
@@ -353,7 +387,7 @@ void main() {
     ivec2 px = host_pixel(g);
     float depth = scene_depth(px);
     if (is_background(depth)) {
-        o_occlusion = vec4(1.0, -1.0, 0.0, 1.0);
+        write_result(1.0, -1.0);
         return;
     }
     vec2 centre = vec2(px) + 0.5;
@@ -368,24 +402,16 @@ void main() {
 #else
     float a = horizon_occlusion(p, n, centre, noise, jitter);
 #endif
-    // Per-pixel estimates scatter about the true value (a horizon's few slices, above 1
-    // for tilted normals as often as below): clamping them before the blur would bias the
-    // mean, so only the pass that writes the host's output clamps.
     if (isnan(a)) a = 1.0;
-    if (u_final != 0) a = clamp(a, 0.0, 1.0);
-    o_occlusion = vec4(a, -p.z, 0.0, 1.0);
+    write_result(a, -p.z);
 }
 )";
 
 const char* const kBlurPass = R"(
-layout(binding = 3) uniform sampler2D u_occlusion;   // (accessibility, view depth) per grid pixel
 uniform ivec2 u_grid_size;
 uniform ivec2 u_target_origin;
-uniform ivec2 u_step;                 // (1, 0) or (0, 1)
 uniform int u_blur_radius;
 uniform float u_radius;
-uniform int u_final;                  // 1 when this pass writes the host's output
-out vec4 o_occlusion;
 
 // Neighbours on another surface (a depth gap beyond a fraction of the AO radius, or of
 // the depth itself far away) are left out, so occlusion does not bleed across edges.
@@ -395,45 +421,65 @@ float depth_weight(float a, float b) {
     return exp(-x * x);
 }
 
+// The (2 b + 1)^2 neighbourhood in one pass, read 2x2 texels per gather of the packed
+// grid: (b + 1)^2 gathers, where two separable passes took 2 (2 b + 1) fetches and a
+// pass more. On llvmpipe a pass that reads the one before it costs about a tenth of the
+// unshadowed frame by itself (docs/ssao.md, "Cost per pass"), so one 2D pass is the
+// cheaper for the small radii that tuning picks (b = 1: 4 gathers). It is also the true
+// bilateral filter (each neighbour's depth against the centre's), which separable passes
+// only approximate.
 void main() {
     ivec2 g = ivec2(gl_FragCoord.xy) - u_target_origin;
-    vec2 c = texelFetch(u_occlusion, g, 0).rg;
-    if (c.g < 0.0) {
-        o_occlusion = vec4(1.0, -1.0, 0.0, 1.0);
+    uint centre = texelFetch(u_grid, g, 0).r;
+    float z = grid_depth(centre);
+    if (z < 0.0) {
+        write_result(1.0, -1.0);
         return;
     }
     float sigma = 0.5 * float(u_blur_radius) + 0.5;
-    float sum = c.r, total = 1.0;
-    for (int k = -u_blur_radius; k <= u_blur_radius; ++k) {
-        ivec2 gk = g + k * u_step;
-        if (k == 0 || any(lessThan(gk, ivec2(0))) || any(greaterThanEqual(gk, u_grid_size))) continue;
-        vec2 s = texelFetch(u_occlusion, gk, 0).rg;
-        if (s.g < 0.0) continue;
-        float w = exp(-float(k * k) / (2.0 * sigma * sigma)) * depth_weight(c.g, s.g);
-        sum += w * s.r;
-        total += w;
+    float falloff = 1.0 / (2.0 * sigma * sigma);
+    vec2 texel = 1.0 / vec2(textureSize(u_grid, 0));
+    // Gather order about the corner it is given: (0, 1), (1, 1), (1, 0), (0, 0).
+    const ivec2 kCorner[4] = ivec2[4](ivec2(0, 1), ivec2(1, 1), ivec2(1, 0), ivec2(0, 0));
+    float sum = 0.0, total = 0.0;
+    for (int oy = -u_blur_radius; oy <= u_blur_radius; oy += 2) {
+        for (int ox = -u_blur_radius; ox <= u_blur_radius; ox += 2) {
+            uvec4 t = textureGather(u_grid, vec2(g + ivec2(ox, oy) + 1) * texel, 0);
+            vec4 a = grid_accessibility4(t), d = grid_depth4(t);
+            for (int k = 0; k < 4; ++k) {
+                ivec2 offset = ivec2(ox, oy) + kCorner[k];
+                ivec2 tap = g + offset;
+                // The gathers cover 2 b + 2 rows and columns, the last past the radius, and
+                // texels past the grid's edge come back clamped: neither counts.
+                bool inside = all(lessThanEqual(offset, ivec2(u_blur_radius))) && all(greaterThanEqual(tap, ivec2(0))) &&
+                              all(lessThan(tap, u_grid_size)) && d[k] >= 0.0;
+                float w = inside ? exp(-float(dot(offset, offset)) * falloff) * depth_weight(z, d[k]) : 0.0;
+                sum += w * a[k];
+                total += w;
+            }
+        }
     }
-    float a = sum / total;
-    o_occlusion = vec4(u_final != 0 ? clamp(a, 0.0, 1.0) : a, c.g, 0.0, 1.0);
+    // The centre is always a tap of its own block, with weight 1.
+    write_result(sum / max(total, 1e-6), z);
 }
 )";
 
 const char* const kResolvePass = R"(
-layout(binding = 3) uniform sampler2D u_occlusion;
 uniform ivec2 u_grid_size;
 uniform int u_scale;
 uniform float u_radius;
-out vec4 o_visibility;
 
 // Bilinear weights times depth similarity over the 2x2 grid pixels around the pixel, read
-// with two gathers (accessibility, view depth) rather than four fetches. The similarity
+// with one gather of the packed grid (accessibility and view depth in one texel), where
+// an RG32F grid took two: on llvmpipe this pass's reads of the grid are most of its cost
+// (docs/ssao.md, "Cost per pass"). The similarity
 // (1 - x^2)^2 for |x| < 1 has compact support: a grid pixel more than the tolerance away
 // in depth is on another surface and counts not at all.
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float depth = scene_depth(px);
     if (is_background(depth)) {
-        o_visibility = vec4(1.0);
+        write_result(1.0, -1.0);
         return;
     }
     float z = -view_position(vec2(px) + 0.5, depth).z;
@@ -441,9 +487,8 @@ void main() {
     vec2 base = clamp(floor(c), vec2(0.0), vec2(max(u_grid_size - 2, ivec2(0))));
     vec2 f = clamp(c - base, 0.0, 1.0);
     // Gather order: (0, 1), (1, 1), (1, 0), (0, 0) about the centre given.
-    vec2 at = (base + 1.0) / vec2(textureSize(u_occlusion, 0));
-    vec4 a = textureGather(u_occlusion, at, 0);
-    vec4 d = textureGather(u_occlusion, at, 1);
+    uvec4 t = textureGather(u_grid, (base + 1.0) / vec2(textureSize(u_grid, 0)), 0);
+    vec4 a = grid_accessibility4(t), d = grid_depth4(t);
     vec4 bilinear = vec4((1.0 - f.x) * f.y, f.x * f.y, f.x * (1.0 - f.y), (1.0 - f.x) * (1.0 - f.y));
     vec4 x = (d - z) / max(0.1 * u_radius, 0.01 * z);
     vec4 similar = max(1.0 - x * x, 0.0);
@@ -453,7 +498,7 @@ void main() {
     vec4 gap = abs(d - z) + vec4(lessThan(d, vec4(0.0))) * 1e30;
     float m = min(min(gap.x, gap.y), min(gap.z, gap.w));
     float nearest = gap.x == m ? a.x : gap.y == m ? a.y : gap.z == m ? a.z : a.w;
-    o_visibility = vec4(clamp(total > 1e-4 ? dot(w, a) / total : nearest, 0.0, 1.0));
+    write_result(total > 1e-4 ? dot(w, a) / total : nearest, z);
 }
 )";
 

@@ -1,13 +1,13 @@
 // The GLSL of the ssao plugin's passes, each appended to lib/shadow's kGlslScreenFrame
-// (host depth, view-space positions, normals, noise):
+// (host depth, view-space positions, normals, noise) and kGridTexel (the AO grid's packed
+// texel, and where a pass writes: the grid with GRID_OUTPUT 1, else the host's output):
 //
 //   kOcclusionPass  occlusion on the AO grid (full or half resolution): one of the four
 //                   methods with one of the four halo treatments, chosen by the defines
 //                   METHOD (0 crytek, 1 hemisphere, 2 thesis_disc, 3 horizon) and HALO
 //                   (0 none, 1 attenuate, 2 range_discard, 3 two_layer). Writes
-//                   (accessibility, view depth) per grid pixel; view depth < 0 marks
-//                   the background.
-//   kBlurPass       one axis of the depth-aware bilateral blur on the AO grid.
+//                   accessibility and view depth per grid pixel.
+//   kBlurPass       the depth-aware bilateral blur on the AO grid, in one 2D pass.
 //   kResolvePass    the half-resolution grid brought to the host's pixels: bilinear
 //                   weights times depth similarity.
 //
@@ -16,13 +16,14 @@
 
 namespace ssao {
 
+extern const char* const kGridTexel;
 extern const char* const kOcclusionPass;
 extern const char* const kBlurPass;
 extern const char* const kResolvePass;
 
 // Texture units, after kGlslScreenFrame's 0 (depth) and 1 (normals).
 constexpr int kUnitSecondLayer = 2;
-constexpr int kUnitOcclusion = 3;
+constexpr int kUnitGrid = 3;
 // The most samples a kernel holds (the `samples` parameter's maximum).
 constexpr int kMaxSamples = 64;
 

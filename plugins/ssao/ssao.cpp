@@ -6,7 +6,7 @@
 // for it:
 //   second depth layer   scene meshes: next front face and back face behind the host's depth (two_layer)
 //   occlusion            AO grid (full or half resolution)
-//   blur x, blur y       depth-aware bilateral
+//   blur                 depth-aware bilateral, one 2D pass
 //   resolve              half resolution to the host's pixels, depth-aware
 // The last pass writes the host's output. Design and measurements: docs/ssao.md.
 #include "kernels.hpp"
@@ -43,14 +43,16 @@ protected:
     uint64_t gpu_memory() const override { return layer_.bytes() + occlusion_.bytes() + blurred_.bytes(); }
 
 private:
-    GLuint occlusion_program(ssao::Method method, ssao::Halo halo, bool host_normals, std::string& error);
-    GLuint program(gl::Program& slot, const char* main, std::string& error);
+    GLuint occlusion_program(ssao::Method method, ssao::Halo halo, bool host_normals, bool grid_output,
+                             std::string& error);
+    // `grid_output`: the pass writes the AO grid (packed texels), else the host's output.
+    GLuint program(gl::Program& slot, const char* main, bool grid_output, std::string& error);
     // Binds `texture` to `unit` for texelFetch (no sampler: its own parameters apply).
     void bind_grid_texture(int unit, GLuint texture) const;
     void draw_fullscreen();
 
-    std::map<std::tuple<int, int, bool>, gl::Program> occlusion_programs_;
-    gl::Program blur_program_, resolve_program_;
+    std::map<std::tuple<int, int, bool, bool>, gl::Program> occlusion_programs_;
+    gl::Program blur_to_grid_program_, blur_to_output_program_, resolve_program_;
     gl::VertexArray empty_vao_;
     plugin::ScreenFrame screen_frame_;
     plugin::SecondDepthLayer layer_;
@@ -60,28 +62,37 @@ private:
     std::vector<glm::vec3> kernel_;
 };
 
-GLuint Ssao::occlusion_program(ssao::Method method, ssao::Halo halo, bool host_normals, std::string& error) {
-    const auto key = std::make_tuple(int(method), int(halo), host_normals);
+namespace {
+std::string grid_output_define(bool grid_output) {
+    return std::string("#define GRID_OUTPUT ") + (grid_output ? "1" : "0") + "\n";
+}
+std::string pass_source(const char* main) {
+    return std::string(plugin::kGlslScreenFrame) + ssao::kGridTexel + main;
+}
+}  // namespace
+
+GLuint Ssao::occlusion_program(ssao::Method method, ssao::Halo halo, bool host_normals, bool grid_output,
+                               std::string& error) {
+    const auto key = std::make_tuple(int(method), int(halo), host_normals, grid_output);
     auto it = occlusion_programs_.find(key);
     if (it != occlusion_programs_.end()) return it->second.get();
     const std::string defines = "#define METHOD " + std::to_string(int(method)) + "\n#define HALO " +
                                 std::to_string(int(halo)) + "\n#define HOST_NORMALS " + (host_normals ? "1" : "0") +
-                                "\n";
-    gl::Program p = gl::build_program(gl(),
-                                      {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
-                                       {GL_FRAGMENT_SHADER, std::string(plugin::kGlslScreenFrame) + ssao::kOcclusionPass}},
-                                      defines, error);
+                                "\n" + grid_output_define(grid_output);
+    gl::Program p = gl::build_program(
+        gl(), {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, pass_source(ssao::kOcclusionPass)}},
+        defines, error);
     if (!p) return 0;
     const GLuint name = p.get();
     occlusion_programs_.emplace(key, std::move(p));
     return name;
 }
 
-GLuint Ssao::program(gl::Program& slot, const char* main, std::string& error) {
+GLuint Ssao::program(gl::Program& slot, const char* main, bool grid_output, std::string& error) {
     if (!slot)
-        slot = gl::build_program(
-            gl(), {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, std::string(plugin::kGlslScreenFrame) + main}},
-            "", error);
+        slot = gl::build_program(gl(),
+                                 {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, pass_source(main)}},
+                                 grid_output_define(grid_output), error);
     return slot.get();
 }
 
@@ -115,18 +126,20 @@ antumbra_status Ssao::render(const antumbra_call& call) {
         if (!layer) return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
     }
 
-    const GLuint occlusion = occlusion_program(s.method, s.halo, frame.normal_texture != 0, error);
-    const GLuint blur_pass = blur ? program(blur_program_, ssao::kBlurPass, error) : 0;
-    const GLuint resolve = half ? program(resolve_program_, ssao::kResolvePass, error) : 0;
-    if (!occlusion || (blur && !blur_pass) || (half && !resolve)) return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
+    // The chain: occlusion -> [blur] -> [resolve]. Every pass but the last writes the grid.
     const bool grid_targets = blur || half;
-    if (grid_targets && (!occlusion_.ensure(gl(), grid_w, grid_h, GL_RG32F, false) ||
-                         (blur && !blurred_.ensure(gl(), grid_w, grid_h, GL_RG32F, false))))
+    const GLuint occlusion = occlusion_program(s.method, s.halo, frame.normal_texture != 0, grid_targets, error);
+    const GLuint blur_pass = !blur ? 0
+                             : half ? program(blur_to_grid_program_, ssao::kBlurPass, true, error)
+                                    : program(blur_to_output_program_, ssao::kBlurPass, false, error);
+    const GLuint resolve = half ? program(resolve_program_, ssao::kResolvePass, false, error) : 0;
+    if (!occlusion || (blur && !blur_pass) || (half && !resolve)) return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
+    if (grid_targets && (!occlusion_.ensure(gl(), grid_w, grid_h, GL_R32UI, false) ||
+                         (blur && half && !blurred_.ensure(gl(), grid_w, grid_h, GL_R32UI, false))))
         return fail(ANTUMBRA_ERROR_GL, "ssao: an occlusion framebuffer is incomplete");
 
     // Draws into the host's output (origin: the viewport's corner) or a grid target.
     auto target = [&](plugin::RenderTarget* grid, GLuint program) -> antumbra_status {
-        set_uniform(gl(), program, "u_final", grid ? 0 : 1);
         if (grid) {
             grid->bind(gl());
             gl().ProgramUniform2i(program, gl().GetUniformLocation(program, "u_target_origin"), 0, 0);
@@ -159,18 +172,15 @@ antumbra_status Ssao::render(const antumbra_call& call) {
     draw_fullscreen();
     profiler().end_pass();
 
+    const plugin::RenderTarget* grid = &occlusion_;
     if (blur) {
         profiler().begin_pass("blur");
-        for (int axis = 0; axis < 2; ++axis) {
-            plugin::RenderTarget* source = axis == 0 ? &occlusion_ : &blurred_;
-            plugin::RenderTarget* destination = axis == 0 ? &blurred_ : (half ? &occlusion_ : nullptr);
-            if (antumbra_status st = target(destination, blur_pass)) return st;
-            screen_frame_.bind(gl(), blur_pass, frame);
-            gl().ProgramUniform2i(blur_pass, gl().GetUniformLocation(blur_pass, "u_step"), axis == 0, axis == 1);
-            set_uniform(gl(), blur_pass, "u_blur_radius", s.blur);
-            bind_grid_texture(ssao::kUnitOcclusion, source->texture());
-            draw_fullscreen();
-        }
+        if (antumbra_status st = target(half ? &blurred_ : nullptr, blur_pass)) return st;
+        screen_frame_.bind(gl(), blur_pass, frame);
+        set_uniform(gl(), blur_pass, "u_blur_radius", s.blur);
+        bind_grid_texture(ssao::kUnitGrid, occlusion_.texture());
+        draw_fullscreen();
+        grid = &blurred_;
         profiler().end_pass();
     }
 
@@ -178,7 +188,7 @@ antumbra_status Ssao::render(const antumbra_call& call) {
         profiler().begin_pass("resolve");
         if (antumbra_status st = target(nullptr, resolve)) return st;
         screen_frame_.bind(gl(), resolve, frame);
-        bind_grid_texture(ssao::kUnitOcclusion, occlusion_.texture());
+        bind_grid_texture(ssao::kUnitGrid, grid->texture());
         draw_fullscreen();
         profiler().end_pass();
     }

@@ -55,11 +55,11 @@ TEST_CASE("tuning method, samples and blur on training scenes", "[.][tuning]") {
     double best = std::numeric_limits<double>::infinity();
     Params best_params;
     std::printf("training MAE (default scene and spot, views front and side), half resolution, range_discard:\n");
-    std::printf("  %-12s %7s %7s %7s %7s\n", "method", "samples", "blur 0", "blur 2", "blur 4");
+    std::printf("  %-12s %7s %7s %7s %7s %7s\n", "method", "samples", "blur 0", "blur 1", "blur 2", "blur 4");
     for (int method : {2, 3})
         for (int samples : {4, 8, 16}) {
             std::printf("  %-12s %7d", kMethods[method], samples);
-            for (int blur : {0, 2, 4}) {
+            for (int blur : {0, 1, 2, 4}) {
                 const Params p{{"method", method}, {"samples", samples}, {"blur", blur}};
                 const double mae = mean_mae(training, p, 2);
                 std::printf(" %7.4f", mae);
