@@ -86,6 +86,17 @@ float pixels_per_unit(vec3 p) {
 bool first_layer(vec2 w, out vec3 q) {
     q = vec3(0.0);
     ivec2 lo = u_viewport.xy, hi = u_viewport.xy + u_viewport.zw - 1;
+#if METHOD == 2
+    // The disc needs a surface point near w, not one on a given line: the pixel's own
+    // point is exact on a plane (it lies on it, so it occludes nothing there) and invents
+    // nothing across an outline, with one texel read instead of a gather and the outline
+    // test's fetch (disc_occlusion puts w at a pixel centre).
+    ivec2 px = clamp(ivec2(floor(w)), lo, hi);
+    float depth = scene_depth(px);
+    if (is_background(depth)) return false;
+    q = view_position(vec2(px) + 0.5, depth);
+    return true;
+#else
     vec2 t = w - 0.5;
     ivec2 b = clamp(ivec2(floor(t)), lo, max(hi - 1, lo));
     vec2 f = clamp(t - vec2(b), 0.0, 1.0);
@@ -121,6 +132,7 @@ bool first_layer(vec2 w, out vec3 q) {
         q = view_position(vec2(b + ivec2(upper)) + 0.5, nearest);
     }
     return true;
+#endif
 }
 
 // How much a surface at distance `dist` from the receiver may occlude it.
@@ -299,7 +311,9 @@ float disc_occlusion(vec3 p, vec3 n, vec2 centre, float noise) {
     const float kAngleBias = 0.05;   // faceted and smooth-normal surfaces: no self-occlusion
     float occlusion = 0.0, counted = 0.0;
     for (int i = 0; i < u_samples; ++i) {
-        vec2 w = centre + turn * u_kernel[i].xy * r_px;
+        // At the centre of the pixel it falls in, so the second layer's depths (two_layer)
+        // are put on the ray of the first layer's point.
+        vec2 w = floor(centre + turn * u_kernel[i].xy * r_px) + 0.5;
         vec3 q;
         float weight;
         bool hidden;
