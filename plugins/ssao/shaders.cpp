@@ -396,19 +396,24 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
     return visibility / float(slices);
 }
 
-void main() {
-    ivec2 g = ivec2(gl_FragCoord.xy) - u_target_origin;
+uniform int u_quad_filter;          // 1: average each 2x2 quad of the grid here (half resolution, no blur pass)
+
+// The occlusion at grid pixel g and its view depth z (-1: background). With the quad filter
+// the pattern's rotation turns a quarter between the four pixels of each 2x2 quad (the
+// noise is drawn per quad), so the quad's average holds four rotations.
+float occlusion_at(ivec2 g, out float z) {
     ivec2 px = host_pixel(g);
     float depth = scene_depth(px);
-    if (is_background(depth)) {
-        write_result(1.0, -1.0);
-        return;
-    }
+    z = -1.0;
+    if (is_background(depth)) return 1.0;
     vec2 centre = vec2(px) + 0.5;
     vec3 p = view_position(centre, depth);
     vec3 n = normal_at(px, p);
-    float noise = interleaved_gradient_noise(vec2(g));
-    float jitter = interleaved_gradient_noise(vec2(g) + vec2(37.0, 17.0));
+    ivec2 cell = g & 1;
+    float quarter = u_quad_filter != 0 ? float((cell.x << 1) | (cell.x ^ cell.y)) * 0.25 : 0.0;
+    vec2 seed = u_quad_filter != 0 ? vec2(g >> 1) : vec2(g);
+    float noise = fract(interleaved_gradient_noise(seed) + quarter);
+    float jitter = fract(interleaved_gradient_noise(seed + vec2(37.0, 17.0)) + quarter);
 #if METHOD <= 1
     float a = volume_occlusion(p, n, noise);
 #elif METHOD == 2
@@ -417,7 +422,37 @@ void main() {
     float a = horizon_occlusion(p, n, centre, noise, jitter);
 #endif
     if (isnan(a)) a = 1.0;
-    write_result(a, -p.z);
+    z = -p.z;
+    return a;
+}
+
+// A quad neighbour's weight: half the pixel's own, times the resolve's depth similarity
+// (compact: a neighbour on another surface counts not at all). Half rather than equal
+// keeps the quad's pixels apart (equal weights make 2x2 blocks of one value) at the same
+// training MAE.
+float quad_weight(float z, float neighbour_z) {
+    float x = (z - neighbour_z) / max(0.1 * u_radius, 0.01 * z);
+    float similar = max(1.0 - x * x, 0.0);
+    return neighbour_z >= 0.0 ? 0.5 * similar * similar : 0.0;
+}
+
+void main() {
+    ivec2 g = ivec2(gl_FragCoord.xy) - u_target_origin;
+    float z;
+    float a = occlusion_at(g, z);
+    // The quad filter: a blur without a pass. Fine derivatives give each pixel its 2x2
+    // quad's other three values and depths (horizontal, vertical, diagonal neighbour);
+    // they need uniform control flow, so occlusion_at returns instead of main. On llvmpipe
+    // a pass that reads the one before costs about a tenth of a frame by itself.
+    if (u_quad_filter != 0) {
+        vec2 side = 1.0 - 2.0 * vec2(ivec2(gl_FragCoord.xy) & 1);   // towards the quad's other column, row
+        float ah = a + side.x * dFdxFine(a), zh = z + side.x * dFdxFine(z);
+        float av = a + side.y * dFdyFine(a), zv = z + side.y * dFdyFine(z);
+        float ad = av + side.x * dFdxFine(av), zd = zv + side.x * dFdxFine(zv);
+        float wh = quad_weight(z, zh), wv = quad_weight(z, zv), wd = quad_weight(z, zd);
+        if (z >= 0.0) a = (a + wh * ah + wv * av + wd * ad) / (1.0 + wh + wv + wd);
+    }
+    write_result(a, z);
 }
 )";
 

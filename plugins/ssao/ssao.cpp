@@ -161,6 +161,7 @@ antumbra_status Ssao::render(const antumbra_call& call) {
     set_uniform(gl(), occlusion, "u_view_to_clip", projection);
     set_uniform(gl(), occlusion, "u_pixels_per_unit", 0.5 * vp[3] * projection[1][1]);
     set_uniform(gl(), occlusion, "u_samples", s.samples);
+    set_uniform(gl(), occlusion, "u_quad_filter", !blur && half ? 1 : 0);
     if (kernel_count_ != s.samples || kernel_method_ != s.method) {
         kernel_ = ssao::sample_kernel(s.method, s.samples);
         kernel_count_ = s.samples;

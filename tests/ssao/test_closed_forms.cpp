@@ -85,6 +85,42 @@ TEST_CASE("an open plane reads >= 0.98 for every method but crytek, which greys 
                 }
 }
 
+// At half resolution without a blur pass, the occlusion pass averages each 2x2 quad of the
+// grid (depth-aware) with the pattern turned a quarter between its four pixels. Crytek's
+// per-pixel estimate on an open plane scatters widely about its (grey) mean, so the spread
+// over the plane shows the averaging: full resolution without blur has none; the half
+// resolution upsample alone (bilinear between grid pixels) leaves about 0.75 of the
+// spread; with the quad's four rotations it is about 0.4.
+TEST_CASE("without the blur, half resolution averages each quad's four rotations", "[ssao][closed_form]") {
+    AoWorld world(open_plane());
+    const Camera camera = look_camera({0, 3, 6}, {0, 0, 0}, kWidth, kHeight);
+    auto spread = [&](int scale, double& mean) {
+        const AoFrame f = world.render(camera, {{"method", 0}, {"halo", 0}, {"radius", kRadius}, {"samples", 4},
+                                                {"blur", 0}, {"resolution_scale", scale}});
+        double sum = 0.0, sum2 = 0.0;
+        int n = 0;
+        for (int y = 8; y < f.height - 8; ++y)
+            for (int x = 8; x < f.width - 8; ++x) {
+                const size_t i = f.index(x, y);
+                if (!f.covered(i)) continue;
+                sum += f.ao[i];
+                sum2 += double(f.ao[i]) * f.ao[i];
+                ++n;
+            }
+        REQUIRE(n > 1000);
+        mean = sum / n;
+        return std::sqrt(std::max(sum2 / n - mean * mean, 0.0));
+    };
+    double mean_full = 0.0, mean_half = 0.0;
+    const double full = spread(0, mean_full), half = spread(1, mean_half);
+    std::printf("crytek plane, 4 samples, no blur: spread full resolution %.4f (mean %.4f), half %.4f (mean %.4f)\n",
+                full, mean_full, half, mean_half);
+    CHECK(full > 0.05);
+    CHECK(half < 0.6 * full);
+    // Averaging moves no mean.
+    CHECK(std::fabs(mean_half - mean_full) < 0.03);
+}
+
 TEST_CASE("a floor beside a wall matches 1 - (acos a - a sqrt(1 - a^2)) / pi", "[ssao][closed_form]") {
     AoWorld world(floor_and_wall());
     Camera orthographic = look_camera({3.2, 2.2, 2.5}, {0, 0.4, 0}, kWidth, kHeight);
