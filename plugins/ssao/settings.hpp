@@ -11,15 +11,17 @@ namespace ssao {
 enum class Method : int { crytek = 0, hemisphere = 1, thesis_disc = 2, horizon = 3 };
 enum class Halo : int { none = 0, attenuate = 1, range_discard = 2, two_layer = 3 };
 
-// The defaults are the tuning's choice (docs/ssao.md, "Tuning"): the disc at 4 samples
-// with a 3x3 blur is the cheapest setting measured within a fifth of the best training
-// MAE (horizon at 16 samples); 8 samples lower the training MAE by 6 % at a higher cost.
+// The defaults are the tuning's choice (docs/ssao.md, "Tuning"): the lowest error within
+// the budget of 1.5 times the unshadowed frame, measured on llvmpipe: the disc at
+// 4 samples with no blur pass (at half resolution the occlusion pass's own 2x2 quad
+// filter). A blur pass costs about a tenth of a frame there before it reads anything;
+// 8 samples lower the training MAE by a sixth for about 0.07 of a frame more.
 struct Settings {
     Method method = Method::thesis_disc;
     Halo halo = Halo::range_discard;
     double radius = 0.5;           // world units: the reference's ao_radius
     int samples = 4;
-    int blur = 1;                  // bilateral radius in AO-grid pixels, 0 = off
+    int blur = 0;                  // bilateral radius in AO-grid pixels, 0 = off
     int scale = 2;                 // 1 full resolution, 2 half
     double min_separation = 0.25;  // second layer: at least this fraction of the radius behind
     bool layer_back_faces = true;  // second layer: back faces too, which bound the first surface's solid
