@@ -402,9 +402,11 @@ uniform int u_quad_filter;          // 1: average each 2x2 quad of the grid here
 // the pattern's rotation turns a quarter between the four pixels of each 2x2 quad (the
 // noise is drawn per quad), so the quad's average holds four rotations.
 float occlusion_at(ivec2 g, out float z) {
+    z = -1.0;
+    // A quad's helper pixels past the grid's last odd row or column: no depth to read.
+    if (any(greaterThanEqual(g, u_grid_size))) return 1.0;
     ivec2 px = host_pixel(g);
     float depth = scene_depth(px);
-    z = -1.0;
     if (is_background(depth)) return 1.0;
     vec2 centre = vec2(px) + 0.5;
     vec3 p = view_position(centre, depth);
@@ -450,7 +452,9 @@ void main() {
         float av = a + side.y * dFdyFine(a), zv = z + side.y * dFdyFine(z);
         float ad = av + side.x * dFdxFine(av), zd = zv + side.x * dFdxFine(zv);
         float wh = quad_weight(z, zh), wv = quad_weight(z, zv), wd = quad_weight(z, zd);
-        if (z >= 0.0) a = (a + wh * ah + wv * av + wd * ad) / (1.0 + wh + wv + wd);
+        // A neighbour that counts not at all adds nothing, whatever its value.
+        float sum = a + (wh > 0.0 ? wh * ah : 0.0) + (wv > 0.0 ? wv * av : 0.0) + (wd > 0.0 ? wd * ad : 0.0);
+        if (z >= 0.0) a = sum / (1.0 + wh + wv + wd);
     }
     write_result(a, z);
 }

@@ -119,6 +119,21 @@ TEST_CASE("without the blur, half resolution averages each quad's four rotations
     CHECK(half < 0.6 * full);
     // Averaging moves no mean.
     CHECK(std::fabs(mean_half - mean_full) < 0.03);
+
+    // An odd size leaves the grid's last column and row without quad partners inside it
+    // (their helper pixels lie past the grid): the plane still reads open there.
+    const Camera odd = look_camera({0, 3, 6}, {0, 0, 0}, kWidth + 1, kHeight + 1);
+    const AoFrame f = world.render(odd, {{"method", 2}, {"radius", kRadius}, {"blur", 0}, {"resolution_scale", 1}});
+    double last = 0.0;
+    int n = 0;
+    for (int y = 0; y < f.height; ++y)
+        for (int x = f.width - 2; x < f.width; ++x) {
+            const size_t i = f.index(x, y);
+            REQUIRE(std::isfinite(f.ao[i]));
+            if (f.covered(i)) last += f.ao[i], ++n;
+        }
+    REQUIRE(n > 50);
+    CHECK(last / n >= 0.98);
 }
 
 TEST_CASE("a floor beside a wall matches 1 - (acos a - a sqrt(1 - a^2)) / pi", "[ssao][closed_form]") {
