@@ -22,6 +22,8 @@ add_library(antumbra_shadow STATIC
     screen_programs.cpp
     screen_pass.cpp
     batch_resolve.cpp
+    reach_rect.cpp
+    reach_fill.cpp
     light_fit.cpp
     shadow_map_array.cpp
     array_lookup.cpp

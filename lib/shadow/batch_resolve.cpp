@@ -83,8 +83,18 @@ GLuint BatchResolve::begin(const GladGLContext& gl, const antumbra_plugin_frame&
 
 bool BatchResolve::draw(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame,
                         const uint32_t* outputs, int count, std::string& error) {
-    if (!fbo_) fbo_ = gl::make_framebuffer(gl);
+    if (!bind_outputs(gl, frame, outputs, count, error)) return false;
     if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
+    plugin::set_uniform(gl, program, "u_light_count", count);
+    gl.UseProgram(program);
+    gl.BindVertexArray(empty_vao_.get());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    return true;
+}
+
+bool BatchResolve::bind_outputs(const GladGLContext& gl, const antumbra_plugin_frame& frame, const uint32_t* outputs,
+                                int count, std::string& error) {
+    if (!fbo_) fbo_ = gl::make_framebuffer(gl);
     const GLuint fbo = fbo_.get();
     GLenum buffers[kMaxBatchLights];
     for (int i = 0; i < kMaxBatchLights; ++i) {
@@ -106,10 +116,6 @@ bool BatchResolve::draw(const GladGLContext& gl, GLuint program, const antumbra_
     gl.ScissorIndexed(0, vp[0], vp[1], vp[2], vp[3]);
     gl.Enablei(GL_SCISSOR_TEST, 0);
     for (int i = 0; i < count; ++i) gl.ColorMaski(GLuint(i), GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
-    plugin::set_uniform(gl, program, "u_light_count", count);
-    gl.UseProgram(program);
-    gl.BindVertexArray(empty_vao_.get());
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
     return true;
 }
 

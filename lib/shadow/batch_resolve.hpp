@@ -56,6 +56,12 @@ public:
     // False with `error` when the framebuffer is incomplete.
     bool draw(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame, const uint32_t* outputs,
               int count, std::string& error);
+    // draw()'s binding alone: outputs[0 .. count-1] as colour attachments 0 .. count-1 of
+    // the batch's framebuffer, bound with the frame's viewport and scissor (scissor test
+    // on), red writes only; for the passes a batch draws with other programs (the fill
+    // outside the lights' reach, a light's resolve inside its rectangle).
+    bool bind_outputs(const GladGLContext& gl, const antumbra_plugin_frame& frame, const uint32_t* outputs, int count,
+                      std::string& error);
 
 private:
     std::string fragment_source() const;

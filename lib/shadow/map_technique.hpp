@@ -21,6 +21,8 @@
 #include "plugin/passes.hpp"
 
 #include "shadow/batch_resolve.hpp"
+#include "shadow/reach_fill.hpp"
+#include "shadow/reach_rect.hpp"
 
 #include <antumbra/ext/light_batch.h>
 #include <antumbra/ext/light_cache.h>
@@ -84,6 +86,11 @@ protected:
     // current_map() (the map bound to kUnitShadowMap + index, when has_map_).
     virtual void set_batch_uniforms(GLuint program, const antumbra_call& call, const MapSettings& settings,
                                     int index) = 0;
+    // True when the technique's surface_visibility() returns 0 outside the light's reach
+    // (reach_rect.hpp: the spot's cone and range, the point light's range, tested as that
+    // file bounds them): then the resolve runs only over the reach's screen rectangle and
+    // the rest of the viewport is filled without the map (reach_fill.hpp).
+    virtual bool resolve_within_reach() const { return false; }
 
     uint64_t gpu_memory() const override {
         uint64_t bytes = 0;
@@ -152,18 +159,43 @@ protected:
         p.reads = plugin::kHostDepth | plugin::kHostNormals | plugin::kShadowMap;
         p.writes = plugin::kOutput;
         p.run = [this](plugin::PassContext& c) -> antumbra_status {
-            const MapSettings settings = read_settings(c.call);
+            // The output is bound with the viewport as scissor box (bind_output).
+            const antumbra_plugin_frame& frame = *c.call.frame;
+            const std::optional<PixelRect> rect = resolve_rect(c.call);
             std::string error;
-            const GLuint program = screen_.begin(c.gl(), *c.call.frame, settings, has_map_, error);
-            if (program) {
-                set_resolve_uniforms(program, c.call, settings);
-                screen_.finish(c.gl(), program, settings);
+            if (rect) {
+                int draws = 0;
+                const bool filled = fill_.draw_outside(c.gl(), frame, *rect, draws, error);
+                for (int i = 0; i < draws; ++i) c.profiler().count_draw(1);
+                if (!filled) return c.fail(ANTUMBRA_ERROR_GL, error);
+                if (rect->empty()) return ANTUMBRA_OK;
+                c.gl().ScissorIndexed(0, rect->x, rect->y, rect->width, rect->height);
             }
+            const antumbra_status status = resolve_one(c.call, error);
             c.profiler().count_draw(1);
-            if (!program) return c.fail(ANTUMBRA_ERROR_GL, error);
+            const int32_t* vp = frame.viewport;
+            c.gl().ScissorIndexed(0, vp[0], vp[1], vp[2], vp[3]);
+            if (status != ANTUMBRA_OK) return c.fail(status, error);
             return ANTUMBRA_OK;
         };
         return p;
+    }
+
+    // The rectangle this call's resolve is bounded to; none: the whole viewport.
+    std::optional<PixelRect> resolve_rect(const antumbra_call& call) const {
+        if (!resolve_within_reach() || !plugin::param(call, kParamReachBound)) return std::nullopt;
+        return reach_rect(*call.frame, call.light->desc);
+    }
+
+    // The single render's resolve draw of light_ into the bound output, within the bound
+    // scissor box.
+    antumbra_status resolve_one(const antumbra_call& call, std::string& error) {
+        const MapSettings settings = read_settings(call);
+        const GLuint program = screen_.begin(gl(), *call.frame, settings, has_map_, error);
+        if (!program) return ANTUMBRA_ERROR_GL;
+        set_resolve_uniforms(program, call, settings);
+        screen_.finish(gl(), program, settings);
+        return ANTUMBRA_OK;
     }
 
     // Bookkeeping, not GL work: after the call's passes, the cache is brought within its
@@ -199,6 +231,7 @@ protected:
 private:
     ScreenPass screen_;
     BatchResolve batch_;  // the screen pass of a batch of lights
+    ReachFill fill_;      // outside the lights' reach rectangles
     struct Entry {
         Map map;
         std::optional<Key> key;
@@ -227,12 +260,79 @@ private:
     };
 
 
+    // A light of a batch after its map pass: what its resolve reads.
+    struct Prepared {
+        Light light;
+        Entry* entry;
+        bool has_map;
+    };
+
+    // The resolve of a batch, in a bound resolve pass. Lights whose reach bounds their
+    // resolve (resolve_rect) get one fill of their outsides for every kMaxBatchLights of
+    // them, then each its single render's resolve over its rectangle only: so a light
+    // reaching a corner of the screen costs a corner, whoever else is in the batch. The
+    // others share one full-screen draw per kMaxBatchLights (BatchResolve).
+    antumbra_status resolve_batch(const antumbra_light_batch_call& b, const std::vector<Prepared>& prepared) {
+        const uint32_t n = b.light_count;
+        std::vector<uint32_t> whole, bounded;
+        std::vector<std::optional<PixelRect>> rects(n);
+        for (uint32_t i = 0; i < n; ++i) {
+            const BatchCall one(b, i, nullptr);
+            rects[i] = resolve_rect(one.call);
+            (rects[i] ? bounded : whole).push_back(i);
+        }
+        auto use = [this, &prepared](uint32_t i) {
+            light_ = prepared[i].light;
+            current_ = prepared[i].entry;
+            has_map_ = prepared[i].has_map;
+        };
+        std::string error;
+        for (size_t first = 0; first < whole.size(); first += kMaxBatchLights) {
+            const int count = int(std::min<size_t>(whole.size() - first, kMaxBatchLights));
+            uint32_t outputs[kMaxBatchLights];
+            const GLuint program = batch_.begin(gl(), *b.frame, settings_, error);
+            if (program) {
+                for (int k = 0; k < kMaxBatchLights; ++k) gl().BindTextureUnit(GLuint(kUnitShadowMap + k), 0);
+                for (int k = 0; k < count; ++k) {
+                    const uint32_t i = whole[first + size_t(k)];
+                    use(i);
+                    outputs[k] = b.output_textures[i];
+                    const BatchCall one(b, i, nullptr);
+                    plugin::set_uniform(gl(), program, light_uniform_name("u_has_map", k).c_str(), has_map_ ? 1 : 0);
+                    set_batch_uniforms(program, one.call, settings_, k);
+                }
+            }
+            if (!program || !batch_.draw(gl(), program, *b.frame, outputs, count, error))
+                return fail(ANTUMBRA_ERROR_GL, error);
+            profiler().count_draw(1);
+        }
+        for (size_t first = 0; first < bounded.size(); first += kMaxBatchLights) {
+            const int count = int(std::min<size_t>(bounded.size() - first, kMaxBatchLights));
+            uint32_t outputs[kMaxBatchLights];
+            for (int k = 0; k < count; ++k) outputs[k] = b.output_textures[bounded[first + size_t(k)]];
+            if (!batch_.bind_outputs(gl(), *b.frame, outputs, count, error) || !fill_.draw(gl(), *b.frame, error))
+                return fail(ANTUMBRA_ERROR_GL, error);
+            profiler().count_draw(1);
+            for (int k = 0; k < count; ++k) {
+                const uint32_t i = bounded[first + size_t(k)];
+                const PixelRect& rect = *rects[i];
+                if (rect.empty()) continue;
+                if (!batch_.bind_outputs(gl(), *b.frame, &outputs[k], 1, error)) return fail(ANTUMBRA_ERROR_GL, error);
+                gl().ScissorIndexed(0, rect.x, rect.y, rect.width, rect.height);
+                use(i);
+                const BatchCall one(b, i, nullptr);
+                if (resolve_one(one.call, error) != ANTUMBRA_OK) return fail(ANTUMBRA_ERROR_GL, error);
+                profiler().count_draw(1);
+            }
+        }
+        return ANTUMBRA_OK;
+    }
+
     // The batch: each light's map pass (its cache entry reused or drawn, as in its single
     // render), then one screen pass per kMaxBatchLights lights writing all their outputs.
     // The budget is enforced after the batch, so no map of the batch is evicted before its
     // resolve. Statistics: per light its map pass; the batch's sum adds the resolve pass.
     antumbra_status render_batch(const antumbra_light_batch_call& b) {
-        BatchResolve& resolve = batch_;
         // Light i's map is bound to unit kUnitShadowMap + i.
         const auto scope = [this] {
             gl::StateScope s = state_scope();
@@ -244,11 +344,6 @@ private:
             const bool counting = b.stats || b.light_stats;
             const uint32_t flags = b.stats ? b.stats->flags : 0;
             std::vector<antumbra_plugin_stats> light_stats(counting ? n : 0);
-            struct Prepared {
-                Light light;
-                Entry* entry;
-                bool has_map;
-            };
             std::vector<Prepared> prepared;
             prepared.reserve(n);
             const plugin::Pass pass = map_pass();
@@ -281,28 +376,11 @@ private:
             resolve_stats.flags = flags;
             profiler().begin(gl(), b.stats ? &resolve_stats : nullptr);
             profiler().begin_pass("resolve");
-            for (uint32_t first = 0; first < n; first += kMaxBatchLights) {
-                const int count = int(std::min<uint32_t>(n - first, kMaxBatchLights));
-                std::string error;
-                const GLuint program = resolve.begin(gl(), *b.frame, settings_, error);
-                if (program) {
-                    for (int k = 0; k < kMaxBatchLights; ++k) gl().BindTextureUnit(GLuint(kUnitShadowMap + k), 0);
-                    for (int k = 0; k < count; ++k) {
-                        const Prepared& p = prepared[first + uint32_t(k)];
-                        light_ = p.light;
-                        current_ = p.entry;
-                        has_map_ = p.has_map;
-                        const BatchCall one(b, first + uint32_t(k), nullptr);
-                        plugin::set_uniform(gl(), program, light_uniform_name("u_has_map", k).c_str(), has_map_ ? 1 : 0);
-                        set_batch_uniforms(program, one.call, settings_, k);
-                    }
-                }
-                if (!program || !resolve.draw(gl(), program, *b.frame, b.output_textures + first, count, error)) {
-                    profiler().end_pass();
-                    profiler().end(gpu_memory());
-                    return fail(ANTUMBRA_ERROR_GL, error);
-                }
-                profiler().count_draw(1);
+            const antumbra_status resolved = resolve_batch(b, prepared);
+            if (resolved != ANTUMBRA_OK) {
+                profiler().end_pass();
+                profiler().end(gpu_memory());
+                return resolved;
             }
             profiler().end_pass();
             enforce_budget();

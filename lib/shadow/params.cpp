@@ -81,4 +81,12 @@ MapLayout map_layout(const MapSettings& settings) {
     return layout;
 }
 
+antumbra_param_info reach_bound_param() {
+    return plugin::param_bool(kParamReachBound, "reach_bound",
+                              "Run the filtered resolve only over the screen rectangle the light's reach (cone, "
+                              "range) can cover, and write the rest (unlit, or 1 on the background) without the "
+                              "map. The mask is the same either way.",
+                              true);
+}
+
 }  // namespace antumbra::shadow

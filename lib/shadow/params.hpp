@@ -26,6 +26,9 @@ inline constexpr plugin::Param<double> kParamNormalOffset{6};
 inline constexpr plugin::Param<Filter> kParamFilter{7};
 inline constexpr plugin::Param<double> kParamFilterRadius{8};
 inline constexpr plugin::Param<int> kParamPoissonSamples{9};
+// A map technique whose resolve is 0 outside the light's reach (MapTechniqueOf::
+// resolve_within_reach) declares this one too (reach_bound_param()).
+inline constexpr plugin::Param<bool> kParamReachBound{10};
 // Ids from here on are a plugin's own.
 inline constexpr uint32_t kFirstPluginParamId = 100;
 
@@ -46,6 +49,10 @@ struct MapSettings {
     double filter_radius = 2.0;
     int poisson_samples = 16;
 };
+
+// "reach_bound": resolve only over the light's reach's screen rectangle (on by default;
+// the mask is the same either way, off is for comparing its cost).
+antumbra_param_info reach_bound_param();
 
 // Reads the shared parameters of a call.
 MapSettings read_settings(const antumbra_call& call);

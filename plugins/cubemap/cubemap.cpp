@@ -75,6 +75,9 @@ protected:
                               const shadow::MapSettings& settings) override {
         cubemap::set_cube_resolve_uniforms(gl(), program, call, settings, light_, has_map_ ? current_map() : nullptr);
     }
+    // The resolve returns 0 outside the light's range (cube_resolve.cpp).
+    bool resolve_within_reach() const override { return true; }
+
     void set_batch_uniforms(GLuint program, const antumbra_call& call, const shadow::MapSettings& settings,
                             int index) override {
         cubemap::set_cube_resolve_uniforms(gl(), program, call, settings, light_, has_map_ ? current_map() : nullptr,
@@ -109,6 +112,7 @@ const std::vector<antumbra_param_info>& params() {
             "Draw only the faces that hold both a caster and a receiver the camera sees (the others are "
             "cleared to no occluder). The mask is the same as with all six faces.",
             true));
+        v.push_back(shadow::reach_bound_param());
         return v;
     }();
     return p;

@@ -73,6 +73,9 @@ protected:
         shadowmap::set_resolve_uniforms(gl(), program, call, light_, has_map_ ? current_map() : nullptr, index);
     }
 
+    // The resolve returns 0 outside the light's cone and range (resolve_pass.cpp).
+    bool resolve_within_reach() const override { return true; }
+
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
         map().render(gl(), *call.scene, light_, settings.bias, profiler());
     }
@@ -109,7 +112,9 @@ const std::vector<antumbra_param_info>& params() {
         shadow::ParamDefaults d;
         d.resolution = 2048;
         d.resolution_sweep = kResolutionSweep;
-        return shadow::common_params(d);
+        std::vector<antumbra_param_info> v = shadow::common_params(d);
+        v.push_back(shadow::reach_bound_param());
+        return v;
     }();
     return p;
 }

@@ -151,14 +151,26 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         check(antumbra_technique_create(lib.get(), p, &batched), lib.get(), "create");
         check(antumbra_technique_create(lib.get(), p, &evicting), lib.get(), "create");
         check(antumbra_technique_set_cache_budget(evicting, 1), lib.get(), "budget");
+        // A technique that can bound its resolve to each light's reach is also timed without
+        // that bound, so what the bound saves shows in the same run.
+        antumbra_technique* whole = nullptr;
+        uint32_t reach_bound = 0;
+        if (antumbra_plugin_find_param(p, "reach_bound", &reach_bound) == ANTUMBRA_OK) {
+            check(antumbra_technique_create(lib.get(), p, &whole), lib.get(), "create");
+            check(antumbra_technique_set_param(whole, reach_bound, 0.0), lib.get(), "reach_bound");
+        }
         // none takes its turn too: the ratios divide medians of the same stretch of time.
-        const std::vector<double> m = time_interleaved(
-            {[&] { batch(none); }, [&] { singles(single); }, [&] { batch(batched); }, [&] { singles(evicting); }});
+        std::vector<std::function<void()>> configs = {
+            [&] { batch(none); }, [&] { singles(single); }, [&] { batch(batched); }, [&] { singles(evicting); }};
+        if (whole) configs.push_back([&] { singles(whole); });
+        const std::vector<double> m = time_interleaved(configs);
         const double single_ms = m[1], batch_ms = m[2], evicting_ms = m[3];
         const double none_here = m[0];
-        for (antumbra_technique* t : {single, batched, evicting}) antumbra_technique_destroy(t);
-        const std::pair<const char*, double> rows[] = {
+        for (antumbra_technique* t : {single, batched, evicting, whole})
+            if (t) antumbra_technique_destroy(t);
+        std::vector<std::pair<const char*, double>> rows = {
             {"8 single renders", single_ms}, {"one batch call", batch_ms}, {"8 singles, 1-byte budget", evicting_ms}};
+        if (whole) rows.push_back({"8 singles, reach_bound 0", m[4]});
         std::printf("  %-10s %-26s %9.2f %9.2f\n", "none", "batch of 8 (interleaved)", none_here, 1.0);
         for (const auto& [what, ms] : rows) {
             std::printf("  %-10s %-26s %9.2f %9.2f\n", info.name, what, ms, ms / none_here);
@@ -167,6 +179,8 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         }
         std::printf("  %-10s batch / singles = %.3f, cached / re-made = %.3f\n", info.name, batch_ms / single_ms,
                     single_ms / evicting_ms);
+        if (whole)
+            std::printf("  %-10s singles bounded / whole viewport = %.3f\n", info.name, single_ms / m[4]);
     }
     antumbra_technique_destroy(none);
     gl.DeleteTextures(kLights, views.data());

@@ -1,0 +1,261 @@
+// The resolve bounded by the light's reach (lib/shadow/reach_rect, MapTechniqueOf's
+// resolve_rect): the rectangle holds every pixel a point of the reach can project to, for
+// random lights and cameras of every projection; and a bounded render's mask is the
+// unbounded one's bit for bit (reach_bound 0), for spots and point lights seen from above,
+// from inside the reach, with the reach around or behind the camera, off screen, and with
+// reversed-Z, infinite far and orthographic cameras, in single renders and in a batch.
+#include <catch2/catch.hpp>
+
+#include "harness.hpp"
+
+#include "shadow/reach_rect.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace shadowtest;
+using antumbra::shadow::PixelRect;
+using antumbra::shadow::reach_rect;
+
+namespace {
+
+antumbra_plugin_frame frame_of(const Camera& camera) {
+    antumbra_plugin_frame f{};
+    f.struct_size = sizeof f;
+    f.depth_range = camera.depth_range;
+    std::memcpy(f.view, &camera.view[0][0], sizeof f.view);
+    std::memcpy(f.projection, &camera.projection[0][0], sizeof f.projection);
+    f.viewport[2] = camera.width;
+    f.viewport[3] = camera.height;
+    return f;
+}
+
+antumbra_plugin_light_desc plugin_desc(const antumbra_light_desc& d) {
+    antumbra_plugin_light_desc p{};
+    p.struct_size = sizeof p;
+    p.type = d.type;
+    for (int k = 0; k < 3; ++k) {
+        p.position[k] = d.position[k];
+        p.direction[k] = d.direction[k];
+    }
+    p.range = d.range;
+    p.spot_angle = d.spot_angle;
+    return p;
+}
+
+Camera orthographic_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double half_width) {
+    Camera c;
+    c.width = c.height = size;
+    c.view = antumbra::host::look_at(eye, target);
+    c.projection = glm::ortho(-half_width, half_width, -half_width, half_width, 0.1, 60.0);
+    return c;
+}
+
+Camera reversed_infinite_camera(const glm::dvec3& eye, const glm::dvec3& target, int size) {
+    Camera c;
+    c.width = c.height = size;
+    c.view = antumbra::host::look_at(eye, target);
+    c.projection = antumbra::host::perspective(0.9, 1.0, 0.05, 0.0, ANTUMBRA_DEPTH_ZERO_TO_ONE);
+    c.depth_range = ANTUMBRA_DEPTH_ZERO_TO_ONE;
+    return c;
+}
+
+// The pixel a world point projects to, when it is in front of the near plane and on screen.
+std::optional<std::pair<int, int>> pixel_of(const Camera& camera, const glm::dvec3& world) {
+    const glm::dvec4 c = camera.projection * camera.view * glm::dvec4(world, 1.0);
+    if (!(c.w > 0.0)) return std::nullopt;
+    const glm::dvec3 ndc = glm::dvec3(c) / c.w;
+    const double z_near = camera.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE ? 1.0 : -1.0;
+    const bool reversed = camera.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
+    if (reversed ? ndc.z > z_near : ndc.z < z_near) return std::nullopt;
+    if (std::abs(ndc.x) >= 1.0 || std::abs(ndc.y) >= 1.0) return std::nullopt;
+    return std::make_pair(int(std::floor((ndc.x + 1.0) * 0.5 * camera.width)),
+                          int(std::floor((ndc.y + 1.0) * 0.5 * camera.height)));
+}
+
+bool inside(const PixelRect& r, std::pair<int, int> px) {
+    return px.first >= r.x && px.first < r.x + r.width && px.second >= r.y && px.second < r.y + r.height;
+}
+
+uint32_t resolve_draws(const Frame& f) {
+    for (uint32_t p = 0; p < f.stats.pass_count && p < ANTUMBRA_MAX_PASSES; ++p)
+        if (std::string(f.stats.passes[p].name) == "resolve") return f.stats.passes[p].draw_calls;
+    return 0;
+}
+
+Scene reach_scene() {
+    Scene s;
+    s.add_instance(s.add_mesh(antumbra::host::make_plane(6.0, 6)), glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    const uint32_t box = s.add_mesh(antumbra::host::make_box({0.3, 0.3, 0.3}));
+    for (const glm::dvec3& at : {glm::dvec3(0.0, 0.3, 0.0), glm::dvec3(2.5, 0.3, 1.0), glm::dvec3(-2.0, 0.3, -2.5)})
+        s.add_instance(box, glm::translate(glm::dmat4(1.0), at), glm::vec3(0.7f), "box");
+    // Spots aimed at the boxes, ranges short of the whole ground; one wide, one whose range
+    // ends inside the ground plane's lit disc.
+    s.lights.push_back(spot_light({0.8, 2.2, 0.6}, {0.0, 0.0, 0.0}, 0.45, 3.5));
+    s.lights.push_back(spot_light({3.5, 1.5, 2.0}, {2.5, 0.0, 1.0}, 1.1, 2.5));
+    s.lights.push_back(spot_light({-2.0, 2.0, -1.5}, {-2.0, 0.0, -2.5}, 0.6, 2.05));
+    s.lights.push_back(point_light({0.5, 1.2, 0.8}, 2.0));
+    s.lights.push_back(point_light({2.0, 0.9, 1.8}, 1.6));
+    return s;
+}
+
+struct View {
+    const char* what;
+    Camera camera;
+};
+
+std::vector<View> views(int size) {
+    return {
+        {"overview", look_camera({0.0, 7.0, 7.5}, {0.0, 0.0, 0.0}, size, 1.0)},
+        {"inside the first spot's reach", look_camera({0.5, 1.4, 0.4}, {-0.5, 0.0, -0.5}, size, 1.2)},
+        // The camera stands between the lights and looks away: reaches around and behind it.
+        {"reaches around and behind the camera", look_camera({1.0, 0.6, 0.8}, {-5.0, 0.2, -3.0}, size, 1.0)},
+        {"looking away from every light", look_camera({-4.0, 1.5, -4.0}, {-6.0, 0.0, -6.0}, size, 0.5)},
+        {"reversed-Z, infinite far", reversed_infinite_camera({5.0, 4.0, 6.0}, {0.5, 0.0, 0.0}, size)},
+        {"orthographic", orthographic_camera({2.0, 8.0, 3.0}, {0.5, 0.0, 0.0}, size, 4.5)},
+    };
+}
+
+}  // namespace
+
+TEST_CASE("a light's reach rectangle holds every pixel its reach projects to", "[reach_bound]") {
+    std::mt19937 rng(15);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    auto vec = [&](double s) { return glm::dvec3(u(rng), u(rng), u(rng)) * s; };
+    int bounded = 0, samples_seen = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+        Camera camera;
+        const glm::dvec3 eye = vec(6.0);
+        const glm::dvec3 target = eye + vec(1.0) + glm::dvec3(0.0, 0.0, 1e-3);
+        switch (trial % 3) {
+        case 0: camera = look_camera(eye, target, 160, 0.4 + 1.6 * std::abs(u(rng))); break;
+        case 1: camera = reversed_infinite_camera(eye, target, 160); break;
+        default: camera = orthographic_camera(eye, target, 160, 1.0 + 5.0 * std::abs(u(rng))); break;
+        }
+        camera.width = 96 + (trial % 5) * 20;  // non-square viewports too
+        const bool spot = trial % 2 == 0;
+        const glm::dvec3 position = vec(5.0);
+        const double range = 0.2 + 4.0 * std::abs(u(rng));
+        const double angle = 0.05 + 1.5 * std::abs(u(rng));
+        const antumbra_light_desc desc =
+            spot ? spot_light(position, position + vec(1.0) + glm::dvec3(1e-3, 0.0, 0.0), angle, range)
+                 : point_light(position, range);
+        const std::optional<PixelRect> rect = reach_rect(frame_of(camera), plugin_desc(desc));
+        if (!rect) continue;
+        ++bounded;
+        const glm::dvec3 axis(desc.direction[0], desc.direction[1], desc.direction[2]);
+        for (int s = 0; s < 400; ++s) {
+            // A point of the reach: within the range, and for a spot within the cone; every
+            // fourth on its surface (the full range, the cone's edge), where the bound is tightest.
+            const bool surface = s % 4 == 0;
+            const double len = range * (surface ? 1.0 : std::abs(u(rng)));
+            glm::dvec3 d = glm::normalize(vec(1.0) + glm::dvec3(1e-9));
+            if (spot) {
+                const glm::dvec3 side = glm::normalize(glm::cross(axis, d) + glm::dvec3(1e-12));
+                const double theta = desc.spot_angle * (s % 8 == 1 ? 1.0 : std::sqrt(std::abs(u(rng))));
+                d = axis * std::cos(theta) + side * std::sin(theta);
+            }
+            const auto px = pixel_of(camera, position + d * len);
+            if (!px) continue;
+            ++samples_seen;
+            INFO("trial " << trial << " rect " << rect->x << "," << rect->y << " " << rect->width << "x"
+                          << rect->height << " pixel " << px->first << "," << px->second);
+            REQUIRE(inside(*rect, *px));
+        }
+    }
+    // The test means something: most trials are bounded, many samples land on screen.
+    CHECK(bounded > 400);
+    CHECK(samples_seen > 10000);
+}
+
+TEST_CASE("a resolve bounded by the light's reach writes the unbounded mask bit for bit", "[reach_bound]") {
+    World world(reach_scene());
+    int smaller = 0;
+    for (const View& view : views(128)) {
+        for (size_t li = 0; li < world.scene().lights.size(); ++li) {
+            const bool spot = world.scene().lights[li].type == ANTUMBRA_LIGHT_SPOT;
+            for (int filter : {2, 6}) {
+                INFO(view.what << ", light " << li << ", filter " << filter);
+                Technique bounded(spot ? "shadowmap" : "cubemap"), whole(spot ? "shadowmap" : "cubemap");
+                for (Technique* t : {&bounded, &whole}) {
+                    t->set("filter", filter).set("resolution", 256);
+                    REQUIRE(antumbra_technique_set_culling(t->get(), ANTUMBRA_CULLING_OFF) == ANTUMBRA_OK);
+                }
+                whole.set("reach_bound", 0);
+                const Frame a = render(world, bounded, world.light(li), view.camera);
+                const Frame b = render(world, whole, world.light(li), view.camera);
+                REQUIRE(a.visibility.size() == b.visibility.size());
+                size_t differ = 0;
+                for (size_t i = 0; i < a.visibility.size(); ++i)
+                    differ += std::memcmp(&a.visibility[i], &b.visibility[i], sizeof(float)) != 0;
+                CHECK(differ == 0);
+                const std::optional<PixelRect> rect =
+                    reach_rect(frame_of(view.camera), plugin_desc(world.scene().lights[li]));
+                if (rect && rect->width * rect->height < view.camera.width * view.camera.height / 2) ++smaller;
+                // Unbounded: one resolve draw; bounded: the fill's bands and the resolve, or the
+                // fill alone when the reach is off screen.
+                CHECK(resolve_draws(b) == 1);
+                if (rect && !rect->empty()) CHECK(resolve_draws(a) >= 2);
+            }
+        }
+    }
+    // The bound did something: most light and view pairs resolve under half the screen.
+    CHECK(smaller > 30);
+}
+
+TEST_CASE("a batch bounded by its lights' reach writes the unbounded single masks", "[reach_bound][batch]") {
+    World world(reach_scene());
+    const GladGLContext& gl = Gl::get().gl();
+    for (const View& view : views(96)) {
+        for (const char* plugin : {"shadowmap", "cubemap"}) {
+            INFO(view.what << ", " << plugin);
+            const antumbra_light_type type = std::string(plugin) == "shadowmap" ? ANTUMBRA_LIGHT_SPOT : ANTUMBRA_LIGHT_POINT;
+            std::vector<antumbra_light> lights;
+            for (size_t li = 0; li < world.scene().lights.size(); ++li)
+                if (world.scene().lights[li].type == type) lights.push_back(world.light(li));
+            Technique batched(plugin), whole(plugin);
+            for (Technique* t : {&batched, &whole}) {
+                t->set("resolution", 256);
+                REQUIRE(antumbra_technique_set_culling(t->get(), ANTUMBRA_CULLING_OFF) == ANTUMBRA_OK);
+            }
+            whole.set("reach_bound", 0);
+            std::vector<Frame> singles;
+            for (antumbra_light l : lights) singles.push_back(render(world, whole, l, view.camera));
+
+            // The batch into the layers of one array, over the G-buffer of the same camera (the
+            // last single render left it drawn; draw it again to be sure).
+            const Frame& ref = singles.front();
+            antumbra::host::GBuffer gbuffer(gl, ref.width, ref.height);
+            world.renderer().draw_gbuffer(gbuffer, view.camera);
+            GLuint masks = 0;
+            gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &masks);
+            gl.TextureStorage3D(masks, 1, GL_R32F, ref.width, ref.height, GLsizei(lights.size()));
+            antumbra_frame_desc frame = gbuffer.frame(view.camera);
+            frame.output_texture = 0;
+            antumbra_light_outputs out{};
+            out.struct_size = sizeof out;
+            out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURE_ARRAY;
+            out.array_texture = masks;
+            REQUIRE(antumbra_technique_render_lights(batched.get(), world.handle(), lights.data(),
+                                                     uint32_t(lights.size()), &frame, &out, nullptr,
+                                                     nullptr) == ANTUMBRA_OK);
+            std::vector<float> got(size_t(ref.width) * size_t(ref.height) * lights.size());
+            gl.GetTextureImage(masks, 0, GL_RED, GL_FLOAT, GLsizei(got.size() * sizeof(float)), got.data());
+            gl.DeleteTextures(1, &masks);
+            for (size_t l = 0; l < lights.size(); ++l) {
+                size_t differ = 0;
+                const size_t n = singles[l].visibility.size();
+                for (size_t i = 0; i < n; ++i)
+                    differ += std::memcmp(&got[l * n + i], &singles[l].visibility[i], sizeof(float)) != 0;
+                INFO("light " << l);
+                CHECK(differ == 0);
+            }
+        }
+    }
+}
