@@ -49,4 +49,10 @@ std::vector<bool> casters_that_may_shadow(const ShadowScene& scene, const Box& l
     return may;
 }
 
+uint64_t flags_signature(const std::vector<bool>& flags) {
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over the flags and their count
+    for (bool f : flags) h = (h ^ (f ? 0x9Eu : 0x61u)) * 1099511628211ull;
+    return (h ^ flags.size()) * 1099511628211ull;
+}
+
 }  // namespace antumbra::shadow

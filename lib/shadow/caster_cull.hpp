@@ -10,6 +10,7 @@
 
 #include "shadow/shadow_scene.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace antumbra::shadow {
@@ -17,5 +18,9 @@ namespace antumbra::shadow {
 // One flag per scene instance (ShadowScene order): true where the instance casts and may
 // shadow some receiver from some point of `light` (a box holding the whole light).
 std::vector<bool> casters_that_may_shadow(const ShadowScene& scene, const Box& light);
+
+// A signature of such flags for a map's cache key: equal flags, equal signatures; any
+// change of a flag changes it (up to a 64-bit hash's collisions).
+uint64_t flags_signature(const std::vector<bool>& flags);
 
 }  // namespace antumbra::shadow

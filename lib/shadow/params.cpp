@@ -89,4 +89,11 @@ antumbra_param_info reach_bound_param() {
                               true);
 }
 
+antumbra_param_info caster_culling_param() {
+    return plugin::param_bool(kParamCasterCulling, "caster_culling",
+                              "Leave out of the light's map every caster that no segment from the light to a "
+                              "receiver can enter (a ground under everything). The mask is the same either way.",
+                              true);
+}
+
 }  // namespace antumbra::shadow

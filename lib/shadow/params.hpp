@@ -29,6 +29,9 @@ inline constexpr plugin::Param<int> kParamPoissonSamples{9};
 // A map technique whose resolve is 0 outside the light's reach (MapTechniqueOf::
 // resolve_within_reach) declares this one too (reach_bound_param()).
 inline constexpr plugin::Param<bool> kParamReachBound{10};
+// A map technique that leaves out casters that cannot shadow any receiver (caster_cull.hpp)
+// declares this one (caster_culling_param()).
+inline constexpr plugin::Param<bool> kParamCasterCulling{11};
 // Ids from here on are a plugin's own.
 inline constexpr uint32_t kFirstPluginParamId = 100;
 
@@ -53,6 +56,9 @@ struct MapSettings {
 // "reach_bound": resolve only over the light's reach's screen rectangle (on by default;
 // the mask is the same either way, off is for comparing its cost).
 antumbra_param_info reach_bound_param();
+// "caster_culling": leave casters that cannot shadow any receiver from the light out of its
+// map (on by default; the mask is the same either way, off is for comparing its cost).
+antumbra_param_info caster_culling_param();
 
 // Reads the shared parameters of a call.
 MapSettings read_settings(const antumbra_call& call);

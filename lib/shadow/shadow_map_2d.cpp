@@ -51,7 +51,7 @@ bool ShadowMap2D::ensure(const GladGLContext& gl, int resolution, DepthFormat fo
 
 ShadowMap2D::Counts ShadowMap2D::render(const GladGLContext& gl, const antumbra_scene_data& scene,
                                         const LightSpace& light, const BiasSettings& bias,
-                                        gl::PassProfiler& profiler) {
+                                        gl::PassProfiler& profiler, const std::vector<bool>* may_cast) {
     Counts counts;
     const bool reversed = light.reversed_depth;
     begin_depth_pass(gl, fbo_.get(), resolution_, reversed);
@@ -67,7 +67,7 @@ ShadowMap2D::Counts ShadowMap2D::render(const GladGLContext& gl, const antumbra_
     for (uint32_t i = 0; i < scene.instance_count; ++i) {
         const antumbra_instance_data& inst = scene.instances[i];
         if (!casts_shadow(scene, inst)) continue;
-        if (outside(frustum, world_box(inst))) {
+        if ((may_cast && !(*may_cast)[i]) || outside(frustum, world_box(inst))) {
             ++counts.culled;
             continue;
         }

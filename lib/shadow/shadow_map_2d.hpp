@@ -16,6 +16,7 @@
 #include <antumbra/plugin.h>
 
 #include <string>
+#include <vector>
 
 namespace antumbra::shadow {
 
@@ -31,13 +32,15 @@ public:
     bool ensure(const GladGLContext& gl, int resolution, DepthFormat format, std::string& error);
 
     // Clears the map and draws every casting instance whose bounds meet the light's
-    // frustum. Leaves GL state for the caller's state guard to restore.
+    // frustum and, with `may_cast` (one flag per scene instance, caster_cull.hpp), whose
+    // flag is set. Leaves GL state for the caller's state guard to restore.
     struct Counts {
         uint32_t drawn = 0;
         uint32_t culled = 0;
     };
     Counts render(const GladGLContext& gl, const antumbra_scene_data& scene, const LightSpace& light,
-                  const BiasSettings& bias, gl::PassProfiler& profiler);
+                  const BiasSettings& bias, gl::PassProfiler& profiler,
+                  const std::vector<bool>* may_cast = nullptr);
 
     // Binds the map and its comparison sampler (bilinear, LEQUAL or GEQUAL for reversed
     // depth, border = nothing there) to `unit`.

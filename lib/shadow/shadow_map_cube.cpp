@@ -230,7 +230,7 @@ void CubeShadowMap::draw_instance(const GladGLContext& gl, GLuint program, const
 
 void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
                            const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler,
-                           CubeFaceMask faces) {
+                           CubeFaceMask faces, const std::vector<bool>* may_cast) {
     const GLuint program = programs_[size_t(method)].get();
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.get());
     gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution_), float(resolution_));
@@ -248,7 +248,13 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
 
     // Instances entirely beyond the far distance would only write 1 over 1: skipped by
     // every method alike.
-    const std::vector<const antumbra_instance_data*> casters = cube_casters(scene, light);
+    std::vector<const antumbra_instance_data*> casters = cube_casters(scene, light);
+    if (may_cast)
+        casters.erase(std::remove_if(casters.begin(), casters.end(),
+                                     [&](const antumbra_instance_data* inst) {
+                                         return !(*may_cast)[size_t(inst - scene.instances)];
+                                     }),
+                      casters.end());
     faces &= kAllCubeFaces;
 
     if (method == CubeFillMethod::six_passes) {

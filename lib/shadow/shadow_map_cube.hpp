@@ -94,11 +94,12 @@ public:
     // `error` set when GL cannot make it.
     bool ensure(const GladGLContext& gl, int resolution, DepthFormat format, std::string& error);
     // Clears the map and fills the faces in `faces`; records one profiler pass per face
-    // drawn (six_passes) or one in all (none when no face is asked for). Leaves GL state
-    // for the caller's state scope to restore.
+    // drawn (six_passes) or one in all (none when no face is asked for). With `may_cast`
+    // (one flag per scene instance, caster_cull.hpp) only instances flagged are drawn.
+    // Leaves GL state for the caller's state scope to restore.
     void render(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
                 const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler,
-                CubeFaceMask faces = kAllCubeFaces);
+                CubeFaceMask faces = kAllCubeFaces, const std::vector<bool>* may_cast = nullptr);
     // Binds the map with its nearest, non-comparing sampler to `unit`: kGlslLookupCube
     // compares each texel itself (its own reference) and weights them bilinearly.
     void bind_for_lookup(const GladGLContext& gl, GLuint unit) const;

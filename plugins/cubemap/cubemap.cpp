@@ -7,6 +7,7 @@
 // (cube_resolve.hpp). Bias modes and filters are lib/shadow's, shared with shadowmap.
 #include "cube_resolve.hpp"
 
+#include "shadow/caster_cull.hpp"
 #include "shadow/cube_face_culling.hpp"
 #include "shadow/glsl.hpp"
 #include "shadow/map_inputs.hpp"
@@ -33,8 +34,10 @@ struct MapKey {
     shadow::CubeFillMethod method = shadow::CubeFillMethod::six_passes;
     double near_plane = 0.0, far_plane = 0.0;
     shadow::CubeFaceMask faces = shadow::kAllCubeFaces;  // drawn; the others cleared
+    uint64_t drawn = 0;  // which casters may shadow a receiver (caster_cull), as bits
     bool same_texels_drawn(const MapKey& o) const {
-        return inputs == o.inputs && method == o.method && near_plane == o.near_plane && far_plane == o.far_plane;
+        return inputs == o.inputs && method == o.method && near_plane == o.near_plane && far_plane == o.far_plane &&
+               drawn == o.drawn;
     }
     bool operator==(const MapKey& o) const { return same_texels_drawn(o) && faces == o.faces; }
 };
@@ -51,8 +54,16 @@ protected:
         faces_ = plugin::param(in.call, kParamFaceCulling)
                      ? shadow::cube_faces_needed(in.call, in.scene, light_, in.settings)
                      : shadow::kAllCubeFaces;
+        // Casters that cannot shadow any receiver from the light (a ground under everything)
+        // are left out; which ones is in the key (the parameter may change between calls).
+        may_cast_.clear();
+        if (plugin::param(in.call, shadow::kParamCasterCulling)) {
+            shadow::Box at;
+            at.add(light_.position);
+            may_cast_ = shadow::casters_that_may_shadow(in.scene, at);
+        }
         return MapKey{shadow::MapInputs::of(in.call, in.settings), plugin::param(in.call, kParamFillMethod),
-                      light_.range.near_plane, light_.range.far_plane, faces_};
+                      light_.range.near_plane, light_.range.far_plane, faces_, shadow::flags_signature(may_cast_)};
     }
 
     // Faces drawn for the same texels stay valid: a camera needing only those reuses the map,
@@ -68,7 +79,7 @@ protected:
 
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
         map().render(gl(), *call.scene, light_, settings.bias, plugin::param(call, kParamFillMethod), profiler(),
-                     faces_);
+                     faces_, may_cast_.empty() ? nullptr : &may_cast_);
     }
 
     void set_resolve_uniforms(GLuint program, const antumbra_call& call,
@@ -89,6 +100,7 @@ protected:
 
 private:
     shadow::CubeFaceMask faces_ = shadow::kAllCubeFaces;  // to draw in this call
+    std::vector<bool> may_cast_;  // of this call's light, per scene instance; empty: all
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048};
@@ -113,6 +125,7 @@ const std::vector<antumbra_param_info>& params() {
             "cleared to no occluder). The mask is the same as with all six faces.",
             true));
         v.push_back(shadow::reach_bound_param());
+        v.push_back(shadow::caster_culling_param());
         return v;
     }();
     return p;

@@ -9,6 +9,7 @@
 // lives in lib/shadow.
 #include "resolve_pass.hpp"
 
+#include "shadow/caster_cull.hpp"
 #include "shadow/caster_reach.hpp"
 #include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
@@ -34,9 +35,10 @@ struct MapKey {
     shadow::MapInputs inputs;
     glm::dmat4 view_proj{0.0};
     uint64_t casters = 0;  // shadow::casters_in_reach
+    uint64_t drawn = 0;    // which casters may shadow a receiver (caster_cull), as bits
     shadow::LightSpace fitted;  // what view_proj came from (not compared: view_proj says it)
     bool operator==(const MapKey& o) const {
-        return inputs == o.inputs && casters == o.casters &&
+        return inputs == o.inputs && casters == o.casters && drawn == o.drawn &&
                std::memcmp(&view_proj, &o.view_proj, sizeof view_proj) == 0;
     }
 };
@@ -63,7 +65,18 @@ protected:
         // instance that moves elsewhere keeps the map.
         shadow::MapInputs inputs = shadow::MapInputs::of(call, in.settings);
         inputs.geometry_generation = 0;
-        return MapKey{inputs, light_.view_proj, shadow::casters_in_reach(*call.scene, *call.light, light_), light_};
+        // A spot's map leaves out the casters that cannot shadow any receiver from the
+        // light's position (a ground under everything: most of the map's texels). Which
+        // those are is in the key: a receiver that moves behind one brings it back.
+        may_cast_.clear();
+        if (call.light->desc.type == ANTUMBRA_LIGHT_SPOT && plugin::param(call, shadow::kParamCasterCulling)) {
+            const antumbra_plugin_light_desc& d = call.light->desc;
+            shadow::Box at;
+            at.add(glm::dvec3(d.position[0], d.position[1], d.position[2]));
+            may_cast_ = shadow::casters_that_may_shadow(in.scene, at);
+        }
+        return MapKey{inputs, light_.view_proj, shadow::casters_in_reach(*call.scene, *call.light, light_),
+                      shadow::flags_signature(may_cast_), light_};
     }
 
     void set_resolve_uniforms(GLuint program, const antumbra_call& call, const shadow::MapSettings&) override {
@@ -77,7 +90,7 @@ protected:
     bool resolve_within_reach() const override { return true; }
 
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
-        map().render(gl(), *call.scene, light_, settings.bias, profiler());
+        map().render(gl(), *call.scene, light_, settings.bias, profiler(), may_cast_.empty() ? nullptr : &may_cast_);
     }
 
     void map_ready(const antumbra_call& call, const shadow::MapSettings& settings) override {
@@ -103,6 +116,7 @@ private:
     }
     antumbra_shadow_map_export_info export_{};
     bool exported_ = false;
+    std::vector<bool> may_cast_;  // of this call's light, per scene instance; empty: all
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048, 4096, 8192};
@@ -114,6 +128,7 @@ const std::vector<antumbra_param_info>& params() {
         d.resolution_sweep = kResolutionSweep;
         std::vector<antumbra_param_info> v = shadow::common_params(d);
         v.push_back(shadow::reach_bound_param());
+        v.push_back(shadow::caster_culling_param());
         return v;
     }();
     return p;
