@@ -108,15 +108,18 @@ std::optional<PixelRect> reach_rect(const antumbra_plugin_frame& frame, const an
         const glm::dvec3 d(light.direction[0], light.direction[1], light.direction[2]);
         const glm::dvec3 axis = glm::normalize(glm::dmat3(view) * d);
         if (angle < kMaxPyramidAngle && std::isfinite(axis.x)) {
-            // Points of the cone within the range lie no further than `range` along the axis
-            // and within tan(angle) of that sideways: the pyramid from the apex.
+            // A point of the cone within the range, at t along the axis, lies within
+            // t tan(angle) of it sideways and, being within the range, within range
+            // sin(angle): the pyramid from the apex to t = range cos(angle), then the prism
+            // of that half-width out to t = range.
             const glm::dvec3 helper = std::abs(axis.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
             const glm::dvec3 u = glm::normalize(glm::cross(axis, helper));
             const glm::dvec3 v = glm::cross(axis, u);
-            const double half = range * std::tan(angle);
+            const double half = range * std::sin(angle) * (1.0 + kRelativeMargin);
             points.assign(1, position);
-            for (int k = 0; k < 4; ++k)
-                points.push_back(position + axis * range + u * (k & 1 ? half : -half) + v * (k & 2 ? half : -half));
+            for (const double t : {range * std::cos(angle), range})
+                for (int k = 0; k < 4; ++k)
+                    points.push_back(position + axis * t + u * (k & 1 ? half : -half) + v * (k & 2 ? half : -half));
             intersect(bounds, project_hull(frame, points));
         }
     } else {
