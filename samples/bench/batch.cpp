@@ -163,14 +163,25 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         std::vector<std::function<void()>> configs = {
             [&] { batch(none); }, [&] { singles(single); }, [&] { batch(batched); }, [&] { singles(evicting); }};
         if (whole) configs.push_back([&] { singles(whole); });
+        // Likewise maps re-made with every caster drawn, for a technique that culls them.
+        antumbra_technique* all_casters = nullptr;
+        uint32_t caster_culling = 0;
+        if (antumbra_plugin_find_param(p, "caster_culling", &caster_culling) == ANTUMBRA_OK) {
+            check(antumbra_technique_create(lib.get(), p, &all_casters), lib.get(), "create");
+            check(antumbra_technique_set_param(all_casters, caster_culling, 0.0), lib.get(), "caster_culling");
+            check(antumbra_technique_set_cache_budget(all_casters, 1), lib.get(), "budget");
+            configs.push_back([&] { singles(all_casters); });
+        }
         const std::vector<double> m = time_interleaved(configs);
         const double single_ms = m[1], batch_ms = m[2], evicting_ms = m[3];
         const double none_here = m[0];
-        for (antumbra_technique* t : {single, batched, evicting, whole})
+        for (antumbra_technique* t : {single, batched, evicting, whole, all_casters})
             if (t) antumbra_technique_destroy(t);
         std::vector<std::pair<const char*, double>> rows = {
             {"8 single renders", single_ms}, {"one batch call", batch_ms}, {"8 singles, 1-byte budget", evicting_ms}};
         if (whole) rows.push_back({"8 singles, reach_bound 0", m[4]});
+        const double all_casters_ms = all_casters ? m[whole ? 5 : 4] : 0.0;
+        if (all_casters) rows.push_back({"8 singles, 1 B, casters all", all_casters_ms});
         std::printf("  %-10s %-26s %9.2f %9.2f\n", "none", "batch of 8 (interleaved)", none_here, 1.0);
         for (const auto& [what, ms] : rows) {
             std::printf("  %-10s %-26s %9.2f %9.2f\n", info.name, what, ms, ms / none_here);
@@ -181,6 +192,9 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
                     single_ms / evicting_ms);
         if (whole)
             std::printf("  %-10s singles bounded / whole viewport = %.3f\n", info.name, single_ms / m[4]);
+        if (all_casters)
+            std::printf("  %-10s re-made maps, casters culled / all drawn = %.3f\n", info.name,
+                        evicting_ms / all_casters_ms);
     }
     antumbra_technique_destroy(none);
     gl.DeleteTextures(kLights, views.data());

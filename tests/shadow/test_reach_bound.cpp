@@ -25,12 +25,15 @@ using antumbra::shadow::reach_rect;
 
 namespace {
 
-antumbra_plugin_frame frame_of(const Camera& camera) {
+// The frame of `camera` over its viewport placed at (x, y) of the target.
+antumbra_plugin_frame frame_of(const Camera& camera, int x = 0, int y = 0) {
     antumbra_plugin_frame f{};
     f.struct_size = sizeof f;
     f.depth_range = camera.depth_range;
     std::memcpy(f.view, &camera.view[0][0], sizeof f.view);
     std::memcpy(f.projection, &camera.projection[0][0], sizeof f.projection);
+    f.viewport[0] = x;
+    f.viewport[1] = y;
     f.viewport[2] = camera.width;
     f.viewport[3] = camera.height;
     return f;
@@ -146,7 +149,10 @@ TEST_CASE("a light's reach rectangle holds every pixel its reach projects to", "
         const antumbra_light_desc desc =
             spot ? spot_light(position, position + vec(1.0) + glm::dvec3(1e-3, 0.0, 0.0), angle, range)
                  : point_light(position, range);
-        const std::optional<PixelRect> rect = reach_rect(frame_of(camera), plugin_desc(desc));
+        // The viewport at an offset in the target on some trials: the rectangle is in the
+        // target's pixels.
+        const int ox = trial % 7 == 3 ? 37 : 0, oy = trial % 7 == 3 ? 11 : 0;
+        const std::optional<PixelRect> rect = reach_rect(frame_of(camera, ox, oy), plugin_desc(desc));
         if (!rect) continue;
         ++bounded;
         const glm::dvec3 axis(desc.direction[0], desc.direction[1], desc.direction[2]);
@@ -161,8 +167,10 @@ TEST_CASE("a light's reach rectangle holds every pixel its reach projects to", "
                 const double theta = desc.spot_angle * (s % 8 == 1 ? 1.0 : std::sqrt(std::abs(u(rng))));
                 d = axis * std::cos(theta) + side * std::sin(theta);
             }
-            const auto px = pixel_of(camera, position + d * len);
+            auto px = pixel_of(camera, position + d * len);
             if (!px) continue;
+            px->first += ox;
+            px->second += oy;
             ++samples_seen;
             INFO("trial " << trial << " rect " << rect->x << "," << rect->y << " " << rect->width << "x"
                           << rect->height << " pixel " << px->first << "," << px->second);
