@@ -9,7 +9,7 @@ bool attach_depth_only(const GladGLContext& gl, GLuint fbo, GLuint texture) {
     return gl.CheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
-void begin_depth_pass(const GladGLContext& gl, GLuint fbo, int resolution, bool reversed) {
+void begin_depth_pass(const GladGLContext& gl, GLuint fbo, int resolution, bool reversed, bool clear) {
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
     gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution), float(resolution));
     gl.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
@@ -17,8 +17,9 @@ void begin_depth_pass(const GladGLContext& gl, GLuint fbo, int resolution, bool 
     gl.DepthFunc(reversed ? GL_GREATER : GL_LESS);
     gl.DepthMask(GL_TRUE);
     gl.Disablei(GL_SCISSOR_TEST, 0);
-    const GLfloat clear = reversed ? 0.0f : 1.0f;
-    gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &clear);
+    if (!clear) return;
+    const GLfloat far_depth = reversed ? 0.0f : 1.0f;
+    gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &far_depth);
 }
 
 gl::Sampler make_compare_sampler(const GladGLContext& gl, GLenum func, GLenum wrap, float border) {

@@ -12,9 +12,10 @@ bool attach_depth_only(const GladGLContext& gl, GLuint fbo, GLuint texture);
 
 // Binds `fbo` for drawing depth over a resolution^2 map (every layer of a layered one):
 // viewport 0, GL_ZERO_TO_ONE clip depth, depth test and writes for the convention, scissor
-// index 0 off (a host's scissor would clip the clear), and clears it to "nothing there".
-// The caller's state guard restores all of it.
-void begin_depth_pass(const GladGLContext& gl, GLuint fbo, int resolution, bool reversed_depth);
+// index 0 off (a host's scissor would clip the clear), and, unless `clear` is false (the
+// caller clears only the layers it draws), clears it to "nothing there". The caller's
+// state guard restores all of it.
+void begin_depth_pass(const GladGLContext& gl, GLuint fbo, int resolution, bool reversed_depth, bool clear = true);
 
 // Bilinear depth comparison (GL_COMPARE_REF_TO_TEXTURE with `func`); `wrap` for S and T,
 // `border` the depth read outside the map when wrap is GL_CLAMP_TO_BORDER.

@@ -9,6 +9,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+
 namespace antumbra::shadow {
 
 namespace {
@@ -112,10 +114,18 @@ bool ShadowMapArray::ensure(const GladGLContext& gl, int resolution, int layers,
 
 ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const antumbra_scene_data& scene,
                                               const std::vector<LightSpace>& frustums, const BiasSettings& bias,
-                                              gl::PassProfiler& profiler, const std::vector<bool>* may_cast) {
+                                              gl::PassProfiler& profiler, const std::vector<bool>* may_cast,
+                                              int first_layer) {
     Counts counts;
     const bool reversed = depth_format_info(format_).reversed;
-    begin_depth_pass(gl, fbo_.get(), resolution_, reversed);
+    const int drawn = std::clamp(layers_ - first_layer, 0, int(frustums.size()));
+    const bool every_layer = first_layer == 0 && drawn == layers_;
+    begin_depth_pass(gl, fbo_.get(), resolution_, reversed, every_layer);
+    if (!every_layer && drawn > 0) {
+        const GLfloat far_depth = reversed ? 0.0f : 1.0f;
+        gl.ClearTexSubImage(texture_.get(), 0, 0, 0, first_layer, resolution_, resolution_, drawn,
+                            GL_DEPTH_COMPONENT, GL_FLOAT, &far_depth);
+    }
     gl.Enable(GL_POLYGON_OFFSET_FILL);
 
     // Which layers see which instance, as one list of entries (instance-major).
@@ -137,13 +147,13 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
         const Box box = world_box(inst);
         const glm::dmat4 model = plugin::to_dmat4(inst.model);
         const int first = int(entries.size());
-        for (size_t l = 0; l < frustums.size() && int(l) < layers_; ++l) {
+        for (size_t l = 0; int(l) < drawn; ++l) {
             if (frustums[l].empty) continue;
             if (outside(planes[l], box)) {
                 ++counts.culled;
                 continue;
             }
-            entries.push_back({glm::mat4(frustums[l].view_proj * model), glm::ivec4(int(l), 0, 0, 0)});
+            entries.push_back({glm::mat4(frustums[l].view_proj * model), glm::ivec4(first_layer + int(l), 0, 0, 0)});
         }
         if (int(entries.size()) > first) batches.push_back({i, first, int(entries.size()) - first});
     }

@@ -36,14 +36,17 @@ public:
         uint32_t instances = 0;  // (instance, layer) pairs drawn
         uint32_t culled = 0;     // (instance, layer) pairs left out by the layer's frustum
     };
-    // Clears every layer, then draws every casting instance into layer i for each
-    // frustums[i] its bounds meet (frustums.size() <= layers(); a frustum marked empty gets
-    // nothing). With `may_cast` (one flag per scene instance, e.g. caster_cull.hpp's), only
-    // the instances flagged. Every frustum must use this array's depth convention. Leaves
-    // GL state for the caller's state guard to restore; uses SSBO binding 0.
+    // Clears layers [first_layer, first_layer + frustums.size()), then draws every casting
+    // instance into layer first_layer + i for each frustums[i] its bounds meet (that range
+    // must lie within layers(); a frustum marked empty gets nothing). The other layers keep
+    // what they hold: a technique may draw a first set of maps, read them, and then add
+    // maps it chose from what it read (arealight's adaptive refinement). With `may_cast`
+    // (one flag per scene instance, e.g. caster_cull.hpp's), only the instances flagged.
+    // Every frustum must use this array's depth convention. Leaves GL state for the
+    // caller's state guard to restore; uses SSBO binding 0.
     Counts render(const GladGLContext& gl, const antumbra_scene_data& scene, const std::vector<LightSpace>& frustums,
                   const BiasSettings& bias, gl::PassProfiler& profiler,
-                  const std::vector<bool>* may_cast = nullptr);
+                  const std::vector<bool>* may_cast = nullptr, int first_layer = 0);
 
     // Binds the array with its comparison sampler (bilinear; border = nothing there) to
     // `compare_unit`, and, when `depth_unit` >= 0, the same texture with a plain nearest

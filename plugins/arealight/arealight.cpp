@@ -12,6 +12,7 @@
 // the stencil bits the host grants. See docs/arealight.md.
 #include "resolve.hpp"
 #include "sample_set.hpp"
+#include "unsure_region.hpp"
 #include "volume_samples.hpp"
 
 #include "shadow/area_technique.hpp"
@@ -67,8 +68,9 @@ protected:
         plan(call);
         // Volumes are counted per frame in the host's stencil: nothing to draw ahead.
         if (volumes_) return require_stencil(*call.frame);
-        // Only a frame whose maps fit at once can be kept for render.
-        if (!casts_ || batch_ < int(layers_.size())) return ANTUMBRA_OK;
+        // Only a frame whose maps fit at once can be kept for render. Adaptive refinement
+        // fits its maps to what the frame's depth shows: all of it is drawn in render.
+        if (!casts_ || batch_ < int(layers_.size()) || coarse_ > 0) return ANTUMBRA_OK;
         return draw_maps(call, 0, int(layers_.size()), true);
     }
 
@@ -76,6 +78,7 @@ protected:
         plan(call);
         if (volumes_) return render_volumes(call);
         const int n = int(layers_.size());
+        if (casts_ && batch_ >= n && coarse_ > 0) return render_adaptive(call);
         if (!casts_ || batch_ >= n) {
             if (casts_)
                 if (antumbra_status st = draw_maps(call, 0, n, true)) return st;
@@ -101,10 +104,62 @@ protected:
     }
 
     uint64_t gpu_memory() const override {
-        return maps_.memory_bytes() + accumulator_.bytes() + volume_samples_.gpu_bytes() + layer_buffer_.gpu_bytes();
+        return maps_.memory_bytes() + accumulator_.bytes() + volume_samples_.gpu_bytes() + layer_buffer_.gpu_bytes() +
+               unsure_.gpu_bytes();
     }
 
 private:
+    // Adaptive, all maps at once: the coarse maps, a classify pass that writes their
+    // estimate and flags where they disagree, then the refinement maps fitted to the
+    // flagged receivers that read maps (instead of every receiver: their texels land where
+    // they are read, and casters outside those frusta are not drawn), and a pass that
+    // reads every layer at the flagged pixels only.
+    antumbra_status render_adaptive(const antumbra_call& call) {
+        const int n = int(layers_.size());
+        if (antumbra_status st = draw_maps(call, 0, coarse_, false)) return st;
+        if (antumbra_status st = bind_output(*call.frame, false)) return st;
+        upload_layers(call);
+        const int* vp = call.frame->viewport;
+        unsure_.reset(gl(), vp[2], vp[3]);
+        unsure_.bind(gl());
+        arealight::ResolveRange range{0, n, n, true, false, coarse_};
+        range.stage = arealight::ResolveRange::Stage::classify;
+        if (antumbra_status st = resolve_pass(call, range, "classify")) return st;
+        const arealight::UnsureRegion region = unsure_.read(gl());
+        if (region.pixels == 0) return ANTUMBRA_OK;
+        if (region.pixels_with_maps > 0) {
+            arealight::refit_layers(layers_, size_t(coarse_), scene_, may_cast_,
+                                    refit_receivers(call, region.view_box), call.light->desc.range, settings_,
+                                    all_around_);
+            std::vector<shadow::LightSpace> frusta;
+            for (int i = coarse_; i < n; ++i) frusta.push_back(layers_[size_t(i)].light);
+            profiler().begin_pass("refine_maps");
+            maps_.render(gl(), *call.scene, frusta, settings_.bias, profiler(), &may_cast_, coarse_);
+            profiler().end_pass();
+            if (antumbra_status st = bind_output(*call.frame, false)) return st;
+            upload_layers(call);
+        }
+        unsure_.bind(gl());
+        gl().MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        range.stage = arealight::ResolveRange::Stage::refine;
+        return resolve_pass(call, range, "refine");
+    }
+
+    // The world box the refinement maps must cover: the flagged view-space box, grown by
+    // what a lookup's receiver offset may move p (per unit distance from the light, at the
+    // widest layer's texel) and a little for the float positions it was gathered from.
+    shadow::Box refit_receivers(const antumbra_call& call, const shadow::Box& view_box) const {
+        const glm::dmat4 world_from_view = glm::inverse(plugin::to_dmat4(call.frame->view));
+        shadow::Box world;
+        for (const glm::dvec3& c : view_box.corners()) world.add(glm::dvec3(world_from_view * glm::dvec4(c, 1.0)));
+        const double reach = world.max_distance(reach_.light_centre) + reach_.light_radius;
+        const double grow = reach_.offset_per_distance * reach + 1e-3 * glm::length(world.max - world.min) +
+                            1e-6 * reach;
+        world.min -= glm::dvec3(grow);
+        world.max += glm::dvec3(grow);
+        return world;
+    }
+
     antumbra_status require_stencil(const antumbra_plugin_frame& frame) const {
         if (arealight::granted_counting_bits(frame) != 0) return ANTUMBRA_OK;
         char mask[16];
@@ -217,8 +272,9 @@ private:
         samples_.coarse_first = adaptive;
         coarse_ = adaptive ? std::min(param(call, kParamCoarseSamples), samples_.count) : 0;
         if (coarse_ >= samples_.count) coarse_ = 0;
-        const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
-        layers_ = arealight::sample_layers(call.light->desc, scene, samples_, settings_);
+        scene_ = shadow::shadow_scene_from(*call.scene);
+        const shadow::ShadowScene& scene = scene_;
+        layers_ = arealight::sample_layers(call.light->desc, scene, samples_, settings_, &all_around_);
         // Casters that shadow no receiver from any point of the light (a ground plane under
         // everything) stay out of the maps: they would fill most of every layer for nothing.
         may_cast_ = shadow::casters_that_may_shadow(scene, shadow::AreaLight::from(call.light->desc).bounds());
@@ -274,11 +330,12 @@ private:
 
     // Resolves layers [range.first_layer, + layer_count), whose maps the array holds from
     // slot 0 (the whole frame, or the current batch).
-    antumbra_status resolve_pass(const antumbra_call& call, const arealight::ResolveRange& range) {
+    antumbra_status resolve_pass(const antumbra_call& call, const arealight::ResolveRange& range,
+                                 const char* pass = "resolve") {
         std::string error;
         layer_buffer_.bind(gl());
         if (range.has_maps) maps_.bind_for_lookup(gl(), shadow::kUnitShadowArray);
-        profiler().begin_pass("resolve");
+        profiler().begin_pass(pass);
         const bool ok = resolve_.draw(gl(), call, settings_, range, reach_, may_cast_, error);
         profiler().count_draw(1);
         profiler().end_pass();
@@ -323,6 +380,9 @@ private:
     shadow::MapSettings settings_;
     arealight::SampleSettings samples_;
     std::vector<shadow::MapLayerInfo> layers_;
+    shadow::ShadowScene scene_;   // this call's bounds
+    bool all_around_ = false;     // sample_layers: sphere maps look at every receiver
+    arealight::UnsureRegionBuffer unsure_;  // adaptive: where the coarse layers disagreed
     bool casts_ = false;
     std::vector<bool> may_cast_;  // per scene instance: may shadow a receiver (caster_cull.hpp)
     shadow::CasterReach reach_;   // where the maps are worth reading (caster_spheres.hpp)

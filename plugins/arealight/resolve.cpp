@@ -1,4 +1,5 @@
 #include "resolve.hpp"
+#include "unsure_region.hpp"
 
 #include "shadow/area_light.hpp"
 #include "shadow/bias.hpp"
@@ -53,6 +54,11 @@ vec4 row(mat4 m, int r) { return vec4(m[0][r], m[1][r], m[2][r], m[3][r]); }
 // above p's horizon, within range, and its map sees p unoccluded.
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
+#if STAGE == 2
+    if (u_unsure[unsure_index(px)] == 0u) discard;  // the classify pass's value stands
+#elif STAGE == 1
+    u_unsure[unsure_index(px)] = 0u;
+#endif
     float depth = scene_depth(px);
     if (is_background(depth)) {
         // Accumulating, the normalize pass writes the background itself.
@@ -86,6 +92,12 @@ void main() {
                 o_result = vec4(seen > 0.0 ? lit / seen : 0.0, 0.0, 0.0, 1.0);
                 return;
             }
+#if STAGE == 1
+            // The refine pass overwrites this; the region's bounds fit its maps.
+            flag_unsure(px, p, read_maps);
+            o_result = vec4(seen > 0.0 ? lit / seen : 0.0, 0.0, 0.0, 1.0);
+            return;
+#endif
             count = u_layer_count;
         }
         int i = u_first_layer + k;
@@ -146,14 +158,18 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
                    const ResolveRange& range, const shadow::CasterReach& reach, const std::vector<bool>& may_cast,
                    std::string& error) {
     using plugin::set_uniform;
-    if (!resolve_) {
+    const int stage = int(range.stage);
+    gl::Program& built = resolve_[stage];
+    if (!built) {
+        const bool adaptive = range.stage != ResolveRange::Stage::whole;
         const std::string fragment = std::string(plugin::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
-                                     shadow::kGlslLookupArray + shadow::kGlslCasterReach + kGlslSphereEstimate + kResolveMain;
-        resolve_ = gl::build_program(
-            gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, "", error);
-        if (!resolve_) return false;
+                                     shadow::kGlslLookupArray + shadow::kGlslCasterReach + kGlslSphereEstimate +
+                                     (adaptive ? kGlslUnsureRegion : "") + kResolveMain;
+        built = gl::build_program(gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}},
+                                  "#define STAGE " + std::to_string(stage) + "\n", error);
+        if (!built) return false;
     }
-    const GLuint program = resolve_.get();
+    const GLuint program = built.get();
     gl.UseProgram(program);
     frame_.bind(gl, program, *call.frame);
     const shadow::ReceiverOffset offset = shadow::receiver_offset(settings.bias);
@@ -167,7 +183,12 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     set_uniform(gl, program, "u_has_maps", range.has_maps ? 1 : 0);
     set_uniform(gl, program, "u_accumulate", range.accumulate ? 1 : 0);
     set_uniform(gl, program, "u_range", call.light->desc.range);
-    set_uniform(gl, program, "u_coarse", range.accumulate ? 0 : range.coarse);
+    set_uniform(gl, program, "u_coarse",
+                range.accumulate || range.stage == ResolveRange::Stage::refine ? 0 : range.coarse);
+    if (range.stage != ResolveRange::Stage::whole) {
+        const int* vp = call.frame->viewport;
+        gl.ProgramUniform3i(program, gl.GetUniformLocation(program, "u_unsure_viewport"), vp[0], vp[1], vp[2]);
+    }
     const shadow::AreaLight light = shadow::AreaLight::from(call.light->desc);
     const glm::dmat4 view = plugin::to_dmat4(call.frame->view);
     const glm::dvec3 centre = glm::dvec3(view * glm::dvec4(light.centre, 1.0));

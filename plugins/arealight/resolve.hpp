@@ -30,6 +30,11 @@ struct ResolveRange {
     // Adaptive: the first `coarse` layers decide alone where they agree (all see the light
     // or none does); only where they disagree are the rest read. 0 = read every layer.
     int coarse = 0;
+    // Adaptive in two stages (unsure_region.hpp): `classify` reads the coarse layers only,
+    // writes their estimate everywhere and flags the pixels where they disagree;
+    // `refine` then reads every layer, only at the flagged pixels (the rest keep the
+    // classify pass's value). Both need the unsure-region buffer bound.
+    enum class Stage { whole, classify, refine } stage = Stage::whole;
 };
 
 class Resolve {
@@ -53,7 +58,7 @@ public:
 private:
     void draw_fullscreen(const GladGLContext& gl);
 
-    gl::Program resolve_;
+    gl::Program resolve_[3];  // per Stage
     gl::Program normalize_;
     gl::VertexArray empty_vao_;
     plugin::ScreenFrame frame_;

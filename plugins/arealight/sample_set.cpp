@@ -37,7 +37,8 @@ bool some_receiver_faced_by_none(const shadow::AreaLight& light, const std::vect
 }  // namespace
 
 std::vector<shadow::MapLayerInfo> sample_layers(const antumbra_plugin_light_desc& desc, const shadow::ShadowScene& scene,
-                                                const SampleSettings& samples, const shadow::MapSettings& map) {
+                                                const SampleSettings& samples, const shadow::MapSettings& map,
+                                                bool* all_around_out) {
     const shadow::AreaLight light = shadow::AreaLight::from(desc);
     const shadow::MapLayout layout = shadow::map_layout(map);
     const double min_near_ratio = shadow::depth_format_info(map.format).min_near_ratio;
@@ -53,6 +54,7 @@ std::vector<shadow::MapLayerInfo> sample_layers(const antumbra_plugin_light_desc
     // A sphere's point stands in for receivers no point faces (resolve.cpp): when there may
     // be such receivers, every map looks at the receivers all around, not only the faced.
     const bool all_around = desc.type == ANTUMBRA_LIGHT_AREA_SPHERE && some_receiver_faced_by_none(light, normals, scene);
+    if (all_around_out) *all_around_out = all_around;
     for (const shadow::LightPoint& p : light_points) {
         shadow::MapLayerInfo layer;
         layer.origin = p.position;
@@ -62,6 +64,24 @@ std::vector<shadow::MapLayerInfo> sample_layers(const antumbra_plugin_light_desc
         layers.push_back(layer);
     }
     return layers;
+}
+
+void refit_layers(std::vector<shadow::MapLayerInfo>& layers, size_t first, const shadow::ShadowScene& scene,
+                  const std::vector<bool>& may_cast, const shadow::Box& receivers, double range,
+                  const shadow::MapSettings& map, bool all_around) {
+    shadow::ShadowScene refit;
+    for (size_t i = 0; i < scene.instances.size(); ++i) {
+        const shadow::InstanceBounds& ib = scene.instances[i];
+        if (ib.casts && !ib.box.empty() && (i >= may_cast.size() || may_cast[i])) refit.add(ib.box, true, false);
+    }
+    refit.add(receivers, false, true);
+    const shadow::MapLayout layout = shadow::map_layout(map);
+    const double min_near_ratio = shadow::depth_format_info(map.format).min_near_ratio;
+    for (size_t i = first; i < layers.size(); ++i) {
+        shadow::MapLayerInfo& l = layers[i];
+        l.light = shadow::fit_hemisphere(refit, l.origin, all_around ? glm::dvec3(0.0) : l.facing, range, layout,
+                                         min_near_ratio);
+    }
 }
 
 }  // namespace antumbra::arealight

@@ -28,7 +28,19 @@ struct SampleSettings {
 // points bunched on one side), each point also stands in for such receivers (its segment
 // to p enters the sphere at a point p sees), so every sphere map then looks at the
 // receivers all around.
+// `all_around`, when given, tells whether the sphere case above applied (refit_layers needs it).
 std::vector<shadow::MapLayerInfo> sample_layers(const antumbra_plugin_light_desc& light, const shadow::ShadowScene& scene,
-                                                const SampleSettings& samples, const shadow::MapSettings& map);
+                                                const SampleSettings& samples, const shadow::MapSettings& map,
+                                                bool* all_around = nullptr);
+
+// Adaptive refinement: refits layers [first, end) to the receivers inside `receivers` (a
+// world box: where the coarse layers disagreed and the maps are read) instead of every
+// receiver of the scene. The casters flagged in `may_cast` (one per scene instance) bound
+// the near plane as before. A map's texels then cover only what its lookups read, and
+// the shadow map array's per-layer frustum test leaves out the casters that cannot fall
+// there. `all_around` as sample_layers gave it.
+void refit_layers(std::vector<shadow::MapLayerInfo>& layers, size_t first, const shadow::ShadowScene& scene,
+                  const std::vector<bool>& may_cast, const shadow::Box& receivers, double range,
+                  const shadow::MapSettings& map, bool all_around);
 
 }  // namespace antumbra::arealight

@@ -416,6 +416,48 @@ TEST_CASE("adaptive: the coarse estimate stands only where it is unanimous", "[a
     CHECK(exact > covered / 2);  // most pixels end at the coarse stage
 }
 
+// The refinement maps are fitted to the receivers where the coarse samples disagreed, so
+// their texels land where they are read: adaptive beats fixed sampling at the same N
+// (its maps are finer where it matters). On the benchmark's 640x360 view 16 of 64 reach
+// the MAE of 256 fixed samples (docs/arealight.md); here, at 128^2, 16 of 256 do better
+// than 256 fixed. Planted faults: refinement maps fitted to a box a tenth the size of the
+// flagged region's fail 6 of the 8 checks (MAE 0.0135-0.0195, 186-226 pixels more than
+// 0.25 from 256 fixed); half the size changes 1-2 pixels (a few outlying pixels set the
+// region's bounds) and fails none.
+TEST_CASE("adaptive: refinement maps fitted to where the coarse samples disagree", "[arealight][reference]") {
+    for (antumbra_light_type type : {ANTUMBRA_LIGHT_AREA_RECT, ANTUMBRA_LIGHT_AREA_DISC}) {
+        SoftWorld sw(spot_with_light(type, 2.0));
+        const Camera cam = front_view(sw.scene());
+        Technique full("arealight"), full64("arealight"), adaptive("arealight"), adaptive64("arealight"),
+            twin("arealight");
+        full.set("samples", 256);
+        full64.set("samples", 64);
+        adaptive.set("samples", 256).set("adaptive", 1).set("coarse_samples", 16);
+        adaptive64.set("samples", 64).set("adaptive", 1).set("coarse_samples", 16);
+        twin.set("samples", 64).set("adaptive", 1).set("coarse_samples", 16);
+        const Soft fs = sw.compare(full, 0, cam);
+        const double f = fs.metrics.mean_absolute_error;
+        const double f64 = sw.compare(full64, 0, cam).metrics.mean_absolute_error;
+        const Soft as = sw.compare(adaptive, 0, cam, "arealight_adaptive_type" + std::to_string(type));
+        const double a = as.metrics.mean_absolute_error;
+        const Soft a64 = sw.compare(adaptive64, 0, cam);
+        // Both estimate the same 256 samples' mean; per pixel they may differ by the maps'
+        // texels only, never by a sample read where its map does not reach.
+        size_t apart = 0;
+        for (size_t i = 0; i < as.frame.visibility.size(); ++i)
+            apart += std::fabs(as.frame.visibility[i] - fs.frame.visibility[i]) > 0.25f;
+        INFO("type " << type << ": MAE fixed 64 " << f64 << ", 256 " << f << "; adaptive 16 of 64 "
+                     << a64.metrics.mean_absolute_error << ", 16 of 256 " << a << "; " << apart
+                     << " pixels > 0.25 from 256 fixed");
+        CHECK(apart <= as.frame.visibility.size() / 1000);
+        CHECK(a <= f);
+        CHECK(a64.metrics.mean_absolute_error <= f64);
+        // Deterministic: a fresh instance renders the same mask, bit for bit (the region's
+        // bounds are atomic min / max, independent of the order fragments ran in).
+        CHECK(render(sw.world(), twin, sw.world().light(0), cam).visibility == a64.frame.visibility);
+    }
+}
+
 TEST_CASE("a moved light redraws the maps: the same image as a fresh technique", "[arealight][pcss]") {
     World world(spot_with_light(ANTUMBRA_LIGHT_AREA_RECT));
     const Camera cam = front_view(world.scene());
