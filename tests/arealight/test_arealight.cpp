@@ -223,39 +223,62 @@ TEST_CASE("maps resolved in batches through the float target equal one pass", "[
     }
 }
 
-TEST_CASE("rect light over a square: the umbra reads 0 and beyond the penumbra reads 1, exactly", "[arealight]") {
-    const double w = 2.0, h = 1.0, half = 0.8;
+// Issue 13's "a point fully inside the umbra reads 0 and a point fully outside the
+// penumbra reads 1 exactly", for every way the plugin can estimate: rect and disc lights,
+// each pattern, fixed and adaptive sampling (coarse prefix, refinement maps fitted to
+// where it disagrees), shadow maps and volumes per sample.
+TEST_CASE("rect and disc light over a square: the umbra reads 0 and beyond the penumbra reads 1, exactly",
+          "[arealight][volumes]") {
+    const double half = 0.8;
     const glm::dvec3 centre(0.3, kOccluderHeight, 0.1);
-    Mesh square = antumbra::host::make_plane(half);
-    World world(floor_with(square, centre, facing_down(ANTUMBRA_LIGHT_AREA_RECT, w, h)));
     // From low at the side: the floor under the occluder is in view.
     const Camera cam = look_camera({6.0, 1.2, 1.0}, {0.0, 0.0, 0.0}, kImage);
-    for (const char* pattern : {"grid", "stratified", "halton"}) {
-        Technique t("arealight");
-        t.set("samples", 64).set("pattern", pattern == std::string("grid") ? 0 : pattern == std::string("stratified") ? 1 : 2);
-        const Frame f = render(world, t, world.light(0), cam);
-        const double s = kOccluderHeight / kLightHeight;  // where a floor point's segment crosses the occluder
-        const double margin = 0.08;
-        int umbra = 0, lit = 0;
-        for (size_t i = 0; i < f.visibility.size(); ++i) {
-            if (f.instance[i] != 0) continue;
-            const glm::dvec3 p = f.world[i];
-            const double dx = std::fabs(p.x * (1.0 - s) - centre.x), dz = std::fabs(p.z * (1.0 - s) - centre.z);
-            // Every light point's segment passes inside the square / outside it.
-            const bool in_umbra = dx + 0.5 * w * s <= half - margin && dz + 0.5 * h * s <= half - margin;
-            const bool outside = dx - 0.5 * w * s >= half + margin || dz - 0.5 * h * s >= half + margin;
-            INFO(pattern << " pixel " << i << " at " << p.x << ", " << p.z << ": " << f.visibility[i]);
-            if (in_umbra) {
-                ++umbra;
-                CHECK(f.visibility[i] == 0.0f);
-            } else if (outside) {
-                ++lit;
-                CHECK(f.visibility[i] == 1.0f);
+    struct Light {
+        antumbra_light_type type;
+        double size0, size1;  // rect: width, height; disc: radius
+        double extent_x, extent_z;  // half extents of the light (a disc's bounding square)
+    };
+    const Light lights[] = {{ANTUMBRA_LIGHT_AREA_RECT, 2.0, 1.0, 1.0, 0.5}, {ANTUMBRA_LIGHT_AREA_DISC, 0.7, 0.0, 0.7, 0.7}};
+    struct Variant {
+        const char* name;
+        int adaptive, volumes;
+    };
+    const Variant variants[] = {{"fixed", 0, 0}, {"adaptive 16 of 64", 1, 0}, {"volumes", 0, 1}};
+    for (const Light& light : lights) {
+        World world(floor_with(antumbra::host::make_plane(half), centre,
+                               facing_down(light.type, light.size0, light.size1)));
+        for (const Variant& v : variants)
+            for (int pattern : {0, 1, 2}) {
+                if (v.volumes && pattern != 1) continue;  // the pattern does not change a volume's count
+                Technique t("arealight");
+                t.set("samples", 64).set("pattern", pattern).set("adaptive", v.adaptive).set("coarse_samples", 16);
+                t.set("sample_technique", v.volumes);
+                const Frame f = render(world, t, world.light(0), cam);
+                const double s = kOccluderHeight / kLightHeight;  // where a floor point's segment crosses the occluder
+                const double margin = 0.08;
+                int umbra = 0, lit = 0, wrong = 0;
+                for (size_t i = 0; i < f.visibility.size(); ++i) {
+                    if (f.instance[i] != 0) continue;
+                    const glm::dvec3 p = f.world[i];
+                    const double dx = std::fabs(p.x * (1.0 - s) - centre.x), dz = std::fabs(p.z * (1.0 - s) - centre.z);
+                    // Every light point's segment passes inside the square / outside it.
+                    const double ex = light.extent_x * s, ez = light.extent_z * s;
+                    const bool in_umbra = dx + ex <= half - margin && dz + ez <= half - margin;
+                    const bool outside = dx - ex >= half + margin || dz - ez >= half + margin;
+                    if (in_umbra) {
+                        ++umbra;
+                        wrong += f.visibility[i] != 0.0f;
+                    } else if (outside) {
+                        ++lit;
+                        wrong += f.visibility[i] != 1.0f;
+                    }
+                }
+                INFO("light " << light.type << ", " << v.name << ", pattern " << pattern << ": " << umbra
+                              << " umbra and " << lit << " lit pixels, " << wrong << " not exact");
+                CHECK(wrong == 0);
+                CHECK(umbra > 100);
+                CHECK(lit > 300);
             }
-        }
-        INFO(pattern);
-        CHECK(umbra > 100);
-        CHECK(lit > 300);
     }
 }
 
