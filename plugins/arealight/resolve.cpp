@@ -55,9 +55,9 @@ vec4 row(mat4 m, int r) { return vec4(m[0][r], m[1][r], m[2][r], m[3][r]); }
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
 #if STAGE == 2
-    if (u_unsure[unsure_index(px)] == 0u) discard;  // the classify pass's value stands
+    if (!is_unsure(px)) discard;  // the classify pass's value stands
 #elif STAGE == 1
-    u_unsure[unsure_index(px)] = 0u;
+    set_unsure(px, 0u);
 #endif
     float depth = scene_depth(px);
     if (is_background(depth)) {

@@ -28,9 +28,20 @@ layout(std430, binding = 2) buffer UnsureRegion {
     uint u_unsure[];  // one flag per viewport pixel, row-major from the viewport's corner
 };
 uniform ivec3 u_unsure_viewport;  // x, y, width
-uint unsure_index(ivec2 px) {
+// The pixel's flag, or -1 outside the viewport (the scissor keeps fragments inside it;
+// this keeps a stray one from writing past the buffer).
+int unsure_index(ivec2 px) {
     ivec2 q = px - u_unsure_viewport.xy;
-    return uint(q.y * u_unsure_viewport.z + q.x);
+    int i = q.y * u_unsure_viewport.z + q.x;
+    return q.x >= 0 && q.y >= 0 && q.x < u_unsure_viewport.z && i < u_unsure.length() ? i : -1;
+}
+bool is_unsure(ivec2 px) {
+    int i = unsure_index(px);
+    return i >= 0 && u_unsure[i] != 0u;
+}
+void set_unsure(ivec2 px, uint flag) {
+    int i = unsure_index(px);
+    if (i >= 0) u_unsure[i] = flag;
 }
 // Order-preserving bits of a float, so atomicMin / atomicMax on uint give the float bounds.
 uint ordered_bits(float f) {
@@ -38,7 +49,7 @@ uint ordered_bits(float f) {
     return (u & 0x80000000u) != 0u ? ~u : (u | 0x80000000u);
 }
 void flag_unsure(ivec2 px, vec3 p, bool reads_maps) {
-    u_unsure[unsure_index(px)] = 1u;
+    set_unsure(px, 1u);
     atomicAdd(u_unsure_pixels, 1u);
     if (!reads_maps) return;
     atomicAdd(u_unsure_pixels_with_maps, 1u);
