@@ -476,8 +476,13 @@ TEST_CASE("adaptive: refinement maps fitted to where the coarse samples disagree
         CHECK(a <= f);
         CHECK(a64.metrics.mean_absolute_error <= f64);
         // Deterministic: a fresh instance renders the same mask, bit for bit (the region's
-        // bounds are atomic min / max, independent of the order fragments ran in).
-        CHECK(render(sw.world(), twin, sw.world().light(0), cam).visibility == a64.frame.visibility);
+        // bounds are atomic min / max, independent of the order fragments ran in). Its
+        // storage buffer, fence and readback leave the host's GL state as it was.
+        RenderOptions check_state;
+        check_state.check_state = true;
+        const Frame again = render(sw.world(), twin, sw.world().light(0), cam, check_state);
+        CHECK(again.visibility == a64.frame.visibility);
+        for (const std::string& d : again.state_changes) FAIL_CHECK("GL state changed: " << d);
     }
 }
 

@@ -2,6 +2,8 @@
 
 #include "host/image_io.hpp"
 
+#include "gl/state.hpp"
+
 #include "plugin/frame_math.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -9,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 namespace shadowtest {
@@ -121,11 +124,16 @@ Frame render(World& world, Technique& technique, antumbra_light light, const Cam
     f.height = camera.height;
     f.stats.struct_size = sizeof f.stats;
     f.prepare_stats.struct_size = sizeof f.prepare_stats;
+    std::optional<antumbra::gl::StateSnapshot> before;
+    if (options.check_state) before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
     if (options.prepare_first)
         check(antumbra_technique_prepare(technique.get(), world.handle(), light, &frame, &f.prepare_stats), g.context(),
               "antumbra_technique_prepare");
     check(antumbra_technique_render(technique.get(), world.handle(), light, &frame, &f.stats), g.context(),
           "antumbra_technique_render");
+    if (before)
+        f.state_changes =
+            before->differences(antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl)));
     f.visibility = antumbra::host::read_red_float(gl, gbuffer.visibility(), f.width, f.height);
     f.depth = antumbra::host::read_depth(gl, gbuffer.depth_stencil(), f.width, f.height);
     antumbra::host::read_ids(gl, gbuffer.ids(), f.width, f.height, f.instance, f.primitive);

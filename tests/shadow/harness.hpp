@@ -88,6 +88,7 @@ struct Frame {
     std::vector<glm::vec3> normal;     // the G-buffer's world normal (facing the camera)
     antumbra_stats stats{};            // of the render call
     antumbra_stats prepare_stats{};    // of the prepare call (RenderOptions::prepare_first)
+    std::vector<std::string> state_changes;  // GL state the calls changed (RenderOptions::check_state)
     size_t index(int x, int y) const { return size_t(y) * size_t(width) + size_t(x); }
     bool background(size_t i) const { return instance[i] < 0; }
 };
@@ -95,6 +96,7 @@ struct Frame {
 struct RenderOptions {
     bool with_normals = true;          // hand frame.normal_texture to the technique
     bool prepare_first = false;        // call prepare, then render
+    bool check_state = false;          // record the GL state the technique's calls changed
 };
 
 // Draws the G-buffer for `camera`, renders the technique's mask and reads everything back.
