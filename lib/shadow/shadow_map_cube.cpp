@@ -22,12 +22,8 @@ namespace {
 const char* const kFaceClip = R"(
 uniform float u_near;
 vec4 face_clip(vec3 p, int face) {
-    if (face == 0) return vec4(-p.z, -p.y, p.x - u_near, p.x);
-    if (face == 1) return vec4(p.z, -p.y, -p.x - u_near, -p.x);
-    if (face == 2) return vec4(p.x, p.z, p.y - u_near, p.y);
-    if (face == 3) return vec4(p.x, -p.z, -p.y - u_near, -p.y);
-    if (face == 4) return vec4(p.x, -p.y, p.z - u_near, p.z);
-    return vec4(-p.x, -p.y, -p.z - u_near, -p.z);
+    vec3 c = cube_face_coords(p, face);
+    return vec4(c.xy, c.z - u_near, c.z);
 }
 )";
 
@@ -145,6 +141,23 @@ const char* geometry_pass_name(CubeFillMethod method, CubeFaceMask faces) {
 
 }  // namespace
 
+const char* const kGlslCubeFaceCoords = R"(
+vec3 cube_face_coords(vec3 p, int face) {
+    if (face == 0) return vec3(-p.z, -p.y, p.x);
+    if (face == 1) return vec3(p.z, -p.y, -p.x);
+    if (face == 2) return vec3(p.x, p.z, p.y);
+    if (face == 3) return vec3(p.x, -p.z, -p.y);
+    if (face == 4) return vec3(p.x, -p.y, p.z);
+    return vec3(-p.x, -p.y, -p.z);
+}
+int cube_face_of(vec3 p) {
+    vec3 a = abs(p);
+    if (a.x >= a.y && a.x >= a.z) return p.x >= 0.0 ? 0 : 1;
+    if (a.y >= a.z) return p.y >= 0.0 ? 2 : 3;
+    return p.z >= 0.0 ? 4 : 5;
+}
+)";
+
 const char* const kGlslCubeDistance = R"(
 layout(binding = 3) uniform samplerCube u_cube_distance;  // nearest, no comparison
 uniform float u_cube_distance_far;                        // stored value = distance / far
@@ -167,13 +180,13 @@ CubeLight fit_cube_light(const antumbra_plugin_light& light, const ShadowScene& 
 bool CubeShadowMap::build_programs(const GladGLContext& gl, std::string& error) {
     if (programs_[0]) return true;
     programs_[0] = gl::build_program(
-        gl, {{GL_VERTEX_SHADER, std::string(kFaceClip) + kLightRelativePosition + kSixPassVertex},
+        gl, {{GL_VERTEX_SHADER, std::string(kGlslCubeFaceCoords) + kFaceClip + kLightRelativePosition + kSixPassVertex},
              {GL_FRAGMENT_SHADER, kDistanceFragment}},
         "", error);
     if (!programs_[0]) return false;
     const std::string vertex = std::string(kLightRelativePosition) + kGeometryVertex;
-    const std::string fanout = std::string(kFanoutLayout) + kFaceClip + kOutsideFace + kFanoutMain;
-    const std::string invocations = std::string(kInvocationsLayout) + kFaceClip + kOutsideFace + kInvocationsMain;
+    const std::string fanout = std::string(kFanoutLayout) + kGlslCubeFaceCoords + kFaceClip + kOutsideFace + kFanoutMain;
+    const std::string invocations = std::string(kInvocationsLayout) + kGlslCubeFaceCoords + kFaceClip + kOutsideFace + kInvocationsMain;
     programs_[1] = gl::build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_GEOMETRY_SHADER, fanout},
                                           {GL_FRAGMENT_SHADER, kDistanceFragment}},
                                      "", error);
@@ -200,6 +213,11 @@ bool CubeShadowMap::ensure(const GladGLContext& gl, int resolution, DepthFormat 
         error = "the cube-map framebuffer (6 x " + std::to_string(resolution) + "^2) is incomplete";
         return false;
     }
+    // A view of the six faces as layers (a name never bound, as glTextureView requires).
+    GLuint view = 0;
+    gl.GenTextures(1, &view);
+    gl.TextureView(view, GL_TEXTURE_2D_ARRAY, texture_.get(), info.internal_format, 0, 1, 0, 6);
+    face_array_ = gl::Texture(gl, view);
     nearest_ = gl::make_sampler(gl);
     for (const GLenum filter : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
         gl.SamplerParameteri(nearest_.get(), filter, GL_NEAREST);
@@ -241,8 +259,7 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
     gl.UseProgram(program);
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_near"), float(light.range.near_plane));
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_far"), float(light.range.far_plane));
-    gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_curvature"),
-                        float(4.0 / (double(resolution_) * double(resolution_))));
+    gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_curvature"), float(curvature_allowance()));
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_texel_angle"), float(2.0 / double(resolution_)));
     const GLfloat clear = 1.0f;  // the far distance: nothing there
 
@@ -302,6 +319,15 @@ void CubeShadowMap::bind_for_distance_read(const GladGLContext& gl, GLuint progr
     gl.BindSampler(kUnitCubeDistance, nearest_.get());
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_cube_distance_far"), float(light.range.far_plane));
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_cube_distance_resolution"), float(resolution_));
+}
+
+double CubeShadowMap::curvature_allowance() const { return 4.0 / (double(resolution_) * double(resolution_)); }
+
+glm::dvec2 CubeShadowMap::stored_distance_constant_bias() const {
+    BiasSettings constant;
+    constant.mode = BiasMode::constant;
+    const double units = caster_raster(constant, 0).offset_units * depth_format_info(format_).resolution;
+    return {1.0 + double(float(curvature_allowance())), units};
 }
 
 uint64_t CubeShadowMap::memory_bytes() const {

@@ -71,6 +71,12 @@ constexpr int kUnitCubeDistance = 3;
 // GLSL, after build_program's #version. Independent of kGlslLookupCube (its own uniform
 // names), so one shader may hold both.
 extern const char* const kGlslCubeDistance;
+// GLSL: the faces' own coordinates, the ones the fill projects with. For a light-relative
+// point p, cube_face_coords(p, f) = (s, t, w): face f's clip x, y and w (its clip z is
+// w - near), and cube_face_of(p) the face whose pyramid holds p (the major axis).
+// Texel (i, j) of layer f of face_array() holds the ray through
+// ((i + 0.5) / resolution * 2 - 1, (j + 0.5) / resolution * 2 - 1) = (s, t) / w.
+extern const char* const kGlslCubeFaceCoords;
 
 enum class CubeFillMethod : int { six_passes = 0, geometry_fanout = 1, geometry_invocations = 2 };
 
@@ -106,19 +112,33 @@ public:
     // kGlslCubeDistance's uniforms of `program` for `light` (the light it was drawn for).
     void bind_for_distance_read(const GladGLContext& gl, GLuint program, const CubeLight& light) const;
 
+    // What a texel holds for a caster drawn with BiasMode::constant (no slope term): the
+    // caster's distance / far times .x plus .y (the curvature allowance and the constant
+    // depth units of kDistanceFragment), clamped to [0, 1]. For a reader that recovers the
+    // distance exactly (the hybrid's classification).
+    glm::dvec2 stored_distance_constant_bias() const;
+
     bool allocated() const { return bool(texture_); }
     uint64_t memory_bytes() const;
     GLuint texture() const { return texture_.get(); }
+    // The same storage as a GL_TEXTURE_2D_ARRAY of six layers in face order, for a reader
+    // that fetches texels of one face by its own coordinates (kGlslCubeFaceCoords) instead
+    // of GL's cube lookup. Valid while the map is (until the next ensure() that reallocates).
+    GLuint face_array() const { return face_array_.get(); }
     int resolution() const { return resolution_; }
     DepthFormat format() const { return format_; }
 
 private:
     bool build_programs(const GladGLContext& gl, std::string& error);
+    // kDistanceFragment's u_curvature: a texel's distance from the one nearest the light on
+    // a plane facing it, relative (two texels' worth, diagonally).
+    double curvature_allowance() const;
     void draw_instance(const GladGLContext& gl, GLuint program, const antumbra_scene_data& scene,
                        const antumbra_instance_data& inst, const CubeLight& light, const BiasSettings& bias,
                        gl::PassProfiler& profiler);
 
     gl::Texture texture_;
+    gl::Texture face_array_;
     gl::Framebuffer fbo_;
     gl::Sampler nearest_;
     std::array<gl::Program, 3> programs_;  // by CubeFillMethod

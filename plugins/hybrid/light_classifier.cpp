@@ -5,6 +5,7 @@
 #include "volumes/shaders.hpp"
 
 #include "shadow/bias.hpp"
+#include "shadow/cube_face_culling.hpp"
 #include "shadow/depth_format.hpp"
 #include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
@@ -46,7 +47,8 @@ void depth_quantum(const GladGLContext& gl, GLuint depth_texture, float& absolut
 }  // namespace
 
 bool LightClassifier::Key::operator==(const Key& o) const {
-    return inputs == o.inputs && std::memcmp(&view_proj, &o.view_proj, sizeof view_proj) == 0 && margin == o.margin;
+    return inputs == o.inputs && std::memcmp(&view_proj, &o.view_proj, sizeof view_proj) == 0 &&
+           far_plane == o.far_plane && faces == o.faces && margin == o.margin;
 }
 
 bool LightClassifier::ensure_programs(const GladGLContext& gl, std::string& error) {
@@ -59,10 +61,13 @@ bool LightClassifier::ensure_programs(const GladGLContext& gl, std::string& erro
         {&edge_program_, "edge map", {{GL_VERTEX_SHADER, s::kEdgeVertex}, {GL_FRAGMENT_SHADER, s::kEdgeFragment}}, ""},
         {&classify_programs_[0], "classification (orthographic map)",
          {{GL_VERTEX_SHADER, volumes::shaders::kResolveVertex}, {GL_FRAGMENT_SHADER, classify}},
-         "#define PERSPECTIVE 0\n" + reversed},
+         "#define PERSPECTIVE 0\n#define CUBE 0\n" + reversed},
         {&classify_programs_[1], "classification (perspective map)",
          {{GL_VERTEX_SHADER, volumes::shaders::kResolveVertex}, {GL_FRAGMENT_SHADER, classify}},
-         "#define PERSPECTIVE 1\n" + reversed},
+         "#define PERSPECTIVE 1\n#define CUBE 0\n" + reversed},
+        {&classify_programs_[2], "classification (cube map)",
+         {{GL_VERTEX_SHADER, volumes::shaders::kResolveVertex}, {GL_FRAGMENT_SHADER, classify}},
+         "#define PERSPECTIVE 0\n#define CUBE 1\n" + reversed + shadow::kGlslCubeFaceCoords},
         {&mark_program_, "unsure marking",
          {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kMarkFragment}}, ""},
         {&mask_program_, "unsure mask",
@@ -79,18 +84,26 @@ bool LightClassifier::ensure_programs(const GladGLContext& gl, std::string& erro
     return true;
 }
 
-bool LightClassifier::ensure_edge_map(const GladGLContext& gl, int resolution, std::string& error) {
-    if (edges_ && edge_resolution_ == resolution) return true;
-    edges_ = gl::make_texture(gl, GL_TEXTURE_2D);
-    gl.TextureStorage2D(edges_.get(), 1, GL_R8, resolution, resolution);
+bool LightClassifier::ensure_edge_map(const GladGLContext& gl, EdgeMap& edges, int resolution, bool cube,
+                                      std::string& error) {
+    if (edges.texture && edges.resolution == resolution) return true;
+    edges.texture = gl::make_texture(gl, cube ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D);
+    if (cube)
+        gl.TextureStorage3D(edges.texture.get(), 1, GL_R8, resolution, resolution, 6);
+    else
+        gl.TextureStorage2D(edges.texture.get(), 1, GL_R8, resolution, resolution);
     if (!edge_fbo_) edge_fbo_ = gl::make_framebuffer(gl);
-    gl.NamedFramebufferTexture(edge_fbo_.get(), GL_COLOR_ATTACHMENT0, edges_.get(), 0);
+    if (cube)
+        gl.NamedFramebufferTextureLayer(edge_fbo_.get(), GL_COLOR_ATTACHMENT0, edges.texture.get(), 0, 0);
+    else
+        gl.NamedFramebufferTexture(edge_fbo_.get(), GL_COLOR_ATTACHMENT0, edges.texture.get(), 0);
     if (gl.CheckNamedFramebufferStatus(edge_fbo_.get(), GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-        edges_.reset();
-        error = "the edge-map framebuffer (" + std::to_string(resolution) + "^2) is incomplete";
+        edges.texture.reset();
+        error = "the edge-map framebuffer (" + std::to_string(resolution) + "^2" + (cube ? " x 6" : "") +
+                ") is incomplete";
         return false;
     }
-    edge_resolution_ = resolution;
+    edges.resolution = resolution;
     return true;
 }
 
@@ -99,7 +112,8 @@ bool LightClassifier::update(const GladGLContext& gl, gl::PassProfiler& profiler
                              bool& issued, std::string& error) {
     const antumbra_plugin_light& light = *call.light;
     has_map_ = false;
-    if (light.desc.type == ANTUMBRA_LIGHT_POINT) return true;
+    is_cube_ = light.desc.type == ANTUMBRA_LIGHT_POINT;
+    if (is_cube_) return update_cube(gl, profiler, call, settings, silhouettes, issued, error);
     shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
     if (light.desc.type == ANTUMBRA_LIGHT_SPOT) {
         // The fit puts a spot's near plane at the nearest instance's distance, which an
@@ -122,54 +136,113 @@ bool LightClassifier::update(const GladGLContext& gl, gl::PassProfiler& profiler
     if (!shadow::needs_map(light, scene) || light_.empty) return true;
     has_map_ = true;
 
-    const Key key{shadow::MapInputs::of(call, map), light_.view_proj, settings.margin};
-    if (map_.allocated() && edges_ && key_ && *key_ == key) return true;
+    const Key key{shadow::MapInputs::of(call, map), light_.view_proj, 0.0, 0, settings.margin};
+    if (map_.allocated() && edges_2d_.texture && key_ && *key_ == key) return true;
     key_.reset();
     if (!map_.ensure(gl, settings.resolution, kMapFormat, error)) return false;
-    if (!ensure_edge_map(gl, settings.resolution, error)) return false;
+    if (!ensure_edge_map(gl, edges_2d_, settings.resolution, false, error)) return false;
     profiler.begin_pass("shadow_map");
     map_.render(gl, *call.scene, light_, map.bias, profiler);
-    draw_edges(gl, *call.scene, silhouettes, settings.margin);
+    EdgeView view;
+    view.clip_from_world = light_.view_proj;
+    // A perspective map cuts edges where they pass behind the light's near region.
+    if (light_.projection == shadow::LightProjection::perspective) view.min_w = float(0.5 * light_.near_plane);
+    draw_edges(gl, edges_2d_, *call.scene, silhouettes, settings.margin, {view});
     profiler.end_pass();
     key_ = key;
     issued = true;
     return true;
 }
 
-void LightClassifier::draw_edges(const GladGLContext& gl, const antumbra_scene_data& scene,
-                                 const volumes::Silhouettes& silhouettes, double margin) {
+// A point light: the cube block's distance map, face by face, and an edge map per face in
+// the same face projection. Faces the frame needs no lookup from (lib/shadow's face culling)
+// are not drawn; the classification treats their pixels as unsure, so the culling decides
+// only cost, never a pixel's answer.
+bool LightClassifier::update_cube(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_call& call,
+                                  const ClassifierSettings& settings, const volumes::Silhouettes& silhouettes,
+                                  bool& issued, std::string& error) {
+    const antumbra_plugin_light& light = *call.light;
+    const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
+    cube_light_ = shadow::fit_cube_light(light, scene);
+    if (!shadow::needs_map(light, scene) || cube_light_.range.empty) return true;
+    shadow::MapSettings map;
+    map.resolution = settings.resolution;
+    map.format = kMapFormat;
+    map.bias.mode = shadow::BiasMode::constant;  // no slope term: the classifier recovers every distance
+    const uint32_t with_casters =
+        shadow::cube_faces_with_casters(shadow::cube_casters(*call.scene, cube_light_), cube_light_);
+    const uint32_t drawn = shadow::cube_faces_needed(call, scene, cube_light_, map);
+    has_map_ = true;
+    cube_valid_faces_ = (drawn | ~with_casters) & shadow::kAllCubeFaces;
+
+    const Key key{shadow::MapInputs::of(call, map),
+                  shadow::cube_face_clip_from_world(0, cube_light_.position, cube_light_.range.near_plane),
+                  cube_light_.range.far_plane, drawn, settings.margin};
+    if (cube_.allocated() && edges_cube_.texture && key_ && *key_ == key) return true;
+    key_.reset();
+    if (!cube_.ensure(gl, settings.resolution, kMapFormat, error)) return false;
+    if (!ensure_edge_map(gl, edges_cube_, settings.resolution, true, error)) return false;
+    cube_.render(gl, *call.scene, cube_light_, map.bias, shadow::CubeFillMethod::six_passes, profiler, drawn);
+    profiler.begin_pass("edge_map");
+    std::vector<EdgeView> views;
+    for (int face = 0; face < 6; ++face) {
+        EdgeView view;
+        view.clip_from_world = shadow::cube_face_clip_from_world(face, cube_light_.position,
+                                                                 cube_light_.range.near_plane);
+        view.min_w = float(0.5 * cube_light_.range.near_plane);
+        view.layer = face;
+        view.edges = (drawn & (1u << face)) != 0;  // every face is cleared; the drawn ones get edges
+        views.push_back(view);
+    }
+    draw_edges(gl, edges_cube_, *call.scene, silhouettes, settings.margin, views);
+    profiler.end_pass();
+    key_ = key;
+    issued = true;
+    return true;
+}
+
+void LightClassifier::draw_edges(const GladGLContext& gl, const EdgeMap& edges, const antumbra_scene_data& scene,
+                                 const volumes::Silhouettes& silhouettes, double margin,
+                                 const std::vector<EdgeView>& views) {
     namespace vs = volumes::shaders;
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, edge_fbo_.get());
-    gl.ViewportIndexedf(0, 0.0f, 0.0f, float(edge_resolution_), float(edge_resolution_));
+    gl.ViewportIndexedf(0, 0.0f, 0.0f, float(edges.resolution), float(edges.resolution));
     gl.Disable(GL_DEPTH_TEST);
     gl.Disable(GL_CULL_FACE);
     gl.Disable(GL_POLYGON_OFFSET_FILL);
     gl.Disablei(GL_SCISSOR_TEST, 0);  // index 0 only: the state guard covers viewport 0
     gl.ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     const GLfloat none[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    gl.ClearNamedFramebufferfv(edge_fbo_.get(), GL_COLOR, 0, none);
     const GLuint program = edge_program_.get();
     // An edge reaches the receivers' block when it passes within 2.12 texels of the texel
     // that holds them (docs/hybrid.md): marked that far, times the margin.
     gl.ProgramUniform1f(program, s::kHalfWidth, float(2.25 * margin));
-    gl.ProgramUniform1i(program, s::kMapResolution, edge_resolution_);
-    const bool perspective = light_.projection == shadow::LightProjection::perspective;
-    gl.ProgramUniform1f(program, s::kMinW, perspective ? float(0.5 * light_.near_plane) : -1e30f);
+    gl.ProgramUniform1i(program, s::kMapResolution, edges.resolution);
     gl.UseProgram(program);
     gl.BindVertexArray(empty_vao_.get());
-    for (uint32_t i = 0; i < scene.instance_count; ++i) {
-        const antumbra_instance_data& inst = scene.instances[i];
-        if (inst.flags & ANTUMBRA_INSTANCE_NO_CAST) continue;
-        const volumes::Silhouettes::Volume* volume = silhouettes.find(inst.id);
-        if (!volume) continue;
-        const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
-        const glm::mat4 clip(light_.view_proj * plugin::to_dmat4(inst.model));
-        gl.ProgramUniformMatrix4fv(program, s::kClipFromObject, 1, GL_FALSE, glm::value_ptr(clip));
-        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, vs::kPositions, mesh.position_buffer);
-        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, vs::kEdges, mesh.edge_buffer);
-        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, vs::kRecords, volume->records.get());
-        gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, volume->commands.get());
-        gl.DrawArraysIndirect(GL_TRIANGLES, reinterpret_cast<const void*>(volumes::kSixVerticesCommand));
+    for (const EdgeView& view : views) {
+        if (view.layer < 0)
+            gl.NamedFramebufferTexture(edge_fbo_.get(), GL_COLOR_ATTACHMENT0, edges.texture.get(), 0);
+        else
+            gl.NamedFramebufferTextureLayer(edge_fbo_.get(), GL_COLOR_ATTACHMENT0, edges.texture.get(), 0,
+                                            view.layer);
+        gl.ClearNamedFramebufferfv(edge_fbo_.get(), GL_COLOR, 0, none);
+        if (!view.edges) continue;
+        gl.ProgramUniform1f(program, s::kMinW, view.min_w);
+        for (uint32_t i = 0; i < scene.instance_count; ++i) {
+            const antumbra_instance_data& inst = scene.instances[i];
+            if (inst.flags & ANTUMBRA_INSTANCE_NO_CAST) continue;
+            const volumes::Silhouettes::Volume* volume = silhouettes.find(inst.id);
+            if (!volume) continue;
+            const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
+            const glm::mat4 clip(view.clip_from_world * plugin::to_dmat4(inst.model));
+            gl.ProgramUniformMatrix4fv(program, s::kClipFromObject, 1, GL_FALSE, glm::value_ptr(clip));
+            gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, vs::kPositions, mesh.position_buffer);
+            gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, vs::kEdges, mesh.edge_buffer);
+            gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, vs::kRecords, volume->records.get());
+            gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, volume->commands.get());
+            gl.DrawArraysIndirect(GL_TRIANGLES, reinterpret_cast<const void*>(volumes::kSixVerticesCommand));
+        }
     }
 }
 
@@ -201,11 +274,19 @@ const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, 
     gl.ClearTexImage(class_image_.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &zero);
 
     profiler.begin_pass("classify");
-    const bool perspective = has_map_ && light_.projection == shadow::LightProjection::perspective;
-    const GLuint program = classify_programs_[perspective ? 1 : 0].get();
+    const bool cube = has_map_ && is_cube_;
+    const bool perspective = has_map_ && !cube && light_.projection == shadow::LightProjection::perspective;
+    const GLuint program = classify_programs_[cube ? 2 : perspective ? 1 : 0].get();
     screen_frame_.bind(gl, program, frame);
     const glm::dmat4 view_from_clip = glm::inverse(plugin::to_dmat4(frame.projection));
-    const glm::mat4 m(light_.view_proj * glm::inverse(plugin::to_dmat4(frame.view)) * view_from_clip);
+    // A cube map is read by light-relative position (formed in double: the light's offset
+    // is removed before anything is rounded to float), a 2D map by its light clip.
+    glm::dmat4 light_from_world = light_.view_proj;
+    if (cube) {
+        light_from_world = glm::dmat4(1.0);
+        light_from_world[3] = glm::dvec4(-cube_light_.position, 1.0);
+    }
+    const glm::mat4 m(light_from_world * glm::inverse(plugin::to_dmat4(frame.view)) * view_from_clip);
     const glm::vec4 view_w_row(glm::row(view_from_clip, 3));
     float ulp_abs = 0.0f, ulp_rel = 0.0f;
     depth_quantum(gl, frame.depth_texture, ulp_abs, ulp_rel);
@@ -220,11 +301,19 @@ const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, 
     // Off a spot's map is outside its cone, where the light pass already wrote 0.
     gl.ProgramUniform1i(program, s::kOutsideIsLit, call.light->desc.type == ANTUMBRA_LIGHT_SPOT);
     gl.ProgramUniform1i(program, s::kNoMap, has_map_ ? 0 : 1);
-    gl.ProgramUniform2f(program, s::kNearFar, float(light_.near_plane), float(light_.far_plane));
+    if (cube) {
+        gl.ProgramUniform2f(program, s::kNearFar, float(cube_light_.range.near_plane),
+                            float(cube_light_.range.far_plane));
+        gl.ProgramUniform1i(program, s::kValidFaces, int(cube_valid_faces_));
+        const glm::vec2 store(cube_.stored_distance_constant_bias());
+        gl.ProgramUniform2f(program, s::kCubeStore, store.x, store.y);
+    } else {
+        gl.ProgramUniform2f(program, s::kNearFar, float(light_.near_plane), float(light_.far_plane));
+    }
     if (has_map_) {
-        gl.BindTextureUnit(s::kMapUnit, map_.texture());
+        gl.BindTextureUnit(s::kMapUnit, cube ? cube_.face_array() : map_.texture());
         gl.BindSampler(s::kMapUnit, nearest_.get());
-        gl.BindTextureUnit(s::kEdgeUnit, edges_.get());
+        gl.BindTextureUnit(s::kEdgeUnit, cube ? edges_cube_.texture.get() : edges_2d_.texture.get());
         gl.BindSampler(s::kEdgeUnit, nearest_.get());
     }
     gl.BindImageTexture(s::kClassImage, class_image_.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8UI);
@@ -262,8 +351,9 @@ void LightClassifier::draw_unsure(const GladGLContext& gl, const antumbra_plugin
 }
 
 uint64_t LightClassifier::gpu_bytes() const {
-    uint64_t bytes = map_.memory_bytes();
-    bytes += uint64_t(edge_resolution_) * uint64_t(edge_resolution_);
+    uint64_t bytes = map_.memory_bytes() + cube_.memory_bytes();
+    bytes += uint64_t(edges_2d_.resolution) * uint64_t(edges_2d_.resolution);
+    bytes += 6u * uint64_t(edges_cube_.resolution) * uint64_t(edges_cube_.resolution);
     bytes += uint64_t(class_width_) * uint64_t(class_height_);
     bytes += uint64_t(tiles_x_) * uint64_t(tiles_y_) * 4;
     return bytes;

@@ -1,9 +1,10 @@
-// The shadow-map half of the hybrid: for a directional or spot light, the 2D depth map of
-// the casters (lib/shadow) and beside it the edge map, the light-space footprint of every
-// silhouette edge (lib/volumes' extraction) grown by the classification margin; then the
-// screen pass that sorts every pixel into lit, shadowed or unsure, writes the map's answer
-// where it is sure and flags the screen tiles that hold unsure pixels. A point light has no
-// map here yet: every surface is unsure, and the plugin skips the classification then
+// The shadow-map half of the hybrid: the light's depth map of the casters (lib/shadow: a 2D
+// map for a directional or spot light, the cube block for a point light) and beside it the
+// edge map, the light-space footprint of every silhouette edge (lib/volumes' extraction)
+// grown by the classification margin, one layer per cube face; then the screen pass that
+// sorts every pixel into lit, shadowed or unsure, writes the map's answer where it is sure
+// and flags the screen tiles that hold unsure pixels. Without a map (no caster in the
+// light's view) every surface is unsure and the plugin skips the classification
 // (has_map()), except for the unsure-mask output.
 #pragma once
 
@@ -14,6 +15,7 @@
 #include "shadow/map_inputs.hpp"
 #include "plugin/screen_frame.hpp"
 #include "shadow/shadow_map_2d.hpp"
+#include "shadow/shadow_map_cube.hpp"
 
 #include "gl/objects.hpp"
 #include "gl/profiler.hpp"
@@ -54,8 +56,8 @@ public:
     // the debug mask (1 unsure, 0 elsewhere) reads them.
     void draw_unsure(const GladGLContext& gl, const antumbra_plugin_frame& frame, bool mask_output) const;
 
-    // Whether update() drew a map for this light (none for a point light, or when no caster
-    // is in the light's view): without one every surface pixel is unsure.
+    // Whether update() drew a map for this light (none when no caster is in the light's
+    // view): without one every surface pixel is unsure.
     bool has_map() const { return has_map_; }
     int tiles_x() const { return tiles_x_; }
     int tiles_y() const { return tiles_y_; }
@@ -64,25 +66,44 @@ public:
 private:
     struct Key {
         shadow::MapInputs inputs;
-        glm::dmat4 view_proj{0.0};
+        glm::dmat4 view_proj{0.0};  // 2D maps; cube maps: face 0's clip from world
+        double far_plane = 0.0;     // cube maps
+        uint32_t faces = 0;         // cube maps: the faces drawn
         double margin = 0.0;
         bool operator==(const Key& o) const;
     };
-    bool ensure_edge_map(const GladGLContext& gl, int resolution, std::string& error);
-    void draw_edges(const GladGLContext& gl, const antumbra_scene_data& scene, const volumes::Silhouettes& silhouettes,
-                    double margin);
+    struct EdgeMap {
+        gl::Texture texture;  // R8: GL_TEXTURE_2D, or GL_TEXTURE_2D_ARRAY of six faces
+        int resolution = 0;
+    };
+    // One layer of the edge map: the light clip it is drawn in, and where edges are cut off.
+    struct EdgeView {
+        glm::dmat4 clip_from_world{1.0};
+        float min_w = -1e30f;
+        int layer = -1;     // -1: a 2D edge map
+        bool edges = true;  // false: the layer is only cleared (a cube face not drawn)
+    };
+    bool update_cube(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_call& call,
+                     const ClassifierSettings& settings, const volumes::Silhouettes& silhouettes, bool& issued,
+                     std::string& error);
+    bool ensure_edge_map(const GladGLContext& gl, EdgeMap& edges, int resolution, bool cube, std::string& error);
+    void draw_edges(const GladGLContext& gl, const EdgeMap& edges, const antumbra_scene_data& scene,
+                    const volumes::Silhouettes& silhouettes, double margin, const std::vector<EdgeView>& views);
     void ensure_screen_targets(const GladGLContext& gl, int width, int height, int tile_size);
 
     gl::Program edge_program_, mark_program_, mask_program_;
-    gl::Program classify_programs_[2];  // orthographic and perspective maps
+    gl::Program classify_programs_[3];  // orthographic, perspective and cube maps
     gl::VertexArray empty_vao_;
     gl::Sampler nearest_;
     shadow::ShadowMap2D map_;
     shadow::LightSpace light_;
+    shadow::CubeShadowMap cube_;
+    shadow::CubeLight cube_light_;
+    uint32_t cube_valid_faces_ = 0;  // drawn, or holding no caster (their clear value is right)
     bool has_map_ = false;
-    gl::Texture edges_;
+    bool is_cube_ = false;  // this call's map is the cube (a point light)
+    EdgeMap edges_2d_, edges_cube_;
     gl::Framebuffer edge_fbo_;
-    int edge_resolution_ = 0;
     std::optional<Key> key_;
     plugin::ScreenFrame screen_frame_;
     gl::Texture class_image_;

@@ -63,11 +63,21 @@ const char* const kClassifyFragment = R"(
 // The depth test (background pixels fail it) runs before the shader, despite its stores.
 layout(early_fragment_tests) in;
 
-
-
-
+// CUBE: a point light's cube map, read face by face as a 2D array (layer = face), its
+// values distance / far; otherwise one 2D map (PERSPECTIVE: a spot's, else orthographic).
+#if CUBE
+layout(binding = 2) uniform sampler2DArray u_map;
+layout(binding = 3) uniform sampler2DArray u_edges;
+layout(location = 23) uniform int u_valid_faces;  // bit f: face f's map and edge map hold every caster
+layout(location = 24) uniform vec2 u_cube_store;  // stored = distance / far * x + y
+#define MAP_AT(uv) vec3(uv, float(layer))
+#define TEXEL_AT(t) ivec3(t, layer)
+#else
 layout(binding = 2) uniform sampler2D u_map;
 layout(binding = 3) uniform sampler2D u_edges;
+#define MAP_AT(uv) (uv)
+#define TEXEL_AT(t) (t)
+#endif
 layout(r8ui, binding = 0) uniform writeonly uimage2D u_class;
 layout(std430, binding = 0) buffer Tiles { uint tiles[]; };
 layout(location = 10) uniform mat4 u_light_from_clip;
@@ -98,7 +108,9 @@ const float kCoincident = 2e-5;
 // PERSPECTIVE and REVERSED are compile-time (one program per map projection): a CPU
 // rasterizer runs both sides of a branch, and this runs 17 times per pixel.
 float linear_depth(float z) {
-#if PERSPECTIVE
+#if CUBE
+    return (z - u_cube_store.y) / u_cube_store.x;
+#elif PERSPECTIVE
     float n = u_near_far.x, f = u_near_far.y;
 #if REVERSED
     return n / (z * (f - n) + n);
@@ -130,32 +142,60 @@ uint classify(ivec2 px, float depth) {
     if (is_background(depth)) return kLit;
     if (u_no_map != 0) return kUnsure;
     vec4 n = clip_of(vec2(px) + 0.5, depth);
-    vec4 c = u_light_from_clip * n;
-    float view_w = dot(u_view_w_row, n);
     // Where P can be, given the host depth's quantum: the texel's projected size decides.
     // (First order: the step to depth + quantum, taken both ways; a window-depth step moves
     // clip z by it, or twice it for a [-1, 1] depth range.)
     float ulp = (u_depth_ulp_abs + u_depth_ulp_rel * abs(depth)) * (u_depth_zero_to_one != 0 ? 1.0 : 2.0);
+    float half_res = 0.5 * float(u_resolution);
+    int layer = 0;
+    vec2 l_uv, h_uv;    // P and P moved by the quantum, in texels of the map (of P's face)
+    float p_depth;      // P's depth on the linear scale
+    float depth_shift;  // how far the quantum moves it there
+#if CUBE
+    // u_light_from_clip: the light-relative world position from the camera's clip. P's face
+    // is its major axis; a 4x4 block that leaves the face (below) makes P unsure, so the
+    // face is one perspective map like a spot's, seams and corners left to the volumes.
+    vec4 q = u_light_from_clip * n, q_hi = q + ulp * u_light_from_clip[2];
+    vec3 p = q.xyz / q.w, p_hi = q_hi.xyz / q_hi.w;
+    layer = cube_face_of(p);
+    if (((u_valid_faces >> layer) & 1) == 0) return kUnsure;
+    vec3 fc = cube_face_coords(p, layer), fh = cube_face_coords(p_hi, layer);
+    // The near plane clips: a point nearer the light along the face's axis is not in the
+    // map, nor is anything between it and the light. (The fit puts the plane at half the
+    // nearest instance's distance, or at the float limit when the light is inside an
+    // instance's bounds; docs/hybrid.md, "Limits".)
+    if (!(fc.z > 1.01 * u_near_far.x) || !(fh.z > 1.01 * u_near_far.x)) return kUnsure;
+    l_uv = (fc.xy / fc.z + 1.0) * half_res;
+    h_uv = (fh.xy / fh.z + 1.0) * half_res;
+    p_depth = length(p) / u_near_far.y;
+    depth_shift = 1.01 * abs(length(p_hi) - length(p)) / u_near_far.y;
+    if (!(p_depth <= 1.0)) return kUnsure;  // beyond the far distance (or not a number)
+#else
+    vec4 c = u_light_from_clip * n;
+    float view_w = dot(u_view_w_row, n);
     vec4 c_hi = c + ulp * u_light_from_clip[2];
     float w_hi = view_w + ulp * u_view_w_row.z;
     if (PERSPECTIVE != 0 && !(c.w * view_w > 0.0)) return u_outside_is_lit != 0 ? kLit : kUnsure;
     if (PERSPECTIVE != 0 && !(c_hi.w * w_hi > 0.0)) return kUnsure;
-    float half_res = 0.5 * float(u_resolution);
     vec3 l = c.xyz / c.w, h = c_hi.xyz / c_hi.w;
-    vec2 l_uv = (l.xy + 1.0) * half_res;
-    vec2 h_uv = (h.xy + 1.0) * half_res;
+    l_uv = (l.xy + 1.0) * half_res;
+    h_uv = (h.xy + 1.0) * half_res;
     float l_d = l.z;  // GL_ZERO_TO_ONE clip depth: the window depth the map stores
+    p_depth = linear_depth(l_d);
+    depth_shift = 1.01 * abs(linear_depth(h.z) - p_depth);
+#endif
     float shift = 1.01 * length(h_uv - l_uv);
-    float depth_shift = 1.01 * abs(linear_depth(h.z) - linear_depth(l_d));
 
     vec2 t = l_uv - 0.5;
     ivec2 i0 = ivec2(floor(t));
     vec2 f = t - vec2(i0);
     if (any(lessThan(i0, ivec2(1))) || any(greaterThan(i0, ivec2(u_resolution - 3))))
         return u_outside_is_lit != 0 ? kLit : kUnsure;
+#if !CUBE
     if (!(l_d >= 0.0 && l_d <= 1.0)) return kUnsure;
+#endif
     if (shift > 0.25) return kUnsure;
-    if (texelFetch(u_edges, ivec2(floor(l_uv)), 0).r > 0.0) return kUnsure;
+    if (texelFetch(u_edges, TEXEL_AT(ivec2(floor(l_uv))), 0).r > 0.0) return kUnsure;
 
     // The 4x4 texels around P (columns i0-1 .. i0+2) in four gathers of 2x2: a gather at
     // the corner shared by texels (i, j) .. (i+1, j+1) returns them as (i, j+1), (i+1, j+1),
@@ -164,7 +204,7 @@ uint classify(ivec2 px, float depth) {
     vec2 inv = vec2(1.0 / float(u_resolution));
     for (int gj = 0; gj < 2; ++gj) {
         for (int gi = 0; gi < 2; ++gi) {
-            vec4 g = textureGather(u_map, vec2(i0 + ivec2(2 * gi, 2 * gj)) * inv);
+            vec4 g = textureGather(u_map, MAP_AT(vec2(i0 + ivec2(2 * gi, 2 * gj)) * inv));
             int base = (2 * gj) * 4 + 2 * gi;
             z[base] = linear_depth(g.w);
             z[base + 1] = linear_depth(g.z);
@@ -183,7 +223,7 @@ uint classify(ivec2 px, float depth) {
     }
     float slope = length(vec2(z10 - z00 + z11 - z01, z01 - z00 + z11 - z10) * 0.5);
     float tol = u_margin * (2.0 * depth_shift + curvature + slope * (shift + 0.01) + kDepthEps);
-    float behind = linear_depth(l_d) - zp;  // > 0: P lies behind the first surface
+    float behind = p_depth - zp;  // > 0: P lies behind the first surface
     if (behind > tol) return kShadowed;
     if (behind < -tol) return kLit;
     // P is on the first surface, unless that surface creases here (a contact or a crossing

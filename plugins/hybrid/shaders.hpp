@@ -19,7 +19,7 @@ enum EdgeUniform : int {
 
 // Uniform locations of the classification program (besides plugin::kGlslScreenFrame's).
 enum ClassifyUniform : int {
-    kLightFromClip = 10,  // mat4, light clip from camera clip space (formed in double)
+    kLightFromClip = 10,  // mat4, light clip (cube maps: light-relative world) from camera clip (formed in double)
     kResolution = 11,     // int, map texels per side
     kMargin = 14,         // float, the classification margin (scales every tolerance)
     kDepthUlpAbs = 15,    // float, the host depth's quantum (fixed point)
@@ -27,9 +27,11 @@ enum ClassifyUniform : int {
     kTileSize = 17,       // int, pixels
     kTilesX = 18,         // int
     kOutsideIsLit = 19,   // int, 1: outside the map is outside the spot cone (left as the light pass made it)
-    kNoMap = 20,          // int, 1: no map for this light (point light): every surface is unsure
-    kNearFar = 21,        // vec2, the map's near and far planes
-    kViewWRow = 22        // vec4, row 3 of inverse(projection)
+    kNoMap = 20,          // int, 1: no map for this light: every surface is unsure
+    kNearFar = 21,        // vec2, the map's near and far planes (cube maps: near plane, far distance)
+    kViewWRow = 22,       // vec4, row 3 of inverse(projection)
+    kValidFaces = 23,     // int, cube maps: bit f set where face f was drawn (or holds no caster)
+    kCubeStore = 24       // vec2, cube maps: stored = distance / far * x + y
 };
 
 // Texture and buffer units.
@@ -42,7 +44,7 @@ enum Unit : int {
 
 extern const char* const kEdgeVertex;       // after volumes::shaders::kVolumeCommon
 extern const char* const kEdgeFragment;
-extern const char* const kClassifyFragment; // after plugin::kGlslScreenFrame
+extern const char* const kClassifyFragment; // after plugin::kGlslScreenFrame (and shadow::kGlslCubeFaceCoords)
 extern const char* const kMarkFragment;     // discard unless unsure (the stencil marks the rest)
 extern const char* const kMaskFragment;     // debug output: 1 where unsure, 0 elsewhere
 

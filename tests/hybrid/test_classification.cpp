@@ -24,6 +24,7 @@ std::vector<NamedScene> map_lit_scenes() {
     out.push_back({"default scene", antumbra::host::default_scene()});
     out.push_back({"teapot", model_on_ground("simple/teapot.glb", ANTUMBRA_LIGHT_DIRECTIONAL)});
     out.push_back({"spot", model_on_ground("spot/spot.glb", ANTUMBRA_LIGHT_SPOT)});
+    out.push_back({"teapot (point)", model_on_ground("simple/teapot.glb", ANTUMBRA_LIGHT_POINT)});
     return out;
 }
 

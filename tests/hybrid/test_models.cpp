@@ -1,8 +1,7 @@
 // The models every exact technique is held to (tests/volumes' list), rendered by the hybrid:
 // at most 0.05% misclassified with every counting mode, nothing misclassified where the map
-// decided, and for directional and spot lights most of the frame left to the map. The point
-// lights of that list get the same models lit by a directional light as well, so that every
-// model is also checked where the map decides.
+// decided, and most of the frame left to the map (a cube map for the point lights). The
+// point lights of that list get the same models lit by a directional light as well.
 #include <catch2/catch.hpp>
 
 #include "hybrid_frames.hpp"
@@ -28,8 +27,8 @@ void check_model(antumbra::host::Scene scene, const std::string& name) {
         check_hybrid(reference, f,
                      name + " (" + antumbra::host::light_type_name(light.type) + ") | " + counting_name(counting),
                      uint64_t(kWidth * kHeight / 5));
-        // The map decides most of the frame wherever it has a map (point lights: none yet).
-        if (light.type != ANTUMBRA_LIGHT_POINT) CHECK(f.unsure_fraction < 0.5);
+        // The map decides most of the frame, for every light type.
+        CHECK(f.unsure_fraction < 0.5);
     }
 }
 }  // namespace

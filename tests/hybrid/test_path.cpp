@@ -1,7 +1,8 @@
 // The hybrid's `classify` parameter end to end: each forced path is exact and reported by
 // antumbra.hybrid_path/1; automatic follows a cost the test injects (so the decision
 // cannot flake), draws no map while plain volumes are cheaper, and times itself without a
-// cost source; a point light has no map and says so.
+// cost source; a point light classifies through its cube map; with nothing casting no
+// path runs and the call says so.
 #include <catch2/catch.hpp>
 
 #include "hybrid_frames.hpp"
@@ -77,7 +78,9 @@ TEST_CASE("forced paths: both exact, the same mask, each reported", "[path]") {
     std::vector<NamedScene> scenes;
     scenes.push_back({"default scene", antumbra::host::default_scene()});
     scenes.push_back({"teapot", model_on_ground("simple/teapot.glb", ANTUMBRA_LIGHT_DIRECTIONAL)});
+    scenes.push_back({"teapot (point)", model_on_ground("simple/teapot.glb", ANTUMBRA_LIGHT_POINT)});
     for (NamedScene& s : scenes) {
+        const bool point = s.scene.lights[0].type == ANTUMBRA_LIGHT_POINT;
         SceneUnderTest sut(std::move(s.scene), kWidth, kHeight, {}, hybrid_plugin_path());
         const Camera camera = framing_camera(sut.scene(), kWidth, kHeight);
         Kept kept;
@@ -97,10 +100,14 @@ TEST_CASE("forced paths: both exact, the same mask, each reported", "[path]") {
         CHECK(a.reason == ANTUMBRA_HYBRID_REASON_FORCED);
         CHECK(a.light_id == sut.registered().lights().at(0).id);
         CHECK(has_pass(classified.stats, "classify"));
+        // A point light's map is the cube block's, drawn face by face, and its edge map.
+        CHECK(has_pass(classified.stats, "edge_map") == point);
+        CHECK(has_pass(classified.stats, "cube_face_-y") == point);
         CHECK(n.path == ANTUMBRA_HYBRID_PATH_VOLUMES);
         CHECK(n.reason == ANTUMBRA_HYBRID_REASON_FORCED);
         CHECK(!has_pass(counted.stats, "classify"));
         CHECK(!has_pass(counted.stats, "shadow_map"));
+        CHECK(!has_pass(counted.stats, "edge_map"));
         CHECK(has_pass(counted.stats, "volumes"));
 
         const ReferenceImage reference(sut.scene(), camera, sut.scene().lights[0], classified);
@@ -181,13 +188,22 @@ TEST_CASE("auto times itself: both paths get a measured cost", "[path][auto]") {
     check_exact(reference, f, "teapot | auto, self-timed", kWidth * kHeight / 5);
 }
 
-TEST_CASE("a point light has no map: volumes, reported as such", "[path]") {
-    SceneUnderTest sut(model_on_ground("simple/teapot.glb", ANTUMBRA_LIGHT_POINT), kWidth, kHeight, {},
-                       hybrid_plugin_path());
-    const Camera camera = framing_camera(sut.scene(), kWidth, kHeight);
-    Kept kept;
-    const Frame f = sut.render(camera, kept_options(kept, kAlways));
-    REQUIRE(f.status == ANTUMBRA_OK);
-    CHECK(kept.last().path == ANTUMBRA_HYBRID_PATH_VOLUMES);
-    CHECK(kept.last().reason == ANTUMBRA_HYBRID_REASON_NO_MAP);
+TEST_CASE("nothing casting: no map and no path, reported as such", "[path]") {
+    for (antumbra_light_type type : {ANTUMBRA_LIGHT_POINT, ANTUMBRA_LIGHT_DIRECTIONAL}) {
+        antumbra::host::Scene scene = model_on_ground("simple/teapot.glb", type);
+        for (auto& inst : scene.instances) inst.flags |= ANTUMBRA_INSTANCE_NO_CAST;
+        SceneUnderTest sut(std::move(scene), kWidth, kHeight, {}, hybrid_plugin_path());
+        const Camera camera = framing_camera(sut.scene(), kWidth, kHeight);
+        Kept kept;
+        const Frame f = sut.render(camera, kept_options(kept, kAlways));
+        REQUIRE(f.status == ANTUMBRA_OK);
+        INFO(antumbra::host::light_type_name(type));
+        CHECK(kept.last().path == ANTUMBRA_HYBRID_PATH_NONE);
+        CHECK(kept.last().reason == ANTUMBRA_HYBRID_REASON_NONE);
+        CHECK(!has_pass(f.stats, "classify"));
+        CHECK(!has_pass(f.stats, "volumes"));
+        size_t shadowed = 0;
+        for (float v : f.visibility) shadowed += v < 0.5f;
+        CHECK(shadowed == 0);
+    }
 }

@@ -41,8 +41,8 @@ typedef uint32_t antumbra_hybrid_reason;
 enum {
     ANTUMBRA_HYBRID_REASON_NONE = 0,       /* PATH_NONE */
     ANTUMBRA_HYBRID_REASON_FORCED = 1,     /* the `classify` parameter names the path */
-    ANTUMBRA_HYBRID_REASON_NO_MAP = 2,     /* no map to classify with (a point light; no caster
-                                              in the light's view): volumes */
+    ANTUMBRA_HYBRID_REASON_NO_MAP = 2,     /* no map to classify with (no caster in the
+                                              light's view): volumes */
     ANTUMBRA_HYBRID_REASON_WARMING_UP = 3, /* automatic: measuring the first path */
     ANTUMBRA_HYBRID_REASON_PROBING = 4,    /* automatic: re-measuring the other path */
     ANTUMBRA_HYBRID_REASON_MEASURED = 5    /* automatic: the cheaper path by the last comparison */
