@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Markdown tables of hybrid against volumes from antumbra-bench JSON files (docs/hybrid.md).
 
-usage: hybrid_tables.py results.json [results.json ...]
+usage: hybrid_tables.py [--passes] results.json [results.json ...]
 
 Per scene, view, light and resolution: the frame time over `none` (one run, so one load)
 of the hybrid in its automatic mode (`defaults`: classify=auto), of the hybrid forced to
@@ -15,7 +15,12 @@ auto's statistics frame did the volumes plugin's work ("= volumes": the same dra
 the same samples in every pass the two share, against the volumes at the same counting
 mode, automatic) or not.
 "own ms" is each technique's frame minus `none`'s: what the technique itself costs, the
-figure the frame ratio dilutes when the host's own frame dominates (llvmpipe)."""
+figure the frame ratio dilutes when the host's own frame dominates (llvmpipe).
+
+With --passes: a second table, per pass, of the statistics frame's timer queries (glFlush
+at both ends of each pass, which llvmpipe needs; one frame, so noisy under load) for the
+forced hybrid (map: the 2D map and edge map, or the cube faces and edge map; classify;
+mark + volumes: the count; resolve) and the volumes (volumes: the count; resolve)."""
 import json
 import sys
 
@@ -29,43 +34,72 @@ def param(r, name):
     return r.get("params_text", {}).get(name)
 
 
-def main(paths):
-    print("| scene | view | light | size | auto / volumes | auto ran | always / volumes | own ms auto / always / volumes "
-          "| volume_fill always / volumes | count writes always / volumes | unsure | misclassified auto / always / volumes "
-          "| auto's work |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+def configurations(paths):
+    """Each file's records grouped by scene, view, light and resolution, in order."""
     for path in paths:
         groups = {}
         for r in json.load(open(path))["records"]:
             groups.setdefault((r["scene"], r["view"], r["light"], r["resolution"]), []).append(r)
-        for (scene, view, light, size), rs in sorted(groups.items()):
-            none = best(rs, lambda r: r["technique"] == "none")
-            auto = best(rs, lambda r: r["technique"] == "hybrid" and param(r, "classify") in (None, "auto")
-                        and param(r, "counting") in (None, "automatic"))
-            always = best(rs, lambda r: r["technique"] == "hybrid" and param(r, "classify") == "always_classify")
-            v = best(rs, lambda r: r["technique"] == "volumes")
-            if not (none and auto and always and v):
-                continue
-            n, vm = none["frame_ms"]["median"], v["frame_ms"]["median"]
-            am, cm = auto["frame_ms"]["median"], always["frame_ms"]["median"]
-            w, hh = map(int, size.split("x"))
-            hs, vs = always.get("samples_by_pass", {}), v.get("samples_by_pass", {})
-            ran = "classify" if "classify" in auto.get("samples_by_pass", {}) else "volumes"
-            # Without a map (point lights) the hybrid marks nothing: every surface pixel is unsure.
-            unsure = "all (no map)" if "classify" not in hs else f"{100.0 * hs.get('mark', 0) / (w * hh):.1f} %"
-            err = lambda r: f"{100 * r['error']['misclassified']:.3f}"
-            same_mode = best(rs, lambda r: r["technique"] == "volumes" and param(r, "counting") in (None, "automatic"))
-            work = "other"
-            if same_mode:
-                a_s, v_s = auto.get("samples_by_pass", {}), same_mode.get("samples_by_pass", {})
-                shared = set(a_s) & set(v_s)
-                if auto.get("draw_calls") == same_mode.get("draw_calls") and all(a_s[k] == v_s[k] for k in shared):
-                    work = "= volumes"
-            print(f"| {scene[:5]} | {view} | {light} | {size} | **{am / vm:.2f}** | {ran} | {cm / vm:.2f} "
-                  f"| {am - n:.0f} / {cm - n:.0f} / {vm - n:.0f} "
-                  f"| {hs.get('volume_fill', 0) / 1e3:.0f}k / {vs.get('volume_fill', 0) / 1e3:.0f}k "
-                  f"| {hs.get('volumes', 0) / 1e3:.1f}k / {vs.get('volumes', 0) / 1e3:.1f}k | {unsure} "
-                  f"| {err(auto)} / {err(always)} / {err(v)} % | {work} |")
+        yield from sorted(groups.items())
+
+
+def map_ms(gpu):
+    return sum(ms for name, ms in gpu.items() if name in ("shadow_map", "edge_map") or name.startswith("cube_face"))
+
+
+def passes_table(paths):
+    print("| scene | view | light | size | always: map / classify / mark+count / resolve ms | volumes: count / resolve ms "
+          "| always: map + classify vs volumes' count |")
+    print("|---|---|---|---|---|---|---|")
+    for (scene, view, light, size), rs in configurations(paths):
+        always = best(rs, lambda r: r["technique"] == "hybrid" and param(r, "classify") == "always_classify")
+        v = best(rs, lambda r: r["technique"] == "volumes")
+        if not (always and v):
+            continue
+        g, vg = always.get("gpu_ms", {}), v.get("gpu_ms", {})
+        m, c = map_ms(g), g.get("classify", 0.0)
+        print(f"| {scene[:5]} | {view} | {light} | {size} | {m:.1f} / {c:.1f} / "
+              f"{g.get('mark', 0.0) + g.get('volumes', 0.0):.1f} / {g.get('resolve', 0.0):.1f} "
+              f"| {vg.get('volumes', 0.0):.1f} / {vg.get('resolve', 0.0):.1f} "
+              f"| {m + c:.1f} vs {vg.get('volumes', 0.0):.1f} |")
+
+
+def main(paths):
+    if paths and paths[0] == "--passes":
+        passes_table(paths[1:])
+        return
+    print("| scene | view | light | size | auto / volumes | auto ran | always / volumes | own ms auto / always / volumes "
+          "| volume_fill always / volumes | count writes always / volumes | unsure | misclassified auto / always / volumes "
+          "| auto's work |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for (scene, view, light, size), rs in configurations(paths):
+        none = best(rs, lambda r: r["technique"] == "none")
+        auto = best(rs, lambda r: r["technique"] == "hybrid" and param(r, "classify") in (None, "auto")
+                    and param(r, "counting") in (None, "automatic"))
+        always = best(rs, lambda r: r["technique"] == "hybrid" and param(r, "classify") == "always_classify")
+        v = best(rs, lambda r: r["technique"] == "volumes")
+        if not (none and auto and always and v):
+            continue
+        n, vm = none["frame_ms"]["median"], v["frame_ms"]["median"]
+        am, cm = auto["frame_ms"]["median"], always["frame_ms"]["median"]
+        w, hh = map(int, size.split("x"))
+        hs, vs = always.get("samples_by_pass", {}), v.get("samples_by_pass", {})
+        ran = "classify" if "classify" in auto.get("samples_by_pass", {}) else "volumes"
+        # Without a map the hybrid marks nothing: every surface pixel is unsure.
+        unsure = "all (no map)" if "classify" not in hs else f"{100.0 * hs.get('mark', 0) / (w * hh):.1f} %"
+        err = lambda r: f"{100 * r['error']['misclassified']:.3f}"
+        same_mode = best(rs, lambda r: r["technique"] == "volumes" and param(r, "counting") in (None, "automatic"))
+        work = "other"
+        if same_mode:
+            a_s, v_s = auto.get("samples_by_pass", {}), same_mode.get("samples_by_pass", {})
+            shared = set(a_s) & set(v_s)
+            if auto.get("draw_calls") == same_mode.get("draw_calls") and all(a_s[k] == v_s[k] for k in shared):
+                work = "= volumes"
+        print(f"| {scene[:5]} | {view} | {light} | {size} | **{am / vm:.2f}** | {ran} | {cm / vm:.2f} "
+              f"| {am - n:.0f} / {cm - n:.0f} / {vm - n:.0f} "
+              f"| {hs.get('volume_fill', 0) / 1e3:.0f}k / {vs.get('volume_fill', 0) / 1e3:.0f}k "
+              f"| {hs.get('volumes', 0) / 1e3:.1f}k / {vs.get('volumes', 0) / 1e3:.1f}k | {unsure} "
+              f"| {err(auto)} / {err(always)} / {err(v)} % | {work} |")
 
 
 if __name__ == "__main__":
