@@ -1,8 +1,8 @@
-// `hybrid`: exact hard shadows at shadow-map cost where the map can be trusted. A 2D
-// shadow map (and an edge map of the silhouettes' light-space footprint) sorts every pixel
-// into lit, shadowed and unsure; shadow volumes (lib/volumes) are rasterized only over the
-// screen tiles holding unsure pixels, scissored, and count only where the stencil marks a
-// pixel unsure. The output equals the volumes'. docs/hybrid.md gives the argument for why
+// `hybrid`: exact hard shadows at shadow-map cost where the map can be trusted. A shadow
+// map (2D, or a point light's cube) and an edge map of the silhouettes' light-space
+// footprint sort every pixel into lit, shadowed and unsure; shadow volumes (lib/volumes)
+// are rasterized only over the screen tiles holding unsure pixels, scissored, and count
+// only where the stencil marks a pixel unsure. The output equals the volumes'. docs/hybrid.md gives the argument for why
 // the unsure set covers every pixel the map can get wrong, and the measured cost.
 #include "light_classifier.hpp"
 #include "path_selector.hpp"
@@ -266,9 +266,8 @@ private:
 
     // Classify when this call does and there is a map; otherwise plain volumes over the
     // whole viewport, unmarked, as the volumes plugin counts: chosen (the classification
-    // would cost more than it saves), or there is no map (a point light: no cube map here
-    // yet; no caster in the light's view), where every surface pixel is unsure and
-    // classifying would only confirm it.
+    // would cost more than it saves), or there is no map (no caster in the light's view),
+    // where every surface pixel is unsure and classifying would only confirm it.
     plugin::PassPlan plan_classify(plugin::PassContext& c) {
         if (call_.done) return {ANTUMBRA_OK, false};
         const antumbra_plugin_frame& frame = *c.call.frame;
