@@ -119,47 +119,50 @@ TEST_CASE("forced paths: both exact, the same mask, each reported", "[path]") {
 }
 
 TEST_CASE("auto follows the injected cost: no map while plain volumes are cheaper", "[path][auto]") {
-    SceneUnderTest sut(model_on_ground("simple/teapot.glb", ANTUMBRA_LIGHT_DIRECTIONAL), kWidth, kHeight, {},
-                       hybrid_plugin_path());
-    const Camera camera = framing_camera(sut.scene(), kWidth, kHeight);
-    for (const bool classifying_is_dearer : {true, false}) {
-        INFO((classifying_is_dearer ? "classifying costs 30 ms, volumes 10" : "classifying 10 ms, volumes 30"));
-        Kept kept;
-        Costs costs = classifying_is_dearer ? Costs{30.0, 10.0} : Costs{10.0, 30.0};
-        REQUIRE(kept.ext->set_cost_source(kept.instance, &injected, &costs) == ANTUMBRA_OK);
-        // Warm-up (3 measured calls on the classify path), then a probe of 3 on the volumes.
-        std::vector<uint32_t> paths;
-        Frame f;
-        for (int call = 0; call < 8; ++call) {
-            f = sut.render(camera, kept_options(kept, kAuto));
-            REQUIRE(f.status == ANTUMBRA_OK);
-            paths.push_back(kept.last().path);
+    for (const antumbra_light_type type : {uint32_t(ANTUMBRA_LIGHT_DIRECTIONAL), uint32_t(ANTUMBRA_LIGHT_POINT)}) {
+        SceneUnderTest sut(model_on_ground("simple/teapot.glb", type), kWidth, kHeight, {}, hybrid_plugin_path());
+        const Camera camera = framing_camera(sut.scene(), kWidth, kHeight);
+        const std::string map_pass = type == ANTUMBRA_LIGHT_POINT ? "edge_map" : "shadow_map";
+        for (const bool classifying_is_dearer : {true, false}) {
+            INFO(antumbra::host::light_type_name(type));
+            INFO((classifying_is_dearer ? "classifying costs 30 ms, volumes 10" : "classifying 10 ms, volumes 30"));
+            Kept kept;
+            Costs costs = classifying_is_dearer ? Costs{30.0, 10.0} : Costs{10.0, 30.0};
+            REQUIRE(kept.ext->set_cost_source(kept.instance, &injected, &costs) == ANTUMBRA_OK);
+            // Warm-up (3 measured calls on the classify path), then a probe of 3 on the volumes.
+            std::vector<uint32_t> paths;
+            Frame f;
+            for (int call = 0; call < 8; ++call) {
+                f = sut.render(camera, kept_options(kept, kAuto));
+                REQUIRE(f.status == ANTUMBRA_OK);
+                paths.push_back(kept.last().path);
+            }
+            CHECK(costs.calls == 8);
+            const std::vector<uint32_t> c3 = {1, 1, 1}, v3 = {2, 2, 2};
+            CHECK(std::vector<uint32_t>(paths.begin(), paths.begin() + 3) == c3);
+            CHECK(std::vector<uint32_t>(paths.begin() + 3, paths.begin() + 6) == v3);
+            const antumbra_hybrid_path_info info = kept.last();
+            CHECK(info.reason == ANTUMBRA_HYBRID_REASON_MEASURED);
+            CHECK(info.classify_ms == costs.classify_ms);
+            CHECK(info.volumes_ms == costs.volumes_ms);
+            CHECK(info.calls_until_probe > 0);
+            if (classifying_is_dearer) {
+                CHECK(info.path == ANTUMBRA_HYBRID_PATH_VOLUMES);
+                CHECK(!has_pass(f.stats, map_pass.c_str()));
+                CHECK(!has_pass(f.stats, "classify"));
+            } else {
+                CHECK(info.path == ANTUMBRA_HYBRID_PATH_CLASSIFY);
+                CHECK(has_pass(f.stats, "classify"));
+            }
+            const ReferenceImage reference(sut.scene(), camera, sut.scene().lights[0], f);
+            check_exact(reference, f, "teapot | auto, injected", kWidth * kHeight / 5);
+            // A forced mode ignores the source and the chooser.
+            const Frame forced = sut.render(camera, kept_options(kept, kAlways));
+            CHECK(kept.last().reason == ANTUMBRA_HYBRID_REASON_FORCED);
+            CHECK(costs.calls == 8);
+            REQUIRE(forced.status == ANTUMBRA_OK);
+            CHECK(kept.ext->set_cost_source(nullptr, nullptr, nullptr) == ANTUMBRA_ERROR_INVALID_ARGUMENT);
         }
-        CHECK(costs.calls == 8);
-        const std::vector<uint32_t> c3 = {1, 1, 1}, v3 = {2, 2, 2};
-        CHECK(std::vector<uint32_t>(paths.begin(), paths.begin() + 3) == c3);
-        CHECK(std::vector<uint32_t>(paths.begin() + 3, paths.begin() + 6) == v3);
-        const antumbra_hybrid_path_info info = kept.last();
-        CHECK(info.reason == ANTUMBRA_HYBRID_REASON_MEASURED);
-        CHECK(info.classify_ms == costs.classify_ms);
-        CHECK(info.volumes_ms == costs.volumes_ms);
-        CHECK(info.calls_until_probe > 0);
-        if (classifying_is_dearer) {
-            CHECK(info.path == ANTUMBRA_HYBRID_PATH_VOLUMES);
-            CHECK(!has_pass(f.stats, "shadow_map"));
-            CHECK(!has_pass(f.stats, "classify"));
-        } else {
-            CHECK(info.path == ANTUMBRA_HYBRID_PATH_CLASSIFY);
-            CHECK(has_pass(f.stats, "classify"));
-        }
-        const ReferenceImage reference(sut.scene(), camera, sut.scene().lights[0], f);
-        check_exact(reference, f, "teapot | auto, injected", kWidth * kHeight / 5);
-        // A forced mode ignores the source and the chooser.
-        const Frame forced = sut.render(camera, kept_options(kept, kAlways));
-        CHECK(kept.last().reason == ANTUMBRA_HYBRID_REASON_FORCED);
-        CHECK(costs.calls == 8);
-        REQUIRE(forced.status == ANTUMBRA_OK);
-        CHECK(kept.ext->set_cost_source(nullptr, nullptr, nullptr) == ANTUMBRA_ERROR_INVALID_ARGUMENT);
     }
 }
 
