@@ -13,6 +13,7 @@ layout(location = 5) uniform uint u_vertices_per_record;
 layout(location = 6) uniform float u_extrusion;
 layout(location = 7) uniform uint u_count;
 layout(location = 8) uniform uint u_with_caps;
+layout(location = 9) uniform uint u_side_direction;
 
 vec3 mesh_position(uint v) {
     return vec3(mesh_positions[3u * v], mesh_positions[3u * v + 1u], mesh_positions[3u * v + 2u]);
@@ -50,10 +51,10 @@ vec4 near_cap(vec4 clip) {
 
 // Corners of the side quad over an edge lo -> hi (kForward) or hi -> lo (kReverse), as
 // 0 = lo, 1 = hi, 2 = lo extruded, 3 = hi extruded. Both directions split the quad along the
-// same diagonal (hi, lo extruded) and reverse a triangle by swapping its last two corners
-// only, so opposite quads of one edge are the same triangles from the same first corner: the
-// rasterizer sets up the same depth plane bit for bit and they cancel on every pixel, even
-// where a surface passes through them (the start of every side quad lies on the surface).
+// same diagonal (hi, lo extruded) and reverse a triangle by swapping its last two corners.
+// A silhouette record draws one of them per edge, so nothing has to cancel it; per-triangle
+// volumes, where opposite quads of one edge must cancel pixel for pixel, draw both of a pair
+// in kForward's order instead (kTriangleGeometry's `side` says why swapping is not enough).
 const uint kForward[6] = uint[6](1u, 0u, 2u, 1u, 2u, 3u);
 const uint kReverse[6] = uint[6](1u, 2u, 0u, 1u, 3u, 2u);
 )";
@@ -195,8 +196,7 @@ void emit(vec4 p) {
 }
 
 // Lexicographic order of positions: the same on both triangles of a shared edge, so both
-// build its side quad from the same corners in the same order (see kForward in the common
-// code).
+// name its corners lo and hi alike.
 bool before(vec3 a, vec3 b) {
     if (a.x != b.x) return a.x < b.x;
     if (a.y != b.y) return a.y < b.y;
@@ -210,19 +210,25 @@ void triangle(vec4 a, vec4 b, vec4 c) {
     EndPrimitive();
 }
 
-// The side quad over the directed edge x -> y of a light-oriented triangle, as kForward and
-// kReverse of the common code lay it out.
+// The side quad over the directed edge x -> y of a light-oriented triangle. The two triangles
+// on an interior edge give it in opposite directions, and their quads must cancel on every
+// pixel, also where a surface passes through them (every side quad starts on its surface, and
+// near a grazing light it lies within depth precision of the receiver for its whole length).
+// Swapping corners to reverse a quad is not enough for that: clipping (the far corners are at
+// w = 0) and triangle setup run their arithmetic in vertex order, so a reversed primitive can
+// get other clipped vertices, another fan and other rounding of its depth plane, and the pair
+// leaves dotted lines of +-1 counts. So every quad is emitted in one canonical order, corners
+// lo, hi (kForward of the common code), and only the draw decides its sign: u_side_direction 0
+// draws the quads whose edge runs lo -> hi with the counting operations, 1 draws those running
+// hi -> lo with front and back operations swapped (VolumeRenderer::draw). Both quads of a pair
+// are then the same primitive with the same corners in the same order, rasterized identically.
 void side(vec3 x, vec4 x_clip, vec4 x_far, vec3 y, vec4 y_clip, vec4 y_far) {
     bool forward = before(x, y);
+    if (forward != (u_side_direction == 0u)) return;
     vec4 lo = forward ? x_clip : y_clip, hi = forward ? y_clip : x_clip;
     vec4 lo_far = forward ? x_far : y_far, hi_far = forward ? y_far : x_far;
-    if (forward) {
-        triangle(hi, lo, lo_far);
-        if (!extrudes_to_one_point()) triangle(hi, lo_far, hi_far);
-    } else {
-        triangle(hi, lo_far, lo);
-        if (!extrudes_to_one_point()) triangle(hi, hi_far, lo_far);
-    }
+    triangle(hi, lo, lo_far);
+    if (!extrudes_to_one_point()) triangle(hi, lo_far, hi_far);
 }
 
 void main() {
@@ -236,7 +242,7 @@ void main() {
     side(p0, c0, f0, p1, c1, f1);
     side(p1, c1, f1, p2, c2, f2);
     side(p2, c2, f2, p0, c0, f0);
-    if (u_with_caps == 0u) return;
+    if (u_with_caps == 0u || u_side_direction != 0u) return;
     triangle(near_cap(c0), near_cap(c1), near_cap(c2));
     if (!extrudes_to_one_point()) triangle(f0, f2, f1);
 }

@@ -16,7 +16,9 @@ enum VolumeUniform : int {
     kVerticesPerRecord = 5, // uint, 6 (two triangles per side quad) or 3 (one triangle to a point at infinity)
     kExtrusion = 6,         // float, 0: extrude to infinity; > 0: object-space length of a finite extrusion
     kCount = 7,             // uint, items of a compute dispatch
-    kWithCaps = 8           // uint, per-triangle volumes: emit near and far caps (z-fail)
+    kWithCaps = 8,          // uint, per-triangle volumes: emit near and far caps (z-fail)
+    kSideDirection = 9      // uint, per-triangle volumes: 0 emits the side quads whose edge runs in
+                            // canonical order, 1 the others (drawn in canonical order, swapped ops)
 };
 
 // Uniform locations of the full-screen passes (the light pass also has the unlocated

@@ -202,8 +202,16 @@ void VolumeRenderer::draw(const GladGLContext& gl, gl::PassProfiler& profiler, c
             set_volume_uniforms(gl, triangles, p, projection, nudge);
             gl.ProgramUniform1ui(triangles, s::kWithCaps, p.z_fail ? 1u : 0u);
             gl.UseProgram(triangles);
-            gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(p.list->count * 3));
-            profiler.count_draw(p.list->count);
+            // Two draws of the list: the side quads whose edge runs in canonical order (and
+            // the caps), then the opposite ones, emitted in the same canonical corner order so
+            // each pair rasterizes identically, counted with front and back swapped (the
+            // geometry shader's `side` explains why).
+            for (GLuint direction : {0u, 1u}) {
+                if (!probe) counting_state(gl, p.z_fail, p.mirrored != (direction == 1u), depth);
+                gl.ProgramUniform1ui(triangles, s::kSideDirection, direction);
+                gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(p.list->count * 3));
+                profiler.count_draw(direction == 0u ? p.list->count : 0);
+            }
         }
     }
 }

@@ -11,6 +11,7 @@
 #include "host/camera.hpp"
 #include "host/default_scene.hpp"
 #include "host/gltf_loader.hpp"
+#include "reference/metrics.hpp"
 
 #include <cstdio>
 
@@ -63,6 +64,55 @@ double bound_for(Placement placement, const std::string& model, double height) {
     return 0.003;
 }
 
+// The model on the ground and a point light `height` above the ground, placed as `placement` says.
+Scene near_light_scene(const char* asset, Placement placement, double height) {
+    Scene scene = model_on_ground(asset, "near");
+    glm::dvec3 light;
+    if (placement == Placement::beyond_edge) {
+        const antumbra::host::Bounds b = scene.bounds();
+        light = glm::dvec3(b.center().x + 0.6 * (b.max.x - b.min.x), height, b.center().z + 0.2 * (b.max.z - b.min.z));
+    } else {
+        Scene alone;  // the model's own extent (model_on_ground centres it on the origin)
+        antumbra::host::load_gltf(antumbra::host::asset_path(asset), alone);
+        const antumbra::host::Bounds m = alone.bounds();
+        light = glm::dvec3(0.6 * (m.max.x - m.min.x), height, 0.2 * (m.max.z - m.min.z));
+    }
+    scene.lights = {point_light(light)};
+    return scene;
+}
+
+// Dots: compared pixels of the ground that the reference lights and the technique shadows,
+// with no compared pixel the reference shadows among their 8 neighbours, so they lie on no
+// shadow edge (where a mask may differ by a pixel). With volumes they are where side quads
+// that should cancel did not, or where one ties with the ground in depth.
+uint64_t count_dots(const Comparison& c, int ground) {
+    namespace ref = antumbra::reference;
+    const Frame& f = c.frame;
+    ref::RasterSurfaces raster;
+    raster.instance.assign(f.instance.begin(), f.instance.end());
+    raster.triangle.resize(f.primitive.size());
+    for (size_t i = 0; i < f.primitive.size(); ++i)
+        raster.triangle[i] = f.instance[i] < 0 ? ref::kNoTriangle : uint32_t(f.primitive[i]);
+    auto compared = [&](int x, int y) {
+        return x >= 0 && y >= 0 && x < f.width && y < f.height &&
+               ref::compared_as(c.reference, &raster, f.index(x, y)) == ref::ComparedAs::compared;
+    };
+    uint64_t dots = 0;
+    for (int y = 0; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x) {
+            const size_t i = f.index(x, y);
+            if (!compared(x, y) || f.instance[i] != ground) continue;
+            if (c.reference.value[i] < 0.5f || f.visibility[i] >= 0.5f) continue;
+            bool on_shadow_edge = false;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    if (compared(x + dx, y + dy) && c.reference.value[f.index(x + dx, y + dy)] < 0.5f)
+                        on_shadow_edge = true;
+            dots += !on_shadow_edge;
+        }
+    return dots;
+}
+
 }  // namespace
 
 TEST_CASE("near light: a point light 1e-4 to 1 above a large receiver, cubemap at its defaults and volumes",
@@ -75,19 +125,7 @@ TEST_CASE("near light: a point light 1e-4 to 1 above a large receiver, cubemap a
     for (const Model& model : {Model{"spot/spot.glb", "spot"}, Model{"simple/teapot.glb", "teapot"},
                                Model{"bunny_closed_144k/bunny_closed_144k.glb", "bunny"}}) {
         for (double height : {1e-4, 1e-3, 1e-2, 0.1, 1.0}) {
-            Scene scene = model_on_ground(model.asset, "near");
-            glm::dvec3 light;
-            if (placement == Placement::beyond_edge) {
-                const antumbra::host::Bounds b = scene.bounds();
-                light = glm::dvec3(b.center().x + 0.6 * (b.max.x - b.min.x), height,
-                                   b.center().z + 0.2 * (b.max.z - b.min.z));
-            } else {
-                Scene alone;  // the model's own extent (model_on_ground centres it on the origin)
-                antumbra::host::load_gltf(antumbra::host::asset_path(model.asset), alone);
-                const antumbra::host::Bounds m = alone.bounds();
-                light = glm::dvec3(0.6 * (m.max.x - m.min.x), height, 0.2 * (m.max.z - m.min.z));
-            }
-            scene.lights = {point_light(light)};
+            Scene scene = near_light_scene(model.asset, placement, height);
             ReferenceWorld rw(scene);
             const char* where = placement == Placement::over_ground ? "over" : "beyond";
             char name[64];
@@ -112,6 +150,45 @@ TEST_CASE("near light: a point light 1e-4 to 1 above a large receiver, cubemap a
                 CHECK(v.off_edges <= 4e-4 * double(v.compared));
             else
                 CHECK(v.false_shadow <= 1.5e-3 * double(v.compared));
+        }
+    }
+}
+
+// The per-triangle volumes' dotted lines (issue 17). Every interior edge of the ground carries
+// two opposite side quads, one from each triangle on it, and with a light just above the
+// ground both lie within depth precision of the ground over their whole length, so any
+// difference in how the two are clipped or set up shows as a +-1 count: a dot of false shadow
+// on the ground far from any shadow edge (304 to 1,083 of about 59,000 compared pixels at 1e-4
+// beyond the edge when the reversed quad swapped two corners). Built from one canonical corner
+// order they are the same primitive and cancel exactly. Over the ground no boundary edge faces
+// the light, so there must be no dot at all. Beyond the edge, the ground's own boundary edge
+// nearest the light has a single side quad just under the whole ground, a depth tie no
+// construction removes (docs/reliability.md): both constructions are held to the bound the
+// first test holds silhouettes to there.
+TEST_CASE("near light: per-triangle and silhouette volumes leave no dotted lines on a tessellated receiver",
+          "[accuracy][volumes][near-light][dots]") {
+    for (const Placement placement : {Placement::over_ground, Placement::beyond_edge})
+    for (const char* asset : {"spot/spot.glb", "simple/teapot.glb", "bunny_closed_144k/bunny_closed_144k.glb"})
+    for (double height : {1e-4, 1e-3, 1e-2}) {
+        Scene scene = near_light_scene(asset, placement, height);
+        const int ground = int(scene.instances.size()) - 1;
+        ReferenceWorld rw(scene);
+        for (int construction : {0, 1}) {
+            Technique volumes("volumes");
+            volumes.set("construction", construction);
+            uint64_t dots = 0, compared = 0;
+            for (const Camera& cam : antumbra::host::standard_views(rw.scene().bounds(), kImage, kImage)) {
+                const Comparison c = rw.compare(volumes, 0, cam);
+                dots += count_dots(c, ground);
+                compared += c.accuracy.hard.compared;
+            }
+            INFO(asset << ", light " << height << (placement == Placement::over_ground ? " over the ground" : " beyond the edge")
+                       << ", " << (construction == 0 ? "per-triangle" : "silhouette") << ": " << dots << " dots of "
+                       << compared << " compared pixels");
+            if (placement == Placement::over_ground)
+                CHECK(dots == 0);
+            else
+                CHECK(double(dots) <= 1.5e-3 * double(compared));
         }
     }
 }
