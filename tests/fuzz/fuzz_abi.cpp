@@ -2,17 +2,23 @@
 // arbitrary descriptors: meshes (CPU arrays sized to what they claim, GL buffers with any
 // offsets and counts), instances (any matrix bits), lights (any struct bytes), parameters
 // (any id and value) and frames (any viewport, matrices, texture names) rendered by every
-// plugin. Every call must return a status; none may crash, leak or touch memory it was
-// not given, and the GL context must hold no error afterwards.
+// plugin; light batches (any light lists and outputs), the planner (any calibration text,
+// policy, light list and outputs), light culling, cache budgets and invalidation, and
+// position updates. Every call must return a status; none may crash, leak or touch memory
+// it was not given, and the GL context must hold no error afterwards.
 #include "host/antumbra_bridge.hpp"
 #include "host/egl_context.hpp"
 #include "host/gbuffer.hpp"
+
+#include <antumbra/planner.h>
 
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -24,7 +30,15 @@ struct World {
     Library lib{0, kLogSilent};
     GBuffer gbuffer{gl.gl(), 16, 16};
     std::vector<antumbra_technique*> techniques;
+    std::vector<uint32_t> outputs;  // R8 textures of the G-buffer's size, for batches and plans
+    std::string calibration_path = "/tmp/fuzz_abi_calibration_" + std::to_string(getpid()) + ".json";
     World() {
+        for (int i = 0; i < 4; ++i) {
+            GLuint t = 0;
+            gl.gl().CreateTextures(GL_TEXTURE_2D, 1, &t);
+            gl.gl().TextureStorage2D(t, 1, GL_R8, 16, 16);
+            outputs.push_back(t);
+        }
         lib.scan_plugins();
         for (antumbra_plugin* p : lib.plugins()) {
             antumbra_technique* t = nullptr;
@@ -94,6 +108,61 @@ void add_mesh(FuzzedDataProvider& in, antumbra_scene* scene, std::vector<antumbr
     if (buffers[0]) gl.DeleteBuffers(2, buffers);
 }
 
+// A frame with any matrices, viewport and texture names, or the G-buffer's own targets.
+antumbra_frame_desc fuzzed_frame(FuzzedDataProvider& in) {
+    antumbra_frame_desc f{};
+    f.struct_size = in.ConsumeBool() ? sizeof f : in.ConsumeIntegral<uint32_t>();
+    fill_doubles(in, f.view, 16);
+    fill_doubles(in, f.projection, 16);
+    if (in.ConsumeBool()) { f.projection[11] = -1.0; f.projection[15] = 0.0; }  // perspective-like
+    for (int k = 0; k < 4; ++k)
+        f.viewport[k] = in.ConsumeBool() ? in.ConsumeIntegralInRange<int32_t>(0, 16) : in.ConsumeIntegral<int32_t>();
+    const antumbra_frame_desc good = g_world->gbuffer.frame(Camera{});
+    f.depth_texture = in.ConsumeBool() ? good.depth_texture : in.ConsumeIntegralInRange<uint32_t>(0, 64);
+    f.output_texture = in.ConsumeBool() ? good.output_texture : in.ConsumeIntegralInRange<uint32_t>(0, 64);
+    f.normal_texture = in.ConsumeBool() ? good.normal_texture : in.ConsumeIntegralInRange<uint32_t>(0, 64);
+    f.depth_stencil = in.ConsumeBool() ? good.depth_stencil : antumbra_gl_image{in.ConsumeIntegralInRange<uint32_t>(0, 64), in.ConsumeIntegral<uint32_t>()};
+    f.stencil_mask = in.ConsumeIntegral<uint32_t>();
+    f.depth_range = in.ConsumeIntegralInRange<uint32_t>(0, 2);
+    f.normal_encoding = in.ConsumeIntegralInRange<uint32_t>(0, 2);
+    return f;
+}
+
+// Output texture names for a batch or a plan: the world's own outputs (colour-renderable,
+// the G-buffer's size), the G-buffer's depth (not colour-renderable) or any name.
+std::vector<uint32_t> fuzzed_outputs(FuzzedDataProvider& in, size_t count) {
+    std::vector<uint32_t> names(count);
+    for (uint32_t& n : names) {
+        switch (in.ConsumeIntegralInRange<int>(0, 2)) {
+        case 0: n = g_world->outputs[in.ConsumeIntegralInRange<size_t>(0, g_world->outputs.size() - 1)]; break;
+        case 1: n = g_world->gbuffer.frame(Camera{}).depth_texture; break;
+        default: n = in.ConsumeIntegralInRange<uint32_t>(0, 64); break;
+        }
+    }
+    return names;
+}
+
+// A calibration file for the planner: any text, or a valid header with fuzzed entries.
+std::string fuzzed_calibration(FuzzedDataProvider& in) {
+    if (in.ConsumeBool()) return in.ConsumeRandomLengthString(2048);
+    std::string text = "{\"format\": \"antumbra-calibration/1\", \"unshadowed_ms\": " +
+                       std::to_string(any_double(in)) + ", \"techniques\": [";
+    const int entries = in.ConsumeIntegralInRange<int>(0, 4);
+    for (int i = 0; i < entries; ++i) {
+        text += i ? ", {" : "{";
+        text += "\"technique\": \"" + std::string(in.PickValueInArray({"none", "shadowmap", "cubemap", "volumes", "pcss",
+                                                                            "arealight", "ssao", "hybrid", "x"})) + "\"";
+        text += ", \"light\": \"" + std::string(in.PickValueInArray({"directional", "spot", "point", "rect", "disc",
+                                                                        "sphere", "ao", "?"})) + "\"";
+        for (const char* key : {"cost_ratio", "cached_ratio", "misclassified", "mae"})
+            if (in.ConsumeBool()) text += std::string(", \"") + key + "\": " + std::to_string(any_double(in));
+        if (in.ConsumeBool())
+            text += ", \"params\": {\"" + in.ConsumeRandomLengthString(12) + "\": " + std::to_string(any_double(in)) + "}";
+        text += "}";
+    }
+    return text + "]}";
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -119,7 +188,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         return in.ConsumeIntegral<uint32_t>();
     };
     for (int step = 0; step < 24 && in.remaining_bytes() > 0; ++step) {
-        switch (in.ConsumeIntegralInRange<int>(0, 6)) {
+        switch (in.ConsumeIntegralInRange<int>(0, 10)) {
         case 0: add_mesh(in, scene, meshes); break;
         case 1: case 2: {
             antumbra_instance_desc d{};
@@ -163,26 +232,114 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         }
         case 5: {
             antumbra_technique* t = w.techniques[in.ConsumeIntegralInRange<size_t>(0, w.techniques.size() - 1)];
-            antumbra_frame_desc f{};
-            f.struct_size = in.ConsumeBool() ? sizeof f : in.ConsumeIntegral<uint32_t>();
-            fill_doubles(in, f.view, 16);
-            fill_doubles(in, f.projection, 16);
-            if (in.ConsumeBool()) { f.projection[11] = -1.0; f.projection[15] = 0.0; }  // perspective-like
-            for (int k = 0; k < 4; ++k)
-                f.viewport[k] = in.ConsumeBool() ? in.ConsumeIntegralInRange<int32_t>(0, 16) : in.ConsumeIntegral<int32_t>();
-            const antumbra_frame_desc good = w.gbuffer.frame(Camera{});
-            f.depth_texture = in.ConsumeBool() ? good.depth_texture : in.ConsumeIntegralInRange<uint32_t>(0, 64);
-            f.output_texture = in.ConsumeBool() ? good.output_texture : in.ConsumeIntegralInRange<uint32_t>(0, 64);
-            f.normal_texture = in.ConsumeBool() ? good.normal_texture : in.ConsumeIntegralInRange<uint32_t>(0, 64);
-            f.depth_stencil = in.ConsumeBool() ? good.depth_stencil : antumbra_gl_image{in.ConsumeIntegralInRange<uint32_t>(0, 64), in.ConsumeIntegral<uint32_t>()};
-            f.stencil_mask = in.ConsumeIntegral<uint32_t>();
-            f.depth_range = in.ConsumeIntegralInRange<uint32_t>(0, 2);
-            f.normal_encoding = in.ConsumeIntegralInRange<uint32_t>(0, 2);
+            antumbra_frame_desc f = fuzzed_frame(in);
             antumbra_stats stats{};
             stats.struct_size = sizeof stats;
             stats.flags = in.ConsumeIntegralInRange<uint32_t>(0, 4);
             const antumbra_light light{lights.empty() || in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, 2) : pick_id(lights)};
             antumbra_technique_render(t, scene, light, &f, in.ConsumeBool() ? &stats : nullptr);
+            break;
+        }
+        case 6: {  // a light batch
+            antumbra_technique* t = w.techniques[in.ConsumeIntegralInRange<size_t>(0, w.techniques.size() - 1)];
+            std::vector<antumbra_light> batch(in.ConsumeIntegralInRange<size_t>(0, 6));
+            for (antumbra_light& l : batch) l.id = in.ConsumeBool() ? pick_id(lights) : in.ConsumeIntegralInRange<uint32_t>(0, 2);
+            antumbra_frame_desc f = fuzzed_frame(in);
+            if (in.ConsumeBool()) f.output_texture = 0;
+            const std::vector<uint32_t> names = fuzzed_outputs(in, batch.size());
+            antumbra_light_outputs outputs{};
+            outputs.struct_size = in.ConsumeBool() ? sizeof outputs : in.ConsumeIntegral<uint32_t>();
+            outputs.kind = in.ConsumeIntegralInRange<uint32_t>(0, 2);
+            outputs.textures = in.ConsumeBool() ? names.data() : nullptr;
+            outputs.array_texture = in.ConsumeIntegralInRange<uint32_t>(0, 64);
+            outputs.first_layer = in.ConsumeIntegral<uint32_t>();
+            std::vector<antumbra_light_stats> per_light(batch.size());
+            for (antumbra_light_stats& s : per_light) s.struct_size = in.ConsumeBool() ? sizeof s : in.ConsumeIntegral<uint32_t>();
+            antumbra_stats stats{};
+            stats.struct_size = sizeof stats;
+            stats.flags = in.ConsumeIntegralInRange<uint32_t>(0, 4);
+            const uint32_t count = in.ConsumeBool() ? uint32_t(batch.size()) : in.ConsumeIntegralInRange<uint32_t>(0, 300);
+            // The library reads `count` entries of every array: give it that many.
+            batch.resize(std::max<size_t>(batch.size(), count));
+            std::vector<uint32_t> padded = names;
+            padded.resize(batch.size());
+            if (outputs.textures) outputs.textures = padded.data();
+            per_light.resize(batch.size(), antumbra_light_stats{sizeof(antumbra_light_stats), 0, 0, 0, 0, 0});
+            antumbra_technique_render_lights(t, scene, batch.empty() || in.ConsumeBool() ? batch.data() : nullptr, count, &f,
+                                             in.ConsumeBool() ? &outputs : nullptr, in.ConsumeBool() ? &stats : nullptr,
+                                             in.ConsumeBool() ? per_light.data() : nullptr);
+            break;
+        }
+        case 7: {  // the planner: a calibration, a plan, its execution
+            antumbra_planner_desc d{};
+            d.struct_size = in.ConsumeBool() ? sizeof d : in.ConsumeIntegral<uint32_t>();
+            d.reserved = in.ConsumeBool() ? 0u : in.ConsumeIntegral<uint32_t>();
+            if (in.ConsumeBool()) {
+                const std::string text = fuzzed_calibration(in);
+                if (FILE* file = std::fopen(w.calibration_path.c_str(), "wb")) {
+                    std::fwrite(text.data(), 1, text.size(), file);
+                    std::fclose(file);
+                }
+                d.calibration_path = w.calibration_path.c_str();
+            }
+            antumbra_planner* planner = nullptr;
+            if (antumbra_planner_create(ctx, &d, &planner) != ANTUMBRA_OK) break;
+            antumbra_plan_policy policy{};
+            policy.struct_size = in.ConsumeBool() ? sizeof policy : in.ConsumeIntegral<uint32_t>();
+            policy.kind = in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, 2) : in.ConsumeIntegral<uint32_t>();
+            policy.flags = in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, 31) : in.ConsumeIntegral<uint32_t>();
+            policy.reserved = in.ConsumeBool() ? 0u : in.ConsumeIntegral<uint32_t>();
+            policy.max_misclassified = in.ConsumeBool() ? 0.0 : any_double(in);
+            policy.max_mae = in.ConsumeBool() ? 0.0 : any_double(in);
+            policy.budget_ms = any_double(in);
+            std::vector<antumbra_light> planned(in.ConsumeIntegralInRange<size_t>(0, 4));
+            for (antumbra_light& l : planned) l.id = pick_id(lights);
+            const antumbra_frame_desc f = fuzzed_frame(in);
+            if (antumbra_plan(planner, scene, planned.data(), uint32_t(planned.size()), &f, &policy) == ANTUMBRA_OK) {
+                const uint32_t entries = antumbra_plan_entry_count(planner);
+                antumbra_plan_entry entry{};
+                entry.struct_size = in.ConsumeBool() ? sizeof entry : in.ConsumeIntegral<uint32_t>();
+                antumbra_plan_get_entry(planner, in.ConsumeIntegralInRange<uint32_t>(0, entries + 1), &entry);
+                const std::vector<uint32_t> names = fuzzed_outputs(in, entries);
+                const antumbra_frame_desc at = in.ConsumeBool() ? f : fuzzed_frame(in);
+                antumbra_plan_execute(planner, scene, &at, names.empty() && in.ConsumeBool() ? nullptr : names.data(),
+                                      in.ConsumeIntegralInRange<uint32_t>(0, 8));
+            }
+            (void)std::strlen(antumbra_plan_report(planner));
+            antumbra_planner_destroy(planner);
+            break;
+        }
+        case 8: {  // culling, cache budgets and invalidation
+            antumbra_technique* t = w.techniques[in.ConsumeIntegralInRange<size_t>(0, w.techniques.size() - 1)];
+            const antumbra_frame_desc f = fuzzed_frame(in);
+            antumbra_skip_reason reason = 0;
+            antumbra_light_cull(scene, antumbra_light{pick_id(lights)}, &f, in.ConsumeBool() ? &reason : nullptr);
+            antumbra_technique_set_culling(t, in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, 4) : in.ConsumeIntegral<uint32_t>());
+            antumbra_technique_set_cache_budget(t, in.ConsumeIntegral<uint64_t>());
+            antumbra_technique_invalidate(t, scene, antumbra_light{in.ConsumeBool() ? 0u : pick_id(lights)});
+            break;
+        }
+        case 9: {  // new positions for a mesh
+            if (meshes.empty()) break;
+            antumbra_mesh_positions_desc d{};
+            d.struct_size = in.ConsumeBool() ? sizeof d : in.ConsumeIntegral<uint32_t>();
+            d.vertex_count = in.ConsumeIntegralInRange<uint32_t>(0, 64);
+            d.position_stride = in.ConsumeBool() ? 0 : in.ConsumeIntegralInRange<uint32_t>(0, 40);
+            std::vector<float> positions(size_t(d.vertex_count) * std::max<uint32_t>(d.position_stride, 12) / 4 + 3);
+            for (float& v : positions) v = float(any_double(in));
+            GLuint buffer = 0;
+            if (in.ConsumeBool()) {
+                d.positions = positions.data();
+            } else {
+                w.gl.gl().CreateBuffers(1, &buffer);
+                w.gl.gl().NamedBufferStorage(buffer, GLsizeiptr(positions.size() * 4), positions.data(), 0);
+                d.gl_position_buffer = in.ConsumeBool() ? buffer : in.ConsumeIntegralInRange<uint32_t>(0, 64);
+                d.gl_position_stride = d.position_stride;
+                d.gl_position_offset = in.ConsumeBool() ? in.ConsumeIntegralInRange<uint64_t>(0, 64) : in.ConsumeIntegral<uint64_t>();
+            }
+            d.reserved = in.ConsumeBool() ? 0u : in.ConsumeIntegral<uint32_t>();
+            antumbra_mesh_update_positions(scene, antumbra_mesh{pick_id(meshes)}, &d);
+            if (buffer) w.gl.gl().DeleteBuffers(1, &buffer);
             break;
         }
         default:

@@ -1,8 +1,8 @@
 # Reliability (issue 17): the crashes, accepted bad input and unclear messages an outside
 # tester found, each kept as a test; the CLI bad-input battery; a bounded soak; fuzzing.
 antumbra_add_test(antumbra-reliability-tests
-    SOURCES test_crashes.cpp test_bad_input.cpp test_messages.cpp test_soak.cpp
-    LIBRARIES antumbra_host)
+    SOURCES test_crashes.cpp test_bad_input.cpp test_planner_input.cpp test_messages.cpp test_soak.cpp
+    LIBRARIES antumbra_host antumbra_gl)
 target_include_directories(antumbra-reliability-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/abi)
 set_tests_properties(antumbra-reliability-tests PROPERTIES
     ENVIRONMENT "ANTUMBRA_BUILD_PLUGIN_DIR=${ANTUMBRA_PLUGIN_DIR}")
