@@ -10,6 +10,7 @@
 #include "host/egl_context.hpp"
 #include "host/gbuffer.hpp"
 
+#include <antumbra/ext/hybrid_path.h>
 #include <antumbra/planner.h>
 
 #include <fuzzer/FuzzedDataProvider.h>
@@ -317,6 +318,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             antumbra_technique_set_culling(t, in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, 4) : in.ConsumeIntegral<uint32_t>());
             antumbra_technique_set_cache_budget(t, in.ConsumeIntegral<uint64_t>());
             antumbra_technique_invalidate(t, scene, antumbra_light{in.ConsumeBool() ? 0u : pick_id(lights)});
+            // Extensions by any id; the hybrid's path report before and after renders.
+            void* instance = nullptr;
+            const std::string id = in.ConsumeBool() ? std::string(ANTUMBRA_EXT_HYBRID_PATH) : in.ConsumeRandomLengthString(40);
+            const void* ext = antumbra_technique_get_extension(t, id.c_str(), in.ConsumeBool() ? &instance : nullptr);
+            if (ext && id == ANTUMBRA_EXT_HYBRID_PATH) {
+                const auto* path = static_cast<const antumbra_ext_hybrid_path*>(ext);
+                antumbra_hybrid_path_info info{};
+                path->last_call(instance, in.ConsumeBool() ? &info : nullptr);
+            }
             break;
         }
         case 9: {  // new positions for a mesh

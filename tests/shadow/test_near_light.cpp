@@ -48,7 +48,9 @@ enum class Placement { over_ground, beyond_edge };
 
 // The largest misclassified fraction each case is held to: the 0.3 % bound, except where it
 // is not met yet (docs/reliability.md, "The near-light hard case"): a shadow edge that lies
-// within the light's horizon texel row, which the map cannot place. Each is held to what
+// within the light's horizon texel row, where texels below the horizon see the receiver's
+// plane in front of the occluder and vote "lit" (2048 per face removes 2 of the 8, so it is
+// not the resolution alone). Each is held to what
 // per-texel receiver-plane references reached (with the old per-tap references and slope
 // cap, over the ground at 1e-4: 73 to 94 % wrong; at 1e-3: 0.31 to 4.2 %).
 double bound_for(Placement placement, const std::string& model, double height) {
