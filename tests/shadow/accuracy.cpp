@@ -8,6 +8,15 @@ namespace shadowtest {
 
 namespace ref = antumbra::reference;
 
+ref::RasterSurfaces raster_surfaces(const Frame& f) {
+    ref::RasterSurfaces raster;
+    raster.instance.assign(f.instance.begin(), f.instance.end());
+    raster.triangle.resize(f.primitive.size());
+    for (size_t i = 0; i < f.primitive.size(); ++i)
+        raster.triangle[i] = f.instance[i] < 0 ? ref::kNoTriangle : uint32_t(f.primitive[i]);
+    return raster;
+}
+
 ReferenceWorld::ReferenceWorld(Scene scene)
     : world_(scene), tracer_(std::make_unique<ref::Tracer>(antumbra::host::to_reference(scene))) {}
 
@@ -20,11 +29,7 @@ Comparison ReferenceWorld::compare(Technique& technique, size_t light, const Cam
     c.reference = tracer_->visibility(antumbra::host::to_reference(camera), world_.scene().lights.at(light), settings);
     const Frame& f = c.frame;
     const ref::VisibilityImage& reference = c.reference;
-    ref::RasterSurfaces raster;
-    raster.instance.assign(f.instance.begin(), f.instance.end());
-    raster.triangle.resize(f.primitive.size());
-    for (size_t i = 0; i < f.primitive.size(); ++i)
-        raster.triangle[i] = f.instance[i] < 0 ? ref::kNoTriangle : uint32_t(f.primitive[i]);
+    const ref::RasterSurfaces raster = raster_surfaces(f);
     Accuracy& a = c.accuracy;
     a.hard = ref::compare_hard(reference, f.visibility, &raster);
     auto compared = [&](int x, int y) {

@@ -20,6 +20,10 @@ struct Accuracy {
     size_t misclassified_off_edges = 0;
 };
 
+// What the frame's G-buffer saw per pixel (instance and triangle), as the reference's
+// comparison rules (silhouette and back-facing pixels left out) need it.
+antumbra::reference::RasterSurfaces raster_surfaces(const Frame& frame);
+
 // A frame, its reference and how they compare.
 struct Comparison {
     Frame frame;

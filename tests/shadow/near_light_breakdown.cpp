@@ -66,11 +66,7 @@ TEST_CASE("near light breakdown (diagnostic)", "[.][near-light-breakdown]") {
             for (const Camera& cam : antumbra::host::standard_views(rw.scene().bounds(), 160, 160)) {
                 Comparison c = rw.compare(t, 0, cam, std::string("nla_") + std::to_string(v++));
                 const Frame& f = c.frame;
-                ref::RasterSurfaces raster;
-                raster.instance.assign(f.instance.begin(), f.instance.end());
-                raster.triangle.resize(f.primitive.size());
-                for (size_t i = 0; i < f.primitive.size(); ++i)
-                    raster.triangle[i] = f.instance[i] < 0 ? ref::kNoTriangle : uint32_t(f.primitive[i]);
+                const ref::RasterSurfaces raster = raster_surfaces(f);
                 for (size_t i = 0; i < f.visibility.size(); ++i) {
                     if (ref::compared_as(c.reference, &raster, i) != ref::ComparedAs::compared) continue;
                     ++compared;

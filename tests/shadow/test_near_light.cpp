@@ -90,11 +90,7 @@ Scene near_light_scene(const char* asset, Placement placement, double height) {
 uint64_t count_dots(const Comparison& c, int ground) {
     namespace ref = antumbra::reference;
     const Frame& f = c.frame;
-    ref::RasterSurfaces raster;
-    raster.instance.assign(f.instance.begin(), f.instance.end());
-    raster.triangle.resize(f.primitive.size());
-    for (size_t i = 0; i < f.primitive.size(); ++i)
-        raster.triangle[i] = f.instance[i] < 0 ? ref::kNoTriangle : uint32_t(f.primitive[i]);
+    const ref::RasterSurfaces raster = raster_surfaces(f);
     auto compared = [&](int x, int y) {
         return x >= 0 && y >= 0 && x < f.width && y < f.height &&
                ref::compared_as(c.reference, &raster, f.index(x, y)) == ref::ComparedAs::compared;
