@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
 namespace antumbra::core::plan {
@@ -20,14 +19,17 @@ bool number_at(const nlohmann::json& j, const char* key, double& out) {
     return std::isfinite(out);
 }
 
-// The same, within [low, high] (low itself allowed when `low_included`); `out` is written
-// only when the value is accepted.
-bool number_at(const nlohmann::json& j, const char* key, double& out, double low, bool low_included,
-               double high = std::numeric_limits<double>::max()) {
+// What is wrong with an entry's optional measured values, or NULL: each, when present, a
+// number in its range.
+const char* optional_out_of_range(const nlohmann::json& e) {
     double v = 0.0;
-    if (!number_at(j, key, v) || v > high || v < low || (v == low && !low_included)) return false;
-    out = v;
-    return true;
+    if (e.contains("cached_ratio") && !(number_at(e, "cached_ratio", v) && v > 0.0))
+        return ".cached_ratio is not a positive number";
+    if (e.contains("misclassified") && !(number_at(e, "misclassified", v) && v >= 0.0 && v <= 1.0))
+        return ".misclassified is not a fraction in [0, 1]";
+    if (e.contains("mae") && !(number_at(e, "mae", v) && v >= 0.0 && v <= 1.0))
+        return ".mae is not a mean absolute error in [0, 1]";
+    return nullptr;
 }
 
 }  // namespace
@@ -96,14 +98,13 @@ std::string load_calibration(const std::string& path, Model& out, bool& not_foun
         if (!number_at(e, "cost_ratio", entry.cost_ratio) || !(entry.cost_ratio > 0.0))
             return at + ".cost_ratio is missing or not positive";
         // Optional, but when present each must be a number in its range: a negative error
-        // would rank a technique above an exact one, and a misspelt value (a string, 1e999)
-        // must not silently read as "unknown".
-        if (e.contains("cached_ratio") && !number_at(e, "cached_ratio", entry.cached_ratio, 0.0, false))
-            return at + ".cached_ratio is not a positive number";
-        if (e.contains("misclassified") && !number_at(e, "misclassified", entry.misclassified, 0.0, true, 1.0))
-            return at + ".misclassified is not a fraction in [0, 1]";
-        if (e.contains("mae") && !number_at(e, "mae", entry.mae, 0.0, true, 1.0))
-            return at + ".mae is not a mean absolute error in [0, 1]";
+        // would rank a technique above an exact one, and a value of the wrong type (a
+        // string, null) must not silently read as "unknown".
+        if (const char* wrong = optional_out_of_range(e)) return at + wrong;
+        double v;
+        if (number_at(e, "cached_ratio", v)) entry.cached_ratio = v;
+        if (number_at(e, "misclassified", v)) entry.misclassified = v;
+        if (number_at(e, "mae", v)) entry.mae = v;
         auto params = e.find("params");
         if (params != e.end()) {
             if (!params->is_object()) return at + ".params is not an object";
