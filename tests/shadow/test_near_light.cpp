@@ -13,6 +13,8 @@
 #include "host/gltf_loader.hpp"
 #include "reference/metrics.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 using namespace shadowtest;
@@ -84,8 +86,9 @@ Scene near_light_scene(const char* asset, Placement placement, double height) {
 }
 
 // Dots: compared pixels of the ground that the reference lights and the technique shadows,
-// with no compared pixel the reference shadows among their 8 neighbours, so they lie on no
-// shadow edge (where a mask may differ by a pixel). With volumes they are where side quads
+// with no compared pixel the reference shadows within 2 pixels, so they lie on no shadow
+// edge and in no lit sliver inside a shadow (where a mask may differ by a pixel: the
+// teapot's shadow at 1e-4 has such slivers one or two pixels wide). With volumes they are where side quads
 // that should cancel did not, or where one ties with the ground in depth.
 uint64_t count_dots(const Comparison& c, int ground) {
     namespace ref = antumbra::reference;
@@ -102,13 +105,45 @@ uint64_t count_dots(const Comparison& c, int ground) {
             if (!compared(x, y) || f.instance[i] != ground) continue;
             if (c.reference.value[i] < 0.5f || f.visibility[i] >= 0.5f) continue;
             bool on_shadow_edge = false;
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx)
                     if (compared(x + dx, y + dy) && c.reference.value[f.index(x + dx, y + dy)] < 0.5f)
                         on_shadow_edge = true;
             dots += !on_shadow_edge;
         }
     return dots;
+}
+
+// The ground of `scene` (its last instance) re-tessellated: 24 x 24 cells with jittered
+// interior vertices and alternating diagonals, so its shared edges run in every direction and
+// its triangles are irregular (the default ground is a regular 8 x 8 grid).
+void make_ground_irregular(Scene& scene) {
+    antumbra::host::Mesh& ground = scene.meshes.at(scene.instances.back().mesh);
+    float half = 0.0f;
+    for (size_t i = 0; i < ground.positions.size(); i += 3) half = std::max(half, ground.positions[i]);
+    constexpr int n = 24;
+    const double cell = 2.0 * half / n;
+    antumbra::host::Mesh m = antumbra::host::make_plane(half, n);
+    for (int j = 1; j < n; ++j)
+        for (int i = 1; i < n; ++i) {
+            const size_t v = 3 * size_t(j * (n + 1) + i);
+            // A fixed pseudo-random offset within +-0.35 of a cell per axis.
+            const double u = std::fmod(std::sin(12.9898 * i + 78.233 * j) * 43758.5453, 1.0);
+            const double w = std::fmod(std::sin(39.3468 * i + 11.135 * j) * 24634.6345, 1.0);
+            m.positions[v] += float(0.35 * cell * u);
+            m.positions[v + 2] += float(0.35 * cell * w);
+        }
+    m.indices.clear();
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, c = a + uint32_t(n + 1), d = c + 1;
+            if ((i + j) % 2 == 0)
+                m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
+            else
+                m.indices.insert(m.indices.end(), {a, c, d, a, d, b});  // the other diagonal, still facing +y
+        }
+    m.name = ground.name;
+    ground = m;
 }
 
 }  // namespace
@@ -162,13 +197,17 @@ TEST_CASE("near light: a point light 1e-4 to 1 above a large receiver, cubemap a
 // the light, so there must be no dot at all. Beyond the edge, the ground's own boundary edge
 // nearest the light has a single side quad just under the whole ground, a depth tie no
 // construction removes (docs/reliability.md): both constructions are held to the bound the
-// first test holds silhouettes to there.
+// first test holds silhouettes to there. Over the ground the case is also run on an
+// irregular re-tessellation of the ground, so the check is not tied to one grid.
 TEST_CASE("near light: per-triangle and silhouette volumes leave no dotted lines on a tessellated receiver",
           "[accuracy][volumes][near-light][dots]") {
     for (const Placement placement : {Placement::over_ground, Placement::beyond_edge})
+    for (const bool irregular : {false, true})
     for (const char* asset : {"spot/spot.glb", "simple/teapot.glb", "bunny_closed_144k/bunny_closed_144k.glb"})
     for (double height : {1e-4, 1e-3, 1e-2}) {
+        if (irregular && placement != Placement::over_ground) continue;
         Scene scene = near_light_scene(asset, placement, height);
+        if (irregular) make_ground_irregular(scene);
         const int ground = int(scene.instances.size()) - 1;
         ReferenceWorld rw(scene);
         for (int construction : {0, 1}) {
@@ -181,7 +220,7 @@ TEST_CASE("near light: per-triangle and silhouette volumes leave no dotted lines
                 compared += c.accuracy.hard.compared;
             }
             INFO(asset << ", light " << height << (placement == Placement::over_ground ? " over the ground" : " beyond the edge")
-                       << ", " << (construction == 0 ? "per-triangle" : "silhouette") << ": " << dots << " dots of "
+                       << (irregular ? " (irregular ground)" : "") << ", " << (construction == 0 ? "per-triangle" : "silhouette") << ": " << dots << " dots of "
                        << compared << " compared pixels");
             if (placement == Placement::over_ground)
                 CHECK(dots == 0);
