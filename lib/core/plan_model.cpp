@@ -19,6 +19,19 @@ bool number_at(const nlohmann::json& j, const char* key, double& out) {
     return std::isfinite(out);
 }
 
+// What is wrong with an entry's optional measured values, or NULL: each, when present, a
+// number in its range.
+const char* optional_out_of_range(const nlohmann::json& e) {
+    double v = 0.0;
+    if (e.contains("cached_ratio") && !(number_at(e, "cached_ratio", v) && v > 0.0))
+        return ".cached_ratio is not a positive number";
+    if (e.contains("misclassified") && !(number_at(e, "misclassified", v) && v >= 0.0 && v <= 1.0))
+        return ".misclassified is not a fraction in [0, 1]";
+    if (e.contains("mae") && !(number_at(e, "mae", v) && v >= 0.0 && v <= 1.0))
+        return ".mae is not a mean absolute error in [0, 1]";
+    return nullptr;
+}
+
 }  // namespace
 
 bool light_type_from_name(const std::string& name, uint32_t& type) {
@@ -84,6 +97,10 @@ std::string load_calibration(const std::string& path, Model& out, bool& not_foun
             return at + ".light is not one of directional, spot, point, rect, disc, sphere, ao";
         if (!number_at(e, "cost_ratio", entry.cost_ratio) || !(entry.cost_ratio > 0.0))
             return at + ".cost_ratio is missing or not positive";
+        // Optional, but when present each must be a number in its range: a negative error
+        // would rank a technique above an exact one, and a value of the wrong type (a
+        // string, null) must not silently read as "unknown".
+        if (const char* wrong = optional_out_of_range(e)) return at + wrong;
         double v;
         if (number_at(e, "cached_ratio", v)) entry.cached_ratio = v;
         if (number_at(e, "misclassified", v)) entry.misclassified = v;

@@ -11,7 +11,10 @@
 #include "host/camera.hpp"
 #include "host/default_scene.hpp"
 #include "host/gltf_loader.hpp"
+#include "reference/metrics.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 using namespace shadowtest;
@@ -47,7 +50,9 @@ enum class Placement { over_ground, beyond_edge };
 
 // The largest misclassified fraction each case is held to: the 0.3 % bound, except where it
 // is not met yet (docs/reliability.md, "The near-light hard case"): a shadow edge that lies
-// within the light's horizon texel row, which the map cannot place. Each is held to what
+// within the light's horizon texel row, where texels below the horizon see the receiver's
+// plane in front of the occluder and vote "lit" (2048 per face removes 2 of the 8, so it is
+// not the resolution alone). Each is held to what
 // per-texel receiver-plane references reached (with the old per-tap references and slope
 // cap, over the ground at 1e-4: 73 to 94 % wrong; at 1e-3: 0.31 to 4.2 %).
 double bound_for(Placement placement, const std::string& model, double height) {
@@ -63,6 +68,84 @@ double bound_for(Placement placement, const std::string& model, double height) {
     return 0.003;
 }
 
+// The model on the ground and a point light `height` above the ground, placed as `placement` says.
+Scene near_light_scene(const char* asset, Placement placement, double height) {
+    Scene scene = model_on_ground(asset, "near");
+    glm::dvec3 light;
+    if (placement == Placement::beyond_edge) {
+        const antumbra::host::Bounds b = scene.bounds();
+        light = glm::dvec3(b.center().x + 0.6 * (b.max.x - b.min.x), height, b.center().z + 0.2 * (b.max.z - b.min.z));
+    } else {
+        Scene alone;  // the model's own extent (model_on_ground centres it on the origin)
+        antumbra::host::load_gltf(antumbra::host::asset_path(asset), alone);
+        const antumbra::host::Bounds m = alone.bounds();
+        light = glm::dvec3(0.6 * (m.max.x - m.min.x), height, 0.2 * (m.max.z - m.min.z));
+    }
+    scene.lights = {point_light(light)};
+    return scene;
+}
+
+// Dots: compared pixels of the ground that the reference lights and the technique shadows,
+// with no compared pixel the reference shadows within 2 pixels, so they lie on no shadow
+// edge and in no lit sliver inside a shadow (where a mask may differ by a pixel: the
+// teapot's shadow at 1e-4 has such slivers one or two pixels wide). With volumes they are where side quads
+// that should cancel did not, or where one ties with the ground in depth.
+uint64_t count_dots(const Comparison& c, int ground) {
+    namespace ref = antumbra::reference;
+    const Frame& f = c.frame;
+    const ref::RasterSurfaces raster = raster_surfaces(f);
+    auto compared = [&](int x, int y) {
+        return x >= 0 && y >= 0 && x < f.width && y < f.height &&
+               ref::compared_as(c.reference, &raster, f.index(x, y)) == ref::ComparedAs::compared;
+    };
+    uint64_t dots = 0;
+    for (int y = 0; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x) {
+            const size_t i = f.index(x, y);
+            if (!compared(x, y) || f.instance[i] != ground) continue;
+            if (c.reference.value[i] < 0.5f || f.visibility[i] >= 0.5f) continue;
+            bool on_shadow_edge = false;
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx)
+                    if (compared(x + dx, y + dy) && c.reference.value[f.index(x + dx, y + dy)] < 0.5f)
+                        on_shadow_edge = true;
+            dots += !on_shadow_edge;
+        }
+    return dots;
+}
+
+// The ground of `scene` (its last instance) re-tessellated: 24 x 24 cells with jittered
+// interior vertices and alternating diagonals, so its shared edges run in every direction and
+// its triangles are irregular (the default ground is a regular 8 x 8 grid).
+void make_ground_irregular(Scene& scene) {
+    antumbra::host::Mesh& ground = scene.meshes.at(scene.instances.back().mesh);
+    float half = 0.0f;
+    for (size_t i = 0; i < ground.positions.size(); i += 3) half = std::max(half, ground.positions[i]);
+    constexpr int n = 24;
+    const double cell = 2.0 * half / n;
+    antumbra::host::Mesh m = antumbra::host::make_plane(half, n);
+    for (int j = 1; j < n; ++j)
+        for (int i = 1; i < n; ++i) {
+            const size_t v = 3 * size_t(j * (n + 1) + i);
+            // A fixed pseudo-random offset within +-0.35 of a cell per axis.
+            const double u = std::fmod(std::sin(12.9898 * i + 78.233 * j) * 43758.5453, 1.0);
+            const double w = std::fmod(std::sin(39.3468 * i + 11.135 * j) * 24634.6345, 1.0);
+            m.positions[v] += float(0.35 * cell * u);
+            m.positions[v + 2] += float(0.35 * cell * w);
+        }
+    m.indices.clear();
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, c = a + uint32_t(n + 1), d = c + 1;
+            if ((i + j) % 2 == 0)
+                m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
+            else
+                m.indices.insert(m.indices.end(), {a, c, d, a, d, b});  // the other diagonal, still facing +y
+        }
+    m.name = ground.name;
+    ground = m;
+}
+
 }  // namespace
 
 TEST_CASE("near light: a point light 1e-4 to 1 above a large receiver, cubemap at its defaults and volumes",
@@ -75,19 +158,7 @@ TEST_CASE("near light: a point light 1e-4 to 1 above a large receiver, cubemap a
     for (const Model& model : {Model{"spot/spot.glb", "spot"}, Model{"simple/teapot.glb", "teapot"},
                                Model{"bunny_closed_144k/bunny_closed_144k.glb", "bunny"}}) {
         for (double height : {1e-4, 1e-3, 1e-2, 0.1, 1.0}) {
-            Scene scene = model_on_ground(model.asset, "near");
-            glm::dvec3 light;
-            if (placement == Placement::beyond_edge) {
-                const antumbra::host::Bounds b = scene.bounds();
-                light = glm::dvec3(b.center().x + 0.6 * (b.max.x - b.min.x), height,
-                                   b.center().z + 0.2 * (b.max.z - b.min.z));
-            } else {
-                Scene alone;  // the model's own extent (model_on_ground centres it on the origin)
-                antumbra::host::load_gltf(antumbra::host::asset_path(model.asset), alone);
-                const antumbra::host::Bounds m = alone.bounds();
-                light = glm::dvec3(0.6 * (m.max.x - m.min.x), height, 0.2 * (m.max.z - m.min.z));
-            }
-            scene.lights = {point_light(light)};
+            Scene scene = near_light_scene(model.asset, placement, height);
             ReferenceWorld rw(scene);
             const char* where = placement == Placement::over_ground ? "over" : "beyond";
             char name[64];
@@ -112,6 +183,49 @@ TEST_CASE("near light: a point light 1e-4 to 1 above a large receiver, cubemap a
                 CHECK(v.off_edges <= 4e-4 * double(v.compared));
             else
                 CHECK(v.false_shadow <= 1.5e-3 * double(v.compared));
+        }
+    }
+}
+
+// The per-triangle volumes' dotted lines (issue 17). Every interior edge of the ground carries
+// two opposite side quads, one from each triangle on it, and with a light just above the
+// ground both lie within depth precision of the ground over their whole length, so any
+// difference in how the two are clipped or set up shows as a +-1 count: a dot of false shadow
+// on the ground far from any shadow edge (304 to 1,083 of about 59,000 compared pixels at 1e-4
+// beyond the edge when the reversed quad swapped two corners). Built from one canonical corner
+// order they are the same primitive and cancel exactly. Over the ground no boundary edge faces
+// the light, so there must be no dot at all. Beyond the edge, the ground's own boundary edge
+// nearest the light has a single side quad just under the whole ground, a depth tie no
+// construction removes (docs/reliability.md): both constructions are held to the bound the
+// first test holds silhouettes to there. Over the ground the case is also run on an
+// irregular re-tessellation of the ground, so the check is not tied to one grid.
+TEST_CASE("near light: per-triangle and silhouette volumes leave no dotted lines on a tessellated receiver",
+          "[accuracy][volumes][near-light][dots]") {
+    for (const Placement placement : {Placement::over_ground, Placement::beyond_edge})
+    for (const bool irregular : {false, true})
+    for (const char* asset : {"spot/spot.glb", "simple/teapot.glb", "bunny_closed_144k/bunny_closed_144k.glb"})
+    for (double height : {1e-4, 1e-3, 1e-2}) {
+        if (irregular && placement != Placement::over_ground) continue;
+        Scene scene = near_light_scene(asset, placement, height);
+        if (irregular) make_ground_irregular(scene);
+        const int ground = int(scene.instances.size()) - 1;
+        ReferenceWorld rw(scene);
+        for (int construction : {0, 1}) {
+            Technique volumes("volumes");
+            volumes.set("construction", construction);
+            uint64_t dots = 0, compared = 0;
+            for (const Camera& cam : antumbra::host::standard_views(rw.scene().bounds(), kImage, kImage)) {
+                const Comparison c = rw.compare(volumes, 0, cam);
+                dots += count_dots(c, ground);
+                compared += c.accuracy.hard.compared;
+            }
+            INFO(asset << ", light " << height << (placement == Placement::over_ground ? " over the ground" : " beyond the edge")
+                       << (irregular ? " (irregular ground)" : "") << ", " << (construction == 0 ? "per-triangle" : "silhouette") << ": " << dots << " dots of "
+                       << compared << " compared pixels");
+            if (placement == Placement::over_ground)
+                CHECK(dots == 0);
+            else
+                CHECK(double(dots) <= 1.5e-3 * double(compared));
         }
     }
 }
