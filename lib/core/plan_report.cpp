@@ -31,6 +31,9 @@ std::string report_json(const antumbra_planner& planner) {
     nlohmann::json j;
     j["model"] = planner.model.source;
     j["unshadowed_ms"] = planner.model.unshadowed_ms;
+    // Whether antumbra_plan returned the previous plan because nothing it reads changed.
+    j["memoised"] = planner.memoised;
+    j["plans_made"] = planner.plans_made;
     const antumbra_plan_policy& p = planner.policy;
     j["policy"] = {{"kind", policy_name(p.kind)},
                    {"max_misclassified", p.max_misclassified > 0 ? p.max_misclassified : 0.001},

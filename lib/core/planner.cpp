@@ -96,7 +96,37 @@ uint64_t reuse_key(const PlannedEntry& pe, const antumbra::core::Light& light, u
     return h;
 }
 
+antumbra::core::plan::PlanInputs plan_inputs(const antumbra_context& ctx, const antumbra_scene& scene,
+                                             const std::vector<const antumbra::core::Light*>& lights,
+                                             const antumbra_frame_desc& frame, const antumbra_plan_policy& policy,
+                                             uint64_t executed_epoch) {
+    antumbra::core::plan::PlanInputs in;
+    in.scene = &scene;
+    in.scene_uid = scene.uid;
+    in.geometry_generation = scene.geometry_generation;
+    for (const antumbra::core::Light* l : lights) in.lights.push_back({l->id, l->generation});
+    std::copy(frame.view, frame.view + 16, in.view);
+    std::copy(frame.projection, frame.projection + 16, in.projection);
+    std::copy(frame.viewport, frame.viewport + 4, in.viewport);
+    in.depth_range = frame.depth_range;
+    in.policy = policy;
+    for (const auto& p : ctx.plugins) in.plugins.push_back(p.get());
+    in.executed_epoch = executed_epoch;
+    return in;
+}
+
 }  // namespace
+
+bool antumbra::core::plan::PlanInputs::operator==(const PlanInputs& o) const {
+    // Matrices compare bit for bit (a -0.0 for 0.0 re-plans, never the reverse).
+    return scene == o.scene && scene_uid == o.scene_uid && geometry_generation == o.geometry_generation && lights == o.lights &&
+           std::memcmp(view, o.view, sizeof view) == 0 && std::memcmp(projection, o.projection, sizeof projection) == 0 &&
+           std::memcmp(viewport, o.viewport, sizeof viewport) == 0 && depth_range == o.depth_range &&
+           policy.kind == o.policy.kind && policy.flags == o.policy.flags &&
+           bits(policy.max_misclassified) == bits(o.policy.max_misclassified) &&
+           bits(policy.max_mae) == bits(o.policy.max_mae) && bits(policy.budget_ms) == bits(o.policy.budget_ms) &&
+           plugins == o.plugins && executed_epoch == o.executed_epoch;
+}
 
 extern "C" {
 
@@ -167,6 +197,20 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
                                                                        ") is not in this scene");
                 chosen.push_back(&it->second);
             }
+        }
+        antumbra::core::plan::PlanInputs inputs = plan_inputs(ctx, *scene, chosen, *frame, *policy, planner->executed_epoch);
+        if (planner->planned && inputs == planner->planned_inputs) {
+            // Nothing the plan reads has changed: the same decisions, as a fresh plan not yet
+            // executed.
+            for (PlannedEntry& pe : planner->plan) {
+                pe.entry.executed = 0;
+                pe.entry.cached = 0;
+                pe.entry.pass_count = 0;
+                pe.entry.gpu_ms = 0.0;
+            }
+            planner->memoised = true;
+            planner->report.clear();
+            return ANTUMBRA_OK;
         }
         const antumbra_scene_data& view = scene->plugin_view();
         const bool culling = !(policy->flags & ANTUMBRA_PLAN_NO_CULLING);
@@ -271,6 +315,9 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
             plan.push_back(std::move(pe));
         }
         planner->plan = std::move(plan);
+        planner->planned_inputs = std::move(inputs);
+        planner->memoised = false;
+        ++planner->plans_made;
         planner->policy = *policy;
         planner->scene = scene;
         planner->planned = true;
@@ -369,7 +416,11 @@ ANTUMBRA_API antumbra_status antumbra_plan_execute(antumbra_planner* planner, an
             e.cached = stats.cached;
             e.pass_count = stats.pass_count;
             e.gpu_ms = stats.gpu_ms;
-            if (e.action != ANTUMBRA_PLAN_SKIP && e.light.id != 0) planner->executed_keys[e.light.id] = pe.reuse_key;
+            if (e.action != ANTUMBRA_PLAN_SKIP && e.light.id != 0) {
+                uint64_t& executed = planner->executed_keys[e.light.id];
+                if (executed != pe.reuse_key) ++planner->executed_epoch;  // the next plan may reuse
+                executed = pe.reuse_key;
+            }
             planner->output_keys[{e.light.id, f.output_texture}] = output_key;
         }
         planner->kept_generation = scene->geometry_generation;

@@ -23,6 +23,22 @@ struct PlannedEntry {
     bool target_met = true;
 };
 
+// Everything antumbra_plan reads, compared field by field (no hash, so no collision can
+// return a stale plan): equal inputs give the same plan, so a still frame returns it.
+struct PlanInputs {
+    const antumbra_scene* scene = nullptr;
+    uint64_t scene_uid = 0;                                  // a new scene at a freed address differs
+    uint64_t geometry_generation = 0;                        // instances and meshes
+    std::vector<std::pair<uint32_t, uint64_t>> lights;       // (id, generation), in plan order
+    double view[16] = {}, projection[16] = {};
+    int32_t viewport[4] = {};
+    uint32_t depth_range = 0;
+    antumbra_plan_policy policy{};
+    std::vector<const antumbra_plugin*> plugins;             // the candidates' source
+    uint64_t executed_epoch = 0;                             // what REUSE is decided against
+    bool operator==(const PlanInputs& o) const;
+};
+
 }  // namespace antumbra::core::plan
 
 struct antumbra_planner {
@@ -31,6 +47,14 @@ struct antumbra_planner {
     antumbra_plan_policy policy{};
     antumbra_scene* scene = nullptr;     // the scene of the current plan
     bool planned = false;
+    // Memoisation: the inputs of the current plan, and how many plans were made (a plan
+    // returned memoised is not counted); both are in the report.
+    antumbra::core::plan::PlanInputs planned_inputs;
+    uint64_t plans_made = 0;
+    bool memoised = false;
+    // Bumped whenever execute changes what a light's last execute was (executed_keys), the
+    // one planner state a plan depends on besides its inputs.
+    uint64_t executed_epoch = 0;
     std::vector<antumbra::core::plan::PlannedEntry> plan;
     // One technique per (light id, plugin): each light keeps its own cached result.
     std::map<std::pair<uint32_t, antumbra_plugin*>, antumbra_technique*> techniques;
