@@ -121,7 +121,10 @@ typedef struct antumbra_plan_entry {
     antumbra_plugin* plugin;         /* the technique chosen; for SKIP the cheapest one for the
                                         light type, whose reach-only call writes its output */
     uint32_t hard_by_penumbra;       /* 1: an area light planned as a hard shadow */
-    uint32_t param_count;            /* parameters set (the others stay at their defaults) */
+    uint32_t param_count;            /* planned values that differ from the defaults (the
+                                        others stay at their defaults); at most
+                                        ANTUMBRA_PLAN_MAX_PARAMS are listed here, execute sets
+                                        all of them and the report names all */
     uint32_t param_ids[ANTUMBRA_PLAN_MAX_PARAMS];
     double param_values[ANTUMBRA_PLAN_MAX_PARAMS];
     double predicted_ms;             /* the model's added frame time for this light */

@@ -13,6 +13,7 @@ namespace {
 
 using antumbra::core::plan::Candidate;
 using antumbra::core::plan::Choice;
+using antumbra::core::plan::ParamSetting;
 using antumbra::core::plan::PlannedEntry;
 
 uint64_t mix(uint64_t h, uint64_t v) {
@@ -52,44 +53,48 @@ antumbra_status check_policy(antumbra_context& ctx, const antumbra_plan_policy* 
 }
 
 // Parameter values by name resolved to the plugin's ids, clamped to its declared ranges;
-// names it does not declare are left out.
-void resolve_params(PlannedEntry& pe, const Candidate& c, bool hard_by_penumbra) {
+// names it does not declare are left out, and so are values equal to the default (execute
+// sets the defaults anyway). A calibration entry names every parameter (arealight has 13):
+// keeping all of them in the public entry's 8 slots once dropped `samples` and
+// `sample_technique`, so every arealight configuration ran at its defaults.
+void resolve_params(PlannedEntry& pe, const Candidate& c) {
     const antumbra_plugin_api& api = c.plugin->api;
-    // Only measured configurations: a hard-by-penumbra light takes the cheapest one the
-    // model holds, not a parameter value guessed from its name (docs/planner.md says why).
-    (void)hard_by_penumbra;
-    std::vector<std::pair<std::string, double>> wanted;
-    for (const auto& p : c.entry.params) wanted.push_back({p.name, p.value});
     pe.entry.param_count = 0;
-    for (const auto& [name, value] : wanted) {
-        for (uint32_t i = 0; i < api.param_count && pe.entry.param_count < ANTUMBRA_PLAN_MAX_PARAMS; ++i) {
+    pe.params.clear();
+    pe.settings.clear();
+    for (const ParamSetting& wanted : c.entry.params) {
+        for (uint32_t i = 0; i < api.param_count; ++i) {
             const antumbra_param_info& info = api.params[i];
-            if (name != info.name) continue;
-            double v = std::clamp(value, info.min_value, info.max_value);
+            if (wanted.name != info.name) continue;
+            double v = std::clamp(wanted.value, info.min_value, info.max_value);
             if (info.type != ANTUMBRA_PARAM_FLOAT) v = std::round(v);
-            pe.entry.param_ids[pe.entry.param_count] = info.id;
-            pe.entry.param_values[pe.entry.param_count] = v;
-            ++pe.entry.param_count;
-            pe.params.push_back({name, v});
+            if (v == info.default_value) continue;
+            pe.settings.push_back({info.id, v});
+            pe.params.push_back({wanted.name, v});
+            if (pe.entry.param_count < ANTUMBRA_PLAN_MAX_PARAMS) {
+                pe.entry.param_ids[pe.entry.param_count] = info.id;
+                pe.entry.param_values[pe.entry.param_count] = v;
+                ++pe.entry.param_count;
+            }
         }
     }
 }
 
-void set_choice(PlannedEntry& pe, const Candidate& c, const Choice& choice, bool reuse, bool hard_by_penumbra) {
+void set_choice(PlannedEntry& pe, const Candidate& c, const Choice& choice, bool reuse) {
     pe.entry.plugin = c.plugin;
     pe.entry.action = reuse ? ANTUMBRA_PLAN_REUSE : ANTUMBRA_PLAN_RUN;
     pe.entry.predicted_ms = reuse ? c.cached_ms : c.cost_ms;
     pe.entry.predicted_error = c.error;
     pe.why = choice.why + (reuse ? "; light and casters in reach unchanged: cached result" : "");
     pe.target_met = choice.target_met;
-    resolve_params(pe, c, hard_by_penumbra);
+    resolve_params(pe, c);
 }
 
 uint64_t reuse_key(const PlannedEntry& pe, const antumbra::core::Light& light, uint64_t view_generation,
                    const antumbra_frame_desc& frame) {
     uint64_t h = mix(light.generation, view_generation);
     h = mix(h, reinterpret_cast<uintptr_t>(pe.entry.plugin));
-    for (uint32_t i = 0; i < pe.entry.param_count; ++i) h = mix(mix(h, pe.entry.param_ids[i]), bits(pe.entry.param_values[i]));
+    for (const auto& [id, value] : pe.settings) h = mix(mix(h, id), bits(value));
     // A directional light's map is fitted to the view: only the same camera may reuse it.
     if (light.desc.type == ANTUMBRA_LIGHT_DIRECTIONAL)
         for (int i = 0; i < 16; ++i) h = mix(mix(h, bits(frame.view[i])), bits(frame.projection[i]));
@@ -265,12 +270,11 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
         auto finish = [&](size_t i, const Choice& choice) {
             PlannedEntry& pe = plan[i];
             const Candidate& c = candidates[i][choice.candidate];
-            set_choice(pe, c, choice, false, hard_by_penumbra[i]);
+            set_choice(pe, c, choice, false);
             pe.reuse_key = reuse_key(pe, *chosen[i], view_generations[i], *frame);
             auto last = planner->executed_keys.find(chosen[i]->id);
             if (reuse_allowed && last != planner->executed_keys.end() && last->second == pe.reuse_key) {
-                pe.params.clear();
-                set_choice(pe, c, choice, true, hard_by_penumbra[i]);
+                set_choice(pe, c, choice, true);
             }
         };
         if (policy->kind == ANTUMBRA_POLICY_BUDGET_MS) {
@@ -310,7 +314,7 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
             pe.entry.penumbra_pixels = -1.0;
             pe.light_type = ANTUMBRA_LIGHT_NONE;
             const Choice choice = antumbra::core::plan::choose(c, *policy, ANTUMBRA_LIGHT_NONE, false);
-            set_choice(pe, c[choice.candidate], choice, false, false);
+            set_choice(pe, c[choice.candidate], choice, false);
             pe.why = "ambient occlusion asked for; " + pe.why;
             plan.push_back(std::move(pe));
         }
@@ -378,8 +382,8 @@ ANTUMBRA_API antumbra_status antumbra_plan_execute(antumbra_planner* planner, an
             const antumbra_plugin_api& api = e.plugin->api;
             for (uint32_t k = 0; k < api.param_count; ++k) {
                 double want = api.params[k].default_value;
-                for (uint32_t q = 0; q < e.param_count; ++q)
-                    if (e.param_ids[q] == api.params[k].id) want = e.param_values[q];
+                for (const auto& [id, value] : pe.settings)
+                    if (id == api.params[k].id) want = value;
                 double have = 0.0;
                 antumbra_technique_get_param(t, api.params[k].id, &have);
                 if (have != want)

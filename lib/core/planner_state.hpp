@@ -18,6 +18,9 @@ struct PlannedEntry {
     antumbra_plan_entry entry{};
     std::string why;                                         // the decision in words
     std::vector<std::pair<std::string, double>> params;      // by name, as planned
+    // Every planned value that differs from the plugin's default, by id: what execute sets
+    // and the reuse key holds. The public entry can show only ANTUMBRA_PLAN_MAX_PARAMS.
+    std::vector<std::pair<uint32_t, double>> settings;
     uint64_t reuse_key = 0;                                  // what the cached result depends on
     uint32_t light_type = 0;
     bool target_met = true;

@@ -5,12 +5,18 @@
 
 #include "harness.hpp"
 
+#include "host/image_io.hpp"
+
 #include <antumbra/planner.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
 #include <functional>
 
 using namespace shadowtest;
@@ -192,4 +198,75 @@ TEST_CASE("a still frame returns the previous plan; every kind of change plans a
         CHECK_FALSE(changed.memoised);
     }
     gl.DeleteTextures(2, outputs.data());
+}
+
+TEST_CASE("a calibration entry naming more parameters than an entry shows runs with all of them", "[plan_memo]") {
+    // A calibration names every parameter of a configuration (scripts/calibrate.py); the
+    // public entry has ANTUMBRA_PLAN_MAX_PARAMS slots. Planned values past the eighth name
+    // (shadowmap's slope_bias is its ninth, by name) must still be set at execute. The spot
+    // is low and to the side, so the box's faces slope in its view and slope_bias shows.
+    Scene scene = two_spots_scene();
+    scene.lights[0] = spot_light({1.5, 2.0, 1.5}, {-1.5, 0.5, 0.0}, 0.6, 8.0);
+    World world(std::move(scene));
+    antumbra_plugin* plugin = Gl::get().plugin("shadowmap");
+    antumbra_technique_info info{};
+    info.struct_size = sizeof info;
+    REQUIRE(antumbra_plugin_get_info(plugin, &info) == ANTUMBRA_OK);
+    REQUIRE(info.param_count > ANTUMBRA_PLAN_MAX_PARAMS);
+    nlohmann::json params = nlohmann::json::object();
+    for (uint32_t i = 0; i < info.param_count; ++i) {
+        antumbra_param_info p{};
+        p.struct_size = sizeof p;
+        REQUIRE(antumbra_plugin_get_param_info(plugin, i, &p) == ANTUMBRA_OK);
+        params[p.name] = p.default_value;
+    }
+    params["slope_bias"] = 16.0;  // the last by name; at coarse texels the mask shows it
+    params["resolution"] = 128.0;
+    const nlohmann::json calibration = {
+        {"format", "antumbra-calibration/1"},
+        {"unshadowed_ms", 1.0},
+        {"techniques",
+         {{{"technique", "shadowmap"}, {"light", "spot"}, {"params", params}, {"cost_ratio", 1.5}, {"misclassified", 0.0}}}}};
+    const std::string path = (std::filesystem::temp_directory_path() / ("antumbra_plan_memo_" + std::to_string(::getpid()) + ".json")).string();
+    {
+        std::ofstream out(path);
+        out << calibration.dump();
+    }
+    antumbra_planner_desc desc{};
+    desc.struct_size = sizeof desc;
+    desc.calibration_path = path.c_str();
+    antumbra_planner* planner = nullptr;
+    const antumbra_status created = antumbra_planner_create(Gl::get().context(), &desc, &planner);
+    std::filesystem::remove(path);
+    REQUIRE(created == ANTUMBRA_OK);
+
+    const Camera camera = look_camera({0.0, 6.0, 5.0}, {0.0, 0.0, 0.0}, kSize);
+    antumbra::host::GBuffer gbuffer(Gl::get().gl(), kSize, kSize);
+    world.renderer().draw_gbuffer(gbuffer, camera);
+    const antumbra_frame_desc frame = gbuffer.frame(camera);
+    const antumbra_plan_policy policy = max_error_policy();
+    const antumbra_light light = world.light(0);
+    GLuint output = 0;
+    const GladGLContext& gl = Gl::get().gl();
+    gl.CreateTextures(GL_TEXTURE_2D, 1, &output);
+    gl.TextureStorage2D(output, 1, GL_R32F, kSize, kSize);
+    REQUIRE(antumbra_plan(planner, world.handle(), &light, 1, &frame, &policy) == ANTUMBRA_OK);
+    antumbra_plan_entry e{};
+    e.struct_size = sizeof e;
+    REQUIRE(antumbra_plan_get_entry(planner, 0, &e) == ANTUMBRA_OK);
+    CHECK(e.plugin == plugin);
+    CHECK(e.param_count == 2);  // only what differs from the defaults
+    REQUIRE(antumbra_plan_execute(planner, world.handle(), &frame, &output, 0) == ANTUMBRA_OK);
+    const std::vector<float> planned = antumbra::host::read_red_float(gl, output, kSize, kSize);
+    gl.DeleteTextures(1, &output);
+    antumbra_planner_destroy(planner);
+
+    Technique by_hand("shadowmap");
+    by_hand.set("slope_bias", 16.0).set("resolution", 128.0);
+    Technique defaults("shadowmap");
+    defaults.set("resolution", 128.0);
+    const std::vector<float> expected = render(world, by_hand, light, camera).visibility;
+    const std::vector<float> at_defaults = render(world, defaults, light, camera).visibility;
+    REQUIRE(expected != at_defaults);  // the parameter shows in the mask
+    CHECK(planned == expected);
 }

@@ -31,7 +31,7 @@ class PlanEntry:
     light_id: int                    # 0 for the ambient-occlusion entry
     skip_reason: str                 # "none" unless skipped
     technique: Optional[str]         # the plugin chosen (for a skip: whose reach pass writes it)
-    params: Dict[str, float]         # by name; the others at their defaults
+    params: Dict[str, float]         # the planned configuration: every parameter by name
     hard_by_penumbra: bool
     predicted_ms: float
     predicted_error: float
@@ -109,7 +109,9 @@ class Planner(OwnedHandle):
             plugin: Optional["Plugin"] = self._context._plugin_object(e.plugin) if e.plugin else None
             params: Dict[str, float] = {}
             if plugin is not None:
+                # The entry lists only values that differ from the defaults: the rest are those.
                 by_id = {p.id: p.name for p in plugin.parameters}
+                params = {p.name: float(p.default) for p in plugin.parameters}
                 for k in range(e.param_count):
                     params[by_id.get(e.param_ids[k], str(e.param_ids[k]))] = float(e.param_values[k])
             out.append(PlanEntry(
