@@ -11,28 +11,76 @@ bool hard_metric(uint32_t light_type) {
            light_type == ANTUMBRA_LIGHT_POINT;
 }
 
-std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& model, uint32_t light_type) {
+double soft_error_at(const std::vector<std::pair<double, double>>& points, double p) {
+    double narrowest = std::numeric_limits<double>::infinity(), density = 0.0;
+    for (const auto& [coverage, per_coverage] : points) {
+        narrowest = std::min(narrowest, coverage);
+        density = std::max(density, per_coverage);
+    }
+    return std::max(p, narrowest) * density;
+}
+
+namespace {
+
+bool same_params(const ModelEntry& a, const ModelEntry& b) {
+    if (a.params.size() != b.params.size()) return false;
+    for (const ParamSetting& pa : a.params) {
+        bool found = false;
+        for (const ParamSetting& pb : b.params) found = found || (pa.name == pb.name && pa.value == pb.value);
+        if (!found) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& model, uint32_t light_type,
+                                      double penumbra_screen) {
     std::vector<Candidate> out;
     const antumbra_output_kind wanted =
         light_type == ANTUMBRA_LIGHT_NONE ? ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION : ANTUMBRA_OUTPUT_VISIBILITY;
+    const bool hard = hard_metric(light_type);
     for (const auto& p : ctx.plugins) {
         const antumbra_plugin_api& api = p->api;
         if (!(api.light_types & ANTUMBRA_LIGHT_BIT(light_type)) || api.output != wanted) continue;
-        std::vector<ModelEntry> entries;
-        for (const ModelEntry& e : model.entries)
-            if (e.technique == api.name && e.light_type == light_type) entries.push_back(e);
-        if (entries.empty()) entries.push_back(default_entry(api, light_type));
-        for (ModelEntry& e : entries) {
+        // One configuration per group of entries with the same parameters.
+        std::vector<std::vector<ModelEntry>> groups;
+        for (const ModelEntry& e : model.entries) {
+            if (e.technique != api.name || e.light_type != light_type) continue;
+            auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& other) { return same_params(other.front(), e); });
+            if (g == groups.end())
+                groups.push_back({e});
+            else
+                g->push_back(e);
+        }
+        if (groups.empty()) groups.push_back({default_entry(api, light_type)});
+        for (std::vector<ModelEntry>& group : groups) {
             Candidate c;
             c.plugin = p.get();
             c.exact = (api.flags & ANTUMBRA_TECHNIQUE_EXACT) != 0;
             c.control = !c.exact && api.param_count == 0;
-            c.cost_ms = std::max(0.0, e.cost_ratio - 1.0) * model.unshadowed_ms;
-            const double cached = e.cached_ratio >= 0.0 ? e.cached_ratio : 1.0 + 0.25 * (e.cost_ratio - 1.0);
-            c.cached_ms = std::max(0.0, cached - 1.0) * model.unshadowed_ms;
-            const double err = hard_metric(light_type) ? e.misclassified : e.mae;
-            c.error = err >= 0.0 ? err : 1.0;
-            c.entry = std::move(e);
+            double cost = 0.0, cached = 0.0, error = 0.0;
+            int errors_known = 0;
+            std::vector<std::pair<double, double>> by_width;
+            for (const ModelEntry& e : group) {
+                cost += e.cost_ratio;
+                cached += e.cached_ratio >= 0.0 ? e.cached_ratio : 1.0 + 0.25 * (e.cost_ratio - 1.0);
+                const double err = hard ? e.misclassified : e.mae;
+                if (err < 0.0) continue;
+                error += err;
+                ++errors_known;
+                if (!hard && e.penumbra_screen > 0.0)
+                    by_width.push_back({e.penumbra_screen, e.mae_per_coverage >= 0.0 ? e.mae_per_coverage
+                                                                                     : err / e.penumbra_screen});
+            }
+            const double n = double(group.size());
+            c.cost_ms = std::max(0.0, cost / n - 1.0) * model.unshadowed_ms;
+            c.cached_ms = std::max(0.0, cached / n - 1.0) * model.unshadowed_ms;
+            if (!by_width.empty() && penumbra_screen >= 0.0)
+                c.error = soft_error_at(by_width, penumbra_screen);
+            else
+                c.error = errors_known ? error / errors_known : 1.0;
+            c.entry = std::move(group.front());
             out.push_back(std::move(c));
         }
     }

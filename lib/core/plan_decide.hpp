@@ -30,8 +30,20 @@ struct Candidate {
 bool hard_metric(uint32_t light_type);
 
 // Every loaded plugin's configurations for `light_type`: its calibrated entries, or its
-// default entry when it has none.
-std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& model, uint32_t light_type);
+// default entry when it has none. Entries of one configuration measured on lights of
+// different penumbra widths (penumbra_screen) are one candidate: for a soft light of
+// `penumbra_screen` (>= 0) its error is soft_error_at of their points; -1 for hard lights.
+std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& model, uint32_t light_type,
+                                      double penumbra_screen);
+
+// A soft configuration's MAE on a light whose penumbrae cover a fraction p of the view,
+// from where it was measured: (coverage, MAE per unit of coverage, the worst view's) points.
+// The error is made in penumbrae, so it is a density: p times the worst density measured,
+// with p no smaller than the narrowest coverage measured (what does not shrink with the
+// penumbra, bias and edges, is not known to shrink below that). The worst view's density,
+// not the mean: the plan check showed a mean carried over from the built-in scene's views
+// predicting the city's rect panel within its target when it was not.
+double soft_error_at(const std::vector<std::pair<double, double>>& points, double p);
 
 struct Choice {
     size_t candidate = 0;

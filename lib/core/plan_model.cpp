@@ -88,6 +88,14 @@ std::string load_calibration(const std::string& path, Model& out, bool& not_foun
         if (number_at(e, "cached_ratio", v)) entry.cached_ratio = v;
         if (number_at(e, "misclassified", v)) entry.misclassified = v;
         if (number_at(e, "mae", v)) entry.mae = v;
+        if (number_at(e, "penumbra_screen", v)) {
+            if (!(v >= 0.0)) return at + ".penumbra_screen is negative";
+            entry.penumbra_screen = v;
+        }
+        if (number_at(e, "mae_per_coverage", v)) {
+            if (!(v >= 0.0)) return at + ".mae_per_coverage is negative";
+            entry.mae_per_coverage = v;
+        }
         auto params = e.find("params");
         if (params != e.end()) {
             if (!params->is_object()) return at + ".params is not an object";
@@ -118,6 +126,8 @@ ModelEntry default_entry(const antumbra_plugin_api& api, uint32_t light_type) {
         e.cost_ratio = 3.0;
         e.misclassified = 0.005;
         e.mae = 0.02;
+        if (light_type >= ANTUMBRA_LIGHT_AREA_RECT && light_type <= ANTUMBRA_LIGHT_AREA_SPHERE)
+            e.penumbra_screen = kDefaultPenumbraScreen;
     } else {
         e.cost_ratio = 1.7;  // the thesis's 1024 shadow map
         e.misclassified = 0.001;

@@ -25,6 +25,10 @@ struct ModelEntry {
     double cached_ratio = -1.0;       // the same with the technique's result cached; -1 unknown
     double misclassified = -1.0;      // fraction of compared pixels; -1 unknown
     double mae = -1.0;                // mean absolute error; -1 unknown
+    // Area lights: the penumbra_screen_fraction of the light it was measured on (the mean
+    // over the run's views); -1 unknown. Soft errors are predicted from it (plan_decide).
+    double penumbra_screen = -1.0;
+    double mae_per_coverage = -1.0;   // the worst view's MAE / penumbra_screen; -1: mae / penumbra_screen
     bool calibrated = false;          // false: a default from the declared flags
 };
 
@@ -37,6 +41,12 @@ struct Model {
 // Reads a calibration file; returns "" or what is wrong with it ("techniques[3].cost_ratio
 // is missing"). `not_found` is set when the file cannot be opened.
 std::string load_calibration(const std::string& path, Model& out, bool& not_found);
+
+// The penumbra_screen_fraction the defaults' soft error (MAE 0.02) stands for: the
+// built-in bench scene's rect light (a quarter of the scene's radius), the mean of its two
+// views (0.15 and 0.21), where calibrated soft techniques measure MAE 0.005-0.04
+// (docs/planner.md). Wider penumbrae get a proportionally larger default error.
+constexpr double kDefaultPenumbraScreen = 0.18;
 
 // The entry a technique gets without calibration, from its declared flags (the numbers
 // are docs/planner.md's "defaults" table).

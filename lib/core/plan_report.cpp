@@ -61,6 +61,7 @@ std::string report_json(const antumbra_planner& planner) {
         l["predicted_ms"] = e.predicted_ms;
         l["predicted_error"] = e.predicted_error;
         if (e.penumbra_pixels >= 0.0) l["penumbra_pixels"] = e.penumbra_pixels;
+        if (pe.penumbra_screen >= 0.0) l["penumbra_screen"] = pe.penumbra_screen;
         l["hard_by_penumbra"] = e.hard_by_penumbra != 0;
         l["executed"] = e.executed != 0;
         if (e.executed) {

@@ -231,14 +231,17 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
             pe.entry.light = antumbra_light{light->id};
             pe.entry.penumbra_pixels = -1.0;
             pe.light_type = light->desc.type;
-            std::vector<Candidate> c = antumbra::core::plan::candidates_for(ctx, planner->model, light->desc.type);
+            const antumbra_plugin_light pl = antumbra::core::plugin_light(light->desc, light->id, light->generation);
+            const antumbra::core::LightCull cull =
+                antumbra::core::cull_light(view, pl.desc, frame->view, frame->projection, frame->depth_range);
+            pe.penumbra_screen =
+                antumbra::core::plan::penumbra_screen_fraction(view, pl.desc, cull, frame->view, frame->projection);
+            std::vector<Candidate> c =
+                antumbra::core::plan::candidates_for(ctx, planner->model, light->desc.type, pe.penumbra_screen);
             if (c.empty())
                 return ctx.fail(ANTUMBRA_ERROR_UNSUPPORTED, std::string(fn) + ": no loaded technique handles light " +
                                                                 std::to_string(light->id) + " of type '" +
                                                                 antumbra::core::light_type_name(light->desc.type) + "'");
-            const antumbra_plugin_light pl = antumbra::core::plugin_light(light->desc, light->id, light->generation);
-            const antumbra::core::LightCull cull =
-                antumbra::core::cull_light(view, pl.desc, frame->view, frame->projection, frame->depth_range);
             uint64_t view_generation = view.geometry_generation;
             if (!cull.all_in_reach) {
                 antumbra::core::LightSceneView lv;
@@ -306,7 +309,7 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
                     finish(i, antumbra::core::plan::choose(candidates[i], *policy, chosen[i]->desc.type, hard_by_penumbra[i]));
         }
         if (policy->flags & ANTUMBRA_PLAN_AMBIENT_OCCLUSION) {
-            std::vector<Candidate> c = antumbra::core::plan::candidates_for(ctx, planner->model, ANTUMBRA_LIGHT_NONE);
+            std::vector<Candidate> c = antumbra::core::plan::candidates_for(ctx, planner->model, ANTUMBRA_LIGHT_NONE, -1.0);
             if (c.empty())
                 return ctx.fail(ANTUMBRA_ERROR_UNSUPPORTED, std::string(fn) + ": ambient occlusion was asked for and no loaded technique computes it");
             PlannedEntry pe;

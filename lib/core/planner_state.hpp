@@ -24,6 +24,7 @@ struct PlannedEntry {
     uint64_t reuse_key = 0;                                  // what the cached result depends on
     uint32_t light_type = 0;
     bool target_met = true;
+    double penumbra_screen = -1.0;  // penumbra_screen_fraction (plan_penumbra.hpp); -1 punctual
 };
 
 // Everything antumbra_plan reads, compared field by field (no hash, so no collision can

@@ -12,7 +12,8 @@ add_executable(antumbra-bench
     scaling.cpp
     batch.cpp
     many_lights.cpp
-    plan_check.cpp)
+    plan_check.cpp
+    light_penumbra.cpp)
 target_compile_definitions(antumbra-bench PRIVATE
     ANTUMBRA_PYTHON="${Python3_EXECUTABLE}"
     ANTUMBRA_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report.py"

@@ -4,6 +4,7 @@
 // draw calls, GPU memory, and the error against the ray-traced reference. Writes a table,
 // results.json, results.csv and a report (plot, contact sheet, report.md).
 #include "accuracy.hpp"
+#include "light_penumbra.hpp"
 #include "many_lights.hpp"
 #include "plan_check.hpp"
 #include "measure.hpp"
@@ -209,6 +210,10 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
             const antumbra_light_desc* light = li >= 0 ? &lights[size_t(li)] : nullptr;
             const std::string light_name = light ? light_type_name(light->type) : "none";
             double none_ms = li >= 0 ? 0.0 : first_none_ms;
+            // Area lights: the planner's penumbra predictor, for the calibration.
+            const double penumbra = light ? penumbra_screen(lib.get(), registered.get(), registered.lights()[size_t(li)],
+                                                            gbuffer.frame(view))
+                                          : -1.0;
             for (Technique& t : techniques) {
                 const bool ao = t.info.output == ANTUMBRA_OUTPUT_AMBIENT_OCCLUSION;
                 if (light ? ao || !(t.info.light_types & ANTUMBRA_LIGHT_BIT(light->type)) : !ao) continue;
@@ -255,6 +260,7 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                                       : none_ms > 0.0            ? m.frame.median_ms / none_ms
                                                                  : 0.0;
                     if (m.control.median_ms > 0.0) r.extra_numbers.push_back({"none_ms_beside", m.control.median_ms});
+                    if (penumbra >= 0.0) r.extra_numbers.push_back({"penumbra_screen", penumbra});
                     r.samples_passed = m.stats.samples_passed;
                     r.passes = m.stats.pass_count;
                     r.draw_calls = m.stats.draw_calls;

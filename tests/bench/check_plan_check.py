@@ -5,7 +5,9 @@ the ray-traced reference.
 
 1. With the default model every light the planner predicts within its target measures
    within it (exit 0, no MISS line), and there is a record per scene, view and light.
-2. With a calibration that lies (it claims `none`, which draws no shadow, is exact and
+2. With this machine's calibration in the repository (measured on the built-in scene's
+   lights, carried over to the city's by the penumbra predictor) the same holds: no MISS.
+3. With a calibration that lies (it claims `none`, which draws no shadow, is exact and
    free), the planner takes `none` and the check must catch it: exit 1 with MISS lines.
    This is the check failing on a broken input, run every time."""
 import json
@@ -44,6 +46,12 @@ for r in records:
         if key not in r:
             failures.append(f"record {r.get('scene')}/{r.get('view')} lacks '{key}'")
             break
+
+calibration = Path(__file__).resolve().parents[2] / "samples/bench/calibration/llvmpipe-160x96.json"
+p, d = run("repository-calibration", ["--calibration", str(calibration)])
+if p.returncode != 0 or "\nMISS" in "\n" + p.stdout:
+    failures.append(f"the repository's calibration: a light predicted within its target measured over it "
+                    f"(exit {p.returncode})")
 
 lie = out / "lying-calibration.json"
 lie.write_text(json.dumps({

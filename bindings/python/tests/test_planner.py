@@ -134,6 +134,50 @@ def test_a_measured_control_is_never_planned_and_relative_targets(ctx: antumbra.
         assert by_id[lights["spot"].id].technique in ("volumes", "hybrid")  # exact: + 0 stays absolute
 
 
+def test_soft_error_follows_the_penumbra_on_screen(ctx: antumbra.Context, tmp_path: Path) -> None:
+    """A calibration measured at some penumbra coverages (penumbra_screen) predicts a soft
+    light's error from its own coverage: linear between the measured points, in proportion
+    beyond the widest, the narrowest point's error below it. So under one MAE target a light
+    with narrow penumbrae gets few samples and one with wide penumbrae many."""
+    scene, lights, view, projection = build(ctx)
+    narrow = scene.add_light(Light.sphere((0.0, 3.0, 0.0), 0.05, range=12.0))
+    wide = scene.add_light(Light.sphere((0.0, 3.0, 0.0), 0.8, range=12.0))
+    points = {4: [(0.01, 0.004), (0.1, 0.04)], 64: [(0.01, 0.001), (0.1, 0.01)]}
+    cost = {4: 3.0, 64: 40.0}
+    calibration = {"format": "antumbra-calibration/1", "unshadowed_ms": 1.0, "techniques": [
+        {"technique": "arealight", "light": "sphere", "params": {"samples": n}, "cost_ratio": cost[n], "mae": e,
+         "penumbra_screen": w} for n, pts in points.items() for w, e in pts]}
+    path = tmp_path / "calibration.json"
+    path.write_text(json.dumps(calibration))
+
+    def predicted(samples: int, width: float) -> float:
+        pts = points[samples]
+        if width <= pts[0][0]:
+            return pts[0][1]
+        if width <= pts[1][0]:
+            (w0, e0), (w1, e1) = pts
+            return e0 + (e1 - e0) * (width - w0) / (w1 - w0)
+        return pts[1][1] * width / pts[1][0]
+
+    with antumbra.Targets(ctx, SIZE, SIZE) as targets:
+        frame = targets.frame(view, projection)
+        planner = ctx.create_planner(path)
+        planner.plan(scene, frame, "max_error", lights=[narrow, wide], max_mae=0.01)
+        entries = planner.entries
+        report = {l["light"]: l for l in planner.report["lights"]}
+        widths = [report[narrow.id]["penumbra_screen"], report[wide.id]["penumbra_screen"]]
+        assert 0.0 < widths[0] < widths[1]
+        for entry, width in zip(entries, widths):
+            chosen = int(entry.params["samples"])
+            assert entry.predicted_error == pytest.approx(predicted(chosen, width))
+            # The cheapest within the target, or the most accurate when none is.
+            within = [n for n in (4, 64) if predicted(n, width) <= 0.01]
+            assert chosen == (min(within, key=cost.get) if within else 64)
+        # The fixture's lights straddle the point where 4 samples stop being enough.
+        assert predicted(4, widths[0]) <= 0.01 < predicted(4, widths[1])
+        assert [int(e.params["samples"]) for e in entries] == [4, 64]
+
+
 def test_execute_writes_what_each_technique_writes_and_reuses(ctx: antumbra.Context) -> None:
     scene, lights, view, projection = build(ctx)
     order = [lights["sun"], lights["spot"], lights["behind"]]
