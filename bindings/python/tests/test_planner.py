@@ -136,13 +136,13 @@ def test_a_measured_control_is_never_planned_and_relative_targets(ctx: antumbra.
 
 def test_soft_error_follows_the_penumbra_on_screen(ctx: antumbra.Context, tmp_path: Path) -> None:
     """A calibration measured at some penumbra coverages (penumbra_screen) predicts a soft
-    light's error from its own coverage: linear between the measured points, in proportion
-    beyond the widest, the narrowest point's error below it. So under one MAE target a light
+    light's error from its own coverage: the coverage (no less than the narrowest measured)
+    times the worst measured error per unit of coverage. So under one MAE target a light
     with narrow penumbrae gets few samples and one with wide penumbrae many."""
     scene, lights, view, projection = build(ctx)
     narrow = scene.add_light(Light.sphere((0.0, 3.0, 0.0), 0.05, range=12.0))
     wide = scene.add_light(Light.sphere((0.0, 3.0, 0.0), 0.8, range=12.0))
-    points = {4: [(0.01, 0.004), (0.1, 0.04)], 64: [(0.01, 0.001), (0.1, 0.01)]}
+    points = {4: [(0.01, 0.004), (0.1, 0.03)], 64: [(0.01, 0.001), (0.1, 0.008)]}
     cost = {4: 3.0, 64: 40.0}
     calibration = {"format": "antumbra-calibration/1", "unshadowed_ms": 1.0, "techniques": [
         {"technique": "arealight", "light": "sphere", "params": {"samples": n}, "cost_ratio": cost[n], "mae": e,
@@ -152,12 +152,7 @@ def test_soft_error_follows_the_penumbra_on_screen(ctx: antumbra.Context, tmp_pa
 
     def predicted(samples: int, width: float) -> float:
         pts = points[samples]
-        if width <= pts[0][0]:
-            return pts[0][1]
-        if width <= pts[1][0]:
-            (w0, e0), (w1, e1) = pts
-            return e0 + (e1 - e0) * (width - w0) / (w1 - w0)
-        return pts[1][1] * width / pts[1][0]
+        return max(width, min(w for w, _ in pts)) * max(e / w for w, e in pts)
 
     with antumbra.Targets(ctx, SIZE, SIZE) as targets:
         frame = targets.frame(view, projection)
