@@ -77,6 +77,7 @@ double penumbra_screen_fraction(const antumbra_scene_data& scene, const antumbra
     const bool orthographic = p[3][3] == 1.0 && p[2][3] == 0.0;
     if (!(focal > 0.0)) return 0.0;
     double covered = 0.0;
+    int estimated = 0;
     for (uint32_t i : cull.shadowing) {
         const antumbra_instance_data& d = scene.instances[i];
         const cull::Box caster = cull::Box::of(d.world_min, d.world_max);
@@ -95,10 +96,12 @@ double penumbra_screen_fraction(const antumbra_scene_data& scene, const antumbra
             if (ray_box(centre, dir, r, r_in, r_out) && r_out >= c_out) dr = std::min(dr, std::max(r_in, c_out));
         }
         if (!std::isfinite(dr)) continue;
-        // Only shadows the camera sees count.
+        // A shadow point behind the camera is not seen. One beside the view still counts:
+        // its penumbra may reach into the view, and the ray samples one point of it only.
         const glm::dvec3 at = centre + dir * dr;
         const glm::dvec4 clip = p * v * glm::dvec4(at, 1.0);
-        if (!(clip.w > 0.0) || std::abs(clip.x) > clip.w || std::abs(clip.y) > clip.w) continue;
+        if (!(clip.w > 0.0) && !orthographic) continue;
+        ++estimated;
         const double depth = -(v * glm::dvec4(at, 1.0)).z;  // view space looks down -z
         const double span = orthographic ? 2.0 / focal : 2.0 * std::max(depth, 1e-9) / focal;
         // The penumbra band: its width by similar triangles, its length the caster's outline
@@ -107,6 +110,10 @@ double penumbra_screen_fraction(const antumbra_scene_data& scene, const antumbra
         const double outline = caster.diagonal() * dr / dc;
         covered += std::min(1.0, width * outline / (span * span * aspect));
     }
+    // Casters stand in visible receivers' shafts (the light is not skipped) but no ray gave
+    // an estimate: the coverage is not known, so the worst (the plan check's city camera at
+    // the end of the scenario's path had 0 here and pcss measured MAE 0.06).
+    if (estimated == 0 && !cull.shadowing.empty() && !cull.receiver_boxes.empty()) return 1.0;
     return std::min(1.0, covered);
 }
 

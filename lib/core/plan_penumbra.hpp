@@ -19,8 +19,8 @@ double penumbra_pixels_bound(const antumbra_scene_data& scene, const antumbra_pl
 // box centre: the caster's near face along it (dc) and the first visible receiver beyond its
 // far face (dr) give the penumbra width s (dr - dc) / dc there and the shadow's outline (the
 // caster's box diagonal times dr / dc); their product over the area the view spans at that
-// point (0 when it is off screen), summed over the casters, at most 1. -1 for punctual
-// lights. A soft technique's error is made in penumbrae (and along the shadow outlines), so
+// point (none behind the camera), summed over the casters, at most 1; 1 when casters shadow
+// visible receivers but no ray gives an estimate. -1 for punctual lights. A soft technique's error is made in penumbrae (and along the shadow outlines), so
 // the MAE over the view grows with this fraction, independent of the resolution; it carries
 // a calibration measured on one scene's light over to another light and scene. Unlike
 // penumbra_pixels_bound it is no bound.
