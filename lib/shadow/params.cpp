@@ -81,4 +81,19 @@ MapLayout map_layout(const MapSettings& settings) {
     return layout;
 }
 
+antumbra_param_info reach_bound_param() {
+    return plugin::param_bool(kParamReachBound, "reach_bound",
+                              "Run the filtered resolve only over the screen rectangle the light's reach (cone, "
+                              "range) can cover, and write the rest (unlit, or 1 on the background) without the "
+                              "map. The mask is the same either way.",
+                              true);
+}
+
+antumbra_param_info caster_culling_param() {
+    return plugin::param_bool(kParamCasterCulling, "caster_culling",
+                              "Leave out of the light's map every caster that no segment from the light to a "
+                              "receiver can enter (a ground under everything). The mask is the same either way.",
+                              true);
+}
+
 }  // namespace antumbra::shadow
