@@ -31,6 +31,9 @@ std::string report_json(const antumbra_planner& planner) {
     nlohmann::json j;
     j["model"] = planner.model.source;
     j["unshadowed_ms"] = planner.model.unshadowed_ms;
+    // Whether antumbra_plan returned the previous plan because nothing it reads changed.
+    j["memoised"] = planner.memoised;
+    j["plans_made"] = planner.plans_made;
     const antumbra_plan_policy& p = planner.policy;
     j["policy"] = {{"kind", policy_name(p.kind)},
                    {"max_misclassified", p.max_misclassified > 0 ? p.max_misclassified : 0.001},
@@ -58,6 +61,7 @@ std::string report_json(const antumbra_planner& planner) {
         l["predicted_ms"] = e.predicted_ms;
         l["predicted_error"] = e.predicted_error;
         if (e.penumbra_pixels >= 0.0) l["penumbra_pixels"] = e.penumbra_pixels;
+        if (pe.penumbra_screen >= 0.0) l["penumbra_screen"] = pe.penumbra_screen;
         l["hard_by_penumbra"] = e.hard_by_penumbra != 0;
         l["executed"] = e.executed != 0;
         if (e.executed) {

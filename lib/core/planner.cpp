@@ -13,6 +13,7 @@ namespace {
 
 using antumbra::core::plan::Candidate;
 using antumbra::core::plan::Choice;
+using antumbra::core::plan::ParamSetting;
 using antumbra::core::plan::PlannedEntry;
 
 uint64_t mix(uint64_t h, uint64_t v) {
@@ -52,51 +53,85 @@ antumbra_status check_policy(antumbra_context& ctx, const antumbra_plan_policy* 
 }
 
 // Parameter values by name resolved to the plugin's ids, clamped to its declared ranges;
-// names it does not declare are left out.
-void resolve_params(PlannedEntry& pe, const Candidate& c, bool hard_by_penumbra) {
+// names it does not declare are left out, and so are values equal to the default (execute
+// sets the defaults anyway). A calibration entry names every parameter (arealight has 13):
+// keeping all of them in the public entry's 8 slots once dropped `samples` and
+// `sample_technique`, so every arealight configuration ran at its defaults.
+void resolve_params(PlannedEntry& pe, const Candidate& c) {
     const antumbra_plugin_api& api = c.plugin->api;
-    // Only measured configurations: a hard-by-penumbra light takes the cheapest one the
-    // model holds, not a parameter value guessed from its name (docs/planner.md says why).
-    (void)hard_by_penumbra;
-    std::vector<std::pair<std::string, double>> wanted;
-    for (const auto& p : c.entry.params) wanted.push_back({p.name, p.value});
     pe.entry.param_count = 0;
-    for (const auto& [name, value] : wanted) {
-        for (uint32_t i = 0; i < api.param_count && pe.entry.param_count < ANTUMBRA_PLAN_MAX_PARAMS; ++i) {
+    pe.params.clear();
+    pe.settings.clear();
+    for (const ParamSetting& wanted : c.entry.params) {
+        for (uint32_t i = 0; i < api.param_count; ++i) {
             const antumbra_param_info& info = api.params[i];
-            if (name != info.name) continue;
-            double v = std::clamp(value, info.min_value, info.max_value);
+            if (wanted.name != info.name) continue;
+            double v = std::clamp(wanted.value, info.min_value, info.max_value);
             if (info.type != ANTUMBRA_PARAM_FLOAT) v = std::round(v);
-            pe.entry.param_ids[pe.entry.param_count] = info.id;
-            pe.entry.param_values[pe.entry.param_count] = v;
-            ++pe.entry.param_count;
-            pe.params.push_back({name, v});
+            if (v == info.default_value) continue;
+            pe.settings.push_back({info.id, v});
+            pe.params.push_back({wanted.name, v});
+            if (pe.entry.param_count < ANTUMBRA_PLAN_MAX_PARAMS) {
+                pe.entry.param_ids[pe.entry.param_count] = info.id;
+                pe.entry.param_values[pe.entry.param_count] = v;
+                ++pe.entry.param_count;
+            }
         }
     }
 }
 
-void set_choice(PlannedEntry& pe, const Candidate& c, const Choice& choice, bool reuse, bool hard_by_penumbra) {
+void set_choice(PlannedEntry& pe, const Candidate& c, const Choice& choice, bool reuse) {
     pe.entry.plugin = c.plugin;
     pe.entry.action = reuse ? ANTUMBRA_PLAN_REUSE : ANTUMBRA_PLAN_RUN;
     pe.entry.predicted_ms = reuse ? c.cached_ms : c.cost_ms;
     pe.entry.predicted_error = c.error;
     pe.why = choice.why + (reuse ? "; light and casters in reach unchanged: cached result" : "");
     pe.target_met = choice.target_met;
-    resolve_params(pe, c, hard_by_penumbra);
+    resolve_params(pe, c);
 }
 
 uint64_t reuse_key(const PlannedEntry& pe, const antumbra::core::Light& light, uint64_t view_generation,
                    const antumbra_frame_desc& frame) {
     uint64_t h = mix(light.generation, view_generation);
     h = mix(h, reinterpret_cast<uintptr_t>(pe.entry.plugin));
-    for (uint32_t i = 0; i < pe.entry.param_count; ++i) h = mix(mix(h, pe.entry.param_ids[i]), bits(pe.entry.param_values[i]));
+    for (const auto& [id, value] : pe.settings) h = mix(mix(h, id), bits(value));
     // A directional light's map is fitted to the view: only the same camera may reuse it.
     if (light.desc.type == ANTUMBRA_LIGHT_DIRECTIONAL)
         for (int i = 0; i < 16; ++i) h = mix(mix(h, bits(frame.view[i])), bits(frame.projection[i]));
     return h;
 }
 
+antumbra::core::plan::PlanInputs plan_inputs(const antumbra_context& ctx, const antumbra_scene& scene,
+                                             const std::vector<const antumbra::core::Light*>& lights,
+                                             const antumbra_frame_desc& frame, const antumbra_plan_policy& policy,
+                                             uint64_t executed_epoch) {
+    antumbra::core::plan::PlanInputs in;
+    in.scene = &scene;
+    in.scene_uid = scene.uid;
+    in.geometry_generation = scene.geometry_generation;
+    for (const antumbra::core::Light* l : lights) in.lights.push_back({l->id, l->generation});
+    std::copy(frame.view, frame.view + 16, in.view);
+    std::copy(frame.projection, frame.projection + 16, in.projection);
+    std::copy(frame.viewport, frame.viewport + 4, in.viewport);
+    in.depth_range = frame.depth_range;
+    in.policy = policy;
+    for (const auto& p : ctx.plugins) in.plugins.push_back(p.get());
+    in.executed_epoch = executed_epoch;
+    return in;
+}
+
 }  // namespace
+
+bool antumbra::core::plan::PlanInputs::operator==(const PlanInputs& o) const {
+    // Matrices compare bit for bit (a -0.0 for 0.0 re-plans, never the reverse).
+    return scene == o.scene && scene_uid == o.scene_uid && geometry_generation == o.geometry_generation && lights == o.lights &&
+           std::memcmp(view, o.view, sizeof view) == 0 && std::memcmp(projection, o.projection, sizeof projection) == 0 &&
+           std::memcmp(viewport, o.viewport, sizeof viewport) == 0 && depth_range == o.depth_range &&
+           policy.kind == o.policy.kind && policy.flags == o.policy.flags &&
+           bits(policy.max_misclassified) == bits(o.policy.max_misclassified) &&
+           bits(policy.max_mae) == bits(o.policy.max_mae) && bits(policy.budget_ms) == bits(o.policy.budget_ms) &&
+           plugins == o.plugins && executed_epoch == o.executed_epoch;
+}
 
 extern "C" {
 
@@ -168,6 +203,20 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
                 chosen.push_back(&it->second);
             }
         }
+        antumbra::core::plan::PlanInputs inputs = plan_inputs(ctx, *scene, chosen, *frame, *policy, planner->executed_epoch);
+        if (planner->planned && inputs == planner->planned_inputs) {
+            // Nothing the plan reads has changed: the same decisions, as a fresh plan not yet
+            // executed.
+            for (PlannedEntry& pe : planner->plan) {
+                pe.entry.executed = 0;
+                pe.entry.cached = 0;
+                pe.entry.pass_count = 0;
+                pe.entry.gpu_ms = 0.0;
+            }
+            planner->memoised = true;
+            planner->report.clear();
+            return ANTUMBRA_OK;
+        }
         const antumbra_scene_data& view = scene->plugin_view();
         const bool culling = !(policy->flags & ANTUMBRA_PLAN_NO_CULLING);
         const bool reuse_allowed = !(policy->flags & ANTUMBRA_PLAN_NO_REUSE);
@@ -182,14 +231,17 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
             pe.entry.light = antumbra_light{light->id};
             pe.entry.penumbra_pixels = -1.0;
             pe.light_type = light->desc.type;
-            std::vector<Candidate> c = antumbra::core::plan::candidates_for(ctx, planner->model, light->desc.type);
+            const antumbra_plugin_light pl = antumbra::core::plugin_light(light->desc, light->id, light->generation);
+            const antumbra::core::LightCull cull =
+                antumbra::core::cull_light(view, pl.desc, frame->view, frame->projection, frame->depth_range);
+            pe.penumbra_screen =
+                antumbra::core::plan::penumbra_screen_fraction(view, pl.desc, cull, frame->view, frame->projection);
+            std::vector<Candidate> c =
+                antumbra::core::plan::candidates_for(ctx, planner->model, light->desc.type, pe.penumbra_screen);
             if (c.empty())
                 return ctx.fail(ANTUMBRA_ERROR_UNSUPPORTED, std::string(fn) + ": no loaded technique handles light " +
                                                                 std::to_string(light->id) + " of type '" +
                                                                 antumbra::core::light_type_name(light->desc.type) + "'");
-            const antumbra_plugin_light pl = antumbra::core::plugin_light(light->desc, light->id, light->generation);
-            const antumbra::core::LightCull cull =
-                antumbra::core::cull_light(view, pl.desc, frame->view, frame->projection, frame->depth_range);
             uint64_t view_generation = view.geometry_generation;
             if (!cull.all_in_reach) {
                 antumbra::core::LightSceneView lv;
@@ -221,12 +273,11 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
         auto finish = [&](size_t i, const Choice& choice) {
             PlannedEntry& pe = plan[i];
             const Candidate& c = candidates[i][choice.candidate];
-            set_choice(pe, c, choice, false, hard_by_penumbra[i]);
+            set_choice(pe, c, choice, false);
             pe.reuse_key = reuse_key(pe, *chosen[i], view_generations[i], *frame);
             auto last = planner->executed_keys.find(chosen[i]->id);
             if (reuse_allowed && last != planner->executed_keys.end() && last->second == pe.reuse_key) {
-                pe.params.clear();
-                set_choice(pe, c, choice, true, hard_by_penumbra[i]);
+                set_choice(pe, c, choice, true);
             }
         };
         if (policy->kind == ANTUMBRA_POLICY_BUDGET_MS) {
@@ -258,7 +309,7 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
                     finish(i, antumbra::core::plan::choose(candidates[i], *policy, chosen[i]->desc.type, hard_by_penumbra[i]));
         }
         if (policy->flags & ANTUMBRA_PLAN_AMBIENT_OCCLUSION) {
-            std::vector<Candidate> c = antumbra::core::plan::candidates_for(ctx, planner->model, ANTUMBRA_LIGHT_NONE);
+            std::vector<Candidate> c = antumbra::core::plan::candidates_for(ctx, planner->model, ANTUMBRA_LIGHT_NONE, -1.0);
             if (c.empty())
                 return ctx.fail(ANTUMBRA_ERROR_UNSUPPORTED, std::string(fn) + ": ambient occlusion was asked for and no loaded technique computes it");
             PlannedEntry pe;
@@ -266,11 +317,14 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
             pe.entry.penumbra_pixels = -1.0;
             pe.light_type = ANTUMBRA_LIGHT_NONE;
             const Choice choice = antumbra::core::plan::choose(c, *policy, ANTUMBRA_LIGHT_NONE, false);
-            set_choice(pe, c[choice.candidate], choice, false, false);
+            set_choice(pe, c[choice.candidate], choice, false);
             pe.why = "ambient occlusion asked for; " + pe.why;
             plan.push_back(std::move(pe));
         }
         planner->plan = std::move(plan);
+        planner->planned_inputs = std::move(inputs);
+        planner->memoised = false;
+        ++planner->plans_made;
         planner->policy = *policy;
         planner->scene = scene;
         planner->planned = true;
@@ -331,8 +385,8 @@ ANTUMBRA_API antumbra_status antumbra_plan_execute(antumbra_planner* planner, an
             const antumbra_plugin_api& api = e.plugin->api;
             for (uint32_t k = 0; k < api.param_count; ++k) {
                 double want = api.params[k].default_value;
-                for (uint32_t q = 0; q < e.param_count; ++q)
-                    if (e.param_ids[q] == api.params[k].id) want = e.param_values[q];
+                for (const auto& [id, value] : pe.settings)
+                    if (id == api.params[k].id) want = value;
                 double have = 0.0;
                 antumbra_technique_get_param(t, api.params[k].id, &have);
                 if (have != want)
@@ -369,7 +423,11 @@ ANTUMBRA_API antumbra_status antumbra_plan_execute(antumbra_planner* planner, an
             e.cached = stats.cached;
             e.pass_count = stats.pass_count;
             e.gpu_ms = stats.gpu_ms;
-            if (e.action != ANTUMBRA_PLAN_SKIP && e.light.id != 0) planner->executed_keys[e.light.id] = pe.reuse_key;
+            if (e.action != ANTUMBRA_PLAN_SKIP && e.light.id != 0) {
+                uint64_t& executed = planner->executed_keys[e.light.id];
+                if (executed != pe.reuse_key) ++planner->executed_epoch;  // the next plan may reuse
+                executed = pe.reuse_key;
+            }
             planner->output_keys[{e.light.id, f.output_texture}] = output_key;
         }
         planner->kept_generation = scene->geometry_generation;
