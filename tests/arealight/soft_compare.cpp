@@ -27,20 +27,11 @@ const ref::VisibilityImage& SoftWorld::reference(size_t light, const Camera& cam
     return images_.back().second;
 }
 
-ref::RasterSurfaces raster_of(const Frame& f) {
-    ref::RasterSurfaces raster;
-    raster.instance.assign(f.instance.begin(), f.instance.end());
-    raster.triangle.resize(f.primitive.size());
-    for (size_t i = 0; i < f.primitive.size(); ++i)
-        raster.triangle[i] = f.instance[i] < 0 ? ref::kNoTriangle : uint32_t(f.primitive[i]);
-    return raster;
-}
-
 Soft SoftWorld::compare(Technique& technique, size_t light, const Camera& camera, const std::string& save_as) {
     Soft s;
     s.frame = render(world_, technique, world_.light(light), camera);
     s.reference = reference(light, camera);
-    s.raster = raster_of(s.frame);
+    s.raster = raster_surfaces(s.frame);
     s.metrics = ref::compare_soft(s.reference, s.frame.visibility, &s.raster);
     if (!save_as.empty()) {
         save_mask(save_as, s.frame);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "harness.hpp"
+#include "raster_surfaces.hpp"
 
 #include "reference/reference.hpp"
 
@@ -45,7 +46,5 @@ private:
     // A deque: reference() hands out references that must survive later insertions.
     std::deque<std::pair<std::string, ref::VisibilityImage>> images_;
 };
-
-ref::RasterSurfaces raster_of(const Frame& f);
 
 }  // namespace arealighttest

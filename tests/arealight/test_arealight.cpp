@@ -345,7 +345,7 @@ TEST_CASE("a tiny rect light casts the hard shadow of volumes with a point light
     const Frame a = render(sw.world(), area, sw.world().light(0), cam);
     const Frame v = render(sw.world(), volumes, sw.world().light(1), cam);
     const ref::VisibilityImage& hard = sw.reference(1, cam, 1);
-    const ref::RasterSurfaces raster = raster_of(a);
+    const ref::RasterSurfaces raster = raster_surfaces(a);
     size_t compared = 0, differ = 0;
     for (size_t i = 0; i < a.visibility.size(); ++i) {
         if (ref::compared_as(hard, &raster, i) != ref::ComparedAs::compared) continue;

@@ -14,7 +14,7 @@ add_dependencies(antumbra-shadow-tests shadowmap cubemap none)
 # Against the ray-traced reference (when it is built).
 if(TARGET antumbra_host_reference)
     antumbra_add_test(antumbra-shadow-accuracy-tests
-        SOURCES harness.cpp scenes.cpp accuracy.cpp test_accuracy.cpp test_near_light.cpp near_light_breakdown.cpp
+        SOURCES harness.cpp scenes.cpp raster_surfaces.cpp accuracy.cpp test_accuracy.cpp test_near_light.cpp near_light_breakdown.cpp
         LIBRARIES antumbra_host_reference antumbra_shadow antumbra_test_support)
     target_compile_definitions(antumbra-shadow-accuracy-tests PRIVATE
         ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"

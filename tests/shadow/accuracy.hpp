@@ -4,6 +4,7 @@
 #pragma once
 
 #include "harness.hpp"
+#include "raster_surfaces.hpp"
 
 #include "reference/reference.hpp"
 
@@ -19,10 +20,6 @@ struct Accuracy {
     // Misclassified pixels that are not on such an edge.
     size_t misclassified_off_edges = 0;
 };
-
-// What the frame's G-buffer saw per pixel (instance and triangle), as the reference's
-// comparison rules (silhouette and back-facing pixels left out) need it.
-antumbra::reference::RasterSurfaces raster_surfaces(const Frame& frame);
 
 // A frame, its reference and how they compare.
 struct Comparison {
