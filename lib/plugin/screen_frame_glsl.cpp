@@ -26,19 +26,45 @@ vec3 view_position_at(ivec2 px) { return view_position(vec2(px) + 0.5, scene_dep
 
 vec3 towards_camera(vec3 p) { return u_camera_orthographic != 0 ? vec3(0.0, 0.0, 1.0) : -p; }
 
+// How far the line through the two pixels beyond px along `step` misses px's depth. Window
+// depth is affine across a plane, so on the centre's face this is 0 up to rounding; -1
+// when they are off the viewport or background (unknown).
+float continuation_error(ivec2 px, ivec2 step, float centre_depth) {
+    ivec2 lo = u_viewport.xy, hi = u_viewport.xy + u_viewport.zw - 1;
+    ivec2 s1 = px + step, s2 = px + 2 * step;
+    if (any(lessThan(s2, lo)) || any(greaterThan(s2, hi))) return -1.0;
+    float d1 = scene_depth(s1), d2 = scene_depth(s2);
+    if (is_background(d1) || is_background(d2)) return -1.0;
+    return abs(d2 - 2.0 * d1 + centre_depth);
+}
+
 // The one-sided difference along `step` that stays on the centre's surface: of the two
-// neighbours, the one whose depth continues the centre's best (silhouettes pick the side
-// of the same surface). Zero when neither neighbour has a surface.
-vec3 surface_difference(ivec2 px, vec3 p, ivec2 step) {
+// neighbours, the side whose depth continues the centre's plane (a top face seen edge-on
+// next to a front face: the smaller depth step would pick the front); where that is
+// unknown, the smaller view-depth step. Zero when neither neighbour has a surface. w is 1
+// where the side taken was seen to continue the centre's plane (to 2 % of its step, or a
+// few depth quanta), 0 where the centre may have no neighbour of its own on this axis.
+vec4 checked_surface_difference(ivec2 px, vec3 p, ivec2 step) {
     ivec2 lo = u_viewport.xy, hi = u_viewport.xy + u_viewport.zw - 1;
     ivec2 a = clamp(px + step, lo, hi), b = clamp(px - step, lo, hi);
     bool use_a = a != px && !is_background(scene_depth(a));
     bool use_b = b != px && !is_background(scene_depth(b));
     vec3 da = use_a ? view_position_at(a) - p : vec3(0.0);
     vec3 db = use_b ? p - view_position_at(b) : vec3(0.0);
-    if (use_a && use_b) return abs(da.z) <= abs(db.z) ? da : db;
-    return use_a ? da : db;
+    float centre = scene_depth(px);
+    float ea = use_a ? continuation_error(px, step, centre) : -1.0;
+    float eb = use_b ? continuation_error(px, -step, centre) : -1.0;
+    bool take_a;
+    if (use_a && use_b)
+        take_a = ea >= 0.0 && eb >= 0.0 && ea != eb ? ea < eb : abs(da.z) <= abs(db.z);
+    else
+        take_a = use_a;
+    float e = take_a ? ea : eb;
+    float depth_step = abs(scene_depth(take_a ? a : b) - centre);
+    bool continues = (use_a || use_b) && e >= 0.0 && e <= 0.02 * depth_step + 1e-6;
+    return vec4(take_a ? da : db, continues ? 1.0 : 0.0);
 }
+vec3 surface_difference(ivec2 px, vec3 p, ivec2 step) { return checked_surface_difference(px, p, step).xyz; }
 
 vec3 reconstructed_normal(ivec2 px, vec3 p) {
     return cross(surface_difference(px, p, ivec2(1, 0)), surface_difference(px, p, ivec2(0, 1)));
@@ -49,23 +75,37 @@ vec3 facing_camera(vec3 n, vec3 p) {
     return dot(n, towards_camera(p)) < 0.0 ? -n : n;
 }
 
+// The host's normal in view space, or 0 when it gave none.
+vec3 host_normal(ivec2 px) {
+    if (u_normal_source == 0) return vec3(0.0);
+    vec3 t = texelFetch(u_scene_normals, px, 0).xyz;
+    if (u_normal_source == 2) t = t * 2.0 - 1.0;
+    return u_world_to_view * t;
+}
+
 // The normal of the surface as rasterised (a mesh's facet), from the depth around the
-// pixel: what receiver-plane depth extrapolates along, since the map stores the facets.
+// pixel: what receiver-plane depth extrapolates along, since the map stores the facets,
+// and whose horizon the reference tests. A face one or two pixels tall (a block's top seen
+// from the front) may have no neighbour of its own to difference with: where an axis's
+// difference was not seen to continue the centre's plane, a host normal more than 10
+// degrees off the reconstruction stands in. Where both were, the facet is trusted.
 vec3 geometric_normal_of(ivec2 px, vec3 p) {
-    vec3 n = reconstructed_normal(px, p);
+    vec4 dx = checked_surface_difference(px, p, ivec2(1, 0)), dy = checked_surface_difference(px, p, ivec2(0, 1));
+    vec3 n = cross(dx.xyz, dy.xyz);
     if (!(dot(n, n) > 1e-20)) n = towards_camera(p);
-    return facing_camera(n, p);
+    n = facing_camera(n, p);
+    vec3 h = host_normal(px);
+    if (!(dx.w > 0.0 && dy.w > 0.0) && dot(h, h) > 1e-6) {
+        h = facing_camera(h, p);
+        if (dot(n, h) < 0.985) n = h;
+    }
+    return n;
 }
 
 // Unit view-space normal facing the camera: the host's (smooth) normal when it gave one,
 // else the geometric one. The bias's normal offset moves along it.
 vec3 receiver_normal_of(ivec2 px, vec3 p) {
-    vec3 n = vec3(0.0);
-    if (u_normal_source != 0) {
-        vec3 t = texelFetch(u_scene_normals, px, 0).xyz;
-        if (u_normal_source == 2) t = t * 2.0 - 1.0;
-        n = u_world_to_view * t;
-    }
+    vec3 n = host_normal(px);
     if (!(dot(n, n) > 1e-6)) n = reconstructed_normal(px, p);
     if (!(dot(n, n) > 1e-20)) n = towards_camera(p);
     return facing_camera(n, p);
