@@ -12,6 +12,7 @@ import json
 import math
 import os
 import sys
+import textwrap
 from collections import OrderedDict, defaultdict
 
 import matplotlib
@@ -114,13 +115,18 @@ def plot_error_vs_cost(rows, path):
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%gx"))
-        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+        # Under a decade there is no major tick to label: label the minor ones then.
+        low, high = ax.get_xlim()
+        minor = matplotlib.ticker.FormatStrFormatter("%gx") if high < 10 * low else matplotlib.ticker.NullFormatter()
+        ax.xaxis.set_minor_formatter(minor)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
     for j in range(len(panels), nrows * cols):
         axes[j // cols][j % cols].axis("off")
-    fig.suptitle("What accuracy costs: error against cost, one point per configuration (Pareto front drawn;\n"
-                 "hollow markers: no error at all, drawn on the axis floor)")
+    # Wrapped to the figure's width: a one-panel figure is too narrow for the title on two lines.
+    title = ("What accuracy costs: error against cost, one point per configuration (Pareto front drawn; "
+             "hollow markers: no error at all, drawn on the axis floor)")
+    fig.suptitle(textwrap.fill(title, width=int(52 * cols)), fontsize=11 if cols == 1 else 12)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
