@@ -67,11 +67,31 @@ std::vector<Configuration> configurations(antumbra_plugin* plugin, SweepMode mod
         return std::find(only.begin(), only.end(), param) != only.end() ||
                std::find(only.begin(), only.end(), technique + "." + param) != only.end();
     };
-    std::vector<size_t> swept;
-    for (size_t i = 0; i < params.size(); ++i)
-        if ((params[i].flags & ANTUMBRA_PARAM_SWEEP) && params[i].sweep_count > 0 &&
-            (only.empty() || named(params[i].name)))
+    // A bool the plugin does not declare swept (a switch whose mask should not change:
+    // reach_bound, caster_culling, face_culling) is still tried both ways, so its accuracy
+    // against the reference is measured too: toggled alone from the defaults, and combined
+    // with the others only when --sweep names it.
+    static const double kBoth[2] = {0.0, 1.0};
+    std::vector<std::pair<const double*, uint32_t>> values(params.size(), {nullptr, 0});
+    std::vector<size_t> swept, toggled;
+    for (size_t i = 0; i < params.size(); ++i) {
+        const antumbra_param_info& p = params[i];
+        if (!only.empty() && !named(p.name)) continue;
+        if ((p.flags & ANTUMBRA_PARAM_SWEEP) && p.sweep_count > 0) {
+            values[i] = {p.sweep_values, p.sweep_count};
             swept.push_back(i);
+        } else if (p.type == ANTUMBRA_PARAM_BOOL && (mode != SweepMode::Quick || !only.empty())) {
+            values[i] = {kBoth, 2};
+            (only.empty() ? toggled : swept).push_back(i);
+        }
+    }
+    auto add_toggled = [&] {
+        for (size_t i : toggled) {
+            std::vector<double> v = defaults;
+            v[i] = defaults[i] != 0.0 ? 0.0 : 1.0;
+            out.push_back(make(plugin, params, v));
+        }
+    };
 
     if (mode == SweepMode::Full) {
         // Every combination of the swept parameters' values.
@@ -80,26 +100,27 @@ std::vector<Configuration> configurations(antumbra_plugin* plugin, SweepMode mod
             std::vector<double> v = defaults;
             bool all_default = true;
             for (size_t k = 0; k < swept.size(); ++k) {
-                v[swept[k]] = params[swept[k]].sweep_values[digit[k]];
+                v[swept[k]] = values[swept[k]].first[digit[k]];
                 all_default = all_default && v[swept[k]] == defaults[swept[k]];
             }
             if (!all_default) out.push_back(make(plugin, params, v));
             size_t k = 0;
-            while (k < swept.size() && ++digit[k] == params[swept[k]].sweep_count) digit[k++] = 0;
+            while (k < swept.size() && ++digit[k] == values[swept[k]].second) digit[k++] = 0;
             if (k == swept.size()) break;
         }
+        add_toggled();
         return out;
     }
     for (size_t i : swept) {
-        const antumbra_param_info& p = params[i];
-        for (uint32_t s = 0; s < p.sweep_count; ++s) {
-            if (p.sweep_values[s] == p.default_value) continue;
+        for (uint32_t s = 0; s < values[i].second; ++s) {
+            if (values[i].first[s] == params[i].default_value) continue;
             std::vector<double> v = defaults;
-            v[i] = p.sweep_values[s];
+            v[i] = values[i].first[s];
             out.push_back(make(plugin, params, v));
             if (mode == SweepMode::Quick) break;  // one non-default value per parameter
         }
     }
+    add_toggled();
     return out;
 }
 

@@ -9,6 +9,15 @@ if(TARGET antumbra-bench)
         ENVIRONMENT "ANTUMBRA_REFERENCE_CACHE=${PROJECT_BINARY_DIR}/bench-quick/reference-cache")
 endif()
 
+# Bool switches a plugin does not declare swept are still swept (check_bool_sweep.py).
+if(TARGET antumbra-bench)
+    add_test(NAME bench_bool_sweep
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bool_sweep.py
+                     $<TARGET_FILE:antumbra-bench> ${ANTUMBRA_PLUGIN_DIR} ${PROJECT_BINARY_DIR}/bench-bool-sweep)
+    set_tests_properties(bench_bool_sweep PROPERTIES
+        ENVIRONMENT "ANTUMBRA_REFERENCE_CACHE=${PROJECT_BINARY_DIR}/bench-bool-sweep/reference-cache")
+endif()
+
 # scripts/gpu-bundle --short and scripts/gpu-benchmark --local --short end to end: the GPU
 # run's whole path, proven on llvmpipe (a minute or two on two cores).
 if(TARGET antumbra-bench)
