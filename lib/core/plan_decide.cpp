@@ -2,6 +2,7 @@
 #include "core/plan_decide.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace antumbra::core::plan {
@@ -12,12 +13,28 @@ bool hard_metric(uint32_t light_type) {
 }
 
 double soft_error_at(const std::vector<std::pair<double, double>>& points, double p) {
-    double narrowest = std::numeric_limits<double>::infinity(), density = 0.0;
-    for (const auto& [coverage, per_coverage] : points) {
-        narrowest = std::min(narrowest, coverage);
-        density = std::max(density, per_coverage);
+    // (coverage, error) per measured light, the error the worst view's density at the
+    // light's coverage; at equal coverages the worse; then made non-decreasing in coverage.
+    std::vector<std::pair<double, double>> at;
+    for (const auto& [coverage, per_coverage] : points) at.push_back({coverage, coverage * per_coverage});
+    std::sort(at.begin(), at.end());
+    std::vector<std::pair<double, double>> envelope;
+    for (const auto& [coverage, error] : at) {
+        const double e = envelope.empty() ? error : std::max(error, envelope.back().second);
+        if (!envelope.empty() && envelope.back().first == coverage)
+            envelope.back().second = e;
+        else
+            envelope.push_back({coverage, e});
     }
-    return std::max(p, narrowest) * density;
+    if (envelope.empty()) return 1.0;
+    if (p <= envelope.front().first) return envelope.front().second;
+    if (p >= envelope.back().first) return envelope.back().second * p / envelope.back().first;
+    size_t k = 0;
+    while (envelope[k + 1].first < p) ++k;
+    const auto [p0, e0] = envelope[k];
+    const auto [p1, e1] = envelope[k + 1];
+    if (!(e0 > 0.0)) return e0 + (e1 - e0) * (p - p0) / (p1 - p0);
+    return e0 * std::pow(e1 / e0, std::log(p / p0) / std::log(p1 / p0));
 }
 
 namespace {

@@ -37,12 +37,15 @@ std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& 
                                       double penumbra_screen);
 
 // A soft configuration's MAE on a light whose penumbrae cover a fraction p of the view,
-// from where it was measured: (coverage, MAE per unit of coverage, the worst view's) points.
-// The error is made in penumbrae, so it is a density: p times the worst density measured,
-// with p no smaller than the narrowest coverage measured (what does not shrink with the
-// penumbra, bias and edges, is not known to shrink below that). The worst view's density,
-// not the mean: the plan check showed a mean carried over from the built-in scene's views
-// predicting the city's rect panel within its target when it was not.
+// from where it was measured: (coverage, MAE per unit of coverage of the worst view) points,
+// each standing for the error coverage x density at its coverage. Between the measured
+// coverages the error is interpolated on log-log axes (a power law: over sizes 0.3-3 of the
+// bench's area lights it grows like coverage^0.4-0.6, not in proportion), over an envelope
+// made non-decreasing in coverage; beyond the widest it grows in proportion (the density no
+// smaller than measured there); below the narrowest it is the narrowest's (what does not
+// shrink with the penumbra, bias and edges, is not known to shrink below it). The worst
+// view's density, not the mean: the plan check showed a mean carried over from the built-in
+// scene's views predicting the city's rect panel within its target when it was not.
 double soft_error_at(const std::vector<std::pair<double, double>>& points, double p);
 
 struct Choice {

@@ -4,8 +4,10 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace antumbra::core::plan {
 
@@ -63,6 +65,160 @@ bool ray_box(const glm::dvec3& o, const glm::dvec3& d, const cull::Box& b, doubl
     return t_in <= t_out;
 }
 
+// The view a coverage is measured against: the camera's matrices and how much of the view
+// a world-space area at some depth spans.
+struct ViewSpan {
+    glm::dmat4 view{1.0}, view_projection{1.0};
+    double focal = 0.0, aspect = 1.0;  // 1 / tan(fovy / 2) (2 / height when orthographic); width / height
+    bool orthographic = false;
+
+    // The world-space area the whole view spans at point `at`.
+    double area_at(const glm::dvec3& at) const {
+        const double depth = -(view * glm::dvec4(at, 1.0)).z;  // view space looks down -z
+        const double span = orthographic ? 2.0 / focal : 2.0 * std::max(depth, 1e-9) / focal;
+        return span * span * aspect;
+    }
+
+    // The part [t0, t1] of the segment a -> b inside the view's side planes and in front of
+    // the camera (clip space: w > 0, |x| <= w, |y| <= w); false when none of it is.
+    bool clip(const glm::dvec3& a, const glm::dvec3& b, double& t0, double& t1) const {
+        const glm::dvec4 ca = view_projection * glm::dvec4(a, 1.0);
+        const glm::dvec4 cb = view_projection * glm::dvec4(b, 1.0);
+        t0 = 0.0;
+        t1 = 1.0;
+        // Each plane as f(c) >= 0, linear along the segment.
+        const double fa[5] = {ca.w - 1e-9, ca.w - ca.x, ca.w + ca.x, ca.w - ca.y, ca.w + ca.y};
+        const double fb[5] = {cb.w - 1e-9, cb.w - cb.x, cb.w + cb.x, cb.w - cb.y, cb.w + cb.y};
+        for (int k = orthographic ? 1 : 0; k < 5; ++k) {
+            if (fa[k] < 0.0 && fb[k] < 0.0) return false;
+            if (fa[k] < 0.0) t0 = std::max(t0, fa[k] / (fa[k] - fb[k]));
+            if (fb[k] < 0.0) t1 = std::min(t1, fa[k] / (fa[k] - fb[k]));
+        }
+        return t0 < t1;
+    }
+};
+
+// Where the ray from the light's centre through `through` (a point of a caster, at distance
+// dc) first meets a visible receiver beyond that point: the shadow point and the penumbra
+// width there, s (dr - dc) / dc. False when the ray meets none (the shadow falls on nothing
+// the camera sees) or the emitter reaches the point (no finite width).
+struct ShadowPoint {
+    glm::dvec3 at{0.0};
+    double width = 0.0;
+};
+
+bool shadow_point(const glm::dvec3& centre, const glm::dvec3& through, double size, double radius,
+                  const std::vector<cull::Box>& receivers, double tolerance, ShadowPoint& out) {
+    glm::dvec3 dir = through - centre;
+    const double dc = glm::length(dir);
+    if (!(dc > radius)) return false;
+    dir /= dc;
+    double dr = std::numeric_limits<double>::infinity();
+    for (const cull::Box& r : receivers) {
+        double r_in, r_out;
+        // A receiver the ray only grazes at the point itself (the caster's own box through
+        // its silhouette corner) holds no shadow beyond it.
+        if (ray_box(centre, dir, r, r_in, r_out) && r_out > dc + tolerance) dr = std::min(dr, std::max(r_in, dc));
+    }
+    if (!std::isfinite(dr)) return false;
+    out.at = centre + dir * dr;
+    out.width = size * (dr - dc) / dc;
+    return true;
+}
+
+// The caster box's silhouette as the light's centre sees it: the corners on the convex hull
+// of their central projection onto a plane across the light-to-box axis, in hull order.
+// Empty when a corner is not in front of the light along that axis (the light beside or
+// inside the box: no central projection holds it).
+std::vector<glm::dvec3> silhouette_corners(const glm::dvec3& centre, const cull::Box& box) {
+    const std::array<double, 3> c = box.centre();
+    glm::dvec3 axis = glm::dvec3(c[0], c[1], c[2]) - centre;
+    const double length = glm::length(axis);
+    if (!(length > 0.0)) return {};
+    axis /= length;
+    const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 u = glm::normalize(glm::cross(axis, helper));
+    const glm::dvec3 v = glm::cross(axis, u);
+    struct Projected {
+        glm::dvec2 p;
+        glm::dvec3 corner;
+    };
+    std::vector<Projected> pts;
+    for (int k = 0; k < 8; ++k) {
+        const glm::dvec3 q((k & 1) ? box.hi[0] : box.lo[0], (k & 2) ? box.hi[1] : box.lo[1],
+                           (k & 4) ? box.hi[2] : box.lo[2]);
+        const glm::dvec3 rel = q - centre;
+        const double depth = glm::dot(rel, axis);
+        if (!(depth > 1e-12 * length)) return {};
+        pts.push_back({glm::dvec2(glm::dot(rel, u), glm::dot(rel, v)) / depth, q});
+    }
+    // Andrew's monotone chain; a flat box's duplicate corners fall out as collinear.
+    std::sort(pts.begin(), pts.end(), [](const Projected& a, const Projected& b) {
+        return a.p.x < b.p.x || (a.p.x == b.p.x && a.p.y < b.p.y);
+    });
+    auto cross = [](const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
+        return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+    };
+    std::vector<Projected> hull(2 * pts.size());
+    size_t n = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+        while (n >= 2 && cross(hull[n - 2].p, hull[n - 1].p, pts[i].p) <= 0.0) --n;
+        hull[n++] = pts[i];
+    }
+    for (size_t i = pts.size() - 1, lower = n + 1; i-- > 0;) {
+        while (n >= lower && cross(hull[n - 2].p, hull[n - 1].p, pts[i].p) <= 0.0) --n;
+        hull[n++] = pts[i];
+    }
+    std::vector<glm::dvec3> out;
+    for (size_t i = 0; i + 1 < n; ++i) out.push_back(hull[i].corner);  // the last repeats the first
+    return out;
+}
+
+// The fraction of the view one caster's penumbra band covers, traced along its silhouette:
+// every silhouette corner's ray gives a shadow point and the penumbra width there; each
+// silhouette edge's shadow (the segment between its corners' shadow points) is a band of
+// the mean width, counted by its part inside the view over the area the view spans there.
+// A corner whose ray meets no receiver takes its neighbour's distance along its own ray.
+// -1 when the silhouette gives no shadow point at all.
+double silhouette_coverage(const glm::dvec3& centre, const cull::Box& caster, double size, double radius,
+                           const std::vector<cull::Box>& receivers, const ViewSpan& view) {
+    const std::vector<glm::dvec3> corners = silhouette_corners(centre, caster);
+    const size_t n = corners.size();
+    if (n < 2) return -1.0;
+    const double tolerance = 1e-9 * (glm::length(corners[0] - centre) + caster.diagonal());
+    std::vector<ShadowPoint> shadow(n);
+    std::vector<bool> found(n);
+    bool any = false;
+    for (size_t k = 0; k < n; ++k) {
+        found[k] = shadow_point(centre, corners[k], size, radius, receivers, tolerance, shadow[k]);
+        any = any || found[k];
+    }
+    if (!any) return -1.0;
+    double covered = 0.0;
+    for (size_t k = 0; k < n; ++k) {
+        const size_t j = (k + 1) % n;
+        if (!found[k] && !found[j]) continue;
+        ShadowPoint a = shadow[k], b = shadow[j];
+        // The missing end: its corner's ray, as far beyond the corner (in ratio) as the other.
+        auto extend = [&](size_t missing, const ShadowPoint& known, size_t known_corner) {
+            const double dc_known = glm::length(corners[known_corner] - centre);
+            const double ratio = glm::length(known.at - centre) / dc_known;
+            ShadowPoint s;
+            s.at = centre + (corners[missing] - centre) * ratio;
+            s.width = known.width;
+            return s;
+        };
+        if (!found[k]) a = extend(k, b, j);
+        if (!found[j]) b = extend(j, a, k);
+        double t0, t1;
+        if (!view.clip(a.at, b.at, t0, t1)) continue;
+        const glm::dvec3 mid = a.at + (b.at - a.at) * (0.5 * (t0 + t1));
+        const double length = glm::length(b.at - a.at) * (t1 - t0);
+        covered += length * 0.5 * (a.width + b.width) / view.area_at(mid);
+    }
+    return std::min(1.0, covered);
+}
+
 }  // namespace
 
 double penumbra_screen_fraction(const antumbra_scene_data& scene, const antumbra_plugin_light_desc& light,
@@ -70,17 +226,28 @@ double penumbra_screen_fraction(const antumbra_scene_data& scene, const antumbra
     double size = 0.0, radius = 0.0;
     if (!emitter_size(light, size, radius)) return -1.0;
     const glm::dvec3 centre(light.position[0], light.position[1], light.position[2]);
-    const glm::dmat4 v = glm::make_mat4(view);
+    ViewSpan span;
+    span.view = glm::make_mat4(view);
     const glm::dmat4 p = glm::make_mat4(projection);
-    const double focal = std::abs(p[1][1]);
-    const double aspect = std::abs(p[0][0]) > 0.0 ? focal / std::abs(p[0][0]) : 1.0;  // width / height
-    const bool orthographic = p[3][3] == 1.0 && p[2][3] == 0.0;
-    if (!(focal > 0.0)) return 0.0;
+    span.view_projection = p * span.view;
+    span.focal = std::abs(p[1][1]);
+    span.aspect = std::abs(p[0][0]) > 0.0 ? span.focal / std::abs(p[0][0]) : 1.0;
+    span.orthographic = p[3][3] == 1.0 && p[2][3] == 0.0;
+    if (!(span.focal > 0.0)) return 0.0;
     double covered = 0.0;
     int estimated = 0;
     for (uint32_t i : cull.shadowing) {
         const antumbra_instance_data& d = scene.instances[i];
         const cull::Box caster = cull::Box::of(d.world_min, d.world_max);
+        const double traced = silhouette_coverage(centre, caster, size, radius, cull.receiver_boxes, span);
+        if (traced >= 0.0) {
+            ++estimated;
+            covered += traced;
+            continue;
+        }
+        // No silhouette (the light beside or inside the box's extent, or no silhouette ray
+        // meets a receiver): one ray through the box centre, the band as long as the
+        // caster's outline magnified onto the receiver.
         const std::array<double, 3> c = caster.centre();
         glm::dvec3 dir = glm::dvec3(c[0], c[1], c[2]) - centre;
         const double length = glm::length(dir);
@@ -99,16 +266,12 @@ double penumbra_screen_fraction(const antumbra_scene_data& scene, const antumbra
         // A shadow point behind the camera is not seen. One beside the view still counts:
         // its penumbra may reach into the view, and the ray samples one point of it only.
         const glm::dvec3 at = centre + dir * dr;
-        const glm::dvec4 clip = p * v * glm::dvec4(at, 1.0);
-        if (!(clip.w > 0.0) && !orthographic) continue;
+        const glm::dvec4 clip = span.view_projection * glm::dvec4(at, 1.0);
+        if (!(clip.w > 0.0) && !span.orthographic) continue;
         ++estimated;
-        const double depth = -(v * glm::dvec4(at, 1.0)).z;  // view space looks down -z
-        const double span = orthographic ? 2.0 / focal : 2.0 * std::max(depth, 1e-9) / focal;
-        // The penumbra band: its width by similar triangles, its length the caster's outline
-        // magnified onto the receiver; over the area the view spans there.
         const double width = size * (dr - dc) / dc;
         const double outline = caster.diagonal() * dr / dc;
-        covered += std::min(1.0, width * outline / (span * span * aspect));
+        covered += std::min(1.0, width * outline / span.area_at(at));
     }
     // Casters stand in visible receivers' shafts (the light is not skipped) but no ray gave
     // an estimate: the coverage is not known, so the worst (the plan check's city camera at

@@ -15,15 +15,19 @@ double penumbra_pixels_bound(const antumbra_scene_data& scene, const antumbra_pl
                              int viewport_height);
 
 // The size-normalised predictor of a soft technique's error: the fraction of the view the
-// penumbrae cover. Per shadowing caster, a ray from the light's centre through the caster's
-// box centre: the caster's near face along it (dc) and the first visible receiver beyond its
-// far face (dr) give the penumbra width s (dr - dc) / dc there and the shadow's outline (the
-// caster's box diagonal times dr / dc); their product over the area the view spans at that
-// point (none behind the camera), summed over the casters, at most 1; 1 when casters shadow
-// visible receivers but no ray gives an estimate. -1 for punctual lights. A soft technique's error is made in penumbrae (and along the shadow outlines), so
-// the MAE over the view grows with this fraction, independent of the resolution; it carries
-// a calibration measured on one scene's light over to another light and scene. Unlike
-// penumbra_pixels_bound it is no bound.
+// penumbrae cover. Per shadowing caster, its box's silhouette as the light's centre sees it
+// (the corners on the hull of their projection): each silhouette corner's ray meets the
+// first visible receiver beyond it at dr, where the penumbra is s (dr - dc) / dc wide (dc
+// the corner's distance); each silhouette edge's shadow, the segment between its corners'
+// shadow points, is a band of the mean width, counted by the part of it inside the view
+// over the area the view spans there. A light beside or inside a caster's box extent (no
+// silhouette) falls back to one ray through the box centre and the box diagonal magnified
+// onto the receiver. Summed over the casters, at most 1; 1 when casters shadow visible
+// receivers but no ray gives an estimate; -1 for punctual lights. A soft technique's error
+// is made in penumbrae (and along the shadow outlines), so the MAE over the view grows with
+// this fraction, independent of the resolution; it carries a calibration measured on one
+// scene's light over to another light and scene. Unlike penumbra_pixels_bound it is no
+// bound (shadow points hidden behind other surfaces count; overlapping bands count twice).
 double penumbra_screen_fraction(const antumbra_scene_data& scene, const antumbra_plugin_light_desc& light,
                                 const LightCull& cull, const double view[16], const double projection[16]);
 

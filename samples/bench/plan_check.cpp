@@ -10,6 +10,8 @@
 
 #include <antumbra/planner.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -33,6 +35,19 @@ std::string plugin_name(const antumbra_plugin* plugin) {
     info.struct_size = sizeof info;
     if (!plugin || antumbra_plugin_get_info(plugin, &info) != ANTUMBRA_OK || !info.name) return "?";
     return info.name;
+}
+
+// Each area light's penumbra coverage as the plan report gives it (the predictor the soft
+// errors are carried over by), by entry index; -1 where the report has none.
+std::vector<double> penumbra_screens(antumbra_planner* planner, size_t entries) {
+    std::vector<double> out(entries, -1.0);
+    const nlohmann::json report = nlohmann::json::parse(antumbra_plan_report(planner), nullptr, false);
+    if (!report.is_object() || !report.contains("lights") || !report["lights"].is_array()) return out;
+    const nlohmann::json& lights = report["lights"];
+    for (size_t i = 0; i < entries && i < lights.size(); ++i)
+        if (lights[i].contains("penumbra_screen") && lights[i]["penumbra_screen"].is_number())
+            out[i] = lights[i]["penumbra_screen"].get<double>();
+    return out;
 }
 
 }  // namespace
@@ -76,6 +91,7 @@ int run_plan_check(const Options& o, Library& lib, const EglContext& egl, const 
                            "antumbra_plan");
                 check_call(antumbra_plan_execute(planner, registered.get(), &frame, outputs.data(), 0), lib.get(),
                            "antumbra_plan_execute");
+                const std::vector<double> coverage = penumbra_screens(planner, antumbra_plan_entry_count(planner));
                 for (uint32_t i = 0; i < antumbra_plan_entry_count(planner) && i < outputs.size(); ++i) {
                     antumbra_plan_entry e{};
                     e.struct_size = sizeof e;
@@ -96,11 +112,13 @@ int run_plan_check(const Options& o, Library& lib, const EglContext& egl, const 
                     misses += !met && !declared_unmet;
                     unmet += !met && declared_unmet;
                     const std::string technique = plugin_name(e.plugin);
-                    std::printf("%-5s %s %s light %u (%s): %-10s %s %.5f (predicted %.5f) target %.5f\n",
+                    char covered[48] = "";
+                    if (coverage[i] >= 0.0) std::snprintf(covered, sizeof covered, " coverage %.4f", coverage[i]);
+                    std::printf("%-5s %s %s light %u (%s): %-10s %s %.5f (predicted %.5f) target %.5f%s\n",
                                 met ? "ok" : declared_unmet ? "UNMET" : "MISS", scene.name.c_str(), view.name.c_str(), i,
                                 light_type_name(antumbra_light_type(light.type)), technique.c_str(),
                                 hard ? "misclassified" : "MAE", measured ? *measured : -1.0, e.predicted_error,
-                                target);
+                                target, covered);
                     Record r;
                     r.scene = scene.name;
                     r.view = view.name;
@@ -121,6 +139,7 @@ int run_plan_check(const Options& o, Library& lib, const EglContext& egl, const 
                     r.extra_numbers.push_back({"predicted_error", e.predicted_error});
                     r.extra_numbers.push_back({"target_met", met ? 1.0 : 0.0});
                     r.extra_numbers.push_back({"declared_unmet", declared_unmet ? 1.0 : 0.0});
+                    if (coverage[i] >= 0.0) r.extra_numbers.push_back({"penumbra_screen", coverage[i]});
                     records.push_back(std::move(r));
                 }
             }

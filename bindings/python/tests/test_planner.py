@@ -4,6 +4,7 @@ technique writes alone, reuse on the next frame, and errors with messages."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -136,8 +137,8 @@ def test_a_measured_control_is_never_planned_and_relative_targets(ctx: antumbra.
 
 def test_soft_error_follows_the_penumbra_on_screen(ctx: antumbra.Context, tmp_path: Path) -> None:
     """A calibration measured at some penumbra coverages (penumbra_screen) predicts a soft
-    light's error from its own coverage: the coverage (no less than the narrowest measured)
-    times the worst measured error per unit of coverage. So under one MAE target a light
+    light's error from its own coverage: interpolated between the coverages measured (on
+    log-log axes), no less than the narrowest's, in proportion beyond the widest. So under one MAE target a light
     with narrow penumbrae gets few samples and one with wide penumbrae many."""
     scene, lights, view, projection = build(ctx)
     narrow = scene.add_light(Light.sphere((0.0, 3.0, 0.0), 0.05, range=12.0))
@@ -151,8 +152,15 @@ def test_soft_error_follows_the_penumbra_on_screen(ctx: antumbra.Context, tmp_pa
     path.write_text(json.dumps(calibration))
 
     def predicted(samples: int, width: float) -> float:
-        pts = points[samples]
-        return max(width, min(w for w, _ in pts)) * max(e / w for w, e in pts)
+        # The worst error at each measured coverage, log-log interpolated between them; the
+        # narrowest's below them, in proportion beyond the widest (plan_decide.hpp).
+        (w0, e0), (w1, e1) = sorted(points[samples])
+        e1 = max(e0, e1)
+        if width <= w0:
+            return e0
+        if width >= w1:
+            return e1 * width / w1
+        return e0 * (e1 / e0) ** (math.log(width / w0) / math.log(w1 / w0))
 
     with antumbra.Targets(ctx, SIZE, SIZE) as targets:
         frame = targets.frame(view, projection)
