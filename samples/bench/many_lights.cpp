@@ -175,6 +175,89 @@ void check_call(antumbra_status st, antumbra_context* ctx, const char* what) {
     if (st != ANTUMBRA_OK) throw std::runtime_error(std::string(what) + ": " + antumbra_get_error_message(ctx));
 }
 
+double quantile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    const double at = q * double(v.size() - 1);
+    const size_t lo = size_t(at), hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (v[hi] - v[lo]) * (at - double(lo));
+}
+
+// The "nothing moves" target (a frame <= 1.05x the unshadowed one) measured so that its
+// noise is stated: at the path's last, still frame, `pairs` planned frames (G-buffer, plan,
+// execute) and as many unshadowed ones (the G-buffer alone), interleaved in ABBA order so
+// that a drift of the machine's load falls on both alike. A 2-3 ms frame on a shared machine
+// varies by tens of percent between repetitions, so one median of three says nothing about
+// 5 %: the record holds each side's median and the per-pair ratios' median and 10th/90th
+// percentiles, and the CPU time of the plan and execute calls alone.
+Record still_check(const Options& o, Library& lib, const EglContext& egl, const GladGLContext& gl,
+                   SceneRenderer& renderer, GBuffer& gbuffer, RegisteredScene& registered, PlanRun& run,
+                   const Camera& camera, const antumbra_frame_desc& frame, const Scene& scene) {
+    std::vector<double> still, none, ratio, calls;
+    uint32_t passes = 0;
+    auto timed = [&](bool planned) {
+        gl.Finish();
+        const double t0 = clock_ms(o);
+        renderer.draw_gbuffer(gbuffer, camera);
+        if (planned) {
+            const double c0 = process_cpu_ms();
+            check_call(antumbra_plan(run.planner, registered.get(), nullptr, 0, &frame, &run.policy), lib.get(),
+                       "antumbra_plan");
+            check_call(antumbra_plan_execute(run.planner, registered.get(), &frame, run.outputs.data(), 0), lib.get(),
+                       "antumbra_plan_execute");
+            calls.push_back(process_cpu_ms() - c0);
+        }
+        gl.Finish();
+        return clock_ms(o) - t0;
+    };
+    for (int k = 0; k < o.still_pairs; ++k) {
+        const bool planned_first = k % 2 == 0;
+        double a = timed(planned_first), b = timed(!planned_first);
+        if (!planned_first) std::swap(a, b);
+        still.push_back(a);
+        none.push_back(b);
+        ratio.push_back(a / b);
+        for (uint32_t i = 0; i < antumbra_plan_entry_count(run.planner); ++i) {
+            antumbra_plan_entry e{};
+            e.struct_size = sizeof e;
+            check_call(antumbra_plan_get_entry(run.planner, i, &e), lib.get(), "antumbra_plan_get_entry");
+            passes += e.pass_count;
+        }
+    }
+    Record r;
+    r.scene = scene.name;
+    r.view = camera.name;
+    r.light = "all";
+    r.technique = run.name;
+    r.label = "still_check";
+    r.frame_median = quantile(still, 0.5);
+    r.frame_min = *std::min_element(still.begin(), still.end());
+    r.frame_max = *std::max_element(still.begin(), still.end());
+    r.ratio_to_none = quantile(ratio, 0.5);
+    r.renderer = egl.renderer();
+    r.triangles = scene.triangle_count();
+    r.width = o.width;
+    r.height = o.height;
+    r.passes = passes;
+    r.extra_text.push_back({"plan", "still_check"});
+    r.extra_numbers.push_back({"pairs", double(o.still_pairs)});
+    r.extra_numbers.push_back({"none_ms", quantile(none, 0.5)});
+    r.extra_numbers.push_back({"none_p10_ms", quantile(none, 0.1)});
+    r.extra_numbers.push_back({"none_p90_ms", quantile(none, 0.9)});
+    r.extra_numbers.push_back({"still_p10_ms", quantile(still, 0.1)});
+    r.extra_numbers.push_back({"still_p90_ms", quantile(still, 0.9)});
+    r.extra_numbers.push_back({"ratio_p10", quantile(ratio, 0.1)});
+    r.extra_numbers.push_back({"ratio_p90", quantile(ratio, 0.9)});
+    r.extra_numbers.push_back({"ratio_of_medians", quantile(still, 0.5) / quantile(none, 0.5)});
+    r.extra_numbers.push_back({"plan_and_execute_cpu_ms", quantile(calls, 0.5)});
+    std::printf("still check, %d pairs: planned %.3f ms (p10 %.3f, p90 %.3f), none %.3f ms (p10 %.3f, p90 %.3f); "
+                "per-pair ratio median %.3f (p10 %.3f, p90 %.3f), ratio of medians %.3f; plan+execute %.4f ms CPU; "
+                "passes %u\n",
+                o.still_pairs, quantile(still, 0.5), quantile(still, 0.1), quantile(still, 0.9), quantile(none, 0.5),
+                quantile(none, 0.1), quantile(none, 0.9), quantile(ratio, 0.5), quantile(ratio, 0.1),
+                quantile(ratio, 0.9), quantile(still, 0.5) / quantile(none, 0.5), quantile(calls, 0.5), passes);
+    return r;
+}
+
 }  // namespace
 
 Scene many_lights_city() { return build_city().scene; }
@@ -376,6 +459,12 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
             }
             records.push_back(std::move(r));
         }
+    }
+    // The still check at the path's last frame, when it holds still.
+    if (o.still_pairs > 0 && o.path_frames >= 2) {
+        const Camera camera = path_camera(o.path_frames - 1, o.path_frames, o.width, o.height);
+        const antumbra_frame_desc frame = gbuffer.frame(camera);
+        records.push_back(still_check(o, lib, egl, gl, renderer, gbuffer, registered, planned, camera, frame, scene));
     }
     for (PlanRun* run : {&naive, &planned}) {
         antumbra_planner_destroy(run->planner);

@@ -45,6 +45,9 @@ const char* kUsage =
     "                           camera path; per frame the naive plan against the planner\n"
     "  --calibration FILE       the planner's cost/accuracy model (scripts/calibrate.py)\n"
     "  --path-frames N          frames of the scenario's path (default 8, --quick 2)\n"
+    "  --still-pairs N          the scenario's still check: N planned still frames interleaved\n"
+    "                           with N unshadowed ones at the path's end (default 32, --quick 6;\n"
+    "                           0: none), their ratio's median and spread\n"
     "  --absolute-targets       the scenario's planned policy with absolute targets (0.05 %\n"
     "                           misclassified, MAE 0.01), not relative to the naive plan's\n"
     "  --plan-check             the planner's MAX_ERROR plan on every scene (the --scene files or\n"
@@ -158,6 +161,7 @@ Options parse_options(int argc, char** argv) {
         }
         else if (a == "--calibration") o.calibration = next();
         else if (a == "--path-frames") o.path_frames = to_int(a, next(), 2, 1000);
+        else if (a == "--still-pairs") o.still_pairs = to_int(a, next(), 0, 100000);
         else if (a == "--plan-check") o.plan_check = true;
         else if (a == "--absolute-targets") o.absolute_targets = true;
         else if (a == "--plan-max-misclassified") o.plan_max_misclassified = to_fraction(a, next());
@@ -180,6 +184,7 @@ Options parse_options(int argc, char** argv) {
         o.ao_samples = 16;
         // The scenario in seconds: two frames (one moving, one still) of a small image.
         if (o.path_frames == 8) o.path_frames = 2;
+        if (o.still_pairs == 32) o.still_pairs = 6;
         if (!resolution_given && !o.scenario.empty()) { o.width = 96; o.height = 64; }
         if (!warmup_given && !o.scenario.empty()) o.warmup = 0;
     }

@@ -37,6 +37,7 @@ struct Options {
     std::string scenario;                 // --scenario many_lights: the planner's camera-path scenario
     std::string calibration;              // --calibration FILE: the planner's cost/accuracy model
     int path_frames = 8;                  // --path-frames: frames of the scenario's camera path
+    int still_pairs = 32;                 // --still-pairs: interleaved still / none frames at the path's end
     bool absolute_targets = false;        // --absolute-targets: the scenario's planned targets not relative
     bool plan_check = false;              // --plan-check: the MAX_ERROR plan's error on every scene
     double plan_max_misclassified = 0.0;  // its targets; 0 = the policy's defaults

@@ -21,6 +21,8 @@ results = json.loads((out / "results.json").read_text())
 records = results["records"]
 failures = []
 by_frame = defaultdict(dict)
+still = [r for r in records if r.get("plan") == "still_check"]
+records = [r for r in records if r.get("plan") != "still_check"]
 for r in records:
     for key in ("scene", "view", "technique", "frame_ms", "ratio_to_none", "error", "passes",
                 "plan", "lights", "lights_skipped", "cached"):
@@ -58,6 +60,19 @@ if not reused_any:
 report = out / "plan_report_frame3.json"
 if not report.exists() or not json.loads(report.read_text()).get("lights"):
     failures.append("no plan report with per-light decisions")
+# The still check (interleaved still and unshadowed frames at the path's end): a planned
+# frame with nothing moving runs no pass, and both sides' times and the spread are there.
+if len(still) != 1:
+    failures.append(f"{len(still)} still_check records, expected 1")
+else:
+    s = still[0]
+    if s["passes"] != 0:
+        failures.append(f"the still check's planned frames ran {s['passes']} passes, expected none")
+    for key in ("pairs", "none_ms", "ratio_p10", "ratio_p90", "plan_and_execute_cpu_ms"):
+        if not isinstance(s.get(key), (int, float)):
+            failures.append(f"the still check lacks '{key}'")
+    if s.get("pairs", 0) < 2 or not s.get("none_ms", 0) > 0 or not s.get("ratio_p10", 0) <= s.get("ratio_p90", -1):
+        failures.append(f"the still check's figures are not measured: {s}")
 if failures:
     print("\n".join(failures))
     sys.exit(1)
