@@ -143,8 +143,11 @@ ModelEntry default_entry(const antumbra_plugin_api& api, uint32_t light_type) {
         e.cost_ratio = 3.0;
         e.misclassified = 0.005;
         e.mae = 0.02;
-        if (light_type >= ANTUMBRA_LIGHT_AREA_RECT && light_type <= ANTUMBRA_LIGHT_AREA_SPHERE)
+        if (light_type >= ANTUMBRA_LIGHT_AREA_RECT && light_type <= ANTUMBRA_LIGHT_AREA_SPHERE) {
             e.penumbra_screen = kDefaultPenumbraScreen;
+            e.mae_per_coverage = kDefaultMaePerCoverage;
+            e.mae = kDefaultPenumbraScreen * kDefaultMaePerCoverage;
+        }
     } else {
         e.cost_ratio = 1.7;  // the thesis's 1024 shadow map
         e.misclassified = 0.001;

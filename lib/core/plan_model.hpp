@@ -42,11 +42,16 @@ struct Model {
 // is missing"). `not_found` is set when the file cannot be opened.
 std::string load_calibration(const std::string& path, Model& out, bool& not_found);
 
-// The penumbra_screen_fraction the defaults' soft error (MAE 0.02) stands for: the
-// built-in bench scene's rect light (a quarter of the scene's radius), the mean of its two
-// views (0.15 and 0.21), where calibrated soft techniques measure MAE 0.005-0.04
-// (docs/planner.md). Wider penumbrae get a proportionally larger default error.
-constexpr double kDefaultPenumbraScreen = 0.18;
+// The defaults' soft error of a fractional technique on an area light, as a density: MAE
+// per unit of penumbra coverage (penumbra_screen_fraction). Re-derived in session 5 (the
+// silhouette-traced coverage, the current techniques) the way a calibration is: the worst
+// view of the shipped fractional techniques at their default parameters on the built-in
+// bench scene's rect and sphere lights (a quarter of the scene's radius, 160x96, two views):
+// pcss 0.133 on the rect, arealight 0.141 on the sphere (docs/planner.md). It stands at
+// the rect light's mean coverage, 0.216 (0.233 front, 0.199 side), so the default MAE there
+// is 0.03; below it the error is not known to shrink, beyond it it grows in proportion.
+constexpr double kDefaultMaePerCoverage = 0.14;
+constexpr double kDefaultPenumbraScreen = 0.216;
 
 // The entry a technique gets without calibration, from its declared flags (the numbers
 // are docs/planner.md's "defaults" table).

@@ -6,7 +6,8 @@ the ray-traced reference.
 1. With the default model every light the planner predicts within its target measures
    within it (exit 0, no MISS line), and there is a record per scene, view and light.
 2. With this machine's calibration in the repository (measured on the built-in scene's
-   lights, carried over to the city's by the penumbra predictor) the same holds: no MISS.
+   lights, carried over to the city's by the penumbra predictor) the same holds, and every
+   light of every scene is within its target (72 of 72).
 3. With a calibration that lies (it claims `none`, which draws no shadow, is exact and
    free), the planner takes `none` and the check must catch it: exit 1 with MISS lines.
    This is the check failing on a broken input, run every time."""
@@ -52,6 +53,16 @@ p, d = run("repository-calibration", ["--calibration", str(calibration)])
 if p.returncode != 0 or "\nMISS" in "\n" + p.stdout:
     failures.append(f"the repository's calibration: a light predicted within its target measured over it "
                     f"(exit {p.returncode})")
+# With this machine's calibration every light of every scene is within its target: the
+# calibration knows configurations that meet it (the city's rect panel: arealight's most
+# accurate). A failure here after a technique changed means the calibration is stale:
+# regenerate it (docs/planner.md gives the commands).
+records = json.loads((d / "results.json").read_text())["records"]
+over = [f"{r['scene']}/{r['view']}/{r['light']} {r['technique']} {r['error'].get('mae')}"
+        for r in records if not r.get("target_met")]
+if over or len(records) < 2 * 36:
+    failures.append(f"the repository's calibration: {len(records) - len(over)} of {len(records)} lights within "
+                    f"their target; over it: {over}")
 
 lie = out / "lying-calibration.json"
 lie.write_text(json.dumps({
