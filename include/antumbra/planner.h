@@ -88,7 +88,19 @@ enum {
      * best the loaded techniques do, by this much". Where the best is exact the targets are
      * the absolute ones; where no technique is (area lights) the planner may trade the
      * difference between the best and the target for time. */
-    ANTUMBRA_PLAN_RELATIVE_TARGETS = 1u << 4
+    ANTUMBRA_PLAN_RELATIVE_TARGETS = 1u << 4,
+    /* Visible receivers also by the depth buffer's bounds: antumbra_plan reduces
+     * frame->depth_texture (over frame->viewport) to a min/max depth per 16x16 tile on the
+     * GPU and skips (out_of_view) a ranged light whose reach meets no tile's depth span: a
+     * light inside the camera frustum but behind (or in front of) every surface the camera
+     * sees. With this flag antumbra_plan is [gl]: the context current, and the depth texture
+     * must already hold this frame's depth (draw the depth pre-pass first); the host's GL
+     * state is unchanged and the texture only read. The plan reads the depth once per plan
+     * made: a memoised plan (same camera, scene and lights) keeps its decisions, so depth
+     * the host draws from geometry it did not register is not followed. A texture that
+     * samples its stencil (GL_DEPTH_STENCIL_TEXTURE_MODE) gives no bounds (the frustum
+     * alone is used). Ignored with ANTUMBRA_PLAN_NO_CULLING. */
+    ANTUMBRA_PLAN_DEPTH_BOUNDS = 1u << 5
 };
 
 typedef struct antumbra_plan_policy {
@@ -140,7 +152,9 @@ typedef struct antumbra_plan_entry {
 
 /* Plans one frame: `lights` (count of them; NULL/0 = every light of the scene in handle
  * order) seen by the camera of `frame` (view, projection and depth_range are read here;
- * the targets at execute). Replaces the planner's previous plan. [no-gl]
+ * the targets at execute). Replaces the planner's previous plan. [no-gl]; with
+ * ANTUMBRA_PLAN_DEPTH_BOUNDS [gl] (frame->depth_texture and viewport are read then too, and
+ * a context whose GL is not current fails as a render does: UNSUPPORTED).
  * Errors: INVALID_ARGUMENT (NULL, NaN/Inf matrix, a bad policy kind or flag, reserved not
  *         0, budget_ms <= 0 for BUDGET_MS, negative targets), STRUCT_SIZE, INVALID_HANDLE
  *         (a light), INVALID_STATE (scene of another context), UNSUPPORTED (no loaded

@@ -19,6 +19,7 @@ add_library(antumbra SHARED
     cull_geometry.cpp
     light_culling.cpp
     light_cull_api.cpp
+    depth_bounds.cpp
     skipped_output.cpp
     plan_model.cpp
     plan_decide.cpp

@@ -115,6 +115,10 @@ struct antumbra_technique {
     std::map<uint32_t, uint64_t> invalidated_lights;
     uint64_t cache_budget_bytes = 0;   // antumbra_technique_set_cache_budget (0 = unlimited)
     antumbra_culling culling = ANTUMBRA_CULLING_REACH;
+    // Set by the planner around one render: a skip the library's own (frustum) culling
+    // cannot see (a light hidden behind every visible surface by the depth buffer's bounds),
+    // handled as `culling` handles any skip.
+    antumbra_skip_reason forced_skip = ANTUMBRA_SKIP_NONE;
     uint64_t gpu_memory_bytes = 0;     // as the plugin last reported (for calls it is not asked)
 };
 

@@ -38,7 +38,7 @@ antumbra_status check_policy(antumbra_context& ctx, const antumbra_plan_policy* 
                         std::string(fn) + ": policy->kind " + std::to_string(p->kind) + " is not an ANTUMBRA_POLICY_* value");
     const uint32_t known =
         ANTUMBRA_PLAN_AMBIENT_OCCLUSION | ANTUMBRA_PLAN_NO_CULLING | ANTUMBRA_PLAN_NO_REUSE | ANTUMBRA_PLAN_KEEP_OUTPUTS |
-        ANTUMBRA_PLAN_RELATIVE_TARGETS;
+        ANTUMBRA_PLAN_RELATIVE_TARGETS | ANTUMBRA_PLAN_DEPTH_BOUNDS;
     if (p->flags & ~known) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": unknown bits in policy->flags");
     if (p->reserved != 0) return ctx.fail(ANTUMBRA_ERROR_INVALID_ARGUMENT, std::string(fn) + ": policy->reserved must be 0");
     for (double v : {p->max_misclassified, p->max_mae, p->budget_ms})
@@ -221,6 +221,13 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
         const bool culling = !(policy->flags & ANTUMBRA_PLAN_NO_CULLING);
         const bool reuse_allowed = !(policy->flags & ANTUMBRA_PLAN_NO_REUSE);
 
+        const bool depth_bounds = culling && (policy->flags & ANTUMBRA_PLAN_DEPTH_BOUNDS);
+        if (depth_bounds)
+            if (antumbra_status st = antumbra::core::require_own_gl(ctx, fn)) return st;
+        // The host's depth per screen tile, reduced once per plan when a light needs it.
+        antumbra::core::DepthTiles depth_tiles;
+        bool depth_reduced = false;
+
         std::vector<PlannedEntry> plan;
         std::vector<std::vector<Candidate>> candidates;
         std::vector<bool> hard_by_penumbra, may_reuse;
@@ -232,8 +239,22 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
             pe.entry.penumbra_pixels = -1.0;
             pe.light_type = light->desc.type;
             const antumbra_plugin_light pl = antumbra::core::plugin_light(light->desc, light->id, light->generation);
-            const antumbra::core::LightCull cull =
+            antumbra::core::LightCull cull =
                 antumbra::core::cull_light(view, pl.desc, frame->view, frame->projection, frame->depth_range);
+            // Visible receivers by the depth buffer's bounds: a ranged light whose reach meets
+            // receiver boxes in the frustum but no surface the camera sees (behind a wall).
+            const antumbra::core::cull::Reach reach = antumbra::core::cull::Reach::of(pl.desc, {});
+            if (depth_bounds && cull.reason == ANTUMBRA_SKIP_NONE && reach.bounded) {
+                if (!depth_reduced) {
+                    depth_tiles = planner->depth_bounds.reduce(ctx, *frame);
+                    depth_reduced = true;
+                }
+                const double radius = 0.5 * (reach.bounds.hi[0] - reach.bounds.lo[0]);
+                if (!antumbra::core::sphere_meets_visible_depth(depth_tiles, *frame, pl.desc.position, radius)) {
+                    cull.reason = ANTUMBRA_SKIP_OUT_OF_VIEW;
+                    pe.hidden_by_depth = true;
+                }
+            }
             pe.penumbra_screen =
                 antumbra::core::plan::penumbra_screen_fraction(view, pl.desc, cull, frame->view, frame->projection);
             std::vector<Candidate> c =
@@ -260,7 +281,8 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
                 pe.entry.predicted_ms = c[k].cached_ms;  // its reach-only screen pass, at most
                 pe.entry.predicted_error = 0.0;
                 pe.entry.hard_by_penumbra = 0;
-                pe.why = std::string("skipped: ") + antumbra_skip_reason_name(cull.reason);
+                pe.why = std::string("skipped: ") + antumbra_skip_reason_name(cull.reason) +
+                         (pe.hidden_by_depth ? " (its reach meets no surface the camera sees: depth-buffer bounds)" : "");
                 pe.reuse_key = reuse_key(pe, *light, view_generation, *frame);
                 c.clear();  // nothing to choose
             }
@@ -418,7 +440,10 @@ ANTUMBRA_API antumbra_status antumbra_plan_execute(antumbra_planner* planner, an
             antumbra_stats stats{};
             stats.struct_size = sizeof stats;
             stats.flags = stats_flags;
-            if (antumbra_status st = antumbra_technique_render(t, scene, e.light, &f, &stats)) return st;
+            t->forced_skip = pe.hidden_by_depth ? ANTUMBRA_SKIP_OUT_OF_VIEW : ANTUMBRA_SKIP_NONE;
+            const antumbra_status rendered = antumbra_technique_render(t, scene, e.light, &f, &stats);
+            t->forced_skip = ANTUMBRA_SKIP_NONE;
+            if (rendered != ANTUMBRA_OK) return rendered;
             e.executed = 1;
             e.cached = stats.cached;
             e.pass_count = stats.pass_count;

@@ -2,6 +2,7 @@
 // the reasons in words, and the technique instances it runs the plan with.
 #pragma once
 
+#include "core/depth_bounds.hpp"
 #include "core/internal.hpp"
 #include "core/plan_model.hpp"
 
@@ -25,6 +26,9 @@ struct PlannedEntry {
     uint32_t light_type = 0;
     bool target_met = true;
     double penumbra_screen = -1.0;  // penumbra_screen_fraction (plan_penumbra.hpp); -1 punctual
+    // Skipped because its reach meets no tile of the host's depth (depth_bounds.hpp): the
+    // library's render-path culling (frustum only) would not skip it, so execute forces it.
+    bool hidden_by_depth = false;
 };
 
 // Everything antumbra_plan reads, compared field by field (no hash, so no collision can
@@ -47,6 +51,7 @@ struct PlanInputs {
 
 struct antumbra_planner {
     antumbra_context* context = nullptr;
+    antumbra::core::DepthBounds depth_bounds;  // its GL objects go with the planner
     antumbra::core::plan::Model model;
     antumbra_plan_policy policy{};
     antumbra_scene* scene = nullptr;     // the scene of the current plan

@@ -158,7 +158,7 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
     if (light_data && technique->culling != ANTUMBRA_CULLING_OFF) {
         const antumbra::core::LightCull cull = antumbra::core::cull_light(*scene_view, light_view.desc, frame->view,
                                                                           frame->projection, frame->depth_range);
-        skipped = cull.reason;
+        skipped = cull.reason != ANTUMBRA_SKIP_NONE ? cull.reason : technique->forced_skip;
         if (skipped != ANTUMBRA_SKIP_NONE && technique->culling != ANTUMBRA_CULLING_REACH) {
             if (render && technique->culling == ANTUMBRA_CULLING_WRITE_ONE)
                 if (antumbra_status st = antumbra::core::write_visibility_one(ctx, *frame, fn)) return st;

@@ -285,8 +285,10 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
     planned.policy.kind = ANTUMBRA_POLICY_MAX_ERROR;
     planned.policy.max_misclassified = 0.0005;
     planned.policy.max_mae = 0.01;
+    // The G-buffer is drawn before each plan, so the planner may read the depth's bounds.
     planned.policy.flags = uint32_t(ANTUMBRA_PLAN_KEEP_OUTPUTS) |
-                           (o.absolute_targets ? 0u : uint32_t(ANTUMBRA_PLAN_RELATIVE_TARGETS));
+                           (o.absolute_targets ? 0u : uint32_t(ANTUMBRA_PLAN_RELATIVE_TARGETS)) |
+                           (o.no_depth_bounds ? 0u : uint32_t(ANTUMBRA_PLAN_DEPTH_BOUNDS));
     for (PlanRun* run : {&naive, &planned}) {
         antumbra_planner_desc desc{};
         desc.struct_size = sizeof desc;

@@ -48,6 +48,8 @@ const char* kUsage =
     "  --still-pairs N          the scenario's still check: N planned still frames interleaved\n"
     "                           with N unshadowed ones at the path's end (default 32, --quick 6;\n"
     "                           0: none), their ratio's median and spread\n"
+    "  --no-depth-bounds        the scenario's planner without ANTUMBRA_PLAN_DEPTH_BOUNDS (visible\n"
+    "                           receivers by the camera frustum only)\n"
     "  --absolute-targets       the scenario's planned policy with absolute targets (0.05 %\n"
     "                           misclassified, MAE 0.01), not relative to the naive plan's\n"
     "  --plan-check             the planner's MAX_ERROR plan on every scene (the --scene files or\n"
@@ -164,6 +166,7 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--still-pairs") o.still_pairs = to_int(a, next(), 0, 100000);
         else if (a == "--plan-check") o.plan_check = true;
         else if (a == "--absolute-targets") o.absolute_targets = true;
+        else if (a == "--no-depth-bounds") o.no_depth_bounds = true;
         else if (a == "--plan-max-misclassified") o.plan_max_misclassified = to_fraction(a, next());
         else if (a == "--plan-max-mae") o.plan_max_mae = to_fraction(a, next());
         else {

@@ -38,7 +38,8 @@ struct Options {
     std::string calibration;              // --calibration FILE: the planner's cost/accuracy model
     int path_frames = 8;                  // --path-frames: frames of the scenario's camera path
     int still_pairs = 32;                 // --still-pairs: interleaved still / none frames at the path's end
-    bool absolute_targets = false;        // --absolute-targets: the scenario's planned targets not relative
+    bool absolute_targets = false;
+    bool no_depth_bounds = false;         // --no-depth-bounds: the scenario's planner culls by the frustum only        // --absolute-targets: the scenario's planned targets not relative
     bool plan_check = false;              // --plan-check: the MAX_ERROR plan's error on every scene
     double plan_max_misclassified = 0.0;  // its targets; 0 = the policy's defaults
     double plan_max_mae = 0.0;

@@ -8,6 +8,8 @@
 
 #include "gl/state.hpp"
 
+#include <antumbra/planner.h>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <set>
@@ -207,4 +209,75 @@ TEST_CASE("moving an instance outside a light's reach keeps its cache; moving on
     Technique fresh("shadowmap");
     const Frame reference = render(world, fresh, world.light(0), cam, prepare);
     CHECK(third.visibility == reference.visibility);  // the re-made map is the right one
+}
+
+TEST_CASE("the planner's depth bounds skip a light behind every visible surface and leave the GL state alone",
+          "[culling][depth_bounds]") {
+    // A wall filling the view; behind it, inside the frustum, a point light whose reach meets
+    // the ground's receiver box and holds a caster, so the frustum keeps it.
+    Scene s;
+    const uint32_t ground = s.add_mesh(antumbra::host::make_plane(10.0));
+    const uint32_t wall = s.add_mesh(antumbra::host::make_box({3.0, 2.0, 0.1}));
+    const uint32_t cube = s.add_mesh(antumbra::host::make_box({0.25, 0.25, 0.25}));
+    s.add_instance(ground, glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    s.add_instance(wall, glm::translate(glm::dmat4(1.0), {0.0, 2.0, 0.0}), glm::vec3(0.7f), "wall");
+    s.add_instance(cube, glm::translate(glm::dmat4(1.0), {0.0, 0.25, -3.0}), glm::vec3(0.7f), "cube");
+    s.lights.push_back(point_light({0.0, 1.0, -3.0}, 2.0));  // behind the wall
+    s.lights.push_back(point_light({0.0, 1.0, 1.5}, 2.0));   // in front of it: must run
+    World world(std::move(s));
+    const Camera cam = look_camera({0.0, 1.5, 4.0}, {0.0, 1.5, 0.0}, 96);
+    Gl& g = Gl::get();
+    const GladGLContext& gl = g.gl();
+    antumbra::host::GBuffer gbuffer(gl, cam.width, cam.height);
+    world.renderer().draw_gbuffer(gbuffer, cam);
+    const antumbra_frame_desc frame = gbuffer.frame(cam);
+    // Host bindings the reduction's own (texture unit 0, SSBO 0, program) would replace.
+    GLuint host_buffer = 0, host_texture = 0;
+    gl.CreateBuffers(1, &host_buffer);
+    gl.NamedBufferStorage(host_buffer, 64, nullptr, 0);
+    gl.CreateTextures(GL_TEXTURE_2D, 1, &host_texture);
+    gl.TextureStorage2D(host_texture, 1, GL_RGBA8, 4, 4);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, host_buffer);
+    gl.BindTextureUnit(0, host_texture);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, gbuffer.framebuffer());
+
+    antumbra_planner_desc desc{};
+    desc.struct_size = sizeof desc;
+    antumbra_planner* planner = nullptr;
+    REQUIRE(antumbra_planner_create(g.context(), &desc, &planner) == ANTUMBRA_OK);
+    antumbra_plan_policy policy{};
+    policy.struct_size = sizeof policy;
+    policy.kind = ANTUMBRA_POLICY_EXACT;
+    const antumbra_light both[2] = {world.light(0), world.light(1)};
+    auto action = [&](uint32_t i) {
+        antumbra_plan_entry e{};
+        e.struct_size = sizeof e;
+        REQUIRE(antumbra_plan_get_entry(planner, i, &e) == ANTUMBRA_OK);
+        return std::make_pair(uint32_t(e.action), uint32_t(e.skip_reason));
+    };
+    // The control: the frustum alone keeps both.
+    REQUIRE(antumbra_plan(planner, world.handle(), both, 2, &frame, &policy) == ANTUMBRA_OK);
+    CHECK(action(0).first == uint32_t(ANTUMBRA_PLAN_RUN));
+    CHECK(action(1).first == uint32_t(ANTUMBRA_PLAN_RUN));
+
+    policy.flags = ANTUMBRA_PLAN_DEPTH_BOUNDS;
+    const auto before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
+    const antumbra_status st = antumbra_plan(planner, world.handle(), both, 2, &frame, &policy);
+    INFO(antumbra_get_error_message(g.context()));
+    REQUIRE(st == ANTUMBRA_OK);
+    const auto after = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
+    const std::vector<std::string> changed = before.differences(after);
+    for (const std::string& d : changed) UNSCOPED_INFO(d);
+    CHECK(changed.empty());
+    CHECK(gl.GetError() == GL_NO_ERROR);
+    CHECK(action(0).first == uint32_t(ANTUMBRA_PLAN_SKIP));
+    CHECK(action(0).second == uint32_t(ANTUMBRA_SKIP_OUT_OF_VIEW));
+    CHECK(action(1).first == uint32_t(ANTUMBRA_PLAN_RUN));
+
+    antumbra_planner_destroy(planner);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+    gl.BindTextureUnit(0, 0);
+    gl.DeleteBuffers(1, &host_buffer);
+    gl.DeleteTextures(1, &host_texture);
 }

@@ -68,11 +68,13 @@ class Planner(OwnedHandle):
              lights: Optional[Sequence["SceneLight"]] = None, max_misclassified: float = 0.0,
              max_mae: float = 0.0, budget_ms: float = 0.0, ambient_occlusion: bool = False,
              culling: bool = True, reuse: bool = True, keep_outputs: bool = False,
-             relative_targets: bool = False) -> List[PlanEntry]:
+             relative_targets: bool = False, depth_bounds: bool = False) -> List[PlanEntry]:
         """Plans `lights` (None = every light of the scene) for the camera of `frame`
         under a policy: "exact", "max_error" (max_misclassified for hard lights, max_mae
         for soft ones and AO; with relative_targets, added to the most accurate
-        configuration's predicted error) or "budget_ms". [no-gl] Returns the entries."""
+        configuration's predicted error) or "budget_ms". [no-gl]; with depth_bounds
+        [gl]: lights whose reach meets no surface in the frame's depth texture (which must
+        hold this frame's depth) are skipped too. Returns the entries."""
         self._require_open()
         scene._require_open()
         if policy not in POLICIES:
@@ -82,7 +84,8 @@ class Planner(OwnedHandle):
         raw.flags = ((_abi.PLAN_AMBIENT_OCCLUSION if ambient_occlusion else 0)
                      | (0 if culling else _abi.PLAN_NO_CULLING) | (0 if reuse else _abi.PLAN_NO_REUSE)
                      | (_abi.PLAN_KEEP_OUTPUTS if keep_outputs else 0)
-                     | (_abi.PLAN_RELATIVE_TARGETS if relative_targets else 0))
+                     | (_abi.PLAN_RELATIVE_TARGETS if relative_targets else 0)
+                     | (_abi.PLAN_DEPTH_BOUNDS if depth_bounds else 0))
         raw.max_misclassified = max_misclassified
         raw.max_mae = max_mae
         raw.budget_ms = budget_ms

@@ -230,3 +230,50 @@ def test_bad_input_is_refused_with_a_message(ctx: antumbra.Context) -> None:
             planner.plan(scene, frame, "max_error", max_mae=-1.0)
         with pytest.raises(antumbra.InvalidStateError, match="nothing planned"):
             planner.execute(scene, frame, [])
+
+
+def test_depth_bounds_skip_a_light_behind_every_visible_surface(ctx: antumbra.Context) -> None:
+    """A point light inside the camera frustum, behind a wall that fills the view: its reach
+    meets the ground's receiver box (in the frustum) and a caster stands in it, so the
+    frustum keeps it; the depth buffer's tile bounds show that it reaches no surface the
+    camera sees, and with depth_bounds it is skipped and runs no shadow pass, writing the
+    mask the unculled technique writes. In front of the wall it runs again.
+
+    Shown failing: with sphere_meets_visible_depth always true the skip assertions fail."""
+    ctx.scan_plugins()
+    scene = ctx.create_scene()
+    scene.add_instance(scene.add_mesh(*plane(10.0)))
+    scene.add_instance(scene.add_mesh(*box(3.0, 2.0, 0.1)), matrices.translation(0.0, 2.0, 0.0))  # the wall
+    scene.add_instance(scene.add_mesh(*box(0.25, 0.25, 0.25)), matrices.translation(0.0, 0.25, -3.0))
+    hidden = scene.add_light(Light.point((0.0, 1.0, -3.0), range=2.0))
+    view = matrices.look_at((0.0, 1.5, 4.0), (0.0, 1.5, 0.0))
+    projection = matrices.perspective(0.8, 1.0, 0.1, 50.0)
+    with antumbra.Targets(ctx, SIZE, SIZE) as targets:
+        targets.render_depth(scene, view, projection)
+        frame = targets.frame(view, projection)
+        with antumbra.Targets(ctx, SIZE, SIZE, stencil=False) as out:
+            planner = ctx.create_planner()
+            [frustum_only] = planner.plan(scene, frame, "exact", lights=[hidden])
+            assert frustum_only.action == "run"  # the frustum alone keeps it
+            [unculled] = planner.execute(scene, frame, [out.output])
+            assert unculled.pass_count > 1
+            kept = ctx.read_red(out.output)
+
+            [entry] = planner.plan(scene, frame, "exact", lights=[hidden], depth_bounds=True)
+            assert entry.action == "skip" and entry.skip_reason == "out_of_view"
+            assert "depth" in planner.report["lights"][0]["why"]
+            [executed] = planner.execute(scene, frame, [out.output])
+            assert executed.executed and executed.pass_count <= 1  # the reach-only screen pass at most
+            skipped_mask = ctx.read_red(out.output)
+            alone = ctx.create_technique(entry.technique)
+            alone.set_culling("off")
+            alone.render(scene, hidden, frame)
+            assert np.array_equal(ctx.read_red(targets.output), skipped_mask)  # culling changes no mask
+            assert np.array_equal(kept, skipped_mask)
+
+            # Moved in front of the wall, its reach meets the wall's visible face: it runs.
+            hidden.update(Light.point((0.0, 1.0, 1.5), range=2.0))
+            [front] = planner.plan(scene, frame, "exact", lights=[hidden], depth_bounds=True)
+            assert front.action == "run"
+            [ran] = planner.execute(scene, frame, [out.output])
+            assert ran.pass_count > 1
