@@ -190,13 +190,15 @@ double quantile(std::vector<double> v, double q) {
 // 5 %: the record holds each side's median and the per-pair ratios' median and 10th/90th
 // percentiles, and the CPU time of the plan and execute calls alone.
 Record still_check(const Options& o, Library& lib, const EglContext& egl, const GladGLContext& gl,
-                   SceneRenderer& renderer, GBuffer& gbuffer, RegisteredScene& registered, PlanRun& run,
-                   const Camera& camera, const antumbra_frame_desc& frame, const Scene& scene) {
-    std::vector<double> still, none, ratio, calls;
+                   GpuClock& gpu_clock, SceneRenderer& renderer, GBuffer& gbuffer, RegisteredScene& registered,
+                   PlanRun& run, const Camera& camera, const antumbra_frame_desc& frame, const Scene& scene,
+                   const ErrorFigures& error) {
+    std::vector<double> still, none, ratio, calls, wall, cpu, gpu;
     uint32_t passes = 0;
     auto timed = [&](bool planned) {
         gl.Finish();
-        const double t0 = clock_ms(o);
+        const double t0 = clock_ms(o), w0 = now_ms(), frame_c0 = process_cpu_ms();
+        if (planned) gpu_clock.start();
         renderer.draw_gbuffer(gbuffer, camera);
         if (planned) {
             const double c0 = process_cpu_ms();
@@ -205,8 +207,14 @@ Record still_check(const Options& o, Library& lib, const EglContext& egl, const 
             check_call(antumbra_plan_execute(run.planner, registered.get(), &frame, run.outputs.data(), 0), lib.get(),
                        "antumbra_plan_execute");
             calls.push_back(process_cpu_ms() - c0);
+            gpu_clock.stop();
         }
         gl.Finish();
+        if (planned) {
+            wall.push_back(now_ms() - w0);
+            cpu.push_back(process_cpu_ms() - frame_c0);
+            gpu.push_back(gpu_clock.elapsed_ms());
+        }
         return clock_ms(o) - t0;
     };
     for (int k = 0; k < o.still_pairs; ++k) {
@@ -233,6 +241,11 @@ Record still_check(const Options& o, Library& lib, const EglContext& egl, const 
     r.frame_min = *std::min_element(still.begin(), still.end());
     r.frame_max = *std::max_element(still.begin(), still.end());
     r.ratio_to_none = quantile(ratio, 0.5);
+    r.wall_median = quantile(wall, 0.5);
+    r.cpu_median = quantile(cpu, 0.5);
+    r.gpu_median = quantile(gpu, 0.5);
+    // The still frames write nothing: their outputs, and so their error, are the last frame's.
+    r.error = error;
     r.renderer = egl.renderer();
     r.triangles = scene.triangle_count();
     r.width = o.width;
@@ -466,7 +479,11 @@ int run_many_lights(const Options& o, Library& lib, const EglContext& egl) {
     if (o.still_pairs > 0 && o.path_frames >= 2) {
         const Camera camera = path_camera(o.path_frames - 1, o.path_frames, o.width, o.height);
         const antumbra_frame_desc frame = gbuffer.frame(camera);
-        records.push_back(still_check(o, lib, egl, gl, renderer, gbuffer, registered, planned, camera, frame, scene));
+        ErrorFigures last{};
+        for (const Record& r : records)
+            if (r.label == planned.name) last = r.error;
+        records.push_back(still_check(o, lib, egl, gl, gpu_clock, renderer, gbuffer, registered, planned, camera, frame,
+                                      scene, last));
     }
     for (PlanRun* run : {&naive, &planned}) {
         antumbra_planner_destroy(run->planner);
