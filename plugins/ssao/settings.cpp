@@ -14,11 +14,13 @@ const char* const kMethods[] = {"crytek", "hemisphere", "thesis_disc", "horizon"
 const char* const kHalos[] = {"none", "attenuate", "range_discard", "two_layer"};
 const char* const kScales[] = {"full", "half"};
 const char* const kLayerFaces[] = {"front", "front_and_back"};
+const char* const kOutlines[] = {"auto", "upsample", "recompute"};
 const double kMethodSweep[] = {0, 1, 2, 3};
 const double kHaloSweep[] = {0, 1, 2, 3};
 const double kSampleSweep[] = {4, 8, 16, 32};
 const double kBlurSweep[] = {0, 1, 2, 4};
 const double kScaleSweep[] = {0, 1};
+const double kOutlineSweep[] = {0, 1, 2};
 
 const Settings kDefaults{};
 
@@ -49,6 +51,11 @@ const antumbra_param_info kParams[] = {
                "two_layer: front faces only (the next surface behind, e.g. the wall behind a figure) or front and "
                "back faces (also the figure's own far side: its thickness, which occludes what is under it)",
                kLayerFaces, kDefaults.layer_back_faces ? 1u : 0u),
+    param_enum(kParamOutlines, "outlines",
+               "half resolution: pixels whose AO-grid neighbours lie on another surface (a figure's outline) take "
+               "the depth-aware upsample, or are computed again at full resolution in one more pass (with the second "
+               "layer at full resolution); auto: recompute with two_layer for thesis_disc and horizon, else upsample",
+               kOutlines, uint32_t(kDefaults.outlines), ANTUMBRA_PARAM_SWEEP, kOutlineSweep),
 };
 
 }  // namespace
@@ -66,6 +73,7 @@ Settings read_settings(const antumbra_call& call) {
     s.scale = param(call, kParamResolutionScale) != 0 ? 2 : 1;
     s.min_separation = param(call, kParamMinSeparation);
     s.layer_back_faces = param(call, kParamLayerFaces);
+    s.outlines = param(call, kParamOutlines);
     return s;
 }
 

@@ -10,6 +10,9 @@ namespace ssao {
 
 enum class Method : int { crytek = 0, hemisphere = 1, thesis_disc = 2, horizon = 3 };
 enum class Halo : int { none = 0, attenuate = 1, range_discard = 2, two_layer = 3 };
+// Half resolution: host pixels whose 2x2 grid pixels are not all on their surface (a
+// figure's outline) take the upsample, or are computed again at full resolution.
+enum class Outlines : int { automatic = 0, upsample = 1, recompute = 2 };
 
 // The defaults are the tuning's choice (docs/ssao.md, "Tuning"): the lowest error within
 // the budget of 1.5 times the unshadowed frame, measured on llvmpipe: the disc at
@@ -25,6 +28,18 @@ struct Settings {
     int scale = 2;                 // 1 full resolution, 2 half
     double min_separation = 0.25;  // second layer: at least this fraction of the radius behind
     bool layer_back_faces = true;  // second layer: back faces too, which bound the first surface's solid
+    Outlines outlines = Outlines::automatic;
+
+    // Whether outline pixels are computed again at full resolution (half resolution only).
+    // Automatic: with two_layer, whose gain is at outlines, for the methods that integrate
+    // directions (disc, horizon). The volume methods' own error beside a seam is larger at
+    // full resolution than after the upsample (hemisphere, wall view: halo MAE 0.0317
+    // recomputed, 0.0286 upsampled), and two layers change little for them.
+    bool recompute_outlines() const {
+        if (scale == 1 || outlines == Outlines::upsample) return false;
+        return outlines == Outlines::recompute ||
+               (halo == Halo::two_layer && (method == Method::thesis_disc || method == Method::horizon));
+    }
 };
 
 // Parameter ids (stable).
@@ -36,6 +51,7 @@ constexpr antumbra::plugin::Param<int> kParamBlur{4};
 constexpr antumbra::plugin::Param<int> kParamResolutionScale{5};  // 0 full, 1 half
 constexpr antumbra::plugin::Param<double> kParamMinSeparation{6};
 constexpr antumbra::plugin::Param<bool> kParamLayerFaces{7};      // 0 front, 1 front and back
+constexpr antumbra::plugin::Param<Outlines> kParamOutlines{8};
 
 antumbra::plugin::ParamList param_table();
 Settings read_settings(const antumbra_call& call);

@@ -38,10 +38,30 @@ void write_result(float a, float z) { o_visibility = vec4(clamp(a, 0.0, 1.0)); }
 #endif
 )";
 
+const char* const kReceiverNormal = R"(
+// The receiver's normal. With the host's normals the program is built without the
+// reconstruction from depth: a shader runs both sides of a branch on a SIMD rasterizer
+// (and on a GPU wherever a warp diverges), so a fallback left in costs its fetches at
+// every pixel. A texel the host left without a normal faces the camera.
+vec3 normal_at(ivec2 px, vec3 p) {
+#if HOST_NORMALS
+    vec3 t = texelFetch(u_scene_normals, px, 0).xyz;
+    if (u_normal_source == 2) t = t * 2.0 - 1.0;
+    vec3 n = u_world_to_view * t;
+    if (!(dot(n, n) > 1e-6)) n = towards_camera(p);
+    return facing_camera(n, p);
+#else
+    return receiver_normal(px, p);
+#endif
+}
+
+)";
+
 const char* const kOcclusionPass = R"(
 layout(binding = 2) uniform sampler2D u_second_layer;  // per grid pixel (HALO 3): next front face, back face
 uniform mat4 u_view_to_clip;        // frame.projection
-uniform int u_scale;                // 1 full resolution, 2 half
+uniform int u_scale;                // 1 full resolution, 2 half (the outline pass: 1)
+uniform int u_layer_scale;          // the second layer's grid: the AO grid's, also in the outline pass
 uniform ivec2 u_grid_size;
 uniform ivec2 u_target_origin;      // the window position of grid pixel (0, 0) in this target
 uniform float u_radius;             // view units (the world's for a rigid view)
@@ -148,13 +168,13 @@ float range_weight(float dist) {
 
 #if HALO == 3
 // What the second layer says lies behind the first surface along the ray of window
-// position w (read at w's grid pixel, put on w's own ray at the same depth): `back`, where
+// position w (read at w's layer pixel, put on w's own ray at the same depth): `back`, where
 // the first surface's solid ends (its back faces), and `next`, the next front-facing
 // surface. A back depth that is not behind `first` (the grid pixel saw another surface)
 // says nothing.
-void layers_behind(vec2 w, ivec2 g, vec3 first, out bool has_back, out vec3 back, out bool has_next,
-                   out vec3 next) {
-    vec2 d = texelFetch(u_second_layer, g, 0).rg;
+void layers_behind(vec2 w, vec3 first, out bool has_back, out vec3 back, out bool has_next, out vec3 next) {
+    ivec2 layer_pixel = ivec2(floor((w - vec2(u_viewport.xy)) / float(u_layer_scale)));
+    vec2 d = texelFetch(u_second_layer, layer_pixel, 0).rg;
     back = view_position(w, d.g);
     next = view_position(w, d.r);
     has_back = !is_background(d.g) && back.z < first.z;
@@ -221,7 +241,7 @@ bool occluder(vec2 w, vec3 p, vec3 n, vec3 towards, out vec3 q, out float weight
 #if HALO == 3
     bool has_back, has_next;
     vec3 back, next;
-    layers_behind(w, g, q, has_back, back, has_next, next);
+    layers_behind(w, q, has_back, back, has_next, next);
     float best_cos = -2.0;
     vec3 best = q;
     bool found = best_in_reach(q, has_back ? back : q, p, towards, best_cos, best);
@@ -246,28 +266,12 @@ float occluded_weight(vec2 w, vec3 p, vec3 s, float bias) {
 #if HALO == 3
     bool has_back, has_next;
     vec3 back, next;
-    layers_behind(w, g, q, has_back, back, has_next, next);
+    layers_behind(w, q, has_back, back, has_next, next);
     bool inside_first = s.z <= q.z - bias && (has_back ? s.z >= back.z : distance(q, p) <= u_radius);
     bool behind_next = has_next && s.z <= next.z - bias && distance(next, p) <= u_radius;
     return inside_first || behind_next ? 1.0 : 0.0;
 #else
     return q.z >= s.z + bias ? range_weight(distance(q, p)) : 0.0;
-#endif
-}
-
-// The receiver's normal. With the host's normals the program is built without the
-// reconstruction from depth: a shader runs both sides of a branch on a SIMD rasterizer
-// (and on a GPU wherever a warp diverges), so a fallback left in costs its fetches at
-// every pixel. A texel the host left without a normal faces the camera.
-vec3 normal_at(ivec2 px, vec3 p) {
-#if HOST_NORMALS
-    vec3 t = texelFetch(u_scene_normals, px, 0).xyz;
-    if (u_normal_source == 2) t = t * 2.0 - 1.0;
-    vec3 n = u_world_to_view * t;
-    if (!(dot(n, n) > 1e-6)) n = towards_camera(p);
-    return facing_camera(n, p);
-#else
-    return receiver_normal(px, p);
 #endif
 }
 
@@ -400,7 +404,12 @@ uniform int u_quad_filter;          // 1: average each 2x2 quad of the grid here
 
 // The occlusion at grid pixel g and its view depth z (-1: background). With the quad filter
 // the pattern's rotation turns a quarter between the four pixels of each 2x2 quad (the
-// noise is drawn per quad), so the quad's average holds four rotations.
+// noise is drawn per quad), so the quad's average holds four rotations. The outline pass
+// takes the mean of u_rotations turns at each pixel it computes again: those pixels get
+// neither the blur nor the quad filter that their neighbours had, and alone one turn's
+// noise stood out there (horizon, 16 samples, corner: halo MAE 0.0463 with one turn).
+uniform int u_rotations;            // the outline pass: the mean of this many turns of the pattern, else 1
+
 float occlusion_at(ivec2 g, out float z) {
     z = -1.0;
     // A quad's helper pixels past the grid's last odd row or column: no depth to read.
@@ -414,18 +423,22 @@ float occlusion_at(ivec2 g, out float z) {
     ivec2 cell = g & 1;
     float quarter = u_quad_filter != 0 ? float((cell.x << 1) | (cell.x ^ cell.y)) * 0.25 : 0.0;
     vec2 seed = u_quad_filter != 0 ? vec2(g >> 1) : vec2(g);
-    float noise = fract(interleaved_gradient_noise(seed) + quarter);
-    float jitter = fract(interleaved_gradient_noise(seed + vec2(37.0, 17.0)) + quarter);
+    float sum = 0.0;
+    for (int r = 0; r < u_rotations; ++r) {
+        float turn = quarter + float(r) / float(u_rotations);
+        float noise = fract(interleaved_gradient_noise(seed) + turn);
+        float jitter = fract(interleaved_gradient_noise(seed + vec2(37.0, 17.0)) + turn);
 #if METHOD <= 1
-    float a = volume_occlusion(p, n, noise);
+        float a = volume_occlusion(p, n, noise);
 #elif METHOD == 2
-    float a = disc_occlusion(p, n, centre, noise);
+        float a = disc_occlusion(p, n, centre, noise);
 #else
-    float a = horizon_occlusion(p, n, centre, noise, jitter);
+        float a = horizon_occlusion(p, n, centre, noise, jitter);
 #endif
-    if (isnan(a)) a = 1.0;
+        sum += isnan(a) ? 1.0 : a;
+    }
     z = -p.z;
-    return a;
+    return sum / float(u_rotations);
 }
 
 // A quad neighbour's weight: half the pixel's own, times the resolve's depth similarity
@@ -528,14 +541,43 @@ uniform float u_radius;
 // (docs/ssao.md, "Cost per pass"). The similarity
 // (1 - x^2)^2 for |x| < 1 has compact support: a grid pixel more than the tolerance away
 // in depth is on another surface and counts not at all.
+#if OUTLINE_PASS
+// The point at view depth z on the eye ray through window position w.
+vec3 on_ray(vec2 w, float z) {
+    vec3 a = view_position(w, 0.5);
+    return u_camera_orthographic != 0 ? vec3(a.xy, -z) : a * (z / max(-a.z, 1e-30));
+}
+
+// Whether one of the 2x2 grid pixels (view depths d, grid pixel `base` at gather corner 3)
+// lies off the pixel's surface: off its tangent plane by more than the depth tolerance, or
+// background. The tangent plane, not the depth gap, so that a plane seen at a grazing
+// angle (whose grid pixels two host pixels apart differ in depth by more than the
+// tolerance) is no outline, and a figure close in depth to the wall behind it is one.
+bool outline(vec3 p, vec3 n, vec2 base, vec4 d, float tolerance) {
+    const vec2 kCorner[4] = vec2[4](vec2(0, 1), vec2(1, 1), vec2(1, 0), vec2(0, 0));
+    bool off = false;
+    for (int k = 0; k < 4; ++k) {
+        vec2 host = vec2(u_viewport.xy) + (base + kCorner[k]) * float(u_scale) + 0.5;
+        off = off || d[k] < 0.0 || abs(dot(on_ray(host, d[k]) - p, n)) > tolerance;
+    }
+    return off;
+}
+#endif
+
+// OUTLINE_PASS 1: also marks the pixels the outline pass computes again, in a depth buffer
+// of the plugin's own (window depth 1: computed again, 0: the upsample stands).
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float depth = scene_depth(px);
+#if OUTLINE_PASS
+    gl_FragDepth = 0.0;
+#endif
     if (is_background(depth)) {
         write_result(1.0, -1.0);
         return;
     }
-    float z = -view_position(vec2(px) + 0.5, depth).z;
+    vec3 p = view_position(vec2(px) + 0.5, depth);
+    float z = -p.z;
     vec2 c = vec2(px - u_viewport.xy) / float(u_scale);   // grid pixel i stands at host pixel s * i
     vec2 base = clamp(floor(c), vec2(0.0), vec2(max(u_grid_size - 2, ivec2(0))));
     vec2 f = clamp(c - base, 0.0, 1.0);
@@ -543,7 +585,11 @@ void main() {
     uvec4 t = textureGather(u_grid, (base + 1.0) / vec2(textureSize(u_grid, 0)), 0);
     vec4 a = grid_accessibility4(t), d = grid_depth4(t);
     vec4 bilinear = vec4((1.0 - f.x) * f.y, f.x * f.y, f.x * (1.0 - f.y), (1.0 - f.x) * (1.0 - f.y));
-    vec4 x = (d - z) / max(0.1 * u_radius, 0.01 * z);
+    float tolerance = max(0.1 * u_radius, 0.01 * z);
+#if OUTLINE_PASS
+    if (outline(p, normal_at(px, p), base, d, tolerance)) gl_FragDepth = 1.0;
+#endif
+    vec4 x = (d - z) / tolerance;
     vec4 similar = max(1.0 - x * x, 0.0);
     vec4 w = bilinear * similar * similar * vec4(greaterThanEqual(d, vec4(0.0)));
     float total = dot(w, vec4(1.0));

@@ -9,7 +9,11 @@
 //                   accessibility and view depth per grid pixel.
 //   kBlurPass       the depth-aware bilateral blur on the AO grid, in one 2D pass.
 //   kResolvePass    the half-resolution grid brought to the host's pixels: bilinear
-//                   weights times depth similarity.
+//                   weights times depth similarity. With OUTLINE_PASS 1 it also marks the
+//                   pixels whose grid pixels lie off their surface, which the occlusion
+//                   pass then computes again at full resolution (the outline pass).
+//   kReceiverNormal normal_at(): the receiver's normal (HOST_NORMALS 1: the host's, else
+//                   reconstructed), for the occlusion pass and the marking resolve.
 //
 // The design and the reasons behind each choice: docs/ssao.md.
 #pragma once
@@ -17,6 +21,7 @@
 namespace ssao {
 
 extern const char* const kGridTexel;
+extern const char* const kReceiverNormal;
 extern const char* const kOcclusionPass;
 extern const char* const kBlurPass;
 extern const char* const kResolvePass;
@@ -24,6 +29,9 @@ extern const char* const kResolvePass;
 // Texture units, after kGlslScreenFrame's 0 (depth) and 1 (normals).
 constexpr int kUnitSecondLayer = 2;
 constexpr int kUnitGrid = 3;
+// The outline pass averages this many turns of the pattern at each pixel it computes again,
+// standing in for the blur or quad filter of the grid pixels around it.
+constexpr int kOutlineRotations = 4;
 // The most samples a kernel holds (the `samples` parameter's maximum).
 constexpr int kMaxSamples = 64;
 

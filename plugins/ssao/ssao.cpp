@@ -8,6 +8,8 @@
 //   occlusion            AO grid (full or half resolution)
 //   blur                 depth-aware bilateral, one 2D pass
 //   resolve              half resolution to the host's pixels, depth-aware
+//   outline              the occlusion again at full resolution, only where the resolve
+//                        found grid pixels off the pixel's surface (half resolution, `outlines`)
 // The last pass writes the host's output. Design and measurements: docs/ssao.md.
 #include "kernels.hpp"
 #include "settings.hpp"
@@ -40,19 +42,28 @@ public:
 protected:
     antumbra_status prepare(const antumbra_call&) override { return ANTUMBRA_OK; }
     antumbra_status render(const antumbra_call& call) override;
-    uint64_t gpu_memory() const override { return layer_.bytes() + occlusion_.bytes() + blurred_.bytes(); }
+    uint64_t gpu_memory() const override {
+        return layer_.bytes() + occlusion_.bytes() + blurred_.bytes() + 4ull * uint64_t(outline_mask_w_) * uint64_t(outline_mask_h_);
+    }
 
 private:
     GLuint occlusion_program(ssao::Method method, ssao::Halo halo, bool host_normals, bool grid_output,
                              std::string& error);
     // `grid_output`: the pass writes the AO grid (packed texels), else the host's output.
     GLuint program(gl::Program& slot, const char* main, bool grid_output, std::string& error);
+    GLuint resolve_program(bool host_normals, bool outline_pass, std::string& error);
+    // Attaches the outline mask's depth buffer (sized for the host's output) to the bound
+    // output framebuffer; false when it is incomplete.
+    bool attach_outline_mask(const antumbra_plugin_frame& frame);
     // Binds `texture` to `unit` for texelFetch (no sampler: its own parameters apply).
     void bind_grid_texture(int unit, GLuint texture) const;
     void draw_fullscreen();
 
     std::map<std::tuple<int, int, bool, bool>, gl::Program> occlusion_programs_;
-    gl::Program blur_to_grid_program_, blur_to_output_program_, resolve_program_;
+    std::map<std::pair<bool, bool>, gl::Program> resolve_programs_;
+    gl::Program blur_to_grid_program_, blur_to_output_program_;
+    gl::Renderbuffer outline_mask_;
+    int outline_mask_w_ = 0, outline_mask_h_ = 0;
     gl::VertexArray empty_vao_;
     plugin::ScreenFrame screen_frame_;
     plugin::SecondDepthLayer layer_;
@@ -66,8 +77,11 @@ namespace {
 std::string grid_output_define(bool grid_output) {
     return std::string("#define GRID_OUTPUT ") + (grid_output ? "1" : "0") + "\n";
 }
-std::string pass_source(const char* main) {
-    return std::string(plugin::kGlslScreenFrame) + ssao::kGridTexel + main;
+std::string pass_source(const char* main, bool with_normal = false) {
+    return std::string(plugin::kGlslScreenFrame) + ssao::kGridTexel + (with_normal ? ssao::kReceiverNormal : "") + main;
+}
+std::string host_normals_define(bool host_normals) {
+    return std::string("#define HOST_NORMALS ") + (host_normals ? "1" : "0") + "\n";
 }
 }  // namespace
 
@@ -77,11 +91,12 @@ GLuint Ssao::occlusion_program(ssao::Method method, ssao::Halo halo, bool host_n
     auto it = occlusion_programs_.find(key);
     if (it != occlusion_programs_.end()) return it->second.get();
     const std::string defines = "#define METHOD " + std::to_string(int(method)) + "\n#define HALO " +
-                                std::to_string(int(halo)) + "\n#define HOST_NORMALS " + (host_normals ? "1" : "0") +
-                                "\n" + grid_output_define(grid_output);
-    gl::Program p = gl::build_program(
-        gl(), {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, pass_source(ssao::kOcclusionPass)}},
-        defines, error);
+                                std::to_string(int(halo)) + "\n" + host_normals_define(host_normals) +
+                                grid_output_define(grid_output);
+    gl::Program p = gl::build_program(gl(),
+                                      {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
+                                       {GL_FRAGMENT_SHADER, pass_source(ssao::kOcclusionPass, true)}},
+                                      defines, error);
     if (!p) return 0;
     const GLuint name = p.get();
     occlusion_programs_.emplace(key, std::move(p));
@@ -94,6 +109,36 @@ GLuint Ssao::program(gl::Program& slot, const char* main, bool grid_output, std:
                                  {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, pass_source(main)}},
                                  grid_output_define(grid_output), error);
     return slot.get();
+}
+
+GLuint Ssao::resolve_program(bool host_normals, bool outline_pass, std::string& error) {
+    gl::Program& slot = resolve_programs_[{host_normals, outline_pass}];
+    if (!slot)
+        slot = gl::build_program(gl(),
+                                 {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
+                                  {GL_FRAGMENT_SHADER, pass_source(ssao::kResolvePass, true)}},
+                                 grid_output_define(false) + host_normals_define(host_normals) +
+                                     "#define OUTLINE_PASS " + (outline_pass ? "1" : "0") + "\n",
+                                 error);
+    return slot.get();
+}
+
+bool Ssao::attach_outline_mask(const antumbra_plugin_frame& frame) {
+    // The host's output may be larger than the viewport: the mask covers it up to the
+    // viewport's far corner, so the framebuffer's drawable area holds the viewport.
+    const int w = frame.viewport[0] + frame.viewport[2], h = frame.viewport[1] + frame.viewport[3];
+    if (!outline_mask_ || w != outline_mask_w_ || h != outline_mask_h_) {
+        outline_mask_ = gl::make_renderbuffer(gl());
+        gl().NamedRenderbufferStorage(outline_mask_.get(), GL_DEPTH_COMPONENT32F, w, h);
+        outline_mask_w_ = w;
+        outline_mask_h_ = h;
+    }
+    // bind_output() has bound its framebuffer, and detaches this again at its next call
+    // (its depth-stencil point covers the depth point).
+    GLint fbo = 0;
+    gl().GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
+    gl().NamedFramebufferRenderbuffer(GLuint(fbo), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, outline_mask_.get());
+    return gl().CheckNamedFramebufferStatus(GLuint(fbo), GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
 void Ssao::bind_grid_texture(int unit, GLuint texture) const {
@@ -117,11 +162,18 @@ antumbra_status Ssao::render(const antumbra_call& call) {
     const bool half = s.scale > 1;
     std::string error;
 
+    const bool outlines = s.recompute_outlines();
+    // Where outlines are recomputed the second layer is made at full resolution: the
+    // samples that matter there fall beside the outline, where a layer pixel of the AO
+    // grid stands for the host pixel next to it, on the other side half the time (halo
+    // scene, disc, corner, 16 samples, blur 2: a cut of 52 % with the grid's layer, 59 %
+    // with this; docs/ssao.md).
+    const int layer_scale = outlines ? 1 : s.scale;
     GLuint layer = 0;
     if (s.halo == ssao::Halo::two_layer) {
         // Back faces just behind the first surface (a 2 % of the radius margin keeps a
         // coplanar back side of a one-sided sheet out) bound the first surface's solid.
-        layer = layer_.render(gl(), profiler(), *call.scene, frame, s.scale, s.min_separation * s.radius,
+        layer = layer_.render(gl(), profiler(), *call.scene, frame, layer_scale, s.min_separation * s.radius,
                               0.02 * s.radius, s.layer_back_faces, error);
         if (!layer) return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
     }
@@ -132,8 +184,12 @@ antumbra_status Ssao::render(const antumbra_call& call) {
     const GLuint blur_pass = !blur ? 0
                              : half ? program(blur_to_grid_program_, ssao::kBlurPass, true, error)
                                     : program(blur_to_output_program_, ssao::kBlurPass, false, error);
-    const GLuint resolve = half ? program(resolve_program_, ssao::kResolvePass, false, error) : 0;
-    if (!occlusion || (blur && !blur_pass) || (half && !resolve)) return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
+    const bool host_normals = frame.normal_texture != 0;
+    const GLuint resolve = half ? resolve_program(host_normals, outlines, error) : 0;
+    // The outline pass: the occlusion program that writes the host's output, at full resolution.
+    const GLuint outline_pass = outlines ? occlusion_program(s.method, s.halo, host_normals, false, error) : 0;
+    if (!occlusion || (blur && !blur_pass) || (half && !resolve) || (outlines && !outline_pass))
+        return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
     if (grid_targets && (!occlusion_.ensure(gl(), grid_w, grid_h, GL_R32UI, false) ||
                          (blur && half && !blurred_.ensure(gl(), grid_w, grid_h, GL_R32UI, false))))
         return fail(ANTUMBRA_ERROR_GL, "ssao: an occlusion framebuffer is incomplete");
@@ -158,17 +214,23 @@ antumbra_status Ssao::render(const antumbra_call& call) {
     if (antumbra_status st = target(grid_targets ? &occlusion_ : nullptr, occlusion)) return st;
     screen_frame_.bind(gl(), occlusion, frame);
     const glm::dmat4 projection = plugin::to_dmat4(frame.projection);
-    set_uniform(gl(), occlusion, "u_view_to_clip", projection);
-    set_uniform(gl(), occlusion, "u_pixels_per_unit", 0.5 * vp[3] * projection[1][1]);
-    set_uniform(gl(), occlusion, "u_samples", s.samples);
-    set_uniform(gl(), occlusion, "u_quad_filter", !blur && half ? 1 : 0);
     if (kernel_count_ != s.samples || kernel_method_ != s.method) {
         kernel_ = ssao::sample_kernel(s.method, s.samples);
         kernel_count_ = s.samples;
         kernel_method_ = s.method;
     }
-    gl().ProgramUniform3fv(occlusion, gl().GetUniformLocation(occlusion, "u_kernel"), GLsizei(kernel_.size()),
-                           &kernel_[0][0]);
+    // What the occlusion pass and the outline pass share.
+    auto occlusion_uniforms = [&](GLuint program, bool quad_filter, int rotations) {
+        set_uniform(gl(), program, "u_view_to_clip", projection);
+        set_uniform(gl(), program, "u_pixels_per_unit", 0.5 * vp[3] * projection[1][1]);
+        set_uniform(gl(), program, "u_samples", s.samples);
+        set_uniform(gl(), program, "u_layer_scale", layer_scale);
+        set_uniform(gl(), program, "u_quad_filter", quad_filter ? 1 : 0);
+        set_uniform(gl(), program, "u_rotations", rotations);
+        gl().ProgramUniform3fv(program, gl().GetUniformLocation(program, "u_kernel"), GLsizei(kernel_.size()),
+                               &kernel_[0][0]);
+    };
+    occlusion_uniforms(occlusion, !blur && half, 1);
     if (layer) bind_grid_texture(ssao::kUnitSecondLayer, layer);
     draw_fullscreen();
     profiler().end_pass();
@@ -188,9 +250,37 @@ antumbra_status Ssao::render(const antumbra_call& call) {
     if (half) {
         profiler().begin_pass("resolve");
         if (antumbra_status st = target(nullptr, resolve)) return st;
+        if (outlines) {
+            if (!attach_outline_mask(frame)) return fail(ANTUMBRA_ERROR_GL, "ssao: the outline mask's framebuffer is incomplete");
+            gl().Enable(GL_DEPTH_TEST);
+            gl().DepthFunc(GL_ALWAYS);
+            gl().DepthMask(GL_TRUE);
+        }
         screen_frame_.bind(gl(), resolve, frame);
         bind_grid_texture(ssao::kUnitGrid, grid->texture());
         draw_fullscreen();
+        profiler().end_pass();
+    }
+
+    if (outlines) {
+        // Only the marked pixels pass the depth test (the mark is 1, the rest 0; the
+        // triangle lies at window depth 0.5, or 0 under a zero-to-one clip control), so the
+        // full-resolution occlusion runs where the upsample would mix the two sides of an
+        // outline; the early depth test skips the rest.
+        profiler().begin_pass("outline");
+        if (antumbra_status st = target(nullptr, outline_pass)) return st;
+        if (!attach_outline_mask(frame)) return fail(ANTUMBRA_ERROR_GL, "ssao: the outline mask's framebuffer is incomplete");
+        gl().Enable(GL_DEPTH_TEST);
+        gl().DepthFunc(GL_LESS);
+        gl().DepthMask(GL_FALSE);
+        gl().ProgramUniform2i(outline_pass, gl().GetUniformLocation(outline_pass, "u_grid_size"), vp[2], vp[3]);
+        set_uniform(gl(), outline_pass, "u_scale", 1);
+        screen_frame_.bind(gl(), outline_pass, frame);
+        occlusion_uniforms(outline_pass, false, ssao::kOutlineRotations);
+        if (layer) bind_grid_texture(ssao::kUnitSecondLayer, layer);
+        draw_fullscreen();
+        gl().Disable(GL_DEPTH_TEST);
+        gl().DepthMask(GL_TRUE);
         profiler().end_pass();
     }
     return ANTUMBRA_OK;

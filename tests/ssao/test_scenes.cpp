@@ -150,6 +150,65 @@ TEST_CASE("at full resolution two layers halve the disc's halo metric in the cor
     CHECK(mae[3] < 0.75 * mae[2]);
 }
 
+TEST_CASE("at half resolution two layers halve the halo metric in the corner, with outlines recomputed",
+          "[ssao][halo]") {
+    // The issue's target at the default half resolution. The upsample and the grid's blur
+    // mix the two sides of an outline, and a second layer on the AO grid stands, beside the
+    // outline, for the host pixel on its other side: `outlines` (auto with two_layer)
+    // computes the pixels whose grid neighbours lie off their surface again at full
+    // resolution, with the layer at full resolution.
+    AoWorld world(halo_scene());
+    const double radius = 0.4;
+    const Camera corner = look_camera({5.0, 2.6, 5.0}, {0.8, 0.6, 0.8}, kWidth, kHeight);
+    auto halo_mae = [&](int method, int halo, int outlines) {
+        const AoFrame f = world.render(corner, {{"method", method}, {"halo", halo}, {"radius", radius}, {"samples", 16},
+                                                {"blur", 2}, {"outlines", outlines}});
+        const Comparison c = world.compare(f, corner, radius);
+        std::printf("halo scene corner half resolution %-12s %-13s outlines %d: MAE %.4f halo MAE %.4f signed %+.4f\n",
+                    kMethods[method], kHalos[halo], outlines, c.soft.mean_absolute_error, c.halo.mean_absolute_error,
+                    c.halo.mean_signed_error);
+        return c.halo.mean_absolute_error;
+    };
+    const double range = halo_mae(2, 2, 0), two = halo_mae(2, 3, 0), upsampled = halo_mae(2, 3, 1);
+    INFO("thesis_disc: two_layer " << two << " (outlines upsampled: " << upsampled << "), range_discard " << range);
+    CHECK(two <= 0.5 * range);
+    // What the outline pass buys: upsampled, the cut was 40 %.
+    CHECK(two < 0.8 * upsampled);
+    // Horizon gains too, if less (its height field over-occludes between the legs).
+    const double horizon_two = halo_mae(3, 3, 0), horizon_upsampled = halo_mae(3, 3, 1);
+    CHECK(horizon_two < horizon_upsampled);
+}
+
+TEST_CASE("the outline pass recomputes outlines only, not planes seen at grazing angles", "[ssao][halo]") {
+    // Grid pixels two host pixels apart on a plane far away at a grazing angle differ in
+    // view depth by more than the depth tolerance; they lie on the pixel's tangent plane,
+    // which is what marks a pixel for the outline pass. Only the plane's far edge against
+    // the sky is an outline there.
+    AoWorld plane(open_plane());
+    const Camera grazing = look_camera({0, 0.4, 8}, {0, 0, 0}, kWidth, kHeight);
+    const Params base{{"radius", 0.4}, {"halo", 3}, {"samples", 8}};
+    Params upsample = base, recompute = base;
+    upsample["outlines"] = 1;
+    recompute["outlines"] = 2;
+    const AoFrame a = plane.render(grazing, upsample), b = plane.render(grazing, recompute);
+    size_t covered = 0, different = 0;
+    for (size_t i = 0; i < a.ao.size(); ++i) {
+        if (!a.covered(i)) continue;
+        ++covered;
+        if (a.ao[i] != b.ao[i]) ++different;
+    }
+    std::printf("grazing plane: the outline pass changed %zu of %zu covered pixels\n", different, covered);
+    REQUIRE(covered > 5000);
+    CHECK(different < covered / 50);
+    // And it does run: a figure before a wall has outline pixels that change.
+    AoWorld halo(halo_scene());
+    const Camera wall = look_camera({1.6, 1.3, 6.5}, {1.6, 0.7, 0.0}, kWidth, kHeight);
+    const AoFrame c = halo.render(wall, upsample), d = halo.render(wall, recompute);
+    size_t changed = 0;
+    for (size_t i = 0; i < c.ao.size(); ++i) changed += c.ao[i] != d.ao[i];
+    CHECK(changed > 200);
+}
+
 TEST_CASE("the halo metric's pixels are overhangs, not planes seen at grazing angles", "[ssao][halo]") {
     // docs/accuracy.md, "Halo metric": neighbouring pixels of a plane far away at a
     // grazing angle differ in depth by more than the radius, yet lie on one surface.
