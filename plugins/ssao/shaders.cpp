@@ -340,10 +340,14 @@ float disc_occlusion(vec3 p, vec3 n, vec2 centre, float noise) {
 // horizon on each side within the radius, and the exact cosine-weighted integral of the
 // visible arc about the normal projected into the slice.
 float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) {
-    // Below 16 samples two steps a side and more slices: with one slice a pixel's estimate
-    // scatters far about the mean on tilted planes (training MAE 0.018 at 8 samples with
-    // one slice of four steps, 0.009 with two slices of two).
-    int steps = u_samples >= 16 ? 4 : 2;
+    // Fewer steps a side and more slices below 16 samples: with one slice a pixel's
+    // estimate scatters far about the mean on tilted planes (training MAE 0.018 at 8
+    // samples with one slice of four steps, 0.009 with two slices of two), and below 8 two
+    // slices of one step beat one of two at every blur (0.0892 -> 0.0169 without a blur
+    // pass, 0.0186 -> 0.0107 at blur 2). At 8 one step loses once a blur pass averages
+    // the slices (0.0092 -> 0.0100), and at 16 two steps lose a crease's horizon (the wall
+    // beside a floor's closed form: 0.049 against 0.03): docs/ssao.md, "Tuning".
+    int steps = u_samples >= 16 ? 4 : u_samples >= 8 ? 2 : 1;
     int slices = max(1, u_samples / (2 * steps));
     float r_px = u_radius * pixels_per_unit(p);
     vec3 v = normalize(towards_camera(p));
