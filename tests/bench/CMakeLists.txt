@@ -15,7 +15,9 @@ if(TARGET antumbra-bench)
     add_test(NAME gpu_benchmark_local
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_gpu_benchmark.py
                      ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/gpu-benchmark-test)
-    set_tests_properties(gpu_benchmark_local PROPERTIES TIMEOUT 900)
+    # Its limits are on the work clock (scripts/gpu-benchmark, Run); the wall timeout only
+    # backs them up on a loaded machine.
+    set_tests_properties(gpu_benchmark_local PROPERTIES TIMEOUT 2400)
 endif()
 
 # The planner's scenario, small (tests/bench/check_many_lights.py says what it checks).

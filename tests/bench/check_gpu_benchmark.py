@@ -84,6 +84,10 @@ def main():
     for name in ("table31", "hd", "scaling"):
         if phases.get(name, {}).get("status") != "ok":
             fail(f"phase {name}: {phases.get(name)}")
+        # --local measures its limits on the work clock (CPU time over the cores), so load
+        # from other jobs cannot trip them while more work than a limit allows still does.
+        if not isinstance(phases[name].get("work_seconds"), (int, float)):
+            fail(f"phase {name} has no work_seconds: --local did not run on the work clock")
         if phases[name].get("references_traced_here"):
             fail(f"phase {name} traced references on the benchmark side ({phases[name]['references_traced_here']}): "
                  "the bundle's cache does not match what the phase measures")
