@@ -1,7 +1,7 @@
 """The wheel of the whole project (the root pyproject.toml, scikit-build-core from PyPI)
 built in a scratch folder, installed into a fresh virtual environment, and run from `/`
 with no antumbra environment variable: `python -m antumbra info` lists every plugin this
-build has, from the wheel's own folder. Also: the build leaves nothing in the checkout.
+build has, from the wheel's own folder. Also: the build leaves nothing in its source tree (a private copy of the checkout).
 
 Slow (a CMake build of the library and the plugins inside pip) and needs PyPI (for
 scikit-build-core and numpy), so it is its own ctest, python.wheel.
@@ -24,8 +24,34 @@ def run(command: list, **kwargs: object) -> subprocess.CompletedProcess:
     return result
 
 
-def git_status() -> str:
-    return run(["git", "status", "--porcelain", "--ignored"], cwd=REPO_ROOT).stdout
+def snapshot_of_checkout(into: Path) -> Path:
+    """A private copy of the checkout as it is now: tracked files and untracked ones git does
+    not ignore (so uncommitted edits are what gets built), without build folders or .git.
+    The wheel is built from it, so whether the build writes into its source tree is judged on
+    a tree nothing else touches: a commit landing or another test writing into the real
+    checkout during the (long) build cannot trip the check."""
+    listed = run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"], cwd=REPO_ROOT).stdout
+    for name in filter(None, listed.split("\0")):
+        source = REPO_ROOT / name
+        if not source.is_file():  # deleted in the working tree, or a submodule
+            continue
+        target = into / name
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(source, target)
+    return into
+
+
+def tree_state(root: Path) -> dict:
+    """Every path under `root` with its size and modification time (directories too, so an
+    empty folder the build leaves behind counts)."""
+    state = {}
+    for folder, dirs, files in os.walk(root):
+        for name in dirs + files:
+            path = Path(folder) / name
+            info = path.lstat()
+            # A folder by its presence only (its time moves when a file inside comes and goes).
+            state[str(path.relative_to(root))] = None if path.is_dir() else (info.st_size, info.st_mtime_ns)
+    return state
 
 
 def test_the_wheel_carries_the_library_and_every_plugin() -> None:
@@ -38,7 +64,8 @@ def check_the_wheel(tmp_path: Path) -> None:
     plugin_dir = Path(os.environ["ANTUMBRA_PLUGIN_DIR"])
     expected = sorted(p.stem for p in plugin_dir.glob("*.so"))
     assert expected, "the build has no plugins to compare with"
-    before = git_status()
+    source = snapshot_of_checkout(tmp_path / "source")
+    before = tree_state(source)
 
     # Build: a venv only for pip, the wheel built by pip's isolated build environment
     # (scikit-build-core from PyPI), its CMake build folder in the scratch folder.
@@ -49,7 +76,7 @@ def check_the_wheel(tmp_path: Path) -> None:
         env["CMAKE_ARGS"] = "-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
     # scikit-build-core's build-dir setting (pip before 23.1 has no --config-settings).
     build_env = dict(env, SKBUILD_BUILD_DIR=str(tmp_path / "cmake-build"))
-    run([str(tmp_path / "build-venv" / "bin" / "pip"), "wheel", str(REPO_ROOT), "--no-deps",
+    run([str(tmp_path / "build-venv" / "bin" / "pip"), "wheel", str(source), "--no-deps",
          "-w", str(tmp_path / "dist")], env=build_env, timeout=1500)
     assert (tmp_path / "cmake-build" / "CMakeCache.txt").is_file()
     wheels = list((tmp_path / "dist").glob("antumbra-*.whl"))
@@ -76,5 +103,11 @@ def check_the_wheel(tmp_path: Path) -> None:
     shown = run([pip, "show", "antumbra"], env=env).stdout
     assert "Version: 0.1.0" in shown and "Requires: numpy" in shown
 
-    # Nothing was written into the checkout (no build/, no egg-info, no _skbuild).
-    assert git_status() == before
+    # Nothing was written into the source tree (no build/, no egg-info, no _skbuild), and
+    # nothing in it changed.
+    after = tree_state(source)
+    added = sorted(set(after) - set(before))
+    changed = sorted(k for k in before if k in after and after[k] != before[k])
+    removed = sorted(set(before) - set(after))
+    assert not (added or changed or removed), f"the wheel build wrote into its source tree: added {added[:20]}, " \
+                                              f"changed {changed[:20]}, removed {removed[:20]}"
