@@ -31,6 +31,9 @@ struct World {
     Library lib{0, kLogSilent};
     GBuffer gbuffer{gl.gl(), 16, 16};
     std::vector<antumbra_technique*> techniques;
+    // Per technique, the ids its plugin declares: plugin-specific ones start at 100
+    // (lib/shadow/params.hpp), beyond the arbitrary 0-40 range, so they are fuzzed by name.
+    std::vector<std::vector<uint32_t>> param_ids;
     std::vector<uint32_t> outputs;  // R8 textures of the G-buffer's size, for batches and plans
     std::string calibration_path = "/tmp/fuzz_abi_calibration_" + std::to_string(getpid()) + ".json";
     World() {
@@ -43,7 +46,18 @@ struct World {
         lib.scan_plugins();
         for (antumbra_plugin* p : lib.plugins()) {
             antumbra_technique* t = nullptr;
-            if (antumbra_technique_create(lib.get(), p, &t) == ANTUMBRA_OK) techniques.push_back(t);
+            if (antumbra_technique_create(lib.get(), p, &t) != ANTUMBRA_OK) continue;
+            techniques.push_back(t);
+            std::vector<uint32_t> ids;
+            antumbra_technique_info info{};
+            info.struct_size = sizeof info;
+            if (antumbra_plugin_get_info(p, &info) == ANTUMBRA_OK)
+                for (uint32_t i = 0; i < info.param_count; ++i) {
+                    antumbra_param_info param{};
+                    param.struct_size = sizeof param;
+                    if (antumbra_plugin_get_param_info(p, i, &param) == ANTUMBRA_OK) ids.push_back(param.id);
+                }
+            param_ids.push_back(ids);
         }
     }
 };
@@ -226,9 +240,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             break;
         }
         case 4: {
-            antumbra_technique* t = w.techniques[in.ConsumeIntegralInRange<size_t>(0, w.techniques.size() - 1)];
+            const size_t k = in.ConsumeIntegralInRange<size_t>(0, w.techniques.size() - 1);
+            const std::vector<uint32_t>& declared = w.param_ids[k];
             const double value = any_double(in);
-            antumbra_technique_set_param(t, in.ConsumeIntegralInRange<uint32_t>(0, 40), value);
+            // A declared id (any plugin-specific one included), or any id at all.
+            const uint32_t id = !declared.empty() && in.ConsumeBool()
+                                    ? declared[in.ConsumeIntegralInRange<size_t>(0, declared.size() - 1)]
+                                    : in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, 40) : in.ConsumeIntegral<uint32_t>();
+            antumbra_technique_set_param(w.techniques[k], id, value);
             break;
         }
         case 5: {
