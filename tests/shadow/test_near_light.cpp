@@ -49,10 +49,11 @@ Totals measure_views(ReferenceWorld& rw, Technique& t, const std::string& name) 
 enum class Placement { over_ground, beyond_edge };
 
 // The largest misclassified fraction each case is held to: the 0.3 % bound, except where it
-// is not met yet (docs/reliability.md, "The near-light hard case"): a shadow edge that lies
-// within the light's horizon texel row, where texels below the horizon see the receiver's
-// plane in front of the occluder and vote "lit" (2048 per face removes 2 of the 8, so it is
-// not the resolution alone). Each is held to what
+// is not met yet (docs/reliability.md, "The near-light hard case" and "Two causes, not one"):
+// the light's horizon on a texel-row boundary, where texels below it see the receiver's plane
+// in front of the occluder and vote "lit"; and a wedge-shaped gap under the model thinner
+// than a texel in elevation, which no resampling of the cube resolves (1025 and 2048 per face
+// only move which side of it is wrong). Each is held to what
 // per-texel receiver-plane references reached (with the old per-tap references and slope
 // cap, over the ground at 1e-4: 73 to 94 % wrong; at 1e-3: 0.31 to 4.2 %).
 double bound_for(Placement placement, const std::string& model, double height) {
