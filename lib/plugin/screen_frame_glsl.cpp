@@ -26,16 +26,32 @@ vec3 view_position_at(ivec2 px) { return view_position(vec2(px) + 0.5, scene_dep
 
 vec3 towards_camera(vec3 p) { return u_camera_orthographic != 0 ? vec3(0.0, 0.0, 1.0) : -p; }
 
-// How far the line through the two pixels beyond px along `step` misses px's depth. Window
-// depth is affine across a plane, so on the centre's face this is 0 up to rounding; -1
-// when they are off the viewport or background (unknown).
-float continuation_error(ivec2 px, ivec2 step, float centre_depth) {
+// One side of px along `step`, each depth read once (this runs for every pixel of every
+// screen pass that needs a normal): `used` when the neighbour is in the viewport and has a
+// surface; `position` its view-space position and `depth` its window depth; `error` how
+// far the line through the two pixels beyond px misses px's depth (window depth is affine
+// across a plane, so on the centre's face this is 0 up to rounding), -1 when the second
+// is off the viewport or background (unknown).
+struct SurfaceSide {
+    bool used;
+    vec3 position;
+    float depth;
+    float error;
+};
+SurfaceSide surface_side(ivec2 px, ivec2 step, float centre_depth) {
     ivec2 lo = u_viewport.xy, hi = u_viewport.xy + u_viewport.zw - 1;
-    ivec2 s1 = px + step, s2 = px + 2 * step;
-    if (any(lessThan(s2, lo)) || any(greaterThan(s2, hi))) return -1.0;
-    float d1 = scene_depth(s1), d2 = scene_depth(s2);
-    if (is_background(d1) || is_background(d2)) return -1.0;
-    return abs(d2 - 2.0 * d1 + centre_depth);
+    SurfaceSide side = SurfaceSide(false, vec3(0.0), 0.0, -1.0);
+    ivec2 s1 = clamp(px + step, lo, hi);
+    if (s1 == px) return side;
+    side.depth = scene_depth(s1);
+    if (is_background(side.depth)) return side;
+    side.used = true;
+    side.position = view_position(vec2(s1) + 0.5, side.depth);
+    ivec2 s2 = px + 2 * step;
+    if (any(lessThan(s2, lo)) || any(greaterThan(s2, hi))) return side;
+    float d2 = scene_depth(s2);
+    if (!is_background(d2)) side.error = abs(d2 - 2.0 * side.depth + centre_depth);
+    return side;
 }
 
 // The one-sided difference along `step` that stays on the centre's surface: of the two
@@ -44,30 +60,25 @@ float continuation_error(ivec2 px, ivec2 step, float centre_depth) {
 // unknown, the smaller view-depth step. Zero when neither neighbour has a surface. w is 1
 // where the side taken was seen to continue the centre's plane (to 2 % of its step, or a
 // few depth quanta), 0 where the centre may have no neighbour of its own on this axis.
-vec4 checked_surface_difference(ivec2 px, vec3 p, ivec2 step) {
-    ivec2 lo = u_viewport.xy, hi = u_viewport.xy + u_viewport.zw - 1;
-    ivec2 a = clamp(px + step, lo, hi), b = clamp(px - step, lo, hi);
-    bool use_a = a != px && !is_background(scene_depth(a));
-    bool use_b = b != px && !is_background(scene_depth(b));
-    vec3 da = use_a ? view_position_at(a) - p : vec3(0.0);
-    vec3 db = use_b ? p - view_position_at(b) : vec3(0.0);
-    float centre = scene_depth(px);
-    float ea = use_a ? continuation_error(px, step, centre) : -1.0;
-    float eb = use_b ? continuation_error(px, -step, centre) : -1.0;
+// `centre` is px's window depth, read once by the caller for both axes.
+vec4 checked_surface_difference(ivec2 px, vec3 p, ivec2 step, float centre) {
+    SurfaceSide a = surface_side(px, step, centre), b = surface_side(px, -step, centre);
+    vec3 da = a.used ? a.position - p : vec3(0.0);
+    vec3 db = b.used ? p - b.position : vec3(0.0);
     bool take_a;
-    if (use_a && use_b)
-        take_a = ea >= 0.0 && eb >= 0.0 && ea != eb ? ea < eb : abs(da.z) <= abs(db.z);
+    if (a.used && b.used)
+        take_a = a.error >= 0.0 && b.error >= 0.0 && a.error != b.error ? a.error < b.error : abs(da.z) <= abs(db.z);
     else
-        take_a = use_a;
-    float e = take_a ? ea : eb;
-    float depth_step = abs(scene_depth(take_a ? a : b) - centre);
-    bool continues = (use_a || use_b) && e >= 0.0 && e <= 0.02 * depth_step + 1e-6;
+        take_a = a.used;
+    float e = take_a ? a.error : b.error;
+    float depth_step = abs((take_a ? a.depth : b.depth) - centre);
+    bool continues = (a.used || b.used) && e >= 0.0 && e <= 0.02 * depth_step + 1e-6;
     return vec4(take_a ? da : db, continues ? 1.0 : 0.0);
 }
-vec3 surface_difference(ivec2 px, vec3 p, ivec2 step) { return checked_surface_difference(px, p, step).xyz; }
-
 vec3 reconstructed_normal(ivec2 px, vec3 p) {
-    return cross(surface_difference(px, p, ivec2(1, 0)), surface_difference(px, p, ivec2(0, 1)));
+    float centre = scene_depth(px);
+    return cross(checked_surface_difference(px, p, ivec2(1, 0), centre).xyz,
+                 checked_surface_difference(px, p, ivec2(0, 1), centre).xyz);
 }
 
 vec3 facing_camera(vec3 n, vec3 p) {
@@ -90,7 +101,9 @@ vec3 host_normal(ivec2 px) {
 // difference was not seen to continue the centre's plane, a host normal more than 10
 // degrees off the reconstruction stands in. Where both were, the facet is trusted.
 vec3 geometric_normal_of(ivec2 px, vec3 p) {
-    vec4 dx = checked_surface_difference(px, p, ivec2(1, 0)), dy = checked_surface_difference(px, p, ivec2(0, 1));
+    float centre = scene_depth(px);
+    vec4 dx = checked_surface_difference(px, p, ivec2(1, 0), centre);
+    vec4 dy = checked_surface_difference(px, p, ivec2(0, 1), centre);
     vec3 n = cross(dx.xyz, dy.xyz);
     if (!(dot(n, n) > 1e-20)) n = towards_camera(p);
     n = facing_camera(n, p);
