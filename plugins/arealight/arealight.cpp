@@ -43,6 +43,9 @@ constexpr plugin::Param<int> kParamSeed{shadow::kFirstPluginParamId + 2};
 constexpr plugin::Param<int> kParamMemoryBudget{shadow::kFirstPluginParamId + 3};
 constexpr plugin::Param<bool> kParamAdaptive{shadow::kFirstPluginParamId + 4};
 constexpr plugin::Param<int> kParamCoarseSamples{shadow::kFirstPluginParamId + 5};
+// A light smaller than a texel is drawn as a hard light at the resolution of the shadowmap
+// plugin's default, whose hard edges the tests hold within 0.1 % misclassified.
+constexpr int kHardLightResolution = 2048;
 enum class SampleTechnique : uint32_t { shadow_map = 0, volumes = 1 };
 constexpr plugin::Param<SampleTechnique> kParamSampleTechnique{shadow::kFirstPluginParamId + 6};
 
@@ -280,6 +283,21 @@ private:
         may_cast_ = shadow::casters_that_may_shadow(scene, shadow::AreaLight::from(call.light->desc).bounds());
         casts_ = shadow::needs_map(*call.light, scene) &&
                  std::find(may_cast_.begin(), may_cast_.end(), true) != may_cast_.end();
+        // A light below one texel at its nearest caster casts hard shadows at this resolution
+        // (sample_set.hpp): its N maps would be N copies of one hard map, whose edge error
+        // no averaging removes. It gets one map at a hard shadow map's resolution instead,
+        // as many texels as 16 maps at the default 512^2 (docs/arealight.md, "A light below
+        // a texel").
+        hard_light_ = !volumes_ && casts_ &&
+                      arealight::casts_hard_shadows(shadow::AreaLight::from(call.light->desc), layers_, scene, may_cast_,
+                                                    settings_.resolution);
+        if (hard_light_) {
+            settings_.resolution = std::max(settings_.resolution, kHardLightResolution);
+            samples_.count = 1;
+            samples_.coarse_first = false;
+            coarse_ = 0;
+            layers_ = arealight::sample_layers(call.light->desc, scene, samples_, settings_, &all_around_);
+        }
         reach_ = caster_reach(call);
         const uint64_t budget = uint64_t(param(call, kParamMemoryBudget)) << 20;
         const uint64_t per_map = uint64_t(settings_.resolution) * uint64_t(settings_.resolution) *
@@ -394,6 +412,7 @@ private:
     std::optional<MapKey> key_;
     plugin::RenderTarget accumulator_;  // resolve.hpp's sums of batches, at the host's pixel positions
     bool volumes_ = false;              // sample_technique = volumes
+    bool hard_light_ = false;           // casts_hard_shadows: one map at kHardLightResolution
     arealight::VolumeSamples volume_samples_;
     gl::Framebuffer counting_fbo_;      // accumulator_ + the host's depth-stencil image
 };

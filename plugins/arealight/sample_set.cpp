@@ -84,4 +84,18 @@ void refit_layers(std::vector<shadow::MapLayerInfo>& layers, size_t first, const
     }
 }
 
+bool casts_hard_shadows(const shadow::AreaLight& light, const std::vector<shadow::MapLayerInfo>& layers,
+                        const shadow::ShadowScene& scene, const std::vector<bool>& may_cast, int resolution) {
+    double tan_half = std::numeric_limits<double>::infinity();
+    for (const shadow::MapLayerInfo& l : layers)
+        if (!l.light.empty) tan_half = std::min(tan_half, l.light.tan_half);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < scene.instances.size() && i < may_cast.size(); ++i)
+        if (may_cast[i] && !scene.instances[i].box.empty())
+            nearest = std::min(nearest, scene.instances[i].box.distance(light.centre) - light.extent());
+    if (!std::isfinite(tan_half) || !std::isfinite(nearest) || nearest <= 0.0 || resolution <= 0) return false;
+    const double texel_at_nearest_caster = 2.0 * nearest * tan_half / double(resolution);
+    return 2.0 * light.extent() < texel_at_nearest_caster;
+}
+
 }  // namespace antumbra::arealight

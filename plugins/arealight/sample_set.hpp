@@ -43,4 +43,15 @@ void refit_layers(std::vector<shadow::MapLayerInfo>& layers, size_t first, const
                   const std::vector<bool>& may_cast, const shadow::Box& receivers, double range,
                   const shadow::MapSettings& map, bool all_around);
 
+// Whether the light casts hard shadows at this map resolution: its extent (2 extent())
+// is below one map texel at the nearest caster that may shadow (flagged in `may_cast`).
+// A caster at distance d_b from the light shadows a receiver at d_r > d_b with a
+// penumbra L (d_r - d_b) / d_b wide, and a map texel there is 2 d_r tan_half / resolution
+// wide; the ratio is below L resolution / (2 d_b tan_half), so under this rule every
+// penumbra is narrower than a texel at its receiver and the N maps hold the same hard
+// shadow to within a texel: their average is a hard shadow map's, with its edge error.
+// `layers` give tan_half (the narrowest is taken: its texels are the finest).
+bool casts_hard_shadows(const shadow::AreaLight& light, const std::vector<shadow::MapLayerInfo>& layers,
+                        const shadow::ShadowScene& scene, const std::vector<bool>& may_cast, int resolution);
+
 }  // namespace antumbra::arealight

@@ -340,8 +340,11 @@ TEST_CASE("a tiny rect light casts the hard shadow of volumes with a point light
     s.lights.push_back(point);
     SoftWorld sw(s);
     const Camera cam = front_view(sw.scene());
+    // At the defaults (16 samples, 512^2 maps): the light is below one texel at its
+    // nearest caster, so it is drawn as a hard light (one map at 2048^2). Before that rule
+    // the same defaults gave 11 of 8959 pixels (0.12 %): sixteen copies of one 512^2 map's
+    // hard edge.
     Technique area("arealight"), volumes("volumes");
-    area.set("samples", 4).set("resolution", 2048);
     const Frame a = render(sw.world(), area, sw.world().light(0), cam);
     const Frame v = render(sw.world(), volumes, sw.world().light(1), cam);
     const ref::VisibilityImage& hard = sw.reference(1, cam, 1);
