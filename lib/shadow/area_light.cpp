@@ -124,22 +124,26 @@ std::vector<glm::dvec2> unit_square_points(SamplePattern pattern, int count, uin
     return out;
 }
 
-void order_coarse_first(std::vector<glm::dvec2>& points) {
+void order_coarse_first(const AreaLight& light, std::vector<glm::dvec2>& points) {
     const size_t n = points.size();
     if (n < 3) return;
+    std::vector<glm::dvec3> on_light(n);
+    for (size_t i = 0; i < n; ++i) on_light[i] = light_point(light, points[i]).position;
     std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
     size_t first = 0;
     for (size_t i = 1; i < n; ++i)
         if (glm::length(points[i] - glm::dvec2(0.5)) < glm::length(points[first] - glm::dvec2(0.5))) first = i;
     std::swap(points[0], points[first]);
+    std::swap(on_light[0], on_light[first]);
     for (size_t k = 1; k < n; ++k) {
         size_t best = k;
         for (size_t i = k; i < n; ++i) {
-            const glm::dvec2 d = points[i] - points[k - 1];
+            const glm::dvec3 d = on_light[i] - on_light[k - 1];
             nearest[i] = std::min(nearest[i], glm::dot(d, d));
             if (nearest[i] > nearest[best]) best = i;
         }
         std::swap(points[k], points[best]);
+        std::swap(on_light[k], on_light[best]);
         std::swap(nearest[k], nearest[best]);
     }
 }

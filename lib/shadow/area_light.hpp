@@ -50,10 +50,15 @@ constexpr int kSamplePatternCount = 3;
 //               rotated by a hash of seed (seed 0: unrotated)
 std::vector<glm::dvec2> unit_square_points(SamplePattern pattern, int count, uint32_t seed);
 
-// Reorders `points` so that every prefix is spread over the square: greedy farthest
-// point first (from the point nearest the centre). An adaptive resolve reads a prefix
-// as its coarse estimate; the set itself is unchanged.
-void order_coarse_first(std::vector<glm::dvec2>& points);
+// Reorders `points` (of light_point's parameter square) so that every prefix is spread
+// over the light's surface: greedy farthest point first, by the distance between the
+// points on the light (from the point nearest the square's centre). Distances on the light,
+// not in the square: the sphere's map sends a whole edge of the square to each pole, and
+// the square's corners, the first picks there, were two pairs of coincident points at the
+// poles (16 of 256 coarse samples of a sphere bunched so that they agreed across
+// penumbrae of 0.3-0.7). An adaptive resolve reads a prefix as its coarse estimate; the
+// set itself is unchanged.
+void order_coarse_first(const AreaLight& light, std::vector<glm::dvec2>& points);
 
 // A point of the light and the normal of its emitting surface there.
 struct LightPoint {

@@ -82,13 +82,22 @@ void main() {
         return;
     }
     int count = u_coarse > 0 ? u_coarse : u_layer_count;
+    // Adaptive: where p's horizon plane cuts the light's ball, part of the light is below it
+    // and which part the coarse samples see is chance (near a curved receiver's terminator
+    // all 16 may fall on one side while a denser set straddles it). The horizon is known
+    // exactly, so agreement there is not trusted: such a pixel is always refined.
+    bool horizon_cuts_light = false;
+    if (u_coarse > 0) {
+        vec3 v = u_light_ball.xyz - p;
+        horizon_cuts_light = abs(dot(n, v)) <= u_light_ball.w;
+    }
     for (int k = 0; k < u_layer_count; ++k) {
         // Adaptive: past the coarse prefix, stop where it agreed.
         if (k == count) {
             bool stand_in = u_sphere != 0 && sums.g == 0.0;
             float lit = stand_in ? sums.b : sums.r;
             float seen = u_sphere != 0 ? (stand_in ? sums.a : sums.g) : float(count);
-            if (lit == 0.0 || lit == seen) {
+            if ((lit == 0.0 || lit == seen) && !horizon_cuts_light && !stand_in) {
                 o_result = vec4(seen > 0.0 ? lit / seen : 0.0, 0.0, 0.0, 1.0);
                 return;
             }

@@ -44,7 +44,7 @@ std::vector<shadow::MapLayerInfo> sample_layers(const antumbra_plugin_light_desc
     const double min_near_ratio = shadow::depth_format_info(map.format).min_near_ratio;
     std::vector<shadow::MapLayerInfo> layers;
     std::vector<glm::dvec2> points = shadow::unit_square_points(samples.pattern, samples.count, samples.seed);
-    if (samples.coarse_first) shadow::order_coarse_first(points);
+    if (samples.coarse_first) shadow::order_coarse_first(light, points);
     std::vector<shadow::LightPoint> light_points;
     std::vector<glm::dvec3> normals;
     for (const glm::dvec2& u : points) {

@@ -449,9 +449,9 @@ TEST_CASE("adaptive: the coarse estimate stands only where it is unanimous", "[a
 // than 256 fixed. Planted faults: refinement maps fitted to a box a tenth the size of the
 // flagged region's fail 6 of the 8 checks (MAE 0.0135-0.0195, 186-226 pixels more than
 // 0.25 from 256 fixed); half the size changes 1-2 pixels (a few outlying pixels set the
-// region's bounds) and fails none.
+// region's bounds) and fails none. Sphere lights: see the checks below.
 TEST_CASE("adaptive: refinement maps fitted to where the coarse samples disagree", "[arealight][reference]") {
-    for (antumbra_light_type type : {ANTUMBRA_LIGHT_AREA_RECT, ANTUMBRA_LIGHT_AREA_DISC}) {
+    for (antumbra_light_type type : {ANTUMBRA_LIGHT_AREA_RECT, ANTUMBRA_LIGHT_AREA_DISC, ANTUMBRA_LIGHT_AREA_SPHERE}) {
         SoftWorld sw(spot_with_light(type, 2.0));
         const Camera cam = front_view(sw.scene());
         Technique full("arealight"), full64("arealight"), adaptive("arealight"), adaptive64("arealight"),
@@ -476,8 +476,19 @@ TEST_CASE("adaptive: refinement maps fitted to where the coarse samples disagree
                      << a64.metrics.mean_absolute_error << ", 16 of 256 " << a << "; " << apart
                      << " pixels > 0.25 from 256 fixed");
         CHECK(apart <= as.frame.visibility.size() / 1000);
-        CHECK(a <= f);
-        CHECK(a64.metrics.mean_absolute_error <= f64);
+        if (type != ANTUMBRA_LIGHT_AREA_SPHERE) {
+            CHECK(a <= f);
+            CHECK(a64.metrics.mean_absolute_error <= f64);
+        } else {
+            // Not met for spheres: adaptive stays above fixed at the same N (0.00563 vs
+            // 0.00520 at 64, 0.00443 vs 0.00382 at 256; about half the coarse samples face
+            // p, so its coarse estimate is a sparser one). What holds: refining with more
+            // samples helps, and beats 64 fixed. With the coarse order spread in the unit
+            // square instead of on the sphere, 16 of 256 gave 0.0133 and 171 pixels > 0.25
+            // from 256 fixed (docs/arealight.md, "Adaptive on sphere lights").
+            CHECK(a < a64.metrics.mean_absolute_error);
+            CHECK(a < f64);
+        }
         // Deterministic: a fresh instance renders the same mask, bit for bit (the region's
         // bounds are atomic min / max, independent of the order fragments ran in). Its
         // storage buffer, fence and readback leave the host's GL state as it was.
