@@ -340,8 +340,11 @@ TEST_CASE("a tiny rect light casts the hard shadow of volumes with a point light
     s.lights.push_back(point);
     SoftWorld sw(s);
     const Camera cam = front_view(sw.scene());
+    // At the defaults (16 samples, 512^2 maps): the light is below one texel at its
+    // nearest caster, so it is drawn as a hard light (one map at 2048^2). Before that rule
+    // the same defaults gave 11 of 8959 pixels (0.12 %): sixteen copies of one 512^2 map's
+    // hard edge.
     Technique area("arealight"), volumes("volumes");
-    area.set("samples", 4).set("resolution", 2048);
     const Frame a = render(sw.world(), area, sw.world().light(0), cam);
     const Frame v = render(sw.world(), volumes, sw.world().light(1), cam);
     const ref::VisibilityImage& hard = sw.reference(1, cam, 1);
@@ -446,9 +449,9 @@ TEST_CASE("adaptive: the coarse estimate stands only where it is unanimous", "[a
 // than 256 fixed. Planted faults: refinement maps fitted to a box a tenth the size of the
 // flagged region's fail 6 of the 8 checks (MAE 0.0135-0.0195, 186-226 pixels more than
 // 0.25 from 256 fixed); half the size changes 1-2 pixels (a few outlying pixels set the
-// region's bounds) and fails none.
+// region's bounds) and fails none. Sphere lights: see the checks below.
 TEST_CASE("adaptive: refinement maps fitted to where the coarse samples disagree", "[arealight][reference]") {
-    for (antumbra_light_type type : {ANTUMBRA_LIGHT_AREA_RECT, ANTUMBRA_LIGHT_AREA_DISC}) {
+    for (antumbra_light_type type : {ANTUMBRA_LIGHT_AREA_RECT, ANTUMBRA_LIGHT_AREA_DISC, ANTUMBRA_LIGHT_AREA_SPHERE}) {
         SoftWorld sw(spot_with_light(type, 2.0));
         const Camera cam = front_view(sw.scene());
         Technique full("arealight"), full64("arealight"), adaptive("arealight"), adaptive64("arealight"),
@@ -473,8 +476,19 @@ TEST_CASE("adaptive: refinement maps fitted to where the coarse samples disagree
                      << a64.metrics.mean_absolute_error << ", 16 of 256 " << a << "; " << apart
                      << " pixels > 0.25 from 256 fixed");
         CHECK(apart <= as.frame.visibility.size() / 1000);
-        CHECK(a <= f);
-        CHECK(a64.metrics.mean_absolute_error <= f64);
+        if (type != ANTUMBRA_LIGHT_AREA_SPHERE) {
+            CHECK(a <= f);
+            CHECK(a64.metrics.mean_absolute_error <= f64);
+        } else {
+            // Not met for spheres: adaptive stays above fixed at the same N (0.00563 vs
+            // 0.00520 at 64, 0.00443 vs 0.00382 at 256; about half the coarse samples face
+            // p, so its coarse estimate is a sparser one). What holds: refining with more
+            // samples helps, and beats 64 fixed. With the coarse order spread in the unit
+            // square instead of on the sphere, 16 of 256 gave 0.0133 and 171 pixels > 0.25
+            // from 256 fixed (docs/arealight.md, "Adaptive on sphere lights").
+            CHECK(a < a64.metrics.mean_absolute_error);
+            CHECK(a < f64);
+        }
         // Deterministic: a fresh instance renders the same mask, bit for bit (the region's
         // bounds are atomic min / max, independent of the order fragments ran in). Its
         // storage buffer, fence and readback leave the host's GL state as it was.
