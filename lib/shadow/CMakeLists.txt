@@ -26,6 +26,7 @@ add_library(antumbra_shadow STATIC
     reach_fill.cpp
     light_fit.cpp
     shadow_map_array.cpp
+    layered_maps.cpp
     array_lookup.cpp
     area_light.cpp
     caster_cull.cpp

@@ -91,10 +91,28 @@ protected:
     // file bounds them): then the resolve runs only over the reach's screen rectangle and
     // the rest of the viewport is filled without the map (reach_fill.hpp).
     virtual bool resolve_within_reach() const { return false; }
+    // A batch's maps in one caster pass: during a batch, a technique that can fill many
+    // maps at once takes this call's map (map(), for light_) into its queue instead of
+    // drawing it (true), and draws every queued map in draw_queued_maps, once the batch's
+    // map passes are planned; false: draw_map draws it now. clear_queued_maps forgets the
+    // queue (a batch that failed before drawing it).
+    virtual bool queue_map_draw(const antumbra_call& /*call*/, const MapSettings& /*settings*/) { return false; }
+    virtual antumbra_status draw_queued_maps(const antumbra_call& /*call*/, const MapSettings& /*settings*/,
+                                             std::string& /*error*/) {
+        return ANTUMBRA_OK;
+    }
+    virtual void clear_queued_maps() {}
 
+    // Maps that are layers of one array share its storage: it counts once.
     uint64_t gpu_memory() const override {
         uint64_t bytes = 0;
-        for (const auto& [id, e] : entries_) bytes += e.map.memory_bytes();
+        std::vector<const void*> counted;
+        for (const auto& [id, e] : entries_) {
+            const void* storage = e.map.storage();
+            if (std::find(counted.begin(), counted.end(), storage) != counted.end()) continue;
+            counted.push_back(storage);
+            bytes += e.map.memory_bytes();
+        }
         return bytes;
     }
 
@@ -145,7 +163,8 @@ protected:
             return {};
         };
         p.run = [this](plugin::PassContext& c) -> antumbra_status {
-            draw_map(c.call, settings_);
+            if (batching_ && queue_map_draw(c.call, settings_)) queued_.push_back(current_);
+            else draw_map(c.call, settings_);
             current_->key = key_;
             map_ready(c.call, settings_);
             return ANTUMBRA_OK;
@@ -227,6 +246,8 @@ protected:
     Light light_;
     // False when nothing can shadow: the screen pass runs without a map.
     bool has_map_ = false;
+    // True while a batch runs its lights' map passes (queue_map_draw may queue).
+    bool batching_ = false;
 
 private:
     ScreenPass screen_;
@@ -329,9 +350,12 @@ private:
     }
 
     // The batch: each light's map pass (its cache entry reused or drawn, as in its single
-    // render), then one screen pass per kMaxBatchLights lights writing all their outputs.
-    // The budget is enforced after the batch, so no map of the batch is evicted before its
-    // resolve. Statistics: per light its map pass; the batch's sum adds the resolve pass.
+    // render; a technique that queues its maps draws all of them in one more pass, named
+    // "shadow_maps_layered", once every light is planned), then one screen pass per
+    // kMaxBatchLights lights writing all their outputs. The budget is enforced after the
+    // batch, so no map of the batch is evicted before its resolve. Statistics: per light its
+    // map pass (a queued map's draws are in the layered pass); the batch's sum adds the
+    // layered pass and the resolve pass.
     antumbra_status render_batch(const antumbra_light_batch_call& b) {
         // Light i's map is bound to unit kUnitShadowMap + i.
         const auto scope = [this] {
@@ -348,6 +372,18 @@ private:
             prepared.reserve(n);
             const plugin::Pass pass = map_pass();
             const uint64_t evictions_before = evictions_;
+            // A queue left by a batch that threw is forgotten; so is this one's if it fails.
+            clear_queued_maps();
+            queued_.clear();
+            struct QueueGuard {
+                MapTechniqueOf& t;
+                ~QueueGuard() {
+                    t.batching_ = false;
+                    t.clear_queued_maps();
+                    t.queued_.clear();
+                }
+            } queue_guard{*this};
+            batching_ = true;
             for (uint32_t i = 0; i < n; ++i) {
                 antumbra_plugin_stats* st = counting ? &light_stats[i] : nullptr;
                 if (st) {
@@ -369,6 +405,27 @@ private:
                     ls.draw_calls = st->draw_calls;
                     ls.gpu_ms = st->gpu_ms;
                 }
+            }
+            batching_ = false;
+
+            antumbra_plugin_stats layered_stats{};
+            layered_stats.struct_size = sizeof layered_stats;
+            layered_stats.flags = flags;
+            if (!queued_.empty()) {
+                const BatchCall last(b, n - 1, nullptr);
+                std::string error;
+                profiler().begin(gl(), b.stats ? &layered_stats : nullptr);
+                profiler().begin_pass("shadow_maps_layered");
+                const antumbra_status drawn = draw_queued_maps(last.call, settings_, error);
+                profiler().end_pass();
+                profiler().end(gpu_memory());
+                if (drawn != ANTUMBRA_OK) {
+                    for (Entry* e : queued_) e->key.reset();  // not drawn: never reused
+                    return fail(drawn, error);
+                }
+                // The last light's map may now be a layer of a new array (its texture a
+                // new view): what the technique exports of it is taken again.
+                if (has_map_) map_ready(last.call, settings_);
             }
 
             antumbra_plugin_stats resolve_stats{};
@@ -406,6 +463,7 @@ private:
                     add(light_stats[i]);
                     all_cached = all_cached && light_stats[i].cached;
                 }
+                if (!queued_.empty()) add(layered_stats);
                 add(resolve_stats);
                 sum.cached = all_cached ? 1 : 0;
                 sum.gpu_memory_bytes = gpu_memory();
@@ -451,6 +509,7 @@ private:
 
     std::map<uint32_t, Entry> entries_;  // by light id
     Entry* current_ = nullptr;           // the entry of this call's light
+    std::vector<Entry*> queued_;         // entries whose maps queue_map_draw took, this batch
     uint64_t budget_ = 0, clock_ = 0, hits_ = 0, misses_ = 0, evictions_ = 0;
     MapSettings settings_;  // of this call's map pass
     Key key_{};

@@ -33,19 +33,44 @@ bool ShadowMap2D::ensure(const GladGLContext& gl, int resolution, DepthFormat fo
     if (!build_program(gl, error)) return false;
     const DepthFormatInfo& info = depth_format_info(format);
     if (texture_ && resolution == resolution_ && format == format_) return true;
+    array_.reset();
+    layer_ = -1;
     texture_ = gl::make_texture(gl, GL_TEXTURE_2D);
     gl.TextureStorage2D(texture_.get(), 1, info.internal_format, resolution, resolution);
+    resolution_ = resolution;
+    format_ = format;
+    return attach(gl, error);
+}
+
+bool ShadowMap2D::use_layer(const GladGLContext& gl, std::shared_ptr<ShadowMapArray> array, int layer,
+                            std::string& error) {
+    if (!build_program(gl, error)) return false;
+    texture_.reset();
+    GLuint view = 0;
+    gl.GenTextures(1, &view);  // a view needs a name that was never bound
+    gl.TextureView(view, GL_TEXTURE_2D, array->texture(), depth_format_info(array->format()).internal_format, 0, 1,
+                   GLuint(layer), 1);
+    texture_ = gl::Texture(gl, view);
+    resolution_ = array->resolution();
+    format_ = array->format();
+    array_ = std::move(array);
+    layer_ = layer;
+    return attach(gl, error);
+}
+
+bool ShadowMap2D::attach(const GladGLContext& gl, std::string& error) {
+    const DepthFormatInfo& info = depth_format_info(format_);
     if (!fbo_) fbo_ = gl::make_framebuffer(gl);
     if (!attach_depth_only(gl, fbo_.get(), texture_.get())) {
         texture_.reset();
-        error = "the shadow-map framebuffer (" + std::to_string(resolution) + "^2) is incomplete";
+        array_.reset();
+        layer_ = -1;
+        error = "the shadow-map framebuffer (" + std::to_string(resolution_) + "^2) is incomplete";
         return false;
     }
     // Outside the map: the cleared depth, nothing there.
     compare_ = make_compare_sampler(gl, info.reversed ? GL_GEQUAL : GL_LEQUAL, GL_CLAMP_TO_BORDER,
                                     info.reversed ? 0.0f : 1.0f);
-    resolution_ = resolution;
-    format_ = format;
     return true;
 }
 
@@ -89,6 +114,7 @@ void ShadowMap2D::bind_for_lookup(const GladGLContext& gl, GLuint unit) const {
 
 uint64_t ShadowMap2D::memory_bytes() const {
     if (!texture_) return 0;
+    if (array_) return array_->memory_bytes();
     return uint64_t(resolution_) * uint64_t(resolution_) * depth_format_info(format_).bytes_per_texel;
 }
 

@@ -116,24 +116,34 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
                                               const std::vector<LightSpace>& frustums, const BiasSettings& bias,
                                               gl::PassProfiler& profiler, const std::vector<bool>* may_cast,
                                               int first_layer) {
+    const int drawn = std::clamp(layers_ - first_layer, 0, int(frustums.size()));
+    std::vector<LayerDraw> draws;
+    draws.reserve(size_t(drawn));
+    for (int l = 0; l < drawn; ++l) draws.push_back({first_layer + l, &frustums[size_t(l)], may_cast});
+    return render_layers(gl, scene, draws, bias, profiler);
+}
+
+ShadowMapArray::Counts ShadowMapArray::render_layers(const GladGLContext& gl, const antumbra_scene_data& scene,
+                                                     const std::vector<LayerDraw>& draws, const BiasSettings& bias,
+                                                     gl::PassProfiler& profiler, bool cull_closed_back_faces) {
     Counts counts;
     const bool reversed = depth_format_info(format_).reversed;
-    const int drawn = std::clamp(layers_ - first_layer, 0, int(frustums.size()));
-    const bool every_layer = first_layer == 0 && drawn == layers_;
+    const bool every_layer = int(draws.size()) == layers_;
     begin_depth_pass(gl, fbo_.get(), resolution_, reversed, every_layer);
-    if (!every_layer && drawn > 0) {
+    if (!every_layer) {
         const GLfloat far_depth = reversed ? 0.0f : 1.0f;
-        gl.ClearTexSubImage(texture_.get(), 0, 0, 0, first_layer, resolution_, resolution_, drawn,
-                            GL_DEPTH_COMPONENT, GL_FLOAT, &far_depth);
+        for (const LayerDraw& d : draws)
+            gl.ClearTexSubImage(texture_.get(), 0, 0, 0, d.layer, resolution_, resolution_, 1, GL_DEPTH_COMPONENT,
+                                GL_FLOAT, &far_depth);
     }
     gl.Enable(GL_POLYGON_OFFSET_FILL);
 
     // Which layers see which instance, as one list of entries (instance-major).
-    std::vector<std::vector<Plane>> planes(frustums.size());
-    for (size_t l = 0; l < frustums.size(); ++l)
-        if (!frustums[l].empty)
-            planes[l] = clip_volume_planes(frustums[l].view_proj, true,
-                                           frustums[l].projection == LightProjection::perspective, true);
+    std::vector<std::vector<Plane>> planes(draws.size());
+    for (size_t l = 0; l < draws.size(); ++l)
+        if (!draws[l].frustum->empty)
+            planes[l] = clip_volume_planes(draws[l].frustum->view_proj, true,
+                                           draws[l].frustum->projection == LightProjection::perspective, true);
     struct Batch {
         uint32_t instance;
         int first, count;
@@ -143,17 +153,17 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
     for (uint32_t i = 0; i < scene.instance_count; ++i) {
         const antumbra_instance_data& inst = scene.instances[i];
         if (!casts_shadow(scene, inst)) continue;
-        if (may_cast && i < may_cast->size() && !(*may_cast)[i]) continue;
         const Box box = world_box(inst);
         const glm::dmat4 model = plugin::to_dmat4(inst.model);
         const int first = int(entries.size());
-        for (size_t l = 0; int(l) < drawn; ++l) {
-            if (frustums[l].empty) continue;
-            if (outside(planes[l], box)) {
+        for (size_t l = 0; l < draws.size(); ++l) {
+            const LayerDraw& d = draws[l];
+            if (d.frustum->empty) continue;
+            if ((d.may_cast && i < d.may_cast->size() && !(*d.may_cast)[i]) || outside(planes[l], box)) {
                 ++counts.culled;
                 continue;
             }
-            entries.push_back({glm::mat4(frustums[l].view_proj * model), glm::ivec4(first_layer + int(l), 0, 0, 0)});
+            entries.push_back({glm::mat4(d.frustum->view_proj * model), glm::ivec4(d.layer, 0, 0, 0)});
         }
         if (int(entries.size()) > first) batches.push_back({i, first, int(entries.size()) - first});
     }
@@ -173,7 +183,7 @@ ShadowMapArray::Counts ShadowMapArray::render(const GladGLContext& gl, const ant
         // A closed, consistently wound mesh is first met by each ray through a front face:
         // its back faces never hold a map's nearest depth, so they need no setup (half the
         // triangles of every layer, the map pass's main cost on a CPU rasteriser).
-        if (!raster.cull_front_faces && (mesh.flags & ANTUMBRA_MESH_CLOSED) &&
+        if (cull_closed_back_faces && !raster.cull_front_faces && (mesh.flags & ANTUMBRA_MESH_CLOSED) &&
             !(mesh.flags & ANTUMBRA_MESH_INCONSISTENT_WINDING)) {
             gl.Enable(GL_CULL_FACE);
             gl.CullFace(GL_BACK);

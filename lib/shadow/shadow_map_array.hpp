@@ -34,7 +34,7 @@ public:
     struct Counts {
         uint32_t draws = 0;      // instanced draw calls
         uint32_t instances = 0;  // (instance, layer) pairs drawn
-        uint32_t culled = 0;     // (instance, layer) pairs left out by the layer's frustum
+        uint32_t culled = 0;     // (instance, layer) pairs left out by the layer's frustum (or flags)
     };
     // Clears layers [first_layer, first_layer + frustums.size()), then draws every casting
     // instance into layer first_layer + i for each frustums[i] its bounds meet (that range
@@ -47,6 +47,23 @@ public:
     Counts render(const GladGLContext& gl, const antumbra_scene_data& scene, const std::vector<LightSpace>& frustums,
                   const BiasSettings& bias, gl::PassProfiler& profiler,
                   const std::vector<bool>* may_cast = nullptr, int first_layer = 0);
+
+    // One layer of render_layers: its frustum and, optionally, its own caster flags (one
+    // per scene instance; nullptr: every caster). Both must outlive the call.
+    struct LayerDraw {
+        int layer = 0;
+        const LightSpace* frustum = nullptr;
+        const std::vector<bool>* may_cast = nullptr;
+    };
+    // The general form of render: clears exactly the listed layers (any set, in any order,
+    // each at most once and < layers()) and draws each caster once, instanced over the
+    // listed layers whose frustum and flags admit it; the other layers keep what they
+    // hold. With `cull_closed_back_faces` false every triangle is drawn as a 2D map's
+    // caster pass draws it (ShadowMap2D::render), so a layer holds bit for bit the depth a
+    // 2D map of the same frustum would.
+    Counts render_layers(const GladGLContext& gl, const antumbra_scene_data& scene,
+                         const std::vector<LayerDraw>& draws, const BiasSettings& bias, gl::PassProfiler& profiler,
+                         bool cull_closed_back_faces = true);
 
     // Binds the array with its comparison sampler (bilinear; border = nothing there) to
     // `compare_unit`, and, when `depth_unit` >= 0, the same texture with a plain nearest

@@ -121,6 +121,7 @@ public:
 
     bool allocated() const { return bool(texture_); }
     uint64_t memory_bytes() const;
+    const void* storage() const { return this; }  // its own texture (ShadowMap2D::storage)
     GLuint texture() const { return texture_.get(); }
     // The same storage as a GL_TEXTURE_2D_ARRAY of six layers in face order, for a reader
     // that fetches texels of one face by its own coordinates (kGlslCubeFaceCoords) instead

@@ -13,6 +13,7 @@
 #include "shadow/caster_reach.hpp"
 #include "plugin/frame_math.hpp"
 #include "shadow/glsl.hpp"
+#include "shadow/layered_maps.hpp"
 #include "shadow/light_fit.hpp"
 #include "shadow/map_export.hpp"
 #include "shadow/map_inputs.hpp"
@@ -93,6 +94,23 @@ protected:
         map().render(gl(), *call.scene, light_, settings.bias, profiler(), may_cast_.empty() ? nullptr : &may_cast_);
     }
 
+    // In a batch every map to be re-made is queued, then all are drawn by one layered
+    // caster pass per projection (layered_maps.hpp), each bit for bit what draw_map draws.
+    bool queue_map_draw(const antumbra_call&, const shadow::MapSettings&) override {
+        queued_.push_back({&map(), light_, may_cast_});
+        return true;
+    }
+    antumbra_status draw_queued_maps(const antumbra_call& call, const shadow::MapSettings& settings,
+                                     std::string& error) override {
+        std::vector<shadow::LayeredMapDraw> draws;
+        draws.reserve(queued_.size());
+        for (const Queued& q : queued_) draws.push_back({q.map, &q.light, q.may_cast.empty() ? nullptr : &q.may_cast});
+        const int passes = shadow::render_layered(gl(), *call.scene, draws, settings.bias, profiler(), error);
+        queued_.clear();
+        return passes < 0 ? ANTUMBRA_ERROR_GL : ANTUMBRA_OK;
+    }
+    void clear_queued_maps() override { queued_.clear(); }
+
     void map_ready(const antumbra_call& call, const shadow::MapSettings& settings) override {
         export_ = has_map_ ? shadow::export_2d(&map(), light_, settings, call) : antumbra_shadow_map_export_info{};
         exported_ = true;
@@ -117,6 +135,12 @@ private:
     antumbra_shadow_map_export_info export_{};
     bool exported_ = false;
     std::vector<bool> may_cast_;  // of this call's light, per scene instance; empty: all
+    struct Queued {
+        shadow::ShadowMap2D* map;
+        shadow::LightSpace light;
+        std::vector<bool> may_cast;
+    };
+    std::vector<Queued> queued_;  // a batch's maps to draw in one layered pass
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048, 4096, 8192};
