@@ -133,8 +133,8 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
     antumbra_technique* none = nullptr;
     check(antumbra_technique_create(lib.get(), lib.plugin("none"), &none), lib.get(), "create none");
     const double none_ms = time_interleaved({[&] { batch(none); }})[0];
-    std::printf("  %-10s %-26s %9s %9s\n", "technique", "configuration", "ms", "x none");
-    std::printf("  %-10s %-26s %9.2f %9.2f\n", "none", "batch of 8", none_ms, 1.0);
+    std::printf("  %-10s %-32s %9s %9s\n", "technique", "configuration", "ms", "x none");
+    std::printf("  %-10s %-32s %9.2f %9.2f\n", "none", "batch of 8", none_ms, 1.0);
     records.push_back({{"technique", "none"}, {"configuration", "batch"}, {"lights", kLights}, {"frame_ms", none_ms},
                        {"ratio_to_none", 1.0}});
 
@@ -146,55 +146,73 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         if (!o.techniques.empty() && std::find(o.techniques.begin(), o.techniques.end(), info.name) == o.techniques.end())
             continue;
         if (info.flags & ANTUMBRA_TECHNIQUE_NEEDS_STENCIL) continue;  // counting techniques: not map techniques
-        antumbra_technique *single = nullptr, *batched = nullptr, *evicting = nullptr;
-        check(antumbra_technique_create(lib.get(), p, &single), lib.get(), "create");
-        check(antumbra_technique_create(lib.get(), p, &batched), lib.get(), "create");
-        check(antumbra_technique_create(lib.get(), p, &evicting), lib.get(), "create");
-        check(antumbra_technique_set_cache_budget(evicting, 1), lib.get(), "budget");
+        // Each configuration keeps its own instance (and cache) and takes its turn frame by
+        // frame; none takes its turn too, so the ratios divide medians of the same stretch.
+        struct Config {
+            const char* what;
+            antumbra_technique* t;
+            bool batched;
+            bool remade;  // every map re-made each frame (all lights invalidated: all moved)
+        };
+        std::vector<Config> configs;
+        auto add = [&](const char* what, bool batched, bool remade) -> antumbra_technique* {
+            antumbra_technique* t = nullptr;
+            check(antumbra_technique_create(lib.get(), p, &t), lib.get(), "create");
+            configs.push_back({what, t, batched, remade});
+            return t;
+        };
+        add("8 single renders", false, false);
+        add("one batch call", true, false);
+        add("8 singles, maps re-made", false, true);
+        add("one batch, maps re-made", true, true);
+        check(antumbra_technique_set_cache_budget(add("8 singles, 1-byte budget", false, false), 1), lib.get(),
+              "budget");
         // A technique that can bound its resolve to each light's reach is also timed without
         // that bound, so what the bound saves shows in the same run.
-        antumbra_technique* whole = nullptr;
         uint32_t reach_bound = 0;
-        if (antumbra_plugin_find_param(p, "reach_bound", &reach_bound) == ANTUMBRA_OK) {
-            check(antumbra_technique_create(lib.get(), p, &whole), lib.get(), "create");
-            check(antumbra_technique_set_param(whole, reach_bound, 0.0), lib.get(), "reach_bound");
-        }
-        // none takes its turn too: the ratios divide medians of the same stretch of time.
-        std::vector<std::function<void()>> configs = {
-            [&] { batch(none); }, [&] { singles(single); }, [&] { batch(batched); }, [&] { singles(evicting); }};
-        if (whole) configs.push_back([&] { singles(whole); });
+        if (antumbra_plugin_find_param(p, "reach_bound", &reach_bound) == ANTUMBRA_OK)
+            check(antumbra_technique_set_param(add("8 singles, reach_bound 0", false, false), reach_bound, 0.0),
+                  lib.get(), "reach_bound");
         // Likewise maps re-made with every caster drawn, for a technique that culls them.
-        antumbra_technique* all_casters = nullptr;
         uint32_t caster_culling = 0;
-        if (antumbra_plugin_find_param(p, "caster_culling", &caster_culling) == ANTUMBRA_OK) {
-            check(antumbra_technique_create(lib.get(), p, &all_casters), lib.get(), "create");
-            check(antumbra_technique_set_param(all_casters, caster_culling, 0.0), lib.get(), "caster_culling");
-            check(antumbra_technique_set_cache_budget(all_casters, 1), lib.get(), "budget");
-            configs.push_back([&] { singles(all_casters); });
-        }
-        const std::vector<double> m = time_interleaved(configs);
-        const double single_ms = m[1], batch_ms = m[2], evicting_ms = m[3];
+        if (antumbra_plugin_find_param(p, "caster_culling", &caster_culling) == ANTUMBRA_OK)
+            check(antumbra_technique_set_param(add("8 singles, re-made, casters all", false, true), caster_culling,
+                                               0.0),
+                  lib.get(), "caster_culling");
+        std::vector<std::function<void()>> runs = {[&] { batch(none); }};
+        for (const Config& c : configs)
+            runs.push_back([&, c] {
+                if (c.remade)
+                    check(antumbra_technique_invalidate(c.t, registered.get(), antumbra_light{}), lib.get(),
+                          "invalidate");
+                if (c.batched) batch(c.t);
+                else singles(c.t);
+            });
+        const std::vector<double> m = time_interleaved(runs);
         const double none_here = m[0];
-        for (antumbra_technique* t : {single, batched, evicting, whole, all_casters})
-            if (t) antumbra_technique_destroy(t);
-        std::vector<std::pair<const char*, double>> rows = {
-            {"8 single renders", single_ms}, {"one batch call", batch_ms}, {"8 singles, 1-byte budget", evicting_ms}};
-        if (whole) rows.push_back({"8 singles, reach_bound 0", m[4]});
-        const double all_casters_ms = all_casters ? m[whole ? 5 : 4] : 0.0;
-        if (all_casters) rows.push_back({"8 singles, 1 B, casters all", all_casters_ms});
-        std::printf("  %-10s %-26s %9.2f %9.2f\n", "none", "batch of 8 (interleaved)", none_here, 1.0);
-        for (const auto& [what, ms] : rows) {
-            std::printf("  %-10s %-26s %9.2f %9.2f\n", info.name, what, ms, ms / none_here);
-            records.push_back({{"technique", info.name}, {"configuration", what}, {"lights", kLights},
+        auto ms_of = [&](const std::string& what) {
+            for (size_t i = 0; i < configs.size(); ++i)
+                if (what == configs[i].what) return m[i + 1];
+            return 0.0;
+        };
+        for (const Config& c : configs) antumbra_technique_destroy(c.t);
+        std::printf("  %-10s %-32s %9.2f %9.2f\n", "none", "batch of 8 (interleaved)", none_here, 1.0);
+        for (size_t i = 0; i < configs.size(); ++i) {
+            const double ms = m[i + 1];
+            std::printf("  %-10s %-32s %9.2f %9.2f\n", info.name, configs[i].what, ms, ms / none_here);
+            records.push_back({{"technique", info.name}, {"configuration", configs[i].what}, {"lights", kLights},
                                {"frame_ms", ms}, {"ratio_to_none", ms / none_here}, {"none_ms", none_here}});
         }
-        std::printf("  %-10s batch / singles = %.3f, cached / re-made = %.3f\n", info.name, batch_ms / single_ms,
-                    single_ms / evicting_ms);
-        if (whole)
-            std::printf("  %-10s singles bounded / whole viewport = %.3f\n", info.name, single_ms / m[4]);
-        if (all_casters)
+        const double single_ms = ms_of("8 single renders"), remade_ms = ms_of("8 singles, maps re-made");
+        std::printf("  %-10s batch / singles = %.3f (maps cached), %.3f (maps re-made); cached / re-made = %.3f\n",
+                    info.name, ms_of("one batch call") / single_ms, ms_of("one batch, maps re-made") / remade_ms,
+                    single_ms / remade_ms);
+        if (ms_of("8 singles, reach_bound 0") > 0.0)
+            std::printf("  %-10s singles bounded / whole viewport = %.3f\n", info.name,
+                        single_ms / ms_of("8 singles, reach_bound 0"));
+        if (ms_of("8 singles, re-made, casters all") > 0.0)
             std::printf("  %-10s re-made maps, casters culled / all drawn = %.3f\n", info.name,
-                        evicting_ms / all_casters_ms);
+                        remade_ms / ms_of("8 singles, re-made, casters all"));
     }
     antumbra_technique_destroy(none);
     gl.DeleteTextures(kLights, views.data());
