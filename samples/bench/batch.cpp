@@ -108,23 +108,59 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         for (auto& m : ms) medians.push_back(median(m));
         return medians;
     };
-    auto singles = [&](antumbra_technique* t) {
+    // Where a configuration's time goes, from the technique's own statistics (timer queries,
+    // which the library flushes as llvmpipe needs): its map passes, its resolve passes, and
+    // the rest of the calls' wall-clock time (validation, state guards, fitting, culling,
+    // binding: the per-call setup). Collected in frames of their own, since the queries'
+    // flushes change how the work overlaps.
+    struct Parts {
+        double maps = 0, resolve = 0, calls = 0;
+        double draws = 0, passes = 0;  // draw calls and passes issued
+    };
+    auto add_parts = [](const antumbra_stats& st, Parts& parts) {
+        for (uint32_t k = 0; k < st.pass_count && k < ANTUMBRA_MAX_PASSES; ++k)
+            (std::string(st.passes[k].name) == "resolve" ? parts.resolve : parts.maps) += st.passes[k].gpu_ms;
+        parts.draws += st.draw_calls;
+        parts.passes += st.pass_count;
+    };
+    auto stats_for = [](Parts* parts) {
+        antumbra_stats st{};
+        st.struct_size = sizeof st;
+        st.flags = ANTUMBRA_STATS_GPU_TIME;
+        return parts ? st : antumbra_stats{};
+    };
+    auto singles = [&](antumbra_technique* t, Parts* parts = nullptr) {
+        const auto t0 = std::chrono::steady_clock::now();
         for (int i = 0; i < kLights; ++i) {
             antumbra_frame_desc one = frame;
             one.output_texture = views[i];
-            check(antumbra_technique_render(t, registered.get(), lights[i], &one, nullptr), lib.get(), "render");
+            antumbra_stats st = stats_for(parts);
+            check(antumbra_technique_render(t, registered.get(), lights[i], &one, parts ? &st : nullptr), lib.get(),
+                  "render");
+            if (parts) add_parts(st, *parts);
+        }
+        if (parts) {
+            gl.Finish();
+            parts->calls += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         }
     };
-    auto batch = [&](antumbra_technique* t) {
+    auto batch = [&](antumbra_technique* t, Parts* parts = nullptr) {
+        const auto t0 = std::chrono::steady_clock::now();
         antumbra_frame_desc none_out = frame;
         none_out.output_texture = 0;
         antumbra_light_outputs out{};
         out.struct_size = sizeof out;
         out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURE_ARRAY;
         out.array_texture = masks;
-        check(antumbra_technique_render_lights(t, registered.get(), lights.data(), kLights, &none_out, &out, nullptr,
-                                               nullptr),
+        antumbra_stats st = stats_for(parts);
+        check(antumbra_technique_render_lights(t, registered.get(), lights.data(), kLights, &none_out, &out,
+                                               parts ? &st : nullptr, nullptr),
               lib.get(), "render_lights");
+        if (parts) {
+            add_parts(st, *parts);
+            gl.Finish();
+            parts->calls += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        }
     };
 
     nlohmann::json records = nlohmann::json::array();
@@ -179,16 +215,56 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
             check(antumbra_technique_set_param(add("8 singles, re-made, casters all", false, true), caster_culling,
                                                0.0),
                   lib.get(), "caster_culling");
+        auto run = [&](const Config& c, Parts* parts) {
+            if (c.remade)
+                check(antumbra_technique_invalidate(c.t, registered.get(), antumbra_light{}), lib.get(), "invalidate");
+            if (c.batched) batch(c.t, parts);
+            else singles(c.t, parts);
+        };
         std::vector<std::function<void()>> runs = {[&] { batch(none); }};
-        for (const Config& c : configs)
-            runs.push_back([&, c] {
-                if (c.remade)
-                    check(antumbra_technique_invalidate(c.t, registered.get(), antumbra_light{}), lib.get(),
-                          "invalidate");
-                if (c.batched) batch(c.t);
-                else singles(c.t);
-            });
+        for (const Config& c : configs) runs.push_back([&, c] { run(c, nullptr); });
         const std::vector<double> m = time_interleaved(runs);
+        // The parts of the four main configurations: medians over `frames` frames each.
+        std::vector<Parts> parts(4);
+        for (size_t c = 0; c < parts.size(); ++c) {
+            std::vector<Parts> frames(size_t(std::max(o.frames, 1)));
+            for (Parts& f : frames) run(configs[c], &f);
+            auto median_of = [&](double Parts::*field) {
+                std::vector<double> v;
+                for (const Parts& f : frames) v.push_back(f.*field);
+                return median(v);
+            };
+            parts[c] = {median_of(&Parts::maps), median_of(&Parts::resolve), median_of(&Parts::calls),
+                        median_of(&Parts::draws), median_of(&Parts::passes)};
+        }
+        // What clearing 8 maps of this technique's resolution costs alone (part of the maps),
+        // as the layered pass clears them: one framebuffer clear over every layer.
+        double clear_ms = 0.0;
+        uint32_t resolution_id = 0;
+        double resolution = 0.0;
+        if (antumbra_plugin_find_param(p, "resolution", &resolution_id) == ANTUMBRA_OK &&
+            antumbra_technique_get_param(configs[0].t, resolution_id, &resolution) == ANTUMBRA_OK && resolution > 0) {
+            GLuint depth = 0;
+            gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &depth);
+            gl.TextureStorage3D(depth, 1, GL_DEPTH_COMPONENT32F, GLsizei(resolution), GLsizei(resolution), kLights);
+            GLuint fbo = 0;
+            gl.CreateFramebuffers(1, &fbo);
+            gl.NamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth, 0);
+            gl.NamedFramebufferDrawBuffer(fbo, GL_NONE);
+            std::vector<double> v;
+            const float far_depth = 0.0f;
+            for (int f = 0; f < o.warmup + o.frames; ++f) {
+                gl.Finish();
+                const auto t0 = std::chrono::steady_clock::now();
+                gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &far_depth);
+                gl.Finish();
+                if (f >= o.warmup)
+                    v.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+            }
+            clear_ms = median(v);
+            gl.DeleteFramebuffers(1, &fbo);
+            gl.DeleteTextures(1, &depth);
+        }
         const double none_here = m[0];
         auto ms_of = [&](const std::string& what) {
             for (size_t i = 0; i < configs.size(); ++i)
@@ -210,6 +286,46 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         if (ms_of("8 singles, reach_bound 0") > 0.0)
             std::printf("  %-10s singles bounded / whole viewport = %.3f\n", info.name,
                         single_ms / ms_of("8 singles, reach_bound 0"));
+        // How much of the screen each light's cone lights: a pixel outside it pays for no
+        // lookup only where the shader can skip it. Read from the last masks: the resolve
+        // writes 0 on a surface outside the cone and range, 1 on the background, so a pixel
+        // that is 1 in every layer is background.
+        {
+            const size_t pixels = size_t(o.width) * size_t(o.height);
+            std::vector<float> all(pixels * kLights);
+            gl.GetTextureImage(masks, 0, GL_RED, GL_FLOAT, GLsizei(all.size() * sizeof(float)), all.data());
+            size_t background = 0;
+            for (size_t px = 0; px < pixels; ++px) {
+                bool one = true;
+                for (int l = 0; l < kLights && one; ++l) one = all[size_t(l) * pixels + px] == 1.0f;
+                background += one;
+            }
+            double lit = 0.0;
+            for (int l = 0; l < kLights; ++l) {
+                size_t n = 0;
+                for (size_t px = 0; px < pixels; ++px) n += all[size_t(l) * pixels + px] > 0.0f;
+                lit += double(n - std::min(n, background)) / double(pixels) / kLights;
+            }
+            std::printf("  %-10s surface lit by a light's cone, mean of the %d lights: %.1f %% of the screen "
+                        "(background %.1f %%)\n",
+                        info.name, kLights, 100.0 * lit, 100.0 * double(background) / double(pixels));
+        }
+        std::printf("  %-10s where the time goes (wall-clock ms, median of %d frames with timer queries):\n", info.name,
+                    o.frames);
+        std::printf("  %-10s %-32s %9s %9s %9s %9s %7s %7s\n", "", "configuration", "maps", "resolve", "setup", "calls",
+                    "passes", "draws");
+        for (size_t c = 0; c < parts.size(); ++c) {
+            const Parts& q = parts[c];
+            const double setup = q.calls - q.maps - q.resolve;
+            std::printf("  %-10s %-32s %9.2f %9.2f %9.2f %9.2f %7.0f %7.0f\n", "", configs[c].what, q.maps, q.resolve,
+                        setup, q.calls, q.passes, q.draws);
+            records.push_back({{"technique", info.name}, {"configuration", configs[c].what}, {"lights", kLights},
+                               {"parts_ms", {{"maps", q.maps}, {"resolve", q.resolve}, {"setup", setup},
+                                             {"calls", q.calls}}},
+                               {"passes", q.passes}, {"draw_calls", q.draws}});
+        }
+        if (clear_ms > 0.0)
+            std::printf("  %-10s clearing %d maps of %d^2 alone: %.2f ms\n", "", kLights, int(resolution), clear_ms);
         if (ms_of("8 singles, re-made, casters all") > 0.0)
             std::printf("  %-10s re-made maps, casters culled / all drawn = %.3f\n", info.name,
                         remade_ms / ms_of("8 singles, re-made, casters all"));
