@@ -239,7 +239,7 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         }
         // What clearing 8 maps of this technique's resolution costs alone (part of the maps),
         // as the layered pass clears them: one framebuffer clear over every layer.
-        double clear_ms = 0.0;
+        double clear_ms = 0.0, clear_layers_ms = 0.0;
         uint32_t resolution_id = 0;
         double resolution = 0.0;
         if (antumbra_plugin_find_param(p, "resolution", &resolution_id) == ANTUMBRA_OK &&
@@ -251,17 +251,29 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
             gl.CreateFramebuffers(1, &fbo);
             gl.NamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth, 0);
             gl.NamedFramebufferDrawBuffer(fbo, GL_NONE);
-            std::vector<double> v;
             const float far_depth = 0.0f;
-            for (int f = 0; f < o.warmup + o.frames; ++f) {
-                gl.Finish();
-                const auto t0 = std::chrono::steady_clock::now();
-                gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &far_depth);
-                gl.Finish();
-                if (f >= o.warmup)
-                    v.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-            }
-            clear_ms = median(v);
+            auto time_clear = [&](const std::function<void()>& clear) {
+                std::vector<double> v;
+                for (int f = 0; f < o.warmup + o.frames; ++f) {
+                    gl.Finish();
+                    const auto t0 = std::chrono::steady_clock::now();
+                    clear();
+                    gl.Finish();
+                    if (f >= o.warmup)
+                        v.push_back(
+                            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+                }
+                return median(v);
+            };
+            clear_ms = time_clear([&] { gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &far_depth); });
+            // And layer by layer, each attached alone (as a 2D map's framebuffer is).
+            clear_layers_ms = time_clear([&] {
+                for (int i = 0; i < kLights; ++i) {
+                    gl.NamedFramebufferTextureLayer(fbo, GL_DEPTH_ATTACHMENT, depth, 0, i);
+                    gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &far_depth);
+                }
+                gl.NamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth, 0);
+            });
             gl.DeleteFramebuffers(1, &fbo);
             gl.DeleteTextures(1, &depth);
         }
@@ -325,7 +337,8 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
                                {"passes", q.passes}, {"draw_calls", q.draws}});
         }
         if (clear_ms > 0.0)
-            std::printf("  %-10s clearing %d maps of %d^2 alone: %.2f ms\n", "", kLights, int(resolution), clear_ms);
+            std::printf("  %-10s clearing %d maps of %d^2 alone: %.2f ms (layered framebuffer), %.2f ms (layer by layer)\n",
+                        "", kLights, int(resolution), clear_ms, clear_layers_ms);
         if (ms_of("8 singles, re-made, casters all") > 0.0)
             std::printf("  %-10s re-made maps, casters culled / all drawn = %.3f\n", info.name,
                         remade_ms / ms_of("8 singles, re-made, casters all"));
