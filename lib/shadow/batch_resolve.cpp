@@ -62,16 +62,67 @@ std::string BatchResolve::fragment_source() const {
            surface_ + tail;
 }
 
+// The light-list main: every light's reach first, then a loop over the pixel's own list.
+std::string BatchResolve::list_fragment_source() const {
+    std::string tail = "uniform float u_layer_of[SHADOW_BATCH_LIGHTS];\n";
+    for (const LightUniform& u : uniforms_)
+        tail += std::string("uniform ") + u.type + " " + u.name + "_of[SHADOW_BATCH_LIGHTS];\n";
+    for (int i = 0; i < kMaxBatchLights; ++i)
+        tail += "layout(location = " + std::to_string(i) + ") out vec4 o_visibility_" + std::to_string(i) + ";\n";
+    tail += "void load_light(int i) {\n    g_layer = u_layer_of[i];\n";
+    for (const LightUniform& u : uniforms_) tail += std::string("    ") + u.name + " = " + u.name + "_of[i];\n";
+    tail += "}\n"
+            "uniform int u_light_count;\n"
+            "void main() {\n"
+            "    ivec2 px = ivec2(gl_FragCoord.xy);\n"
+            "    float depth = scene_depth(px);\n"
+            "    bool background = is_background(depth);\n"
+            "    float v[SHADOW_BATCH_LIGHTS];\n"
+            "    int list[SHADOW_BATCH_LIGHTS];\n"
+            "    int count = 0;\n"
+            "    for (int i = 0; i < SHADOW_BATCH_LIGHTS; ++i) {\n"
+            "        v[i] = background ? 1.0 : 0.0;\n"
+            "        if (!background && i < u_light_count) {\n"
+            "            load_light(i);\n"
+            "            if (surface_in_reach(px, depth)) { list[count] = i; ++count; }\n"
+            "        }\n"
+            "    }\n"
+            "    for (int k = 0; k < count; ++k) {\n"
+            "        int i = list[k];\n"
+            "        load_light(i);\n"
+            "        v[i] = surface_visibility(px, depth);\n"
+            "    }\n";
+    for (int i = 0; i < kMaxBatchLights; ++i) {
+        const std::string n = std::to_string(i);
+        tail += "    o_visibility_" + n + " = vec4(v[" + n + "], 0.0, 0.0, 1.0);\n";
+    }
+    tail += "}\n";
+    return std::string(plugin::kGlslScreenFrame) + kGlslReceiverOffset + lookup_ + kGlslFilterKernels + kBatchHead +
+           "bool surface_in_reach(ivec2 px, float depth);\n" + surface_ + tail;
+}
+
 GLuint BatchResolve::begin(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
                            std::string& error) {
+    return program_for(gl, frame, settings, false, error);
+}
+
+GLuint BatchResolve::begin_list(const GladGLContext& gl, const antumbra_plugin_frame& frame,
+                                const MapSettings& settings, std::string& error) {
+    return program_for(gl, frame, settings, true, error);
+}
+
+GLuint BatchResolve::program_for(const GladGLContext& gl, const antumbra_plugin_frame& frame,
+                                 const MapSettings& settings, bool list, std::string& error) {
     const int samples = settings.filter == Filter::poisson ? settings.poisson_samples : 0;
-    const auto key = std::make_pair(int(settings.filter), samples);
+    const auto key = std::make_tuple(int(settings.filter), samples, list);
     auto it = programs_.find(key);
     if (it == programs_.end()) {
         const std::string defines = filter_defines(settings.filter, samples) + "#define SHADOW_BATCH_LIGHTS " +
                                     std::to_string(kMaxBatchLights) +
-                                    "\n#define SCREEN_FRAME_ONE_SURFACE\n#define LIGHT_UNIFORM\n";
-        gl::Program program = ScreenPrograms::build(gl, fragment_source(), defines, samples, error);
+                                    "\n#define SCREEN_FRAME_ONE_SURFACE\n#define LIGHT_UNIFORM\n" +
+                                    (list ? "#define SHADOW_LAYER_ARRAY\n" : "");
+        gl::Program program =
+            ScreenPrograms::build(gl, list ? list_fragment_source() : fragment_source(), defines, samples, error);
         if (!program) return 0;
         it = programs_.emplace(key, std::move(program)).first;
     }
@@ -84,6 +135,18 @@ GLuint BatchResolve::begin(const GladGLContext& gl, const antumbra_plugin_frame&
 bool BatchResolve::draw(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame,
                         const uint32_t* outputs, int count, std::string& error) {
     if (!bind_outputs(gl, frame, outputs, count, error)) return false;
+    if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
+    plugin::set_uniform(gl, program, "u_light_count", count);
+    gl.UseProgram(program);
+    gl.BindVertexArray(empty_vao_.get());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    return true;
+}
+
+bool BatchResolve::draw_within(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame,
+                               const uint32_t* outputs, int count, const int32_t scissor[4], std::string& error) {
+    if (!bind_outputs(gl, frame, outputs, count, error)) return false;
+    gl.ScissorIndexed(0, scissor[0], scissor[1], scissor[2], scissor[3]);
     if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
     plugin::set_uniform(gl, program, "u_light_count", count);
     gl.UseProgram(program);

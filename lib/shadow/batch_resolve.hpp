@@ -25,6 +25,7 @@
 
 #include <map>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -56,6 +57,23 @@ public:
     // False with `error` when the framebuffer is incomplete.
     bool draw(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame, const uint32_t* outputs,
               int count, std::string& error);
+
+    // The per-pixel light list (2D maps only, their technique's GLSL defining
+    // `bool surface_in_reach(ivec2 px, float depth)`, false only where surface_visibility
+    // returns 0): one draw resolves up to kMaxBatchLights lights whose maps are layers of
+    // one 2D array (bound to kUnitShadowMap; light i's layer in "u_layer_of[i]"). Each pixel
+    // first tests every light's reach (cheap), then runs the lookup only for the lights
+    // that reach it, in a loop: a block of pixels pays for the most lights any of its
+    // pixels has, not for every light whose rectangle covers it (on a CPU driver an `if`
+    // runs under a lane mask and skips nothing; a loop stops when no lane is left). The
+    // others get surface_visibility's value outside its reach: 0, or 1 on the background.
+    // Each light computes its single render's code on its values: the same mask bit for
+    // bit. begin_list is begin() for that program; draw_within is draw() scissored to
+    // (x, y, width, height).
+    GLuint begin_list(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
+                      std::string& error);
+    bool draw_within(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame,
+                     const uint32_t* outputs, int count, const int32_t scissor[4], std::string& error);
     // draw()'s binding alone: outputs[0 .. count-1] as colour attachments 0 .. count-1 of
     // the batch's framebuffer, bound with the frame's viewport and scissor (scissor test
     // on), red writes only; for the passes a batch draws with other programs (the fill
@@ -65,11 +83,14 @@ public:
 
 private:
     std::string fragment_source() const;
+    std::string list_fragment_source() const;
+    GLuint program_for(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
+                       bool list, std::string& error);
 
     const char* lookup_;
     const char* surface_;
     std::vector<LightUniform> uniforms_;  // the lookup's, then the surface's
-    std::map<std::pair<int, int>, gl::Program> programs_;  // by (filter, Poisson samples)
+    std::map<std::tuple<int, int, bool>, gl::Program> programs_;  // by (filter, Poisson samples, list)
     plugin::ScreenFrame frame_;
     gl::Framebuffer fbo_;
     gl::VertexArray empty_vao_;

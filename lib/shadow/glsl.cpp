@@ -81,7 +81,12 @@ float shadow_filter(vec2 center) {
 )";
 
 const char* const kGlslLookup2D = R"(
-#ifdef SHADOW_BATCH_LIGHTS
+#if defined(SHADOW_LAYER_ARRAY)
+// A batch whose maps are layers of one array, read by a per-pixel light list
+// (batch_resolve.hpp): main sets g_layer with the other LIGHT_UNIFORMs.
+layout(binding = 2) uniform sampler2DArrayShadow u_shadow_array;
+float g_layer;
+#elif defined(SHADOW_BATCH_LIGHTS)
 // A batch (batch_resolve.hpp): light i's map on unit 2 + i; main sets g_light and the
 // LIGHT_UNIFORM globals before each light's surface_visibility().
 layout(binding = 2) uniform sampler2DShadow u_shadow_maps[SHADOW_BATCH_LIGHTS];
@@ -132,7 +137,11 @@ vec2 receiver_depth_gradient(vec3 p, vec3 n, vec3 to_light, float texel_world) {
 float shadow_tap(vec2 texel_position) {
     float delta = dot(g_depth_gradient, texel_position - g_receiver.xy);
     float ref = clamp(g_receiver.z + (u_depth_towards_light * delta > 0.0 ? delta : 0.0), 0.0, 1.0);
+#ifdef SHADOW_LAYER_ARRAY
+    return texture(u_shadow_array, vec4(texel_position / u_map_resolution, g_layer, ref));
+#else
     return texture(u_shadow_map, vec3(texel_position / u_map_resolution, ref));
+#endif
 }
 )";
 

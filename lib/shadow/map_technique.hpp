@@ -102,6 +102,16 @@ protected:
         return ANTUMBRA_OK;
     }
     virtual void clear_queued_maps() {}
+    // A batch's lights bounded by their reach are resolved by one per-pixel light list
+    // (BatchResolve::begin_list) when the technique's surface GLSL defines
+    // surface_in_reach() and their maps are layers of one 2D array: then this gives light
+    // k's layer in `layers` (maps[k] is nullptr for a light without a map), and with
+    // `bind` binds the array with its comparison sampler to kUnitShadowMap. False when the
+    // maps are not all in one array (each light is then resolved over its own rectangle).
+    virtual bool use_map_array(const std::vector<const Map*>& /*maps*/, std::vector<int>& /*layers*/,
+                               bool /*bind*/) {
+        return false;
+    }
 
     // Maps that are layers of one array share its storage: it counts once.
     uint64_t gpu_memory() const override {
@@ -334,6 +344,11 @@ private:
             if (!batch_.bind_outputs(gl(), *b.frame, outputs, count, error) || !fill_.draw(gl(), *b.frame, error))
                 return fail(ANTUMBRA_ERROR_GL, error);
             profiler().count_draw(1);
+            bool listed = false;
+            const antumbra_status status =
+                resolve_by_light_list(b, prepared, rects, &bounded[first], count, outputs, listed, error);
+            if (status != ANTUMBRA_OK) return fail(status, error);
+            if (listed) continue;
             for (int k = 0; k < count; ++k) {
                 const uint32_t i = bounded[first + size_t(k)];
                 const PixelRect& rect = *rects[i];
@@ -346,6 +361,53 @@ private:
                 profiler().count_draw(1);
             }
         }
+        return ANTUMBRA_OK;
+    }
+
+    // Lights lights[0 .. count-1] of the batch (a group of bounded ones, their outsides
+    // filled) in one draw of the per-pixel light list over the union of their rectangles,
+    // when use_map_array finds their maps in one array; `listed` false: not done.
+    antumbra_status resolve_by_light_list(const antumbra_light_batch_call& b, const std::vector<Prepared>& prepared,
+                                          const std::vector<std::optional<PixelRect>>& rects, const uint32_t* lights,
+                                          int count, const uint32_t* outputs, bool& listed, std::string& error) {
+        listed = false;
+        std::vector<const Map*> maps(size_t(count), nullptr);
+        for (int k = 0; k < count; ++k) {
+            const Prepared& p = prepared[lights[k]];
+            if (p.has_map && p.entry) maps[size_t(k)] = &p.entry->map;
+        }
+        std::vector<int> layers;
+        if (!use_map_array(maps, layers, false)) return ANTUMBRA_OK;
+        listed = true;
+        int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+        bool any = false;
+        for (int k = 0; k < count; ++k) {
+            const PixelRect& r = *rects[lights[k]];
+            if (r.empty()) continue;
+            x0 = any ? std::min(x0, r.x) : r.x;
+            y0 = any ? std::min(y0, r.y) : r.y;
+            x1 = any ? std::max(x1, r.x + r.width) : r.x + r.width;
+            y1 = any ? std::max(y1, r.y + r.height) : r.y + r.height;
+            any = true;
+        }
+        if (!any) return ANTUMBRA_OK;  // every reach off screen: the fill wrote them
+        const GLuint program = batch_.begin_list(gl(), *b.frame, settings_, error);
+        if (!program) return ANTUMBRA_ERROR_GL;
+        for (int k = 0; k < count; ++k) {
+            const uint32_t i = lights[k];
+            light_ = prepared[i].light;
+            current_ = prepared[i].entry;
+            has_map_ = prepared[i].has_map;
+            const BatchCall one(b, i, nullptr);
+            plugin::set_uniform(gl(), program, light_uniform_name("u_has_map", k).c_str(), has_map_ ? 1 : 0);
+            set_batch_uniforms(program, one.call, settings_, k);
+            plugin::set_uniform(gl(), program, light_uniform_name("u_layer", k).c_str(), double(layers[size_t(k)]));
+        }
+        for (int k = 0; k < kMaxBatchLights; ++k) gl().BindTextureUnit(GLuint(kUnitShadowMap + k), 0);
+        use_map_array(maps, layers, true);
+        const int32_t scissor[4] = {x0, y0, x1 - x0, y1 - y0};
+        if (!batch_.draw_within(gl(), program, *b.frame, outputs, count, scissor, error)) return ANTUMBRA_ERROR_GL;
+        profiler().count_draw(1);
         return ANTUMBRA_OK;
     }
 

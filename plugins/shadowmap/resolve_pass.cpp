@@ -40,6 +40,18 @@ float surface_visibility(ivec2 px, float depth) {
 #endif
     return clamp(shadow_filter(g_receiver.xy), 0.0, 1.0);
 }
+
+// False only where surface_visibility() surely returns 0: outside the spot's range or cone
+// by more than float rounding of the same test (a batch's per-pixel light list,
+// batch_resolve.hpp, leaves such lights out of the pixel's loop).
+bool surface_in_reach(ivec2 px, float depth) {
+    if (u_spot == 0) return true;
+    vec3 l = view_position(gl_FragCoord.xy, depth) - u_light_position;
+    float dist = length(l);
+    if (!(dist > 0.0)) return true;
+    if (u_range > 0.0 && dist > u_range * 1.0001) return false;
+    return dot(l / dist, u_light_direction) >= u_cos_cone - 1e-4;
+}
 )";
 
 const std::vector<shadow::LightUniform> kResolveLightUniforms = {

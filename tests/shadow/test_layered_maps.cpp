@@ -51,6 +51,11 @@ struct BatchResult {
             n += std::strcmp(stats.passes[p].name, name) == 0;
         return n;
     }
+    uint32_t resolve_draws() const {
+        for (uint32_t p = 0; p < stats.pass_count && p < ANTUMBRA_MAX_PASSES; ++p)
+            if (std::strcmp(stats.passes[p].name, "resolve") == 0) return stats.passes[p].draw_calls;
+        return 0;
+    }
     uint32_t layered_draws() const {
         for (uint32_t p = 0; p < stats.pass_count && p < ANTUMBRA_MAX_PASSES; ++p)
             if (std::strcmp(stats.passes[p].name, "shadow_maps_layered") == 0) return stats.passes[p].draw_calls;
@@ -146,6 +151,9 @@ TEST_CASE("a batch draws its re-made maps in one layered pass, each mask as its 
             // instances, at most 14 draws, where 7 maps drawn one by one would take up to 49.
             CHECK(fresh.layered_draws() <= 14);
             CHECK(fresh.layered_draws() >= 7);
+            // The spots' maps are now layers of one array, so their resolve is one draw of the
+            // per-pixel light list (after one fill of their outsides), the suns' one more.
+            CHECK(fresh.resolve_draws() == 3);
             check_masks(fresh, expected);
 
             // Every light moved: the same array is drawn again, no new storage.
