@@ -30,6 +30,17 @@ LIGHT_UNIFORM int u_has_map;
 float surface_visibility(ivec2 px, float depth);
 )";
 
+// What both mains of a batch read and write: every LIGHT_UNIFORM as a per-light array, and
+// one output per light.
+std::string per_light_declarations(const std::vector<LightUniform>& uniforms) {
+    std::string d;
+    for (const LightUniform& u : uniforms)
+        d += std::string("uniform ") + u.type + " " + u.name + "_of[SHADOW_BATCH_LIGHTS];\n";
+    for (int i = 0; i < kMaxBatchLights; ++i)
+        d += "layout(location = " + std::to_string(i) + ") out vec4 o_visibility_" + std::to_string(i) + ";\n";
+    return d;
+}
+
 }  // namespace
 
 BatchResolve::BatchResolve(const char* lookup, std::vector<LightUniform> lookup_uniforms, const char* surface,
@@ -41,11 +52,7 @@ BatchResolve::BatchResolve(const char* lookup, std::vector<LightUniform> lookup_
 // After the surface: the per-light arrays, and a main unrolled over the lights (constant
 // output locations and sampler indices), each light computed as its single render's main.
 std::string BatchResolve::fragment_source() const {
-    std::string tail;
-    for (const LightUniform& u : uniforms_)
-        tail += std::string("uniform ") + u.type + " " + u.name + "_of[SHADOW_BATCH_LIGHTS];\n";
-    for (int i = 0; i < kMaxBatchLights; ++i)
-        tail += "layout(location = " + std::to_string(i) + ") out vec4 o_visibility_" + std::to_string(i) + ";\n";
+    std::string tail = per_light_declarations(uniforms_);
     tail += "uniform int u_light_count;\nvoid main() {\n"
             "    ivec2 px = ivec2(gl_FragCoord.xy);\n"
             "    float depth = scene_depth(px);\n"
@@ -64,11 +71,7 @@ std::string BatchResolve::fragment_source() const {
 
 // The light-list main: every light's reach first, then a loop over the pixel's own list.
 std::string BatchResolve::list_fragment_source() const {
-    std::string tail = "uniform float u_layer_of[SHADOW_BATCH_LIGHTS];\n";
-    for (const LightUniform& u : uniforms_)
-        tail += std::string("uniform ") + u.type + " " + u.name + "_of[SHADOW_BATCH_LIGHTS];\n";
-    for (int i = 0; i < kMaxBatchLights; ++i)
-        tail += "layout(location = " + std::to_string(i) + ") out vec4 o_visibility_" + std::to_string(i) + ";\n";
+    std::string tail = "uniform float u_layer_of[SHADOW_BATCH_LIGHTS];\n" + per_light_declarations(uniforms_);
     tail += "void load_light(int i) {\n    g_layer = u_layer_of[i];\n";
     for (const LightUniform& u : uniforms_) tail += std::string("    ") + u.name + " = " + u.name + "_of[i];\n";
     tail += "}\n"
