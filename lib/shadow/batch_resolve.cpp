@@ -41,6 +41,13 @@ std::string per_light_declarations(const std::vector<LightUniform>& uniforms) {
     return d;
 }
 
+// How both mains begin: the pixel, its depth, whether it is background.
+const char* const kMainHead = "uniform int u_light_count;\n"
+                              "void main() {\n"
+                              "    ivec2 px = ivec2(gl_FragCoord.xy);\n"
+                              "    float depth = scene_depth(px);\n"
+                              "    bool background = is_background(depth);\n";
+
 }  // namespace
 
 BatchResolve::BatchResolve(const char* lookup, std::vector<LightUniform> lookup_uniforms, const char* surface,
@@ -52,11 +59,7 @@ BatchResolve::BatchResolve(const char* lookup, std::vector<LightUniform> lookup_
 // After the surface: the per-light arrays, and a main unrolled over the lights (constant
 // output locations and sampler indices), each light computed as its single render's main.
 std::string BatchResolve::fragment_source() const {
-    std::string tail = per_light_declarations(uniforms_);
-    tail += "uniform int u_light_count;\nvoid main() {\n"
-            "    ivec2 px = ivec2(gl_FragCoord.xy);\n"
-            "    float depth = scene_depth(px);\n"
-            "    bool background = is_background(depth);\n";
+    std::string tail = per_light_declarations(uniforms_) + kMainHead;
     for (int i = 0; i < kMaxBatchLights; ++i) {
         const std::string n = std::to_string(i);
         tail += "    if (" + n + " < u_light_count) {\n        g_light = " + n + ";\n";
@@ -74,13 +77,9 @@ std::string BatchResolve::list_fragment_source() const {
     std::string tail = "uniform float u_layer_of[SHADOW_BATCH_LIGHTS];\n" + per_light_declarations(uniforms_);
     tail += "void load_light(int i) {\n    g_layer = u_layer_of[i];\n";
     for (const LightUniform& u : uniforms_) tail += std::string("    ") + u.name + " = " + u.name + "_of[i];\n";
-    tail += "}\n"
-            "uniform int u_light_count;\n"
-            "void main() {\n"
-            "    ivec2 px = ivec2(gl_FragCoord.xy);\n"
-            "    float depth = scene_depth(px);\n"
-            "    bool background = is_background(depth);\n"
-            "    float v[SHADOW_BATCH_LIGHTS];\n"
+    tail += "}\n";
+    tail += kMainHead;
+    tail += "    float v[SHADOW_BATCH_LIGHTS];\n"
             "    int list[SHADOW_BATCH_LIGHTS];\n"
             "    int count = 0;\n"
             "    for (int i = 0; i < SHADOW_BATCH_LIGHTS; ++i) {\n"
@@ -137,13 +136,7 @@ GLuint BatchResolve::program_for(const GladGLContext& gl, const antumbra_plugin_
 
 bool BatchResolve::draw(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame,
                         const uint32_t* outputs, int count, std::string& error) {
-    if (!bind_outputs(gl, frame, outputs, count, error)) return false;
-    if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
-    plugin::set_uniform(gl, program, "u_light_count", count);
-    gl.UseProgram(program);
-    gl.BindVertexArray(empty_vao_.get());
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    return true;
+    return draw_within(gl, program, frame, outputs, count, frame.viewport, error);
 }
 
 bool BatchResolve::draw_within(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame,
