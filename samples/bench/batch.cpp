@@ -108,23 +108,59 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         for (auto& m : ms) medians.push_back(median(m));
         return medians;
     };
-    auto singles = [&](antumbra_technique* t) {
+    // Where a configuration's time goes, from the technique's own statistics (timer queries,
+    // which the library flushes as llvmpipe needs): its map passes, its resolve passes, and
+    // the rest of the calls' wall-clock time (validation, state guards, fitting, culling,
+    // binding: the per-call setup). Collected in frames of their own, since the queries'
+    // flushes change how the work overlaps.
+    struct Parts {
+        double maps = 0, resolve = 0, calls = 0;
+        double draws = 0, passes = 0;  // draw calls and passes issued
+    };
+    auto add_parts = [](const antumbra_stats& st, Parts& parts) {
+        for (uint32_t k = 0; k < st.pass_count && k < ANTUMBRA_MAX_PASSES; ++k)
+            (std::string(st.passes[k].name) == "resolve" ? parts.resolve : parts.maps) += st.passes[k].gpu_ms;
+        parts.draws += st.draw_calls;
+        parts.passes += st.pass_count;
+    };
+    auto stats_for = [](Parts* parts) {
+        antumbra_stats st{};
+        st.struct_size = sizeof st;
+        st.flags = ANTUMBRA_STATS_GPU_TIME;
+        return parts ? st : antumbra_stats{};
+    };
+    auto singles = [&](antumbra_technique* t, Parts* parts = nullptr) {
+        const auto t0 = std::chrono::steady_clock::now();
         for (int i = 0; i < kLights; ++i) {
             antumbra_frame_desc one = frame;
             one.output_texture = views[i];
-            check(antumbra_technique_render(t, registered.get(), lights[i], &one, nullptr), lib.get(), "render");
+            antumbra_stats st = stats_for(parts);
+            check(antumbra_technique_render(t, registered.get(), lights[i], &one, parts ? &st : nullptr), lib.get(),
+                  "render");
+            if (parts) add_parts(st, *parts);
+        }
+        if (parts) {
+            gl.Finish();
+            parts->calls += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         }
     };
-    auto batch = [&](antumbra_technique* t) {
+    auto batch = [&](antumbra_technique* t, Parts* parts = nullptr) {
+        const auto t0 = std::chrono::steady_clock::now();
         antumbra_frame_desc none_out = frame;
         none_out.output_texture = 0;
         antumbra_light_outputs out{};
         out.struct_size = sizeof out;
         out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURE_ARRAY;
         out.array_texture = masks;
-        check(antumbra_technique_render_lights(t, registered.get(), lights.data(), kLights, &none_out, &out, nullptr,
-                                               nullptr),
+        antumbra_stats st = stats_for(parts);
+        check(antumbra_technique_render_lights(t, registered.get(), lights.data(), kLights, &none_out, &out,
+                                               parts ? &st : nullptr, nullptr),
               lib.get(), "render_lights");
+        if (parts) {
+            add_parts(st, *parts);
+            gl.Finish();
+            parts->calls += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        }
     };
 
     nlohmann::json records = nlohmann::json::array();
@@ -133,8 +169,8 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
     antumbra_technique* none = nullptr;
     check(antumbra_technique_create(lib.get(), lib.plugin("none"), &none), lib.get(), "create none");
     const double none_ms = time_interleaved({[&] { batch(none); }})[0];
-    std::printf("  %-10s %-26s %9s %9s\n", "technique", "configuration", "ms", "x none");
-    std::printf("  %-10s %-26s %9.2f %9.2f\n", "none", "batch of 8", none_ms, 1.0);
+    std::printf("  %-10s %-32s %9s %9s\n", "technique", "configuration", "ms", "x none");
+    std::printf("  %-10s %-32s %9.2f %9.2f\n", "none", "batch of 8", none_ms, 1.0);
     records.push_back({{"technique", "none"}, {"configuration", "batch"}, {"lights", kLights}, {"frame_ms", none_ms},
                        {"ratio_to_none", 1.0}});
 
@@ -146,55 +182,166 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         if (!o.techniques.empty() && std::find(o.techniques.begin(), o.techniques.end(), info.name) == o.techniques.end())
             continue;
         if (info.flags & ANTUMBRA_TECHNIQUE_NEEDS_STENCIL) continue;  // counting techniques: not map techniques
-        antumbra_technique *single = nullptr, *batched = nullptr, *evicting = nullptr;
-        check(antumbra_technique_create(lib.get(), p, &single), lib.get(), "create");
-        check(antumbra_technique_create(lib.get(), p, &batched), lib.get(), "create");
-        check(antumbra_technique_create(lib.get(), p, &evicting), lib.get(), "create");
-        check(antumbra_technique_set_cache_budget(evicting, 1), lib.get(), "budget");
+        // Each configuration keeps its own instance (and cache) and takes its turn frame by
+        // frame; none takes its turn too, so the ratios divide medians of the same stretch.
+        struct Config {
+            const char* what;
+            antumbra_technique* t;
+            bool batched;
+            bool remade;  // every map re-made each frame (all lights invalidated: all moved)
+        };
+        std::vector<Config> configs;
+        auto add = [&](const char* what, bool batched, bool remade) -> antumbra_technique* {
+            antumbra_technique* t = nullptr;
+            check(antumbra_technique_create(lib.get(), p, &t), lib.get(), "create");
+            configs.push_back({what, t, batched, remade});
+            return t;
+        };
+        add("8 single renders", false, false);
+        add("one batch call", true, false);
+        add("8 singles, maps re-made", false, true);
+        add("one batch, maps re-made", true, true);
+        check(antumbra_technique_set_cache_budget(add("8 singles, 1-byte budget", false, false), 1), lib.get(),
+              "budget");
         // A technique that can bound its resolve to each light's reach is also timed without
         // that bound, so what the bound saves shows in the same run.
-        antumbra_technique* whole = nullptr;
         uint32_t reach_bound = 0;
-        if (antumbra_plugin_find_param(p, "reach_bound", &reach_bound) == ANTUMBRA_OK) {
-            check(antumbra_technique_create(lib.get(), p, &whole), lib.get(), "create");
-            check(antumbra_technique_set_param(whole, reach_bound, 0.0), lib.get(), "reach_bound");
-        }
-        // none takes its turn too: the ratios divide medians of the same stretch of time.
-        std::vector<std::function<void()>> configs = {
-            [&] { batch(none); }, [&] { singles(single); }, [&] { batch(batched); }, [&] { singles(evicting); }};
-        if (whole) configs.push_back([&] { singles(whole); });
+        if (antumbra_plugin_find_param(p, "reach_bound", &reach_bound) == ANTUMBRA_OK)
+            check(antumbra_technique_set_param(add("8 singles, reach_bound 0", false, false), reach_bound, 0.0),
+                  lib.get(), "reach_bound");
         // Likewise maps re-made with every caster drawn, for a technique that culls them.
-        antumbra_technique* all_casters = nullptr;
         uint32_t caster_culling = 0;
-        if (antumbra_plugin_find_param(p, "caster_culling", &caster_culling) == ANTUMBRA_OK) {
-            check(antumbra_technique_create(lib.get(), p, &all_casters), lib.get(), "create");
-            check(antumbra_technique_set_param(all_casters, caster_culling, 0.0), lib.get(), "caster_culling");
-            check(antumbra_technique_set_cache_budget(all_casters, 1), lib.get(), "budget");
-            configs.push_back([&] { singles(all_casters); });
+        if (antumbra_plugin_find_param(p, "caster_culling", &caster_culling) == ANTUMBRA_OK)
+            check(antumbra_technique_set_param(add("8 singles, re-made, casters all", false, true), caster_culling,
+                                               0.0),
+                  lib.get(), "caster_culling");
+        auto run = [&](const Config& c, Parts* parts) {
+            if (c.remade)
+                check(antumbra_technique_invalidate(c.t, registered.get(), antumbra_light{}), lib.get(), "invalidate");
+            if (c.batched) batch(c.t, parts);
+            else singles(c.t, parts);
+        };
+        std::vector<std::function<void()>> runs = {[&] { batch(none); }};
+        for (const Config& c : configs) runs.push_back([&, c] { run(c, nullptr); });
+        const std::vector<double> m = time_interleaved(runs);
+        // The parts of the four main configurations: medians over `frames` frames each.
+        std::vector<Parts> parts(4);
+        for (size_t c = 0; c < parts.size(); ++c) {
+            std::vector<Parts> frames(size_t(std::max(o.frames, 1)));
+            for (Parts& f : frames) run(configs[c], &f);
+            auto median_of = [&](double Parts::*field) {
+                std::vector<double> v;
+                for (const Parts& f : frames) v.push_back(f.*field);
+                return median(v);
+            };
+            parts[c] = {median_of(&Parts::maps), median_of(&Parts::resolve), median_of(&Parts::calls),
+                        median_of(&Parts::draws), median_of(&Parts::passes)};
         }
-        const std::vector<double> m = time_interleaved(configs);
-        const double single_ms = m[1], batch_ms = m[2], evicting_ms = m[3];
+        // What clearing 8 maps of this technique's resolution costs alone (part of the maps),
+        // as the layered pass clears them: one framebuffer clear over every layer.
+        double clear_ms = 0.0, clear_layers_ms = 0.0;
+        uint32_t resolution_id = 0;
+        double resolution = 0.0;
+        if (antumbra_plugin_find_param(p, "resolution", &resolution_id) == ANTUMBRA_OK &&
+            antumbra_technique_get_param(configs[0].t, resolution_id, &resolution) == ANTUMBRA_OK && resolution > 0) {
+            GLuint depth = 0;
+            gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &depth);
+            gl.TextureStorage3D(depth, 1, GL_DEPTH_COMPONENT32F, GLsizei(resolution), GLsizei(resolution), kLights);
+            GLuint fbo = 0;
+            gl.CreateFramebuffers(1, &fbo);
+            gl.NamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth, 0);
+            gl.NamedFramebufferDrawBuffer(fbo, GL_NONE);
+            const float far_depth = 0.0f;
+            auto time_clear = [&](const std::function<void()>& clear) {
+                std::vector<double> v;
+                for (int f = 0; f < o.warmup + o.frames; ++f) {
+                    gl.Finish();
+                    const auto t0 = std::chrono::steady_clock::now();
+                    clear();
+                    gl.Finish();
+                    if (f >= o.warmup)
+                        v.push_back(
+                            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+                }
+                return median(v);
+            };
+            clear_ms = time_clear([&] { gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &far_depth); });
+            // And layer by layer, each attached alone (as a 2D map's framebuffer is).
+            clear_layers_ms = time_clear([&] {
+                for (int i = 0; i < kLights; ++i) {
+                    gl.NamedFramebufferTextureLayer(fbo, GL_DEPTH_ATTACHMENT, depth, 0, i);
+                    gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &far_depth);
+                }
+                gl.NamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth, 0);
+            });
+            gl.DeleteFramebuffers(1, &fbo);
+            gl.DeleteTextures(1, &depth);
+        }
         const double none_here = m[0];
-        for (antumbra_technique* t : {single, batched, evicting, whole, all_casters})
-            if (t) antumbra_technique_destroy(t);
-        std::vector<std::pair<const char*, double>> rows = {
-            {"8 single renders", single_ms}, {"one batch call", batch_ms}, {"8 singles, 1-byte budget", evicting_ms}};
-        if (whole) rows.push_back({"8 singles, reach_bound 0", m[4]});
-        const double all_casters_ms = all_casters ? m[whole ? 5 : 4] : 0.0;
-        if (all_casters) rows.push_back({"8 singles, 1 B, casters all", all_casters_ms});
-        std::printf("  %-10s %-26s %9.2f %9.2f\n", "none", "batch of 8 (interleaved)", none_here, 1.0);
-        for (const auto& [what, ms] : rows) {
-            std::printf("  %-10s %-26s %9.2f %9.2f\n", info.name, what, ms, ms / none_here);
-            records.push_back({{"technique", info.name}, {"configuration", what}, {"lights", kLights},
+        auto ms_of = [&](const std::string& what) {
+            for (size_t i = 0; i < configs.size(); ++i)
+                if (what == configs[i].what) return m[i + 1];
+            return 0.0;
+        };
+        for (const Config& c : configs) antumbra_technique_destroy(c.t);
+        std::printf("  %-10s %-32s %9.2f %9.2f\n", "none", "batch of 8 (interleaved)", none_here, 1.0);
+        for (size_t i = 0; i < configs.size(); ++i) {
+            const double ms = m[i + 1];
+            std::printf("  %-10s %-32s %9.2f %9.2f\n", info.name, configs[i].what, ms, ms / none_here);
+            records.push_back({{"technique", info.name}, {"configuration", configs[i].what}, {"lights", kLights},
                                {"frame_ms", ms}, {"ratio_to_none", ms / none_here}, {"none_ms", none_here}});
         }
-        std::printf("  %-10s batch / singles = %.3f, cached / re-made = %.3f\n", info.name, batch_ms / single_ms,
-                    single_ms / evicting_ms);
-        if (whole)
-            std::printf("  %-10s singles bounded / whole viewport = %.3f\n", info.name, single_ms / m[4]);
-        if (all_casters)
+        const double single_ms = ms_of("8 single renders"), remade_ms = ms_of("8 singles, maps re-made");
+        std::printf("  %-10s batch / singles = %.3f (maps cached), %.3f (maps re-made); cached / re-made = %.3f\n",
+                    info.name, ms_of("one batch call") / single_ms, ms_of("one batch, maps re-made") / remade_ms,
+                    single_ms / remade_ms);
+        if (ms_of("8 singles, reach_bound 0") > 0.0)
+            std::printf("  %-10s singles bounded / whole viewport = %.3f\n", info.name,
+                        single_ms / ms_of("8 singles, reach_bound 0"));
+        // How much of the screen each light's cone lights: a pixel outside it pays for no
+        // lookup only where the shader can skip it. Read from the last masks: the resolve
+        // writes 0 on a surface outside the cone and range, 1 on the background, so a pixel
+        // that is 1 in every layer is background.
+        {
+            const size_t pixels = size_t(o.width) * size_t(o.height);
+            std::vector<float> all(pixels * kLights);
+            gl.GetTextureImage(masks, 0, GL_RED, GL_FLOAT, GLsizei(all.size() * sizeof(float)), all.data());
+            size_t background = 0;
+            for (size_t px = 0; px < pixels; ++px) {
+                bool one = true;
+                for (int l = 0; l < kLights && one; ++l) one = all[size_t(l) * pixels + px] == 1.0f;
+                background += one;
+            }
+            double lit = 0.0;
+            for (int l = 0; l < kLights; ++l) {
+                size_t n = 0;
+                for (size_t px = 0; px < pixels; ++px) n += all[size_t(l) * pixels + px] > 0.0f;
+                lit += double(n - std::min(n, background)) / double(pixels) / kLights;
+            }
+            std::printf("  %-10s surface lit by a light's cone, mean of the %d lights: %.1f %% of the screen "
+                        "(background %.1f %%)\n",
+                        info.name, kLights, 100.0 * lit, 100.0 * double(background) / double(pixels));
+        }
+        std::printf("  %-10s where the time goes (wall-clock ms, median of %d frames with timer queries):\n", info.name,
+                    o.frames);
+        std::printf("  %-10s %-32s %9s %9s %9s %9s %7s %7s\n", "", "configuration", "maps", "resolve", "setup", "calls",
+                    "passes", "draws");
+        for (size_t c = 0; c < parts.size(); ++c) {
+            const Parts& q = parts[c];
+            const double setup = q.calls - q.maps - q.resolve;
+            std::printf("  %-10s %-32s %9.2f %9.2f %9.2f %9.2f %7.0f %7.0f\n", "", configs[c].what, q.maps, q.resolve,
+                        setup, q.calls, q.passes, q.draws);
+            records.push_back({{"technique", info.name}, {"configuration", configs[c].what}, {"lights", kLights},
+                               {"parts_ms", {{"maps", q.maps}, {"resolve", q.resolve}, {"setup", setup},
+                                             {"calls", q.calls}}},
+                               {"passes", q.passes}, {"draw_calls", q.draws}});
+        }
+        if (clear_ms > 0.0)
+            std::printf("  %-10s clearing %d maps of %d^2 alone: %.2f ms (layered framebuffer), %.2f ms (layer by layer)\n",
+                        "", kLights, int(resolution), clear_ms, clear_layers_ms);
+        if (ms_of("8 singles, re-made, casters all") > 0.0)
             std::printf("  %-10s re-made maps, casters culled / all drawn = %.3f\n", info.name,
-                        evicting_ms / all_casters_ms);
+                        remade_ms / ms_of("8 singles, re-made, casters all"));
     }
     antumbra_technique_destroy(none);
     gl.DeleteTextures(kLights, views.data());
