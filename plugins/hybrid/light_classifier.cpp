@@ -5,6 +5,7 @@
 #include "volumes/shaders.hpp"
 
 #include "shadow/bias.hpp"
+#include "shadow/caster_reach.hpp"
 #include "shadow/cube_face_culling.hpp"
 #include "shadow/depth_format.hpp"
 #include "plugin/frame_math.hpp"
@@ -48,12 +49,35 @@ void depth_quantum(const GladGLContext& gl, GLuint depth_texture, float& absolut
 
 bool LightClassifier::Key::operator==(const Key& o) const {
     return inputs == o.inputs && std::memcmp(&view_proj, &o.view_proj, sizeof view_proj) == 0 &&
-           far_plane == o.far_plane && faces == o.faces && margin == o.margin;
+           casters == o.casters && far_plane == o.far_plane && faces == o.faces && margin == o.margin;
+}
+
+uint64_t LightClassifier::LightMaps::bytes() const {
+    const uint64_t edge_texels = uint64_t(edges.resolution) * uint64_t(edges.resolution);
+    const uint64_t cell_texels = uint64_t(cells_resolution) * uint64_t(cells_resolution);
+    return map.memory_bytes() + cube.memory_bytes() + edge_texels * (edges.cube ? 6u : 1u) +
+           4u * cell_texels * (cube_cells ? 6u : 1u);
+}
+
+LightClassifier::LightMaps& LightClassifier::entry_for(uint32_t light_id) {
+    auto found = entries_.find(light_id);
+    if (found == entries_.end()) {
+        while (entries_.size() >= kMaxCachedLights) {
+            auto oldest = entries_.begin();
+            for (auto it = entries_.begin(); it != entries_.end(); ++it)
+                if (it->second.last_use < oldest->second.last_use) oldest = it;
+            entries_.erase(oldest);
+        }
+        found = entries_.try_emplace(light_id).first;
+    }
+    found->second.last_use = ++clock_;
+    return found->second;
 }
 
 bool LightClassifier::ensure_programs(const GladGLContext& gl, std::string& error) {
     if (mask_program_) return true;
-    const std::string classify = std::string(plugin::kGlslScreenFrame) + s::kClassifyFragment;
+    const std::string classify = std::string(plugin::kGlslScreenFrame) + s::kLinearDepth + s::kClassifyFragment;
+    const std::string cell_bounds = std::string(s::kLinearDepth) + s::kCellBoundsCompute;
     // The map's depth direction is the format's, fixed for this plugin.
     const std::string reversed =
         std::string("#define REVERSED ") + (shadow::depth_format_info(kMapFormat).reversed ? "1\n" : "0\n");
@@ -68,6 +92,12 @@ bool LightClassifier::ensure_programs(const GladGLContext& gl, std::string& erro
         {&classify_programs_[2], "classification (cube map)",
          {{GL_VERTEX_SHADER, volumes::shaders::kResolveVertex}, {GL_FRAGMENT_SHADER, classify}},
          "#define PERSPECTIVE 0\n#define CUBE 1\n" + reversed + shadow::kGlslCubeFaceCoords},
+        {&cell_bound_programs_[0], "cell bounds (orthographic map)", {{GL_COMPUTE_SHADER, cell_bounds}},
+         "#define PERSPECTIVE 0\n#define CUBE 0\n" + reversed},
+        {&cell_bound_programs_[1], "cell bounds (perspective map)", {{GL_COMPUTE_SHADER, cell_bounds}},
+         "#define PERSPECTIVE 1\n#define CUBE 0\n" + reversed},
+        {&cell_bound_programs_[2], "cell bounds (cube map)", {{GL_COMPUTE_SHADER, cell_bounds}},
+         "#define PERSPECTIVE 0\n#define CUBE 1\n" + reversed},
         {&mark_program_, "unsure marking",
          {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kMarkFragment}}, ""},
         {&mask_program_, "unsure mask",
@@ -86,7 +116,7 @@ bool LightClassifier::ensure_programs(const GladGLContext& gl, std::string& erro
 
 bool LightClassifier::ensure_edge_map(const GladGLContext& gl, EdgeMap& edges, int resolution, bool cube,
                                       std::string& error) {
-    if (edges.texture && edges.resolution == resolution) return true;
+    if (edges.texture && edges.resolution == resolution && edges.cube == cube) return true;
     edges.texture = gl::make_texture(gl, cube ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D);
     if (cube)
         gl.TextureStorage3D(edges.texture.get(), 1, GL_R8, resolution, resolution, 6);
@@ -104,6 +134,7 @@ bool LightClassifier::ensure_edge_map(const GladGLContext& gl, EdgeMap& edges, i
         return false;
     }
     edges.resolution = resolution;
+    edges.cube = cube;
     return true;
 }
 
@@ -113,7 +144,9 @@ bool LightClassifier::update(const GladGLContext& gl, gl::PassProfiler& profiler
     const antumbra_plugin_light& light = *call.light;
     has_map_ = false;
     is_cube_ = light.desc.type == ANTUMBRA_LIGHT_POINT;
+    current_ = &entry_for(light.id);
     if (is_cube_) return update_cube(gl, profiler, call, settings, silhouettes, issued, error);
+    LightMaps& maps = *current_;
     shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
     if (light.desc.type == ANTUMBRA_LIGHT_SPOT) {
         // The fit puts a spot's near plane at the nearest instance's distance, which an
@@ -132,24 +165,35 @@ bool LightClassifier::update(const GladGLContext& gl, gl::PassProfiler& profiler
     layout.reversed_depth = shadow::depth_format_info(kMapFormat).reversed;
     // The classifier reads a 4x4 block around a receiver and edges up to the margin's reach.
     layout.pad_texels = 3.0 + 2.25 * settings.margin;
-    light_ = shadow::fit_map_light(call, scene, layout, shadow::depth_format_info(kMapFormat).min_near_ratio);
-    if (!shadow::needs_map(light, scene) || light_.empty) return true;
+    // A directional light keeps the frustum its cached maps were drawn with while that still
+    // covers what the camera sees (fit_directional's hysteresis), so a moving camera reuses them.
+    const shadow::LightSpace* previous = maps.key ? &maps.light : nullptr;
+    const shadow::LightSpace fitted =
+        shadow::fit_map_light(call, scene, layout, shadow::depth_format_info(kMapFormat).min_near_ratio, previous);
+    if (!shadow::needs_map(light, scene) || fitted.empty) return true;
     has_map_ = true;
 
-    const Key key{shadow::MapInputs::of(call, map), light_.view_proj, 0.0, 0, settings.margin};
-    if (map_.allocated() && edges_2d_.texture && key_ && *key_ == key) return true;
-    key_.reset();
-    if (!map_.ensure(gl, settings.resolution, kMapFormat, error)) return false;
-    if (!ensure_edge_map(gl, edges_2d_, settings.resolution, false, error)) return false;
+    // Keyed as shadowmap's cache: the light's generation and the casters in its reach, not
+    // the whole scene's geometry generation (an instance moving elsewhere keeps the maps).
+    shadow::MapInputs inputs = shadow::MapInputs::of(call, map);
+    inputs.geometry_generation = 0;
+    const Key key{inputs, fitted.view_proj, shadow::casters_in_reach(*call.scene, light, fitted), 0.0, 0,
+                  settings.margin};
+    if (maps.map.allocated() && maps.edges.texture && maps.cells && maps.key && *maps.key == key) return true;
+    maps.key.reset();
+    maps.light = fitted;
+    if (!maps.map.ensure(gl, settings.resolution, kMapFormat, error)) return false;
+    if (!ensure_edge_map(gl, maps.edges, settings.resolution, false, error)) return false;
     profiler.begin_pass("shadow_map");
-    map_.render(gl, *call.scene, light_, map.bias, profiler);
+    maps.map.render(gl, *call.scene, maps.light, map.bias, profiler);
     EdgeView view;
-    view.clip_from_world = light_.view_proj;
+    view.clip_from_world = maps.light.view_proj;
     // A perspective map cuts edges where they pass behind the light's near region.
-    if (light_.projection == shadow::LightProjection::perspective) view.min_w = float(0.5 * light_.near_plane);
-    draw_edges(gl, edges_2d_, *call.scene, silhouettes, settings.margin, {view});
+    if (maps.light.projection == shadow::LightProjection::perspective) view.min_w = float(0.5 * maps.light.near_plane);
+    draw_edges(gl, maps.edges, *call.scene, silhouettes, settings.margin, {view});
     profiler.end_pass();
-    key_ = key;
+    compute_cell_bounds(gl, profiler, maps, settings.resolution, false, 1u);
+    maps.key = key;
     issued = true;
     return true;
 }
@@ -162,43 +206,103 @@ bool LightClassifier::update_cube(const GladGLContext& gl, gl::PassProfiler& pro
                                   const ClassifierSettings& settings, const volumes::Silhouettes& silhouettes,
                                   bool& issued, std::string& error) {
     const antumbra_plugin_light& light = *call.light;
+    LightMaps& maps = *current_;
     const shadow::ShadowScene scene = shadow::shadow_scene_from(*call.scene);
-    cube_light_ = shadow::fit_cube_light(light, scene);
-    if (!shadow::needs_map(light, scene) || cube_light_.range.empty) return true;
+    const shadow::CubeLight fitted = shadow::fit_cube_light(light, scene);
+    if (!shadow::needs_map(light, scene) || fitted.range.empty) return true;
     shadow::MapSettings map;
     map.resolution = settings.resolution;
     map.format = kMapFormat;
     map.bias.mode = shadow::BiasMode::constant;  // no slope term: the classifier recovers every distance
     const uint32_t with_casters =
-        shadow::cube_faces_with_casters(shadow::cube_casters(*call.scene, cube_light_), cube_light_);
-    const uint32_t drawn = shadow::cube_faces_needed(call, scene, cube_light_, map);
+        shadow::cube_faces_with_casters(shadow::cube_casters(*call.scene, fitted), fitted);
+    uint32_t drawn = shadow::cube_faces_needed(call, scene, fitted, map);
     has_map_ = true;
-    cube_valid_faces_ = (drawn | ~with_casters) & shadow::kAllCubeFaces;
 
-    const Key key{shadow::MapInputs::of(call, map),
-                  shadow::cube_face_clip_from_world(0, cube_light_.position, cube_light_.range.near_plane),
-                  cube_light_.range.far_plane, drawn, settings.margin};
-    if (cube_.allocated() && edges_cube_.texture && key_ && *key_ == key) return true;
-    key_.reset();
-    if (!cube_.ensure(gl, settings.resolution, kMapFormat, error)) return false;
-    if (!ensure_edge_map(gl, edges_cube_, settings.resolution, true, error)) return false;
-    cube_.render(gl, *call.scene, cube_light_, map.bias, shadow::CubeFillMethod::six_passes, profiler, drawn);
+    Key key{shadow::MapInputs::of(call, map), shadow::cube_face_clip_from_world(0, fitted.position, fitted.range.near_plane),
+            0, fitted.range.far_plane, drawn, settings.margin};
+    // Faces drawn for the same texels stay valid (as cubemap's cache keeps them): a camera
+    // needing only those reuses the maps, one needing another face redraws the union, so a
+    // camera moving round a static light redraws it at most a few times.
+    if (maps.key && maps.cube.allocated()) {
+        Key same_faces = key;
+        same_faces.faces = maps.key->faces;
+        if (*maps.key == same_faces) {
+            drawn |= maps.key->faces;
+            key.faces = drawn;
+        }
+    }
+    if (maps.cube.allocated() && maps.edges.texture && maps.cells && maps.key && *maps.key == key) {
+        maps.cube_valid_faces = (drawn | ~with_casters) & shadow::kAllCubeFaces;
+        return true;
+    }
+    maps.key.reset();
+    maps.cube_light = fitted;
+    maps.cube_valid_faces = (drawn | ~with_casters) & shadow::kAllCubeFaces;
+    if (!maps.cube.ensure(gl, settings.resolution, kMapFormat, error)) return false;
+    if (!ensure_edge_map(gl, maps.edges, settings.resolution, true, error)) return false;
+    maps.cube.render(gl, *call.scene, maps.cube_light, map.bias, shadow::CubeFillMethod::six_passes, profiler, drawn);
     profiler.begin_pass("edge_map");
     std::vector<EdgeView> views;
     for (int face = 0; face < 6; ++face) {
         EdgeView view;
-        view.clip_from_world = shadow::cube_face_clip_from_world(face, cube_light_.position,
-                                                                 cube_light_.range.near_plane);
-        view.min_w = float(0.5 * cube_light_.range.near_plane);
+        view.clip_from_world = shadow::cube_face_clip_from_world(face, maps.cube_light.position,
+                                                                 maps.cube_light.range.near_plane);
+        view.min_w = float(0.5 * maps.cube_light.range.near_plane);
         view.layer = face;
         view.edges = (drawn & (1u << face)) != 0;  // every face is cleared; the drawn ones get edges
         views.push_back(view);
     }
-    draw_edges(gl, edges_cube_, *call.scene, silhouettes, settings.margin, views);
+    draw_edges(gl, maps.edges, *call.scene, silhouettes, settings.margin, views);
     profiler.end_pass();
-    key_ = key;
+    compute_cell_bounds(gl, profiler, maps, settings.resolution, true, drawn);
+    maps.key = key;
     issued = true;
     return true;
+}
+
+void LightClassifier::compute_cell_bounds(const GladGLContext& gl, gl::PassProfiler& profiler, LightMaps& maps,
+                                          int resolution, bool cube, uint32_t drawn_faces) {
+    if (!maps.cells || maps.cells_resolution != resolution || maps.cube_cells != cube) {
+        maps.cells = gl::make_texture(gl, cube ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D);
+        if (cube)
+            gl.TextureStorage3D(maps.cells.get(), 1, GL_R32F, resolution, resolution, 6);
+        else
+            gl.TextureStorage2D(maps.cells.get(), 1, GL_R32F, resolution, resolution);
+        maps.cells_resolution = resolution;
+        maps.cube_cells = cube;
+    }
+    profiler.begin_pass("cell_bounds");
+    const bool perspective = !cube && maps.light.projection == shadow::LightProjection::perspective;
+    const GLuint program = cell_bound_programs_[cube ? 2 : perspective ? 1 : 0].get();
+    gl.ProgramUniform1i(program, s::kResolution, resolution);
+    if (cube) {
+        gl.ProgramUniform2f(program, s::kNearFar, float(maps.cube_light.range.near_plane),
+                            float(maps.cube_light.range.far_plane));
+        const glm::vec2 store(maps.cube.stored_distance_constant_bias());
+        gl.ProgramUniform2f(program, s::kCubeStore, store.x, store.y);
+    } else {
+        gl.ProgramUniform2f(program, s::kNearFar, float(maps.light.near_plane), float(maps.light.far_plane));
+    }
+    gl.BindTextureUnit(s::kMapUnit, cube ? maps.cube.face_array() : maps.map.texture());
+    gl.BindSampler(s::kMapUnit, nearest_.get());
+    gl.UseProgram(program);
+    const GLuint groups = GLuint((resolution + 7) / 8);
+    for (int layer = 0; layer < (cube ? 6 : 1); ++layer) {
+        if (!(drawn_faces & (1u << layer))) {
+            // A face not drawn holds its clear value everywhere: a flat sheet, bound 0.
+            const float zero = 0.0f;
+            gl.ClearTexSubImage(maps.cells.get(), 0, 0, 0, layer, resolution, resolution, 1, GL_RED, GL_FLOAT, &zero);
+            continue;
+        }
+        gl.BindImageTexture(s::kCellsImage, maps.cells.get(), 0, cube ? GL_TRUE : GL_FALSE, 0, GL_WRITE_ONLY,
+                            GL_R32F);
+        gl.ProgramUniform1i(program, s::kLayer, layer);
+        gl.DispatchCompute(groups, groups, 1);
+        profiler.count_draw(1);
+    }
+    gl.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+    profiler.end_pass();
 }
 
 void LightClassifier::draw_edges(const GladGLContext& gl, const EdgeMap& edges, const antumbra_scene_data& scene,
@@ -275,17 +379,15 @@ const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, 
 
     profiler.begin_pass("classify");
     const bool cube = has_map_ && is_cube_;
-    const bool perspective = has_map_ && !cube && light_.projection == shadow::LightProjection::perspective;
+    const LightMaps* maps = has_map_ ? current_ : nullptr;
+    const bool perspective = maps && !cube && maps->light.projection == shadow::LightProjection::perspective;
     const GLuint program = classify_programs_[cube ? 2 : perspective ? 1 : 0].get();
     screen_frame_.bind(gl, program, frame);
     const glm::dmat4 view_from_clip = glm::inverse(plugin::to_dmat4(frame.projection));
     // A cube map is read by light-relative position (formed in double: the light's offset
     // is removed before anything is rounded to float), a 2D map by its light clip.
-    glm::dmat4 light_from_world = light_.view_proj;
-    if (cube) {
-        light_from_world = glm::dmat4(1.0);
-        light_from_world[3] = glm::dvec4(-cube_light_.position, 1.0);
-    }
+    glm::dmat4 light_from_world = maps && !cube ? maps->light.view_proj : glm::dmat4(1.0);
+    if (cube) light_from_world[3] = glm::dvec4(-maps->cube_light.position, 1.0);
     const glm::mat4 m(light_from_world * glm::inverse(plugin::to_dmat4(frame.view)) * view_from_clip);
     const glm::vec4 view_w_row(glm::row(view_from_clip, 3));
     float ulp_abs = 0.0f, ulp_rel = 0.0f;
@@ -302,19 +404,21 @@ const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, 
     gl.ProgramUniform1i(program, s::kOutsideIsLit, call.light->desc.type == ANTUMBRA_LIGHT_SPOT);
     gl.ProgramUniform1i(program, s::kNoMap, has_map_ ? 0 : 1);
     if (cube) {
-        gl.ProgramUniform2f(program, s::kNearFar, float(cube_light_.range.near_plane),
-                            float(cube_light_.range.far_plane));
-        gl.ProgramUniform1i(program, s::kValidFaces, int(cube_valid_faces_));
-        const glm::vec2 store(cube_.stored_distance_constant_bias());
+        gl.ProgramUniform2f(program, s::kNearFar, float(maps->cube_light.range.near_plane),
+                            float(maps->cube_light.range.far_plane));
+        gl.ProgramUniform1i(program, s::kValidFaces, int(maps->cube_valid_faces));
+        const glm::vec2 store(maps->cube.stored_distance_constant_bias());
         gl.ProgramUniform2f(program, s::kCubeStore, store.x, store.y);
-    } else {
-        gl.ProgramUniform2f(program, s::kNearFar, float(light_.near_plane), float(light_.far_plane));
+    } else if (maps) {
+        gl.ProgramUniform2f(program, s::kNearFar, float(maps->light.near_plane), float(maps->light.far_plane));
     }
-    if (has_map_) {
-        gl.BindTextureUnit(s::kMapUnit, cube ? cube_.face_array() : map_.texture());
+    if (maps) {
+        gl.BindTextureUnit(s::kMapUnit, cube ? maps->cube.face_array() : maps->map.texture());
         gl.BindSampler(s::kMapUnit, nearest_.get());
-        gl.BindTextureUnit(s::kEdgeUnit, cube ? edges_cube_.texture.get() : edges_2d_.texture.get());
+        gl.BindTextureUnit(s::kEdgeUnit, maps->edges.texture.get());
         gl.BindSampler(s::kEdgeUnit, nearest_.get());
+        gl.BindTextureUnit(s::kCellsUnit, maps->cells.get());
+        gl.BindSampler(s::kCellsUnit, nearest_.get());
     }
     gl.BindImageTexture(s::kClassImage, class_image_.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8UI);
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kTilesBinding, tiles_.get());
@@ -351,9 +455,8 @@ void LightClassifier::draw_unsure(const GladGLContext& gl, const antumbra_plugin
 }
 
 uint64_t LightClassifier::gpu_bytes() const {
-    uint64_t bytes = map_.memory_bytes() + cube_.memory_bytes();
-    bytes += uint64_t(edges_2d_.resolution) * uint64_t(edges_2d_.resolution);
-    bytes += 6u * uint64_t(edges_cube_.resolution) * uint64_t(edges_cube_.resolution);
+    uint64_t bytes = 0;
+    for (const auto& [id, maps] : entries_) bytes += maps.bytes();
     bytes += uint64_t(class_width_) * uint64_t(class_height_);
     bytes += uint64_t(tiles_x_) * uint64_t(tiles_y_) * 4;
     return bytes;

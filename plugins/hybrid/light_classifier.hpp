@@ -22,6 +22,7 @@
 
 #include <antumbra/plugin.h>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,9 +39,9 @@ class LightClassifier {
 public:
     bool ensure_programs(const GladGLContext& gl, std::string& error);
 
-    // Brings the map and the edge map up to date for the call's light (nothing when the
-    // light, the casters, the settings and the fitted frustum are as they were; `issued`
-    // tells). `silhouettes` holds this light's extraction. False with `error` on GL failure.
+    // Brings the call's light's map, edge map and cell bounds up to date: nothing when that
+    // light's entry holds them for the same light generation, casters in reach, settings and
+    // fitted frustum (`issued` tells). Each light keeps its own entry (up to kMaxCachedLights). `silhouettes` holds this light's extraction. False with `error` on GL failure.
     bool update(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_call& call,
                 const ClassifierSettings& settings, const volumes::Silhouettes& silhouettes, bool& issued,
                 std::string& error);
@@ -65,8 +66,9 @@ public:
 
 private:
     struct Key {
-        shadow::MapInputs inputs;
+        shadow::MapInputs inputs;   // geometry_generation 0 for 2D maps: `casters` says it
         glm::dmat4 view_proj{0.0};  // 2D maps; cube maps: face 0's clip from world
+        uint64_t casters = 0;       // 2D maps: shadow::casters_in_reach
         double far_plane = 0.0;     // cube maps
         uint32_t faces = 0;         // cube maps: the faces drawn
         double margin = 0.0;
@@ -75,6 +77,24 @@ private:
     struct EdgeMap {
         gl::Texture texture;  // R8: GL_TEXTURE_2D, or GL_TEXTURE_2D_ARRAY of six faces
         int resolution = 0;
+        bool cube = false;
+    };
+    // One light's maps, kept across calls while its key holds (a static light seen by a
+    // moving camera re-runs only the classification and the count): the depth map, the edge
+    // map and the cell bounds, and the fit they were drawn with.
+    struct LightMaps {
+        shadow::ShadowMap2D map;
+        shadow::LightSpace light;
+        shadow::CubeShadowMap cube;
+        shadow::CubeLight cube_light;
+        uint32_t cube_valid_faces = 0;  // drawn, or holding no caster (their clear value is right)
+        EdgeMap edges;
+        gl::Texture cells;  // R32F per map cell: the 4x4 block's curvature bound (kCellBoundsCompute)
+        int cells_resolution = 0;
+        bool cube_cells = false;
+        std::optional<Key> key;
+        uint64_t last_use = 0;
+        uint64_t bytes() const;
     };
     // One layer of the edge map: the light clip it is drawn in, and where edges are cut off.
     struct EdgeView {
@@ -83,28 +103,34 @@ private:
         int layer = -1;     // -1: a 2D edge map
         bool edges = true;  // false: the layer is only cleared (a cube face not drawn)
     };
+    LightMaps& entry_for(uint32_t light_id);
     bool update_cube(const GladGLContext& gl, gl::PassProfiler& profiler, const antumbra_call& call,
                      const ClassifierSettings& settings, const volumes::Silhouettes& silhouettes, bool& issued,
                      std::string& error);
     bool ensure_edge_map(const GladGLContext& gl, EdgeMap& edges, int resolution, bool cube, std::string& error);
     void draw_edges(const GladGLContext& gl, const EdgeMap& edges, const antumbra_scene_data& scene,
                     const volumes::Silhouettes& silhouettes, double margin, const std::vector<EdgeView>& views);
+    // The cell bounds of the entry's freshly drawn map, layer by layer (cube faces not drawn
+    // hold their clear value: bound 0).
+    void compute_cell_bounds(const GladGLContext& gl, gl::PassProfiler& profiler, LightMaps& maps, int resolution,
+                             bool cube, uint32_t drawn_faces);
     void ensure_screen_targets(const GladGLContext& gl, int width, int height, int tile_size);
 
+    // At most this many lights keep their maps; the least recently used goes first (a 1024^2
+    // 2D entry holds 9 MiB, a cube entry 54 MiB).
+    static constexpr size_t kMaxCachedLights = 8;
+
     gl::Program edge_program_, mark_program_, mask_program_;
-    gl::Program classify_programs_[3];  // orthographic, perspective and cube maps
+    gl::Program classify_programs_[3];     // orthographic, perspective and cube maps
+    gl::Program cell_bound_programs_[3];   // the same three
     gl::VertexArray empty_vao_;
     gl::Sampler nearest_;
-    shadow::ShadowMap2D map_;
-    shadow::LightSpace light_;
-    shadow::CubeShadowMap cube_;
-    shadow::CubeLight cube_light_;
-    uint32_t cube_valid_faces_ = 0;  // drawn, or holding no caster (their clear value is right)
+    std::map<uint32_t, LightMaps> entries_;  // by light id
+    LightMaps* current_ = nullptr;           // this call's light
+    uint64_t clock_ = 0;
     bool has_map_ = false;
     bool is_cube_ = false;  // this call's map is the cube (a point light)
-    EdgeMap edges_2d_, edges_cube_;
     gl::Framebuffer edge_fbo_;
-    std::optional<Key> key_;
     plugin::ScreenFrame screen_frame_;
     gl::Texture class_image_;
     int class_width_ = 0, class_height_ = 0;

@@ -50,63 +50,20 @@ layout(location = 0) out vec4 o_edge;
 void main() { o_edge = vec4(1.0); }
 )";
 
-// The classification (docs/hybrid.md, "Why the unsure set is enough"). A pixel's surface
-// point P lands in the map at texel position uv and depth d. Unless a silhouette edge of a
-// caster passes within reach of uv (the edge map), the map's first surface is one
-// continuous sheet over the 2x2 texel centres around uv, so its depth at uv is their
-// bilinear value zp up to the interpolation error, which the block's second differences
-// bound. P is shadowed when it lies behind zp by more than every uncertainty (tol), lit
-// when in front by more, lit when it is that surface itself (within tol and the sheet
-// smooth), and unsure otherwise: near silhouettes, off the map, where the host depth's
-// quantum moves P by a texel's fraction, and in creases and contacts (the bias zones).
-const char* const kClassifyFragment = R"(
-// The depth test (background pixels fail it) runs before the shader, despite its stores.
-layout(early_fragment_tests) in;
-
-// CUBE: a point light's cube map, read face by face as a 2D array (layer = face), its
-// values distance / far; otherwise one 2D map (PERSPECTIVE: a spot's, else orthographic).
-#if CUBE
-layout(binding = 2) uniform sampler2DArray u_map;
-layout(binding = 3) uniform sampler2DArray u_edges;
-layout(location = 23) uniform int u_valid_faces;  // bit f: face f's map and edge map hold every caster
-layout(location = 24) uniform vec2 u_cube_store;  // stored = distance / far * x + y
-#define MAP_AT(uv) vec3(uv, float(layer))
-#define TEXEL_AT(t) ivec3(t, layer)
-#else
-layout(binding = 2) uniform sampler2D u_map;
-layout(binding = 3) uniform sampler2D u_edges;
-#define MAP_AT(uv) (uv)
-#define TEXEL_AT(t) (t)
-#endif
-layout(r8ui, binding = 0) uniform writeonly uimage2D u_class;
-layout(std430, binding = 0) buffer Tiles { uint tiles[]; };
-layout(location = 10) uniform mat4 u_light_from_clip;
-layout(location = 22) uniform vec4 u_view_w_row;  // row 3 of inverse(projection): camera-view w of (ndc, 1)
-layout(location = 11) uniform int u_resolution;
-layout(location = 14) uniform float u_margin;
-layout(location = 15) uniform float u_depth_ulp_abs;
-layout(location = 16) uniform float u_depth_ulp_rel;
-layout(location = 17) uniform int u_tile_size;
-layout(location = 18) uniform int u_tiles_x;
-layout(location = 19) uniform int u_outside_is_lit;
-layout(location = 20) uniform int u_no_map;
+// The map's depth on the linear scale every tolerance is stated on (after the program's
+// PERSPECTIVE, CUBE and REVERSED defines and, for CUBE, before u_cube_store is used). Shared
+// by the cell-bound pass and the classification, so both read a texel as the same number.
+const char* const kLinearDepth = R"(
 layout(location = 21) uniform vec2 u_near_far;  // the map's near and far planes (perspective)
-layout(location = 0) out vec4 o_visibility;
-
-const uint kLit = 0u, kShadowed = 1u, kUnsure = 2u;
-// Float rounding of a map depth and of P's light depth, plus the map pass's polygon offset
-// (2 units of a float depth buffer): all below 1e-6 of the [0, 1] depth range.
-const float kDepthEps = 1e-6;
-// Depth (in map units) within which two smooth sheets count as one surface: contact the
-// reference cannot resolve either (docs/hybrid.md, "Limits").
-const float kCoincident = 2e-5;
-
+#if CUBE
+layout(location = 24) uniform vec2 u_cube_store;  // stored = distance / far * x + y
+#endif
 // Map depth as distance from the light over the far distance (perspective), or as the
 // fraction of the depth range towards far (orthographic): one linear scale, 0 at the
 // light's side, on which every tolerance below is stated. A perspective map's window depth
 // crowds near 0 (reversed) or 1, where absolute tolerances would swallow whole distances.
 // PERSPECTIVE and REVERSED are compile-time (one program per map projection): a CPU
-// rasterizer runs both sides of a branch, and this runs 17 times per pixel.
+// rasterizer runs both sides of a branch.
 float linear_depth(float z) {
 #if CUBE
     return (z - u_cube_store.y) / u_cube_store.x;
@@ -125,6 +82,107 @@ float linear_depth(float z) {
 #endif
 #endif
 }
+
+)";
+
+// One invocation per map cell: the cell whose corners are texel centres (i, j) .. (i+1, j+1)
+// gets the curvature bound of the 4x4 texel block (i-1, j-1) .. (i+2, j+2) around it, the
+// largest second difference on the linear scale along its rows and columns and the cell's
+// cross term, exactly as the classification would form it per pixel. Computed once per map
+// (when the map is drawn), so a pixel reads one value where it read 16 texels and
+// linearised each (docs/hybrid.md, "The cell bounds"). Border cells read clamped texels;
+// the classification never trusts a block that leaves the map.
+const char* const kCellBoundsCompute = R"(
+layout(local_size_x = 8, local_size_y = 8) in;
+#if CUBE
+layout(binding = 2) uniform sampler2DArray u_map;
+layout(r32f, binding = 1) uniform writeonly image2DArray u_cells;
+#else
+layout(binding = 2) uniform sampler2D u_map;
+layout(r32f, binding = 1) uniform writeonly image2D u_cells;
+#endif
+layout(location = 11) uniform int u_resolution;
+layout(location = 25) uniform int u_layer;
+
+void main() {
+    ivec2 cell = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(cell, ivec2(u_resolution)))) return;
+    float z[16];
+    for (int j = 0; j < 4; ++j) {
+        for (int i = 0; i < 4; ++i) {
+            ivec2 t = clamp(cell + ivec2(i - 1, j - 1), ivec2(0), ivec2(u_resolution - 1));
+#if CUBE
+            z[j * 4 + i] = linear_depth(texelFetch(u_map, ivec3(t, u_layer), 0).r);
+#else
+            z[j * 4 + i] = linear_depth(texelFetch(u_map, t, 0).r);
+#endif
+        }
+    }
+    float curvature = abs(z[10] - z[6] - z[9] + z[5]);
+    for (int k = 0; k < 4; ++k) {
+        for (int m = 1; m < 3; ++m) {
+            curvature = max(curvature, abs(z[k * 4 + m - 1] - 2.0 * z[k * 4 + m] + z[k * 4 + m + 1]));
+            curvature = max(curvature, abs(z[(m - 1) * 4 + k] - 2.0 * z[m * 4 + k] + z[(m + 1) * 4 + k]));
+        }
+    }
+#if CUBE
+    imageStore(u_cells, ivec3(cell, u_layer), vec4(curvature));
+#else
+    imageStore(u_cells, cell, vec4(curvature));
+#endif
+}
+)";
+
+// The classification (docs/hybrid.md, "Why the unsure set is enough"). A pixel's surface
+// point P lands in the map at texel position uv and depth d. Unless a silhouette edge of a
+// caster passes within reach of uv (the edge map), the map's first surface is one
+// continuous sheet over the 2x2 texel centres around uv, so its depth at uv is their
+// bilinear value zp up to the interpolation error, which the block's second differences
+// bound. P is shadowed when it lies behind zp by more than every uncertainty (tol), lit
+// when in front by more, lit when it is that surface itself (within tol and the sheet
+// smooth), and unsure otherwise: near silhouettes, off the map, where the host depth's
+// quantum moves P by a texel's fraction, and in creases and contacts (the bias zones).
+const char* const kClassifyFragment = R"(
+// The depth test (background pixels fail it) runs before the shader, despite its stores.
+layout(early_fragment_tests) in;
+
+// CUBE: a point light's cube map, read face by face as a 2D array (layer = face), its
+// values distance / far; otherwise one 2D map (PERSPECTIVE: a spot's, else orthographic).
+#if CUBE
+layout(binding = 2) uniform sampler2DArray u_map;
+layout(binding = 3) uniform sampler2DArray u_edges;
+layout(binding = 4) uniform sampler2DArray u_cells;
+layout(location = 23) uniform int u_valid_faces;  // bit f: face f's map and edge map hold every caster
+#define MAP_AT(uv) vec3(uv, float(layer))
+#define TEXEL_AT(t) ivec3(t, layer)
+#else
+layout(binding = 2) uniform sampler2D u_map;
+layout(binding = 3) uniform sampler2D u_edges;
+layout(binding = 4) uniform sampler2D u_cells;
+#define MAP_AT(uv) (uv)
+#define TEXEL_AT(t) (t)
+#endif
+layout(r8ui, binding = 0) uniform writeonly uimage2D u_class;
+layout(std430, binding = 0) buffer Tiles { uint tiles[]; };
+layout(location = 10) uniform mat4 u_light_from_clip;
+layout(location = 22) uniform vec4 u_view_w_row;  // row 3 of inverse(projection): camera-view w of (ndc, 1)
+layout(location = 11) uniform int u_resolution;
+layout(location = 14) uniform float u_margin;
+layout(location = 15) uniform float u_depth_ulp_abs;
+layout(location = 16) uniform float u_depth_ulp_rel;
+layout(location = 17) uniform int u_tile_size;
+layout(location = 18) uniform int u_tiles_x;
+layout(location = 19) uniform int u_outside_is_lit;
+layout(location = 20) uniform int u_no_map;
+layout(location = 0) out vec4 o_visibility;
+
+const uint kLit = 0u, kShadowed = 1u, kUnsure = 2u;
+// Float rounding of a map depth and of P's light depth, plus the map pass's polygon offset
+// (2 units of a float depth buffer): all below 1e-6 of the [0, 1] depth range.
+const float kDepthEps = 1e-6;
+// Depth (in map units) within which two smooth sheets count as one surface: contact the
+// reference cannot resolve either (docs/hybrid.md, "Limits").
+const float kCoincident = 2e-5;
 
 // A pixel's point in the map from its window position and depth in one product:
 // u_light_from_clip is the light's clip from the camera's clip (formed in double on the
@@ -197,30 +255,13 @@ uint classify(ivec2 px, float depth) {
     if (shift > 0.25) return kUnsure;
     if (texelFetch(u_edges, TEXEL_AT(ivec2(floor(l_uv))), 0).r > 0.0) return kUnsure;
 
-    // The 4x4 texels around P (columns i0-1 .. i0+2) in four gathers of 2x2: a gather at
-    // the corner shared by texels (i, j) .. (i+1, j+1) returns them as (i, j+1), (i+1, j+1),
-    // (i+1, j), (i, j).
-    float z[16];
-    vec2 inv = vec2(1.0 / float(u_resolution));
-    for (int gj = 0; gj < 2; ++gj) {
-        for (int gi = 0; gi < 2; ++gi) {
-            vec4 g = textureGather(u_map, MAP_AT(vec2(i0 + ivec2(2 * gi, 2 * gj)) * inv));
-            int base = (2 * gj) * 4 + 2 * gi;
-            z[base] = linear_depth(g.w);
-            z[base + 1] = linear_depth(g.z);
-            z[base + 4] = linear_depth(g.x);
-            z[base + 5] = linear_depth(g.y);
-        }
-    }
-    float z00 = z[5], z10 = z[6], z01 = z[9], z11 = z[10];
+    // The cell's four texel centres (i0, j0) .. (i0+1, j0+1) in one gather at their shared
+    // corner (returned as (i, j+1), (i+1, j+1), (i+1, j), (i, j)), and the curvature bound of
+    // the 4x4 block around them, precomputed per cell when the map was drawn.
+    vec4 g = textureGather(u_map, MAP_AT(vec2(i0 + 1) / float(u_resolution)));
+    float z00 = linear_depth(g.w), z10 = linear_depth(g.z), z01 = linear_depth(g.x), z11 = linear_depth(g.y);
+    float curvature = texelFetch(u_cells, TEXEL_AT(i0), 0).r;
     float zp = mix(mix(z00, z10, f.x), mix(z01, z11, f.x), f.y);
-    float curvature = abs(z11 - z10 - z01 + z00);
-    for (int k = 0; k < 4; ++k) {
-        for (int m = 1; m < 3; ++m) {
-            curvature = max(curvature, abs(z[k * 4 + m - 1] - 2.0 * z[k * 4 + m] + z[k * 4 + m + 1]));
-            curvature = max(curvature, abs(z[(m - 1) * 4 + k] - 2.0 * z[m * 4 + k] + z[(m + 1) * 4 + k]));
-        }
-    }
     float slope = length(vec2(z10 - z00 + z11 - z01, z01 - z00 + z11 - z10) * 0.5);
     float tol = u_margin * (2.0 * depth_shift + curvature + slope * (shift + 0.01) + kDepthEps);
     float behind = p_depth - zp;  // > 0: P lies behind the first surface

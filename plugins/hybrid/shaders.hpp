@@ -31,20 +31,25 @@ enum ClassifyUniform : int {
     kNearFar = 21,        // vec2, the map's near and far planes (cube maps: near plane, far distance)
     kViewWRow = 22,       // vec4, row 3 of inverse(projection)
     kValidFaces = 23,     // int, cube maps: bit f set where face f was drawn (or holds no caster)
-    kCubeStore = 24       // vec2, cube maps: stored = distance / far * x + y
+    kCubeStore = 24,      // vec2, cube maps: stored = distance / far * x + y
+    kLayer = 25           // int, the cell-bound pass: the cube face (layer) it computes
 };
 
 // Texture and buffer units.
 enum Unit : int {
     kMapUnit = 2,    // the shadow map's depth (texelFetch)
     kEdgeUnit = 3,   // the edge map (r8)
+    kCellsUnit = 4,  // the cell bounds (r32f, texelFetch)
+    kCellsImage = 1, // image unit the cell-bound pass writes
     kClassImage = 0, // image unit of the class image
     kTilesBinding = 0  // SSBO: one uint per screen tile, 1 where a pixel is unsure
 };
 
 extern const char* const kEdgeVertex;       // after volumes::shaders::kVolumeCommon
 extern const char* const kEdgeFragment;
-extern const char* const kClassifyFragment; // after plugin::kGlslScreenFrame (and shadow::kGlslCubeFaceCoords)
+extern const char* const kLinearDepth;       // the map's linear depth (after the PERSPECTIVE/CUBE/REVERSED defines)
+extern const char* const kCellBoundsCompute; // after kLinearDepth: per map cell, the 4x4 block's curvature bound
+extern const char* const kClassifyFragment; // after plugin::kGlslScreenFrame and kLinearDepth (and shadow::kGlslCubeFaceCoords)
 extern const char* const kMarkFragment;     // discard unless unsure (the stencil marks the rest)
 extern const char* const kMaskFragment;     // debug output: 1 where unsure, 0 elsewhere
 
