@@ -174,7 +174,8 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
     std::vector<Camera> views = standard_views(with_lights.bounds(), o.width, o.height);
     views.resize(std::min<size_t>(views.size(), size_t(o.views)));
     const FrameSetup setup{lib.get(), registered, renderer, gbuffer, shader, gl,
-                           o.gpu_timing ? TimingBasis::Gpu : o.cpu_timing ? TimingBasis::Cpu : TimingBasis::Wall};
+                           o.gpu_timing ? TimingBasis::Gpu : o.cpu_timing ? TimingBasis::Cpu : TimingBasis::Wall,
+                           o.static_light};
     // Images go to a partial folder that becomes images/ only when the whole run succeeded.
     const std::string images_dir = o.report + "/" + kPartialImages;
     std::filesystem::create_directories(images_dir);
@@ -261,6 +262,7 @@ void run_scene(const Scene& scene, const Options& o, Library& lib, std::vector<T
                                                                  : 0.0;
                     if (m.control.median_ms > 0.0) r.extra_numbers.push_back({"none_ms_beside", m.control.median_ms});
                     if (penumbra >= 0.0) r.extra_numbers.push_back({"penumbra_screen", penumbra});
+                    if (o.static_light) r.extra_numbers.push_back({"static_light", 1.0});
                     r.samples_passed = m.stats.samples_passed;
                     r.passes = m.stats.pass_count;
                     r.draw_calls = m.stats.draw_calls;

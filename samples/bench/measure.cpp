@@ -75,6 +75,7 @@ Measurement measure(const FrameSetup& s, antumbra_technique* technique, const an
                     const Control* control) {
     Measurement m;
     GpuClock gpu_clock(s.gl);
+    bool light_submitted = false;
 
     // One host frame with `t` and this light (index -1 = none); false (and m.status set) on failure.
     auto frame = [&](antumbra_technique* t, int li, const antumbra_light_desc* desc, bool shade_ao,
@@ -82,7 +83,8 @@ Measurement measure(const FrameSetup& s, antumbra_technique* technique, const an
         const antumbra_light light = li >= 0 ? s.scene.lights()[size_t(li)] : antumbra_light{0};
         const antumbra_light_desc shade_light = desc ? *desc : antumbra_light_desc{};
         s.renderer.draw_gbuffer(s.gbuffer, camera);
-        if (li >= 0) antumbra_light_update(s.scene.get(), light, desc);
+        if (li >= 0 && !(s.static_light && light_submitted)) antumbra_light_update(s.scene.get(), light, desc);
+        light_submitted = true;
         antumbra_frame_desc f = s.gbuffer.frame(camera);
         const antumbra_status st = antumbra_technique_render(t, s.scene.get(), light, &f, stats);
         if (st != ANTUMBRA_OK) {

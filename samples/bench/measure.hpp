@@ -84,11 +84,15 @@ struct FrameSetup {
     const antumbra::host::Shader& shader;
     const GladGLContext& gl;
     TimingBasis basis = TimingBasis::Wall;
+    bool static_light = false;  // --static-light: the light is submitted once, not every frame
 };
 
 // `light_index` indexes the registered lights; -1 = no light (ambient occlusion). The light
 // is re-submitted every frame (as a moving light would be), so cached shadow maps are
-// re-rendered and the frame time is the cost of a frame in which the light moved.
+// re-rendered and the frame time is the cost of a frame in which the light moved; with
+// `setup.static_light` it is submitted once, before the warm-up, so a technique that caches
+// per light reuses its map and the frame time is that of a static light (a camera move
+// that keeps the map costs the same: the technique's cache key says when it does).
 // `control` (optional) is timed beside every frame, warm-up included.
 Measurement measure(const FrameSetup& setup, antumbra_technique* technique, const antumbra::host::Camera& camera,
                     int light_index, const antumbra_light_desc* light_desc, bool ambient_occlusion, int warmup,

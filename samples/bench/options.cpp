@@ -53,6 +53,8 @@ const char* kUsage =
     "  --plan-max-misclassified F  its target per hard light (default 0.001 = 0.1 %)\n"
     "  --plan-max-mae F         its target per area light (default 0.01)\n"
     "  --scaling                how cost grows with triangles, lights and resolution\n"
+    "  --static-light           submit each light once per configuration, not every frame: cached maps\n"
+    "                           are reused (a static light); the default re-submits it (a moving light)\n"
     "  --batch                  8 spot lights: one batch call vs 8 single calls, cached and not\n"
     "  --no-report              write JSON and CSV only\n"
     "  --list                   print each technique found as a JSON line and stop\n";
@@ -148,6 +150,7 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--quick") o.quick = true;
         else if (a == "--scaling") o.scaling = true;
         else if (a == "--batch") o.batch = true;
+        else if (a == "--static-light") o.static_light = true;
         else if (a == "--no-report") o.no_report = true;
         else if (a == "--scenario") {
             o.scenario = next();

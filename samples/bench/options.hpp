@@ -26,6 +26,7 @@ struct Options {
     std::string plugin_folder;            // empty = the library's default / $ANTUMBRA_PLUGIN_PATH
     bool quick = false;
     bool scaling = false;
+    bool static_light = false;            // --static-light: each light submitted once per configuration
     bool batch = false;                   // --batch: 8 spot lights, batch call vs single calls (batch.cpp)
     bool full_sweep = false;              // every combination of swept values, not one at a time
     std::vector<std::string> sweep_only;  // --sweep: sweep only these parameters (by name)
