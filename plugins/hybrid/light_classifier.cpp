@@ -76,33 +76,38 @@ LightClassifier::LightMaps& LightClassifier::entry_for(uint32_t light_id) {
 
 bool LightClassifier::ensure_programs(const GladGLContext& gl, std::string& error) {
     if (mask_program_) return true;
-    const std::string classify = std::string(plugin::kGlslScreenFrame) + s::kLinearDepth + s::kClassifyFragment;
-    const std::string cell_bounds = std::string(s::kLinearDepth) + s::kCellBoundsCompute;
+    const std::string map_glsl = std::string(s::kMapDeclarations) + s::kLinearDepth + s::kBlockCurvature;
+    const std::string classify = std::string(plugin::kGlslScreenFrame) + map_glsl + s::kClassifyFragment;
+    const std::string cell_bounds = map_glsl + s::kCellBoundsFragment;
     // The map's depth direction is the format's, fixed for this plugin.
     const std::string reversed =
         std::string("#define REVERSED ") + (shadow::depth_format_info(kMapFormat).reversed ? "1\n" : "0\n");
+    // Per map projection (orthographic, perspective, cube): what the defines say.
+    const std::string projections[3] = {"#define PERSPECTIVE 0\n#define CUBE 0\n" + reversed,
+                                        "#define PERSPECTIVE 1\n#define CUBE 0\n" + reversed,
+                                        "#define PERSPECTIVE 0\n#define CUBE 1\n" + reversed +
+                                            shadow::kGlslCubeFaceCoords};
+    const char* const names[3] = {"orthographic map", "perspective map", "cube map"};
+    std::string labels[3][3];  // the jobs hold their c_str() until built
     std::vector<gl::ProgramJob> jobs = {
         {&edge_program_, "edge map", {{GL_VERTEX_SHADER, s::kEdgeVertex}, {GL_FRAGMENT_SHADER, s::kEdgeFragment}}, ""},
-        {&classify_programs_[0], "classification (orthographic map)",
-         {{GL_VERTEX_SHADER, volumes::shaders::kResolveVertex}, {GL_FRAGMENT_SHADER, classify}},
-         "#define PERSPECTIVE 0\n#define CUBE 0\n" + reversed},
-        {&classify_programs_[1], "classification (perspective map)",
-         {{GL_VERTEX_SHADER, volumes::shaders::kResolveVertex}, {GL_FRAGMENT_SHADER, classify}},
-         "#define PERSPECTIVE 1\n#define CUBE 0\n" + reversed},
-        {&classify_programs_[2], "classification (cube map)",
-         {{GL_VERTEX_SHADER, volumes::shaders::kResolveVertex}, {GL_FRAGMENT_SHADER, classify}},
-         "#define PERSPECTIVE 0\n#define CUBE 1\n" + reversed + shadow::kGlslCubeFaceCoords},
-        {&cell_bound_programs_[0], "cell bounds (orthographic map)", {{GL_COMPUTE_SHADER, cell_bounds}},
-         "#define PERSPECTIVE 0\n#define CUBE 0\n" + reversed},
-        {&cell_bound_programs_[1], "cell bounds (perspective map)", {{GL_COMPUTE_SHADER, cell_bounds}},
-         "#define PERSPECTIVE 1\n#define CUBE 0\n" + reversed},
-        {&cell_bound_programs_[2], "cell bounds (cube map)", {{GL_COMPUTE_SHADER, cell_bounds}},
-         "#define PERSPECTIVE 0\n#define CUBE 1\n" + reversed},
         {&mark_program_, "unsure marking",
          {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kMarkFragment}}, ""},
         {&mask_program_, "unsure mask",
          {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, s::kMaskFragment}}, ""},
     };
+    for (int p = 0; p < 3; ++p) {
+        labels[p][0] = std::string("classification (") + names[p] + ")";
+        labels[p][1] = std::string("classification from cell bounds (") + names[p] + ")";
+        labels[p][2] = std::string("cell bounds (") + names[p] + ")";
+        for (int cells = 0; cells < 2; ++cells)
+            jobs.push_back({&classify_programs_[cells][p], labels[p][cells].c_str(),
+                            {{GL_VERTEX_SHADER, volumes::shaders::kResolveVertex}, {GL_FRAGMENT_SHADER, classify}},
+                            projections[p] + "#define CELL_BOUNDS " + (cells ? "1\n" : "0\n")});
+        jobs.push_back({&cell_bound_programs_[p], labels[p][2].c_str(),
+                        {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, cell_bounds}},
+                        projections[p]});
+    }
     if (!gl::build_programs(gl, jobs, error)) return false;
     empty_vao_ = gl::make_vertex_array(gl);
     nearest_ = gl::make_sampler(gl);
@@ -179,7 +184,8 @@ bool LightClassifier::update(const GladGLContext& gl, gl::PassProfiler& profiler
     inputs.geometry_generation = 0;
     const Key key{inputs, fitted.view_proj, shadow::casters_in_reach(*call.scene, light, fitted), 0.0, 0,
                   settings.margin};
-    if (maps.map.allocated() && maps.edges.texture && maps.cells && maps.key && *maps.key == key) return true;
+    if (maps.map.allocated() && maps.edges.texture && maps.key && *maps.key == key)
+        return reuse(gl, profiler, maps, settings.resolution, false, 1u, error);
     maps.key.reset();
     maps.light = fitted;
     if (!maps.map.ensure(gl, settings.resolution, kMapFormat, error)) return false;
@@ -192,8 +198,9 @@ bool LightClassifier::update(const GladGLContext& gl, gl::PassProfiler& profiler
     if (maps.light.projection == shadow::LightProjection::perspective) view.min_w = float(0.5 * maps.light.near_plane);
     draw_edges(gl, maps.edges, *call.scene, silhouettes, settings.margin, {view});
     profiler.end_pass();
-    compute_cell_bounds(gl, profiler, maps, settings.resolution, false, 1u);
     maps.key = key;
+    maps.uses = 0;
+    maps.cells_ready = false;
     issued = true;
     return true;
 }
@@ -232,9 +239,9 @@ bool LightClassifier::update_cube(const GladGLContext& gl, gl::PassProfiler& pro
             key.faces = drawn;
         }
     }
-    if (maps.cube.allocated() && maps.edges.texture && maps.cells && maps.key && *maps.key == key) {
+    if (maps.cube.allocated() && maps.edges.texture && maps.key && *maps.key == key) {
         maps.cube_valid_faces = (drawn | ~with_casters) & shadow::kAllCubeFaces;
-        return true;
+        return reuse(gl, profiler, maps, settings.resolution, true, drawn, error);
     }
     maps.key.reset();
     maps.cube_light = fitted;
@@ -255,14 +262,19 @@ bool LightClassifier::update_cube(const GladGLContext& gl, gl::PassProfiler& pro
     }
     draw_edges(gl, maps.edges, *call.scene, silhouettes, settings.margin, views);
     profiler.end_pass();
-    compute_cell_bounds(gl, profiler, maps, settings.resolution, true, drawn);
     maps.key = key;
+    maps.uses = 0;
+    maps.cells_ready = false;
     issued = true;
     return true;
 }
 
-void LightClassifier::compute_cell_bounds(const GladGLContext& gl, gl::PassProfiler& profiler, LightMaps& maps,
-                                          int resolution, bool cube, uint32_t drawn_faces) {
+// A map classified once is likely to be classified again (a static light): from its second
+// use on, the classification reads the cell bounds, formed here once. A map drawn for every
+// call (a moving light) never pays for them.
+bool LightClassifier::reuse(const GladGLContext& gl, gl::PassProfiler& profiler, LightMaps& maps, int resolution,
+                            bool cube, uint32_t drawn_faces, std::string& error) {
+    if (maps.uses == 0 || maps.cells_ready) return true;
     if (!maps.cells || maps.cells_resolution != resolution || maps.cube_cells != cube) {
         maps.cells = gl::make_texture(gl, cube ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D);
         if (cube)
@@ -286,23 +298,39 @@ void LightClassifier::compute_cell_bounds(const GladGLContext& gl, gl::PassProfi
     }
     gl.BindTextureUnit(s::kMapUnit, cube ? maps.cube.face_array() : maps.map.texture());
     gl.BindSampler(s::kMapUnit, nearest_.get());
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, edge_fbo_.get());
+    gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution), float(resolution));
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.Disable(GL_BLEND);
+    gl.Disable(GL_CULL_FACE);
+    gl.Disablei(GL_SCISSOR_TEST, 0);
+    gl.ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl.UseProgram(program);
-    const GLuint groups = GLuint((resolution + 7) / 8);
+    gl.BindVertexArray(empty_vao_.get());
+    const GLfloat flat[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     for (int layer = 0; layer < (cube ? 6 : 1); ++layer) {
+        if (cube)
+            gl.NamedFramebufferTextureLayer(edge_fbo_.get(), GL_COLOR_ATTACHMENT0, maps.cells.get(), 0, layer);
+        else
+            gl.NamedFramebufferTexture(edge_fbo_.get(), GL_COLOR_ATTACHMENT0, maps.cells.get(), 0);
+        if (gl.CheckNamedFramebufferStatus(edge_fbo_.get(), GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+            profiler.end_pass();
+            error = "the cell-bound framebuffer (" + std::to_string(resolution) + "^2, R32F) is incomplete";
+            return false;
+        }
         if (!(drawn_faces & (1u << layer))) {
             // A face not drawn holds its clear value everywhere: a flat sheet, bound 0.
-            const float zero = 0.0f;
-            gl.ClearTexSubImage(maps.cells.get(), 0, 0, 0, layer, resolution, resolution, 1, GL_RED, GL_FLOAT, &zero);
+            gl.ClearNamedFramebufferfv(edge_fbo_.get(), GL_COLOR, 0, flat);
             continue;
         }
-        gl.BindImageTexture(s::kCellsImage, maps.cells.get(), 0, cube ? GL_TRUE : GL_FALSE, 0, GL_WRITE_ONLY,
-                            GL_R32F);
         gl.ProgramUniform1i(program, s::kLayer, layer);
-        gl.DispatchCompute(groups, groups, 1);
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
         profiler.count_draw(1);
     }
-    gl.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     profiler.end_pass();
+    maps.cells_ready = true;
+    return true;
 }
 
 void LightClassifier::draw_edges(const GladGLContext& gl, const EdgeMap& edges, const antumbra_scene_data& scene,
@@ -381,7 +409,8 @@ const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, 
     const bool cube = has_map_ && is_cube_;
     const LightMaps* maps = has_map_ ? current_ : nullptr;
     const bool perspective = maps && !cube && maps->light.projection == shadow::LightProjection::perspective;
-    const GLuint program = classify_programs_[cube ? 2 : perspective ? 1 : 0].get();
+    const bool cells = maps && maps->cells_ready;
+    const GLuint program = classify_programs_[cells ? 1 : 0][cube ? 2 : perspective ? 1 : 0].get();
     screen_frame_.bind(gl, program, frame);
     const glm::dmat4 view_from_clip = glm::inverse(plugin::to_dmat4(frame.projection));
     // A cube map is read by light-relative position (formed in double: the light's offset
@@ -417,8 +446,11 @@ const std::vector<uint32_t>& LightClassifier::classify(const GladGLContext& gl, 
         gl.BindSampler(s::kMapUnit, nearest_.get());
         gl.BindTextureUnit(s::kEdgeUnit, maps->edges.texture.get());
         gl.BindSampler(s::kEdgeUnit, nearest_.get());
-        gl.BindTextureUnit(s::kCellsUnit, maps->cells.get());
-        gl.BindSampler(s::kCellsUnit, nearest_.get());
+        if (cells) {
+            gl.BindTextureUnit(s::kCellsUnit, maps->cells.get());
+            gl.BindSampler(s::kCellsUnit, nearest_.get());
+        }
+        ++current_->uses;
     }
     gl.BindImageTexture(s::kClassImage, class_image_.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8UI);
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, s::kTilesBinding, tiles_.get());

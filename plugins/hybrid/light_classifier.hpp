@@ -92,6 +92,8 @@ private:
         gl::Texture cells;  // R32F per map cell: the 4x4 block's curvature bound (kCellBoundsCompute)
         int cells_resolution = 0;
         bool cube_cells = false;
+        bool cells_ready = false;  // formed for the map as drawn
+        int uses = 0;              // classifications since the map was drawn
         std::optional<Key> key;
         uint64_t last_use = 0;
         uint64_t bytes() const;
@@ -110,10 +112,10 @@ private:
     bool ensure_edge_map(const GladGLContext& gl, EdgeMap& edges, int resolution, bool cube, std::string& error);
     void draw_edges(const GladGLContext& gl, const EdgeMap& edges, const antumbra_scene_data& scene,
                     const volumes::Silhouettes& silhouettes, double margin, const std::vector<EdgeView>& views);
-    // The cell bounds of the entry's freshly drawn map, layer by layer (cube faces not drawn
-    // hold their clear value: bound 0).
-    void compute_cell_bounds(const GladGLContext& gl, gl::PassProfiler& profiler, LightMaps& maps, int resolution,
-                             bool cube, uint32_t drawn_faces);
+    // A reused map: from its second classification on, its cell bounds (formed once here,
+    // layer by layer; cube faces not drawn hold their clear value: bound 0).
+    bool reuse(const GladGLContext& gl, gl::PassProfiler& profiler, LightMaps& maps, int resolution, bool cube,
+               uint32_t drawn_faces, std::string& error);
     void ensure_screen_targets(const GladGLContext& gl, int width, int height, int tile_size);
 
     // At most this many lights keep their maps; the least recently used goes first (a 1024^2
@@ -121,8 +123,8 @@ private:
     static constexpr size_t kMaxCachedLights = 8;
 
     gl::Program edge_program_, mark_program_, mask_program_;
-    gl::Program classify_programs_[3];     // orthographic, perspective and cube maps
-    gl::Program cell_bound_programs_[3];   // the same three
+    gl::Program classify_programs_[2][3];  // [from cell bounds][orthographic, perspective, cube map]
+    gl::Program cell_bound_programs_[3];   // the same three projections
     gl::VertexArray empty_vao_;
     gl::Sampler nearest_;
     std::map<uint32_t, LightMaps> entries_;  // by light id

@@ -85,37 +85,24 @@ float linear_depth(float z) {
 
 )";
 
-// One invocation per map cell: the cell whose corners are texel centres (i, j) .. (i+1, j+1)
-// gets the curvature bound of the 4x4 texel block (i-1, j-1) .. (i+2, j+2) around it, the
-// largest second difference on the linear scale along its rows and columns and the cell's
-// cross term, exactly as the classification would form it per pixel. Computed once per map
-// (when the map is drawn), so a pixel reads one value where it read 16 texels and
-// linearised each (docs/hybrid.md, "The cell bounds"). Border cells read clamped texels;
-// the classification never trusts a block that leaves the map.
-const char* const kCellBoundsCompute = R"(
-layout(local_size_x = 8, local_size_y = 8) in;
-#if CUBE
-layout(binding = 2) uniform sampler2DArray u_map;
-layout(r32f, binding = 1) uniform writeonly image2DArray u_cells;
-#else
-layout(binding = 2) uniform sampler2D u_map;
-layout(r32f, binding = 1) uniform writeonly image2D u_cells;
-#endif
-layout(location = 11) uniform int u_resolution;
-layout(location = 25) uniform int u_layer;
-
-void main() {
-    ivec2 cell = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(cell, ivec2(u_resolution)))) return;
+// The curvature bound of the 4x4 texel block (i0-1, j0-1) .. (i0+2, j0+2) around the cell
+// whose corners are texel centres (i0, j0) .. (i0+1, j0+1): the largest second difference on
+// the linear scale along its rows and columns, and the cell's cross term (docs/hybrid.md,
+// point 4). Read in four gathers of 2x2: a gather at the corner shared by texels (i, j) ..
+// (i+1, j+1) returns them as (i, j+1), (i+1, j+1), (i+1, j), (i, j). After kLinearDepth,
+// with MAP_AT(uv) the map's coordinates (a cube face: its layer).
+const char* const kBlockCurvature = R"(
+float block_curvature(ivec2 i0, int layer) {
     float z[16];
-    for (int j = 0; j < 4; ++j) {
-        for (int i = 0; i < 4; ++i) {
-            ivec2 t = clamp(cell + ivec2(i - 1, j - 1), ivec2(0), ivec2(u_resolution - 1));
-#if CUBE
-            z[j * 4 + i] = linear_depth(texelFetch(u_map, ivec3(t, u_layer), 0).r);
-#else
-            z[j * 4 + i] = linear_depth(texelFetch(u_map, t, 0).r);
-#endif
+    vec2 inv = vec2(1.0 / float(u_resolution));
+    for (int gj = 0; gj < 2; ++gj) {
+        for (int gi = 0; gi < 2; ++gi) {
+            vec4 g = textureGather(u_map, MAP_AT(vec2(i0 + ivec2(2 * gi, 2 * gj)) * inv));
+            int base = (2 * gj) * 4 + 2 * gi;
+            z[base] = linear_depth(g.w);
+            z[base + 1] = linear_depth(g.z);
+            z[base + 4] = linear_depth(g.x);
+            z[base + 5] = linear_depth(g.y);
         }
     }
     float curvature = abs(z[10] - z[6] - z[9] + z[5]);
@@ -125,11 +112,36 @@ void main() {
             curvature = max(curvature, abs(z[(m - 1) * 4 + k] - 2.0 * z[m * 4 + k] + z[(m + 1) * 4 + k]));
         }
     }
+    return curvature;
+}
+)";
+
+// The map's declarations for the cell-bound pass and the classification.
+const char* const kMapDeclarations = R"(
 #if CUBE
-    imageStore(u_cells, ivec3(cell, u_layer), vec4(curvature));
+layout(binding = 2) uniform sampler2DArray u_map;
+#define MAP_AT(uv) vec3(uv, float(layer))
+#define TEXEL_AT(t) ivec3(t, layer)
 #else
-    imageStore(u_cells, cell, vec4(curvature));
+layout(binding = 2) uniform sampler2D u_map;
+#define MAP_AT(uv) (uv)
+#define TEXEL_AT(t) (t)
 #endif
+layout(location = 11) uniform int u_resolution;
+)";
+
+// One fragment per map cell (drawn into the cell-bound texture, a cube face's layer at a
+// time): block_curvature of the cell, the bound the classification would form per pixel,
+// formed once per map (docs/hybrid.md, "The cell bounds"). A fragment pass, not a compute
+// pass: llvmpipe runs fragments in its tiled SIMD path, a 16-texel compute loop (with or
+// without shared memory) measured 2-4x slower. Border cells read clamped texels; the
+// classification never trusts a block that leaves the map.
+const char* const kCellBoundsFragment = R"(
+layout(location = 25) uniform int u_layer;
+layout(location = 0) out vec4 o_bound;
+void main() {
+    int layer = u_layer;
+    o_bound = vec4(block_curvature(ivec2(gl_FragCoord.xy), layer));
 }
 )";
 
@@ -149,24 +161,17 @@ layout(early_fragment_tests) in;
 // CUBE: a point light's cube map, read face by face as a 2D array (layer = face), its
 // values distance / far; otherwise one 2D map (PERSPECTIVE: a spot's, else orthographic).
 #if CUBE
-layout(binding = 2) uniform sampler2DArray u_map;
 layout(binding = 3) uniform sampler2DArray u_edges;
 layout(binding = 4) uniform sampler2DArray u_cells;
 layout(location = 23) uniform int u_valid_faces;  // bit f: face f's map and edge map hold every caster
-#define MAP_AT(uv) vec3(uv, float(layer))
-#define TEXEL_AT(t) ivec3(t, layer)
 #else
-layout(binding = 2) uniform sampler2D u_map;
 layout(binding = 3) uniform sampler2D u_edges;
 layout(binding = 4) uniform sampler2D u_cells;
-#define MAP_AT(uv) (uv)
-#define TEXEL_AT(t) (t)
 #endif
 layout(r8ui, binding = 0) uniform writeonly uimage2D u_class;
 layout(std430, binding = 0) buffer Tiles { uint tiles[]; };
 layout(location = 10) uniform mat4 u_light_from_clip;
 layout(location = 22) uniform vec4 u_view_w_row;  // row 3 of inverse(projection): camera-view w of (ndc, 1)
-layout(location = 11) uniform int u_resolution;
 layout(location = 14) uniform float u_margin;
 layout(location = 15) uniform float u_depth_ulp_abs;
 layout(location = 16) uniform float u_depth_ulp_rel;
@@ -257,10 +262,15 @@ uint classify(ivec2 px, float depth) {
 
     // The cell's four texel centres (i0, j0) .. (i0+1, j0+1) in one gather at their shared
     // corner (returned as (i, j+1), (i+1, j+1), (i+1, j), (i, j)), and the curvature bound of
-    // the 4x4 block around them, precomputed per cell when the map was drawn.
+    // the 4x4 block around them: precomputed per cell once the map is reused (CELL_BOUNDS),
+    // else formed here from the block's 16 texels (a map drawn for this call only).
     vec4 g = textureGather(u_map, MAP_AT(vec2(i0 + 1) / float(u_resolution)));
     float z00 = linear_depth(g.w), z10 = linear_depth(g.z), z01 = linear_depth(g.x), z11 = linear_depth(g.y);
+#if CELL_BOUNDS
     float curvature = texelFetch(u_cells, TEXEL_AT(i0), 0).r;
+#else
+    float curvature = block_curvature(i0, layer);
+#endif
     float zp = mix(mix(z00, z10, f.x), mix(z01, z11, f.x), f.y);
     float slope = length(vec2(z10 - z00 + z11 - z01, z01 - z00 + z11 - z10) * 0.5);
     float tol = u_margin * (2.0 * depth_shift + curvature + slope * (shift + 0.01) + kDepthEps);

@@ -40,7 +40,6 @@ enum Unit : int {
     kMapUnit = 2,    // the shadow map's depth (texelFetch)
     kEdgeUnit = 3,   // the edge map (r8)
     kCellsUnit = 4,  // the cell bounds (r32f, texelFetch)
-    kCellsImage = 1, // image unit the cell-bound pass writes
     kClassImage = 0, // image unit of the class image
     kTilesBinding = 0  // SSBO: one uint per screen tile, 1 where a pixel is unsure
 };
@@ -48,8 +47,11 @@ enum Unit : int {
 extern const char* const kEdgeVertex;       // after volumes::shaders::kVolumeCommon
 extern const char* const kEdgeFragment;
 extern const char* const kLinearDepth;       // the map's linear depth (after the PERSPECTIVE/CUBE/REVERSED defines)
-extern const char* const kCellBoundsCompute; // after kLinearDepth: per map cell, the 4x4 block's curvature bound
-extern const char* const kClassifyFragment; // after plugin::kGlslScreenFrame and kLinearDepth (and shadow::kGlslCubeFaceCoords)
+extern const char* const kMapDeclarations;   // the map sampler, MAP_AT/TEXEL_AT, u_resolution (after the defines)
+extern const char* const kBlockCurvature;    // after kMapDeclarations and kLinearDepth: a cell's 4x4 block bound
+extern const char* const kCellBoundsFragment; // after kBlockCurvature: one fragment per map cell
+extern const char* const kClassifyFragment; // after plugin::kGlslScreenFrame, kMapDeclarations, kLinearDepth and
+                                            // kBlockCurvature (and shadow::kGlslCubeFaceCoords for CUBE)
 extern const char* const kMarkFragment;     // discard unless unsure (the stencil marks the rest)
 extern const char* const kMaskFragment;     // debug output: 1 where unsure, 0 elsewhere
 

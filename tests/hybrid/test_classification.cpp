@@ -54,6 +54,9 @@ TEST_CASE("margin zero: the bare map's errors appear, margin one removes them", 
                     << "; margin 1 " << right);
         CHECK(wrong.misclassified_fraction > 0.0005);
         CHECK(wrong.misclassified_fraction > 10.0 * right);
+        // The same on a cached map, classified from the cell bounds.
+        REQUIRE(zero.has_cached);
+        CHECK(reference.compare(zero.cached).misclassified_fraction > 0.0005);
     }
 }
 
