@@ -14,3 +14,4 @@ target_include_directories(hybrid-unsure-region PRIVATE ${PROJECT_SOURCE_DIR}/pl
 antumbra_add_test(hybrid-path-choice SOURCES test_path_choice.cpp ${PROJECT_SOURCE_DIR}/plugins/hybrid/path_choice.cpp)
 target_include_directories(hybrid-path-choice PRIVATE ${PROJECT_SOURCE_DIR}/plugins/hybrid)
 antumbra_add_test(hybrid-path SOURCES test_path.cpp LIBRARIES hybrid_test_support)
+antumbra_add_test(hybrid-map-cache SOURCES test_map_cache.cpp LIBRARIES hybrid_test_support)
