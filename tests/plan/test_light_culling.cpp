@@ -31,6 +31,18 @@ Scene yard() {
 
 Camera yard_camera() { return look_camera({0.0, 3.0, 6.0}, {0.0, 0.0, 0.0}, 96); }
 
+// Every piece of GL state the library's snapshot covers, to compare around a call.
+antumbra::gl::StateSnapshot gl_state(const GladGLContext& gl) {
+    return antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
+}
+
+// The call since `before` left the host's GL state as it found it: each difference is listed.
+void check_gl_state_unchanged(const GladGLContext& gl, const antumbra::gl::StateSnapshot& before) {
+    const std::vector<std::string> changed = before.differences(gl_state(gl));
+    for (const std::string& d : changed) UNSCOPED_INFO(d);
+    CHECK(changed.empty());
+}
+
 bool only_screen_passes(const antumbra_stats& s) {
     static const std::set<std::string> screen{"resolve", "light"};
     for (uint32_t i = 0; i < s.pass_count && i < ANTUMBRA_MAX_PASSES; ++i)
@@ -119,7 +131,7 @@ TEST_CASE("write-one culling leaves the host's GL state and other channels alone
     gl.ColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE);
     gl.Enable(GL_RASTERIZER_DISCARD);
     gl.BindFramebuffer(GL_FRAMEBUFFER, gbuffer.framebuffer());
-    const auto before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
+    const auto before = gl_state(gl);
 
     Technique t("cubemap");
     set_culling(t, ANTUMBRA_CULLING_WRITE_ONE);
@@ -128,10 +140,7 @@ TEST_CASE("write-one culling leaves the host's GL state and other channels alone
     const antumbra_status st = antumbra_technique_render(t.get(), world.handle(), world.light(0), &f, &stats);
     INFO(antumbra_get_error_message(g.context()));
     REQUIRE(st == ANTUMBRA_OK);
-    const auto after = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
-    const std::vector<std::string> changed = before.differences(after);
-    for (const std::string& d : changed) UNSCOPED_INFO(d);
-    CHECK(changed.empty());
+    check_gl_state_unchanged(gl, before);
     gl.Disable(GL_RASTERIZER_DISCARD);
     gl.Disable(GL_SCISSOR_TEST);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -261,14 +270,11 @@ TEST_CASE("the planner's depth bounds skip a light behind every visible surface 
     CHECK(action(1).first == uint32_t(ANTUMBRA_PLAN_RUN));
 
     policy.flags = ANTUMBRA_PLAN_DEPTH_BOUNDS;
-    const auto before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
+    const auto before = gl_state(gl);
     const antumbra_status st = antumbra_plan(planner, world.handle(), both, 2, &frame, &policy);
     INFO(antumbra_get_error_message(g.context()));
     REQUIRE(st == ANTUMBRA_OK);
-    const auto after = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
-    const std::vector<std::string> changed = before.differences(after);
-    for (const std::string& d : changed) UNSCOPED_INFO(d);
-    CHECK(changed.empty());
+    check_gl_state_unchanged(gl, before);
     CHECK(gl.GetError() == GL_NO_ERROR);
     CHECK(action(0).first == uint32_t(ANTUMBRA_PLAN_SKIP));
     CHECK(action(0).second == uint32_t(ANTUMBRA_SKIP_OUT_OF_VIEW));
