@@ -149,7 +149,15 @@ enum {
     ANTUMBRA_PARAM_NEEDS_RECREATE = 1u << 0, /* a change rebuilds GL resources (done by the
                                                 library at the next prepare/render) */
     ANTUMBRA_PARAM_SWEEP = 1u << 1,          /* a benchmark should sweep sweep_values */
-    ANTUMBRA_PARAM_LOG_SCALE = 1u << 2       /* best presented on a logarithmic axis */
+    ANTUMBRA_PARAM_LOG_SCALE = 1u << 2,      /* best presented on a logarithmic axis */
+    ANTUMBRA_PARAM_SAMPLE_COUNT = 1u << 3    /* INT or FLOAT: how many samples an estimate
+                                                averages (e.g. points on an area light). A
+                                                larger value never makes the error worse and
+                                                costs about in proportion. Without a
+                                                calibration the planner tries the values the
+                                                parameter declares (sweep values, min, max)
+                                                with docs/planner.md's default scaling; flag
+                                                only a count whose error does fall with it */
 };
 
 typedef uint32_t antumbra_log_level;

@@ -70,12 +70,14 @@ std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& 
             else
                 g->push_back(e);
         }
-        if (groups.empty()) groups.push_back({default_entry(api, light_type)});
+        if (groups.empty())
+            for (ModelEntry& e : default_entries(api, light_type)) groups.push_back({std::move(e)});
         for (std::vector<ModelEntry>& group : groups) {
             Candidate c;
             c.plugin = p.get();
             c.exact = (api.flags & ANTUMBRA_TECHNIQUE_EXACT) != 0;
             c.control = !c.exact && api.param_count == 0;
+            c.extrapolated = group.front().extrapolated;
             double cost = 0.0, cached = 0.0, error = 0.0;
             int errors_known = 0;
             std::vector<std::pair<double, double>> by_width;
@@ -107,10 +109,14 @@ std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& 
 size_t cheapest(const std::vector<Candidate>& c) {
     // A lit-everything control is cheapest and wrong (with a calibration its error is even
     // known): it is taken only when nothing else handles the light. Then configurations
-    // with a known error come before those without.
+    // with a known error come before those without. Never a default moved along a sample
+    // count: the hard shadow it stands for is promised only by what was measured or what
+    // the plugin declares as its default (one sample of arealight once gave MAE 0.83 on a
+    // lamp where its default gave 0).
     size_t best = c.size();
     for (int pass = 0; pass < 3 && best == c.size(); ++pass)
         for (size_t i = 0; i < c.size(); ++i) {
+            if (c[i].extrapolated) continue;
             if (pass < 2 && c[i].control) continue;
             if (pass == 0 && !(c[i].error < 1.0)) continue;
             if (best == c.size() || c[i].cost_ms < c[best].cost_ms ||

@@ -24,13 +24,17 @@ struct Candidate {
     // "cheapest" technique while another handles the light, however well its (measured)
     // error is known.
     bool control = false;
+    // The defaults moved along a sample count (plan_model.hpp default_entries): chosen by a
+    // policy on its predicted error, never as the "cheapest" hard shadow or reach-only call.
+    bool extrapolated = false;
 };
 
 // Whether a light type is judged by misclassified pixels (hard) or by MAE (soft, AO).
 bool hard_metric(uint32_t light_type);
 
 // Every loaded plugin's configurations for `light_type`: its calibrated entries, or its
-// default entry when it has none. Entries of one configuration measured on lights of
+// default entries (default_entries: the declared defaults, and along a sample count) when
+// it has none. Entries of one configuration measured on lights of
 // different penumbra widths (penumbra_screen) are one candidate: for a soft light of
 // `penumbra_screen` (>= 0) its error is soft_error_at of their points; -1 for hard lights.
 std::vector<Candidate> candidates_for(const antumbra_context& ctx, const Model& model, uint32_t light_type,

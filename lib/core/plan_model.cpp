@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -155,6 +156,60 @@ ModelEntry default_entry(const antumbra_plugin_api& api, uint32_t light_type) {
     }
     e.cached_ratio = 1.0 + 0.25 * (e.cost_ratio - 1.0);
     return e;
+}
+
+namespace {
+
+// The values a sample-count parameter declares besides its default: its sweep values, its
+// minimum and maximum, inside its range, whole numbers for an integer.
+std::vector<double> declared_values(const antumbra_param_info& p) {
+    std::vector<double> v(p.sweep_values, p.sweep_values + (p.sweep_values ? p.sweep_count : 0));
+    v.push_back(p.min_value);
+    v.push_back(p.max_value);
+    std::vector<double> out;
+    for (double x : v) {
+        if (p.type == ANTUMBRA_PARAM_INT) x = std::round(x);
+        if (!(x >= p.min_value && x <= p.max_value) || x == p.default_value) continue;
+        if (std::find(out.begin(), out.end(), x) == out.end()) out.push_back(x);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+ModelEntry scaled_along(const ModelEntry& base, const antumbra_param_info& p, double value) {
+    ModelEntry e = base;
+    e.extrapolated = true;
+    e.params = {{p.name, value}};
+    const double ratio = value / p.default_value;
+    const double error_scale = ratio >= 1.0
+                                   ? std::max(kMoreSamplesErrorFloor, std::pow(ratio, -kMoreSamplesErrorExponent))
+                                   : std::pow(1.0 / ratio, kFewerSamplesErrorExponent);
+    if (e.misclassified >= 0.0) e.misclassified = std::min(1.0, e.misclassified * error_scale);
+    if (e.mae >= 0.0) e.mae = std::min(1.0, e.mae * error_scale);
+    if (e.mae_per_coverage >= 0.0) e.mae_per_coverage *= error_scale;
+    e.cost_ratio = 1.0 + (base.cost_ratio - 1.0) * std::pow(ratio, kSampleCountCostExponent);
+    e.cached_ratio = 1.0 + 0.25 * (e.cost_ratio - 1.0);
+    return e;
+}
+
+}  // namespace
+
+std::vector<ModelEntry> default_entries(const antumbra_plugin_api& api, uint32_t light_type) {
+    std::vector<ModelEntry> out{default_entry(api, light_type)};
+    // Only a technique whose default has a known error can be moved along a sample count
+    // (a control's unknown error stays unknown; an exact technique has nothing to gain).
+    const ModelEntry base = out.front();  // a copy: out grows below
+    const bool known = base.misclassified >= 0.0 && base.mae >= 0.0;
+    if (!known || (api.flags & ANTUMBRA_TECHNIQUE_EXACT)) return out;
+    for (uint32_t i = 0; i < api.param_count; ++i) {
+        const antumbra_param_info& p = api.params[i];
+        if (!(p.flags & ANTUMBRA_PARAM_SAMPLE_COUNT) || !(p.default_value > 0.0) ||
+            (p.type != ANTUMBRA_PARAM_INT && p.type != ANTUMBRA_PARAM_FLOAT))
+            continue;
+        for (double v : declared_values(p))
+            if (v > 0.0) out.push_back(scaled_along(base, p, v));
+    }
+    return out;
 }
 
 }  // namespace antumbra::core::plan

@@ -30,6 +30,9 @@ struct ModelEntry {
     double penumbra_screen = -1.0;
     double mae_per_coverage = -1.0;   // the worst view's MAE / penumbra_screen; -1: mae / penumbra_screen
     bool calibrated = false;          // false: a default from the declared flags
+    // A default entry moved along a parameter flagged ANTUMBRA_PARAM_SAMPLE_COUNT: its numbers
+    // are the documented scaling's, not a measurement's nor the plugin's own defaults.
+    bool extrapolated = false;
 };
 
 struct Model {
@@ -53,9 +56,29 @@ std::string load_calibration(const std::string& path, Model& out, bool& not_foun
 constexpr double kDefaultMaePerCoverage = 0.14;
 constexpr double kDefaultPenumbraScreen = 0.216;
 
+// The defaults along a sample count (a parameter the plugin flags ANTUMBRA_PARAM_SAMPLE_COUNT),
+// for a value v against the declared default d: the error times (v / d)^-0.2 above d, never
+// below 0.7 of the default's, and times (d / v)^0.56 below d; the added cost (cost_ratio - 1)
+// times v / d. Derived in session 6 from this machine's calibration (arealight's samples
+// 1-256 on the bench's rect and sphere lights at three sizes, the worst view's MAE per unit
+// of coverage, log-log; docs/planner.md): the exponent above is the smallest gain of the
+// first step (16 -> 64), the floor the least gain seen at all (16 -> 256: the sampling error
+// is gone, the per-sample maps' error is left), the exponent below the steepest loss
+// (16 -> 1), the cost exponent the measured 0.97-1.05.
+constexpr double kMoreSamplesErrorExponent = 0.2;
+constexpr double kMoreSamplesErrorFloor = 0.7;
+constexpr double kFewerSamplesErrorExponent = 0.56;
+constexpr double kSampleCountCostExponent = 1.0;
+
 // The entry a technique gets without calibration, from its declared flags (the numbers
 // are docs/planner.md's "defaults" table).
 ModelEntry default_entry(const antumbra_plugin_api& api, uint32_t light_type);
+
+// What a technique without calibration offers: default_entry, and for each parameter it
+// flags ANTUMBRA_PARAM_SAMPLE_COUNT that entry at each other value the plugin declares
+// (its sweep values, its minimum and maximum) scaled as above, the other parameters at
+// their defaults. `extrapolated` is set on the scaled ones.
+std::vector<ModelEntry> default_entries(const antumbra_plugin_api& api, uint32_t light_type);
 
 // "directional", "spot", "point", "rect", "disc", "sphere", "ao" <-> ANTUMBRA_LIGHT_*.
 bool light_type_from_name(const std::string& name, uint32_t& type);

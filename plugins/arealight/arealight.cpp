@@ -434,7 +434,9 @@ const std::vector<antumbra_param_info>& params() {
         using namespace antumbra::plugin;
         all.push_back(param_int(kParamSamples, "samples",
                                 "Point samples on the light, each with its own shadow map (layers of one array).", 1,
-                                1024, 16, ANTUMBRA_PARAM_SWEEP | ANTUMBRA_PARAM_LOG_SCALE, kSampleSweep));
+                                1024, 16,
+                                ANTUMBRA_PARAM_SWEEP | ANTUMBRA_PARAM_LOG_SCALE | ANTUMBRA_PARAM_SAMPLE_COUNT,
+                                kSampleSweep));
         all.push_back(param_enum(kParamPattern, "pattern",
                                  "How samples spread over the light: regular grid, stratified jitter (one random "
                                  "point per grid cell), or the Halton (2, 3) sequence. Deterministic for a seed.",

@@ -4,7 +4,11 @@ bench (the built-in scene and the many_lights city), each light's error measured
 the ray-traced reference.
 
 1. With the default model every light the planner predicts within its target measures
-   within it (exit 0, no MISS line), and there is a record per scene, view and light.
+   within it (exit 0, no MISS line), there is a record per scene, view and light, and every
+   light of every scene is within its target (72 of 72): where a technique's declared
+   defaults are predicted over it, the defaults move along the sample count the plugin
+   declares (ANTUMBRA_PARAM_SAMPLE_COUNT; the city's rect panel gets arealight with more
+   samples).
 2. With this machine's calibration in the repository (measured on the built-in scene's
    lights, carried over to the city's by the penumbra predictor) the same holds, and every
    light of every scene is within its target (72 of 72).
@@ -31,6 +35,18 @@ def run(name, extra):
 
 
 failures = []
+
+
+def all_within(model, d):
+    """Every light of every scene within its target (the record's measured error)."""
+    records = json.loads((d / "results.json").read_text())["records"]
+    over = [f"{r['scene']}/{r['view']}/{r['light']} {r['technique']} {r['error'].get('mae')}"
+            for r in records if not r.get("target_met")]
+    if over or len(records) < 2 * 36:
+        failures.append(f"{model}: {len(records) - len(over)} of {len(records)} lights within their target; "
+                        f"over it: {over}")
+
+
 p, d = run("default-model", [])
 if p.returncode != 0:
     failures.append(f"default model: exit {p.returncode}")
@@ -47,6 +63,9 @@ for r in records:
         if key not in r:
             failures.append(f"record {r.get('scene')}/{r.get('view')} lacks '{key}'")
             break
+# Shown failing: with arealight's samples not flagged ANTUMBRA_PARAM_SAMPLE_COUNT the panel's
+# front view keeps arealight's defaults, 0.0118 against 0.01 (71 of 72).
+all_within("default model", d)
 
 calibration = Path(__file__).resolve().parents[2] / "samples/bench/calibration/llvmpipe-160x96.json"
 p, d = run("repository-calibration", ["--calibration", str(calibration)])
@@ -57,12 +76,7 @@ if p.returncode != 0 or "\nMISS" in "\n" + p.stdout:
 # calibration knows configurations that meet it (the city's rect panel: arealight's most
 # accurate). A failure here after a technique changed means the calibration is stale:
 # regenerate it (docs/planner.md gives the commands).
-records = json.loads((d / "results.json").read_text())["records"]
-over = [f"{r['scene']}/{r['view']}/{r['light']} {r['technique']} {r['error'].get('mae')}"
-        for r in records if not r.get("target_met")]
-if over or len(records) < 2 * 36:
-    failures.append(f"the repository's calibration: {len(records) - len(over)} of {len(records)} lights within "
-                    f"their target; over it: {over}")
+all_within("the repository's calibration", d)
 
 lie = out / "lying-calibration.json"
 lie.write_text(json.dumps({

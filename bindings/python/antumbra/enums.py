@@ -46,6 +46,7 @@ class ParamFlags(enum.IntFlag):
     NEEDS_RECREATE = _abi.PARAM_NEEDS_RECREATE
     SWEEP = _abi.PARAM_SWEEP
     LOG_SCALE = _abi.PARAM_LOG_SCALE
+    SAMPLE_COUNT = _abi.PARAM_SAMPLE_COUNT
 
 
 class LogLevel(enum.IntEnum):

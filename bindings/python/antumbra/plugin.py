@@ -83,6 +83,11 @@ class Parameter:
         return bool(self.flags & ParamFlags.LOG_SCALE)
 
     @property
+    def sample_count(self) -> bool:
+        """A count of samples the planner's default model may raise (antumbra.h)."""
+        return bool(self.flags & ParamFlags.SAMPLE_COUNT)
+
+    @property
     def default_value(self) -> Union[bool, int, float]:
         return self.from_abi(self.default)
 

@@ -135,6 +135,41 @@ def test_a_measured_control_is_never_planned_and_relative_targets(ctx: antumbra.
         assert by_id[lights["spot"].id].technique in ("volumes", "hybrid")  # exact: + 0 stays absolute
 
 
+def test_the_defaults_move_along_a_declared_sample_count(ctx: antumbra.Context) -> None:
+    """Without a calibration a technique's declared defaults are one configuration; where
+    they are predicted over the target, the planner tries the values a parameter flagged
+    SAMPLE_COUNT declares (arealight's samples), scaled as docs/planner.md documents: the
+    error falls like (n / 16)^-0.2, never below 0.7 of the default's, the cost grows with n.
+    So the most accurate is 256 samples (the floor's first value; 1024 costs more for the
+    same error), a target the defaults meet keeps them, and a hard-by-penumbra lamp never
+    gets an extrapolated count."""
+    scene, lights, view, projection = build(ctx)
+    panel = scene.add_light(Light.sphere((0.0, 3.0, 0.0), 0.8, range=12.0))
+    samples = ctx.plugin("arealight").parameter("samples")
+    assert samples.sample_count and not ctx.plugin("pcss").parameter("filter_samples").sample_count
+    with antumbra.Targets(ctx, SIZE, SIZE) as targets:
+        frame = targets.frame(view, projection)
+        planner = ctx.create_planner()
+        [best] = planner.plan(scene, frame, "exact", lights=[panel])
+        assert (best.technique, best.params["samples"]) == ("arealight", 256.0)
+        # The declared defaults' prediction is the floor's over 0.7: a target just above it
+        # is met by the cheapest configuration at the defaults' own error.
+        declared = best.predicted_error / 0.7
+        [met] = planner.plan(scene, frame, "max_error", lights=[panel], max_mae=declared * 1.001)
+        assert met.params.get("samples", 16.0) == 16.0 and met.predicted_error == pytest.approx(declared)
+        assert met.predicted_ms < best.predicted_ms
+        # Between the floor and the defaults: 64 samples, (64 / 16)^-0.2 = 0.758 of the defaults.
+        [more] = planner.plan(scene, frame, "max_error", lights=[panel], max_mae=declared * 0.76)
+        assert (more.technique, more.params["samples"]) == ("arealight", 64.0)
+        assert more.predicted_error == pytest.approx(declared * 4.0 ** -0.2)
+        # Below the floor nothing is predicted within: the most accurate, reported unmet.
+        [over] = planner.plan(scene, frame, "max_error", lights=[panel], max_mae=best.predicted_error * 0.99)
+        assert (over.technique, over.params["samples"]) == ("arealight", 256.0)
+        assert "no configuration within the target" in planner.report["lights"][0]["why"]
+        [tiny] = planner.plan(scene, frame, "max_error", lights=[lights["tiny"]], max_mae=0.001)
+        assert tiny.hard_by_penumbra and tiny.params.get("samples", 16.0) == 16.0
+
+
 def test_soft_error_follows_the_penumbra_on_screen(ctx: antumbra.Context, tmp_path: Path) -> None:
     """A calibration measured at some penumbra coverages (penumbra_screen) predicts a soft
     light's error from its own coverage: interpolated between the coverages measured (on
