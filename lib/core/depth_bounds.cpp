@@ -107,16 +107,31 @@ DepthTiles DepthBounds::reduce(antumbra_context& ctx, const antumbra_frame_desc&
     return out;
 }
 
-bool sphere_meets_visible_depth(const DepthTiles& tiles, const antumbra_frame_desc& frame, const double centre[3],
-                                double radius) {
-    if (!tiles.valid) return true;
+namespace {
+
+cull::Box transformed(const cull::Box& b, const glm::dmat4& m) {
+    cull::Box out;
+    for (int k = 0; k < 8; ++k) {
+        const glm::dvec4 p = m * glm::dvec4(b.lo[0] + (k & 1) * (b.hi[0] - b.lo[0]),
+                                            b.lo[1] + ((k >> 1) & 1) * (b.hi[1] - b.lo[1]),
+                                            b.lo[2] + ((k >> 2) & 1) * (b.hi[2] - b.lo[2]), 1.0);
+        out.add(std::array<double, 3>{p.x, p.y, p.z});
+    }
+    return out;
+}
+
+}  // namespace
+
+VisibleDepth::VisibleDepth(const DepthTiles& tiles, const antumbra_frame_desc& frame) {
+    if (!tiles.valid) return;
     const glm::dmat4 view = glm::make_mat4(frame.view);
+    const glm::dmat4 inverse_view = glm::inverse(view);
+    std::memcpy(view_, glm::value_ptr(view), sizeof view_);
+    std::memcpy(inverse_view_, glm::value_ptr(inverse_view), sizeof inverse_view_);
     const glm::dmat4 inverse_projection = glm::inverse(glm::make_mat4(frame.projection));
-    const glm::dvec3 c = glm::dvec3(view * glm::dvec4(centre[0], centre[1], centre[2], 1.0));
     const bool zero_to_one = frame.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
     // A margin over float rounding of the stored depth (24-bit and 32-bit float buffers).
     const double slack = 4.0 / double(1 << 24);
-    const double reach = radius * (1.0 + 1e-6) + 1e-9;
     const double width = frame.viewport[2], height = frame.viewport[3];
     for (int row = 0; row < tiles.rows; ++row)
         for (int column = 0; column < tiles.columns; ++column) {
@@ -127,24 +142,41 @@ bool sphere_meets_visible_depth(const DepthTiles& tiles, const antumbra_frame_de
             const double y[2] = {2.0 * row * DepthTiles::kTile / height - 1.0,
                                  std::min(1.0, 2.0 * (row + 1) * DepthTiles::kTile / height - 1.0)};
             const double d[2] = {std::max(0.0, double(tiles.lo[t]) - slack), std::min(1.0, double(tiles.hi[t]) + slack)};
-            glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-            bool bounded = true;
-            for (int k = 0; k < 8 && bounded; ++k) {
+            cull::Box box;
+            for (int k = 0; k < 8; ++k) {
                 const double z = zero_to_one ? d[(k >> 2) & 1] : 2.0 * d[(k >> 2) & 1] - 1.0;
                 const glm::dvec4 p = inverse_projection * glm::dvec4(x[k & 1], y[(k >> 1) & 1], z, 1.0);
-                if (!(std::abs(p.w) > 1e-12)) {
-                    bounded = false;  // a depth at infinity (an infinite far plane's background)
-                    break;
-                }
+                if (!(std::abs(p.w) > 1e-12)) return;  // a depth at infinity: no bounds at all
                 const glm::dvec3 q = glm::dvec3(p) / p.w;
-                lo = glm::min(lo, q);
-                hi = glm::max(hi, q);
+                box.add(std::array<double, 3>{q.x, q.y, q.z});
             }
-            if (!bounded) return true;
-            const glm::dvec3 nearest = glm::clamp(c, lo, hi);
-            if (glm::length(c - nearest) <= reach) return true;
+            tiles_.push_back(box);
+            all_.add(box);
         }
+    bounded_ = true;
+}
+
+bool VisibleDepth::meets_sphere(const double centre[3], double radius) const {
+    if (!bounded_) return true;
+    const glm::dvec3 c = glm::dvec3(glm::make_mat4(view_) * glm::dvec4(centre[0], centre[1], centre[2], 1.0));
+    const double reach = radius * (1.0 + 1e-6) + 1e-9;
+    for (const cull::Box& b : tiles_) {
+        const glm::dvec3 nearest = glm::clamp(c, glm::dvec3(b.lo[0], b.lo[1], b.lo[2]), glm::dvec3(b.hi[0], b.hi[1], b.hi[2]));
+        if (glm::length(c - nearest) <= reach) return true;
+    }
     return false;
+}
+
+cull::Box VisibleDepth::visible_part(const cull::Box& world) const {
+    if (!bounded_ || world.empty()) return world;
+    const cull::Box in_view = transformed(world, glm::make_mat4(view_));
+    if (!in_view.meets(all_)) return {};
+    cull::Box seen;  // view space: around the box's overlap with each tile it meets
+    for (const cull::Box& b : tiles_)
+        if (in_view.meets(b)) seen.add(in_view.clipped(b));
+    if (seen.empty()) return {};
+    // Back to world space, and never beyond the box itself (the round trip only grows it).
+    return transformed(seen, glm::make_mat4(inverse_view_)).clipped(world);
 }
 
 }  // namespace antumbra::core

@@ -4,6 +4,7 @@
 // sees. The frustum alone cannot: a receiver box in view may be hidden behind a wall.
 #pragma once
 
+#include "core/cull_geometry.hpp"
 #include "core/internal.hpp"
 #include "gl/objects.hpp"
 
@@ -37,11 +38,31 @@ private:
     std::string error_;
 };
 
-// Whether a sphere (world space) may hold a surface point the camera sees: false only when,
-// for every tile, the sphere misses the box around the tile's pixel frustum between its
-// depth bounds (view space). Conservative: tiles with a bound at infinity (an infinite far
-// plane's background) always may.
-bool sphere_meets_visible_depth(const DepthTiles& tiles, const antumbra_frame_desc& frame, const double centre[3],
-                                double radius);
+// Where the camera may see a surface: per tile, the view-space box around the tile's pixel
+// frustum between its depth bounds (widened for the depth's rounding). Made once per plan
+// from the tiles; every test is conservative and answers "may" without bounds, or when a
+// tile reaches infinity (an infinite far plane's background).
+class VisibleDepth {
+public:
+    VisibleDepth() = default;
+    VisibleDepth(const DepthTiles& tiles, const antumbra_frame_desc& frame);
+    bool bounded() const { return bounded_; }
+
+    // Whether a sphere (world space) may hold a visible surface point: false only when it
+    // misses every tile's box.
+    bool meets_sphere(const double centre[3], double radius) const;
+
+    // The part of a world box that may hold a visible surface point, as a world box: around
+    // the box's intersections with the tiles' boxes (each taken back to world space); empty
+    // when it meets none. Without bounds, the box itself.
+    cull::Box visible_part(const cull::Box& world) const;
+
+private:
+    bool bounded_ = false;
+    double view_[16] = {};
+    double inverse_view_[16] = {};
+    std::vector<cull::Box> tiles_;  // view space
+    cull::Box all_;                 // around every tile's box
+};
 
 }  // namespace antumbra::core

@@ -16,6 +16,10 @@
 #include <string>
 #include <vector>
 
+namespace antumbra::core {
+class VisibleDepth;  // depth_bounds.hpp
+}
+
 struct antumbra_plugin {
     antumbra_context* context = nullptr;
     void* library = nullptr;          // dlopen handle
@@ -119,6 +123,9 @@ struct antumbra_technique {
     // cannot see (a light hidden behind every visible surface by the depth buffer's bounds),
     // handled as `culling` handles any skip.
     antumbra_skip_reason forced_skip = ANTUMBRA_SKIP_NONE;
+    // Set by the planner around one render with ANTUMBRA_PLAN_DEPTH_BOUNDS: where the camera
+    // may see a surface, so the render path's culling marks receivers it hides (cull_light).
+    const antumbra::core::VisibleDepth* visible_depth = nullptr;
     uint64_t gpu_memory_bytes = 0;     // as the plugin last reported (for calls it is not asked)
 };
 

@@ -2,6 +2,7 @@
 #include "core/light_culling.hpp"
 
 #include "core/cull_geometry.hpp"
+#include "core/depth_bounds.hpp"
 #include "core/scene_bounds.hpp"
 
 #include <algorithm>
@@ -33,7 +34,7 @@ uint64_t mix(uint64_t h, uint64_t v) {
 }  // namespace
 
 LightCull cull_light(const antumbra_scene_data& scene, const antumbra_plugin_light_desc& light, const double view[16],
-                     const double projection[16], uint32_t depth_range) {
+                     const double projection[16], uint32_t depth_range, const VisibleDepth* depth) {
     LightCull out;
     const Box world = Box::of(scene.world_min, scene.world_max);
     const cull::Reach reach = cull::Reach::of(light, world);
@@ -61,6 +62,13 @@ LightCull cull_light(const antumbra_scene_data& scene, const antumbra_plugin_lig
         if (reach.bounded) b = b.clipped(reach.bounds);
         if (frustum.bounded) b = b.clipped(frustum.bounds);
         if (b.empty() || !frustum.meets(b) || !reach.meets(b)) continue;
+        if (depth) {
+            b = depth->visible_part(b);
+            if (b.empty()) {
+                out.hidden_receivers.push_back(i);
+                continue;
+            }
+        }
         receivers.push_back({i, b});
     }
     out.visible_receivers = static_cast<uint32_t>(receivers.size());
@@ -102,6 +110,8 @@ void build_light_view(const antumbra_scene_data& scene, uint64_t mesh_generation
     for (uint32_t i : cull.in_reach) {
         const antumbra_instance_data& d = scene.instances[i];
         out.instances.push_back(d);
+        if (std::find(cull.hidden_receivers.begin(), cull.hidden_receivers.end(), i) != cull.hidden_receivers.end())
+            out.instances.back().flags |= ANTUMBRA_INSTANCE_NO_RECEIVE;
         h = mix(h, d.id);
         h = mix(h, d.flags);
         h = mix(h, d.mesh_index);

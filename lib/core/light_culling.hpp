@@ -23,6 +23,8 @@
 
 namespace antumbra::core {
 
+class VisibleDepth;  // depth_bounds.hpp
+
 struct LightCull {
     antumbra_skip_reason reason = ANTUMBRA_SKIP_NONE;
     uint32_t visible_receivers = 0;  // receivers in view and in reach
@@ -32,11 +34,17 @@ struct LightCull {
     std::vector<uint32_t> in_reach;  // indices into scene.instances meeting the reach
     std::vector<cull::Box> receiver_boxes;  // the visible receivers, clipped to view and reach
     std::vector<uint32_t> shadowing;        // indices of the casters standing in their shafts
+    // Receivers in view and reach of which the depth buffer's bounds show no part: behind
+    // every surface the camera sees (only with `depth`).
+    std::vector<uint32_t> hidden_receivers;
 };
 
-// Decides for one light and camera. Pure CPU, no GL.
+// Decides for one light and camera. Pure CPU, no GL. With `depth` (the planner's
+// ANTUMBRA_PLAN_DEPTH_BOUNDS), a visible receiver is only the part of its box the depth
+// buffer's tiles may show (VisibleDepth::visible_part), and one with no such part is hidden:
+// so the shafts, and the skips they decide, are to what the camera sees.
 LightCull cull_light(const antumbra_scene_data& scene, const antumbra_plugin_light_desc& light, const double view[16],
-                     const double projection[16], uint32_t depth_range);
+                     const double projection[16], uint32_t depth_range, const VisibleDepth* depth = nullptr);
 
 // A skipped light under ANTUMBRA_CULLING_REACH goes to the plugin as a light that casts no
 // shadow, under another generation: the technique's own cheapest path writes its exact
@@ -48,7 +56,10 @@ inline void as_reach_only(antumbra_plugin_light& light) {
 
 // The scene as one light's passes see it: only the instances in its reach, bounds
 // recomputed, and a geometry generation that changes exactly when one of those instances
-// (or a mesh) changes, so moving an instance elsewhere keeps this light's cache.
+// (or a mesh) changes, so moving an instance elsewhere keeps this light's cache. A hidden
+// receiver (cull.hidden_receivers) is marked ANTUMBRA_INSTANCE_NO_RECEIVE, so what a plugin
+// culls by the visible receivers (cube faces, a directional fit) leaves it out; it still
+// casts. The generation hashes the instance's own flags: the marking changes no map.
 struct LightSceneView {
     std::vector<antumbra_instance_data> instances;
     antumbra_scene_data data{};

@@ -225,7 +225,7 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
         if (depth_bounds)
             if (antumbra_status st = antumbra::core::require_own_gl(ctx, fn)) return st;
         // The host's depth per screen tile, reduced once per plan when a light needs it.
-        antumbra::core::DepthTiles depth_tiles;
+        planner->visible_depth = antumbra::core::VisibleDepth();
         bool depth_reduced = false;
 
         std::vector<PlannedEntry> plan;
@@ -241,16 +241,24 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
             const antumbra_plugin_light pl = antumbra::core::plugin_light(light->desc, light->id, light->generation);
             antumbra::core::LightCull cull =
                 antumbra::core::cull_light(view, pl.desc, frame->view, frame->projection, frame->depth_range);
-            // Visible receivers by the depth buffer's bounds: a ranged light whose reach meets
-            // receiver boxes in the frustum but no surface the camera sees (behind a wall).
+            // Visible receivers by the depth buffer's bounds: only the parts of receiver boxes
+            // the camera may see, so a light whose reach or shafts meet only receivers hidden
+            // behind a wall is skipped; and a ranged light whose reach sphere meets no
+            // surface the camera sees.
             const antumbra::core::cull::Reach reach = antumbra::core::cull::Reach::of(pl.desc, {});
-            if (depth_bounds && cull.reason == ANTUMBRA_SKIP_NONE && reach.bounded) {
+            if (depth_bounds && cull.reason == ANTUMBRA_SKIP_NONE) {
                 if (!depth_reduced) {
-                    depth_tiles = planner->depth_bounds.reduce(ctx, *frame);
+                    planner->visible_depth = antumbra::core::VisibleDepth(planner->depth_bounds.reduce(ctx, *frame), *frame);
                     depth_reduced = true;
                 }
+                const antumbra::core::VisibleDepth& seen = planner->visible_depth;
+                if (seen.bounded()) {
+                    cull = antumbra::core::cull_light(view, pl.desc, frame->view, frame->projection, frame->depth_range,
+                                                      &seen);
+                    pe.hidden_by_depth = cull.reason != ANTUMBRA_SKIP_NONE;
+                }
                 const double radius = 0.5 * (reach.bounds.hi[0] - reach.bounds.lo[0]);
-                if (!antumbra::core::sphere_meets_visible_depth(depth_tiles, *frame, pl.desc.position, radius)) {
+                if (cull.reason == ANTUMBRA_SKIP_NONE && reach.bounded && !seen.meets_sphere(pl.desc.position, radius)) {
                     cull.reason = ANTUMBRA_SKIP_OUT_OF_VIEW;
                     pe.hidden_by_depth = true;
                 }
@@ -282,7 +290,7 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
                 pe.entry.predicted_error = 0.0;
                 pe.entry.hard_by_penumbra = 0;
                 pe.why = std::string("skipped: ") + antumbra_skip_reason_name(cull.reason) +
-                         (pe.hidden_by_depth ? " (its reach meets no surface the camera sees: depth-buffer bounds)" : "");
+                         (pe.hidden_by_depth ? " (by the depth-buffer bounds: its reach or shafts meet no surface the camera sees)" : "");
                 pe.reuse_key = reuse_key(pe, *light, view_generation, *frame);
                 c.clear();  // nothing to choose
             }
@@ -440,9 +448,12 @@ ANTUMBRA_API antumbra_status antumbra_plan_execute(antumbra_planner* planner, an
             antumbra_stats stats{};
             stats.struct_size = sizeof stats;
             stats.flags = stats_flags;
-            t->forced_skip = pe.hidden_by_depth ? ANTUMBRA_SKIP_OUT_OF_VIEW : ANTUMBRA_SKIP_NONE;
+            t->forced_skip = ANTUMBRA_SKIP_NONE;
+            if (pe.hidden_by_depth) t->forced_skip = e.skip_reason;
+            t->visible_depth = &planner->visible_depth;
             const antumbra_status rendered = antumbra_technique_render(t, scene, e.light, &f, &stats);
             t->forced_skip = ANTUMBRA_SKIP_NONE;
+            t->visible_depth = nullptr;
             if (rendered != ANTUMBRA_OK) return rendered;
             e.executed = 1;
             e.cached = stats.cached;

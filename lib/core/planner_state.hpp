@@ -52,6 +52,9 @@ struct PlanInputs {
 struct antumbra_planner {
     antumbra_context* context = nullptr;
     antumbra::core::DepthBounds depth_bounds;  // its GL objects go with the planner
+    // The current plan's depth-buffer bounds (unbounded without ANTUMBRA_PLAN_DEPTH_BOUNDS),
+    // handed to its renders at execute.
+    antumbra::core::VisibleDepth visible_depth;
     antumbra::core::plan::Model model;
     antumbra_plan_policy policy{};
     antumbra_scene* scene = nullptr;     // the scene of the current plan

@@ -156,8 +156,8 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
     antumbra::core::LightSceneView light_scene;
     antumbra_skip_reason skipped = ANTUMBRA_SKIP_NONE;
     if (light_data && technique->culling != ANTUMBRA_CULLING_OFF) {
-        const antumbra::core::LightCull cull = antumbra::core::cull_light(*scene_view, light_view.desc, frame->view,
-                                                                          frame->projection, frame->depth_range);
+        const antumbra::core::LightCull cull = antumbra::core::cull_light(
+            *scene_view, light_view.desc, frame->view, frame->projection, frame->depth_range, technique->visible_depth);
         skipped = cull.reason != ANTUMBRA_SKIP_NONE ? cull.reason : technique->forced_skip;
         if (skipped != ANTUMBRA_SKIP_NONE && technique->culling != ANTUMBRA_CULLING_REACH) {
             if (render && technique->culling == ANTUMBRA_CULLING_WRITE_ONE)
@@ -170,7 +170,7 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
             return ANTUMBRA_OK;
         }
         if (skipped != ANTUMBRA_SKIP_NONE) antumbra::core::as_reach_only(light_view);
-        if (!cull.all_in_reach) {
+        if (!cull.all_in_reach || !cull.hidden_receivers.empty()) {
             antumbra::core::build_light_view(*scene_view, scene->mesh_generation, cull, light_scene);
             scene_view = &light_scene.data;
         }

@@ -12,7 +12,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <set>
+#include <string>
+#include <vector>
 
 using namespace shadowtest;
 
@@ -286,4 +291,93 @@ TEST_CASE("the planner's depth bounds skip a light behind every visible surface 
     gl.BindTextureUnit(0, 0);
     gl.DeleteBuffers(1, &host_buffer);
     gl.DeleteTextures(1, &host_texture);
+}
+
+namespace {
+
+std::vector<float> read_red(const GladGLContext& gl, GLuint texture, int width, int height) {
+    std::vector<float> red(size_t(width) * size_t(height));
+    gl.GetTextureImage(texture, 0, GL_RED, GL_FLOAT, GLsizei(red.size() * sizeof(float)), red.data());
+    return red;
+}
+
+}  // namespace
+
+TEST_CASE("the planner's depth bounds drop the cube faces that see only receivers hidden from the camera",
+          "[culling][depth_bounds]") {
+    // A wall filling the view; behind it a point light. The ground and a cube behind the
+    // wall are in the camera's frustum but hidden by the wall: with the depth bounds both are
+    // marked not receiving for the light's passes, and cubemap's face culling leaves undrawn
+    // the faces only they reach: -z (the cube, the ground behind the light) and -y (the
+    // ground below it). The wall's box, clipped to the camera's frustum, still reaches +z,
+    // +y, +x and -x.
+    Scene s;
+    const uint32_t ground = s.add_mesh(antumbra::host::make_plane(10.0));
+    const uint32_t wall = s.add_mesh(antumbra::host::make_box({3.0, 2.0, 0.1}));
+    const uint32_t cube = s.add_mesh(antumbra::host::make_box({0.25, 0.25, 0.25}));
+    s.add_instance(ground, glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    s.add_instance(wall, glm::translate(glm::dmat4(1.0), {0.0, 2.0, 0.0}), glm::vec3(0.7f), "wall");
+    s.add_instance(cube, glm::translate(glm::dmat4(1.0), {0.0, 1.0, -2.5}), glm::vec3(0.7f), "cube");
+    s.lights.push_back(point_light({0.0, 1.0, -1.0}, 3.0));
+    World world(std::move(s));
+    const Camera cam = look_camera({0.0, 1.5, 2.5}, {0.0, 1.5, 0.0}, 96);
+    Gl& g = Gl::get();
+    const GladGLContext& gl = g.gl();
+    antumbra::host::GBuffer gbuffer(gl, cam.width, cam.height);
+    world.renderer().draw_gbuffer(gbuffer, cam);
+    const antumbra_frame_desc frame = gbuffer.frame(cam);
+
+    // The six-face mask: cubemap alone, face culling off.
+    Technique six("cubemap");
+    six.set("face_culling", 0.0);
+    REQUIRE(antumbra_technique_render(six.get(), world.handle(), world.light(0), &frame, nullptr) == ANTUMBRA_OK);
+    const std::vector<float> expected = read_red(gl, gbuffer.visibility(), cam.width, cam.height);
+
+    // A model that makes cubemap (six passes: one pass per face drawn) the planner's choice.
+    const std::string model = (std::filesystem::temp_directory_path() / "antumbra-depth-bounds-faces.json").string();
+    std::ofstream(model) << R"({"format": "antumbra-calibration/1", "unshadowed_ms": 1.0, "techniques": [
+        {"technique": "cubemap", "light": "point", "params": {"fill": 0}, "cost_ratio": 1.1, "misclassified": 0}]})";
+    antumbra_planner_desc desc{};
+    desc.struct_size = sizeof desc;
+    desc.calibration_path = model.c_str();
+    antumbra_planner* planner = nullptr;
+    REQUIRE(antumbra_planner_create(g.context(), &desc, &planner) == ANTUMBRA_OK);
+    GLuint output = 0;
+    gl.CreateTextures(GL_TEXTURE_2D, 1, &output);
+    gl.TextureStorage2D(output, 1, GL_R32F, cam.width, cam.height);
+    const antumbra_light light = world.light(0);
+    auto planned = [&](uint32_t flags) {
+        antumbra_plan_policy policy{};
+        policy.struct_size = sizeof policy;
+        policy.kind = ANTUMBRA_POLICY_MAX_ERROR;
+        policy.flags = flags | ANTUMBRA_PLAN_NO_REUSE;
+        REQUIRE(antumbra_plan(planner, world.handle(), &light, 1, &frame, &policy) == ANTUMBRA_OK);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, gbuffer.framebuffer());
+        const auto before = gl_state(gl);
+        const antumbra_status st = antumbra_plan_execute(planner, world.handle(), &frame, &output, 0);
+        INFO(antumbra_get_error_message(g.context()));
+        REQUIRE(st == ANTUMBRA_OK);
+        check_gl_state_unchanged(gl, before);
+        CHECK(gl.GetError() == GL_NO_ERROR);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+        antumbra_plan_entry e{};
+        e.struct_size = sizeof e;
+        REQUIRE(antumbra_plan_get_entry(planner, 0, &e) == ANTUMBRA_OK);
+        CHECK(e.action == uint32_t(ANTUMBRA_PLAN_RUN));
+        antumbra_plugin* cubemap = nullptr;
+        REQUIRE(antumbra_plugin_find(g.context(), "cubemap", &cubemap) == ANTUMBRA_OK);
+        CHECK(e.plugin == cubemap);
+        return e.pass_count;
+    };
+    // The frustum alone: the ground and the cube behind the wall are visible receivers, so
+    // all six faces are drawn (six face passes and the resolve).
+    CHECK(planned(0) == 7u);
+    CHECK(read_red(gl, output, cam.width, cam.height) == expected);
+    // With the depth bounds -z and -y are not drawn, and the mask is the six faces' bit for bit.
+    CHECK(planned(ANTUMBRA_PLAN_DEPTH_BOUNDS) == 5u);
+    CHECK(read_red(gl, output, cam.width, cam.height) == expected);
+
+    antumbra_planner_destroy(planner);
+    gl.DeleteTextures(1, &output);
+    std::remove(model.c_str());
 }
