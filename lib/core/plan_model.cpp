@@ -187,7 +187,8 @@ ModelEntry scaled_along(const ModelEntry& base, const antumbra_param_info& p, do
     if (e.misclassified >= 0.0) e.misclassified = std::min(1.0, e.misclassified * error_scale);
     if (e.mae >= 0.0) e.mae = std::min(1.0, e.mae * error_scale);
     if (e.mae_per_coverage >= 0.0) e.mae_per_coverage *= error_scale;
-    e.cost_ratio = 1.0 + (base.cost_ratio - 1.0) * std::pow(ratio, kSampleCountCostExponent);
+    e.cost_ratio = 1.0 + (base.cost_ratio - 1.0) *
+                             std::pow(ratio, ratio >= 1.0 ? kSampleCountCostExponent : kFewerSamplesCostExponent);
     e.cached_ratio = 1.0 + 0.25 * (e.cost_ratio - 1.0);
     return e;
 }

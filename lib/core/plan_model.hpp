@@ -46,29 +46,33 @@ struct Model {
 std::string load_calibration(const std::string& path, Model& out, bool& not_found);
 
 // The defaults' soft error of a fractional technique on an area light, as a density: MAE
-// per unit of penumbra coverage (penumbra_screen_fraction). Re-derived in session 5 (the
-// silhouette-traced coverage, the current techniques) the way a calibration is: the worst
-// view of the shipped fractional techniques at their default parameters on the built-in
-// bench scene's rect and sphere lights (a quarter of the scene's radius, 160x96, two views):
-// pcss 0.133 on the rect, arealight 0.141 on the sphere (docs/planner.md). It stands at
-// the rect light's mean coverage, 0.216 (0.233 front, 0.199 side), so the default MAE there
-// is 0.03; below it the error is not known to shrink, beyond it it grows in proportion.
-constexpr double kDefaultMaePerCoverage = 0.14;
-constexpr double kDefaultPenumbraScreen = 0.216;
+// per unit of penumbra coverage (penumbra_screen_fraction). Re-derived in session 6 (the
+// coverage as a union over the screen, the regenerated calibration) the way a calibration
+// is: the worst view of the shipped fractional techniques at their default parameters on
+// the built-in bench scene's rect and sphere lights (size 1, 160x96, two views): pcss 0.221
+// on the sphere, arealight 0.220 on the sphere, pcss 0.186 and arealight 0.116 on the rect
+// (docs/planner.md). It stands at the rect light's mean coverage, 0.171 (0.204 front, 0.137
+// side), so the default MAE there is 0.0375; below it the error is not known to shrink,
+// beyond it it grows in proportion.
+constexpr double kDefaultMaePerCoverage = 0.22;
+constexpr double kDefaultPenumbraScreen = 0.171;
 
 // The defaults along a sample count (a parameter the plugin flags ANTUMBRA_PARAM_SAMPLE_COUNT),
-// for a value v against the declared default d: the error times (v / d)^-0.2 above d, never
-// below 0.7 of the default's, and times (d / v)^0.56 below d; the added cost (cost_ratio - 1)
-// times v / d. Derived in session 6 from this machine's calibration (arealight's samples
-// 1-256 on the bench's rect and sphere lights at three sizes, the worst view's MAE per unit
-// of coverage, log-log; docs/planner.md): the exponent above is the smallest gain of the
-// first step (16 -> 64), the floor the least gain seen at all (16 -> 256: the sampling error
-// is gone, the per-sample maps' error is left), the exponent below the steepest loss
-// (16 -> 1), the cost exponent the measured 0.97-1.05.
-constexpr double kMoreSamplesErrorExponent = 0.2;
-constexpr double kMoreSamplesErrorFloor = 0.7;
-constexpr double kFewerSamplesErrorExponent = 0.56;
+// for a value v against the declared default d: above d the error times (v / d)^-0.044,
+// never below 0.91 of the default's, and the added cost (cost_ratio - 1) times v / d; below
+// d the error times (d / v)^0.66 and the added cost times (v / d)^0.8. Derived in session 6
+// from this machine's calibration (arealight's samples 1-256 against its default 16 on the
+// bench's rect and sphere lights at sizes 0.3, 1 and 3; the worst view's MAE per unit of
+// coverage, log-log; docs/planner.md), each the least favourable case: the gain of the
+// first step up is the smallest seen (0.941 at 64, the narrow rect, whose error is in its
+// edges, not its sampling), the floor the smallest gain at 256 (0.913, the same light), the
+// loss below the steepest (6.2x at 1 sample, the wide rect); the costs as measured (4.0x
+// and 16.3x above, 0.11x at 1 and 0.36x at 4: a fixed part does not shrink).
+constexpr double kMoreSamplesErrorExponent = 0.044;
+constexpr double kMoreSamplesErrorFloor = 0.91;
+constexpr double kFewerSamplesErrorExponent = 0.66;
 constexpr double kSampleCountCostExponent = 1.0;
+constexpr double kFewerSamplesCostExponent = 0.8;
 
 // The entry a technique gets without calibration, from its declared flags (the numbers
 // are docs/planner.md's "defaults" table).

@@ -96,6 +96,80 @@ struct ViewSpan {
         }
         return t0 < t1;
     }
+
+    // Normalised device coordinates of a point in front of the camera.
+    glm::dvec2 ndc(const glm::dvec3& at) const {
+        const glm::dvec4 c = view_projection * glm::dvec4(at, 1.0);
+        const double w = std::abs(c.w) > 1e-12 ? c.w : 1e-12;
+        return {c.x / w, c.y / w};
+    }
+};
+
+// The penumbrae of one light as a union over the screen (session 6): a coarse grid over
+// normalised device coordinates. Each band's area is splatted along its shadow segment on
+// screen (squares about as wide as the band, so a band alone counts its own area, as the
+// sum did); then per cell the bands are united as if placed independently within it,
+// 1 - prod(1 - a_i) for the fractions a_i of the cell each covers. Bands of neighbouring
+// casters (a city's blocks) that fall on the same part of the screen so count less than
+// their sum, and never more than the cell.
+class CoverageGrid {
+public:
+    static constexpr int kCells = 48;
+
+    // A band covering `fraction` of the view along the screen segment p -> q.
+    void add_band(const glm::dvec2& p, const glm::dvec2& q, double fraction) {
+        if (!(fraction > 0.0)) return;
+        const double area = 4.0 * fraction;  // the view is 2 x 2 in these coordinates
+        const double length = glm::length(q - p);
+        const double cell = 2.0 / kCells;
+        const double thickness = length > 1e-12 ? area / length : std::sqrt(area);
+        // Samples a cell apart (half a cell for a band thinner than that), each a square as
+        // wide as the band carrying its share of the area: a thick band's squares overlap
+        // to cover it once, a thin one's each fall in about one cell.
+        const double spacing = std::clamp(thickness, 0.5 * cell, cell);
+        const int samples = int(std::clamp(std::ceil(length / spacing), 1.0, 4096.0));
+        band_.clear();
+        for (int i = 0; i < samples; ++i) splat(p + (q - p) * ((i + 0.5) / samples), thickness, area / samples);
+        // The band's parts within one cell add up (they do not overlap); bands unite.
+        std::sort(band_.begin(), band_.end());
+        for (size_t i = 0; i < band_.size();) {
+            double a = 0.0;
+            size_t j = i;
+            for (; j < band_.size() && band_[j].first == band_[i].first; ++j) a += band_[j].second;
+            double& c = cells_[band_[i].first];
+            c = 1.0 - (1.0 - c) * (1.0 - std::min(1.0, a));
+            i = j;
+        }
+    }
+
+    double covered() const {
+        double sum = 0.0;
+        for (double c : cells_) sum += c;
+        return sum / double(kCells * kCells);
+    }
+
+private:
+    // Adds to band_ the fraction of each cell a square of `side` at `centre` carrying
+    // `share` of the area covers.
+    void splat(const glm::dvec2& centre, double side, double share) {
+        const double cell = 2.0 / kCells;
+        const double lo_x = centre.x - 0.5 * side, hi_x = centre.x + 0.5 * side;
+        const double lo_y = centre.y - 0.5 * side, hi_y = centre.y + 0.5 * side;
+        const int x0 = std::max(0, int(std::floor((lo_x + 1.0) / cell)));
+        const int x1 = std::min(kCells - 1, int(std::floor((hi_x + 1.0) / cell)));
+        const int y0 = std::max(0, int(std::floor((lo_y + 1.0) / cell)));
+        const int y1 = std::min(kCells - 1, int(std::floor((hi_y + 1.0) / cell)));
+        const double density = share / (side * side) / (cell * cell);  // cell areas per unit area
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                const double ox = std::min(hi_x, -1.0 + (x + 1) * cell) - std::max(lo_x, -1.0 + x * cell);
+                const double oy = std::min(hi_y, -1.0 + (y + 1) * cell) - std::max(lo_y, -1.0 + y * cell);
+                if (ox > 0.0 && oy > 0.0) band_.push_back({size_t(y) * kCells + size_t(x), density * ox * oy});
+            }
+    }
+
+    std::array<double, kCells * kCells> cells_{};
+    std::vector<std::pair<size_t, double>> band_;  // the band being added: (cell, fraction)
 };
 
 // Where the ray from the light's centre through `through` (a point of a caster, at distance
@@ -179,12 +253,12 @@ std::vector<glm::dvec3> silhouette_corners(const glm::dvec3& centre, const cull:
 // silhouette edge's shadow (the segment between its corners' shadow points) is a band of
 // the mean width, counted by its part inside the view over the area the view spans there.
 // A corner whose ray meets no receiver takes its neighbour's distance along its own ray.
-// -1 when the silhouette gives no shadow point at all.
-double silhouette_coverage(const glm::dvec3& centre, const cull::Box& caster, double size, double radius,
-                           const std::vector<cull::Box>& receivers, const ViewSpan& view) {
+// The bands go into `grid`; false when the silhouette gives no shadow point at all.
+bool silhouette_coverage(const glm::dvec3& centre, const cull::Box& caster, double size, double radius,
+                         const std::vector<cull::Box>& receivers, const ViewSpan& view, CoverageGrid& grid) {
     const std::vector<glm::dvec3> corners = silhouette_corners(centre, caster);
     const size_t n = corners.size();
-    if (n < 2) return -1.0;
+    if (n < 2) return false;
     const double tolerance = 1e-9 * (glm::length(corners[0] - centre) + caster.diagonal());
     std::vector<ShadowPoint> shadow(n);
     std::vector<bool> found(n);
@@ -193,8 +267,7 @@ double silhouette_coverage(const glm::dvec3& centre, const cull::Box& caster, do
         found[k] = shadow_point(centre, corners[k], size, radius, receivers, tolerance, shadow[k]);
         any = any || found[k];
     }
-    if (!any) return -1.0;
-    double covered = 0.0;
+    if (!any) return false;
     for (size_t k = 0; k < n; ++k) {
         const size_t j = (k + 1) % n;
         if (!found[k] && !found[j]) continue;
@@ -214,9 +287,10 @@ double silhouette_coverage(const glm::dvec3& centre, const cull::Box& caster, do
         if (!view.clip(a.at, b.at, t0, t1)) continue;
         const glm::dvec3 mid = a.at + (b.at - a.at) * (0.5 * (t0 + t1));
         const double length = glm::length(b.at - a.at) * (t1 - t0);
-        covered += length * 0.5 * (a.width + b.width) / view.area_at(mid);
+        grid.add_band(view.ndc(a.at + (b.at - a.at) * t0), view.ndc(a.at + (b.at - a.at) * t1),
+                      length * 0.5 * (a.width + b.width) / view.area_at(mid));
     }
-    return std::min(1.0, covered);
+    return true;
 }
 
 }  // namespace
@@ -234,15 +308,13 @@ double penumbra_screen_fraction(const antumbra_scene_data& scene, const antumbra
     span.aspect = std::abs(p[0][0]) > 0.0 ? span.focal / std::abs(p[0][0]) : 1.0;
     span.orthographic = p[3][3] == 1.0 && p[2][3] == 0.0;
     if (!(span.focal > 0.0)) return 0.0;
-    double covered = 0.0;
+    CoverageGrid grid;
     int estimated = 0;
     for (uint32_t i : cull.shadowing) {
         const antumbra_instance_data& d = scene.instances[i];
         const cull::Box caster = cull::Box::of(d.world_min, d.world_max);
-        const double traced = silhouette_coverage(centre, caster, size, radius, cull.receiver_boxes, span);
-        if (traced >= 0.0) {
+        if (silhouette_coverage(centre, caster, size, radius, cull.receiver_boxes, span, grid)) {
             ++estimated;
-            covered += traced;
             continue;
         }
         // No silhouette (the light beside or inside the box's extent, or no silhouette ray
@@ -271,13 +343,15 @@ double penumbra_screen_fraction(const antumbra_scene_data& scene, const antumbra
         ++estimated;
         const double width = size * (dr - dc) / dc;
         const double outline = caster.diagonal() * dr / dc;
-        covered += std::min(1.0, width * outline / span.area_at(at));
+        // Counted where its one point falls, held inside the view (it may lie beside it).
+        const glm::dvec2 spot = glm::clamp(span.ndc(at), glm::dvec2(-1.0), glm::dvec2(1.0));
+        grid.add_band(spot, spot, std::min(1.0, width * outline / span.area_at(at)));
     }
     // Casters stand in visible receivers' shafts (the light is not skipped) but no ray gave
     // an estimate: the coverage is not known, so the worst (the plan check's city camera at
     // the end of the scenario's path had 0 here and pcss measured MAE 0.06).
     if (estimated == 0 && !cull.shadowing.empty() && !cull.receiver_boxes.empty()) return 1.0;
-    return std::min(1.0, covered);
+    return grid.covered();
 }
 
 double penumbra_pixels_bound(const antumbra_scene_data& scene, const antumbra_plugin_light_desc& light,

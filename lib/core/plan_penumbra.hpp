@@ -22,12 +22,14 @@ double penumbra_pixels_bound(const antumbra_scene_data& scene, const antumbra_pl
 // shadow points, is a band of the mean width, counted by the part of it inside the view
 // over the area the view spans there. A light beside or inside a caster's box extent (no
 // silhouette) falls back to one ray through the box centre and the box diagonal magnified
-// onto the receiver. Summed over the casters, at most 1; 1 when casters shadow visible
-// receivers but no ray gives an estimate; -1 for punctual lights. A soft technique's error
+// onto the receiver. The bands of all casters are united on a coarse screen grid (48 x 48
+// cells; per cell 1 - prod(1 - a_i) of the fractions a_i the bands cover), at most 1; 1 when casters shadow visible receivers but no ray
+// gives an estimate; -1 for punctual lights. A soft technique's error
 // is made in penumbrae (and along the shadow outlines), so the MAE over the view grows with
 // this fraction, independent of the resolution; it carries a calibration measured on one
 // scene's light over to another light and scene. Unlike penumbra_pixels_bound it is no
-// bound (shadow points hidden behind other surfaces count; overlapping bands count twice).
+// bound (shadow points hidden behind other surfaces count; within a cell the bands are taken as
+// placed independently, neither as disjoint nor as the same).
 double penumbra_screen_fraction(const antumbra_scene_data& scene, const antumbra_plugin_light_desc& light,
                                 const LightCull& cull, const double view[16], const double projection[16]);
 

@@ -139,7 +139,7 @@ def test_the_defaults_move_along_a_declared_sample_count(ctx: antumbra.Context) 
     """Without a calibration a technique's declared defaults are one configuration; where
     they are predicted over the target, the planner tries the values a parameter flagged
     SAMPLE_COUNT declares (arealight's samples), scaled as docs/planner.md documents: the
-    error falls like (n / 16)^-0.2, never below 0.7 of the default's, the cost grows with n.
+    error falls like (n / 16)^-0.044, never below 0.91 of the default's, the cost grows with n.
     So the most accurate is 256 samples (the floor's first value; 1024 costs more for the
     same error), a target the defaults meet keeps them, and a hard-by-penumbra lamp never
     gets an extrapolated count."""
@@ -152,22 +152,43 @@ def test_the_defaults_move_along_a_declared_sample_count(ctx: antumbra.Context) 
         planner = ctx.create_planner()
         [best] = planner.plan(scene, frame, "exact", lights=[panel])
         assert (best.technique, best.params["samples"]) == ("arealight", 256.0)
-        # The declared defaults' prediction is the floor's over 0.7: a target just above it
+        # The declared defaults' prediction is the floor's over 0.91: a target just above it
         # is met by the cheapest configuration at the defaults' own error.
-        declared = best.predicted_error / 0.7
+        declared = best.predicted_error / 0.91
         [met] = planner.plan(scene, frame, "max_error", lights=[panel], max_mae=declared * 1.001)
         assert met.params.get("samples", 16.0) == 16.0 and met.predicted_error == pytest.approx(declared)
         assert met.predicted_ms < best.predicted_ms
-        # Between the floor and the defaults: 64 samples, (64 / 16)^-0.2 = 0.758 of the defaults.
-        [more] = planner.plan(scene, frame, "max_error", lights=[panel], max_mae=declared * 0.76)
+        # Between the floor and the defaults: 64 samples, (64 / 16)^-0.044 = 0.941 of the defaults.
+        [more] = planner.plan(scene, frame, "max_error", lights=[panel], max_mae=declared * 0.95)
         assert (more.technique, more.params["samples"]) == ("arealight", 64.0)
-        assert more.predicted_error == pytest.approx(declared * 4.0 ** -0.2)
+        assert more.predicted_error == pytest.approx(declared * 4.0 ** -0.044)
         # Below the floor nothing is predicted within: the most accurate, reported unmet.
         [over] = planner.plan(scene, frame, "max_error", lights=[panel], max_mae=best.predicted_error * 0.99)
         assert (over.technique, over.params["samples"]) == ("arealight", 256.0)
         assert "no configuration within the target" in planner.report["lights"][0]["why"]
         [tiny] = planner.plan(scene, frame, "max_error", lights=[lights["tiny"]], max_mae=0.001)
         assert tiny.hard_by_penumbra and tiny.params.get("samples", 16.0) == 16.0
+
+
+def test_penumbrae_that_fall_on_the_same_screen_count_once(ctx: antumbra.Context) -> None:
+    """penumbra_screen unites the bands of all casters on a coarse screen grid: a second
+    caster in the same place as the first (its penumbra on the same pixels) adds far less
+    than its own coverage. The per-caster sum counted it twice (2 x, or the cap)."""
+    scene, lights, view, projection = build(ctx)
+    wide = scene.add_light(Light.sphere((0.0, 3.0, 0.0), 0.8, range=12.0))
+    with antumbra.Targets(ctx, SIZE, SIZE) as targets:
+        frame = targets.frame(view, projection)
+        planner = ctx.create_planner()
+
+        def coverage() -> float:
+            planner.plan(scene, frame, "exact", lights=[wide])
+            return planner.report["lights"][0]["penumbra_screen"]
+
+        one = coverage()
+        scene.add_instance(scene.add_mesh(*box(0.5, 0.5, 0.5)), matrices.translation(0.0, 0.5, 0.0))
+        two = coverage()
+        assert 0.01 < one < 0.5
+        assert one <= two < 1.5 * one  # 1.30 measured; the sum: 2.0
 
 
 def test_soft_error_follows_the_penumbra_on_screen(ctx: antumbra.Context, tmp_path: Path) -> None:
