@@ -36,6 +36,19 @@ Scene yard() {
 
 Camera yard_camera() { return look_camera({0.0, 3.0, 6.0}, {0.0, 0.0, 0.0}, 96); }
 
+// A 20 x 20 ground, a 6 x 4 wall standing across it at z = 0 (0.2 thick), and a small cube
+// behind the wall at `cube_at`: the depth-bounds tests look at the wall from +z.
+Scene walled_yard(const glm::dvec3& cube_at) {
+    Scene s;
+    const uint32_t ground = s.add_mesh(antumbra::host::make_plane(10.0));
+    const uint32_t wall = s.add_mesh(antumbra::host::make_box({3.0, 2.0, 0.1}));
+    const uint32_t cube = s.add_mesh(antumbra::host::make_box({0.25, 0.25, 0.25}));
+    s.add_instance(ground, glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    s.add_instance(wall, glm::translate(glm::dmat4(1.0), {0.0, 2.0, 0.0}), glm::vec3(0.7f), "wall");
+    s.add_instance(cube, glm::translate(glm::dmat4(1.0), cube_at), glm::vec3(0.7f), "cube");
+    return s;
+}
+
 // Every piece of GL state the library's snapshot covers, to compare around a call.
 antumbra::gl::StateSnapshot gl_state(const GladGLContext& gl) {
     return antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
@@ -229,13 +242,7 @@ TEST_CASE("the planner's depth bounds skip a light behind every visible surface 
           "[culling][depth_bounds]") {
     // A wall filling the view; behind it, inside the frustum, a point light whose reach meets
     // the ground's receiver box and holds a caster, so the frustum keeps it.
-    Scene s;
-    const uint32_t ground = s.add_mesh(antumbra::host::make_plane(10.0));
-    const uint32_t wall = s.add_mesh(antumbra::host::make_box({3.0, 2.0, 0.1}));
-    const uint32_t cube = s.add_mesh(antumbra::host::make_box({0.25, 0.25, 0.25}));
-    s.add_instance(ground, glm::dmat4(1.0), glm::vec3(0.8f), "ground");
-    s.add_instance(wall, glm::translate(glm::dmat4(1.0), {0.0, 2.0, 0.0}), glm::vec3(0.7f), "wall");
-    s.add_instance(cube, glm::translate(glm::dmat4(1.0), {0.0, 0.25, -3.0}), glm::vec3(0.7f), "cube");
+    Scene s = walled_yard({0.0, 0.25, -3.0});
     s.lights.push_back(point_light({0.0, 1.0, -3.0}, 2.0));  // behind the wall
     s.lights.push_back(point_light({0.0, 1.0, 1.5}, 2.0));   // in front of it: must run
     World world(std::move(s));
@@ -311,13 +318,7 @@ TEST_CASE("the planner's depth bounds drop the cube faces that see only receiver
     // the faces only they reach: -z (the cube, the ground behind the light) and -y (the
     // ground below it). The wall's box, clipped to the camera's frustum, still reaches +z,
     // +y, +x and -x.
-    Scene s;
-    const uint32_t ground = s.add_mesh(antumbra::host::make_plane(10.0));
-    const uint32_t wall = s.add_mesh(antumbra::host::make_box({3.0, 2.0, 0.1}));
-    const uint32_t cube = s.add_mesh(antumbra::host::make_box({0.25, 0.25, 0.25}));
-    s.add_instance(ground, glm::dmat4(1.0), glm::vec3(0.8f), "ground");
-    s.add_instance(wall, glm::translate(glm::dmat4(1.0), {0.0, 2.0, 0.0}), glm::vec3(0.7f), "wall");
-    s.add_instance(cube, glm::translate(glm::dmat4(1.0), {0.0, 1.0, -2.5}), glm::vec3(0.7f), "cube");
+    Scene s = walled_yard({0.0, 1.0, -2.5});
     s.lights.push_back(point_light({0.0, 1.0, -1.0}, 3.0));
     World world(std::move(s));
     const Camera cam = look_camera({0.0, 1.5, 2.5}, {0.0, 1.5, 0.0}, 96);
