@@ -5,7 +5,9 @@
  * ANTUMBRA_TECHNIQUE_EXACT and _FRACTIONAL, parameters by name) and through a cost and
  * accuracy model: a calibration file that antumbra-bench writes on the user's own machine
  * (scripts/calibrate.py turns results.json into one; the format is in docs/planner.md), or,
- * without one, documented defaults derived from the declared flags alone.
+ * without one, documented defaults derived from the declared flags, moved along each
+ * parameter a plugin flags ANTUMBRA_PARAM_SAMPLE_COUNT (its declared values, with the
+ * default scaling docs/planner.md derives from the bench).
  *
  * Per light it decides one of:
  *  - skip: the light casts no shadow (NO_SHADOWS), its reach meets no visible receiver, or
@@ -93,7 +95,11 @@ enum {
      * frame->depth_texture (over frame->viewport) to a min/max depth per 16x16 tile on the
      * GPU and skips (out_of_view) a ranged light whose reach meets no tile's depth span: a
      * light inside the camera frustum but behind (or in front of) every surface the camera
-     * sees. With this flag antumbra_plan is [gl]: the context current, and the depth texture
+     * sees. A visible receiver is then only the part of its box the tiles may show, so a
+     * light whose shafts to those parts hold no caster is skipped (no_caster), and at
+     * execute a receiver the depth hides is marked NO_RECEIVE for the light's passes (a
+     * plugin culling by visible receivers, such as cubemap's faces, leaves it out; the
+     * marking changes no cached map). With this flag antumbra_plan is [gl]: the context current, and the depth texture
      * must already hold this frame's depth (draw the depth pre-pass first); the host's GL
      * state is unchanged and the texture only read. The plan reads the depth once per plan
      * made: a memoised plan (same camera, scene and lights) keeps its decisions, so depth
