@@ -4,6 +4,7 @@
 #include "host/image_io.hpp"
 #include "host/reference_bridge.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -148,6 +149,28 @@ std::vector<uint8_t> AoWorld::halo_mask(const Camera& camera, double radius) {
     antumbra::reference::HaloSettings halo;
     halo.separation = radius;
     return antumbra::reference::halo_pixels(surfaces(camera), antumbra::host::to_reference(camera), halo);
+}
+
+HaloExcess halo_excess(AoWorld& with, AoWorld& without, const Camera& camera, const Params& params, double radius) {
+    const std::vector<uint8_t> band = with.halo_mask(camera, radius);
+    const auto& reference_with = with.reference(camera, radius);
+    const auto& reference_without = without.reference(camera, radius);
+    const AoFrame a = with.render(camera, params), b = without.render(camera, params);
+    HaloExcess out;
+    double sum_with = 0.0, sum_without = 0.0;
+    for (size_t i = 0; i < band.size(); ++i) {
+        // Only pixels that see the same plane in both scenes: the figure's own pixels
+        // have nothing to compare with.
+        if (!band[i] || !a.covered(i) || a.instance[i] != b.instance[i]) continue;
+        sum_with += std::fabs(double(a.ao[i]) - reference_with.value[i]);
+        sum_without += std::fabs(double(b.ao[i]) - reference_without.value[i]);
+        ++out.pixels;
+    }
+    if (out.pixels == 0) return out;
+    out.with_figure = sum_with / double(out.pixels);
+    out.without_figure = sum_without / double(out.pixels);
+    out.excess = out.with_figure - out.without_figure;
+    return out;
 }
 
 Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int width, int height, double fovy,

@@ -73,6 +73,20 @@ private:
     std::map<std::string, antumbra::reference::SurfaceImage> surfaces_;
 };
 
+// The error an overhanging figure adds to its own halo band (docs/accuracy.md, "Halo
+// excess"): over the halo pixels of `with` (the scene with the figure) that see the same
+// instance in `without` (the same scene, the figure taken out), the technique's MAE with
+// the figure, the MAE at the same pixels without it, and their difference. The halo metric
+// counts the band's whole error, also what the planes there get wrong with no figure at
+// all (a crease seen at a grazing angle); the difference is the part the figure causes,
+// which is what a halo treatment can remove. The per-pixel noise pattern is the same in
+// both renders, so it cancels in the difference.
+struct HaloExcess {
+    double with_figure = 0.0, without_figure = 0.0, excess = 0.0;
+    size_t pixels = 0;
+};
+HaloExcess halo_excess(AoWorld& with, AoWorld& without, const Camera& camera, const Params& params, double radius);
+
 // A camera looking from `eye` at `target`, width x height, finite far plane unless far <= 0.
 Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int width, int height, double fovy = 0.9,
                    double near_plane = 0.05, double far_plane = 100.0);

@@ -179,6 +179,44 @@ TEST_CASE("at half resolution two layers halve the halo metric in the corner, wi
     CHECK(horizon_two < horizon_upsampled);
 }
 
+TEST_CASE("two layers remove at least half of the error the figure adds to its halo band", "[ssao][halo]") {
+    // The halo metric counts the band's whole error. In the wall view that is almost all
+    // the planes' own: the same pixels with the figure taken out read 0.0199 against 0.0220
+    // (disc, range_discard), the floor-wall crease seen at a grazing angle. So the part
+    // a halo treatment can remove is the difference (docs/accuracy.md, "Halo excess").
+    AoWorld with(halo_scene()), without(three_plane_corner());
+    const double radius = 0.4;
+    const Camera wall = look_camera({1.6, 1.3, 6.5}, {1.6, 0.7, 0.0}, kWidth, kHeight),
+                 corner = look_camera({5.0, 2.6, 5.0}, {0.8, 0.6, 0.8}, kWidth, kHeight);
+    auto excess = [&](const Camera& view, const char* name, int method, int halo) {
+        const HaloExcess e = halo_excess(with, without, view, {{"method", method}, {"halo", halo}, {"radius", radius},
+                                                              {"samples", 16}, {"blur", 2}}, radius);
+        std::printf("halo excess %-6s %-12s %-13s band MAE %.4f, without the figure %.4f: excess %+.4f (%zu pixels)\n",
+                    name, kMethods[method], kHalos[halo], e.with_figure, e.without_figure, e.excess, e.pixels);
+        REQUIRE(e.pixels > 400);
+        return e;
+    };
+    for (int method : {2, 3}) {
+        const HaloExcess none = excess(wall, "wall", method, 0), range = excess(wall, "wall", method, 2),
+                         two = excess(wall, "wall", method, 3);
+        INFO(kMethods[method] << " wall: excess none " << none.excess << ", range_discard " << range.excess
+                              << ", two_layer " << two.excess);
+        // The figure's dark halo on the wall is large with no treatment; the range test
+        // removes it (the thesis's point: it fixes flat walls), so for the disc the wall
+        // view's band error is the planes' own (a tenth is the figure's; horizon's range
+        // test leaves a quarter), and two layers add no halo back.
+        CHECK(none.excess > 0.1);
+        if (method == 2) CHECK(range.excess < 0.25 * range.with_figure);
+        CHECK(two.excess <= range.excess + 0.001);
+        const HaloExcess corner_range = excess(corner, "corner", method, 2), corner_two = excess(corner, "corner", method, 3);
+        INFO(kMethods[method] << " corner: excess range_discard " << corner_range.excess << ", two_layer "
+                              << corner_two.excess);
+        // In the corner the figure hides what occludes the planes (the white halo): the
+        // issue's cut by half, of what the figure adds.
+        CHECK(corner_two.excess <= 0.5 * corner_range.excess);
+    }
+}
+
 TEST_CASE("the outline pass recomputes outlines only, not planes seen at grazing angles", "[ssao][halo]") {
     // Grid pixels two host pixels apart on a plane far away at a grazing angle differ in
     // view depth by more than the depth tolerance; they lie on the pixel's tangent plane,
