@@ -29,9 +29,15 @@ extern const char* const kResolvePass;
 // Texture units, after kGlslScreenFrame's 0 (depth) and 1 (normals).
 constexpr int kUnitSecondLayer = 2;
 constexpr int kUnitGrid = 3;
-// The outline pass averages this many turns of the pattern at each pixel it computes again,
-// standing in for the blur or quad filter of the grid pixels around it.
-constexpr int kOutlineRotations = 4;
+// The outline pass averages several turns of the pattern at each pixel it computes again,
+// standing in for the blur or quad filter of the grid pixels around it: enough turns for
+// about this many samples a pixel, at most kMaxOutlineRotations. The disc needs fewer than
+// horizon, whose few slices scatter more (halo scene, corner, 16 samples, blur 2, two
+// turns instead of four: disc 0.0256 -> 0.0262, horizon 0.0371 -> 0.0399); past them more
+// turns cost the pass's time and buy nothing (docs/ssao.md, "Session 6").
+constexpr int kOutlineSamplesDisc = 32;
+constexpr int kOutlineSamplesHorizon = 64;
+constexpr int kMaxOutlineRotations = 4;
 // The most samples a kernel holds (the `samples` parameter's maximum).
 constexpr int kMaxSamples = 64;
 

@@ -25,6 +25,7 @@
 #include "plugin/negotiation.hpp"
 #include "plugin/technique_base.hpp"
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <tuple>
@@ -276,7 +277,8 @@ antumbra_status Ssao::render(const antumbra_call& call) {
         gl().ProgramUniform2i(outline_pass, gl().GetUniformLocation(outline_pass, "u_grid_size"), vp[2], vp[3]);
         set_uniform(gl(), outline_pass, "u_scale", 1);
         screen_frame_.bind(gl(), outline_pass, frame);
-        occlusion_uniforms(outline_pass, false, ssao::kOutlineRotations);
+        const int wanted = s.method == ssao::Method::horizon ? ssao::kOutlineSamplesHorizon : ssao::kOutlineSamplesDisc;
+        occlusion_uniforms(outline_pass, false, std::clamp(wanted / s.samples, 1, ssao::kMaxOutlineRotations));
         if (layer) bind_grid_texture(ssao::kUnitSecondLayer, layer);
         draw_fullscreen();
         gl().Disable(GL_DEPTH_TEST);
