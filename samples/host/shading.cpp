@@ -54,6 +54,11 @@ void main() {
     float diffuse = max(dot(n, l), 0.0);
     float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), 48.0) * 0.35 : 0.0;
     vec3 c = albedo.rgb * (0.18 * ao) + visibility * attenuation * (albedo.rgb * diffuse * 0.95 + vec3(specular));
+    // No light (ANTUMBRA_LIGHT_NONE: an ambient-occlusion frame): the ambient term alone, at
+    // full strength, so the image shows the accessibility. Shaded as a light, its zero
+    // position put a point light at the world's origin, whose highlight on the floor read as
+    // a light streak in the benchmark's AO images.
+    if (u_light_type == 0) c = albedo.rgb * ao;
     o_color = vec4(pow(c, vec3(1.0 / 2.2)), 1.0);
 }
 )";
