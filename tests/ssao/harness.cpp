@@ -4,9 +4,13 @@
 #include "host/image_io.hpp"
 #include "host/reference_bridge.hpp"
 
+#include "gl/objects.hpp"
+#include "gl/state.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 namespace ssaotest {
 
@@ -46,7 +50,8 @@ AoWorld::AoWorld(Scene scene) : scene_(std::move(scene)) {
 
 AoWorld::~AoWorld() = default;
 
-AoFrame AoWorld::render(const Camera& camera, const Params& params, bool with_normals) {
+AoFrame AoWorld::render(const Camera& camera, const Params& params, bool with_normals,
+                        std::vector<std::string>* state_changes) {
     Gl& g = Gl::get();
     const GladGLContext& gl = g.egl.gl();
     antumbra_context* ctx = g.library->get();
@@ -61,7 +66,25 @@ AoFrame AoWorld::render(const Camera& camera, const Params& params, bool with_no
     registered_->renderer.draw_gbuffer(gbuffer, camera);
     antumbra_frame_desc frame = gbuffer.frame(camera);
     if (!with_normals) frame.normal_texture = 0;
+    antumbra::gl::Buffer host_buffer;
+    std::optional<antumbra::gl::StateSnapshot> before;
+    if (state_changes) {
+        host_buffer = antumbra::gl::make_buffer(gl);
+        gl.NamedBufferData(host_buffer.get(), 64, nullptr, GL_STATIC_DRAW);
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, host_buffer.get());
+        gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, host_buffer.get());
+        gl.Enable(GL_PROGRAM_POINT_SIZE);
+        gl.PointSize(3.0f);
+        before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
+    }
     const antumbra_status st = antumbra_technique_render(t, registered_->scene.get(), antumbra_light{0}, &frame, nullptr);
+    if (state_changes) {
+        *state_changes = before->differences(antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl)));
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+        gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+        gl.Disable(GL_PROGRAM_POINT_SIZE);
+        gl.PointSize(1.0f);
+    }
     const std::string message = st ? antumbra_get_error_message(ctx) : "";
     antumbra_technique_destroy(t);
     if (st) throw std::runtime_error("antumbra_technique_render: " + message);

@@ -217,6 +217,26 @@ TEST_CASE("two layers remove at least half of the error the figure adds to its h
     }
 }
 
+TEST_CASE("the outline pass leaves the host's GL state as it was", "[ssao][halo][state]") {
+    // The outline pass binds a buffer of its own to shader storage binding 0 and as the
+    // indirect draw buffer, and draws points with program point size on: all of it must be
+    // the host's again after the call, whatever the host had there.
+    AoWorld world(halo_scene());
+    const Camera corner = look_camera({5.0, 2.6, 5.0}, {0.8, 0.6, 0.8}, kWidth, kHeight);
+    for (int method : {2, 3}) {
+        std::vector<std::string> changes;
+        const AoFrame f = world.render(corner, {{"method", method}, {"halo", 3}, {"radius", 0.4}, {"outlines", 2}}, true,
+                                       &changes);
+        INFO(kMethods[method] << ": " << changes.size() << " state changes, first: " << (changes.empty() ? "" : changes[0]));
+        CHECK(changes.empty());
+        // And the points did land: the pass's output differs from the upsample's somewhere.
+        const AoFrame u = world.render(corner, {{"method", method}, {"halo", 3}, {"radius", 0.4}, {"outlines", 1}});
+        size_t differ = 0;
+        for (size_t i = 0; i < f.ao.size(); ++i) differ += f.ao[i] != u.ao[i] ? 1 : 0;
+        CHECK(differ > 200);
+    }
+}
+
 TEST_CASE("the outline pass recomputes outlines only, not planes seen at grazing angles", "[ssao][halo]") {
     // Grid pixels two host pixels apart on a plane far away at a grazing angle differ in
     // view depth by more than the depth tolerance; they lie on the pixel's tangent plane,
