@@ -568,21 +568,14 @@ bool outline(vec3 p, vec3 n, vec2 base, vec4 d, float tolerance) {
 }
 #endif
 
-#if OUTLINE_PASS
-// OUTLINE_PASS 1: also lists the pixels the outline pass computes again, appended to a
-// buffer of the plugin's own whose head is the outline pass's indirect draw (its vertex
-// count): the pass then costs its listed pixels on any rasterizer, where a full-screen
-// pass under a depth mask cost llvmpipe whole blocks (0.35 of an unshadowed frame for
-// 1.3 % of the image). Helper invocations write nothing, so each pixel is listed once.
-layout(std430, binding = OUTLINE_LIST_BINDING) buffer OutlineList {
-    uint draw[4];       // DrawArraysIndirectCommand: count, instance count, first, base instance
-    uint pixels[];      // window x | y << 16
-} u_outline_list;
-#endif
-
+// OUTLINE_PASS 1: also marks the pixels the outline pass computes again, in a depth buffer
+// of the plugin's own (window depth 1: computed again, 0: the upsample stands).
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float depth = scene_depth(px);
+#if OUTLINE_PASS
+    gl_FragDepth = 0.0;
+#endif
     if (is_background(depth)) {
         write_result(1.0, -1.0);
         return;
@@ -598,8 +591,7 @@ void main() {
     vec4 bilinear = vec4((1.0 - f.x) * f.y, f.x * f.y, f.x * (1.0 - f.y), (1.0 - f.x) * (1.0 - f.y));
     float tolerance = max(0.1 * u_radius, 0.01 * z);
 #if OUTLINE_PASS
-    if (outline(p, normal_at(px, p), base, d, tolerance))
-        u_outline_list.pixels[atomicAdd(u_outline_list.draw[0], 1u)] = uint(px.x) | (uint(px.y) << 16);
+    if (outline(p, normal_at(px, p), base, d, tolerance)) gl_FragDepth = 1.0;
 #endif
     vec4 x = (d - z) / tolerance;
     vec4 similar = max(1.0 - x * x, 0.0);
@@ -610,22 +602,6 @@ void main() {
     float m = min(min(gap.x, gap.y), min(gap.z, gap.w));
     float nearest = gap.x == m ? a.x : gap.y == m ? a.y : gap.z == m ? a.z : a.w;
     write_result(total > 1e-4 ? dot(w, a) / total : nearest, z);
-}
-)";
-
-const char* const kOutlinePointsVertex = R"(
-// The outline pass's vertices: one point of one pixel at the centre of each pixel the
-// resolve listed, drawn by the list's own indirect command.
-layout(std430, binding = OUTLINE_LIST_BINDING) readonly buffer OutlineList {
-    uint draw[4];
-    uint pixels[];
-} u_outline_list;
-uniform ivec4 u_viewport;           // the frame's viewport, which the bound viewport is
-void main() {
-    uint pixel = u_outline_list.pixels[gl_VertexID];
-    vec2 centre = vec2(float(pixel & 0xFFFFu), float(pixel >> 16)) + 0.5;
-    gl_Position = vec4((centre - vec2(u_viewport.xy)) / vec2(u_viewport.zw) * 2.0 - 1.0, 0.0, 1.0);
-    gl_PointSize = 1.0;
 }
 )";
 

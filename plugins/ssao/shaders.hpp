@@ -9,10 +9,9 @@
 //                   accessibility and view depth per grid pixel.
 //   kBlurPass       the depth-aware bilateral blur on the AO grid, in one 2D pass.
 //   kResolvePass    the half-resolution grid brought to the host's pixels: bilinear
-//                   weights times depth similarity. With OUTLINE_PASS 1 it also lists the
+//                   weights times depth similarity. With OUTLINE_PASS 1 it also marks the
 //                   pixels whose grid pixels lie off their surface, which the occlusion
-//                   pass then computes again at full resolution (the outline pass), drawn
-//                   as points by kOutlinePointsVertex.
+//                   pass then computes again at full resolution (the outline pass).
 //   kReceiverNormal normal_at(): the receiver's normal (HOST_NORMALS 1: the host's, else
 //                   reconstructed), for the occlusion pass and the marking resolve.
 //
@@ -26,14 +25,10 @@ extern const char* const kReceiverNormal;
 extern const char* const kOcclusionPass;
 extern const char* const kBlurPass;
 extern const char* const kResolvePass;
-// The outline pass's vertex shader: a point per pixel of the outline list.
-extern const char* const kOutlinePointsVertex;
 
 // Texture units, after kGlslScreenFrame's 0 (depth) and 1 (normals).
 constexpr int kUnitSecondLayer = 2;
 constexpr int kUnitGrid = 3;
-// The shader storage binding of the outline list (the resolve appends, the outline pass draws it).
-constexpr int kOutlineListBinding = 0;
 // The outline pass averages several turns of the pattern at each pixel it computes again,
 // standing in for the blur or quad filter of the grid pixels around it: enough turns for
 // about this many samples a pixel, at most kMaxOutlineRotations. The disc needs fewer than

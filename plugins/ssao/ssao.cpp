@@ -44,28 +44,27 @@ protected:
     antumbra_status prepare(const antumbra_call&) override { return ANTUMBRA_OK; }
     antumbra_status render(const antumbra_call& call) override;
     uint64_t gpu_memory() const override {
-        return layer_.bytes() + occlusion_.bytes() + blurred_.bytes() + outline_list_bytes_;
+        return layer_.bytes() + occlusion_.bytes() + blurred_.bytes() + 4ull * uint64_t(outline_mask_w_) * uint64_t(outline_mask_h_);
     }
 
 private:
-    // `points`: the outline pass's program, drawn as points of the outline list.
-    GLuint occlusion_program(ssao::Method method, ssao::Halo halo, bool host_normals, bool grid_output, bool points,
+    GLuint occlusion_program(ssao::Method method, ssao::Halo halo, bool host_normals, bool grid_output,
                              std::string& error);
     // `grid_output`: the pass writes the AO grid (packed texels), else the host's output.
     GLuint program(gl::Program& slot, const char* main, bool grid_output, std::string& error);
     GLuint resolve_program(bool host_normals, bool outline_pass, std::string& error);
-    // Makes the outline list room for every pixel of the viewport, empties it (its draw
-    // command: no vertices, one instance) and binds it for the resolve to append to.
-    void reset_outline_list(const antumbra_plugin_frame& frame);
+    // Attaches the outline mask's depth buffer (sized for the host's output) to the bound
+    // output framebuffer; false when it is incomplete.
+    bool attach_outline_mask(const antumbra_plugin_frame& frame);
     // Binds `texture` to `unit` for texelFetch (no sampler: its own parameters apply).
     void bind_grid_texture(int unit, GLuint texture) const;
     void draw_fullscreen();
 
-    std::map<std::tuple<int, int, bool, bool, bool>, gl::Program> occlusion_programs_;
+    std::map<std::tuple<int, int, bool, bool>, gl::Program> occlusion_programs_;
     std::map<std::pair<bool, bool>, gl::Program> resolve_programs_;
     gl::Program blur_to_grid_program_, blur_to_output_program_;
-    gl::Buffer outline_list_;
-    uint64_t outline_list_bytes_ = 0;
+    gl::Renderbuffer outline_mask_;
+    int outline_mask_w_ = 0, outline_mask_h_ = 0;
     gl::VertexArray empty_vao_;
     plugin::ScreenFrame screen_frame_;
     plugin::SecondDepthLayer layer_;
@@ -82,24 +81,21 @@ std::string grid_output_define(bool grid_output) {
 std::string pass_source(const char* main, bool with_normal = false) {
     return std::string(plugin::kGlslScreenFrame) + ssao::kGridTexel + (with_normal ? ssao::kReceiverNormal : "") + main;
 }
-std::string outline_list_define() {
-    return "#define OUTLINE_LIST_BINDING " + std::to_string(ssao::kOutlineListBinding) + "\n";
-}
 std::string host_normals_define(bool host_normals) {
     return std::string("#define HOST_NORMALS ") + (host_normals ? "1" : "0") + "\n";
 }
 }  // namespace
 
-GLuint Ssao::occlusion_program(ssao::Method method, ssao::Halo halo, bool host_normals, bool grid_output, bool points,
+GLuint Ssao::occlusion_program(ssao::Method method, ssao::Halo halo, bool host_normals, bool grid_output,
                                std::string& error) {
-    const auto key = std::make_tuple(int(method), int(halo), host_normals, grid_output, points);
+    const auto key = std::make_tuple(int(method), int(halo), host_normals, grid_output);
     auto it = occlusion_programs_.find(key);
     if (it != occlusion_programs_.end()) return it->second.get();
     const std::string defines = "#define METHOD " + std::to_string(int(method)) + "\n#define HALO " +
                                 std::to_string(int(halo)) + "\n" + host_normals_define(host_normals) +
-                                grid_output_define(grid_output) + outline_list_define();
+                                grid_output_define(grid_output);
     gl::Program p = gl::build_program(gl(),
-                                      {{GL_VERTEX_SHADER, points ? ssao::kOutlinePointsVertex : gl::kFullscreenVertexShader},
+                                      {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
                                        {GL_FRAGMENT_SHADER, pass_source(ssao::kOcclusionPass, true)}},
                                       defines, error);
     if (!p) return 0;
@@ -122,22 +118,28 @@ GLuint Ssao::resolve_program(bool host_normals, bool outline_pass, std::string& 
         slot = gl::build_program(gl(),
                                  {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
                                   {GL_FRAGMENT_SHADER, pass_source(ssao::kResolvePass, true)}},
-                                 grid_output_define(false) + host_normals_define(host_normals) + outline_list_define() +
+                                 grid_output_define(false) + host_normals_define(host_normals) +
                                      "#define OUTLINE_PASS " + (outline_pass ? "1" : "0") + "\n",
                                  error);
     return slot.get();
 }
 
-void Ssao::reset_outline_list(const antumbra_plugin_frame& frame) {
-    const uint64_t bytes = 16u + 4u * uint64_t(frame.viewport[2]) * uint64_t(frame.viewport[3]);
-    if (!outline_list_ || bytes > outline_list_bytes_) {
-        outline_list_ = gl::make_buffer(gl());
-        gl().NamedBufferStorage(outline_list_.get(), GLsizeiptr(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
-        outline_list_bytes_ = bytes;
+bool Ssao::attach_outline_mask(const antumbra_plugin_frame& frame) {
+    // The host's output may be larger than the viewport: the mask covers it up to the
+    // viewport's far corner, so the framebuffer's drawable area holds the viewport.
+    const int w = frame.viewport[0] + frame.viewport[2], h = frame.viewport[1] + frame.viewport[3];
+    if (!outline_mask_ || w != outline_mask_w_ || h != outline_mask_h_) {
+        outline_mask_ = gl::make_renderbuffer(gl());
+        gl().NamedRenderbufferStorage(outline_mask_.get(), GL_DEPTH_COMPONENT32F, w, h);
+        outline_mask_w_ = w;
+        outline_mask_h_ = h;
     }
-    const GLuint empty[4] = {0u, 1u, 0u, 0u};
-    gl().NamedBufferSubData(outline_list_.get(), 0, sizeof(empty), empty);
-    gl().BindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(ssao::kOutlineListBinding), outline_list_.get());
+    // bind_output() has bound its framebuffer, and detaches this again at its next call
+    // (its depth-stencil point covers the depth point).
+    GLint fbo = 0;
+    gl().GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
+    gl().NamedFramebufferRenderbuffer(GLuint(fbo), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, outline_mask_.get());
+    return gl().CheckNamedFramebufferStatus(GLuint(fbo), GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
 void Ssao::bind_grid_texture(int unit, GLuint texture) const {
@@ -179,15 +181,14 @@ antumbra_status Ssao::render(const antumbra_call& call) {
 
     // The chain: occlusion -> [blur] -> [resolve]. Every pass but the last writes the grid.
     const bool grid_targets = blur || half;
-    const GLuint occlusion = occlusion_program(s.method, s.halo, frame.normal_texture != 0, grid_targets, false, error);
+    const GLuint occlusion = occlusion_program(s.method, s.halo, frame.normal_texture != 0, grid_targets, error);
     const GLuint blur_pass = !blur ? 0
                              : half ? program(blur_to_grid_program_, ssao::kBlurPass, true, error)
                                     : program(blur_to_output_program_, ssao::kBlurPass, false, error);
     const bool host_normals = frame.normal_texture != 0;
     const GLuint resolve = half ? resolve_program(host_normals, outlines, error) : 0;
-    // The outline pass: the occlusion program that writes the host's output, at full
-    // resolution, drawn as a point per listed pixel.
-    const GLuint outline_pass = outlines ? occlusion_program(s.method, s.halo, host_normals, false, true, error) : 0;
+    // The outline pass: the occlusion program that writes the host's output, at full resolution.
+    const GLuint outline_pass = outlines ? occlusion_program(s.method, s.halo, host_normals, false, error) : 0;
     if (!occlusion || (blur && !blur_pass) || (half && !resolve) || (outlines && !outline_pass))
         return fail(ANTUMBRA_ERROR_GL, "ssao: " + error);
     if (grid_targets && (!occlusion_.ensure(gl(), grid_w, grid_h, GL_R32UI, false) ||
@@ -250,35 +251,38 @@ antumbra_status Ssao::render(const antumbra_call& call) {
     if (half) {
         profiler().begin_pass("resolve");
         if (antumbra_status st = target(nullptr, resolve)) return st;
-        if (outlines) reset_outline_list(frame);
+        if (outlines) {
+            if (!attach_outline_mask(frame)) return fail(ANTUMBRA_ERROR_GL, "ssao: the outline mask's framebuffer is incomplete");
+            gl().Enable(GL_DEPTH_TEST);
+            gl().DepthFunc(GL_ALWAYS);
+            gl().DepthMask(GL_TRUE);
+        }
         screen_frame_.bind(gl(), resolve, frame);
         bind_grid_texture(ssao::kUnitGrid, grid->texture());
         draw_fullscreen();
-        // The list's writes must land before the indirect draw reads its count and the
-        // vertex shader its pixels.
-        if (outlines) gl().MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
         profiler().end_pass();
     }
 
     if (outlines) {
-        // A point at each listed pixel (those whose grid pixels lie off their surface):
-        // the full-resolution occlusion runs there only, where the upsample would mix the
-        // two sides of an outline.
+        // Only the marked pixels pass the depth test (the mark is 1, the rest 0; the
+        // triangle lies at window depth 0.5, or 0 under a zero-to-one clip control), so the
+        // full-resolution occlusion runs where the upsample would mix the two sides of an
+        // outline; the early depth test skips the rest.
         profiler().begin_pass("outline");
         if (antumbra_status st = target(nullptr, outline_pass)) return st;
+        if (!attach_outline_mask(frame)) return fail(ANTUMBRA_ERROR_GL, "ssao: the outline mask's framebuffer is incomplete");
+        gl().Enable(GL_DEPTH_TEST);
+        gl().DepthFunc(GL_LESS);
+        gl().DepthMask(GL_FALSE);
         gl().ProgramUniform2i(outline_pass, gl().GetUniformLocation(outline_pass, "u_grid_size"), vp[2], vp[3]);
         set_uniform(gl(), outline_pass, "u_scale", 1);
         screen_frame_.bind(gl(), outline_pass, frame);
         const int wanted = s.method == ssao::Method::horizon ? ssao::kOutlineSamplesHorizon : ssao::kOutlineSamplesDisc;
         occlusion_uniforms(outline_pass, false, std::clamp(wanted / s.samples, 1, ssao::kMaxOutlineRotations));
         if (layer) bind_grid_texture(ssao::kUnitSecondLayer, layer);
-        gl().BindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(ssao::kOutlineListBinding), outline_list_.get());
-        gl().BindBuffer(GL_DRAW_INDIRECT_BUFFER, outline_list_.get());
-        gl().Enable(GL_PROGRAM_POINT_SIZE);
-        if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl());
-        gl().BindVertexArray(empty_vao_.get());
-        gl().DrawArraysIndirect(GL_POINTS, nullptr);
-        profiler().count_draw(1);
+        draw_fullscreen();
+        gl().Disable(GL_DEPTH_TEST);
+        gl().DepthMask(GL_TRUE);
         profiler().end_pass();
     }
     return ANTUMBRA_OK;

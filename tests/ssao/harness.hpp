@@ -50,9 +50,9 @@ public:
     const Scene& scene() const { return scene_; }
 
     // Renders ssao with `params` (radius included) for `camera`. With `state_changes`, the
-    // host first binds buffers of its own where the plugin binds its (shader storage
-    // binding 0, the indirect draw buffer) and sets a point size with program point size
-    // on, and the GL state the render call changed is listed there (empty: none).
+    // host first binds buffers of its own (shader storage binding 0, the indirect draw
+    // buffer) and sets a point size with program point size on, and the GL state the
+    // render call changed is listed there (empty: none).
     AoFrame render(const Camera& camera, const Params& params, bool with_normals = true,
                    std::vector<std::string>* state_changes = nullptr);
     // The reference accessibility for `camera` at `radius` (cached on disk), `samples` rays

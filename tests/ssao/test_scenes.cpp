@@ -218,9 +218,10 @@ TEST_CASE("two layers remove at least half of the error the figure adds to its h
 }
 
 TEST_CASE("the outline pass leaves the host's GL state as it was", "[ssao][halo][state]") {
-    // The outline pass binds a buffer of its own to shader storage binding 0 and as the
-    // indirect draw buffer, and draws points with program point size on: all of it must be
-    // the host's again after the call, whatever the host had there.
+    // The outline pass attaches a depth mask of its own to the output's framebuffer and
+    // turns the depth test on: after the call everything must be the host's again,
+    // whatever the host had bound (the harness also binds buffers where a pass might bind
+    // its own: shader storage binding 0, the indirect draw buffer, and a point size).
     AoWorld world(halo_scene());
     const Camera corner = look_camera({5.0, 2.6, 5.0}, {0.8, 0.6, 0.8}, kWidth, kHeight);
     for (int method : {2, 3}) {
