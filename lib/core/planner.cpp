@@ -272,7 +272,7 @@ ANTUMBRA_API antumbra_status antumbra_plan(antumbra_planner* planner, antumbra_s
                                                                 std::to_string(light->id) + " of type '" +
                                                                 antumbra::core::light_type_name(light->desc.type) + "'");
             uint64_t view_generation = view.geometry_generation;
-            if (!cull.all_in_reach) {
+            if (!cull.all_in_reach || planner->visible_depth.bounded()) {  // as the render path builds it
                 antumbra::core::LightSceneView lv;
                 antumbra::core::build_light_view(view, scene->mesh_generation, cull, lv);
                 view_generation = lv.data.geometry_generation;
@@ -450,7 +450,7 @@ ANTUMBRA_API antumbra_status antumbra_plan_execute(antumbra_planner* planner, an
             stats.flags = stats_flags;
             t->forced_skip = ANTUMBRA_SKIP_NONE;
             if (pe.hidden_by_depth) t->forced_skip = e.skip_reason;
-            t->visible_depth = &planner->visible_depth;
+            t->visible_depth = planner->visible_depth.bounded() ? &planner->visible_depth : nullptr;
             const antumbra_status rendered = antumbra_technique_render(t, scene, e.light, &f, &stats);
             t->forced_skip = ANTUMBRA_SKIP_NONE;
             t->visible_depth = nullptr;

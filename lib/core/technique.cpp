@@ -170,7 +170,9 @@ antumbra_status run_call(antumbra_technique* technique, antumbra_scene* scene, a
             return ANTUMBRA_OK;
         }
         if (skipped != ANTUMBRA_SKIP_NONE) antumbra::core::as_reach_only(light_view);
-        if (!cull.all_in_reach || !cull.hidden_receivers.empty()) {
+        // With the planner's depth bounds always the light's own view, so its generation does
+        // not flip between the scene's and the view's as receivers hide and show.
+        if (!cull.all_in_reach || technique->visible_depth) {
             antumbra::core::build_light_view(*scene_view, scene->mesh_generation, cull, light_scene);
             scene_view = &light_scene.data;
         }

@@ -378,6 +378,38 @@ TEST_CASE("the planner's depth bounds drop the cube faces that see only receiver
     CHECK(planned(ANTUMBRA_PLAN_DEPTH_BOUNDS) == 5u);
     CHECK(read_red(gl, output, cam.width, cam.height) == expected);
 
+    // The camera decides which receivers are hidden, and through them which casters the
+    // map holds: cubemap's caster culling leaves out a caster whose face plane separates it
+    // from the light and every receiver, and with the ground and the cube marked, the cube
+    // (which could shadow only them) is such a caster. So a camera from above (nothing
+    // hidden: six faces, every caster) and then the wall camera redraw the map (cached 0,
+    // four faces), the mask still the six faces'; the wall camera again reuses it (cached,
+    // the resolve only).
+    const Camera above = look_camera({0.0, 9.0, 3.0}, {0.0, 0.0, -1.0}, 96);
+    antumbra::host::GBuffer above_gbuffer(gl, above.width, above.height);
+    world.renderer().draw_gbuffer(above_gbuffer, above);
+    auto execute_at = [&](const antumbra_frame_desc& at) {
+        antumbra_plan_policy policy{};
+        policy.struct_size = sizeof policy;
+        policy.kind = ANTUMBRA_POLICY_MAX_ERROR;
+        policy.flags = ANTUMBRA_PLAN_DEPTH_BOUNDS;
+        REQUIRE(antumbra_plan(planner, world.handle(), &light, 1, &at, &policy) == ANTUMBRA_OK);
+        REQUIRE(antumbra_plan_execute(planner, world.handle(), &at, &output, 0) == ANTUMBRA_OK);
+        antumbra_plan_entry e{};
+        e.struct_size = sizeof e;
+        REQUIRE(antumbra_plan_get_entry(planner, 0, &e) == ANTUMBRA_OK);
+        return e;
+    };
+    CHECK(execute_at(above_gbuffer.frame(above)).pass_count == 7u);
+    const antumbra_plan_entry behind_wall = execute_at(frame);
+    CHECK(behind_wall.cached == 0u);
+    CHECK(behind_wall.pass_count == 5u);
+    CHECK(read_red(gl, output, cam.width, cam.height) == expected);
+    const antumbra_plan_entry again = execute_at(frame);
+    CHECK(again.cached == 1u);
+    CHECK(again.pass_count == 1u);
+    CHECK(read_red(gl, output, cam.width, cam.height) == expected);
+
     antumbra_planner_destroy(planner);
     gl.DeleteTextures(1, &output);
     std::remove(model.c_str());
