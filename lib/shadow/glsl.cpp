@@ -28,6 +28,12 @@ uniform float u_offset_along_normal;   // texels, times sin(angle to the light)
 
 // The normal the offset moves along, read only when there is such an offset.
 vec3 offset_normal(ivec2 px, vec3 p) { return u_offset_along_normal > 0.0 ? receiver_normal(px, p) : vec3(0.0); }
+// The same, given the pixel's geometric normal: without host normals the receiver normal is
+// that same reconstruction (screen frame), so it is not rebuilt from depth a second time.
+vec3 offset_normal_given(ivec2 px, vec3 p, vec3 geometric) {
+    if (!(u_offset_along_normal > 0.0)) return vec3(0.0);
+    return u_normal_source == 0 ? geometric : receiver_normal(px, p);
+}
 
 vec3 offset_receiver(vec3 p, vec3 n, vec3 to_light, float texel_world) {
     float cos_l = clamp(dot(n, to_light), -1.0, 1.0);

@@ -354,7 +354,7 @@ private:
         layer_buffer_.bind(gl());
         if (range.has_maps) maps_.bind_for_lookup(gl(), shadow::kUnitShadowArray);
         profiler().begin_pass(pass);
-        const bool ok = resolve_.draw(gl(), call, settings_, range, reach_, may_cast_, error);
+        const bool ok = resolve_.draw(gl(), call, settings_, range, reach_, may_cast_, error, &unsure_);
         profiler().count_draw(1);
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);

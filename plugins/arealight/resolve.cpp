@@ -68,10 +68,11 @@ void main() {
     }
     vec3 p = view_position(gl_FragCoord.xy, depth);
     vec3 n = geometric_normal(px, p);
-    vec3 bias_normal = offset_normal(px, p);
     vec4 sums = vec4(0.0);  // (lit, faced, stand_in_lit, stand_ins)
     // Out of every caster's reach, p's samples count by their conditions alone.
     bool read_maps = u_has_maps != 0 && in_casters_reach(p);
+    // The receiver offset's normal, only where maps are read (most pixels are out of reach).
+    vec3 bias_normal = read_maps ? offset_normal_given(px, p, n) : vec3(0.0);
     if (!read_maps && u_accumulate == 0 && sees_whole_light(p, n)) {
         o_result = vec4(1.0, 0.0, 0.0, 1.0);
         return;
@@ -165,7 +166,7 @@ void Resolve::draw_fullscreen(const GladGLContext& gl) {
 
 bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
                    const ResolveRange& range, const shadow::CasterReach& reach, const std::vector<bool>& may_cast,
-                   std::string& error) {
+                   std::string& error, UnsureRegionBuffer* unsure) {
     using plugin::set_uniform;
     const int stage = int(range.stage);
     gl::Program& built = resolve_[stage];
@@ -174,8 +175,14 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
         const std::string fragment = std::string(plugin::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
                                      shadow::kGlslLookupArray + shadow::kGlslCasterReach + kGlslSphereEstimate +
                                      (adaptive ? kGlslUnsureRegion : "") + kResolveMain;
-        built = gl::build_program(gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}},
-                                  "#define STAGE " + std::to_string(stage) + "\n", error);
+        // The refinement draws the flagged tiles only (unsure_region.hpp), the rest the screen.
+        const std::string vertex = range.stage == ResolveRange::Stage::refine
+                                       ? std::string(kGlslUnsureRegion) + kGlslUnsureTileVertex
+                                       : std::string(gl::kFullscreenVertexShader);
+        built = gl::build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}},
+                                  "#define STAGE " + std::to_string(stage) + "\n" +
+                                      (adaptive ? unsure_region_defines() : std::string()),
+                                  error);
         if (!built) return false;
     }
     const GLuint program = built.get();
@@ -194,10 +201,7 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     set_uniform(gl, program, "u_range", call.light->desc.range);
     set_uniform(gl, program, "u_coarse",
                 range.accumulate || range.stage == ResolveRange::Stage::refine ? 0 : range.coarse);
-    if (range.stage != ResolveRange::Stage::whole) {
-        const int* vp = call.frame->viewport;
-        gl.ProgramUniform3i(program, gl.GetUniformLocation(program, "u_unsure_viewport"), vp[0], vp[1], vp[2]);
-    }
+    if (range.stage != ResolveRange::Stage::whole) set_unsure_uniforms(gl, program, call.frame->viewport);
     const shadow::AreaLight light = shadow::AreaLight::from(call.light->desc);
     const glm::dmat4 view = plugin::to_dmat4(call.frame->view);
     const glm::dvec3 centre = glm::dvec3(view * glm::dvec4(light.centre, 1.0));
@@ -206,7 +210,10 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     set_uniform(gl, program, "u_light_normal", glm::dmat3(view) * light.normal);
     if (range.has_maps)
         shadow::set_caster_reach(gl, program, *call.scene, may_cast, reach, plugin::to_dmat4(call.frame->view));
-    draw_fullscreen(gl);
+    if (range.stage == ResolveRange::Stage::refine)
+        unsure->draw_flagged_tiles(gl);
+    else
+        draw_fullscreen(gl);
     return true;
 }
 

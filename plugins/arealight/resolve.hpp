@@ -19,6 +19,8 @@
 
 namespace antumbra::arealight {
 
+class UnsureRegionBuffer;
+
 struct ResolveRange {
     int first_layer = 0;    // in the layer data; the maps of the range start at array slot 0
     int layer_count = 0;
@@ -47,9 +49,10 @@ public:
     // the samples standing in (each one's segment to p enters the sphere where p sees it).
     // With maps, they are read only where a caster drawn into them (`may_cast`, per scene
     // instance) may shadow p (caster_spheres.hpp); elsewhere p's samples count unoccluded.
+    // The refine stage draws the tiles `unsure` lists (it must be given for that stage).
     bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
               const ResolveRange& range, const shadow::CasterReach& reach, const std::vector<bool>& may_cast,
-              std::string& error);
+              std::string& error, UnsureRegionBuffer* unsure = nullptr);
     // The last pass of accumulation: reads `accumulated` (RGBA32F sums) and writes the fraction
     // (1 on the background).
     bool normalize(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int total_samples,

@@ -1,13 +1,26 @@
 #include "unsure_region.hpp"
 
 #include <cstring>
+#include <string>
+#include <vector>
 
 namespace antumbra::arealight {
 
 namespace {
 
 constexpr GLuint kBinding = 2;
-constexpr int kHeaderWords = 8;  // bounds min xyz, max xyz, pixels, pixels_with_maps
+// Bounds min xyz, max xyz, pixels, pixels_with_maps, then the tiles' DrawArraysIndirectCommand.
+constexpr int kHeaderWords = 12;
+constexpr GLintptr kTileCommandOffset = 8 * 4;
+
+struct TileGrid {
+    int columns, count;
+};
+TileGrid tile_grid(int width, int height) {
+    const int columns = (width + kUnsureTileSize - 1) / kUnsureTileSize;
+    const int rows = (height + kUnsureTileSize - 1) / kUnsureTileSize;
+    return {columns, columns * rows};
+}
 
 // The inverse of the shader's ordered_bits: larger floats have larger patterns.
 float from_ordered_bits(uint32_t u) {
@@ -25,15 +38,27 @@ layout(std430, binding = 2) buffer UnsureRegion {
     uint u_unsure_max[3];
     uint u_unsure_pixels;
     uint u_unsure_pixels_with_maps;
-    uint u_unsure[];  // one flag per viewport pixel, row-major from the viewport's corner
+    uint u_unsure_tile_command[4];  // DrawArraysIndirectCommand: 6 vertices x [1] tiles listed
+    // One flag per tile, then the list of flagged tiles, then one flag per viewport pixel
+    // (tiles and pixels row-major from the viewport's corner).
+    uint u_unsure[];
 };
-uniform ivec3 u_unsure_viewport;  // x, y, width
+uniform ivec4 u_unsure_viewport;  // x, y, width, height
+uniform ivec2 u_unsure_tiles;     // tile columns, tiles
+const int kUnsureTileSize = UNSURE_TILE_SIZE;
 // The pixel's flag, or -1 outside the viewport (the scissor keeps fragments inside it;
 // this keeps a stray one from writing past the buffer).
 int unsure_index(ivec2 px) {
     ivec2 q = px - u_unsure_viewport.xy;
-    int i = q.y * u_unsure_viewport.z + q.x;
+    int i = 2 * u_unsure_tiles.y + q.y * u_unsure_viewport.z + q.x;
     return q.x >= 0 && q.y >= 0 && q.x < u_unsure_viewport.z && i < u_unsure.length() ? i : -1;
+}
+// Lists px's tile for the refinement pass, once: the first pixel to flag it appends it.
+void list_tile(ivec2 px) {
+    ivec2 cell = (px - u_unsure_viewport.xy) / kUnsureTileSize;
+    int tile = cell.y * u_unsure_tiles.x + cell.x;
+    if (atomicExchange(u_unsure[tile], 1u) == 0u)
+        u_unsure[u_unsure_tiles.y + int(atomicAdd(u_unsure_tile_command[1], 1u))] = uint(tile);
 }
 bool is_unsure(ivec2 px) {
     int i = unsure_index(px);
@@ -49,7 +74,9 @@ uint ordered_bits(float f) {
     return (u & 0x80000000u) != 0u ? ~u : (u | 0x80000000u);
 }
 void flag_unsure(ivec2 px, vec3 p, bool reads_maps) {
+    if (unsure_index(px) < 0) return;
     set_unsure(px, 1u);
+    list_tile(px);
     atomicAdd(u_unsure_pixels, 1u);
     if (!reads_maps) return;
     atomicAdd(u_unsure_pixels_with_maps, 1u);
@@ -60,18 +87,52 @@ void flag_unsure(ivec2 px, vec3 p, bool reads_maps) {
 }
 )";
 
+const char* const kGlslUnsureTileVertex = R"(
+// Instance i covers the i-th listed tile (two triangles), clipped to the viewport.
+void main() {
+    int tile = int(u_unsure[u_unsure_tiles.y + gl_InstanceID]);
+    const ivec2 corners[6] = ivec2[6](ivec2(0, 0), ivec2(1, 0), ivec2(1, 1), ivec2(0, 0), ivec2(1, 1), ivec2(0, 1));
+    ivec2 cell = ivec2(tile % u_unsure_tiles.x, tile / u_unsure_tiles.x);
+    ivec2 q = min((cell + corners[gl_VertexID]) * kUnsureTileSize, u_unsure_viewport.zw);
+    gl_Position = vec4(vec2(q) / vec2(u_unsure_viewport.zw) * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+void set_unsure_uniforms(const GladGLContext& gl, GLuint program, const int* viewport) {
+    const TileGrid grid = tile_grid(viewport[2], viewport[3]);
+    gl.ProgramUniform4i(program, gl.GetUniformLocation(program, "u_unsure_viewport"), viewport[0], viewport[1],
+                        viewport[2], viewport[3]);
+    gl.ProgramUniform2i(program, gl.GetUniformLocation(program, "u_unsure_tiles"), grid.columns, grid.count);
+}
+
+std::string unsure_region_defines() { return "#define UNSURE_TILE_SIZE " + std::to_string(kUnsureTileSize) + "\n"; }
+
 void UnsureRegionBuffer::reset(const GladGLContext& gl, int width, int height) {
-    const uint64_t bytes = uint64_t(kHeaderWords + uint64_t(width) * uint64_t(height)) * 4u;
+    const TileGrid grid = tile_grid(width, height);
+    tile_columns_ = grid.columns;
+    tiles_ = grid.count;
+    const uint64_t bytes = uint64_t(kHeaderWords + 2 * uint64_t(tiles_) + uint64_t(width) * uint64_t(height)) * 4u;
     if (!buffer_ || bytes != bytes_) {
         // New storage: a queued pass of the previous frame may still read the old.
         buffer_ = gl::make_buffer(gl);
         gl.NamedBufferStorage(buffer_.get(), GLsizeiptr(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
         bytes_ = bytes;
     }
-    // Only the header is written here; no queued pass reads it (the previous frame's
-    // refinement reads the flags, and its classify pass finished before read()).
-    const uint32_t header[kHeaderWords] = {~0u, ~0u, ~0u, 0u, 0u, 0u, 0u, 0u};
-    gl.NamedBufferSubData(buffer_.get(), 0, sizeof header, header);
+    // Only the header and the tile flags are written here; no queued pass reads them (the
+    // previous frame's refinement reads the pixel flags and the tile list, its indirect
+    // draw took the command when it was issued after read(), and its classify pass, the
+    // one writer of the tile flags, finished before read()).
+    std::vector<uint32_t> head(size_t(kHeaderWords + tiles_), 0u);
+    head[0] = head[1] = head[2] = ~0u;
+    head[8] = 6u;  // vertices per tile; [9] instances (tiles), [10] first, [11] base instance
+    gl.NamedBufferSubData(buffer_.get(), 0, GLsizeiptr(head.size() * 4u), head.data());
+}
+
+void UnsureRegionBuffer::draw_flagged_tiles(const GladGLContext& gl) {
+    if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
+    gl.BindVertexArray(empty_vao_.get());
+    gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, buffer_.get());
+    gl.DrawArraysIndirect(GL_TRIANGLES, reinterpret_cast<const void*>(kTileCommandOffset));
 }
 
 void UnsureRegionBuffer::bind(const GladGLContext& gl) const {
@@ -79,7 +140,8 @@ void UnsureRegionBuffer::bind(const GladGLContext& gl) const {
 }
 
 UnsureRegion UnsureRegionBuffer::read(const GladGLContext& gl) const {
-    gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    // The refinement's indirect draw reads the tile count the classify pass wrote.
+    gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
     GLsync fence = gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
     while (gl.ClientWaitSync(fence, GL_SYNC_FLUSH_COMMANDS_BIT, 1000000000u) == GL_TIMEOUT_EXPIRED) {
     }
@@ -89,6 +151,7 @@ UnsureRegion UnsureRegionBuffer::read(const GladGLContext& gl) const {
     UnsureRegion region;
     region.pixels = header[6];
     region.pixels_with_maps = header[7];
+    region.tiles = header[9];
     if (region.pixels_with_maps > 0)
         for (int a = 0; a < 3; ++a) {
             region.view_box.min[a] = from_ordered_bits(header[a]);
