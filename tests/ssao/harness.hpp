@@ -49,8 +49,12 @@ public:
     ~AoWorld();
     const Scene& scene() const { return scene_; }
 
-    // Renders ssao with `params` (radius included) for `camera`.
-    AoFrame render(const Camera& camera, const Params& params, bool with_normals = true);
+    // Renders ssao with `params` (radius included) for `camera`. With `state_changes`, the
+    // host first binds buffers of its own (shader storage binding 0, the indirect draw
+    // buffer) and sets a point size with program point size on, and the GL state the
+    // render call changed is listed there (empty: none).
+    AoFrame render(const Camera& camera, const Params& params, bool with_normals = true,
+                   std::vector<std::string>* state_changes = nullptr);
     // The reference accessibility for `camera` at `radius` (cached on disk), `samples` rays
     // per pixel, and seed.
     const antumbra::reference::VisibilityImage& reference(const Camera& camera, double radius, int samples = 256,
@@ -72,6 +76,20 @@ private:
     std::map<std::string, antumbra::reference::VisibilityImage> references_;
     std::map<std::string, antumbra::reference::SurfaceImage> surfaces_;
 };
+
+// The error an overhanging figure adds to its own halo band (docs/accuracy.md, "Halo
+// excess"): over the halo pixels of `with` (the scene with the figure) that see the same
+// instance in `without` (the same scene, the figure taken out), the technique's MAE with
+// the figure, the MAE at the same pixels without it, and their difference. The halo metric
+// counts the band's whole error, also what the planes there get wrong with no figure at
+// all (a crease seen at a grazing angle); the difference is the part the figure causes,
+// which is what a halo treatment can remove. The per-pixel noise pattern is the same in
+// both renders, so it cancels in the difference.
+struct HaloExcess {
+    double with_figure = 0.0, without_figure = 0.0, excess = 0.0;
+    size_t pixels = 0;
+};
+HaloExcess halo_excess(AoWorld& with, AoWorld& without, const Camera& camera, const Params& params, double radius);
 
 // A camera looking from `eye` at `target`, width x height, finite far plane unless far <= 0.
 Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int width, int height, double fovy = 0.9,
