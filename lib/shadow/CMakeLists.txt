@@ -31,7 +31,8 @@ add_library(antumbra_shadow STATIC
     area_light.cpp
     caster_cull.cpp
     caster_spheres.cpp
-    area_technique.cpp)
+    area_technique.cpp
+    tile_light_culling.cpp)
 target_include_directories(antumbra_shadow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>)
 target_link_libraries(antumbra_shadow
     PUBLIC antumbra_plugin_support glm::glm

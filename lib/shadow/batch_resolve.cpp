@@ -75,6 +75,13 @@ std::string BatchResolve::fragment_source() const {
 // The light-list main: every light's reach first, then a loop over the pixel's own list.
 std::string BatchResolve::list_fragment_source() const {
     std::string tail = "uniform float u_layer_of[SHADOW_BATCH_LIGHTS];\n" + per_light_declarations(uniforms_);
+    // Drawn over tiles, a pixel tests only the lights its tile's mask holds.
+    tail += "#ifdef SHADOW_TILE_LIGHTS\n"
+            "flat in uint v_tile_lights;\n"
+            "bool light_in_tile(int i) { return ((v_tile_lights >> uint(i)) & 1u) != 0u; }\n"
+            "#else\n"
+            "bool light_in_tile(int i) { return true; }\n"
+            "#endif\n";
     tail += "void load_light(int i) {\n    g_layer = u_layer_of[i];\n";
     for (const LightUniform& u : uniforms_) tail += std::string("    ") + u.name + " = " + u.name + "_of[i];\n";
     tail += "}\n";
@@ -84,7 +91,7 @@ std::string BatchResolve::list_fragment_source() const {
             "    int count = 0;\n"
             "    for (int i = 0; i < SHADOW_BATCH_LIGHTS; ++i) {\n"
             "        v[i] = background ? 1.0 : 0.0;\n"
-            "        if (!background && i < u_light_count) {\n"
+            "        if (!background && i < u_light_count && light_in_tile(i)) {\n"
             "            load_light(i);\n"
             "            if (surface_in_reach(px, depth)) { list[count] = i; ++count; }\n"
             "        }\n"
@@ -105,26 +112,33 @@ std::string BatchResolve::list_fragment_source() const {
 
 GLuint BatchResolve::begin(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
                            std::string& error) {
-    return program_for(gl, frame, settings, false, error);
+    return program_for(gl, frame, settings, Main::every_light, error);
 }
 
 GLuint BatchResolve::begin_list(const GladGLContext& gl, const antumbra_plugin_frame& frame,
                                 const MapSettings& settings, std::string& error) {
-    return program_for(gl, frame, settings, true, error);
+    return program_for(gl, frame, settings, Main::list, error);
+}
+
+GLuint BatchResolve::begin_tiled(const GladGLContext& gl, const antumbra_plugin_frame& frame,
+                                 const MapSettings& settings, std::string& error) {
+    return program_for(gl, frame, settings, Main::tiled_list, error);
 }
 
 GLuint BatchResolve::program_for(const GladGLContext& gl, const antumbra_plugin_frame& frame,
-                                 const MapSettings& settings, bool list, std::string& error) {
+                                 const MapSettings& settings, Main main, std::string& error) {
     const int samples = settings.filter == Filter::poisson ? settings.poisson_samples : 0;
-    const auto key = std::make_tuple(int(settings.filter), samples, list);
+    const auto key = std::make_tuple(int(settings.filter), samples, main);
     auto it = programs_.find(key);
     if (it == programs_.end()) {
-        const std::string defines = filter_defines(settings.filter, samples) + "#define SHADOW_BATCH_LIGHTS " +
-                                    std::to_string(kMaxBatchLights) +
-                                    "\n#define SCREEN_FRAME_ONE_SURFACE\n#define LIGHT_UNIFORM\n" +
-                                    (list ? "#define SHADOW_LAYER_ARRAY\n" : "");
-        gl::Program program =
-            ScreenPrograms::build(gl, list ? list_fragment_source() : fragment_source(), defines, samples, error);
+        const bool list = main != Main::every_light, tiled = main == Main::tiled_list;
+        const std::string defines =
+            filter_defines(settings.filter, samples) + "#define SHADOW_BATCH_LIGHTS " + std::to_string(kMaxBatchLights) +
+            "\n#define SCREEN_FRAME_ONE_SURFACE\n#define LIGHT_UNIFORM\n" + (list ? "#define SHADOW_LAYER_ARRAY\n" : "") +
+            (tiled ? "#define SHADOW_TILE_LIGHTS\n#define TILE " + std::to_string(TileLightCulling::kTile) + "\n"
+                   : std::string());
+        gl::Program program = ScreenPrograms::build(gl, list ? list_fragment_source() : fragment_source(), defines,
+                                                    samples, error, tiled ? kGlslTileQuadVertex : nullptr);
         if (!program) return 0;
         it = programs_.emplace(key, std::move(program)).first;
     }
@@ -148,6 +162,15 @@ bool BatchResolve::draw_within(const GladGLContext& gl, GLuint program, const an
     gl.UseProgram(program);
     gl.BindVertexArray(empty_vao_.get());
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    return true;
+}
+
+bool BatchResolve::draw_tiles(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame,
+                              const uint32_t* outputs, int count, TileLightCulling& tiles, int group,
+                              std::string& error) {
+    if (!bind_outputs(gl, frame, outputs, count, error)) return false;
+    plugin::set_uniform(gl, program, "u_light_count", count);
+    tiles.draw(gl, program, group);
     return true;
 }
 

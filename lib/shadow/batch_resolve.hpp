@@ -17,6 +17,7 @@
 
 #include "shadow/light_uniforms.hpp"
 #include "shadow/params.hpp"
+#include "shadow/tile_light_culling.hpp"
 
 #include "gl/objects.hpp"
 #include "plugin/screen_frame.hpp"
@@ -74,6 +75,15 @@ public:
                       std::string& error);
     bool draw_within(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame,
                      const uint32_t* outputs, int count, const int32_t scissor[4], std::string& error);
+    // The light list over tiles (tile_light_culling.hpp): the same program with the tile
+    // quads' vertex stage, each pixel testing only the lights of its tile's mask, drawn over
+    // only the tiles of `tiles`' list `group` (the others are the caller's to fill).
+    // begin_tiled is begin_list for that program; draw_tiles binds the outputs as
+    // bind_outputs does and draws the list.
+    GLuint begin_tiled(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
+                       std::string& error);
+    bool draw_tiles(const GladGLContext& gl, GLuint program, const antumbra_plugin_frame& frame,
+                    const uint32_t* outputs, int count, TileLightCulling& tiles, int group, std::string& error);
     // draw()'s binding alone: outputs[0 .. count-1] as colour attachments 0 .. count-1 of
     // the batch's framebuffer, bound with the frame's viewport and scissor (scissor test
     // on), red writes only; for the passes a batch draws with other programs (the fill
@@ -82,15 +92,17 @@ public:
                       std::string& error);
 
 private:
+    // The three mains: every light per pixel, the per-pixel light list, the list within tiles.
+    enum class Main { every_light, list, tiled_list };
     std::string fragment_source() const;
     std::string list_fragment_source() const;
     GLuint program_for(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
-                       bool list, std::string& error);
+                       Main main, std::string& error);
 
     const char* lookup_;
     const char* surface_;
     std::vector<LightUniform> uniforms_;  // the lookup's, then the surface's
-    std::map<std::tuple<int, int, bool>, gl::Program> programs_;  // by (filter, Poisson samples, list)
+    std::map<std::tuple<int, int, Main>, gl::Program> programs_;  // by (filter, Poisson samples, main)
     plugin::ScreenFrame frame_;
     gl::Framebuffer fbo_;
     gl::VertexArray empty_vao_;

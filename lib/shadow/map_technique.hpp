@@ -262,6 +262,7 @@ protected:
 private:
     ScreenPass screen_;
     BatchResolve batch_;  // the screen pass of a batch of lights
+    TileLightCulling tiles_;  // which tiles a batch's bounded lights reach
     ReachFill fill_;      // outside the lights' reach rectangles
     struct Entry {
         Map map;
@@ -337,6 +338,8 @@ private:
                 return fail(ANTUMBRA_ERROR_GL, error);
             profiler().count_draw(1);
         }
+        // The tiles' depth reduction is made once, for every group of the batch.
+        TiledBatch tiled{int((bounded.size() + kMaxBatchLights - 1) / kMaxBatchLights)};
         for (size_t first = 0; first < bounded.size(); first += kMaxBatchLights) {
             const int count = int(std::min<size_t>(bounded.size() - first, kMaxBatchLights));
             uint32_t outputs[kMaxBatchLights];
@@ -346,7 +349,8 @@ private:
             profiler().count_draw(1);
             bool listed = false;
             const antumbra_status status =
-                resolve_by_light_list(b, prepared, rects, &bounded[first], count, outputs, listed, error);
+                resolve_by_light_list(b, prepared, rects, &bounded[first], count, outputs, tiled,
+                                      int(first / kMaxBatchLights), listed, error);
             if (status != ANTUMBRA_OK) return fail(status, error);
             if (listed) continue;
             for (int k = 0; k < count; ++k) {
@@ -364,12 +368,21 @@ private:
         return ANTUMBRA_OK;
     }
 
-    // Lights lights[0 .. count-1] of the batch (a group of bounded ones, their outsides
-    // filled) in one draw of the per-pixel light list over the union of their rectangles,
-    // when use_map_array finds their maps in one array; `listed` false: not done.
+    // The tiled light culling of one batch's resolve: reduced at the first group that uses it.
+    struct TiledBatch {
+        int groups;
+        bool tried = false, reduced = false;
+    };
+
+    // Lights lights[0 .. count-1] of the batch (group `group` of the bounded ones, their
+    // outsides filled) by the per-pixel light list, when use_map_array finds their maps in
+    // one array; `listed` false: not done. The list is drawn over only the tiles some light
+    // of the group reaches (tile_light_culling.hpp); without the culling's programs, in one
+    // draw over the union of their rectangles.
     antumbra_status resolve_by_light_list(const antumbra_light_batch_call& b, const std::vector<Prepared>& prepared,
                                           const std::vector<std::optional<PixelRect>>& rects, const uint32_t* lights,
-                                          int count, const uint32_t* outputs, bool& listed, std::string& error) {
+                                          int count, const uint32_t* outputs, TiledBatch& tiled, int group,
+                                          bool& listed, std::string& error) {
         listed = false;
         std::vector<const Map*> maps(size_t(count), nullptr);
         for (int k = 0; k < count; ++k) {
@@ -391,7 +404,21 @@ private:
             any = true;
         }
         if (!any) return ANTUMBRA_OK;  // every reach off screen: the fill wrote them
-        const GLuint program = batch_.begin_list(gl(), *b.frame, settings_, error);
+        if (!tiled.tried) {
+            tiled.tried = true;
+            std::string why;
+            tiled.reduced = tiles_.reduce(gl(), *b.frame, tiled.groups, why);
+            if (tiled.reduced) profiler().count_draw(1);  // the reduction's dispatch
+            else log(ANTUMBRA_LOG_WARNING, "render_lights: " + why + " (resolving without tiles)");
+        }
+        if (tiled.reduced) {
+            TileLightReach reach[kMaxTileLights];
+            for (int k = 0; k < count; ++k) reach[k] = tile_light_reach(*b.frame, b.lights[lights[k]].desc);
+            tiles_.cull(gl(), reach, count, group);
+            profiler().count_draw(1);
+        }
+        const GLuint program = tiled.reduced ? batch_.begin_tiled(gl(), *b.frame, settings_, error)
+                                             : batch_.begin_list(gl(), *b.frame, settings_, error);
         if (!program) return ANTUMBRA_ERROR_GL;
         for (int k = 0; k < count; ++k) {
             const uint32_t i = lights[k];
@@ -406,7 +433,9 @@ private:
         for (int k = 0; k < kMaxBatchLights; ++k) gl().BindTextureUnit(GLuint(kUnitShadowMap + k), 0);
         use_map_array(maps, layers, true);
         const int32_t scissor[4] = {x0, y0, x1 - x0, y1 - y0};
-        if (!batch_.draw_within(gl(), program, *b.frame, outputs, count, scissor, error)) return ANTUMBRA_ERROR_GL;
+        const bool drawn = tiled.reduced ? batch_.draw_tiles(gl(), program, *b.frame, outputs, count, tiles_, group, error)
+                                         : batch_.draw_within(gl(), program, *b.frame, outputs, count, scissor, error);
+        if (!drawn) return ANTUMBRA_ERROR_GL;
         profiler().count_draw(1);
         return ANTUMBRA_OK;
     }

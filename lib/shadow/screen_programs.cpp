@@ -24,9 +24,10 @@ GLuint ScreenPrograms::get(const GladGLContext& gl, const MapSettings& settings,
 }
 
 gl::Program ScreenPrograms::build(const GladGLContext& gl, const std::string& fragment, const std::string& defines,
-                                  int poisson_samples, std::string& error) {
+                                  int poisson_samples, std::string& error, const char* vertex) {
     gl::Program program = gl::build_program(
-        gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, defines, error);
+        gl, {{GL_VERTEX_SHADER, vertex ? vertex : gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}},
+        defines, error);
     if (program && poisson_samples > 0) {
         const std::vector<glm::vec2> disc = poisson_disc(poisson_samples);
         gl.ProgramUniform2fv(program.get(), gl.GetUniformLocation(program.get(), "u_poisson"), GLsizei(disc.size()),

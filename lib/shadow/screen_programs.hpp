@@ -25,9 +25,10 @@ public:
     // Sets the uniforms the shared GLSL reads from the settings (receiver offset, disc radius).
     static void set_settings(const GladGLContext& gl, GLuint program, const MapSettings& settings);
     // Builds a screen-pass program from its fragment source and defines (filter_defines and
-    // more), with the Poisson disc of `poisson_samples` (0: none) uploaded.
+    // more), with the Poisson disc of `poisson_samples` (0: none) uploaded. `vertex` is the
+    // vertex stage (static; nullptr: the full-screen triangle).
     static gl::Program build(const GladGLContext& gl, const std::string& fragment, const std::string& defines,
-                             int poisson_samples, std::string& error);
+                             int poisson_samples, std::string& error, const char* vertex = nullptr);
     // The full-screen triangle with `program`.
     void draw(const GladGLContext& gl, GLuint program);
 

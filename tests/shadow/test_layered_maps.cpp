@@ -151,9 +151,11 @@ TEST_CASE("a batch draws its re-made maps in one layered pass, each mask as its 
             // instances, at most 14 draws, where 7 maps drawn one by one would take up to 49.
             CHECK(fresh.layered_draws() <= 14);
             CHECK(fresh.layered_draws() >= 7);
-            // The spots' maps are now layers of one array, so their resolve is one draw of the
-            // per-pixel light list (after one fill of their outsides), the suns' one more.
-            CHECK(fresh.resolve_draws() == 3);
+            // The spots' maps are now layers of one array, so their resolve is the per-pixel
+            // light list over the tiles they reach: one fill of their outsides, the depth
+            // reduction and the tiles' light test (two dispatches), one draw of the tiles;
+            // the suns' full-screen draw is one more.
+            CHECK(fresh.resolve_draws() == 5);
             check_masks(fresh, expected);
 
             // Every light moved: the same array is drawn again, no new storage.
