@@ -64,9 +64,9 @@ public:
     // returns 0): one draw resolves up to kMaxBatchLights lights whose maps are layers of
     // one 2D array (bound to kUnitShadowMap; light i's layer in "u_layer_of[i]"). Each pixel
     // first tests every light's reach (cheap), then runs the lookup only for the lights
-    // that reach it, in a loop: a block of pixels pays for the most lights any of its
-    // pixels has, not for every light whose rectangle covers it (on a CPU driver an `if`
-    // runs under a lane mask and skips nothing; a loop stops when no lane is left). The
+    // that reach it, in a loop over that bit set: a block of pixels pays for the most lights
+    // any of its pixels has, not for every light whose rectangle covers it (on a CPU driver
+    // an `if` runs under a lane mask and skips nothing; a loop stops when no lane is left). The
     // others get surface_visibility's value outside its reach: 0, or 1 on the background.
     // Each light computes its single render's code on its values: the same mask bit for
     // bit. begin_list is begin() for that program; draw_within is draw() scissored to

@@ -13,53 +13,57 @@ namespace antumbra::shadow {
 
 namespace {
 
-// The orderable form of a float (unsigned order = float order, negatives included), so
-// shared-memory atomicMin/atomicMax fold a tile's points into its box exactly.
+// One work group per tile, one invocation per pixel column of it: each folds its column's
+// points into a box in registers, and the first folds the columns' boxes. No atomics: on a
+// CPU driver a shared-memory atomic per pixel costs more than the rest of the reduction.
 const char* const kReduceShader = R"(
-layout(local_size_x = TILE, local_size_y = TILE) in;
+layout(local_size_x = TILE) in;
 layout(std430, binding = 0) writeonly buffer TileBoxes { vec4 boxes[]; };
-shared uint s_lo[3], s_hi[3];
-shared uint s_points, s_unbounded;
-uint orderable(float f) {
-    uint b = floatBitsToUint(f);
-    return (b & 0x80000000u) != 0u ? ~b : (b | 0x80000000u);
-}
-float from_orderable(uint u) { return uintBitsToFloat((u & 0x80000000u) != 0u ? (u & 0x7FFFFFFFu) : ~u); }
+shared vec3 s_lo[TILE], s_hi[TILE];
+shared int s_state[TILE];  // 0 no surface, 1 points, 2 a non-finite point
 void main() {
-    if (gl_LocalInvocationIndex == 0u) {
-        for (int k = 0; k < 3; ++k) { s_lo[k] = 0xFFFFFFFFu; s_hi[k] = 0u; }
-        s_points = 0u;
-        s_unbounded = 0u;
-    }
-    barrier();
-    ivec2 local = ivec2(gl_GlobalInvocationID.xy);
-    if (all(lessThan(local, u_viewport.zw))) {
-        ivec2 px = u_viewport.xy + local;
-        float depth = scene_depth(px);
-        if (!is_background(depth)) {
+    int column = int(gl_LocalInvocationID.x);
+    ivec2 first = ivec2(gl_WorkGroupID.xy) * TILE + ivec2(column, 0);
+    vec3 lo = vec3(0.0), hi = vec3(0.0);
+    int state = 0;
+    if (first.x < u_viewport.z) {
+        int rows = min(TILE, u_viewport.w - first.y);
+        for (int r = 0; r < rows; ++r) {
+            ivec2 px = u_viewport.xy + first + ivec2(0, r);
+            float depth = scene_depth(px);
+            if (is_background(depth)) continue;
             // The point the resolve reconstructs for this pixel (gl_FragCoord is px + 0.5).
             vec3 p = view_position(vec2(px) + 0.5, depth);
             if (any(isnan(p)) || any(isinf(p))) {
-                atomicOr(s_unbounded, 1u);
+                state = 2;
+            } else if (state == 0) {
+                lo = p;
+                hi = p;
+                state = 1;
             } else {
-                for (int k = 0; k < 3; ++k) {
-                    atomicMin(s_lo[k], orderable(p[k]));
-                    atomicMax(s_hi[k], orderable(p[k]));
-                }
-                atomicOr(s_points, 1u);
+                lo = min(lo, p);
+                hi = max(hi, p);
             }
         }
     }
+    s_lo[column] = lo;
+    s_hi[column] = hi;
+    s_state[column] = state;
     barrier();
-    if (gl_LocalInvocationIndex == 0u) {
-        uint tile = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
-        float state = s_unbounded != 0u ? 2.0 : (s_points != 0u ? 1.0 : 0.0);
-        vec3 lo = vec3(0.0), hi = vec3(0.0);
-        if (state == 1.0) {
-            lo = vec3(from_orderable(s_lo[0]), from_orderable(s_lo[1]), from_orderable(s_lo[2]));
-            hi = vec3(from_orderable(s_hi[0]), from_orderable(s_hi[1]), from_orderable(s_hi[2]));
+    if (column == 0) {
+        for (int c = 1; c < TILE; ++c) {
+            if (s_state[c] == 0) continue;
+            if (state == 0) {
+                lo = s_lo[c];
+                hi = s_hi[c];
+            } else {
+                lo = min(lo, s_lo[c]);
+                hi = max(hi, s_hi[c]);
+            }
+            state = max(state == 0 ? 1 : state, s_state[c]);
         }
-        boxes[2u * tile] = vec4(lo, state);
+        uint tile = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+        boxes[2u * tile] = vec4(lo, float(state));
         boxes[2u * tile + 1u] = vec4(hi, 0.0);
     }
 }
