@@ -368,6 +368,13 @@ private:
         return ANTUMBRA_OK;
     }
 
+    // "tile_culling" (params.hpp), on unless the technique declares it and it is off.
+    static bool tile_culling_on(const antumbra_light_batch_call& b) {
+        for (uint32_t k = 0; k < b.param_count; ++k)
+            if (b.param_ids[k] == kParamTileCulling.id) return b.params[k] != 0.0;
+        return true;
+    }
+
     // The tiled light culling of one batch's resolve: reduced at the first group that uses it.
     struct TiledBatch {
         int groups;
@@ -404,6 +411,7 @@ private:
             any = true;
         }
         if (!any) return ANTUMBRA_OK;  // every reach off screen: the fill wrote them
+        if (!tiled.tried && !tile_culling_on(b)) tiled.tried = true;  // off: the union-rectangle draw
         if (!tiled.tried) {
             tiled.tried = true;
             std::string why;

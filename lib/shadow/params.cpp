@@ -96,4 +96,12 @@ antumbra_param_info caster_culling_param() {
                               true);
 }
 
+antumbra_param_info tile_culling_param() {
+    return plugin::param_bool(kParamTileCulling, "tile_culling",
+                              "In a batch, draw the per-pixel light list only over the 16x16 screen tiles whose "
+                              "depth some light's reach meets (the depth reduced once per batch), instead of over "
+                              "the union of the lights' rectangles. The masks are the same either way.",
+                              true);
+}
+
 }  // namespace antumbra::shadow

@@ -32,6 +32,9 @@ inline constexpr plugin::Param<bool> kParamReachBound{10};
 // A map technique that leaves out casters that cannot shadow any receiver (caster_cull.hpp)
 // declares this one (caster_culling_param()).
 inline constexpr plugin::Param<bool> kParamCasterCulling{11};
+// A map technique whose batch resolves its lights' reach by tiles (tile_light_culling.hpp)
+// declares this one (tile_culling_param()).
+inline constexpr plugin::Param<bool> kParamTileCulling{12};
 // Ids from here on are a plugin's own.
 inline constexpr uint32_t kFirstPluginParamId = 100;
 
@@ -59,6 +62,10 @@ antumbra_param_info reach_bound_param();
 // "caster_culling": leave casters that cannot shadow any receiver from the light out of its
 // map (on by default; the mask is the same either way, off is for comparing its cost).
 antumbra_param_info caster_culling_param();
+// "tile_culling": a batch's per-pixel light list is drawn only over the screen tiles some
+// light's reach meets (on by default; the masks are the same either way, off is for
+// comparing its cost: the list is then drawn over the union of the lights' rectangles).
+antumbra_param_info tile_culling_param();
 
 // Reads the shared parameters of a call.
 MapSettings read_settings(const antumbra_call& call);

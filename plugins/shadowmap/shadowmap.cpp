@@ -173,6 +173,7 @@ const std::vector<antumbra_param_info>& params() {
         std::vector<antumbra_param_info> v = shadow::common_params(d);
         v.push_back(shadow::reach_bound_param());
         v.push_back(shadow::caster_culling_param());
+        v.push_back(shadow::tile_culling_param());
         return v;
     }();
     return p;

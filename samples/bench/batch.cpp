@@ -215,6 +215,19 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
             check(antumbra_technique_set_param(add("8 singles, re-made, casters all", false, true), caster_culling,
                                                0.0),
                   lib.get(), "caster_culling");
+        // And the batch without its tiled light culling (the light list drawn over the union
+        // of the lights' rectangles), cached and re-made, for a technique that tiles.
+        uint32_t tile_culling = 0;
+        std::vector<size_t> part_configs = {0, 1, 2, 3};  // whose parts are measured
+        if (antumbra_plugin_find_param(p, "tile_culling", &tile_culling) == ANTUMBRA_OK) {
+            for (bool remade : {false, true}) {
+                part_configs.push_back(configs.size());
+                check(antumbra_technique_set_param(
+                          add(remade ? "one batch, re-made, tile_culling 0" : "one batch, tile_culling 0", true, remade),
+                          tile_culling, 0.0),
+                      lib.get(), "tile_culling");
+            }
+        }
         auto run = [&](const Config& c, Parts* parts) {
             if (c.remade)
                 check(antumbra_technique_invalidate(c.t, registered.get(), antumbra_light{}), lib.get(), "invalidate");
@@ -224,11 +237,12 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         std::vector<std::function<void()>> runs = {[&] { batch(none); }};
         for (const Config& c : configs) runs.push_back([&, c] { run(c, nullptr); });
         const std::vector<double> m = time_interleaved(runs);
-        // The parts of the four main configurations: medians over `frames` frames each.
-        std::vector<Parts> parts(4);
+        // The parts of the four main configurations (and the untiled batches): medians over
+        // `frames` frames each.
+        std::vector<Parts> parts(part_configs.size());
         for (size_t c = 0; c < parts.size(); ++c) {
             std::vector<Parts> frames(size_t(std::max(o.frames, 1)));
-            for (Parts& f : frames) run(configs[c], &f);
+            for (Parts& f : frames) run(configs[part_configs[c]], &f);
             auto median_of = [&](double Parts::*field) {
                 std::vector<double> v;
                 for (const Parts& f : frames) v.push_back(f.*field);
@@ -295,6 +309,10 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         std::printf("  %-10s batch / singles = %.3f (maps cached), %.3f (maps re-made); cached / re-made = %.3f\n",
                     info.name, ms_of("one batch call") / single_ms, ms_of("one batch, maps re-made") / remade_ms,
                     single_ms / remade_ms);
+        if (ms_of("one batch, tile_culling 0") > 0.0)
+            std::printf("  %-10s batch tiled / untiled = %.3f (maps cached), %.3f (maps re-made)\n", info.name,
+                        ms_of("one batch call") / ms_of("one batch, tile_culling 0"),
+                        ms_of("one batch, maps re-made") / ms_of("one batch, re-made, tile_culling 0"));
         if (ms_of("8 singles, reach_bound 0") > 0.0)
             std::printf("  %-10s singles bounded / whole viewport = %.3f\n", info.name,
                         single_ms / ms_of("8 singles, reach_bound 0"));
@@ -324,14 +342,15 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         }
         std::printf("  %-10s where the time goes (wall-clock ms, median of %d frames with timer queries):\n", info.name,
                     o.frames);
-        std::printf("  %-10s %-32s %9s %9s %9s %9s %7s %7s\n", "", "configuration", "maps", "resolve", "setup", "calls",
+        std::printf("  %-10s %-34s %9s %9s %9s %9s %7s %7s\n", "", "configuration", "maps", "resolve", "setup", "calls",
                     "passes", "draws");
         for (size_t c = 0; c < parts.size(); ++c) {
             const Parts& q = parts[c];
             const double setup = q.calls - q.maps - q.resolve;
-            std::printf("  %-10s %-32s %9.2f %9.2f %9.2f %9.2f %7.0f %7.0f\n", "", configs[c].what, q.maps, q.resolve,
-                        setup, q.calls, q.passes, q.draws);
-            records.push_back({{"technique", info.name}, {"configuration", configs[c].what}, {"lights", kLights},
+            const char* what = configs[part_configs[c]].what;
+            std::printf("  %-10s %-34s %9.2f %9.2f %9.2f %9.2f %7.0f %7.0f\n", "", what, q.maps, q.resolve, setup,
+                        q.calls, q.passes, q.draws);
+            records.push_back({{"technique", info.name}, {"configuration", what}, {"lights", kLights},
                                {"parts_ms", {{"maps", q.maps}, {"resolve", q.resolve}, {"setup", setup},
                                              {"calls", q.calls}}},
                                {"passes", q.passes}, {"draw_calls", q.draws}});

@@ -202,8 +202,9 @@ TEST_CASE("a batch resolved over tiles writes the single renders' masks and leav
     std::vector<antumbra_light> lights;
     for (size_t i = 0; i < world.scene().lights.size(); ++i) lights.push_back(world.light(i));
     const Camera camera = look_camera({0.0, 6.5, 7.0}, {0.0, 0.0, 0.0}, 144, 1.0);
-    Technique batched("shadowmap"), single("shadowmap");
-    for (Technique* t : {&batched, &single}) t->set("resolution", 256).set("filter", 2);
+    Technique tiled("shadowmap"), untiled("shadowmap"), single("shadowmap");
+    for (Technique* t : {&tiled, &untiled, &single}) t->set("resolution", 256).set("filter", 2);
+    untiled.set("tile_culling", 0);
 
     antumbra::host::GBuffer gbuffer(gl, camera.width, camera.height);
     world.renderer().draw_gbuffer(gbuffer, camera);
@@ -228,8 +229,12 @@ TEST_CASE("a batch resolved over tiles writes the single renders' masks and leav
     gl.CreateVertexArrays(1, &host_vao);
     gl.BindVertexArray(host_vao);
 
-    for (int frame_number = 0; frame_number < 2; ++frame_number) {  // maps made, then cached
-        INFO("frame " << frame_number);
+    for (int frame_number = 0; frame_number < 4; ++frame_number) {  // maps made, then cached
+        // Frames 0-1 tiled, 2-3 with tile_culling 0: the light list over the union of the
+        // lights' rectangles, as before tiles (the same masks, two draws fewer).
+        const bool tiles_on = frame_number < 2;
+        Technique& batched = tiles_on ? tiled : untiled;
+        INFO("frame " << frame_number << (tiles_on ? ", tiled" : ", tile_culling 0"));
         antumbra_stats stats{};
         stats.struct_size = sizeof stats;
         const auto before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
@@ -244,7 +249,7 @@ TEST_CASE("a batch resolved over tiles writes the single renders' masks and leav
         uint32_t resolve_draws = 0;
         for (uint32_t p = 0; p < stats.pass_count && p < ANTUMBRA_MAX_PASSES; ++p)
             if (std::strcmp(stats.passes[p].name, "resolve") == 0) resolve_draws = stats.passes[p].draw_calls;
-        CHECK(resolve_draws == 4);
+        CHECK(resolve_draws == (tiles_on ? 4u : 2u));
         size_t lit = 0;
         for (size_t i = 0; i < lights.size(); ++i) {
             INFO("light " << i);
