@@ -185,7 +185,7 @@ bool LightClassifier::update(const GladGLContext& gl, gl::PassProfiler& profiler
     const Key key{inputs, fitted.view_proj, shadow::casters_in_reach(*call.scene, light, fitted), 0.0, 0,
                   settings.margin};
     if (maps.map.allocated() && maps.edges.texture && maps.key && *maps.key == key)
-        return reuse(gl, profiler, maps, settings.resolution, false, 1u, error);
+        return reuse(gl, profiler, maps, settings.resolution, false, 1u, issued, error);
     maps.key.reset();
     maps.light = fitted;
     if (!maps.map.ensure(gl, settings.resolution, kMapFormat, error)) return false;
@@ -241,7 +241,7 @@ bool LightClassifier::update_cube(const GladGLContext& gl, gl::PassProfiler& pro
     }
     if (maps.cube.allocated() && maps.edges.texture && maps.key && *maps.key == key) {
         maps.cube_valid_faces = (drawn | ~with_casters) & shadow::kAllCubeFaces;
-        return reuse(gl, profiler, maps, settings.resolution, true, drawn, error);
+        return reuse(gl, profiler, maps, settings.resolution, true, drawn, issued, error);
     }
     maps.key.reset();
     maps.cube_light = fitted;
@@ -273,8 +273,9 @@ bool LightClassifier::update_cube(const GladGLContext& gl, gl::PassProfiler& pro
 // use on, the classification reads the cell bounds, formed here once. A map drawn for every
 // call (a moving light) never pays for them.
 bool LightClassifier::reuse(const GladGLContext& gl, gl::PassProfiler& profiler, LightMaps& maps, int resolution,
-                            bool cube, uint32_t drawn_faces, std::string& error) {
+                            bool cube, uint32_t drawn_faces, bool& issued, std::string& error) {
     if (maps.uses == 0 || maps.cells_ready) return true;
+    issued = true;
     if (!maps.cells || maps.cells_resolution != resolution || maps.cube_cells != cube) {
         maps.cells = gl::make_texture(gl, cube ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D);
         if (cube)

@@ -114,8 +114,9 @@ private:
                     const volumes::Silhouettes& silhouettes, double margin, const std::vector<EdgeView>& views);
     // A reused map: from its second classification on, its cell bounds (formed once here,
     // layer by layer; cube faces not drawn hold their clear value: bound 0).
+    // `issued` is set when it forms them (a pass ran: the call is not simply cached).
     bool reuse(const GladGLContext& gl, gl::PassProfiler& profiler, LightMaps& maps, int resolution, bool cube,
-               uint32_t drawn_faces, std::string& error);
+               uint32_t drawn_faces, bool& issued, std::string& error);
     void ensure_screen_targets(const GladGLContext& gl, int width, int height, int tile_size);
 
     // At most this many lights keep their maps; the least recently used goes first (a 1024^2

@@ -123,3 +123,31 @@ TEST_CASE("each light keeps its own maps, and a re-submitted light redraws", "[c
     REQUIRE(still.status == ANTUMBRA_OK);
     CHECK(!drew_map(still));
 }
+
+TEST_CASE("a prepare call reports cached only when it ran no pass", "[cache]") {
+    SceneUnderTest sut(model_on_ground("simple/teapot.glb", ANTUMBRA_LIGHT_SPOT), kWidth, kHeight, {},
+                       hybrid_plugin_path());
+    const Camera camera = framing_camera(sut.scene(), kWidth, kHeight);
+    KeptTechnique kept;
+    for (const auto& [name, value] : kept.options().params)
+        REQUIRE(antumbra_technique_set_param(kept.technique, World::get().param_id(name.c_str(), hybrid_plugin_path()),
+                                             value) == ANTUMBRA_OK);
+    // The map is drawn and classified once, so the next use of it forms its cell bounds.
+    REQUIRE(sut.render(camera, kept.options()).status == ANTUMBRA_OK);
+    auto prepare = [&] {
+        antumbra_frame_desc frame = sut.gbuffer().frame(camera, 0xFF);
+        antumbra_stats stats{};
+        stats.struct_size = sizeof stats;
+        REQUIRE(antumbra_technique_prepare(kept.technique, sut.registered().get(), sut.registered().lights().at(0),
+                                           &frame, &stats) == ANTUMBRA_OK);
+        return stats;
+    };
+    // This prepare forms the bounds: a pass ran, so nothing was simply reused.
+    const antumbra_stats forming = prepare();
+    CHECK(has_pass(forming, "cell_bounds"));
+    CHECK(forming.cached == 0);
+    // The next finds everything made: no pass, cached.
+    const antumbra_stats kept_all = prepare();
+    CHECK(kept_all.pass_count == 0);
+    CHECK(kept_all.cached == 1);
+}
