@@ -6,6 +6,7 @@
 
 #include "plugin/frame_math.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cstdlib>
@@ -166,6 +167,36 @@ Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, do
     c.view = antumbra::host::look_at(eye, target, up);
     c.projection = antumbra::host::perspective(fovy, 1.0, near_plane, far_plane);
     return c;
+}
+
+Camera orthographic_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double half_width) {
+    Camera c;
+    c.width = c.height = size;
+    c.view = antumbra::host::look_at(eye, target);
+    c.projection = glm::ortho(-half_width, half_width, -half_width, half_width, 0.1, 60.0);
+    return c;
+}
+
+Camera reversed_infinite_camera(const glm::dvec3& eye, const glm::dvec3& target, int size) {
+    Camera c;
+    c.width = c.height = size;
+    c.view = antumbra::host::look_at(eye, target);
+    c.projection = antumbra::host::perspective(0.9, 1.0, 0.05, 0.0, ANTUMBRA_DEPTH_ZERO_TO_ONE);
+    c.depth_range = ANTUMBRA_DEPTH_ZERO_TO_ONE;
+    return c;
+}
+
+antumbra_plugin_light_desc plugin_light_desc(const antumbra_light_desc& d) {
+    antumbra_plugin_light_desc p{};
+    p.struct_size = sizeof p;
+    p.type = d.type;
+    for (int k = 0; k < 3; ++k) {
+        p.position[k] = d.position[k];
+        p.direction[k] = d.direction[k];
+    }
+    p.range = d.range;
+    p.spot_angle = d.spot_angle;
+    return p;
 }
 
 antumbra::shadow::MapSettings settings_of(const Technique& t) {

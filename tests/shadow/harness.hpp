@@ -108,6 +108,16 @@ Frame render(World& world, Technique& technique, antumbra_light light, const Cam
 Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double fovy = 0.8,
                    double near_plane = 0.05, double far_plane = 100.0, const glm::dvec3& up = {0, 1, 0});
 
+// The same camera conventions less common in tests: an orthographic one (half-width
+// `half_width`, near 0.1, far 60) and a reversed-Z one with an infinite far plane ([0, 1]
+// depth, fovy 0.9), both square.
+Camera orthographic_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double half_width);
+Camera reversed_infinite_camera(const glm::dvec3& eye, const glm::dvec3& target, int size);
+
+// A host light as a plugin sees it (the fields lib/shadow reads: type, position,
+// direction, range, spot angle).
+antumbra_plugin_light_desc plugin_light_desc(const antumbra_light_desc& d);
+
 using antumbra::test_support::directional_light;
 using antumbra::test_support::point_light;
 using antumbra::test_support::spot_light;

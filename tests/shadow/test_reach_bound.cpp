@@ -39,36 +39,6 @@ antumbra_plugin_frame frame_of(const Camera& camera, int x = 0, int y = 0) {
     return f;
 }
 
-antumbra_plugin_light_desc plugin_desc(const antumbra_light_desc& d) {
-    antumbra_plugin_light_desc p{};
-    p.struct_size = sizeof p;
-    p.type = d.type;
-    for (int k = 0; k < 3; ++k) {
-        p.position[k] = d.position[k];
-        p.direction[k] = d.direction[k];
-    }
-    p.range = d.range;
-    p.spot_angle = d.spot_angle;
-    return p;
-}
-
-Camera orthographic_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double half_width) {
-    Camera c;
-    c.width = c.height = size;
-    c.view = antumbra::host::look_at(eye, target);
-    c.projection = glm::ortho(-half_width, half_width, -half_width, half_width, 0.1, 60.0);
-    return c;
-}
-
-Camera reversed_infinite_camera(const glm::dvec3& eye, const glm::dvec3& target, int size) {
-    Camera c;
-    c.width = c.height = size;
-    c.view = antumbra::host::look_at(eye, target);
-    c.projection = antumbra::host::perspective(0.9, 1.0, 0.05, 0.0, ANTUMBRA_DEPTH_ZERO_TO_ONE);
-    c.depth_range = ANTUMBRA_DEPTH_ZERO_TO_ONE;
-    return c;
-}
-
 // The pixel a world point projects to, when it is in front of the near plane and on screen.
 std::optional<std::pair<int, int>> pixel_of(const Camera& camera, const glm::dvec3& world) {
     const glm::dvec4 c = camera.projection * camera.view * glm::dvec4(world, 1.0);
@@ -152,7 +122,7 @@ TEST_CASE("a light's reach rectangle holds every pixel its reach projects to", "
         // The viewport at an offset in the target on some trials: the rectangle is in the
         // target's pixels.
         const int ox = trial % 7 == 3 ? 37 : 0, oy = trial % 7 == 3 ? 11 : 0;
-        const std::optional<PixelRect> rect = reach_rect(frame_of(camera, ox, oy), plugin_desc(desc));
+        const std::optional<PixelRect> rect = reach_rect(frame_of(camera, ox, oy), plugin_light_desc(desc));
         if (!rect) continue;
         ++bounded;
         const glm::dvec3 axis(desc.direction[0], desc.direction[1], desc.direction[2]);
@@ -204,7 +174,7 @@ TEST_CASE("a resolve bounded by the light's reach writes the unbounded mask bit 
                     differ += std::memcmp(&a.visibility[i], &b.visibility[i], sizeof(float)) != 0;
                 CHECK(differ == 0);
                 const std::optional<PixelRect> rect =
-                    reach_rect(frame_of(view.camera), plugin_desc(world.scene().lights[li]));
+                    reach_rect(frame_of(view.camera), plugin_light_desc(world.scene().lights[li]));
                 if (rect && rect->width * rect->height < view.camera.width * view.camera.height / 2) ++smaller;
                 // Unbounded: one resolve draw; bounded: the fill's bands and the resolve, or the
                 // fill alone when the reach is off screen.

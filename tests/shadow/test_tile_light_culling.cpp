@@ -39,36 +39,6 @@ Scene blocks_scene() {
     return s;
 }
 
-antumbra_plugin_light_desc plugin_desc(const antumbra_light_desc& d) {
-    antumbra_plugin_light_desc p{};
-    p.struct_size = sizeof p;
-    p.type = d.type;
-    for (int k = 0; k < 3; ++k) {
-        p.position[k] = d.position[k];
-        p.direction[k] = d.direction[k];
-    }
-    p.range = d.range;
-    p.spot_angle = d.spot_angle;
-    return p;
-}
-
-Camera reversed_infinite(const glm::dvec3& eye, const glm::dvec3& target, int size) {
-    Camera c;
-    c.width = c.height = size;
-    c.view = antumbra::host::look_at(eye, target);
-    c.projection = antumbra::host::perspective(0.9, 1.0, 0.05, 0.0, ANTUMBRA_DEPTH_ZERO_TO_ONE);
-    c.depth_range = ANTUMBRA_DEPTH_ZERO_TO_ONE;
-    return c;
-}
-
-Camera orthographic(const glm::dvec3& eye, const glm::dvec3& target, int size, double half_width) {
-    Camera c;
-    c.width = c.height = size;
-    c.view = antumbra::host::look_at(eye, target);
-    c.projection = glm::ortho(-half_width, half_width, -half_width, half_width, 0.1, 60.0);
-    return c;
-}
-
 // Whether the surface point of a pixel is in the light's reach, exactly (no margin), as
 // the resolve's surface_visibility() decides it: within the range, and for a spot in the cone.
 bool in_reach(const antumbra_light_desc& light, const glm::dvec3& world) {
@@ -94,8 +64,8 @@ TEST_CASE("a batch's tile list holds every tile a light reaches, and few others"
     std::vector<View> views = {
         {"perspective", look_camera({0.0, 6.5, 7.0}, {0.0, 0.0, 0.0}, 150, 1.0)},
         {"low, looking across", look_camera({-4.0, 1.0, 4.5}, {2.0, 0.3, -2.0}, 150, 1.1)},
-        {"reversed-Z, infinite far", reversed_infinite({5.0, 4.0, 6.0}, {0.5, 0.0, 0.0}, 150)},
-        {"orthographic", orthographic({2.0, 8.0, 3.0}, {0.5, 0.0, 0.0}, 150, 4.5)},
+        {"reversed-Z, infinite far", reversed_infinite_camera({5.0, 4.0, 6.0}, {0.5, 0.0, 0.0}, 150)},
+        {"orthographic", orthographic_camera({2.0, 8.0, 3.0}, {0.5, 0.0, 0.0}, 150, 4.5)},
     };
     std::mt19937 rng(1515);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -130,10 +100,16 @@ TEST_CASE("a batch's tile list holds every tile a light reaches, and few others"
             std::memcpy(frame.view, host.view, sizeof frame.view);
             std::memcpy(frame.projection, host.projection, sizeof frame.projection);
             std::memcpy(frame.viewport, host.viewport, sizeof frame.viewport);
+            if (round == 2) {
+                // A viewport at an offset in the target: tiles count from its corner.
+                const int32_t inner[4] = {17, 9, v.camera.width - 30, v.camera.height - 20};
+                std::memcpy(frame.viewport, inner, sizeof inner);
+            }
+            const int vx = frame.viewport[0], vy = frame.viewport[1], vw = frame.viewport[2], vh = frame.viewport[3];
             frame.depth_texture = host.depth_texture;
             TileLightReach reach[antumbra::shadow::kMaxTileLights];
             for (size_t i = 0; i < lights.size(); ++i)
-                reach[i] = antumbra::shadow::tile_light_reach(frame, plugin_desc(lights[i]));
+                reach[i] = antumbra::shadow::tile_light_reach(frame, plugin_light_desc(lights[i]));
 
             TileLightCulling tiles;
             std::string error;
@@ -151,14 +127,15 @@ TEST_CASE("a batch's tile list holds every tile a light reaches, and few others"
             }
             std::vector<uint32_t> truth(listed.size(), 0u);
             std::vector<bool> surface(listed.size(), false);
-            for (int y = 0; y < v.camera.height; ++y)
-                for (int x = 0; x < v.camera.width; ++x) {
+            // The points as the resolve reconstructs them, over the frame's viewport.
+            for (int y = vy; y < vy + vh; ++y)
+                for (int x = vx; x < vx + vw; ++x) {
                     const float d = depth[size_t(y) * size_t(v.camera.width) + size_t(x)];
                     if (d == background) continue;
-                    const size_t t = size_t(y / TileLightCulling::kTile) * size_t(tiles.columns()) +
-                                     size_t(x / TileLightCulling::kTile);
+                    const size_t t = size_t((y - vy) / TileLightCulling::kTile) * size_t(tiles.columns()) +
+                                     size_t((x - vx) / TileLightCulling::kTile);
                     surface[t] = true;
-                    const glm::dvec4 ndc((x + 0.5) / v.camera.width * 2.0 - 1.0, (y + 0.5) / v.camera.height * 2.0 - 1.0,
+                    const glm::dvec4 ndc((x - vx + 0.5) / vw * 2.0 - 1.0, (y - vy + 0.5) / vh * 2.0 - 1.0,
                                          zero_to_one ? double(d) : 2.0 * d - 1.0, 1.0);
                     const glm::dvec4 w = clip_to_world * ndc;
                     const glm::dvec3 world_point = glm::dvec3(w) / w.w;
