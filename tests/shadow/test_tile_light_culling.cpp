@@ -28,13 +28,15 @@ using antumbra::shadow::TileLightReach;
 
 namespace {
 
-Scene blocks_scene() {
+// A ground with nine blocks, every length times `scale`.
+Scene blocks_scene(double scale = 1.0) {
     Scene s;
-    s.add_instance(s.add_mesh(antumbra::host::make_plane(8.0, 8)), glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    const glm::dmat4 scaled = glm::scale(glm::dmat4(1.0), glm::dvec3(scale));
+    s.add_instance(s.add_mesh(antumbra::host::make_plane(8.0, 8)), scaled, glm::vec3(0.8f), "ground");
     const uint32_t box = s.add_mesh(antumbra::host::make_box({0.3, 0.6, 0.3}));
     for (int i = 0; i < 9; ++i) {
         const glm::dvec3 at(-2.5 + 2.5 * (i % 3), 0.6, -2.5 + 2.5 * (i / 3));
-        s.add_instance(box, glm::translate(glm::dmat4(1.0), at), glm::vec3(0.7f), "box");
+        s.add_instance(box, scaled * glm::translate(glm::dmat4(1.0), at), glm::vec3(0.7f), "box");
     }
     return s;
 }
@@ -56,102 +58,113 @@ bool in_reach(const antumbra_light_desc& light, const glm::dvec3& world) {
 
 TEST_CASE("a batch's tile list holds every tile a light reaches, and few others", "[tile_culling][batch]") {
     const GladGLContext& gl = Gl::get().gl();
-    World world(blocks_scene());
     struct View {
         const char* what;
         Camera camera;
     };
-    std::vector<View> views = {
-        {"perspective", look_camera({0.0, 6.5, 7.0}, {0.0, 0.0, 0.0}, 150, 1.0)},
-        {"low, looking across", look_camera({-4.0, 1.0, 4.5}, {2.0, 0.3, -2.0}, 150, 1.1)},
-        {"reversed-Z, infinite far", reversed_infinite_camera({5.0, 4.0, 6.0}, {0.5, 0.0, 0.0}, 150)},
-        {"orthographic", orthographic_camera({2.0, 8.0, 3.0}, {0.5, 0.0, 0.0}, 150, 4.5)},
-    };
     std::mt19937 rng(1515);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     size_t truth_pairs = 0, listed_pairs = 0, surface_tiles = 0, checked_tiles = 0;
-    for (View& v : views) {
-        v.camera.height = 100;  // partial tiles at the top and right
-        antumbra::host::GBuffer gbuffer(gl, v.camera.width, v.camera.height);
-        world.renderer().draw_gbuffer(gbuffer, v.camera);
-        const antumbra_frame_desc host = gbuffer.frame(v.camera);
-        // The depth the reduction reads, and the points the resolve reconstructs from it.
-        std::vector<float> depth(size_t(v.camera.width) * size_t(v.camera.height));
-        gl.GetTextureImage(host.depth_texture, 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(depth.size() * sizeof(float)),
-                           depth.data());
-        const glm::dmat4 clip_to_world = glm::inverse(v.camera.projection * v.camera.view);
-        const bool zero_to_one = v.camera.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
-        const float background = antumbra::plugin::is_reversed_depth(v.camera.projection) ? 0.0f : 1.0f;
+    // The margins are relative: the same scene a thousand times smaller and larger (with the
+    // cameras' near and far planes scaled alike) must stay conservative too.
+    for (const double scale : {1.0, 1e-3, 1e3}) {
+        INFO("scale " << scale);
+        World world(blocks_scene(scale));
+        std::vector<View> views = {
+            {"perspective", look_camera(glm::dvec3(0.0, 6.5, 7.0) * scale, {0.0, 0.0, 0.0}, 150, 1.0, 0.05 * scale,
+                                        100.0 * scale)},
+            {"low, looking across", look_camera(glm::dvec3(-4.0, 1.0, 4.5) * scale, glm::dvec3(2.0, 0.3, -2.0) * scale,
+                                                150, 1.1, 0.05 * scale, 100.0 * scale)},
+        };
+        if (scale == 1.0) {
+            views.push_back(
+                {"reversed-Z, infinite far", reversed_infinite_camera({5.0, 4.0, 6.0}, {0.5, 0.0, 0.0}, 150)});
+            views.push_back({"orthographic", orthographic_camera({2.0, 8.0, 3.0}, {0.5, 0.0, 0.0}, 150, 4.5)});
+        }
+        for (View& v : views) {
+            v.camera.height = 100;  // partial tiles at the top and right
+            antumbra::host::GBuffer gbuffer(gl, v.camera.width, v.camera.height);
+            world.renderer().draw_gbuffer(gbuffer, v.camera);
+            const antumbra_frame_desc host = gbuffer.frame(v.camera);
+            // The depth the reduction reads, and the points the resolve reconstructs from it.
+            std::vector<float> depth(size_t(v.camera.width) * size_t(v.camera.height));
+            gl.GetTextureImage(host.depth_texture, 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+                               GLsizei(depth.size() * sizeof(float)), depth.data());
+            const glm::dmat4 clip_to_world = glm::inverse(v.camera.projection * v.camera.view);
+            const bool zero_to_one = v.camera.depth_range == ANTUMBRA_DEPTH_ZERO_TO_ONE;
+            const float background = antumbra::plugin::is_reversed_depth(v.camera.projection) ? 0.0f : 1.0f;
 
-        for (int round = 0; round < 3; ++round) {
-            // Eight lights of a group: spots and points of assorted sizes over the blocks.
-            std::vector<antumbra_light_desc> lights;
-            for (int i = 0; i < antumbra::shadow::kMaxTileLights; ++i) {
-                const glm::dvec3 p(3.5 * u(rng), 0.8 + 1.5 * std::abs(u(rng)), 3.5 * u(rng));
-                const double range = 0.8 + 2.5 * std::abs(u(rng));
-                if (i % 3 == 2) lights.push_back(point_light(p, range));
-                else
-                    lights.push_back(spot_light(p, p + glm::dvec3(0.6 * u(rng), -1.0, 0.6 * u(rng)),
-                                                0.2 + 0.7 * std::abs(u(rng)), range));
-            }
-            antumbra_plugin_frame frame{};
-            frame.struct_size = sizeof frame;
-            frame.depth_range = host.depth_range;
-            std::memcpy(frame.view, host.view, sizeof frame.view);
-            std::memcpy(frame.projection, host.projection, sizeof frame.projection);
-            std::memcpy(frame.viewport, host.viewport, sizeof frame.viewport);
-            if (round == 2) {
-                // A viewport at an offset in the target: tiles count from its corner.
-                const int32_t inner[4] = {17, 9, v.camera.width - 30, v.camera.height - 20};
-                std::memcpy(frame.viewport, inner, sizeof inner);
-            }
-            const int vx = frame.viewport[0], vy = frame.viewport[1], vw = frame.viewport[2], vh = frame.viewport[3];
-            frame.depth_texture = host.depth_texture;
-            TileLightReach reach[antumbra::shadow::kMaxTileLights];
-            for (size_t i = 0; i < lights.size(); ++i)
-                reach[i] = antumbra::shadow::tile_light_reach(frame, plugin_light_desc(lights[i]));
-
-            TileLightCulling tiles;
-            std::string error;
-            REQUIRE(tiles.reduce(gl, frame, 2, error));
-            tiles.cull(gl, reach, int(lights.size()), 1);  // the second list: lists are per group
-            const std::vector<TileLightCulling::Tile> list = tiles.read_list(gl, 1);
-            CHECK(tiles.read_list(gl, 0).empty());
-            std::vector<uint32_t> listed(size_t(tiles.columns()) * size_t(tiles.rows()), 0u);
-            for (const auto& t : list) {
-                REQUIRE(t.column < tiles.columns());
-                REQUIRE(t.row < tiles.rows());
-                CHECK(t.lights != 0u);
-                CHECK(listed[size_t(t.row) * size_t(tiles.columns()) + size_t(t.column)] == 0u);  // listed once
-                listed[size_t(t.row) * size_t(tiles.columns()) + size_t(t.column)] = t.lights;
-            }
-            std::vector<uint32_t> truth(listed.size(), 0u);
-            std::vector<bool> surface(listed.size(), false);
-            // The points as the resolve reconstructs them, over the frame's viewport.
-            for (int y = vy; y < vy + vh; ++y)
-                for (int x = vx; x < vx + vw; ++x) {
-                    const float d = depth[size_t(y) * size_t(v.camera.width) + size_t(x)];
-                    if (d == background) continue;
-                    const size_t t = size_t((y - vy) / TileLightCulling::kTile) * size_t(tiles.columns()) +
-                                     size_t((x - vx) / TileLightCulling::kTile);
-                    surface[t] = true;
-                    const glm::dvec4 ndc((x - vx + 0.5) / vw * 2.0 - 1.0, (y - vy + 0.5) / vh * 2.0 - 1.0,
-                                         zero_to_one ? double(d) : 2.0 * d - 1.0, 1.0);
-                    const glm::dvec4 w = clip_to_world * ndc;
-                    const glm::dvec3 world_point = glm::dvec3(w) / w.w;
-                    for (size_t i = 0; i < lights.size(); ++i)
-                        if (in_reach(lights[i], world_point)) truth[t] |= 1u << i;
+            for (int round = 0; round < 3; ++round) {
+                // Eight lights of a group: spots and points of assorted sizes over the blocks.
+                std::vector<antumbra_light_desc> lights;
+                for (int i = 0; i < antumbra::shadow::kMaxTileLights; ++i) {
+                    const glm::dvec3 p = glm::dvec3(3.5 * u(rng), 0.8 + 1.5 * std::abs(u(rng)), 3.5 * u(rng)) * scale;
+                    const double range = (0.8 + 2.5 * std::abs(u(rng))) * scale;
+                    if (i % 3 == 2) lights.push_back(point_light(p, range));
+                    else
+                        lights.push_back(spot_light(p, p + glm::dvec3(0.6 * u(rng), -1.0, 0.6 * u(rng)) * scale,
+                                                    0.2 + 0.7 * std::abs(u(rng)), range));
                 }
-            for (size_t t = 0; t < listed.size(); ++t) {
-                INFO(v.what << ", round " << round << ", tile " << t % size_t(tiles.columns()) << ","
-                            << t / size_t(tiles.columns()) << ": reached by " << truth[t] << ", listed "
-                            << listed[t]);
-                CHECK((truth[t] & ~listed[t]) == 0u);  // conservative
-                if (!surface[t]) CHECK(listed[t] == 0u);  // background only: nothing to resolve
-                truth_pairs += size_t(__builtin_popcount(truth[t]));
-                listed_pairs += size_t(__builtin_popcount(listed[t]));
-                surface_tiles += surface[t] ? 1 : 0;
-                ++checked_tiles;
+                antumbra_plugin_frame frame{};
+                frame.struct_size = sizeof frame;
+                frame.depth_range = host.depth_range;
+                std::memcpy(frame.view, host.view, sizeof frame.view);
+                std::memcpy(frame.projection, host.projection, sizeof frame.projection);
+                std::memcpy(frame.viewport, host.viewport, sizeof frame.viewport);
+                if (round == 2) {
+                    // A viewport at an offset in the target: tiles count from its corner.
+                    const int32_t inner[4] = {17, 9, v.camera.width - 30, v.camera.height - 20};
+                    std::memcpy(frame.viewport, inner, sizeof inner);
+                }
+                const int vx = frame.viewport[0], vy = frame.viewport[1];
+                const int vw = frame.viewport[2], vh = frame.viewport[3];
+                frame.depth_texture = host.depth_texture;
+                TileLightReach reach[antumbra::shadow::kMaxTileLights];
+                for (size_t i = 0; i < lights.size(); ++i)
+                    reach[i] = antumbra::shadow::tile_light_reach(frame, plugin_light_desc(lights[i]));
+
+                TileLightCulling tiles;
+                std::string error;
+                REQUIRE(tiles.reduce(gl, frame, 2, error));
+                tiles.cull(gl, reach, int(lights.size()), 1);  // the second list: lists are per group
+                const std::vector<TileLightCulling::Tile> list = tiles.read_list(gl, 1);
+                CHECK(tiles.read_list(gl, 0).empty());
+                std::vector<uint32_t> listed(size_t(tiles.columns()) * size_t(tiles.rows()), 0u);
+                for (const auto& t : list) {
+                    REQUIRE(t.column < tiles.columns());
+                    REQUIRE(t.row < tiles.rows());
+                    CHECK(t.lights != 0u);
+                    CHECK(listed[size_t(t.row) * size_t(tiles.columns()) + size_t(t.column)] == 0u);  // listed once
+                    listed[size_t(t.row) * size_t(tiles.columns()) + size_t(t.column)] = t.lights;
+                }
+                std::vector<uint32_t> truth(listed.size(), 0u);
+                std::vector<bool> surface(listed.size(), false);
+                // The points as the resolve reconstructs them, over the frame's viewport.
+                for (int y = vy; y < vy + vh; ++y)
+                    for (int x = vx; x < vx + vw; ++x) {
+                        const float d = depth[size_t(y) * size_t(v.camera.width) + size_t(x)];
+                        if (d == background) continue;
+                        const size_t t = size_t((y - vy) / TileLightCulling::kTile) * size_t(tiles.columns()) +
+                                         size_t((x - vx) / TileLightCulling::kTile);
+                        surface[t] = true;
+                        const glm::dvec4 ndc((x - vx + 0.5) / vw * 2.0 - 1.0, (y - vy + 0.5) / vh * 2.0 - 1.0,
+                                             zero_to_one ? double(d) : 2.0 * d - 1.0, 1.0);
+                        const glm::dvec4 w = clip_to_world * ndc;
+                        const glm::dvec3 world_point = glm::dvec3(w) / w.w;
+                        for (size_t i = 0; i < lights.size(); ++i)
+                            if (in_reach(lights[i], world_point)) truth[t] |= 1u << i;
+                    }
+                for (size_t t = 0; t < listed.size(); ++t) {
+                    INFO(v.what << ", round " << round << ", tile " << t % size_t(tiles.columns()) << ","
+                                << t / size_t(tiles.columns()) << ": reached by " << truth[t] << ", listed "
+                                << listed[t]);
+                    CHECK((truth[t] & ~listed[t]) == 0u);  // conservative
+                    if (!surface[t]) CHECK(listed[t] == 0u);  // background only: nothing to resolve
+                    truth_pairs += size_t(__builtin_popcount(truth[t]));
+                    listed_pairs += size_t(__builtin_popcount(listed[t]));
+                    surface_tiles += surface[t] ? 1 : 0;
+                    ++checked_tiles;
+                }
             }
         }
     }
@@ -200,7 +213,8 @@ TEST_CASE("a batch resolved over tiles writes the single renders' masks and leav
     GLuint host_buffers[4] = {};
     gl.CreateBuffers(4, host_buffers);
     for (GLuint b : host_buffers) gl.NamedBufferData(b, 64, nullptr, GL_STATIC_DRAW);
-    for (GLuint slot = 0; slot < 3; ++slot) gl.BindBufferRange(GL_SHADER_STORAGE_BUFFER, slot, host_buffers[slot], 0, 32);
+    for (GLuint slot = 0; slot < 3; ++slot)
+        gl.BindBufferRange(GL_SHADER_STORAGE_BUFFER, slot, host_buffers[slot], 0, 32);
     gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, host_buffers[3]);
     GLuint host_vao = 0;
     gl.CreateVertexArrays(1, &host_vao);
@@ -215,8 +229,8 @@ TEST_CASE("a batch resolved over tiles writes the single renders' masks and leav
         antumbra_stats stats{};
         stats.struct_size = sizeof stats;
         const auto before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
-        const antumbra_status st = antumbra_technique_render_lights(batched.get(), world.handle(), lights.data(),
-                                                                    uint32_t(lights.size()), &frame, &out, &stats, nullptr);
+        const antumbra_status st = antumbra_technique_render_lights(
+            batched.get(), world.handle(), lights.data(), uint32_t(lights.size()), &frame, &out, &stats, nullptr);
         INFO(antumbra_get_error_message(Gl::get().context()));
         REQUIRE(st == ANTUMBRA_OK);
         const auto after = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
