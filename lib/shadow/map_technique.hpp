@@ -263,6 +263,8 @@ private:
     ScreenPass screen_;
     BatchResolve batch_;  // the screen pass of a batch of lights
     TileLightCulling tiles_;  // which tiles a batch's bounded lights reach
+    bool tiles_warned_ = false;  // the culling's failure to build was logged
+    static_assert(kMaxTileLights == kMaxBatchLights, "a tile's mask holds one group of the batch's resolve");
     ReachFill fill_;      // outside the lights' reach rectangles
     struct Entry {
         Map map;
@@ -417,7 +419,8 @@ private:
             std::string why;
             tiled.reduced = tiles_.reduce(gl(), *b.frame, tiled.groups, why);
             if (tiled.reduced) profiler().count_draw(1);  // the reduction's dispatch
-            else log(ANTUMBRA_LOG_WARNING, "render_lights: " + why + " (resolving without tiles)");
+            else if (!tiles_warned_) log(ANTUMBRA_LOG_WARNING, "render_lights: " + why + " (resolving without tiles)");
+            tiles_warned_ = tiles_warned_ || !tiled.reduced;  // once per instance, not per batch
         }
         if (tiled.reduced) {
             TileLightReach reach[kMaxTileLights];
@@ -441,8 +444,9 @@ private:
         for (int k = 0; k < kMaxBatchLights; ++k) gl().BindTextureUnit(GLuint(kUnitShadowMap + k), 0);
         use_map_array(maps, layers, true);
         const int32_t scissor[4] = {x0, y0, x1 - x0, y1 - y0};
-        const bool drawn = tiled.reduced ? batch_.draw_tiles(gl(), program, *b.frame, outputs, count, tiles_, group, error)
-                                         : batch_.draw_within(gl(), program, *b.frame, outputs, count, scissor, error);
+        const bool drawn =
+            tiled.reduced ? batch_.draw_tiles(gl(), program, *b.frame, outputs, count, tiles_, group, error)
+                          : batch_.draw_within(gl(), program, *b.frame, outputs, count, scissor, error);
         if (!drawn) return ANTUMBRA_ERROR_GL;
         profiler().count_draw(1);
         return ANTUMBRA_OK;
