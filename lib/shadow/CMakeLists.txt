@@ -14,6 +14,7 @@ add_library(antumbra_shadow STATIC
     caster_geometry.cpp
     shadow_map_2d.cpp
     shadow_map_cube.cpp
+    horizon_band.cpp
     cube_face_culling.cpp
     map_export.cpp
     map_target.cpp

@@ -187,6 +187,83 @@ vec2 cube_face_position(vec3 d) {
     return (vec2(dot(d, g_face_s), dot(d, g_face_t)) / ma + 1.0) * 0.5 * u_map_resolution;
 }
 
+
+// The horizon band (horizon_band.hpp): a finer sampling of the directions near the
+// horizon of a receiving plane the light hangs just above. Not in a batch's program: a
+// light with a band is resolved alone (map_technique.hpp, resolve_alone).
+#ifndef SHADOW_BATCH_LIGHTS
+layout(binding = 4) uniform sampler2DArray u_band_map;  // nearest, no comparison
+uniform int u_band_on;
+uniform vec3 u_band_normal, u_band_u, u_band_v;  // the plane's normal (towards the light), tangents
+uniform float u_band_half_tan;                   // tan of the band's half-extent at a layer's centre
+uniform float u_band_columns;
+const float kBandRows = 257.0;  // horizon_band.hpp
+// Rows a filter may reach past the receiver's own: the band is used only where all of
+// them lie inside it (else the cube alone, so no kernel straddles the band's edge).
+const float kBandMarginRows = 6.0;
+#endif
+bool g_band;    // the receiver being filtered reads the band
+vec2 g_grid;    // texels of its grid (the cube face's, or the band layer's) per axis
+
+#ifndef SHADOW_BATCH_LIGHTS
+// Layer k of the band looks along R^k u, its side axis R^k v (R a quarter turn about the
+// normal); d's layer is the one its tangential part points into most.
+void band_layer_axes(vec3 d, out vec3 forward, out vec3 side, out int layer) {
+    float du = dot(d, u_band_u), dv = dot(d, u_band_v);
+    if (abs(du) >= abs(dv)) {
+        layer = du >= 0.0 ? 0 : 2;
+        forward = du >= 0.0 ? u_band_u : -u_band_u;
+        side = du >= 0.0 ? u_band_v : -u_band_v;
+    } else {
+        layer = dv >= 0.0 ? 1 : 3;
+        forward = dv >= 0.0 ? u_band_v : -u_band_v;
+        side = dv >= 0.0 ? -u_band_u : u_band_u;
+    }
+}
+
+// d's position (s, t) on its band layer, t = 1 at the band's upper edge.
+vec2 band_st(vec3 d, vec3 forward, vec3 side) {
+    float a = dot(d, forward);
+    return vec2(dot(d, side), dot(d, u_band_normal) / u_band_half_tan) / a;
+}
+
+// What the band stores along d, where d lies inside it; else the cube's.
+float band_stored(vec3 d) {
+    vec3 forward, side;
+    int layer;
+    band_layer_axes(d, forward, side, layer);
+    vec2 st = band_st(d, forward, side);
+    if (!(abs(st.y) < 1.0)) return texture(u_shadow_cube, d).r;
+    vec2 size = vec2(u_band_columns, kBandRows);
+    ivec2 texel = clamp(ivec2(floor((st + 1.0) * 0.5 * size)), ivec2(0), ivec2(size) - 1);
+    return texelFetch(u_band_map, ivec3(texel, layer), 0).r;
+}
+#endif
+
+// Picks the grid a light-relative direction is filtered on and its position there: the
+// band layer when d lies inside the band by more than a filter's reach, else the cube face.
+vec2 lookup_position(vec3 d) {
+    g_band = false;
+#ifndef SHADOW_BATCH_LIGHTS
+    if (u_band_on != 0) {
+        vec3 forward, side;
+        int layer;
+        band_layer_axes(d, forward, side, layer);
+        vec2 st = band_st(d, forward, side);
+        if (abs(st.y) < 1.0 - 2.0 * kBandMarginRows / kBandRows) {
+            g_band = true;
+            g_face_m = forward;
+            g_face_s = side;
+            g_face_t = u_band_normal * u_band_half_tan;
+            g_grid = vec2(u_band_columns, kBandRows);
+            return (st + 1.0) * 0.5 * g_grid;
+        }
+    }
+#endif
+    g_grid = vec2(u_map_resolution);
+    return cube_face_position(d);
+}
+
 float texel_world_size_cube(vec3 d) {
     vec3 a = abs(d);
     return 2.0 * max(a.x, max(a.y, a.z)) / u_map_resolution;
@@ -205,15 +282,19 @@ float receiver_ref(vec3 d) {
     return clamp(ref, 0.0, 1.0);
 }
 
-// One texel of the face grid (its centre at texel_centre, in texel units; past the face's
-// edge the direction lands on the neighbouring face's nearest texel): lit when the receiver
+// One texel of the face grid or the band layer's (its centre at texel_centre, in texel
+// units; past the face's or layer's edge the direction lands on the neighbouring one's
+// nearest texel): lit when the receiver
 // plane, along the ray through this texel's centre, is no farther than what the texel
 // stores. Each texel gets its own reference because near grazing incidence the plane's
 // distance changes by many times itself across one texel: one reference for a bilinear
 // footprint is right for at most one of its texels.
 float texel_test(vec2 texel_centre) {
-    vec2 st = texel_centre * (2.0 / u_map_resolution) - 1.0;
+    vec2 st = texel_centre * (2.0 / g_grid) - 1.0;
     vec3 d = g_face_m + st.x * g_face_s + st.y * g_face_t;
+#ifndef SHADOW_BATCH_LIGHTS
+    if (g_band) return receiver_ref(d) <= band_stored(d) ? 1.0 : 0.0;
+#endif
     return receiver_ref(d) <= texture(u_shadow_cube, d).r ? 1.0 : 0.0;
 }
 

@@ -91,6 +91,10 @@ protected:
     // file bounds them): then the resolve runs only over the reach's screen rectangle and
     // the rest of the viewport is filled without the map (reach_fill.hpp).
     virtual bool resolve_within_reach() const { return false; }
+    // True when a batch must resolve this light's `map` with the single render's program
+    // (over the whole viewport when its reach does not bound it): a map with parts the
+    // batch program does not read (a cube's horizon band).
+    virtual bool resolve_alone(const Map& /*map*/) const { return false; }
     // A batch's maps in one caster pass: during a batch, a technique that can fill many
     // maps at once takes this call's map (map(), for light_) into its queue instead of
     // drawing it (true), and draws every queued map in draw_queued_maps, once the batch's
@@ -310,6 +314,10 @@ private:
         for (uint32_t i = 0; i < n; ++i) {
             const BatchCall one(b, i, nullptr);
             rects[i] = resolve_rect(one.call);
+            if (!rects[i] && prepared[i].has_map && prepared[i].entry && resolve_alone(prepared[i].entry->map)) {
+                const int32_t* vp = b.frame->viewport;
+                rects[i] = PixelRect{vp[0], vp[1], vp[2], vp[3]};
+            }
             (rects[i] ? bounded : whole).push_back(i);
         }
         auto use = [this, &prepared](uint32_t i) {

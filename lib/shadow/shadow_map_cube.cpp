@@ -27,14 +27,6 @@ vec4 face_clip(vec3 p, int face) {
 }
 )";
 
-const char* const kLightRelativePosition = R"(
-layout(location = 0) in vec3 a_position;
-uniform mat4 u_light_from_object;  // translate(-light) * model, formed in double
-vec3 light_relative() {
-    precise vec3 p = (u_light_from_object * vec4(a_position, 1.0)).xyz;
-    return p;
-}
-)";
 
 const char* const kSixPassVertex = R"(
 uniform int u_face;
@@ -90,38 +82,13 @@ const char* const kInvocationsMain = R"(
 void main() { emit_to_face(gl_InvocationID); }
 )";
 
-// Distance is not affine across a triangle in window space, so it is computed per
-// fragment (and polygon offset, which applies to rasterised depth only, is emulated).
-// Unlike depth, distance curves even over a plane facing the light: around its nearest
-// point the slope is zero and a receiver one texel off lies d * 2 / resolution^2 farther
-// (diagonally twice that), which u_curvature adds.
-//
-// The slope is also taken from the triangle's plane, exactly, one texel further out: near
-// grazing incidence (a light 1e-3 above a large floor) distance grows like 1 / cos of the
-// angle to the plane's normal, so the next texel out lies many times farther than the
-// 2x2-quad difference says, and the floor shadows itself in a band over all of it.
-const char* const kDistanceFragment = R"(
-in vec3 f_position;
-uniform float u_far;
-uniform float u_offset_factor;  // times the stored value's slope per texel
-uniform float u_offset_units;   // in stored units
-uniform float u_curvature;      // relative
+// The cube's texel in radians along a light-relative direction w: one face texel at w's
+// distance along its major axis.
+const char* const kCubeTexelAngle = R"(
 uniform float u_texel_angle;    // 2 / resolution: one texel at a face's centre, in radians
-void main() {
-    float len = length(f_position);
-    float d = len / u_far;
-    float slope = max(abs(dFdx(d)), abs(dFdy(d)));
-    vec3 normal = cross(dFdx(f_position), dFdy(f_position));
-    if (u_offset_factor > 0.0 && len > 0.0 && dot(normal, normal) > 0.0) {
-        vec3 w = f_position / len;
-        float cos_phi = abs(dot(normalize(normal), w));                  // ray against the plane's normal
-        vec3 a = abs(w);
-        float texel = u_texel_angle * max(a.x, max(a.y, a.z));            // this direction's texel, radians
-        float phi_next = min(acos(clamp(cos_phi, 0.0, 1.0)) + texel, 1.5707);
-        float next = len * cos_phi / max(cos(phi_next), 1e-7);           // the plane one texel further out
-        slope = max(slope, (next - len) / u_far);
-    }
-    gl_FragDepth = clamp(d * (1.0 + u_curvature) + u_offset_factor * slope + u_offset_units, 0.0, 1.0);
+float texel_angle_along(vec3 w) {
+    vec3 a = abs(w);
+    return u_texel_angle * max(a.x, max(a.y, a.z));
 }
 )";
 
@@ -140,6 +107,48 @@ const char* geometry_pass_name(CubeFillMethod method, CubeFaceMask faces) {
 }
 
 }  // namespace
+
+const char* const kGlslLightRelativePosition = R"(
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_light_from_object;  // translate(-light) * model, formed in double
+vec3 light_relative() {
+    precise vec3 p = (u_light_from_object * vec4(a_position, 1.0)).xyz;
+    return p;
+}
+)";
+
+// Distance is not affine across a triangle in window space, so it is computed per
+// fragment (and polygon offset, which applies to rasterised depth only, is emulated).
+// Unlike depth, distance curves even over a plane facing the light: around its nearest
+// point the slope is zero and a receiver one texel off lies d * 2 / resolution^2 farther
+// (diagonally twice that), which u_curvature adds.
+//
+// The slope is also taken from the triangle's plane, exactly, one texel further out: near
+// grazing incidence (a light 1e-3 above a large floor) distance grows like 1 / cos of the
+// angle to the plane's normal, so the next texel out lies many times farther than the
+// 2x2-quad difference says, and the floor shadows itself in a band over all of it.
+const char* const kGlslDistanceFragment = R"(
+in vec3 f_position;
+uniform float u_far;
+uniform float u_offset_factor;  // times the stored value's slope per texel
+uniform float u_offset_units;   // in stored units
+uniform float u_curvature;      // relative
+void main() {
+    float len = length(f_position);
+    float d = len / u_far;
+    float slope = max(abs(dFdx(d)), abs(dFdy(d)));
+    vec3 normal = cross(dFdx(f_position), dFdy(f_position));
+    if (u_offset_factor > 0.0 && len > 0.0 && dot(normal, normal) > 0.0) {
+        vec3 w = f_position / len;
+        float cos_phi = abs(dot(normalize(normal), w));                  // ray against the plane's normal
+        float texel = texel_angle_along(w);                               // this direction's texel, radians
+        float phi_next = min(acos(clamp(cos_phi, 0.0, 1.0)) + texel, 1.5707);
+        float next = len * cos_phi / max(cos(phi_next), 1e-7);           // the plane one texel further out
+        slope = max(slope, (next - len) / u_far);
+    }
+    gl_FragDepth = clamp(d * (1.0 + u_curvature) + u_offset_factor * slope + u_offset_units, 0.0, 1.0);
+}
+)";
 
 const char* const kGlslCubeFaceCoords = R"(
 vec3 cube_face_coords(vec3 p, int face) {
@@ -180,19 +189,19 @@ CubeLight fit_cube_light(const antumbra_plugin_light& light, const ShadowScene& 
 bool CubeShadowMap::build_programs(const GladGLContext& gl, std::string& error) {
     if (programs_[0]) return true;
     programs_[0] = gl::build_program(
-        gl, {{GL_VERTEX_SHADER, std::string(kGlslCubeFaceCoords) + kFaceClip + kLightRelativePosition + kSixPassVertex},
-             {GL_FRAGMENT_SHADER, kDistanceFragment}},
+        gl, {{GL_VERTEX_SHADER, std::string(kGlslCubeFaceCoords) + kFaceClip + kGlslLightRelativePosition + kSixPassVertex},
+             {GL_FRAGMENT_SHADER, std::string(kCubeTexelAngle) + kGlslDistanceFragment}},
         "", error);
     if (!programs_[0]) return false;
-    const std::string vertex = std::string(kLightRelativePosition) + kGeometryVertex;
+    const std::string vertex = std::string(kGlslLightRelativePosition) + kGeometryVertex;
     const std::string fanout = std::string(kFanoutLayout) + kGlslCubeFaceCoords + kFaceClip + kOutsideFace + kFanoutMain;
     const std::string invocations = std::string(kInvocationsLayout) + kGlslCubeFaceCoords + kFaceClip + kOutsideFace + kInvocationsMain;
     programs_[1] = gl::build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_GEOMETRY_SHADER, fanout},
-                                          {GL_FRAGMENT_SHADER, kDistanceFragment}},
+                                          {GL_FRAGMENT_SHADER, std::string(kCubeTexelAngle) + kGlslDistanceFragment}},
                                      "", error);
     if (programs_[1])
         programs_[2] = gl::build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_GEOMETRY_SHADER, invocations},
-                                              {GL_FRAGMENT_SHADER, kDistanceFragment}},
+                                              {GL_FRAGMENT_SHADER, std::string(kCubeTexelAngle) + kGlslDistanceFragment}},
                                          "", error);
     if (!programs_[1] || !programs_[2]) {
         for (auto& p : programs_) p.reset();
@@ -227,28 +236,70 @@ bool CubeShadowMap::ensure(const GladGLContext& gl, int resolution, DepthFormat 
     return true;
 }
 
-void CubeShadowMap::draw_instance(const GladGLContext& gl, GLuint program, const antumbra_scene_data& scene,
-                                  const antumbra_instance_data& inst, const CubeLight& light,
-                                  const BiasSettings& bias, gl::PassProfiler& profiler) {
+void draw_distance_caster(const GladGLContext& gl, GLuint program, CasterGeometry& geometry,
+                          const antumbra_scene_data& scene, const antumbra_instance_data& inst,
+                          const glm::dvec3& light_position, const BiasSettings& bias, DepthFormat format,
+                          gl::PassProfiler& profiler) {
     const antumbra_mesh_data& mesh = scene.meshes[inst.mesh_index];
     const CasterRaster raster = caster_raster(bias, mesh.flags);
     // The offset is applied in the shader (distance, not window depth), so only the culling here.
     apply_caster_culling(gl, raster);
-    const double step = depth_format_info(format_).resolution;
+    const double step = depth_format_info(format).resolution;
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_offset_factor"), float(raster.offset_factor));
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_offset_units"), float(raster.offset_units * step));
     glm::dmat4 light_from_world(1.0);
-    light_from_world[3] = glm::dvec4(-light.position, 1.0);
+    light_from_world[3] = glm::dvec4(-light_position, 1.0);
     const glm::mat4 m(light_from_world * plugin::to_dmat4(inst.model));
     gl.ProgramUniformMatrix4fv(program, gl.GetUniformLocation(program, "u_light_from_object"), 1, GL_FALSE,
                                glm::value_ptr(m));
-    geometry_.bind(gl, mesh);
-    geometry_.draw(gl, mesh, profiler);
+    geometry.bind(gl, mesh);
+    geometry.draw(gl, mesh, profiler);
+}
+
+void CubeShadowMap::draw_instance(const GladGLContext& gl, GLuint program, const antumbra_scene_data& scene,
+                                  const antumbra_instance_data& inst, const CubeLight& light,
+                                  const BiasSettings& bias, gl::PassProfiler& profiler) {
+    draw_distance_caster(gl, program, geometry_, scene, inst, light.position, bias, format_, profiler);
 }
 
 void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
                            const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler,
-                           CubeFaceMask faces, const std::vector<bool>* may_cast) {
+                           CubeFaceMask faces, const std::vector<bool>* may_cast, const HorizonPlane* band) {
+    render_faces(gl, scene, light, bias, method, profiler, faces, may_cast);
+    band_drawn_ = false;
+    std::string error;
+    if (band && band_.ensure(gl, resolution_, format_, error)) {
+        band_.render(gl, scene, light.position, light.range, *band, bias, drawn_casters(scene, light, may_cast),
+                     profiler);
+        band_drawn_ = true;
+    } else {
+        band_ = HorizonBandMap();  // only lights near a receiver pay for its texels
+    }
+}
+
+// Instances entirely beyond the far distance would only write 1 over 1: skipped by every
+// method alike, and by the band.
+std::vector<const antumbra_instance_data*> CubeShadowMap::drawn_casters(const antumbra_scene_data& scene,
+                                                                       const CubeLight& light,
+                                                                       const std::vector<bool>* may_cast) {
+    std::vector<const antumbra_instance_data*> casters = cube_casters(scene, light);
+    if (may_cast)
+        casters.erase(std::remove_if(casters.begin(), casters.end(),
+                                     [&](const antumbra_instance_data* inst) {
+                                         return !(*may_cast)[size_t(inst - scene.instances)];
+                                     }),
+                      casters.end());
+    return casters;
+}
+
+void CubeShadowMap::set_band_for_lookup(const GladGLContext& gl, GLuint program) const {
+    if (band_drawn_) band_.bind_for_lookup(gl, program);
+    else HorizonBandMap::unbind_for_lookup(gl, program);
+}
+
+void CubeShadowMap::render_faces(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
+                                 const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler,
+                                 CubeFaceMask faces, const std::vector<bool>* may_cast) {
     const GLuint program = programs_[size_t(method)].get();
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.get());
     gl.ViewportIndexedf(0, 0.0f, 0.0f, float(resolution_), float(resolution_));
@@ -263,15 +314,7 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_texel_angle"), float(2.0 / double(resolution_)));
     const GLfloat clear = 1.0f;  // the far distance: nothing there
 
-    // Instances entirely beyond the far distance would only write 1 over 1: skipped by
-    // every method alike.
-    std::vector<const antumbra_instance_data*> casters = cube_casters(scene, light);
-    if (may_cast)
-        casters.erase(std::remove_if(casters.begin(), casters.end(),
-                                     [&](const antumbra_instance_data* inst) {
-                                         return !(*may_cast)[size_t(inst - scene.instances)];
-                                     }),
-                      casters.end());
+    const std::vector<const antumbra_instance_data*> casters = drawn_casters(scene, light, may_cast);
     faces &= kAllCubeFaces;
 
     if (method == CubeFillMethod::six_passes) {
@@ -327,7 +370,9 @@ void CubeShadowMap::bind_for_distance_read(const GladGLContext& gl, GLuint progr
     gl.ProgramUniform1f(program, gl.GetUniformLocation(program, "u_cube_distance_resolution"), float(resolution_));
 }
 
-double CubeShadowMap::curvature_allowance() const { return 4.0 / (double(resolution_) * double(resolution_)); }
+double distance_curvature_allowance(int resolution) { return 4.0 / (double(resolution) * double(resolution)); }
+
+double CubeShadowMap::curvature_allowance() const { return distance_curvature_allowance(resolution_); }
 
 glm::dvec2 CubeShadowMap::stored_distance_constant_bias() const {
     BiasSettings constant;
@@ -338,7 +383,8 @@ glm::dvec2 CubeShadowMap::stored_distance_constant_bias() const {
 
 uint64_t CubeShadowMap::memory_bytes() const {
     if (!texture_) return 0;
-    return 6ull * uint64_t(resolution_) * uint64_t(resolution_) * depth_format_info(format_).bytes_per_texel;
+    return 6ull * uint64_t(resolution_) * uint64_t(resolution_) * depth_format_info(format_).bytes_per_texel +
+           band_.memory_bytes();
 }
 
 }  // namespace antumbra::shadow

@@ -51,6 +51,7 @@
 #include "shadow/cube_face_culling.hpp"
 #include "shadow/depth_format.hpp"
 #include "shadow/glsl.hpp"
+#include "shadow/horizon_band.hpp"
 #include "shadow/light_space.hpp"
 #include "shadow/light_uniforms.hpp"
 #include "shadow/shadow_scene.hpp"
@@ -78,6 +79,23 @@ extern const char* const kGlslCubeDistance;
 // ((i + 0.5) / resolution * 2 - 1, (j + 0.5) / resolution * 2 - 1) = (s, t) / w.
 extern const char* const kGlslCubeFaceCoords;
 
+// GLSL of the distance fill, shared by the cube and the horizon band (horizon_band.hpp):
+// the vertex stage's light_relative() (u_light_from_object), and the fragment stage that
+// writes distance / far with the offsets (u_far, u_offset_factor, u_offset_units,
+// u_curvature); the fragment needs `float texel_angle_along(vec3 w)`, the map's texel in
+// radians along light-relative direction w, declared before it.
+extern const char* const kGlslLightRelativePosition;
+extern const char* const kGlslDistanceFragment;
+
+// Draws one caster instance with a program built from the two above: sets its offset and
+// u_light_from_object uniforms for the light at `light_position` and the map's `format`.
+void draw_distance_caster(const GladGLContext& gl, GLuint program, CasterGeometry& geometry,
+                          const antumbra_scene_data& scene, const antumbra_instance_data& inst,
+                          const glm::dvec3& light_position, const BiasSettings& bias, DepthFormat format,
+                          gl::PassProfiler& profiler);
+// kGlslDistanceFragment's u_curvature for a map of `resolution` texels over a quarter turn.
+double distance_curvature_allowance(int resolution);
+
 enum class CubeFillMethod : int { six_passes = 0, geometry_fanout = 1, geometry_invocations = 2 };
 
 struct CubeLight {
@@ -103,12 +121,23 @@ public:
     // drawn (six_passes) or one in all (none when no face is asked for). With `may_cast`
     // (one flag per scene instance, caster_cull.hpp) only instances flagged are drawn.
     // Leaves GL state for the caller's state scope to restore.
+    // With `band` (the light just above that receiving plane: nearest_grazing_plane), the
+    // horizon band is drawn too (horizon_band.hpp: four more passes over the same casters);
+    // without, the band is released. Should the band fail to allocate, the map holds the
+    // cube alone and the lookup reads the cube everywhere (what it does for any far light).
     void render(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
                 const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler,
-                CubeFaceMask faces = kAllCubeFaces, const std::vector<bool>* may_cast = nullptr);
+                CubeFaceMask faces = kAllCubeFaces, const std::vector<bool>* may_cast = nullptr,
+                const HorizonPlane* band = nullptr);
     // Binds the map with its nearest, non-comparing sampler to `unit`: kGlslLookupCube
     // compares each texel itself (its own reference) and weights them bilinearly.
     void bind_for_lookup(const GladGLContext& gl, GLuint unit) const;
+    // Sets kGlslLookupCube's band uniforms of `program`: the band bound to kUnitHorizonBand
+    // when the last render drew one, else u_band_on = 0 (the cube alone).
+    void set_band_for_lookup(const GladGLContext& gl, GLuint program) const;
+    // Whether the last render drew a horizon band (its lookup needs a single render's
+    // program: a batch's has no band, map_technique.hpp resolve_alone).
+    bool has_band() const { return band_drawn_; }
     // Binds the map with a nearest, non-comparing sampler to kUnitCubeDistance and sets
     // kGlslCubeDistance's uniforms of `program` for `light` (the light it was drawn for).
     void bind_for_distance_read(const GladGLContext& gl, GLuint program, const CubeLight& light) const;
@@ -132,6 +161,14 @@ public:
 
 private:
     bool build_programs(const GladGLContext& gl, std::string& error);
+    void render_faces(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,
+                      const BiasSettings& bias, CubeFillMethod method, gl::PassProfiler& profiler, CubeFaceMask faces,
+                      const std::vector<bool>* may_cast);
+    // The instances a render draws: casting, not wholly beyond the far distance, flagged
+    // in `may_cast` when given.
+    static std::vector<const antumbra_instance_data*> drawn_casters(const antumbra_scene_data& scene,
+                                                                    const CubeLight& light,
+                                                                    const std::vector<bool>* may_cast);
     // kDistanceFragment's u_curvature: a texel's distance from the one nearest the light on
     // a plane facing it, relative (two texels' worth, diagonally).
     double curvature_allowance() const;
@@ -141,6 +178,8 @@ private:
 
     gl::Texture texture_;
     gl::Texture face_array_;
+    HorizonBandMap band_;
+    bool band_drawn_ = false;
     gl::Framebuffer fbo_;
     gl::Sampler nearest_;
     std::array<gl::Program, 3> programs_;  // by CubeFillMethod

@@ -34,7 +34,7 @@ float surface_visibility(ivec2 px, float depth) {
     vec3 n = mat3(u_view_to_light) * offset_normal(px, p_view);
     vec3 to_light = -p / dist;
     vec3 q = offset_receiver(p, n, to_light, texel_world_size_cube(p));
-    g_center = cube_face_position(q);
+    g_center = lookup_position(q);
 #if SHADOW_OFF_CENTRE_TAPS
     g_plane_normal = normalize(mat3(u_view_to_light) * receiver_plane_normal(px, p_view));
 #else
@@ -56,6 +56,11 @@ void set_cube_resolve_uniforms(const GladGLContext& gl, GLuint program, const an
     };
     const antumbra_plugin_frame& frame = *call.frame;
     if (map) map->bind_for_lookup(gl, GLuint(shadow::kUnitShadowMap + std::max(light_index, 0)));
+    // A batch's program has no band (its lights with one are resolved alone).
+    if (light_index < 0) {
+        if (map) map->set_band_for_lookup(gl, program);
+        else shadow::HorizonBandMap::unbind_for_lookup(gl, program);
+    }
     // Camera view space -> world relative to the light, in double: small even far from the
     // origin.
     glm::dmat4 light_from_world(1.0);

@@ -18,6 +18,9 @@
 
 #include "plugin/negotiation.hpp"
 
+#include <map>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -62,6 +65,7 @@ protected:
             at.add(light_.position);
             may_cast_ = shadow::casters_that_may_shadow(in.scene, at);
         }
+        band_ = horizon_plane(in.call, in.settings);
         return MapKey{shadow::MapInputs::of(in.call, in.settings), plugin::param(in.call, kParamFillMethod),
                       light_.range.near_plane, light_.range.far_plane, faces_, shadow::flags_signature(may_cast_)};
     }
@@ -79,7 +83,7 @@ protected:
 
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
         map().render(gl(), *call.scene, light_, settings.bias, plugin::param(call, kParamFillMethod), profiler(),
-                     faces_, may_cast_.empty() ? nullptr : &may_cast_);
+                     faces_, may_cast_.empty() ? nullptr : &may_cast_, band_ ? &*band_ : nullptr);
     }
 
     void set_resolve_uniforms(GLuint program, const antumbra_call& call,
@@ -98,7 +102,27 @@ protected:
     // The cube map names its own passes: one per face, or one for the geometry-shader fill.
     const char* map_pass_name() const override { return nullptr; }
 
+    // A batch's program has no horizon band (glsl.cpp): a light whose map has one is
+    // resolved by its single render's program, so its mask is the same as alone.
+    bool resolve_alone(const shadow::CubeShadowMap& map) const override { return map.has_band(); }
+
 private:
+    // The receiving plane this call's light hangs just above (horizon_band.hpp), found again
+    // only when the light, the scene's geometry or the resolution changed.
+    std::optional<shadow::HorizonPlane> horizon_plane(const antumbra_call& call, const shadow::MapSettings& settings) {
+        const shadow::MapInputs inputs = shadow::MapInputs::of(call, settings);
+        auto it = planes_.find(call.light->id);
+        if (it != planes_.end() && it->second.first == inputs) return it->second.second;
+        if (planes_.size() > kMaxRememberedPlanes) planes_.clear();
+        const std::optional<shadow::HorizonPlane> plane =
+            shadow::nearest_grazing_plane(*call.scene, light_.position, call.light->desc.range, settings.resolution);
+        planes_[call.light->id] = {inputs, plane};
+        return plane;
+    }
+    static constexpr size_t kMaxRememberedPlanes = 256;
+    std::optional<shadow::HorizonPlane> band_;  // of this call's light
+    std::map<uint32_t, std::pair<shadow::MapInputs, std::optional<shadow::HorizonPlane>>> planes_;  // by light id
+
     shadow::CubeFaceMask faces_ = shadow::kAllCubeFaces;  // to draw in this call
     std::vector<bool> may_cast_;  // of this call's light, per scene instance; empty: all
 };
