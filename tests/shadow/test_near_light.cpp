@@ -13,6 +13,8 @@
 #include "host/gltf_loader.hpp"
 #include "reference/metrics.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -48,26 +50,11 @@ Totals measure_views(ReferenceWorld& rw, Technique& t, const std::string& name) 
 // nearest the light faces the light).
 enum class Placement { over_ground, beyond_edge };
 
-// The largest misclassified fraction each case is held to: the 0.3 % bound, except where it
-// is not met yet (docs/reliability.md, "The near-light hard case" and "Two causes, not one"):
-// the light's horizon on a texel-row boundary, where texels below it see the receiver's plane
-// in front of the occluder and vote "lit"; and a wedge-shaped gap under the model thinner
-// than a texel in elevation, which no resampling of the cube resolves (1025 and 2048 per face
-// only move which side of it is wrong). Each is held to what
-// per-texel receiver-plane references reached (with the old per-tap references and slope
-// cap, over the ground at 1e-4: 73 to 94 % wrong; at 1e-3: 0.31 to 4.2 %).
-double bound_for(Placement placement, const std::string& model, double height) {
-    if (placement == Placement::over_ground) {
-        if (height == 1e-4 && model == "bunny") return 0.005;
-        if (height == 1e-3 && model == "teapot") return 0.0095;
-        if (height == 1e-3 && model == "bunny") return 0.0165;
-        if (height == 1e-2 && model == "teapot") return 0.0036;
-    } else {
-        if (height == 1e-3 && model == "bunny") return 0.0065;
-        if (height == 1e-2) return model == "teapot" ? 0.017 : model == "bunny" ? 0.008 : 0.004;
-    }
-    return 0.003;
-}
+// Every case is held to cubemap's 0.3 % bound. Near the receiver's horizon the cube alone
+// cannot meet it (the horizon on a texel-row boundary, and wedge-shaped gaps under a model
+// thinner than a texel in elevation: docs/reliability.md); the horizon band
+// (lib/shadow/horizon_band.hpp) resamples that band of directions with rows near h / R.
+constexpr double kBound = 0.003;
 
 // The model on the ground and a point light `height` above the ground, placed as `placement` says.
 Scene near_light_scene(const char* asset, Placement placement, double height) {
@@ -84,6 +71,16 @@ Scene near_light_scene(const char* asset, Placement placement, double height) {
     }
     scene.lights = {point_light(light)};
     return scene;
+}
+
+// The whole scene turned by `turn` about the origin: instances and lights, so the ground is
+// a receiver aligned with no axis and the light keeps its height above it.
+void turn_scene(Scene& scene, const glm::dmat4& turn) {
+    for (auto& inst : scene.instances) inst.model = turn * inst.model;
+    for (antumbra_light_desc& l : scene.lights) {
+        const glm::dvec3 p = glm::dvec3(turn * glm::dvec4(l.position[0], l.position[1], l.position[2], 1.0));
+        for (int a = 0; a < 3; ++a) l.position[a] = p[a];
+    }
 }
 
 // Dots: compared pixels of the ground that the reference lights and the technique shadows,
@@ -175,7 +172,7 @@ TEST_CASE("near light: a point light 1e-4 to 1 above a large receiver, cubemap a
                             << v.misclassified << " (" << v.false_shadow << " falsely shadowed, " << v.off_edges
                             << " off edges)");
             REQUIRE(c.shadowed > 100);
-            CHECK(double(c.misclassified) < bound_for(placement, model.name, height) * double(c.compared));
+            CHECK(double(c.misclassified) < kBound * double(c.compared));
             // Volumes (silhouettes, the default) are exact up to depth ties. At 1e-4 beyond the
             // edge, the side quad of the ground's own edge nearest the light lies within
             // 1e-4 / 0.8 rad below the ground, closer than depth can resolve, and leaves dotted
@@ -228,5 +225,79 @@ TEST_CASE("near light: per-triangle and silhouette volumes leave no dotted lines
             else
                 CHECK(double(dots) <= 1.5e-3 * double(compared));
         }
+    }
+}
+
+// The class beyond the scenes above: a shipped model they do not use (the torus, lying on the
+// ground: a wedge-shaped gap runs all round under its tube, the shape that defeats the cube
+// alone), and the teapot's scene turned so the ground is aligned with no axis (the band is
+// built around the receiver's own normal, found from its triangles, not around y). Cubemap
+// at its defaults, held to the same bound.
+TEST_CASE("near light: an unseen model and a tilted receiver, cubemap at its defaults",
+          "[accuracy][cubemap][near-light][near-light-unseen]") {
+    struct Case {
+        const char* asset;
+        const char* name;
+        bool tilted;
+    };
+    // About the axis (1, 0.4, 0.7) by 27 degrees: no face of the cube is parallel to the ground.
+    const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), glm::radians(27.0), glm::normalize(glm::dvec3(1.0, 0.4, 0.7)));
+    for (const Case& k : {Case{"simple/torus.glb", "torus", false}, Case{"simple/teapot.glb", "teapot", true}})
+        for (double height : {1e-4, 1e-3, 1e-2}) {
+            Scene scene = near_light_scene(k.asset, Placement::over_ground, height);
+            if (k.tilted) turn_scene(scene, turn);
+            ReferenceWorld rw(scene);
+            char name[64];
+            std::snprintf(name, sizeof name, "near_%s%s_%g", k.name, k.tilted ? "_tilted" : "", height);
+            Technique cube("cubemap");
+            const Totals c = measure_views(rw, cube, std::string(name) + "_cube");
+            INFO(k.name << (k.tilted ? " on a tilted ground" : "") << ", light " << height << " above it: cubemap "
+                        << c.misclassified << " of " << c.compared << " ("
+                        << 100.0 * double(c.misclassified) / double(c.compared) << " %, " << c.false_shadow
+                        << " falsely shadowed)");
+            REQUIRE(c.shadowed > 100);
+            CHECK(double(c.misclassified) < kBound * double(c.compared));
+        }
+}
+
+namespace {
+
+// The horizon-band passes a render issued (lib/shadow/horizon_band.hpp names them).
+int band_passes(const antumbra_stats& stats) {
+    int n = 0;
+    for (uint32_t i = 0; i < std::min<uint32_t>(stats.pass_count, ANTUMBRA_MAX_PASSES); ++i)
+        n += std::string(stats.passes[i].name).rfind("horizon_band_", 0) == 0;
+    return n;
+}
+
+}  // namespace
+
+// Only a light near a receiver pays for the band: its four passes and 4 x 1024 x 257 texels
+// (depth32f) beside the cube's 6 x 1024^2; a light 1 above the same ground, none. The render
+// that draws it leaves the host's GL state as it was (its texture unit, framebuffer,
+// viewport and scissor state are inside the call's state scope).
+TEST_CASE("near light: the horizon band is drawn only for a light near a receiver, and leaves the host's GL state",
+          "[cubemap][near-light][horizon-band]") {
+    constexpr uint64_t kCube = 6ull * 1024 * 1024 * 4, kBand = 4ull * 1024 * 257 * 4;
+    const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), glm::radians(27.0), glm::normalize(glm::dvec3(1.0, 0.4, 0.7)));
+    struct Case {
+        double height;
+        bool tilted;
+        bool band;
+    };
+    for (const Case& k : {Case{1e-3, false, true}, Case{1e-3, true, true}, Case{1.0, false, false}}) {
+        Scene scene = near_light_scene("simple/teapot.glb", Placement::over_ground, k.height);
+        if (k.tilted) turn_scene(scene, turn);
+        World world(scene);
+        Technique cube("cubemap");
+        RenderOptions options;
+        options.check_state = true;
+        const Camera cam = antumbra::host::standard_views(world.scene().bounds(), 128, 128).front();
+        const Frame f = render(world, cube, world.light(0), cam, options);
+        INFO("light " << k.height << (k.tilted ? " above a tilted ground" : " above the ground") << ": "
+                      << band_passes(f.stats) << " band passes, " << f.stats.gpu_memory_bytes << " bytes");
+        CHECK(band_passes(f.stats) == (k.band ? 4 : 0));
+        CHECK(f.stats.gpu_memory_bytes == kCube + (k.band ? kBand : 0));
+        for (const std::string& change : f.state_changes) FAIL_CHECK("GL state changed: " << change);
     }
 }
