@@ -1,6 +1,8 @@
 #include "shadow/horizon_band.hpp"
 
 #include "shadow/caster_raster_state.hpp"
+#include "shadow/convex.hpp"
+#include "shadow/cube_face_culling.hpp"
 #include "shadow/shadow_map_cube.hpp"
 
 #include "plugin/frame_math.hpp"
@@ -214,10 +216,32 @@ void HorizonBandMap::render(const GladGLContext& gl, const antumbra_scene_data& 
         gl.ClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &clear);
         set3("u_forward", forward[layer]);
         set3("u_side", side[layer]);
+        // An instance wholly outside one plane of the layer's frustum (most of a scene: the
+        // band is a few texels thin) draws nothing into it and is skipped, as the cube's
+        // faces skip theirs.
+        const std::vector<Plane> planes = clip_volume_planes(
+            layer_clip_from_world(forward[layer], side[layer], position, range.near_plane), true, true, false);
+        CubeLight light;
+        light.position = position;
+        light.range = range;
         for (const antumbra_instance_data* inst : casters)
-            draw_distance_caster(gl, program, geometry_, scene, *inst, position, bias, format_, profiler);
+            if (cube_face_may_touch(planes, *inst, light))
+                draw_distance_caster(gl, program, geometry_, scene, *inst, position, bias, format_, profiler);
         profiler.end_pass();
     }
+}
+
+glm::dmat4 HorizonBandMap::layer_clip_from_world(const glm::dvec3& forward, const glm::dvec3& side,
+                                                 const glm::dvec3& light, double near_plane) const {
+    // Rows: kBandVertex's clip x, y, z, w of a world point (glm is column-major: m[col][row]).
+    const glm::dvec3 rows[4] = {side, normal_ / half_tan(), forward, forward};
+    const double offsets[4] = {0.0, 0.0, -near_plane, 0.0};
+    glm::dmat4 m(0.0);
+    for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 3; ++c) m[c][r] = rows[r][c];
+        m[3][r] = -glm::dot(rows[r], light) + offsets[r];
+    }
+    return m;
 }
 
 void HorizonBandMap::bind_for_lookup(const GladGLContext& gl, GLuint program) const {

@@ -104,6 +104,9 @@ public:
 
 private:
     bool build_program(const GladGLContext& gl, std::string& error);
+    // The clip transform of the layer looking along `forward` (kBandVertex's), for culling.
+    glm::dmat4 layer_clip_from_world(const glm::dvec3& forward, const glm::dvec3& side, const glm::dvec3& light,
+                                     double near_plane) const;
 
     gl::Texture texture_;  // GL_TEXTURE_2D_ARRAY, columns x kBandRows x 4
     gl::Framebuffer fbo_;
