@@ -18,6 +18,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
 
 using namespace shadowtest;
 
@@ -299,5 +302,53 @@ TEST_CASE("near light: the horizon band is drawn only for a light near a receive
         CHECK(band_passes(f.stats) == (k.band ? 4 : 0));
         CHECK(f.stats.gpu_memory_bytes == kCube + (k.band ? kBand : 0));
         for (const std::string& change : f.state_changes) FAIL_CHECK("GL state changed: " << change);
+    }
+}
+
+// A batch (antumbra.light_batch/1) with lights near the ground and one far above it writes,
+// per light, exactly its single render's mask: the batch's program has no band, so a light
+// with one is resolved by the single render's program (over the whole viewport, or over
+// its reach when it has a range).
+TEST_CASE("near light: a batch with horizon-band lights writes each light's single mask", "[cubemap][near-light][horizon-band][batch]") {
+    Scene scene = near_light_scene("simple/teapot.glb", Placement::over_ground, 1e-3);
+    const glm::dvec3 near(scene.lights[0].position[0], scene.lights[0].position[1], scene.lights[0].position[2]);
+    scene.lights = {point_light(near), point_light(near + glm::dvec3(0.0, 1.0, 0.0)),
+                    point_light(glm::dvec3(-near.x, 1e-4, near.z), 6.0)};
+    World world(scene);
+    const GladGLContext& gl = Gl::get().gl();
+    const Camera cam = antumbra::host::standard_views(world.scene().bounds(), 128, 128).front();
+    Technique batched("cubemap"), single("cubemap");
+    std::vector<antumbra_light> lights;
+    std::vector<Frame> singles;
+    for (size_t li = 0; li < scene.lights.size(); ++li) {
+        lights.push_back(world.light(li));
+        singles.push_back(render(world, single, world.light(li), cam));
+    }
+    CHECK(band_passes(singles[0].stats) == 4);
+    CHECK(band_passes(singles[1].stats) == 0);
+    CHECK(band_passes(singles[2].stats) == 4);
+    const Frame& ref = singles.front();
+    antumbra::host::GBuffer gbuffer(gl, ref.width, ref.height);
+    world.renderer().draw_gbuffer(gbuffer, cam);
+    GLuint masks = 0;
+    gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &masks);
+    gl.TextureStorage3D(masks, 1, GL_R32F, ref.width, ref.height, GLsizei(lights.size()));
+    antumbra_frame_desc frame = gbuffer.frame(cam);
+    frame.output_texture = 0;
+    antumbra_light_outputs out{};
+    out.struct_size = sizeof out;
+    out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURE_ARRAY;
+    out.array_texture = masks;
+    REQUIRE(antumbra_technique_render_lights(batched.get(), world.handle(), lights.data(), uint32_t(lights.size()),
+                                             &frame, &out, nullptr, nullptr) == ANTUMBRA_OK);
+    std::vector<float> got(size_t(ref.width) * size_t(ref.height) * lights.size());
+    gl.GetTextureImage(masks, 0, GL_RED, GL_FLOAT, GLsizei(got.size() * sizeof(float)), got.data());
+    gl.DeleteTextures(1, &masks);
+    for (size_t l = 0; l < lights.size(); ++l) {
+        size_t differ = 0;
+        const size_t n = singles[l].visibility.size();
+        for (size_t i = 0; i < n; ++i) differ += std::memcmp(&got[l * n + i], &singles[l].visibility[i], sizeof(float)) != 0;
+        INFO("light " << l);
+        CHECK(differ == 0);
     }
 }
