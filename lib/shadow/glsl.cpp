@@ -240,6 +240,23 @@ float band_stored(vec3 d) {
 }
 #endif
 
+// The receiver plane's normal `n` (light-relative), replaced by the band plane's exact
+// normal (found from the geometry in double) where the two agree to within a G-buffer
+// normal's precision: a 16-bit float normal of a floor turned off the axes is off by some
+// 2e-4 rad, which at 5 units moves the plane by 1e-3 at the light, ten times a light 1e-4
+// above it, so half of every tap's texels would compare against a plane passing above
+// the light. Unchanged where there is no band.
+const float kBandNormalAgreement = 0.9999905;  // cos 0.25 degree: 8-bit normals are within it
+vec3 band_receiver_normal(vec3 n) {
+#ifndef SHADOW_BATCH_LIGHTS
+    if (u_band_on != 0) {
+        float c = dot(n, u_band_normal);
+        if (abs(c) > kBandNormalAgreement) return c > 0.0 ? u_band_normal : -u_band_normal;
+    }
+#endif
+    return n;
+}
+
 // Picks the grid a light-relative direction is filtered on and its position there: the
 // band layer when d lies inside the band by more than a filter's reach, else the cube face.
 vec2 lookup_position(vec3 d) {

@@ -36,7 +36,7 @@ float surface_visibility(ivec2 px, float depth) {
     vec3 q = offset_receiver(p, n, to_light, texel_world_size_cube(p));
     g_center = lookup_position(q);
 #if SHADOW_OFF_CENTRE_TAPS
-    g_plane_normal = normalize(mat3(u_view_to_light) * receiver_plane_normal(px, p_view));
+    g_plane_normal = band_receiver_normal(normalize(mat3(u_view_to_light) * receiver_plane_normal(px, p_view)));
 #else
     g_plane_normal = vec3(0.0);
 #endif

@@ -5,7 +5,7 @@
 // how docs/reliability.md's analysis was made. Run:
 //   antumbra-shadow-accuracy-tests "[near-light-breakdown]"
 // NL_TECH (technique, default cubemap), NL_RES (resolution), NL_PARAM (name=value,...), NL_MODEL (substring of the
-// asset), NL_H (one height), NL_ALL (every ground pixel by distance), NL_DUMP (some wrong
+// asset), NL_TILT (the scene turned off every axis), NL_H (one height), NL_ALL (every ground pixel by distance), NL_DUMP (some wrong
 // pixels with position, distance, elevation, value).
 #include <catch2/catch.hpp>
 
@@ -16,6 +16,8 @@
 #include "host/default_scene.hpp"
 #include "host/gltf_loader.hpp"
 #include "reference/metrics.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -43,6 +45,12 @@ TEST_CASE("near light breakdown (diagnostic)", "[.][near-light-breakdown]") {
                 light = glm::dvec3(0.6 * (m.max.x - m.min.x), height, 0.2 * (m.max.z - m.min.z));
             }
             scene.lights = {point_light(light)};
+            if (std::getenv("NL_TILT")) {  // the whole scene turned off every axis (test_near_light.cpp's turn)
+                const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), glm::radians(27.0), glm::normalize(glm::dvec3(1.0, 0.4, 0.7)));
+                for (auto& inst : scene.instances) inst.model = turn * inst.model;
+                light = glm::dvec3(turn * glm::dvec4(light, 1.0));
+                scene.lights = {point_light(light)};
+            }
             const int ground = int(scene.instances.size()) - 1;
             ReferenceWorld rw(scene);
             Technique t(tech);

@@ -245,7 +245,9 @@ TEST_CASE("near light: an unseen model and a tilted receiver, cubemap at its def
     };
     // About the axis (1, 0.4, 0.7) by 27 degrees: no face of the cube is parallel to the ground.
     const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), glm::radians(27.0), glm::normalize(glm::dvec3(1.0, 0.4, 0.7)));
-    for (const Case& k : {Case{"simple/torus.glb", "torus", false}, Case{"simple/teapot.glb", "teapot", true}})
+    for (const Case& k : {Case{"simple/torus.glb", "torus", false}, Case{"simple/suzanne.glb", "suzanne", false},
+                          Case{"simple/teapot.glb", "teapot", true},
+                          Case{"bunny_closed_144k/bunny_closed_144k.glb", "bunny", true}})
         for (double height : {1e-4, 1e-3, 1e-2}) {
             Scene scene = near_light_scene(k.asset, Placement::over_ground, height);
             if (k.tilted) turn_scene(scene, turn);
