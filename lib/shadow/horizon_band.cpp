@@ -126,9 +126,14 @@ std::optional<HorizonPlane> nearest_grazing_plane(const antumbra_scene_data& sce
         group->farthest = std::max(group->farthest, c.farthest);
     }
     const PlaneGroup* best = nullptr;
+    const double min_span = kBandMinSpanTexels * 2.0 / double(cube_resolution);
     for (const PlaneGroup& g : groups) {
         const double extent = std::sqrt(g.area);
         if (g.height >= sin_half * extent) continue;  // not near for its size
+        // A facet whose plane happens to pass near the light (a curved model's silhouette) is
+        // seen across a few texels at most, which the cube resolves; a receiver the band is for
+        // spans many texels of the horizon.
+        if (extent < min_span * g.farthest) continue;
         if (!best || g.height / extent < best->height / std::sqrt(best->area)) best = &g;
     }
     if (!best) return std::nullopt;

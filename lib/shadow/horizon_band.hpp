@@ -30,10 +30,11 @@
 // When is a light near a plane? The receiving triangles in the light's reach are grouped by
 // plane; a plane qualifies when the light's height above it is below the band's half-angle
 // times the plane's extent (the square root of its area: the size of what it lights at
-// grazing) and some of it lies within the band's elevation. Of those, the one with the
-// smallest height over extent is taken. A model's silhouette triangles (whose planes pass
-// near any light) are small and not coplanar, so they do not qualify; a floor, a wall or a
-// table top with the light a few texels of its size above it does.
+// grazing), some of it lies within the band's elevation, and it spans at least
+// kBandMinSpanTexels of the horizon. Of those, the one with the smallest height over extent
+// is taken. A model's silhouette triangles (whose planes pass near any light) are small and
+// not coplanar, so they do not qualify; a floor, a wall or a table top with the light a few
+// texels of its size above it does.
 //
 // Context rule: every member that takes `gl` runs on the thread where that context is
 // current, inside a plugin call's state scope; GL objects live until the map is destroyed.
@@ -62,6 +63,12 @@ constexpr double kBandHalfTexels = 4.0;
 // Rows over the band's whole extent: odd, so a row is centred on the horizon. At 1024 per
 // face: 8 cube texels / 257 = 6.1e-5 rad per row.
 constexpr int kBandRows = 257;
+// The least a plane must span, seen from the light, to get a band: its extent over its
+// farthest distance, in cube texels at a face centre (64: 7 degrees at 1024). The receivers
+// the band is for (a floor, a wall, a table top) span hundreds; a curved model's facet whose
+// plane happens to pass near the light (the cow's, 0.03 wide at 0.6 from a light 1 above
+// the ground) spans some 25, and the cube resolves it.
+constexpr double kBandMinSpanTexels = 64.0;
 // The texture unit the band is read on by kGlslLookupCube (inside the state scope's range).
 constexpr int kUnitHorizonBand = 4;
 
