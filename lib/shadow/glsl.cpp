@@ -189,11 +189,12 @@ vec2 cube_face_position(vec3 d) {
 
 
 // The horizon band (horizon_band.hpp): a finer sampling of the directions near the
-// horizon of a receiving plane the light hangs just above. Not in a batch's program: a
-// light with a band is resolved alone (map_technique.hpp, resolve_alone).
-#ifndef SHADOW_BATCH_LIGHTS
+// horizon of a receiving plane the light hangs just above, compiled in only for a map that
+// has one (SHADOW_HORIZON_BAND, kGlslHorizonBandVariant): every other light runs the cube's
+// code alone. Never in a batch's program: a light with a band is resolved alone
+// (map_technique.hpp, resolve_alone).
+#ifdef SHADOW_HORIZON_BAND
 layout(binding = 4) uniform sampler2DArray u_band_map;  // nearest, no comparison
-uniform int u_band_on;
 uniform vec3 u_band_normal, u_band_u, u_band_v;  // the plane's normal (towards the light), tangents
 uniform float u_band_half_tan;                   // tan of the band's half-extent at a layer's centre
 uniform float u_band_columns;
@@ -205,7 +206,7 @@ const float kBandMarginRows = 6.0;
 bool g_band;    // the receiver being filtered reads the band
 vec2 g_grid;    // texels of its grid (the cube face's, or the band layer's) per axis
 
-#ifndef SHADOW_BATCH_LIGHTS
+#ifdef SHADOW_HORIZON_BAND
 // Layer k of the band looks along R^k u, its side axis R^k v (R a quarter turn about the
 // normal); d's layer is the one its tangential part points into most.
 void band_layer_axes(vec3 d, out vec3 forward, out vec3 side, out int layer) {
@@ -246,13 +247,11 @@ float band_stored(vec3 d) {
 // 2e-4 rad, which at 5 units moves the plane by 1e-3 at the light, ten times a light 1e-4
 // above it, so half of every tap's texels would compare against a plane passing above
 // the light. Unchanged where there is no band.
-const float kBandNormalAgreement = 0.9999905;  // cos 0.25 degree: 8-bit normals are within it
 vec3 band_receiver_normal(vec3 n) {
-#ifndef SHADOW_BATCH_LIGHTS
-    if (u_band_on != 0) {
-        float c = dot(n, u_band_normal);
-        if (abs(c) > kBandNormalAgreement) return c > 0.0 ? u_band_normal : -u_band_normal;
-    }
+#ifdef SHADOW_HORIZON_BAND
+    const float kBandNormalAgreement = 0.9999905;  // cos 0.25 degree: 8-bit normals are within it
+    float c = dot(n, u_band_normal);
+    if (abs(c) > kBandNormalAgreement) return c > 0.0 ? u_band_normal : -u_band_normal;
 #endif
     return n;
 }
@@ -261,20 +260,18 @@ vec3 band_receiver_normal(vec3 n) {
 // band layer when d lies inside the band by more than a filter's reach, else the cube face.
 vec2 lookup_position(vec3 d) {
     g_band = false;
-#ifndef SHADOW_BATCH_LIGHTS
-    if (u_band_on != 0) {
-        vec3 forward, side;
-        int layer;
-        band_layer_axes(d, forward, side, layer);
-        vec2 st = band_st(d, forward, side);
-        if (abs(st.y) < 1.0 - 2.0 * kBandMarginRows / kBandRows) {
-            g_band = true;
-            g_face_m = forward;
-            g_face_s = side;
-            g_face_t = u_band_normal * u_band_half_tan;
-            g_grid = vec2(u_band_columns, kBandRows);
-            return (st + 1.0) * 0.5 * g_grid;
-        }
+#ifdef SHADOW_HORIZON_BAND
+    vec3 forward, side;
+    int layer;
+    band_layer_axes(d, forward, side, layer);
+    vec2 st = band_st(d, forward, side);
+    if (abs(st.y) < 1.0 - 2.0 * kBandMarginRows / kBandRows) {
+        g_band = true;
+        g_face_m = forward;
+        g_face_s = side;
+        g_face_t = u_band_normal * u_band_half_tan;
+        g_grid = vec2(u_band_columns, kBandRows);
+        return (st + 1.0) * 0.5 * g_grid;
     }
 #endif
     g_grid = vec2(u_map_resolution);
@@ -309,7 +306,7 @@ float receiver_ref(vec3 d) {
 float texel_test(vec2 texel_centre) {
     vec2 st = texel_centre * (2.0 / g_grid) - 1.0;
     vec3 d = g_face_m + st.x * g_face_s + st.y * g_face_t;
-#ifndef SHADOW_BATCH_LIGHTS
+#ifdef SHADOW_HORIZON_BAND
     if (g_band) return receiver_ref(d) <= band_stored(d) ? 1.0 : 0.0;
 #endif
     return receiver_ref(d) <= texture(u_shadow_cube, d).r ? 1.0 : 0.0;

@@ -14,6 +14,8 @@
 
 namespace antumbra::shadow {
 
+const char* const kGlslHorizonBandVariant = "#define SHADOW_HORIZON_BAND 1\n";
+
 namespace {
 
 // Layer k's clip position of a light-relative point: (side_k, normal / tan(half), forward_k)
@@ -252,16 +254,11 @@ glm::dmat4 HorizonBandMap::layer_clip_from_world(const glm::dvec3& forward, cons
 void HorizonBandMap::bind_for_lookup(const GladGLContext& gl, GLuint program) const {
     gl.BindTextureUnit(kUnitHorizonBand, texture_.get());
     gl.BindSampler(kUnitHorizonBand, nearest_.get());
-    plugin::set_uniform(gl, program, "u_band_on", 1);
     plugin::set_uniform(gl, program, "u_band_normal", normal_);
     plugin::set_uniform(gl, program, "u_band_u", u_);
     plugin::set_uniform(gl, program, "u_band_v", v_);
     plugin::set_uniform(gl, program, "u_band_half_tan", half_tan());
     plugin::set_uniform(gl, program, "u_band_columns", double(columns_));
-}
-
-void HorizonBandMap::unbind_for_lookup(const GladGLContext& gl, GLuint program) {
-    plugin::set_uniform(gl, program, "u_band_on", 0);
 }
 
 uint64_t HorizonBandMap::memory_bytes() const {

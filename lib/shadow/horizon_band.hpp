@@ -14,10 +14,11 @@
 //   HorizonBandMap::render(...)                four flat perspective frusta around the plane's
 //                                              normal, one layer each, storing distance / far
 //                                              as the cube does
-//   HorizonBandMap::bind_for_lookup(...)       kGlslLookupCube reads the band for receivers
-//                                              whose direction lies inside it, the cube
-//                                              elsewhere (u_band_on = 0: the cube alone, the
-//                                              cube lookup's code and values unchanged)
+//   HorizonBandMap::bind_for_lookup(...)       kGlslLookupCube, built with
+//                                              kGlslHorizonBandVariant, reads the band for
+//                                              receivers whose direction lies inside it, the
+//                                              cube elsewhere (built without: the cube alone,
+//                                              its code and values unchanged)
 //
 // Layer k looks along forward_k = R^k u around the normal n (u, v = n x u: the plane's
 // tangent axes; R a quarter turn), its side axis side_k = R^k v. Texel (i, j) of layer k
@@ -72,6 +73,10 @@ constexpr double kBandMinSpanTexels = 64.0;
 // The texture unit the band is read on by kGlslLookupCube (inside the state scope's range).
 constexpr int kUnitHorizonBand = 4;
 
+// The #define line (static) a cube lookup's screen program is built with to read a band
+// (ScreenPrograms::get's variant).
+extern const char* const kGlslHorizonBandVariant;
+
 // A receiving plane with the light just above it: `normal` points from the plane towards the
 // light, `height` is the light's distance from the plane (> 0).
 struct HorizonPlane {
@@ -98,10 +103,9 @@ public:
                 const CubeRange& range, const HorizonPlane& plane, const BiasSettings& bias,
                 const std::vector<const antumbra_instance_data*>& casters, gl::PassProfiler& profiler);
     // Binds the band to kUnitHorizonBand with a nearest sampler and sets kGlslLookupCube's
-    // band uniforms of `program` (u_band_on = 1). The plane is the one last rendered.
+    // band uniforms of `program` (built with kGlslHorizonBandVariant). The plane is the one
+    // last rendered.
     void bind_for_lookup(const GladGLContext& gl, GLuint program) const;
-    // Sets u_band_on = 0 in `program`: the lookup reads the cube alone.
-    static void unbind_for_lookup(const GladGLContext& gl, GLuint program);
 
     bool allocated() const { return bool(texture_); }
     uint64_t memory_bytes() const;

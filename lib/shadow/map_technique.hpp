@@ -95,6 +95,10 @@ protected:
     // (over the whole viewport when its reach does not bound it): a map with parts the
     // batch program does not read (a cube's horizon band).
     virtual bool resolve_alone(const Map& /*map*/) const { return false; }
+    // #define lines (static) the single render's resolve program is built with for this
+    // call's map: a variant of the screen pass for maps with more parts (the cube's horizon
+    // band), so the others run none of its code. "" by default.
+    virtual const char* resolve_variant() const { return ""; }
     // A batch's maps in one caster pass: during a batch, a technique that can fill many
     // maps at once takes this call's map (map(), for light_) into its queue instead of
     // drawing it (true), and draws every queued map in draw_queued_maps, once the batch's
@@ -224,7 +228,7 @@ protected:
     // scissor box.
     antumbra_status resolve_one(const antumbra_call& call, std::string& error) {
         const MapSettings settings = read_settings(call);
-        const GLuint program = screen_.begin(gl(), *call.frame, settings, has_map_, error);
+        const GLuint program = screen_.begin(gl(), *call.frame, settings, has_map_, error, resolve_variant());
         if (!program) return ANTUMBRA_ERROR_GL;
         set_resolve_uniforms(program, call, settings);
         screen_.finish(gl(), program, settings);

@@ -5,8 +5,8 @@
 namespace antumbra::shadow {
 
 GLuint ScreenPass::begin(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
-                         bool has_map, std::string& error) {
-    const GLuint program = programs_.get(gl, settings, error);
+                         bool has_map, std::string& error, const char* variant) {
+    const GLuint program = programs_.get(gl, settings, error, variant);
     if (!program) return 0;
     frame_.bind(gl, program, frame);
     plugin::set_uniform(gl, program, "u_has_map", has_map ? 1 : 0);

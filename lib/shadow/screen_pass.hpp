@@ -20,10 +20,10 @@ public:
     // technique's surface_visibility() (glsl.hpp); both strings are static.
     ScreenPass(const char* lookup, const char* surface) : programs_(lookup, surface) {}
 
-    // The program with the frame bound and u_has_map set; 0 with `error` set when it does
-    // not build.
+    // The program (of `variant`: ScreenPrograms::get) with the frame bound and u_has_map
+    // set; 0 with `error` set when it does not build.
     GLuint begin(const GladGLContext& gl, const antumbra_plugin_frame& frame, const MapSettings& settings,
-                 bool has_map, std::string& error);
+                 bool has_map, std::string& error, const char* variant = "");
     // The settings' uniforms, then the full-screen draw with `program`.
     void finish(const GladGLContext& gl, GLuint program, const MapSettings& settings);
 

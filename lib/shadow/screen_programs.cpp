@@ -9,14 +9,15 @@
 
 namespace antumbra::shadow {
 
-GLuint ScreenPrograms::get(const GladGLContext& gl, const MapSettings& settings, std::string& error) {
+GLuint ScreenPrograms::get(const GladGLContext& gl, const MapSettings& settings, std::string& error,
+                           const char* variant) {
     const int samples = settings.filter == Filter::poisson ? settings.poisson_samples : 0;
-    const auto key = std::make_pair(int(settings.filter), samples);
+    const auto key = std::make_tuple(int(settings.filter), samples, std::string(variant));
     auto it = programs_.find(key);
     if (it != programs_.end()) return it->second.get();
     const std::string fragment =
         std::string(plugin::kGlslScreenFrame) + kGlslReceiverOffset + lookup_ + kGlslFilterKernels + kGlslVisibilityMain + surface_;
-    gl::Program program = build(gl, fragment, filter_defines(settings.filter, samples), samples, error);
+    gl::Program program = build(gl, fragment, filter_defines(settings.filter, samples) + variant, samples, error);
     if (!program) return 0;
     const GLuint name = program.get();
     programs_.emplace(key, std::move(program));

@@ -10,6 +10,7 @@
 
 #include <map>
 #include <string>
+#include <tuple>
 #include <utility>
 
 namespace antumbra::shadow {
@@ -20,8 +21,10 @@ public:
     // surface_visibility() (glsl.hpp); both strings are static.
     ScreenPrograms(const char* lookup, const char* surface) : lookup_(lookup), surface_(surface) {}
 
-    // The program for the settings' filter; 0 with `error` set when it does not build.
-    GLuint get(const GladGLContext& gl, const MapSettings& settings, std::string& error);
+    // The program for the settings' filter, with `variant` (static #define lines a technique
+    // adds for a kind of map: "" for none) before the sources; 0 with `error` set when it
+    // does not build.
+    GLuint get(const GladGLContext& gl, const MapSettings& settings, std::string& error, const char* variant = "");
     // Sets the uniforms the shared GLSL reads from the settings (receiver offset, disc radius).
     static void set_settings(const GladGLContext& gl, GLuint program, const MapSettings& settings);
     // Builds a screen-pass program from its fragment source and defines (filter_defines and
@@ -34,7 +37,7 @@ public:
 private:
     const char* lookup_;
     const char* surface_;
-    std::map<std::pair<int, int>, gl::Program> programs_;  // by (filter, Poisson samples)
+    std::map<std::tuple<int, int, std::string>, gl::Program> programs_;  // by (filter, Poisson samples, variant)
     gl::VertexArray empty_vao_;
 };
 

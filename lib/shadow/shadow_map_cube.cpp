@@ -294,7 +294,6 @@ std::vector<const antumbra_instance_data*> CubeShadowMap::drawn_casters(const an
 
 void CubeShadowMap::set_band_for_lookup(const GladGLContext& gl, GLuint program) const {
     if (band_drawn_) band_.bind_for_lookup(gl, program);
-    else HorizonBandMap::unbind_for_lookup(gl, program);
 }
 
 void CubeShadowMap::render_faces(const GladGLContext& gl, const antumbra_scene_data& scene, const CubeLight& light,

@@ -132,11 +132,11 @@ public:
     // Binds the map with its nearest, non-comparing sampler to `unit`: kGlslLookupCube
     // compares each texel itself (its own reference) and weights them bilinearly.
     void bind_for_lookup(const GladGLContext& gl, GLuint unit) const;
-    // Sets kGlslLookupCube's band uniforms of `program`: the band bound to kUnitHorizonBand
-    // when the last render drew one, else u_band_on = 0 (the cube alone).
+    // When the last render drew a band: binds it to kUnitHorizonBand and sets the band
+    // uniforms of `program` (a cube lookup built with kGlslHorizonBandVariant); else nothing.
     void set_band_for_lookup(const GladGLContext& gl, GLuint program) const;
-    // Whether the last render drew a horizon band (its lookup needs a single render's
-    // program: a batch's has no band, map_technique.hpp resolve_alone).
+    // Whether the last render drew a horizon band (its lookup needs the single render's
+    // program built with kGlslHorizonBandVariant: a batch's has no band, resolve_alone).
     bool has_band() const { return band_drawn_; }
     // Binds the map with a nearest, non-comparing sampler to kUnitCubeDistance and sets
     // kGlslCubeDistance's uniforms of `program` for `light` (the light it was drawn for).

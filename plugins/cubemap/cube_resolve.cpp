@@ -57,10 +57,7 @@ void set_cube_resolve_uniforms(const GladGLContext& gl, GLuint program, const an
     const antumbra_plugin_frame& frame = *call.frame;
     if (map) map->bind_for_lookup(gl, GLuint(shadow::kUnitShadowMap + std::max(light_index, 0)));
     // A batch's program has no band (its lights with one are resolved alone).
-    if (light_index < 0) {
-        if (map) map->set_band_for_lookup(gl, program);
-        else shadow::HorizonBandMap::unbind_for_lookup(gl, program);
-    }
+    if (light_index < 0 && map) map->set_band_for_lookup(gl, program);
     // Camera view space -> world relative to the light, in double: small even far from the
     // origin.
     glm::dmat4 light_from_world(1.0);

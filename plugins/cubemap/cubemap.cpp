@@ -105,6 +105,12 @@ protected:
     // A batch's program has no horizon band (glsl.cpp): a light whose map has one is
     // resolved by its single render's program, so its mask is the same as alone.
     bool resolve_alone(const shadow::CubeShadowMap& map) const override { return map.has_band(); }
+    // The resolve reads the band only in the program built for it: every other light runs
+    // the cube lookup's code alone (a CPU driver runs both sides of a per-pixel `if`).
+    const char* resolve_variant() const override {
+        const shadow::CubeShadowMap* map = has_map_ ? current_map() : nullptr;
+        return map && map->has_band() ? shadow::kGlslHorizonBandVariant : "";
+    }
 
 private:
     // The receiving plane this call's light hangs just above (horizon_band.hpp), found again
