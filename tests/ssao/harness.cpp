@@ -4,8 +4,13 @@
 #include "host/image_io.hpp"
 #include "host/reference_bridge.hpp"
 
+#include "gl/objects.hpp"
+#include "gl/state.hpp"
+
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 namespace ssaotest {
 
@@ -45,7 +50,8 @@ AoWorld::AoWorld(Scene scene) : scene_(std::move(scene)) {
 
 AoWorld::~AoWorld() = default;
 
-AoFrame AoWorld::render(const Camera& camera, const Params& params, bool with_normals) {
+AoFrame AoWorld::render(const Camera& camera, const Params& params, bool with_normals,
+                        std::vector<std::string>* state_changes) {
     Gl& g = Gl::get();
     const GladGLContext& gl = g.egl.gl();
     antumbra_context* ctx = g.library->get();
@@ -60,7 +66,25 @@ AoFrame AoWorld::render(const Camera& camera, const Params& params, bool with_no
     registered_->renderer.draw_gbuffer(gbuffer, camera);
     antumbra_frame_desc frame = gbuffer.frame(camera);
     if (!with_normals) frame.normal_texture = 0;
+    antumbra::gl::Buffer host_buffer;
+    std::optional<antumbra::gl::StateSnapshot> before;
+    if (state_changes) {
+        host_buffer = antumbra::gl::make_buffer(gl);
+        gl.NamedBufferData(host_buffer.get(), 64, nullptr, GL_STATIC_DRAW);
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, host_buffer.get());
+        gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, host_buffer.get());
+        gl.Enable(GL_PROGRAM_POINT_SIZE);
+        gl.PointSize(3.0f);
+        before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
+    }
     const antumbra_status st = antumbra_technique_render(t, registered_->scene.get(), antumbra_light{0}, &frame, nullptr);
+    if (state_changes) {
+        *state_changes = before->differences(antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl)));
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+        gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+        gl.Disable(GL_PROGRAM_POINT_SIZE);
+        gl.PointSize(1.0f);
+    }
     const std::string message = st ? antumbra_get_error_message(ctx) : "";
     antumbra_technique_destroy(t);
     if (st) throw std::runtime_error("antumbra_technique_render: " + message);
@@ -148,6 +172,28 @@ std::vector<uint8_t> AoWorld::halo_mask(const Camera& camera, double radius) {
     antumbra::reference::HaloSettings halo;
     halo.separation = radius;
     return antumbra::reference::halo_pixels(surfaces(camera), antumbra::host::to_reference(camera), halo);
+}
+
+HaloExcess halo_excess(AoWorld& with, AoWorld& without, const Camera& camera, const Params& params, double radius) {
+    const std::vector<uint8_t> band = with.halo_mask(camera, radius);
+    const auto& reference_with = with.reference(camera, radius);
+    const auto& reference_without = without.reference(camera, radius);
+    const AoFrame a = with.render(camera, params), b = without.render(camera, params);
+    HaloExcess out;
+    double sum_with = 0.0, sum_without = 0.0;
+    for (size_t i = 0; i < band.size(); ++i) {
+        // Only pixels that see the same plane in both scenes: the figure's own pixels
+        // have nothing to compare with.
+        if (!band[i] || !a.covered(i) || a.instance[i] != b.instance[i]) continue;
+        sum_with += std::fabs(double(a.ao[i]) - reference_with.value[i]);
+        sum_without += std::fabs(double(b.ao[i]) - reference_without.value[i]);
+        ++out.pixels;
+    }
+    if (out.pixels == 0) return out;
+    out.with_figure = sum_with / double(out.pixels);
+    out.without_figure = sum_without / double(out.pixels);
+    out.excess = out.with_figure - out.without_figure;
+    return out;
 }
 
 Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int width, int height, double fovy,
