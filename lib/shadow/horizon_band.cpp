@@ -2,6 +2,7 @@
 
 #include "shadow/caster_raster_state.hpp"
 #include "shadow/convex.hpp"
+#include "shadow/map_target.hpp"
 #include "shadow/cube_face_culling.hpp"
 #include "shadow/shadow_map_cube.hpp"
 
@@ -167,10 +168,7 @@ bool HorizonBandMap::ensure(const GladGLContext& gl, int cube_resolution, DepthF
                 std::to_string(kBandRows) + ") is incomplete";
         return false;
     }
-    nearest_ = gl::make_sampler(gl);
-    for (const GLenum filter : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
-        gl.SamplerParameteri(nearest_.get(), filter, GL_NEAREST);
-    gl.SamplerParameteri(nearest_.get(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
+    nearest_ = make_nearest_sampler(gl);
     columns_ = cube_resolution;
     format_ = format;
     return true;

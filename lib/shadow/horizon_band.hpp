@@ -107,6 +107,15 @@ public:
     // last rendered.
     void bind_for_lookup(const GladGLContext& gl, GLuint program) const;
 
+    // Frees the texels (memory_bytes() 0 after) and the framebuffer that holds them (an
+    // attachment keeps a deleted texture's storage alive); the program stays built, so a
+    // light that moves in and out of a receiver's band does not recompile it.
+    void release() {
+        fbo_.reset();
+        texture_.reset();
+        columns_ = 0;
+    }
+
     bool allocated() const { return bool(texture_); }
     uint64_t memory_bytes() const;
     int columns() const { return columns_; }

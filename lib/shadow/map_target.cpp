@@ -22,6 +22,14 @@ void begin_depth_pass(const GladGLContext& gl, GLuint fbo, int resolution, bool 
     gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &far_depth);
 }
 
+gl::Sampler make_nearest_sampler(const GladGLContext& gl) {
+    gl::Sampler sampler = gl::make_sampler(gl);
+    for (const GLenum filter : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
+        gl.SamplerParameteri(sampler.get(), filter, GL_NEAREST);
+    gl.SamplerParameteri(sampler.get(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
+    return sampler;
+}
+
 gl::Sampler make_compare_sampler(const GladGLContext& gl, GLenum func, GLenum wrap, float border) {
     gl::Sampler sampler = gl::make_sampler(gl);
     const GLuint s = sampler.get();

@@ -17,6 +17,10 @@ bool attach_depth_only(const GladGLContext& gl, GLuint fbo, GLuint texture);
 // state guard restores all of it.
 void begin_depth_pass(const GladGLContext& gl, GLuint fbo, int resolution, bool reversed_depth, bool clear = true);
 
+// Nearest, non-comparing: for lookups that read a map's stored values and compare them
+// themselves (the cube's per-texel references, the horizon band).
+gl::Sampler make_nearest_sampler(const GladGLContext& gl);
+
 // Bilinear depth comparison (GL_COMPARE_REF_TO_TEXTURE with `func`); `wrap` for S and T,
 // `border` the depth read outside the map when wrap is GL_CLAMP_TO_BORDER.
 gl::Sampler make_compare_sampler(const GladGLContext& gl, GLenum func, GLenum wrap, float border = 1.0f);

@@ -227,10 +227,7 @@ bool CubeShadowMap::ensure(const GladGLContext& gl, int resolution, DepthFormat 
     gl.GenTextures(1, &view);
     gl.TextureView(view, GL_TEXTURE_2D_ARRAY, texture_.get(), info.internal_format, 0, 1, 0, 6);
     face_array_ = gl::Texture(gl, view);
-    nearest_ = gl::make_sampler(gl);
-    for (const GLenum filter : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
-        gl.SamplerParameteri(nearest_.get(), filter, GL_NEAREST);
-    gl.SamplerParameteri(nearest_.get(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
+    nearest_ = make_nearest_sampler(gl);
     resolution_ = resolution;
     format_ = format;
     return true;
@@ -273,7 +270,7 @@ void CubeShadowMap::render(const GladGLContext& gl, const antumbra_scene_data& s
                      profiler);
         band_drawn_ = true;
     } else {
-        band_ = HorizonBandMap();  // only lights near a receiver pay for its texels
+        band_.release();  // only lights near a receiver pay for its texels
     }
 }
 
