@@ -13,9 +13,14 @@
 #include "host/gltf_loader.hpp"
 #include "reference/metrics.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
 
 using namespace shadowtest;
 
@@ -48,26 +53,11 @@ Totals measure_views(ReferenceWorld& rw, Technique& t, const std::string& name) 
 // nearest the light faces the light).
 enum class Placement { over_ground, beyond_edge };
 
-// The largest misclassified fraction each case is held to: the 0.3 % bound, except where it
-// is not met yet (docs/reliability.md, "The near-light hard case" and "Two causes, not one"):
-// the light's horizon on a texel-row boundary, where texels below it see the receiver's plane
-// in front of the occluder and vote "lit"; and a wedge-shaped gap under the model thinner
-// than a texel in elevation, which no resampling of the cube resolves (1025 and 2048 per face
-// only move which side of it is wrong). Each is held to what
-// per-texel receiver-plane references reached (with the old per-tap references and slope
-// cap, over the ground at 1e-4: 73 to 94 % wrong; at 1e-3: 0.31 to 4.2 %).
-double bound_for(Placement placement, const std::string& model, double height) {
-    if (placement == Placement::over_ground) {
-        if (height == 1e-4 && model == "bunny") return 0.005;
-        if (height == 1e-3 && model == "teapot") return 0.0095;
-        if (height == 1e-3 && model == "bunny") return 0.0165;
-        if (height == 1e-2 && model == "teapot") return 0.0036;
-    } else {
-        if (height == 1e-3 && model == "bunny") return 0.0065;
-        if (height == 1e-2) return model == "teapot" ? 0.017 : model == "bunny" ? 0.008 : 0.004;
-    }
-    return 0.003;
-}
+// Every case is held to cubemap's 0.3 % bound. Near the receiver's horizon the cube alone
+// cannot meet it (the horizon on a texel-row boundary, and wedge-shaped gaps under a model
+// thinner than a texel in elevation: docs/reliability.md); the horizon band
+// (lib/shadow/horizon_band.hpp) resamples that band of directions with rows near h / R.
+constexpr double kBound = 0.003;
 
 // The model on the ground and a point light `height` above the ground, placed as `placement` says.
 Scene near_light_scene(const char* asset, Placement placement, double height) {
@@ -84,6 +74,16 @@ Scene near_light_scene(const char* asset, Placement placement, double height) {
     }
     scene.lights = {point_light(light)};
     return scene;
+}
+
+// The whole scene turned by `turn` about the origin: instances and lights, so the ground is
+// a receiver aligned with no axis and the light keeps its height above it.
+void turn_scene(Scene& scene, const glm::dmat4& turn) {
+    for (auto& inst : scene.instances) inst.model = turn * inst.model;
+    for (antumbra_light_desc& l : scene.lights) {
+        const glm::dvec3 p = glm::dvec3(turn * glm::dvec4(l.position[0], l.position[1], l.position[2], 1.0));
+        for (int a = 0; a < 3; ++a) l.position[a] = p[a];
+    }
 }
 
 // Dots: compared pixels of the ground that the reference lights and the technique shadows,
@@ -175,7 +175,7 @@ TEST_CASE("near light: a point light 1e-4 to 1 above a large receiver, cubemap a
                             << v.misclassified << " (" << v.false_shadow << " falsely shadowed, " << v.off_edges
                             << " off edges)");
             REQUIRE(c.shadowed > 100);
-            CHECK(double(c.misclassified) < bound_for(placement, model.name, height) * double(c.compared));
+            CHECK(double(c.misclassified) < kBound * double(c.compared));
             // Volumes (silhouettes, the default) are exact up to depth ties. At 1e-4 beyond the
             // edge, the side quad of the ground's own edge nearest the light lies within
             // 1e-4 / 0.8 rad below the ground, closer than depth can resolve, and leaves dotted
@@ -228,5 +228,129 @@ TEST_CASE("near light: per-triangle and silhouette volumes leave no dotted lines
             else
                 CHECK(double(dots) <= 1.5e-3 * double(compared));
         }
+    }
+}
+
+// The class beyond the scenes above: a shipped model they do not use (the torus, lying on the
+// ground: a wedge-shaped gap runs all round under its tube, the shape that defeats the cube
+// alone), and the teapot's scene turned so the ground is aligned with no axis (the band is
+// built around the receiver's own normal, found from its triangles, not around y). Cubemap
+// at its defaults, held to the same bound.
+TEST_CASE("near light: an unseen model and a tilted receiver, cubemap at its defaults",
+          "[accuracy][cubemap][near-light][near-light-unseen]") {
+    struct Case {
+        const char* asset;
+        const char* name;
+        bool tilted;
+    };
+    // About the axis (1, 0.4, 0.7) by 27 degrees: no face of the cube is parallel to the ground.
+    const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), glm::radians(27.0), glm::normalize(glm::dvec3(1.0, 0.4, 0.7)));
+    for (const Case& k : {Case{"simple/torus.glb", "torus", false}, Case{"simple/suzanne.glb", "suzanne", false},
+                          Case{"simple/teapot.glb", "teapot", true},
+                          Case{"bunny_closed_144k/bunny_closed_144k.glb", "bunny", true}})
+        for (double height : {1e-4, 1e-3, 1e-2}) {
+            Scene scene = near_light_scene(k.asset, Placement::over_ground, height);
+            if (k.tilted) turn_scene(scene, turn);
+            ReferenceWorld rw(scene);
+            char name[64];
+            std::snprintf(name, sizeof name, "near_%s%s_%g", k.name, k.tilted ? "_tilted" : "", height);
+            Technique cube("cubemap");
+            const Totals c = measure_views(rw, cube, std::string(name) + "_cube");
+            INFO(k.name << (k.tilted ? " on a tilted ground" : "") << ", light " << height << " above it: cubemap "
+                        << c.misclassified << " of " << c.compared << " ("
+                        << 100.0 * double(c.misclassified) / double(c.compared) << " %, " << c.false_shadow
+                        << " falsely shadowed)");
+            REQUIRE(c.shadowed > 100);
+            CHECK(double(c.misclassified) < kBound * double(c.compared));
+        }
+}
+
+namespace {
+
+// The horizon-band passes a render issued (lib/shadow/horizon_band.hpp names them).
+int band_passes(const antumbra_stats& stats) {
+    int n = 0;
+    for (uint32_t i = 0; i < std::min<uint32_t>(stats.pass_count, ANTUMBRA_MAX_PASSES); ++i)
+        n += std::string(stats.passes[i].name).rfind("horizon_band_", 0) == 0;
+    return n;
+}
+
+}  // namespace
+
+// Only a light near a receiver pays for the band: its four passes and 4 x 1024 x 257 texels
+// (depth32f) beside the cube's 6 x 1024^2; a light 1 above the same ground, none. The render
+// that draws it leaves the host's GL state as it was (its texture unit, framebuffer,
+// viewport and scissor state are inside the call's state scope).
+TEST_CASE("near light: the horizon band is drawn only for a light near a receiver, and leaves the host's GL state",
+          "[cubemap][near-light][horizon-band]") {
+    constexpr uint64_t kCube = 6ull * 1024 * 1024 * 4, kBand = 4ull * 1024 * 257 * 4;
+    const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), glm::radians(27.0), glm::normalize(glm::dvec3(1.0, 0.4, 0.7)));
+    struct Case {
+        double height;
+        bool tilted;
+        bool band;
+    };
+    for (const Case& k : {Case{1e-3, false, true}, Case{1e-3, true, true}, Case{1.0, false, false}}) {
+        Scene scene = near_light_scene("simple/teapot.glb", Placement::over_ground, k.height);
+        if (k.tilted) turn_scene(scene, turn);
+        World world(scene);
+        Technique cube("cubemap");
+        RenderOptions options;
+        options.check_state = true;
+        const Camera cam = antumbra::host::standard_views(world.scene().bounds(), 128, 128).front();
+        const Frame f = render(world, cube, world.light(0), cam, options);
+        INFO("light " << k.height << (k.tilted ? " above a tilted ground" : " above the ground") << ": "
+                      << band_passes(f.stats) << " band passes, " << f.stats.gpu_memory_bytes << " bytes");
+        CHECK(band_passes(f.stats) == (k.band ? 4 : 0));
+        CHECK(f.stats.gpu_memory_bytes == kCube + (k.band ? kBand : 0));
+        for (const std::string& change : f.state_changes) FAIL_CHECK("GL state changed: " << change);
+    }
+}
+
+// A batch (antumbra.light_batch/1) with lights near the ground and one far above it writes,
+// per light, exactly its single render's mask: the batch's program has no band, so a light
+// with one is resolved by the single render's program (over the whole viewport, or over
+// its reach when it has a range).
+TEST_CASE("near light: a batch with horizon-band lights writes each light's single mask", "[cubemap][near-light][horizon-band][batch]") {
+    Scene scene = near_light_scene("simple/teapot.glb", Placement::over_ground, 1e-3);
+    const glm::dvec3 near(scene.lights[0].position[0], scene.lights[0].position[1], scene.lights[0].position[2]);
+    scene.lights = {point_light(near), point_light(near + glm::dvec3(0.0, 1.0, 0.0)),
+                    point_light(glm::dvec3(-near.x, 1e-4, near.z), 6.0)};
+    World world(scene);
+    const GladGLContext& gl = Gl::get().gl();
+    const Camera cam = antumbra::host::standard_views(world.scene().bounds(), 128, 128).front();
+    Technique batched("cubemap"), single("cubemap");
+    std::vector<antumbra_light> lights;
+    std::vector<Frame> singles;
+    for (size_t li = 0; li < scene.lights.size(); ++li) {
+        lights.push_back(world.light(li));
+        singles.push_back(render(world, single, world.light(li), cam));
+    }
+    CHECK(band_passes(singles[0].stats) == 4);
+    CHECK(band_passes(singles[1].stats) == 0);
+    CHECK(band_passes(singles[2].stats) == 4);
+    const Frame& ref = singles.front();
+    antumbra::host::GBuffer gbuffer(gl, ref.width, ref.height);
+    world.renderer().draw_gbuffer(gbuffer, cam);
+    GLuint masks = 0;
+    gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &masks);
+    gl.TextureStorage3D(masks, 1, GL_R32F, ref.width, ref.height, GLsizei(lights.size()));
+    antumbra_frame_desc frame = gbuffer.frame(cam);
+    frame.output_texture = 0;
+    antumbra_light_outputs out{};
+    out.struct_size = sizeof out;
+    out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURE_ARRAY;
+    out.array_texture = masks;
+    REQUIRE(antumbra_technique_render_lights(batched.get(), world.handle(), lights.data(), uint32_t(lights.size()),
+                                             &frame, &out, nullptr, nullptr) == ANTUMBRA_OK);
+    std::vector<float> got(size_t(ref.width) * size_t(ref.height) * lights.size());
+    gl.GetTextureImage(masks, 0, GL_RED, GL_FLOAT, GLsizei(got.size() * sizeof(float)), got.data());
+    gl.DeleteTextures(1, &masks);
+    for (size_t l = 0; l < lights.size(); ++l) {
+        size_t differ = 0;
+        const size_t n = singles[l].visibility.size();
+        for (size_t i = 0; i < n; ++i) differ += std::memcmp(&got[l * n + i], &singles[l].visibility[i], sizeof(float)) != 0;
+        INFO("light " << l);
+        CHECK(differ == 0);
     }
 }
