@@ -159,6 +159,37 @@ Frame render(World& world, Technique& technique, antumbra_light light, const Cam
     return f;
 }
 
+std::vector<size_t> batch_differs_from_singles(World& world, Technique& batched,
+                                               const std::vector<antumbra_light>& lights, const Camera& camera,
+                                               const std::vector<Frame>& singles) {
+    const GladGLContext& gl = Gl::get().gl();
+    const Frame& ref = singles.front();
+    antumbra::host::GBuffer gbuffer(gl, ref.width, ref.height);
+    world.renderer().draw_gbuffer(gbuffer, camera);
+    GLuint masks = 0;
+    gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &masks);
+    gl.TextureStorage3D(masks, 1, GL_R32F, ref.width, ref.height, GLsizei(lights.size()));
+    antumbra_frame_desc frame = gbuffer.frame(camera);
+    frame.output_texture = 0;
+    antumbra_light_outputs out{};
+    out.struct_size = sizeof out;
+    out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURE_ARRAY;
+    out.array_texture = masks;
+    const antumbra_status result = antumbra_technique_render_lights(
+        batched.get(), world.handle(), lights.data(), uint32_t(lights.size()), &frame, &out, nullptr, nullptr);
+    std::vector<float> got(size_t(ref.width) * size_t(ref.height) * lights.size());
+    if (result == ANTUMBRA_OK)
+        gl.GetTextureImage(masks, 0, GL_RED, GL_FLOAT, GLsizei(got.size() * sizeof(float)), got.data());
+    gl.DeleteTextures(1, &masks);
+    check(result, Gl::get().context(), "antumbra_technique_render_lights");
+    std::vector<size_t> differ(lights.size(), 0);
+    for (size_t l = 0; l < lights.size(); ++l) {
+        const size_t n = singles[l].visibility.size();
+        for (size_t i = 0; i < n; ++i) differ[l] += std::memcmp(&got[l * n + i], &singles[l].visibility[i], sizeof(float)) != 0;
+    }
+    return differ;
+}
+
 Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double fovy, double near_plane,
                    double far_plane, const glm::dvec3& up) {
     Camera c;

@@ -104,6 +104,14 @@ struct RenderOptions {
 Frame render(World& world, Technique& technique, antumbra_light light, const Camera& camera,
              const RenderOptions& options = {});
 
+// Renders `lights` in one batch (antumbra_technique_render_lights) into the layers of one
+// R32F array over a G-buffer drawn for `camera`, and returns per light how many pixels
+// differ bit for bit from `singles[l].visibility` (each light's own single render, same
+// camera and size). Throws with the library's message when the batch call fails.
+std::vector<size_t> batch_differs_from_singles(World& world, Technique& batched,
+                                               const std::vector<antumbra_light>& lights, const Camera& camera,
+                                               const std::vector<Frame>& singles);
+
 // A camera looking from `eye` at `target`, square, with a finite far plane.
 Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double fovy = 0.8,
                    double near_plane = 0.05, double far_plane = 100.0, const glm::dvec3& up = {0, 1, 0});

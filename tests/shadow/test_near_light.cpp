@@ -317,7 +317,6 @@ TEST_CASE("near light: a batch with horizon-band lights writes each light's sing
     scene.lights = {point_light(near), point_light(near + glm::dvec3(0.0, 1.0, 0.0)),
                     point_light(glm::dvec3(-near.x, 1e-4, near.z), 6.0)};
     World world(scene);
-    const GladGLContext& gl = Gl::get().gl();
     const Camera cam = antumbra::host::standard_views(world.scene().bounds(), 128, 128).front();
     Technique batched("cubemap"), single("cubemap");
     std::vector<antumbra_light> lights;
@@ -329,28 +328,9 @@ TEST_CASE("near light: a batch with horizon-band lights writes each light's sing
     CHECK(band_passes(singles[0].stats) == 4);
     CHECK(band_passes(singles[1].stats) == 0);
     CHECK(band_passes(singles[2].stats) == 4);
-    const Frame& ref = singles.front();
-    antumbra::host::GBuffer gbuffer(gl, ref.width, ref.height);
-    world.renderer().draw_gbuffer(gbuffer, cam);
-    GLuint masks = 0;
-    gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &masks);
-    gl.TextureStorage3D(masks, 1, GL_R32F, ref.width, ref.height, GLsizei(lights.size()));
-    antumbra_frame_desc frame = gbuffer.frame(cam);
-    frame.output_texture = 0;
-    antumbra_light_outputs out{};
-    out.struct_size = sizeof out;
-    out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURE_ARRAY;
-    out.array_texture = masks;
-    REQUIRE(antumbra_technique_render_lights(batched.get(), world.handle(), lights.data(), uint32_t(lights.size()),
-                                             &frame, &out, nullptr, nullptr) == ANTUMBRA_OK);
-    std::vector<float> got(size_t(ref.width) * size_t(ref.height) * lights.size());
-    gl.GetTextureImage(masks, 0, GL_RED, GL_FLOAT, GLsizei(got.size() * sizeof(float)), got.data());
-    gl.DeleteTextures(1, &masks);
+    const std::vector<size_t> differ = batch_differs_from_singles(world, batched, lights, cam, singles);
     for (size_t l = 0; l < lights.size(); ++l) {
-        size_t differ = 0;
-        const size_t n = singles[l].visibility.size();
-        for (size_t i = 0; i < n; ++i) differ += std::memcmp(&got[l * n + i], &singles[l].visibility[i], sizeof(float)) != 0;
         INFO("light " << l);
-        CHECK(differ == 0);
+        CHECK(differ[l] == 0);
     }
 }

@@ -189,7 +189,6 @@ TEST_CASE("a resolve bounded by the light's reach writes the unbounded mask bit 
 
 TEST_CASE("a batch bounded by its lights' reach writes the unbounded single masks", "[reach_bound][batch]") {
     World world(reach_scene());
-    const GladGLContext& gl = Gl::get().gl();
     for (const View& view : views(96)) {
         for (const char* plugin : {"shadowmap", "cubemap"}) {
             INFO(view.what << ", " << plugin);
@@ -208,31 +207,11 @@ TEST_CASE("a batch bounded by its lights' reach writes the unbounded single mask
 
             // The batch into the layers of one array, over the G-buffer of the same camera (the
             // last single render left it drawn; draw it again to be sure).
-            const Frame& ref = singles.front();
-            antumbra::host::GBuffer gbuffer(gl, ref.width, ref.height);
-            world.renderer().draw_gbuffer(gbuffer, view.camera);
-            GLuint masks = 0;
-            gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &masks);
-            gl.TextureStorage3D(masks, 1, GL_R32F, ref.width, ref.height, GLsizei(lights.size()));
-            antumbra_frame_desc frame = gbuffer.frame(view.camera);
-            frame.output_texture = 0;
-            antumbra_light_outputs out{};
-            out.struct_size = sizeof out;
-            out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURE_ARRAY;
-            out.array_texture = masks;
-            REQUIRE(antumbra_technique_render_lights(batched.get(), world.handle(), lights.data(),
-                                                     uint32_t(lights.size()), &frame, &out, nullptr,
-                                                     nullptr) == ANTUMBRA_OK);
-            std::vector<float> got(size_t(ref.width) * size_t(ref.height) * lights.size());
-            gl.GetTextureImage(masks, 0, GL_RED, GL_FLOAT, GLsizei(got.size() * sizeof(float)), got.data());
-            gl.DeleteTextures(1, &masks);
+            const std::vector<size_t> differ =
+                batch_differs_from_singles(world, batched, lights, view.camera, singles);
             for (size_t l = 0; l < lights.size(); ++l) {
-                size_t differ = 0;
-                const size_t n = singles[l].visibility.size();
-                for (size_t i = 0; i < n; ++i)
-                    differ += std::memcmp(&got[l * n + i], &singles[l].visibility[i], sizeof(float)) != 0;
                 INFO("light " << l);
-                CHECK(differ == 0);
+                CHECK(differ[l] == 0);
             }
         }
     }
