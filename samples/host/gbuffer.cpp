@@ -72,7 +72,11 @@ GBuffer::GBuffer(const GladGLContext& gl, int width, int height, GBufferOptions 
     visibility_ = make_2d(gl, options.output_format, width, height);
     color_ = make_2d(gl, GL_RGBA8, width, height);
     fbo_ = gl::make_framebuffer(gl);
-    gl.NamedFramebufferTexture(fbo_.get(), GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_.get(), 0);
+    // A depth-only format (GL_DEPTH_COMPONENT32F, 16, 24) has no stencil to attach.
+    GLint stencil_bits = 0;
+    gl.GetTextureLevelParameteriv(depth_stencil_.get(), 0, GL_TEXTURE_STENCIL_SIZE, &stencil_bits);
+    gl.NamedFramebufferTexture(fbo_.get(), stencil_bits > 0 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                               depth_stencil_.get(), 0);
     gl.NamedFramebufferTexture(fbo_.get(), GL_COLOR_ATTACHMENT0, normals_.get(), 0);
     gl.NamedFramebufferTexture(fbo_.get(), GL_COLOR_ATTACHMENT1, ids_.get(), 0);
     gl.NamedFramebufferTexture(fbo_.get(), GL_COLOR_ATTACHMENT2, albedo_.get(), 0);

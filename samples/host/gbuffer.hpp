@@ -15,7 +15,7 @@
 namespace antumbra::host {
 
 struct GBufferOptions {
-    GLenum depth_format = GL_DEPTH24_STENCIL8;  // or GL_DEPTH32F_STENCIL8
+    GLenum depth_format = GL_DEPTH24_STENCIL8;  // or GL_DEPTH32F_STENCIL8, or a depth-only format
     GLenum output_format = GL_R32F;             // the visibility texture's format
 };
 
@@ -26,7 +26,7 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
     GLuint framebuffer() const { return fbo_.get(); }
-    GLuint depth_stencil() const { return depth_stencil_.get(); }  // 2D texture, depth + 8 stencil bits
+    GLuint depth_stencil() const { return depth_stencil_.get(); }  // 2D texture: depth (+ 8 stencil bits)
     GLuint normals() const { return normals_.get(); }              // RGBA16F world normals (signed)
     GLuint ids() const { return ids_.get(); }                      // RG32UI: instance + 1 (0 = none), primitive
     GLuint albedo() const { return albedo_.get(); }                // RGBA8

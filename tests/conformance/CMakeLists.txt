@@ -7,7 +7,9 @@ add_executable(antumbra-conformance
     test_params.cpp
     test_bad_input.cpp
     test_rendering.cpp
-    test_batch.cpp)
+    test_batch.cpp
+    convention_host.cpp
+    test_host_conventions.cpp)
 target_link_libraries(antumbra-conformance PRIVATE antumbra_host Catch2::Catch2 antumbra_warnings ${CMAKE_DL_LIBS})
 
 # Every technique plugin built runs through the suite.

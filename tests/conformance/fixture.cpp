@@ -13,8 +13,9 @@ namespace conformance {
 
 namespace {
 std::string g_plugin_path;
+}  // namespace
 
-antumbra_light_desc light_of(antumbra_light_type type) {
+antumbra_light_desc conformance_light(antumbra_light_type type) {
     antumbra_light_desc d{};
     d.struct_size = sizeof d;
     d.type = type;
@@ -29,7 +30,26 @@ antumbra_light_desc light_of(antumbra_light_type type) {
     d.size[1] = 0.4;
     return d;
 }
-}  // namespace
+
+Scene conformance_scene() {
+    // A ground plane, a box standing on it and a sphere floating above: shadows on the
+    // ground, on the box, and a caster that touches nothing.
+    Scene scene;
+    scene.name = "conformance";
+    const uint32_t plane = scene.add_mesh(make_plane(2.5, 4));
+    scene.add_instance(plane, glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    const uint32_t box = scene.add_mesh(make_box(glm::dvec3(0.4, 0.5, 0.3)));
+    scene.add_instance(box, glm::translate(glm::dmat4(1.0), glm::dvec3(-0.5, 0.5, 0.2)), glm::vec3(0.7f), "box");
+    const uint32_t sphere = scene.add_mesh(make_uv_sphere(0.35, 12, 24));
+    scene.add_instance(sphere, glm::translate(glm::dmat4(1.0), glm::dvec3(0.6, 1.2, -0.2)), glm::vec3(0.7f), "sphere");
+    for (uint32_t t = ANTUMBRA_LIGHT_DIRECTIONAL; t < ANTUMBRA_LIGHT_TYPE_COUNT; ++t)
+        scene.lights.push_back(conformance_light(t));
+    return scene;
+}
+
+Camera conformance_camera(const Scene& scene, int width, int height) {
+    return orbit_camera(scene.bounds(), 0.5, 0.6, width, height, 0.8);
+}
 
 const std::string& plugin_path() { return g_plugin_path; }
 void set_plugin_path(const std::string& path) { g_plugin_path = path; }
@@ -51,23 +71,12 @@ Fixture::Fixture() {
     info_.struct_size = sizeof info_;
     check(antumbra_plugin_get_info(plugin_, &info_), library_->get(), "antumbra_plugin_get_info");
 
-    // A ground plane, a box standing on it and a sphere floating above: shadows on the
-    // ground, on the box, and a caster that touches nothing.
-    scene_.name = "conformance";
-    const uint32_t plane = scene_.add_mesh(make_plane(2.5, 4));
-    scene_.add_instance(plane, glm::dmat4(1.0), glm::vec3(0.8f), "ground");
-    const uint32_t box = scene_.add_mesh(make_box(glm::dvec3(0.4, 0.5, 0.3)));
-    scene_.add_instance(box, glm::translate(glm::dmat4(1.0), glm::dvec3(-0.5, 0.5, 0.2)), glm::vec3(0.7f), "box");
-    const uint32_t sphere = scene_.add_mesh(make_uv_sphere(0.35, 12, 24));
-    scene_.add_instance(sphere, glm::translate(glm::dmat4(1.0), glm::dvec3(0.6, 1.2, -0.2)), glm::vec3(0.7f), "sphere");
-    for (uint32_t t = ANTUMBRA_LIGHT_DIRECTIONAL; t < ANTUMBRA_LIGHT_TYPE_COUNT; ++t) {
-        scene_.lights.push_back(light_of(t));
-        light_types_.push_back(t);
-    }
+    scene_ = conformance_scene();
+    for (const antumbra_light_desc& d : scene_.lights) light_types_.push_back(d.type);
     registered_ = std::make_unique<RegisteredScene>(library_->get(), scene_);
     renderer_ = std::make_unique<SceneRenderer>(g, scene_);
     gbuffer_ = std::make_unique<GBuffer>(g, viewport_[0] + viewport_[2] + 7, viewport_[1] + viewport_[3] + 4);
-    camera_ = orbit_camera(scene_.bounds(), 0.5, 0.6, viewport_[2], viewport_[3], 0.8);
+    camera_ = conformance_camera(scene_, viewport_[2], viewport_[3]);
     redraw_gbuffer();
 }
 
