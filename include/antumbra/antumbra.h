@@ -150,7 +150,7 @@ enum {
                                                 library at the next prepare/render) */
     ANTUMBRA_PARAM_SWEEP = 1u << 1,          /* a benchmark should sweep sweep_values */
     ANTUMBRA_PARAM_LOG_SCALE = 1u << 2,      /* best presented on a logarithmic axis */
-    ANTUMBRA_PARAM_SAMPLE_COUNT = 1u << 3    /* INT or FLOAT: how many samples an estimate
+    ANTUMBRA_PARAM_SAMPLE_COUNT = 1u << 3,   /* INT or FLOAT: how many samples an estimate
                                                 averages (e.g. points on an area light). A
                                                 larger value never makes the error worse and
                                                 costs about in proportion. Without a
@@ -158,6 +158,12 @@ enum {
                                                 parameter declares (sweep values, min, max)
                                                 with docs/planner.md's default scaling; flag
                                                 only a count whose error does fall with it */
+    ANTUMBRA_PARAM_DEBUG_VIEW = 1u << 4      /* ENUM or BOOL: a value other than the default
+                                                writes a debugging view (e.g. where a hybrid
+                                                decides per pixel), not the declared output
+                                                kind; what antumbra.h promises of the output
+                                                (docs/reliability.md's host-convention
+                                                matrix) holds for the default value only */
 };
 
 typedef uint32_t antumbra_log_level;

@@ -69,7 +69,7 @@ const antumbra_param_info kParams[] = {
     plugin::param_enum(kOutputId, "output",
                        "What the output texture receives: the visibility, or (debugging, the viewer) the unsure "
                        "mask, 1 where the volumes decide and 0 where the map does",
-                       kOutputLabels, kVisibility),
+                       kOutputLabels, kVisibility, ANTUMBRA_PARAM_DEBUG_VIEW),
     plugin::param_enum(kClassifyId, "classify",
                        "Whether a light's pixels are classified by the map: auto (per light, by the measured cost "
                        "of each path: plain volumes where the map and the classification cost more than the fill "

@@ -76,7 +76,8 @@ ConventionHost::World& ConventionHost::world_at(const glm::dvec3& offset) {
     return *worlds_.back();
 }
 
-ConventionResult ConventionHost::render(const HostConvention& c, antumbra_light_type light_type) {
+ConventionResult ConventionHost::render(const HostConvention& c, antumbra_light_type light_type,
+                                        const std::vector<std::pair<uint32_t, double>>& params) {
     Fixture& f = Fixture::get();
     const GladGLContext& gl = f.gl();
     World& world = world_at(c.world_offset);
@@ -91,19 +92,14 @@ ConventionResult ConventionHost::render(const HostConvention& c, antumbra_light_
     GBuffer gb(gl, target_w, target_h, options);
     world.renderer->draw_gbuffer(gb, cam, vp);
     antumbra_frame_desc frame = gb.frame(cam, 0xFF, vp);
-    // A depth-only texture has no stencil: a stencil technique gets the host's separate
+    // A depth-only texture has no stencil: the technique gets the host's separate
     // depth-stencil attachment holding the same scene's depth, as an engine that copies
-    // depth into a sampled texture would hand over.
+    // depth into a sampled texture would hand over (a setting may count in the stencil).
     std::unique_ptr<GBuffer> stencil_target;
     if (!has_stencil(gl, gb.depth_stencil())) {
-        frame.depth_stencil.name = 0;
-        frame.stencil_mask = 0;
-        if (f.needs_stencil()) {
-            stencil_target = std::make_unique<GBuffer>(gl, target_w, target_h);
-            world.renderer->draw_gbuffer(*stencil_target, cam, vp);
-            frame.depth_stencil.name = stencil_target->depth_stencil();
-            frame.stencil_mask = 0xFF;
-        }
+        stencil_target = std::make_unique<GBuffer>(gl, target_w, target_h);
+        world.renderer->draw_gbuffer(*stencil_target, cam, vp);
+        frame.depth_stencil.name = stencil_target->depth_stencil();
     }
     antumbra::gl::Texture encoded;
     if (c.normals == NormalInput::kUnsigned) {
@@ -131,6 +127,8 @@ ConventionResult ConventionHost::render(const HostConvention& c, antumbra_light_
     ConventionResult r;
     {
         Technique t;
+        for (const auto& [id, value] : params)
+            check(antumbra_technique_set_param(t.get(), id, value), f.context(), "antumbra_technique_set_param");
         const antumbra_light light =
             light_type == ANTUMBRA_LIGHT_NONE ? antumbra_light{0} : world.registered->lights()[light_type - 1];
         r.status = antumbra_technique_render(t.get(), world.registered->get(), light, &frame, nullptr);

@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace conformance {
@@ -45,9 +46,10 @@ public:
     static constexpr int kWidth = 160, kHeight = 120;
     static ConventionHost& get();
 
-    // One render of a fresh technique for the light of `light_type` (ANTUMBRA_LIGHT_NONE for
-    // ambient-occlusion techniques) under convention `c`.
-    ConventionResult render(const HostConvention& c, antumbra_light_type light_type);
+    // One render of a fresh technique, with `params` (id, value) set, for the light of
+    // `light_type` (ANTUMBRA_LIGHT_NONE for ambient-occlusion techniques) under convention `c`.
+    ConventionResult render(const HostConvention& c, antumbra_light_type light_type,
+                            const std::vector<std::pair<uint32_t, double>>& params = {});
 
 private:
     ConventionHost() = default;

@@ -13,9 +13,8 @@ namespace conformance {
 
 namespace {
 std::string g_plugin_path;
-}  // namespace
 
-antumbra_light_desc conformance_light(antumbra_light_type type) {
+antumbra_light_desc light_of(antumbra_light_type type) {
     antumbra_light_desc d{};
     d.struct_size = sizeof d;
     d.type = type;
@@ -30,8 +29,9 @@ antumbra_light_desc conformance_light(antumbra_light_type type) {
     d.size[1] = 0.4;
     return d;
 }
+}  // namespace
 
-Scene conformance_scene() {
+Scene conformance_scene_geometry() {
     // A ground plane, a box standing on it and a sphere floating above: shadows on the
     // ground, on the box, and a caster that touches nothing.
     Scene scene;
@@ -42,8 +42,12 @@ Scene conformance_scene() {
     scene.add_instance(box, glm::translate(glm::dmat4(1.0), glm::dvec3(-0.5, 0.5, 0.2)), glm::vec3(0.7f), "box");
     const uint32_t sphere = scene.add_mesh(make_uv_sphere(0.35, 12, 24));
     scene.add_instance(sphere, glm::translate(glm::dmat4(1.0), glm::dvec3(0.6, 1.2, -0.2)), glm::vec3(0.7f), "sphere");
-    for (uint32_t t = ANTUMBRA_LIGHT_DIRECTIONAL; t < ANTUMBRA_LIGHT_TYPE_COUNT; ++t)
-        scene.lights.push_back(conformance_light(t));
+    return scene;
+}
+
+Scene conformance_scene() {
+    Scene scene = conformance_scene_geometry();
+    for (uint32_t t = ANTUMBRA_LIGHT_DIRECTIONAL; t < ANTUMBRA_LIGHT_TYPE_COUNT; ++t) scene.lights.push_back(light_of(t));
     return scene;
 }
 
@@ -71,8 +75,11 @@ Fixture::Fixture() {
     info_.struct_size = sizeof info_;
     check(antumbra_plugin_get_info(plugin_, &info_), library_->get(), "antumbra_plugin_get_info");
 
-    scene_ = conformance_scene();
-    for (const antumbra_light_desc& d : scene_.lights) light_types_.push_back(d.type);
+    scene_ = conformance_scene_geometry();
+    for (uint32_t t = ANTUMBRA_LIGHT_DIRECTIONAL; t < ANTUMBRA_LIGHT_TYPE_COUNT; ++t) {
+        scene_.lights.push_back(light_of(t));
+        light_types_.push_back(t);
+    }
     registered_ = std::make_unique<RegisteredScene>(library_->get(), scene_);
     renderer_ = std::make_unique<SceneRenderer>(g, scene_);
     gbuffer_ = std::make_unique<GBuffer>(g, viewport_[0] + viewport_[2] + 7, viewport_[1] + viewport_[3] + 4);

@@ -24,10 +24,10 @@ namespace conformance {
 const std::string& plugin_path();
 void set_plugin_path(const std::string& path);
 
-// The suite's scene: a ground, a box standing on it and a sphere floating above it, and
+// The suite's scene: a ground, a box standing on it and a sphere floating above it; with
 // one light of each type (lights[type - 1]), placed so that every shadow falls in view.
+antumbra::host::Scene conformance_scene_geometry();
 antumbra::host::Scene conformance_scene();
-antumbra_light_desc conformance_light(antumbra_light_type type);
 // The camera the suite looks at that scene with.
 antumbra::host::Camera conformance_camera(const antumbra::host::Scene& scene, int width, int height);
 

@@ -47,6 +47,7 @@ class ParamFlags(enum.IntFlag):
     SWEEP = _abi.PARAM_SWEEP
     LOG_SCALE = _abi.PARAM_LOG_SCALE
     SAMPLE_COUNT = _abi.PARAM_SAMPLE_COUNT
+    DEBUG_VIEW = _abi.PARAM_DEBUG_VIEW
 
 
 class LogLevel(enum.IntEnum):
