@@ -5,8 +5,7 @@ if(TARGET antumbra_host_reference)
         SOURCES ${PROJECT_SOURCE_DIR}/tests/shadow/harness.cpp ${PROJECT_SOURCE_DIR}/tests/shadow/scenes.cpp
                 ${PROJECT_SOURCE_DIR}/tests/shadow/raster_surfaces.cpp
                 soft_compare.cpp test_arealight.cpp test_batch_determinism.cpp test_adaptive_viewport.cpp
-                test_caster_cull.cpp test_grazing_faces.cpp test_hard_cases.cpp
-                ${PROJECT_SOURCE_DIR}/tests/shadow/hard_case_scenes.cpp
+                test_caster_cull.cpp test_grazing_faces.cpp
         LIBRARIES antumbra_host_reference antumbra_shadow antumbra_test_support)
     target_include_directories(antumbra-arealight-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/shadow)
     target_compile_definitions(antumbra-arealight-tests PRIVATE
@@ -15,4 +14,7 @@ if(TARGET antumbra_host_reference)
         ANTUMBRA_NONE_PLUGIN="$<TARGET_FILE:none>"
         "ANTUMBRA_EXTRA_TEST_PLUGINS=,\"$<TARGET_FILE:arealight>\",\"$<TARGET_FILE:pcss>\",\"$<TARGET_FILE:volumes>\",\"$<TARGET_FILE:hybrid>\"")
     add_dependencies(antumbra-arealight-tests shadowmap cubemap none arealight pcss volumes hybrid)
+    # The newer plugins' hard cases (docs/reliability.md), shared with tests/ssao.
+    target_sources(antumbra-arealight-tests PRIVATE test_hard_cases.cpp
+                   ${PROJECT_SOURCE_DIR}/tests/shadow/hard_case_scenes.cpp)
 endif()
