@@ -148,10 +148,11 @@ vec3 receiver_normal(ivec2 px, vec3 p) { return receiver_normal_of(px, p); }
 float interleaved_gradient_noise(vec2 window_xy) {
     return fract(52.9829189 * fract(dot(floor(window_xy), vec2(0.06711056, 0.00583715))));
 }
-// The noise of this fragment's pixel counted from the viewport's corner, so that a view
-// keeps its pattern (and its filtered values) wherever the host places the viewport.
-float viewport_pixel_noise() {
-    return interleaved_gradient_noise(gl_FragCoord.xy - vec2(u_viewport.xy));
+// The noise of a window position's pixel counted from the viewport's corner, so that a
+// view keeps its pattern (and its filtered values) wherever the host places the viewport.
+// (Takes the position: compute shaders include this file and have no gl_FragCoord.)
+float viewport_pixel_noise(vec2 window_xy) {
+    return interleaved_gradient_noise(window_xy - vec2(u_viewport.xy));
 }
 )";
 

@@ -74,7 +74,7 @@ float shadow_filter(vec2 center) {
 uniform vec2 u_poisson[SHADOW_POISSON_SAMPLES];
 uniform float u_filter_radius;  // texels
 float shadow_filter(vec2 center) {
-    float a = 6.28318531 * viewport_pixel_noise();
+    float a = 6.28318531 * viewport_pixel_noise(gl_FragCoord.xy);
     mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
     float sum = 0.0;
     for (int i = 0; i < SHADOW_POISSON_SAMPLES; ++i)

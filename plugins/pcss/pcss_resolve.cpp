@@ -82,7 +82,7 @@ float visibility() {
     float near_plane = u_map_layers[0].depth.x;
     bool reversed = u_map_layers[0].depth.z > 0.0;
 
-    float a = 6.28318531 * viewport_pixel_noise();
+    float a = 6.28318531 * viewport_pixel_noise(gl_FragCoord.xy);
     mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
     // 1. Blockers: the map region through which p sees the light, as far as the near plane.
     float search = min(u_light_radius * (d_r - near_plane) / (near_plane * d_r * texel_angle), u_max_filter_texels);
