@@ -85,9 +85,9 @@ void check_outcome(const HardCase& hc, const char* technique, double mae_bound, 
 }  // namespace
 
 TEST_CASE("hard cases: arealight and pcss stay finite and within their error bounds", "[arealight][pcss][hard]") {
-    // About 2.5x the largest MAE measured on these cases (arealight 0.0039, pcss 0.0146, on
-    // the sphere; docs/reliability.md), the same order as the ordinary scenes' bounds
-    // (docs/arealight.md).
+    // Above the largest MAE measured on these cases (arealight 0.0062 in the closed box,
+    // pcss 0.0146 on the sphere but for its closed-box leak; docs/reliability.md), the
+    // same order as the ordinary scenes' bounds (docs/arealight.md).
     for (const HardCase& hc : hardcases::hard_cases(kImage)) {
         check_outcome(hc, "arealight", 0.01);
         if (!hc.enclosed_receivers) {
