@@ -14,6 +14,8 @@ add_library(antumbra_shadow STATIC
     caster_geometry.cpp
     shadow_map_2d.cpp
     shadow_map_cube.cpp
+    cube_map_array.cpp
+    cube_batch_maps.cpp
     horizon_band.cpp
     cube_face_culling.cpp
     map_export.cpp

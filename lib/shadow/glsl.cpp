@@ -153,6 +153,14 @@ float shadow_tap(vec2 texel_position) {
 
 const char* const kGlslLookupCube = R"(
 // Nearest, not comparing: texel_test compares each texel against its own reference.
+#if defined(SHADOW_LAYER_ARRAY)
+// A batch whose cube maps are cubes of one cube-map array, read by a per-pixel light list
+// (batch_resolve.hpp): main sets g_layer with the other LIGHT_UNIFORMs. The same texel as
+// a samplerCube of that cube along the same direction (nearest: no filtering to differ).
+layout(binding = 2) uniform samplerCubeArray u_shadow_cube_array;
+float g_layer;
+float cube_stored(vec3 d) { return texture(u_shadow_cube_array, vec4(d, g_layer)).r; }
+#else
 #ifdef SHADOW_BATCH_LIGHTS
 // A batch (batch_resolve.hpp): light i's cube map on unit 2 + i, as for kGlslLookup2D.
 layout(binding = 2) uniform samplerCube u_shadow_cubes[SHADOW_BATCH_LIGHTS];
@@ -160,6 +168,8 @@ int g_light;
 #define u_shadow_cube u_shadow_cubes[g_light]
 #else
 layout(binding = 2) uniform samplerCube u_shadow_cube;
+#endif
+float cube_stored(vec3 d) { return texture(u_shadow_cube, d).r; }
 #endif
 LIGHT_UNIFORM mat4 u_view_to_light;        // frame view space -> world space relative to the light
 LIGHT_UNIFORM float u_map_resolution;      // per face
@@ -315,7 +325,7 @@ float texel_test(vec2 texel_centre) {
 #ifdef SHADOW_HORIZON_BAND
     if (g_band) return receiver_ref(d) <= band_stored(d) ? 1.0 : 0.0;
 #endif
-    return receiver_ref(d) <= texture(u_shadow_cube, d).r ? 1.0 : 0.0;
+    return receiver_ref(d) <= cube_stored(d) ? 1.0 : 0.0;
 }
 
 // A bilinear comparison at a position on the face's texel grid: the four texels' own tests,

@@ -110,26 +110,54 @@ protected:
         return ANTUMBRA_OK;
     }
     virtual void clear_queued_maps() {}
+    // The name of the profiler pass around draw_queued_maps (and gather_maps_in_array);
+    // nullptr: the queued maps' draws record their own passes (a cube map's per face).
+    virtual const char* layered_pass_name() const { return "shadow_maps_layered"; }
+    // A batch's maps in one array, for its per-pixel light list: once every light's map
+    // pass is planned, before the queued maps are drawn, a technique may move the batch's
+    // maps (`maps`: every light that has one; `queued[k]`: maps[k] is drawn by
+    // draw_queued_maps next, so its texels need not be kept) into one array when they are
+    // not distinct layers of one already. True from wants_maps_gathered: call
+    // gather_maps_in_array (in the layered pass's statistics). By default neither: the 2D
+    // maps' layered pass makes its own array of the maps it draws.
+    virtual bool wants_maps_gathered(const std::vector<const Map*>& /*maps*/) const { return false; }
+    virtual antumbra_status gather_maps_in_array(const std::vector<Map*>& /*maps*/, const std::vector<bool>& /*queued*/,
+                                                 std::string& /*error*/) {
+        return ANTUMBRA_OK;
+    }
     // A batch's lights bounded by their reach are resolved by one per-pixel light list
     // (BatchResolve::begin_list) when the technique's surface GLSL defines
-    // surface_in_reach() and their maps are layers of one 2D array: then this gives light
-    // k's layer in `layers` (maps[k] is nullptr for a light without a map), and with
-    // `bind` binds the array with its comparison sampler to kUnitShadowMap. False when the
-    // maps are not all in one array (each light is then resolved over its own rectangle).
-    virtual bool use_map_array(const std::vector<const Map*>& /*maps*/, std::vector<int>& /*layers*/,
-                               bool /*bind*/) {
-        return false;
+    // surface_in_reach() and their maps are layers of one array (Map::array(), layer(),
+    // bind_array_for_lookup): then this gives light k's layer in `layers` (maps[k] is
+    // nullptr for a light without a map), and with `bind` binds the array with its
+    // sampler to kUnitShadowMap. False when the maps are not all in one array (each light
+    // is then resolved over its own rectangle).
+    bool use_map_array(const std::vector<const Map*>& maps, std::vector<int>& layers, bool bind) {
+        const Map* any = nullptr;
+        layers.assign(maps.size(), 0);
+        for (size_t k = 0; k < maps.size(); ++k) {
+            const Map* m = maps[k];
+            if (!m) continue;
+            if (!m->array() || (any && m->array() != any->array())) return false;
+            any = m;
+            layers[k] = m->layer();
+        }
+        if (!any) return false;
+        if (bind) any->bind_array_for_lookup(gl(), GLuint(kUnitShadowMap));
+        return true;
     }
 
     // Maps that are layers of one array share its storage: it counts once.
+    // What a map holds of its own beside it (a cube's horizon band) counts per map.
     uint64_t gpu_memory() const override {
         uint64_t bytes = 0;
         std::vector<const void*> counted;
         for (const auto& [id, e] : entries_) {
+            bytes += e.map.unshared_bytes();
             const void* storage = e.map.storage();
             if (std::find(counted.begin(), counted.end(), storage) != counted.end()) continue;
             counted.push_back(storage);
-            bytes += e.map.memory_bytes();
+            bytes += e.map.memory_bytes() - e.map.unshared_bytes();
         }
         return bytes;
     }
@@ -321,6 +349,14 @@ private:
         for (uint32_t i = 0; i < n; ++i) {
             const BatchCall one(b, i, nullptr);
             rects[i] = resolve_rect(one.call);
+            // A light whose reach covers the viewport (the camera inside its range) is still
+            // bounded by it: the list and its tiles skip the pixels it does not reach, where
+            // the full-screen draw would pay its lookup on every one.
+            if (!rects[i] && resolve_within_reach() && plugin::param(one.call, kParamReachBound) &&
+                has_finite_reach(one.call.light->desc)) {
+                const int32_t* vp = b.frame->viewport;
+                rects[i] = PixelRect{vp[0], vp[1], vp[2], vp[3]};
+            }
             if (!rects[i] && prepared[i].has_map && prepared[i].entry && resolve_alone(prepared[i].entry->map)) {
                 const int32_t* vp = b.frame->viewport;
                 rects[i] = PixelRect{vp[0], vp[1], vp[2], vp[3]};
@@ -361,14 +397,26 @@ private:
             if (!batch_.bind_outputs(gl(), *b.frame, outputs, count, error) || !fill_.draw(gl(), *b.frame, error))
                 return fail(ANTUMBRA_ERROR_GL, error);
             profiler().count_draw(1);
-            bool listed = false;
-            const antumbra_status status =
-                resolve_by_light_list(b, prepared, rects, &bounded[first], count, outputs, tiled,
-                                      int(first / kMaxBatchLights), listed, error);
-            if (status != ANTUMBRA_OK) return fail(status, error);
-            if (listed) continue;
+            // A light the batch program cannot read (resolve_alone: a cube's horizon band)
+            // takes its single render's program over its rectangle; the others the list.
+            uint32_t list_lights[kMaxBatchLights], list_outputs[kMaxBatchLights];
+            int list_count = 0;
             for (int k = 0; k < count; ++k) {
                 const uint32_t i = bounded[first + size_t(k)];
+                if (prepared[i].has_map && prepared[i].entry && resolve_alone(prepared[i].entry->map)) continue;
+                list_lights[list_count] = i;
+                list_outputs[list_count++] = outputs[k];
+            }
+            bool listed = false;
+            if (list_count > 0) {
+                const antumbra_status status =
+                    resolve_by_light_list(b, prepared, rects, list_lights, list_count, list_outputs, tiled,
+                                          int(first / kMaxBatchLights), listed, error);
+                if (status != ANTUMBRA_OK) return fail(status, error);
+            }
+            for (int k = 0; k < count; ++k) {
+                const uint32_t i = bounded[first + size_t(k)];
+                if (listed && std::find(list_lights, list_lights + list_count, i) != list_lights + list_count) continue;
                 const PixelRect& rect = *rects[i];
                 if (rect.empty()) continue;
                 if (!batch_.bind_outputs(gl(), *b.frame, &outputs[k], 1, error)) return fail(ANTUMBRA_ERROR_GL, error);
@@ -526,13 +574,27 @@ private:
             antumbra_plugin_stats layered_stats{};
             layered_stats.struct_size = sizeof layered_stats;
             layered_stats.flags = flags;
-            if (!queued_.empty()) {
+            std::vector<Map*> batch_maps;
+            std::vector<const Map*> batch_maps_read;
+            std::vector<bool> batch_queued;
+            for (const Prepared& p : prepared) {
+                if (!p.has_map || !p.entry) continue;
+                batch_maps.push_back(&p.entry->map);
+                batch_maps_read.push_back(&p.entry->map);
+                batch_queued.push_back(std::find(queued_.begin(), queued_.end(), p.entry) != queued_.end());
+            }
+            const bool gather = wants_maps_gathered(batch_maps_read);
+            const bool layered = !queued_.empty() || gather;
+            if (layered) {
                 const BatchCall last(b, n - 1, nullptr);
                 std::string error;
                 profiler().begin(gl(), b.stats ? &layered_stats : nullptr);
-                profiler().begin_pass("shadow_maps_layered");
-                const antumbra_status drawn = draw_queued_maps(last.call, settings_, error);
-                profiler().end_pass();
+                const char* pass_name = layered_pass_name();
+                if (pass_name) profiler().begin_pass(pass_name);
+                antumbra_status drawn = ANTUMBRA_OK;
+                if (gather) drawn = gather_maps_in_array(batch_maps, batch_queued, error);
+                if (drawn == ANTUMBRA_OK && !queued_.empty()) drawn = draw_queued_maps(last.call, settings_, error);
+                if (pass_name) profiler().end_pass();
                 profiler().end(gpu_memory());
                 if (drawn != ANTUMBRA_OK) {
                     for (Entry* e : queued_) e->key.reset();  // not drawn: never reused
@@ -578,7 +640,7 @@ private:
                     add(light_stats[i]);
                     all_cached = all_cached && light_stats[i].cached;
                 }
-                if (!queued_.empty()) add(layered_stats);
+                if (layered) add(layered_stats);
                 add(resolve_stats);
                 sum.cached = all_cached ? 1 : 0;
                 sum.gpu_memory_bytes = gpu_memory();

@@ -86,10 +86,14 @@ void add_box(std::vector<glm::dvec3>& out, const glm::dvec3& centre, const glm::
 
 }  // namespace
 
+bool has_finite_reach(const antumbra_plugin_light_desc& light) {
+    return (light.type == ANTUMBRA_LIGHT_SPOT || light.type == ANTUMBRA_LIGHT_POINT) && light.range > 0.0 &&
+           std::isfinite(light.range);
+}
+
 std::optional<PixelRect> reach_rect(const antumbra_plugin_frame& frame, const antumbra_plugin_light_desc& light) {
     const bool spot = light.type == ANTUMBRA_LIGHT_SPOT;
-    if (!(spot || light.type == ANTUMBRA_LIGHT_POINT) || !(light.range > 0.0) || !std::isfinite(light.range))
-        return std::nullopt;
+    if (!has_finite_reach(light)) return std::nullopt;
     const glm::dmat4 view = plugin::to_dmat4(frame.view);
     const glm::dvec3 world_position(light.position[0], light.position[1], light.position[2]);
     const glm::dvec3 position = glm::dvec3(view * glm::dvec4(world_position, 1.0));

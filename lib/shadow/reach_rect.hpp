@@ -34,4 +34,8 @@ struct PixelRect {
 // range; point lights the range. Other light types: none.
 std::optional<PixelRect> reach_rect(const antumbra_plugin_frame& frame, const antumbra_plugin_light_desc& light);
 
+// Whether `light`'s reach is bounded at all (a spot or point light with a finite range):
+// reach_rect gives none for such a light only when its rectangle is the whole viewport.
+bool has_finite_reach(const antumbra_plugin_light_desc& light);
+
 }  // namespace antumbra::shadow

@@ -112,6 +112,11 @@ void ShadowMap2D::bind_for_lookup(const GladGLContext& gl, GLuint unit) const {
     gl.BindSampler(unit, compare_.get());
 }
 
+void ShadowMap2D::bind_array_for_lookup(const GladGLContext& gl, GLuint unit) const {
+    gl.BindTextureUnit(unit, array_ ? array_->texture() : 0);
+    gl.BindSampler(unit, compare_.get());
+}
+
 uint64_t ShadowMap2D::memory_bytes() const {
     if (!texture_) return 0;
     if (array_) return array_->memory_bytes();

@@ -44,6 +44,9 @@ public:
     ShadowMapArray* array() const { return array_.get(); }
     const std::shared_ptr<ShadowMapArray>& shared_array() const { return array_; }
     int layer() const { return layer_; }
+    // Binds the array this map is a layer of with the map's comparison sampler to `unit`
+    // (a batch's per-pixel light list reads every layer from one unit).
+    void bind_array_for_lookup(const GladGLContext& gl, GLuint unit) const;
 
     // Clears the map and draws every casting instance whose bounds meet the light's
     // frustum and, with `may_cast` (one flag per scene instance, caster_cull.hpp), whose
@@ -64,6 +67,7 @@ public:
     // The bytes of the storage the map holds: its texture, or the whole array it is a layer
     // of (shared with the array's other maps: count it once per storage()).
     uint64_t memory_bytes() const;
+    uint64_t unshared_bytes() const { return 0; }  // nothing of its own beside that storage
     const void* storage() const { return array_ ? static_cast<const void*>(array_.get()) : this; }
     GLuint texture() const { return texture_.get(); }
     GLuint sampler() const { return compare_.get(); }

@@ -214,23 +214,59 @@ bool CubeShadowMap::ensure(const GladGLContext& gl, int resolution, DepthFormat 
     if (!build_programs(gl, error)) return false;
     if (texture_ && resolution == resolution_ && format == format_) return true;
     const DepthFormatInfo& info = depth_format_info(format);
+    array_.reset();
+    layer_ = -1;
     texture_ = gl::make_texture(gl, GL_TEXTURE_CUBE_MAP);
     gl.TextureStorage2D(texture_.get(), 1, info.internal_format, resolution, resolution);
+    resolution_ = resolution;
+    format_ = format;
+    return make_views(gl, texture_.get(), 0, error);
+}
+
+bool CubeShadowMap::use_layer(const GladGLContext& gl, std::shared_ptr<CubeMapArray> array, int layer,
+                              bool keep_texels, std::string& error) {
+    if (!build_programs(gl, error)) return false;
+    const int first_face = 6 * layer;
+    if (keep_texels && texture_)
+        gl.CopyImageSubData(texture_.get(), GL_TEXTURE_CUBE_MAP, 0, 0, 0, 0, array->texture(),
+                            GL_TEXTURE_CUBE_MAP_ARRAY, 0, 0, 0, first_face, resolution_, resolution_, 6);
+    // A view needs a name that was never bound.
+    GLuint view = 0;
+    gl.GenTextures(1, &view);
+    gl.TextureView(view, GL_TEXTURE_CUBE_MAP, array->texture(), depth_format_info(array->format()).internal_format, 0,
+                   1, GLuint(first_face), 6);
+    texture_ = gl::Texture(gl, view);
+    resolution_ = array->resolution();
+    format_ = array->format();
+    const GLuint storage = array->texture();
+    array_ = std::move(array);
+    layer_ = layer;
+    return make_views(gl, storage, first_face, error);
+}
+
+bool CubeShadowMap::make_views(const GladGLContext& gl, GLuint storage, int first_face, std::string& error) {
+    const DepthFormatInfo& info = depth_format_info(format_);
     if (!fbo_) fbo_ = gl::make_framebuffer(gl);
     if (!attach_depth_only(gl, fbo_.get(), texture_.get())) {
         texture_.reset();
-        error = "the cube-map framebuffer (6 x " + std::to_string(resolution) + "^2) is incomplete";
+        face_array_.reset();
+        array_.reset();
+        layer_ = -1;
+        error = "the cube-map framebuffer (6 x " + std::to_string(resolution_) + "^2) is incomplete";
         return false;
     }
-    // A view of the six faces as layers (a name never bound, as glTextureView requires).
+    // The six faces as layers (a name never bound, as glTextureView requires).
     GLuint view = 0;
     gl.GenTextures(1, &view);
-    gl.TextureView(view, GL_TEXTURE_2D_ARRAY, texture_.get(), info.internal_format, 0, 1, 0, 6);
+    gl.TextureView(view, GL_TEXTURE_2D_ARRAY, storage, info.internal_format, 0, 1, GLuint(first_face), 6);
     face_array_ = gl::Texture(gl, view);
-    nearest_ = make_nearest_sampler(gl);
-    resolution_ = resolution;
-    format_ = format;
+    if (!nearest_) nearest_ = make_nearest_sampler(gl);
     return true;
+}
+
+void CubeShadowMap::bind_array_for_lookup(const GladGLContext& gl, GLuint unit) const {
+    gl.BindTextureUnit(unit, array_ ? array_->texture() : 0);
+    gl.BindSampler(unit, nearest_.get());
 }
 
 void draw_distance_caster(const GladGLContext& gl, GLuint program, CasterGeometry& geometry,
@@ -379,6 +415,7 @@ glm::dvec2 CubeShadowMap::stored_distance_constant_bias() const {
 
 uint64_t CubeShadowMap::memory_bytes() const {
     if (!texture_) return 0;
+    if (array_) return array_->memory_bytes() + band_.memory_bytes();
     return 6ull * uint64_t(resolution_) * uint64_t(resolution_) * depth_format_info(format_).bytes_per_texel +
            band_.memory_bytes();
 }

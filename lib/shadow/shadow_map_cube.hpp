@@ -48,6 +48,7 @@
 
 #include "shadow/bias.hpp"
 #include "shadow/caster_geometry.hpp"
+#include "shadow/cube_map_array.hpp"
 #include "shadow/cube_face_culling.hpp"
 #include "shadow/depth_format.hpp"
 #include "shadow/glsl.hpp"
@@ -62,6 +63,7 @@
 #include <antumbra/plugin.h>
 
 #include <array>
+#include <memory>
 #include <string>
 
 namespace antumbra::shadow {
@@ -116,7 +118,24 @@ public:
 
     // (Re)allocates the cube for this size and format (nothing when unchanged). False with
     // `error` set when GL cannot make it.
+    // (Unchanged: nothing, whether the map has its own cube or is a layer of an array.)
     bool ensure(const GladGLContext& gl, int resolution, DepthFormat format, std::string& error);
+    // Makes this map cube `layer` of `array` (allocated, of the map's resolution and
+    // format), dropping its own texture: texture() becomes a cube view of that layer, so
+    // render() draws into it and a batch's screen pass reads it from the array by layer.
+    // With `keep_texels` the map's current texels are copied there first (GPU-side,
+    // glCopyImageSubData: a cached map joining an array is not re-drawn); without, the
+    // layer holds nothing defined until the next render(). The band (if any) stays the
+    // map's own. False with `error` when GL cannot attach the view.
+    bool use_layer(const GladGLContext& gl, std::shared_ptr<CubeMapArray> array, int layer, bool keep_texels,
+                   std::string& error);
+    // The array this map is a cube of (nullptr: its own texture), and which cube.
+    const CubeMapArray* array() const { return array_.get(); }
+    const std::shared_ptr<CubeMapArray>& shared_array() const { return array_; }
+    int layer() const { return layer_; }
+    // Binds `array` (a map's array()) with the maps' nearest, non-comparing sampler to
+    // `unit`, for kGlslLookupCube built with SHADOW_LAYER_ARRAY.
+    void bind_array_for_lookup(const GladGLContext& gl, GLuint unit) const;
     // Clears the map and fills the faces in `faces`; records one profiler pass per face
     // drawn (six_passes) or one in all (none when no face is asked for). With `may_cast`
     // (one flag per scene instance, caster_cull.hpp) only instances flagged are drawn.
@@ -149,8 +168,11 @@ public:
     glm::dvec2 stored_distance_constant_bias() const;
 
     bool allocated() const { return bool(texture_); }
+    // The bytes of the storage the map holds (its cube, or the whole array it is a cube
+    // of: count that once per storage()) plus its band's, which are its own.
     uint64_t memory_bytes() const;
-    const void* storage() const { return this; }  // its own texture (ShadowMap2D::storage)
+    uint64_t unshared_bytes() const { return band_.memory_bytes(); }
+    const void* storage() const { return array_ ? static_cast<const void*>(array_.get()) : this; }
     GLuint texture() const { return texture_.get(); }
     // The same storage as a GL_TEXTURE_2D_ARRAY of six layers in face order, for a reader
     // that fetches texels of one face by its own coordinates (kGlslCubeFaceCoords) instead
@@ -176,8 +198,14 @@ private:
                        const antumbra_instance_data& inst, const CubeLight& light, const BiasSettings& bias,
                        gl::PassProfiler& profiler);
 
-    gl::Texture texture_;
+    // Attaches texture_ (the cube) and makes face_array_, its six faces from `first_face`
+    // of `storage` (texture_ itself, or the array) as a 2D array.
+    bool make_views(const GladGLContext& gl, GLuint storage, int first_face, std::string& error);
+
+    gl::Texture texture_;  // its own cube, or a cube view of layer_ of array_
     gl::Texture face_array_;
+    std::shared_ptr<CubeMapArray> array_;
+    int layer_ = -1;
     HorizonBandMap band_;
     bool band_drawn_ = false;
     gl::Framebuffer fbo_;

@@ -44,6 +44,15 @@ float surface_visibility(ivec2 px, float depth) {
     g_center_ref = length(q) / u_far_distance;
     return clamp(shadow_filter(g_center), 0.0, 1.0);
 }
+
+// False only where surface_visibility() surely returns 0: beyond the range by more than
+// float rounding of the same test (a batch's per-pixel light list, batch_resolve.hpp,
+// leaves such lights out of the pixel's loop).
+bool surface_in_reach(ivec2 px, float depth) {
+    vec3 p_view = view_position(gl_FragCoord.xy, depth);
+    float dist = length((u_view_to_light * vec4(p_view, 1.0)).xyz);
+    return !(dist > 0.0) || !(u_range > 0.0) || !(dist > u_range * 1.0001);
+}
 )";
 
 const std::vector<shadow::LightUniform> kCubeResolveLightUniforms = {{"float", "u_range"}};

@@ -8,6 +8,7 @@
 #include "cube_resolve.hpp"
 
 #include "shadow/caster_cull.hpp"
+#include "shadow/cube_batch_maps.hpp"
 #include "shadow/cube_face_culling.hpp"
 #include "shadow/glsl.hpp"
 #include "shadow/map_inputs.hpp"
@@ -102,6 +103,33 @@ protected:
     // The cube map names its own passes: one per face, or one for the geometry-shader fill.
     const char* map_pass_name() const override { return nullptr; }
 
+    // A batch resolves its point lights by one per-pixel light list (map_technique.hpp)
+    // when their cube maps are cubes of one cube-map array: a batch's maps to be re-made
+    // are queued, the batch's maps gathered into one array when they are not in one yet
+    // (the cached ones copied, the queued ones not), then each queued map is drawn into its
+    // cube by its own render (the same texels as a single render's: the fill is the same).
+    bool queue_map_draw(const antumbra_call& call, const shadow::MapSettings&) override {
+        queued_.push_back({&map(), light_, faces_, may_cast_, band_, plugin::param(call, kParamFillMethod)});
+        return true;
+    }
+    antumbra_status draw_queued_maps(const antumbra_call& call, const shadow::MapSettings& settings,
+                                     std::string&) override {
+        for (const Queued& q : queued_)
+            q.map->render(gl(), *call.scene, q.light, settings.bias, q.method, profiler(), q.faces,
+                          q.may_cast.empty() ? nullptr : &q.may_cast, q.band ? &*q.band : nullptr);
+        queued_.clear();
+        return ANTUMBRA_OK;
+    }
+    void clear_queued_maps() override { queued_.clear(); }
+    const char* layered_pass_name() const override { return nullptr; }  // the cubes' own passes
+    bool wants_maps_gathered(const std::vector<const shadow::CubeShadowMap*>& maps) const override {
+        return shadow::cube_maps_need_gathering(maps);
+    }
+    antumbra_status gather_maps_in_array(const std::vector<shadow::CubeShadowMap*>& maps,
+                                         const std::vector<bool>& queued, std::string& error) override {
+        return shadow::gather_cube_maps(gl(), maps, queued, profiler(), error) ? ANTUMBRA_OK : ANTUMBRA_ERROR_GL;
+    }
+
     // A batch's program has no horizon band (glsl.cpp): a light whose map has one is
     // resolved by its single render's program, so its mask is the same as alone.
     bool resolve_alone(const shadow::CubeShadowMap& map) const override { return map.has_band(); }
@@ -131,6 +159,15 @@ private:
 
     shadow::CubeFaceMask faces_ = shadow::kAllCubeFaces;  // to draw in this call
     std::vector<bool> may_cast_;  // of this call's light, per scene instance; empty: all
+    struct Queued {
+        shadow::CubeShadowMap* map;
+        shadow::CubeLight light;
+        shadow::CubeFaceMask faces;
+        std::vector<bool> may_cast;
+        std::optional<shadow::HorizonPlane> band;
+        shadow::CubeFillMethod method;
+    };
+    std::vector<Queued> queued_;  // a batch's maps to draw once its maps are gathered
 };
 
 const double kResolutionSweep[] = {256, 512, 1024, 2048};
@@ -156,6 +193,7 @@ const std::vector<antumbra_param_info>& params() {
             true));
         v.push_back(shadow::reach_bound_param());
         v.push_back(shadow::caster_culling_param());
+        v.push_back(shadow::tile_culling_param());
         return v;
     }();
     return p;

@@ -111,26 +111,6 @@ protected:
     }
     void clear_queued_maps() override { queued_.clear(); }
 
-    // The batch's per-pixel light list reads the maps as layers of their one array.
-    bool use_map_array(const std::vector<const shadow::ShadowMap2D*>& maps, std::vector<int>& layers,
-                       bool bind) override {
-        const shadow::ShadowMap2D* any = nullptr;
-        layers.assign(maps.size(), 0);
-        for (size_t k = 0; k < maps.size(); ++k) {
-            const shadow::ShadowMap2D* m = maps[k];
-            if (!m) continue;
-            if (!m->array() || (any && m->array() != any->array())) return false;
-            any = m;
-            layers[k] = m->layer();
-        }
-        if (!any) return false;
-        if (bind) {
-            gl().BindTextureUnit(GLuint(shadow::kUnitShadowMap), any->array()->texture());
-            gl().BindSampler(GLuint(shadow::kUnitShadowMap), any->sampler());
-        }
-        return true;
-    }
-
     void map_ready(const antumbra_call& call, const shadow::MapSettings& settings) override {
         export_ = has_map_ ? shadow::export_2d(&map(), light_, settings, call) : antumbra_shadow_map_export_info{};
         exported_ = true;

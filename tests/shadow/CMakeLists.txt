@@ -4,7 +4,7 @@ antumbra_add_test(antumbra-shadow-tests
             test_shadowmap_spot.cpp test_shadowmap_robust.cpp
             test_cubemap.cpp test_cube_block.cpp test_cube_face_culling.cpp test_shadow_map_export.cpp test_light_cache.cpp
             test_still_frame.cpp test_reach_bound.cpp test_caster_culling.cpp test_plan_memo.cpp test_layered_maps.cpp
-            test_tile_light_culling.cpp
+            test_tile_light_culling.cpp test_cube_batch.cpp
     LIBRARIES antumbra_host antumbra_shadow antumbra_test_support)
 target_compile_definitions(antumbra-shadow-tests PRIVATE
     ANTUMBRA_SHADOWMAP_PLUGIN="$<TARGET_FILE:shadowmap>"

@@ -307,14 +307,20 @@ TEST_CASE("near light: the horizon band is drawn only for a light near a receive
     }
 }
 
-// A batch (antumbra.light_batch/1) with lights near the ground and one far above it writes,
+// A batch (antumbra.light_batch/1) with lights near the ground and two far above it writes,
 // per light, exactly its single render's mask: the batch's program has no band, so a light
 // with one is resolved by the single render's program (over the whole viewport, or over
-// its reach when it has a range).
+// its reach when it has a range), and the others by the batch's (with ranges: the light
+// list reading the batch's cube-map array).
 TEST_CASE("near light: a batch with horizon-band lights writes each light's single mask", "[cubemap][near-light][horizon-band][batch]") {
     Scene scene = near_light_scene("simple/teapot.glb", Placement::over_ground, 1e-3);
     const glm::dvec3 near(scene.lights[0].position[0], scene.lights[0].position[1], scene.lights[0].position[2]);
-    scene.lights = {point_light(near), point_light(near + glm::dvec3(0.0, 1.0, 0.0)),
+    // Unlimited ranges (the full-screen draw per 8), then ranges (the per-pixel light list
+    // from the batch's cube-map array, the band lights beside it resolved alone).
+    const double range = GENERATE(0.0, 8.0);
+    INFO("range " << range);
+    scene.lights = {point_light(near, range), point_light(near + glm::dvec3(0.0, 1.0, 0.0), range),
+                    point_light(near + glm::dvec3(0.5, 1.5, 0.0), range),
                     point_light(glm::dvec3(-near.x, 1e-4, near.z), 6.0)};
     World world(scene);
     const Camera cam = antumbra::host::standard_views(world.scene().bounds(), 128, 128).front();
@@ -327,7 +333,8 @@ TEST_CASE("near light: a batch with horizon-band lights writes each light's sing
     }
     CHECK(band_passes(singles[0].stats) == 4);
     CHECK(band_passes(singles[1].stats) == 0);
-    CHECK(band_passes(singles[2].stats) == 4);
+    CHECK(band_passes(singles[2].stats) == 0);
+    CHECK(band_passes(singles[3].stats) == 4);
     const std::vector<size_t> differ = batch_differs_from_singles(world, batched, lights, cam, singles);
     for (size_t l = 0; l < lights.size(); ++l) {
         INFO("light " << l);
