@@ -14,6 +14,21 @@ namespace conformance {
 namespace {
 std::string g_plugin_path;
 
+// The [batch] test's further lights: another sun, and spots and point lights with ranges
+// over the box and the sphere, overlapping (type, position, aim, range).
+struct ExtraLight {
+    antumbra_light_type type;
+    glm::dvec3 position, target;
+    double range;
+};
+const ExtraLight kBatchExtraLights[] = {
+    {ANTUMBRA_LIGHT_DIRECTIONAL, {-1.0, 3.0, 0.5}, {0.0, 0.0, 0.0}, 0.0},
+    {ANTUMBRA_LIGHT_SPOT, {-1.0, 2.4, 0.8}, {-0.5, 0.0, 0.2}, 4.0},
+    {ANTUMBRA_LIGHT_SPOT, {0.2, 2.6, -0.9}, {0.2, 0.0, 0.1}, 3.5},
+    {ANTUMBRA_LIGHT_POINT, {0.9, 2.0, 0.6}, {0.0, 0.0, 0.0}, 3.5},
+    {ANTUMBRA_LIGHT_POINT, {-0.8, 1.9, -0.7}, {0.0, 0.0, 0.0}, 3.0},
+};
+
 antumbra_light_desc light_of(antumbra_light_type type) {
     antumbra_light_desc d{};
     d.struct_size = sizeof d;
@@ -63,6 +78,23 @@ Fixture::Fixture() {
     for (uint32_t t = ANTUMBRA_LIGHT_DIRECTIONAL; t < ANTUMBRA_LIGHT_TYPE_COUNT; ++t) {
         scene_.lights.push_back(light_of(t));
         light_types_.push_back(t);
+        light_names_.push_back(light_type_name(t));
+    }
+    one_per_type_ = scene_.lights.size();
+    int extra = 0;
+    for (const ExtraLight& e : kBatchExtraLights) {
+        antumbra_light_desc d = light_of(e.type);
+        const glm::dvec3 dir = glm::normalize(e.target - e.position);
+        for (int k = 0; k < 3; ++k) {
+            d.position[k] = e.position[k];
+            d.direction[k] = dir[k];
+        }
+        d.range = e.range;
+        d.spot_angle = 0.55;
+        scene_.lights.push_back(d);
+        light_types_.push_back(e.type);
+        light_names_.push_back(std::string(light_type_name(e.type)) + " #" + std::to_string(++extra) +
+                               (e.range > 0.0 ? " (range " + std::to_string(e.range).substr(0, 3) + ")" : ""));
     }
     registered_ = std::make_unique<RegisteredScene>(library_->get(), scene_);
     renderer_ = std::make_unique<SceneRenderer>(g, scene_);
@@ -80,7 +112,15 @@ void GLAD_API_PTR Fixture::on_debug(GLenum, GLenum type, GLuint, GLenum, GLsizei
 std::vector<antumbra_light> Fixture::supported_lights() const {
     if (is_ao()) return {antumbra_light{0}};
     std::vector<antumbra_light> out;
-    for (size_t i = 0; i < light_types_.size(); ++i)
+    for (size_t i = 0; i < one_per_type_; ++i)
+        if (info_.light_types & ANTUMBRA_LIGHT_BIT(light_types_[i])) out.push_back(registered_->lights()[i]);
+    return out;
+}
+
+std::vector<antumbra_light> Fixture::batch_lights() const {
+    std::vector<antumbra_light> out = supported_lights();
+    if (is_ao()) return out;
+    for (size_t i = one_per_type_; i < light_types_.size(); ++i)
         if (info_.light_types & ANTUMBRA_LIGHT_BIT(light_types_[i])) out.push_back(registered_->lights()[i]);
     return out;
 }
@@ -94,14 +134,14 @@ std::vector<antumbra_light_type> Fixture::supported_light_types() const {
 
 antumbra_light Fixture::unsupported_light() const {
     if (is_ao()) return registered_->lights()[0];  // AO takes no light at all
-    for (size_t i = 0; i < light_types_.size(); ++i)
+    for (size_t i = 0; i < one_per_type_; ++i)
         if (!(info_.light_types & ANTUMBRA_LIGHT_BIT(light_types_[i]))) return registered_->lights()[i];
     return antumbra_light{0};
 }
 
 const char* Fixture::light_name(antumbra_light light) const {
     for (size_t i = 0; i < light_types_.size(); ++i)
-        if (registered_->lights()[i].id == light.id) return light_type_name(light_types_[i]);
+        if (registered_->lights()[i].id == light.id) return light_names_[i].c_str();
     return "none";
 }
 

@@ -45,6 +45,14 @@ public:
     // A light of a type the technique does not handle, or {0} when it handles every type.
     antumbra_light unsupported_light() const;
     const char* light_name(antumbra_light light) const;
+    // The lights of the [batch] test: supported_lights() and, of the types the technique
+    // handles, more lights of the same scene (a second directional light; two spots and
+    // two point lights with ranges whose reaches overlap each other's and the first
+    // light's), so a plugin that batches by light type resolves several lights of one
+    // type together (the per-pixel light list of the shadow-map techniques), and one that
+    // does not is driven by the library's per-light loop. The other tests use one light
+    // per type.
+    std::vector<antumbra_light> batch_lights() const;
 
     // A valid frame for the scene's camera with the given stencil grant.
     antumbra_frame_desc frame(uint32_t stencil_mask = 0x0F) const;
@@ -77,6 +85,8 @@ private:
     antumbra::host::Camera camera_;
     int viewport_[4] = {5, 3, 96, 64};
     std::vector<antumbra_light_type> light_types_;  // parallel to registered_->lights()
+    std::vector<std::string> light_names_;          // likewise
+    size_t one_per_type_ = 0;  // lights [0, one_per_type_) are one per type; the rest batch_lights()'s
     mutable std::vector<std::string> gl_errors_;
 };
 

@@ -1,5 +1,6 @@
-// antumbra_technique_render_lights for the plugin under test: a batch of every light the
-// technique handles writes, per light, exactly the mask a single render writes (into 2D
+// antumbra_technique_render_lights for the plugin under test: a batch of several lights of
+// every type the technique handles (overlapping spots and point lights with ranges, so a
+// batching plugin's per-light-list path is reached) writes, per light, exactly the mask a single render writes (into 2D
 // textures and into layers of a 2D array, untouched elsewhere), leaves the host's GL state
 // as it was, and bad batches are refused with a message and no side effect.
 #include <catch2/catch.hpp>
@@ -77,7 +78,8 @@ size_t differing(const std::vector<float>& a, const std::vector<float>& b) {
 
 TEST_CASE("a batch of lights writes the masks of single renders", "[batch]") {
     Fixture& f = Fixture::get();
-    const std::vector<antumbra_light> lights = f.supported_lights();
+    // Several lights of each type the technique handles (Fixture::batch_lights).
+    const std::vector<antumbra_light> lights = f.batch_lights();
     // Reference: one render per light, back to back in one frame as a host would call them
     // (the G-buffer drawn once), each into a texture made as the batch's are, from the same
     // odd host state as the batch below: only the batching differs between the two.
