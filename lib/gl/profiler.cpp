@@ -9,13 +9,24 @@ void PassProfiler::begin(const GladGLContext& gl, antumbra_plugin_stats* stats) 
     stats_ = stats;
     pass_ = 0;
     in_pass_ = false;
+    in_group_ = false;
     if (!stats_) return;
     timing_ = (stats_->flags & ANTUMBRA_STATS_GPU_TIME) != 0;
     sampling_ = (stats_->flags & ANTUMBRA_STATS_SAMPLES) != 0;
 }
 
+void PassProfiler::begin_group(const char* name) {
+    begin_pass(name);
+    in_group_ = stats_ != nullptr;
+}
+
+void PassProfiler::end_group() {
+    in_group_ = false;
+    end_pass();
+}
+
 void PassProfiler::begin_pass(const char* name) {
-    if (!stats_) return;
+    if (!stats_ || in_group_) return;
     if (in_pass_) end_pass();
     const uint32_t i = pass_;
     if (i < ANTUMBRA_PLUGIN_MAX_PASSES) {
@@ -49,7 +60,7 @@ void PassProfiler::count_draw(uint64_t primitives) {
 }
 
 void PassProfiler::end_pass() {
-    if (!stats_ || !in_pass_) return;
+    if (!stats_ || !in_pass_ || in_group_) return;
     in_pass_ = false;
     if (pass_ < ANTUMBRA_PLUGIN_MAX_PASSES) {
         if (timing_) {
@@ -68,6 +79,7 @@ void PassProfiler::abort() noexcept {
         if (sampling_) gl_->EndQuery(GL_SAMPLES_PASSED);
     }
     in_pass_ = false;
+    in_group_ = false;
     stats_ = nullptr;
 }
 

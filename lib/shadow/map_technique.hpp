@@ -110,15 +110,12 @@ protected:
         return ANTUMBRA_OK;
     }
     virtual void clear_queued_maps() {}
-    // The name of the profiler pass around draw_queued_maps (and gather_maps_in_array);
-    // nullptr: the queued maps' draws record their own passes (a cube map's per face).
-    virtual const char* layered_pass_name() const { return "shadow_maps_layered"; }
     // A batch's maps in one array, for its per-pixel light list: once every light's map
     // pass is planned, before the queued maps are drawn, a technique may move the batch's
     // maps (`maps`: every light that has one; `queued[k]`: maps[k] is drawn by
     // draw_queued_maps next, so its texels need not be kept) into one array when they are
     // not distinct layers of one already. True from wants_maps_gathered: call
-    // gather_maps_in_array (in the layered pass's statistics). By default neither: the 2D
+    // gather_maps_in_array (its passes in the batch's layered statistics). By default neither: the 2D
     // maps' layered pass makes its own array of the maps it draws.
     virtual bool wants_maps_gathered(const std::vector<const Map*>& /*maps*/) const { return false; }
     virtual antumbra_status gather_maps_in_array(const std::vector<Map*>& /*maps*/, const std::vector<bool>& /*queued*/,
@@ -589,12 +586,15 @@ private:
                 const BatchCall last(b, n - 1, nullptr);
                 std::string error;
                 profiler().begin(gl(), b.stats ? &layered_stats : nullptr);
-                const char* pass_name = layered_pass_name();
-                if (pass_name) profiler().begin_pass(pass_name);
+                // The gathering records its own pass (cube_batch_maps.hpp); the queued maps'
+                // draws are one pass, whatever passes each map's fill begins.
                 antumbra_status drawn = ANTUMBRA_OK;
                 if (gather) drawn = gather_maps_in_array(batch_maps, batch_queued, error);
-                if (drawn == ANTUMBRA_OK && !queued_.empty()) drawn = draw_queued_maps(last.call, settings_, error);
-                if (pass_name) profiler().end_pass();
+                if (drawn == ANTUMBRA_OK && !queued_.empty()) {
+                    profiler().begin_group("shadow_maps_layered");
+                    drawn = draw_queued_maps(last.call, settings_, error);
+                    profiler().end_group();
+                }
                 profiler().end(gpu_memory());
                 if (drawn != ANTUMBRA_OK) {
                     for (Entry* e : queued_) e->key.reset();  // not drawn: never reused

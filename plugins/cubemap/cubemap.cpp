@@ -121,7 +121,6 @@ protected:
         return ANTUMBRA_OK;
     }
     void clear_queued_maps() override { queued_.clear(); }
-    const char* layered_pass_name() const override { return nullptr; }  // the cubes' own passes
     bool wants_maps_gathered(const std::vector<const shadow::CubeShadowMap*>& maps) const override {
         return shadow::cube_maps_need_gathering(maps);
     }

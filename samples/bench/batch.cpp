@@ -24,11 +24,13 @@ namespace {
 
 constexpr int kLights = 8;
 
-// A plane with a row of spheres, and 8 spot lights on a circle above, each aimed at its
-// own sphere.
-Scene eight_spots_scene() {
+// A plane with a ring of spheres, and 8 lights of `type` (spot or point) on a circle above,
+// each over its own sphere: spots aimed at it with a range of 8, point lights with a
+// range of 3.6 (each lights a disc of the ground around its sphere, overlapping its
+// neighbours').
+Scene eight_lights_scene(antumbra_light_type type) {
     Scene s;
-    s.name = "eight_spots";
+    s.name = type == ANTUMBRA_LIGHT_POINT ? "eight_points" : "eight_spots";
     s.add_instance(s.add_mesh(make_plane(5.0, 4)), glm::dmat4(1.0), glm::vec3(0.8f), "ground");
     const uint32_t sphere = s.add_mesh(make_sphere_with_triangles(0.3, 4000));
     for (int i = 0; i < kLights; ++i) {
@@ -37,7 +39,7 @@ Scene eight_spots_scene() {
         s.add_instance(sphere, glm::translate(glm::dmat4(1.0), centre), glm::vec3(0.7f), "sphere");
         antumbra_light_desc l{};
         l.struct_size = sizeof l;
-        l.type = ANTUMBRA_LIGHT_SPOT;
+        l.type = type;
         const glm::dvec3 p = centre * 1.2 + glm::dvec3(0.0, 2.4, 0.0);
         const glm::dvec3 target(centre.x, 0.0, centre.z);
         const glm::dvec3 d = glm::normalize(target - p);
@@ -46,7 +48,7 @@ Scene eight_spots_scene() {
             l.direction[k] = d[k];
         }
         l.spot_angle = 0.55;
-        l.range = 8.0;
+        l.range = type == ANTUMBRA_LIGHT_POINT ? 3.6 : 8.0;
         s.lights.push_back(l);
     }
     return s;
@@ -62,11 +64,12 @@ void check(antumbra_status st, antumbra_context* ctx, const char* what) {
         throw std::runtime_error(std::string(what) + ": " + antumbra_get_error_message(ctx));
 }
 
-}  // namespace
-
-int run_batch(const Options& o, Library& lib, const EglContext& egl) {
+// One light type's scene: none, then every map technique handling the type.
+void run_batch_of(antumbra_light_type type, const Options& o, Library& lib, const EglContext& egl,
+                  nlohmann::json& records) {
+    const char* const type_name = type == ANTUMBRA_LIGHT_POINT ? "point" : "spot";
     const GladGLContext& gl = egl.gl();
-    Scene scene = eight_spots_scene();
+    Scene scene = eight_lights_scene(type);
     RegisteredScene registered(lib.get(), scene);
     SceneRenderer renderer(gl, scene);
     GBuffer gbuffer(gl, o.width, o.height);
@@ -163,22 +166,21 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         }
     };
 
-    nlohmann::json records = nlohmann::json::array();
-    std::printf("batch: %d spot lights, %dx%d, median of %d frames (%s time), %s\n", kLights, o.width, o.height,
-                o.frames, o.cpu_timing ? "process CPU" : "wall-clock", egl.renderer().c_str());
+    std::printf("batch: %d %s lights, %dx%d, median of %d frames (%s time), %s\n", kLights, type_name, o.width,
+                o.height, o.frames, o.cpu_timing ? "process CPU" : "wall-clock", egl.renderer().c_str());
     antumbra_technique* none = nullptr;
     check(antumbra_technique_create(lib.get(), lib.plugin("none"), &none), lib.get(), "create none");
     const double none_ms = time_interleaved({[&] { batch(none); }})[0];
     std::printf("  %-10s %-32s %9s %9s\n", "technique", "configuration", "ms", "x none");
     std::printf("  %-10s %-32s %9.2f %9.2f\n", "none", "batch of 8", none_ms, 1.0);
-    records.push_back({{"technique", "none"}, {"configuration", "batch"}, {"lights", kLights}, {"frame_ms", none_ms},
-                       {"ratio_to_none", 1.0}});
+    records.push_back({{"technique", "none"}, {"configuration", "batch"}, {"lights", kLights},
+                       {"light_type", type_name}, {"frame_ms", none_ms}, {"ratio_to_none", 1.0}});
 
     for (antumbra_plugin* p : lib.plugins()) {
         antumbra_technique_info info{};
         info.struct_size = sizeof info;
         antumbra_plugin_get_info(p, &info);
-        if (!(info.light_types & ANTUMBRA_LIGHT_BIT(ANTUMBRA_LIGHT_SPOT)) || std::string(info.name) == "none") continue;
+        if (!(info.light_types & ANTUMBRA_LIGHT_BIT(type)) || std::string(info.name) == "none") continue;
         if (!o.techniques.empty() && std::find(o.techniques.begin(), o.techniques.end(), info.name) == o.techniques.end())
             continue;
         if (info.flags & ANTUMBRA_TECHNIQUE_NEEDS_STENCIL) continue;  // counting techniques: not map techniques
@@ -254,13 +256,14 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
         // What clearing 8 maps of this technique's resolution costs alone (part of the maps),
         // as the layered pass clears them: one framebuffer clear over every layer.
         double clear_ms = 0.0, clear_layers_ms = 0.0;
+        const int map_layers = type == ANTUMBRA_LIGHT_POINT ? 6 * kLights : kLights;  // a cube: 6 faces
         uint32_t resolution_id = 0;
         double resolution = 0.0;
         if (antumbra_plugin_find_param(p, "resolution", &resolution_id) == ANTUMBRA_OK &&
             antumbra_technique_get_param(configs[0].t, resolution_id, &resolution) == ANTUMBRA_OK && resolution > 0) {
             GLuint depth = 0;
             gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &depth);
-            gl.TextureStorage3D(depth, 1, GL_DEPTH_COMPONENT32F, GLsizei(resolution), GLsizei(resolution), kLights);
+            gl.TextureStorage3D(depth, 1, GL_DEPTH_COMPONENT32F, GLsizei(resolution), GLsizei(resolution), map_layers);
             GLuint fbo = 0;
             gl.CreateFramebuffers(1, &fbo);
             gl.NamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth, 0);
@@ -282,7 +285,7 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
             clear_ms = time_clear([&] { gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &far_depth); });
             // And layer by layer, each attached alone (as a 2D map's framebuffer is).
             clear_layers_ms = time_clear([&] {
-                for (int i = 0; i < kLights; ++i) {
+                for (int i = 0; i < map_layers; ++i) {
                     gl.NamedFramebufferTextureLayer(fbo, GL_DEPTH_ATTACHMENT, depth, 0, i);
                     gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &far_depth);
                 }
@@ -303,7 +306,7 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
             const double ms = m[i + 1];
             std::printf("  %-10s %-32s %9.2f %9.2f\n", info.name, configs[i].what, ms, ms / none_here);
             records.push_back({{"technique", info.name}, {"configuration", configs[i].what}, {"lights", kLights},
-                               {"frame_ms", ms}, {"ratio_to_none", ms / none_here}, {"none_ms", none_here}});
+                               {"light_type", type_name}, {"frame_ms", ms}, {"ratio_to_none", ms / none_here}, {"none_ms", none_here}});
         }
         const double single_ms = ms_of("8 single renders"), remade_ms = ms_of("8 singles, maps re-made");
         std::printf("  %-10s batch / singles = %.3f (maps cached), %.3f (maps re-made); cached / re-made = %.3f\n",
@@ -336,7 +339,7 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
                 for (size_t px = 0; px < pixels; ++px) n += all[size_t(l) * pixels + px] > 0.0f;
                 lit += double(n - std::min(n, background)) / double(pixels) / kLights;
             }
-            std::printf("  %-10s surface lit by a light's cone, mean of the %d lights: %.1f %% of the screen "
+            std::printf("  %-10s surface lit within a light's reach, mean of the %d lights: %.1f %% of the screen "
                         "(background %.1f %%)\n",
                         info.name, kLights, 100.0 * lit, 100.0 * double(background) / double(pixels));
         }
@@ -351,13 +354,14 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
             std::printf("  %-10s %-34s %9.2f %9.2f %9.2f %9.2f %7.0f %7.0f\n", "", what, q.maps, q.resolve, setup,
                         q.calls, q.passes, q.draws);
             records.push_back({{"technique", info.name}, {"configuration", what}, {"lights", kLights},
-                               {"parts_ms", {{"maps", q.maps}, {"resolve", q.resolve}, {"setup", setup},
+                               {"light_type", type_name}, {"parts_ms", {{"maps", q.maps}, {"resolve", q.resolve}, {"setup", setup},
                                              {"calls", q.calls}}},
                                {"passes", q.passes}, {"draw_calls", q.draws}});
         }
         if (clear_ms > 0.0)
-            std::printf("  %-10s clearing %d maps of %d^2 alone: %.2f ms (layered framebuffer), %.2f ms (layer by layer)\n",
-                        "", kLights, int(resolution), clear_ms, clear_layers_ms);
+            std::printf("  %-10s clearing %d %s of %d^2 alone: %.2f ms (layered framebuffer), %.2f ms (layer by layer)\n",
+                        "", kLights, type == ANTUMBRA_LIGHT_POINT ? "cube maps (6 faces each)" : "maps",
+                        int(resolution), clear_ms, clear_layers_ms);
         if (ms_of("8 singles, re-made, casters all") > 0.0)
             std::printf("  %-10s re-made maps, casters culled / all drawn = %.3f\n", info.name,
                         remade_ms / ms_of("8 singles, re-made, casters all"));
@@ -365,6 +369,16 @@ int run_batch(const Options& o, Library& lib, const EglContext& egl) {
     antumbra_technique_destroy(none);
     gl.DeleteTextures(kLights, views.data());
     gl.DeleteTextures(1, &masks);
+}
+
+}  // namespace
+
+int run_batch(const Options& o, Library& lib, const EglContext& egl) {
+    nlohmann::json records = nlohmann::json::array();
+    for (antumbra_light_type type : {ANTUMBRA_LIGHT_SPOT, ANTUMBRA_LIGHT_POINT}) {
+        if (o.batch_light_type != 0 && o.batch_light_type != type) continue;
+        run_batch_of(type, o, lib, egl, records);
+    }
     std::filesystem::create_directories(o.report);
     std::ofstream(std::filesystem::path(o.report) / "batch.json") << records.dump(2) << "\n";
     return 0;

@@ -1,5 +1,7 @@
 #include "options.hpp"
 
+#include <antumbra/antumbra.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -60,7 +62,9 @@ const char* kUsage =
     "  --scaling                how cost grows with triangles, lights and resolution\n"
     "  --static-light           submit each light once per configuration, not every frame: cached maps\n"
     "                           are reused (a static light); the default re-submits it (a moving light)\n"
-    "  --batch                  8 spot lights: one batch call vs 8 single calls, cached and not\n"
+    "  --batch                  8 spot lights, then 8 point lights: one batch call vs 8 single calls,\n"
+    "                           cached and not\n"
+    "  --batch-lights T         with --batch, only lights of type T (spot or point)\n"
     "  --no-report              write JSON and CSV only\n"
     "  --list                   print each technique found as a JSON line and stop\n";
 
@@ -155,6 +159,15 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--quick") o.quick = true;
         else if (a == "--scaling") o.scaling = true;
         else if (a == "--batch") o.batch = true;
+        else if (a == "--batch-lights") {
+            const std::string t = next();
+            if (t == "spot") o.batch_light_type = ANTUMBRA_LIGHT_SPOT;
+            else if (t == "point") o.batch_light_type = ANTUMBRA_LIGHT_POINT;
+            else {
+                std::fprintf(stderr, "--batch-lights takes spot or point, not '%s'\n", t.c_str());
+                std::exit(2);
+            }
+        }
         else if (a == "--static-light") o.static_light = true;
         else if (a == "--no-report") o.no_report = true;
         else if (a == "--scenario") {

@@ -1,6 +1,7 @@
 // The benchmark's command line.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,8 @@ struct Options {
     bool quick = false;
     bool scaling = false;
     bool static_light = false;            // --static-light: each light submitted once per configuration
-    bool batch = false;                   // --batch: 8 spot lights, batch call vs single calls (batch.cpp)
+    bool batch = false;                   // --batch: 8 spot, then 8 point lights, batch call vs single calls (batch.cpp)
+    uint32_t batch_light_type = 0;        // --batch-lights spot|point: only that type (0: both)
     bool full_sweep = false;              // every combination of swept values, not one at a time
     std::vector<std::string> sweep_only;  // --sweep: sweep only these parameters (by name)
     bool no_report = false;               // skip the Python report step
