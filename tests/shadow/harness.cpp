@@ -190,6 +190,37 @@ std::vector<size_t> batch_differs_from_singles(World& world, Technique& batched,
     return differ;
 }
 
+HostBindings::HostBindings() {
+    const GladGLContext& gl = Gl::get().gl();
+    gl.CreateBuffers(4, buffers);
+    for (GLuint b : buffers) gl.NamedBufferData(b, 64, nullptr, GL_STATIC_DRAW);
+    for (GLuint slot = 0; slot < 3; ++slot) gl.BindBufferRange(GL_SHADER_STORAGE_BUFFER, slot, buffers[slot], 0, 32);
+    gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, buffers[3]);
+    gl.CreateVertexArrays(1, &vao);
+    gl.BindVertexArray(vao);
+    gl.CreateTextures(GL_TEXTURE_CUBE_MAP_ARRAY, 1, &cube_array);
+    gl.TextureStorage3D(cube_array, 1, GL_R8, 4, 4, 6);
+    gl.BindTextureUnit(2, cube_array);
+}
+
+HostBindings::~HostBindings() {
+    const GladGLContext& gl = Gl::get().gl();
+    gl.BindTextureUnit(2, 0);
+    gl.DeleteTextures(1, &cube_array);
+    gl.BindVertexArray(0);
+    gl.DeleteVertexArrays(1, &vao);
+    for (GLuint slot = 0; slot < 3; ++slot) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, slot, 0);
+    gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+    gl.DeleteBuffers(4, buffers);
+}
+
+antumbra_cache_info cache_info(const Technique& t) {
+    antumbra_cache_info info{};
+    info.struct_size = sizeof info;
+    check(antumbra_technique_get_cache_info(t.get(), &info), Gl::get().context(), "antumbra_technique_get_cache_info");
+    return info;
+}
+
 Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double fovy, double near_plane,
                    double far_plane, const glm::dvec3& up) {
     Camera c;

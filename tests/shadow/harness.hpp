@@ -112,6 +112,21 @@ std::vector<size_t> batch_differs_from_singles(World& world, Technique& batched,
                                                const std::vector<antumbra_light>& lights, const Camera& camera,
                                                const std::vector<Frame>& singles);
 
+// The host's own bindings where a batch binds its own (storage slots 0-2, the indirect
+// buffer, a vertex array, and a cube-map array on texture unit 2, where the batch reads its
+// maps), made and bound for a state comparison around a call; unbound and deleted after.
+struct HostBindings {
+    HostBindings();
+    ~HostBindings();
+    HostBindings(const HostBindings&) = delete;
+    HostBindings& operator=(const HostBindings&) = delete;
+    GLuint buffers[4] = {};
+    GLuint vao = 0, cube_array = 0;
+};
+
+// What the technique's per-light cache holds now (antumbra_technique_get_cache_info).
+antumbra_cache_info cache_info(const Technique& t);
+
 // A camera looking from `eye` at `target`, square, with a finite far plane.
 Camera look_camera(const glm::dvec3& eye, const glm::dvec3& target, int size, double fovy = 0.8,
                    double near_plane = 0.05, double far_plane = 100.0, const glm::dvec3& up = {0, 1, 0});

@@ -53,17 +53,8 @@ bool has_pass(const antumbra_stats& stats, const char* name) {
     return false;
 }
 
-antumbra_cache_info cache_info(const Technique& t) {
-    antumbra_cache_info info{};
-    info.struct_size = sizeof info;
-    REQUIRE(antumbra_technique_get_cache_info(t.get(), &info) == ANTUMBRA_OK);
-    return info;
-}
-
 // One batch call into 2D outputs of the camera's size, with the host's own bindings where
-// the batch binds its own (storage slots 0-2, the indirect buffer, a vertex array, a
-// texture on the unit the cube-map array is read from), the GL state compared before and
-// after. Returns the batch's statistics and, per light, its mask.
+// the batch binds its own (HostBindings), the GL state compared before and after. Returns the batch's statistics and, per light, its mask.
 struct BatchResult {
     antumbra_stats stats{};
     std::vector<antumbra_light_stats> per_light;
@@ -84,17 +75,7 @@ BatchResult render_batch(World& world, Technique& t, const std::vector<antumbra_
     out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURES;
     out.textures = outputs.data();
 
-    GLuint host_buffers[4] = {}, host_vao = 0, host_cube = 0;
-    gl.CreateBuffers(4, host_buffers);
-    for (GLuint b : host_buffers) gl.NamedBufferData(b, 64, nullptr, GL_STATIC_DRAW);
-    for (GLuint slot = 0; slot < 3; ++slot)
-        gl.BindBufferRange(GL_SHADER_STORAGE_BUFFER, slot, host_buffers[slot], 0, 32);
-    gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, host_buffers[3]);
-    gl.CreateVertexArrays(1, &host_vao);
-    gl.BindVertexArray(host_vao);
-    gl.CreateTextures(GL_TEXTURE_CUBE_MAP_ARRAY, 1, &host_cube);
-    gl.TextureStorage3D(host_cube, 1, GL_R8, 4, 4, 6);
-    gl.BindTextureUnit(2, host_cube);
+    const HostBindings host;
 
     BatchResult r;
     r.stats.struct_size = sizeof r.stats;
@@ -110,13 +91,6 @@ BatchResult render_batch(World& world, Technique& t, const std::vector<antumbra_
     for (const std::string& d : before.differences(after)) FAIL_CHECK("GL state changed: " << d);
     for (GLuint o : outputs) r.masks.push_back(antumbra::host::read_red_float(gl, o, camera.width, camera.height));
 
-    gl.BindTextureUnit(2, 0);
-    gl.DeleteTextures(1, &host_cube);
-    gl.BindVertexArray(0);
-    gl.DeleteVertexArrays(1, &host_vao);
-    for (GLuint slot = 0; slot < 3; ++slot) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, slot, 0);
-    gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
-    gl.DeleteBuffers(4, host_buffers);
     gl.DeleteTextures(GLsizei(outputs.size()), outputs.data());
     return r;
 }
@@ -145,7 +119,8 @@ TEST_CASE("a batch of point lights is resolved from one cube-map array in one li
     const std::vector<antumbra_light> six(all.begin(), all.begin() + 6);
     const Camera camera = look_camera({0.0, 6.0, 6.5}, {0.0, 0.0, 0.0}, 128, 1.0);
     Technique batched("cubemap"), untiled("cubemap"), single("cubemap");
-    // One fill pass per cube (geometry_fanout), so a batch's passes fit its statistics.
+    // The geometry-shader fill (fill_method 1): a batch's queued cubes are filled by the
+    // same method as their single renders, whichever it is (six passes elsewhere).
     for (Technique* t : {&batched, &untiled, &single}) t->set("resolution", 128).set("filter", 2).set("fill_method", 1);
     untiled.set("tile_culling", 0);
     std::vector<Frame> singles;

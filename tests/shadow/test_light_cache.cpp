@@ -43,12 +43,6 @@ size_t differing(const Frame& a, const Frame& b) {
     return n;
 }
 
-antumbra_cache_info cache_info(const Technique& t) {
-    antumbra_cache_info info{};
-    info.struct_size = sizeof info;
-    REQUIRE(antumbra_technique_get_cache_info(t.get(), &info) == ANTUMBRA_OK);
-    return info;
-}
 
 }  // namespace
 

@@ -208,17 +208,9 @@ TEST_CASE("a batch resolved over tiles writes the single renders' masks and leav
     out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURES;
     out.textures = outputs.data();
 
-    // The host's own bindings where the culling binds its buffers: storage slots 0-2, the
-    // indirect buffer, a vertex array.
-    GLuint host_buffers[4] = {};
-    gl.CreateBuffers(4, host_buffers);
-    for (GLuint b : host_buffers) gl.NamedBufferData(b, 64, nullptr, GL_STATIC_DRAW);
-    for (GLuint slot = 0; slot < 3; ++slot)
-        gl.BindBufferRange(GL_SHADER_STORAGE_BUFFER, slot, host_buffers[slot], 0, 32);
-    gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, host_buffers[3]);
-    GLuint host_vao = 0;
-    gl.CreateVertexArrays(1, &host_vao);
-    gl.BindVertexArray(host_vao);
+    // The host's own bindings where the culling binds its buffers (storage slots 0-2, the
+    // indirect buffer, a vertex array).
+    const HostBindings host;
 
     for (int frame_number = 0; frame_number < 4; ++frame_number) {  // maps made, then cached
         // Frames 0-1 tiled, 2-3 with tile_culling 0: the light list over the union of the
@@ -256,10 +248,5 @@ TEST_CASE("a batch resolved over tiles writes the single renders' masks and leav
         }
         CHECK(lit > 500);  // the cones light something: the comparison is not of empty masks
     }
-    gl.BindVertexArray(0);
-    gl.DeleteVertexArrays(1, &host_vao);
-    for (GLuint slot = 0; slot < 3; ++slot) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, slot, 0);
-    gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
-    gl.DeleteBuffers(4, host_buffers);
     gl.DeleteTextures(GLsizei(outputs.size()), outputs.data());
 }
