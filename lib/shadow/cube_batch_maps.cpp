@@ -18,11 +18,14 @@ bool cube_maps_need_gathering(const std::vector<const CubeShadowMap*>& maps) {
 }
 
 bool gather_cube_maps(const GladGLContext& gl, const std::vector<CubeShadowMap*>& maps,
-                      const std::vector<bool>& queued, gl::PassProfiler& profiler, std::string& error) {
+                      const std::vector<bool>& queued, gl::PassProfiler& profiler, bool& gathered, std::string& why,
+                      std::string& error) {
+    gathered = false;
     if (maps.empty()) return true;
     const CubeShadowMap& first = *maps.front();
     auto array = std::make_shared<CubeMapArray>();
-    if (!array->allocate(gl, first.resolution(), int(maps.size()), first.format(), error)) return false;
+    if (!array->allocate(gl, first.resolution(), int(maps.size()), first.format(), why)) return true;
+    gathered = true;
     profiler.begin_pass("cube_map_array");
     bool ok = true;
     for (size_t k = 0; k < maps.size() && ok; ++k) {

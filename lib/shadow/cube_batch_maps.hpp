@@ -32,9 +32,12 @@ namespace antumbra::shadow {
 bool cube_maps_need_gathering(const std::vector<const CubeShadowMap*>& maps);
 
 // Makes maps[k] cube k of a new array, copying the texels of those with !queued[k]; counts
-// one pass ("cube_map_array") with one draw per copy. False with `error` when GL cannot
-// make the array or a map's view of it (a map that failed holds nothing: never reused).
+// one pass ("cube_map_array") with one draw per copy. When GL cannot make the array (too
+// many layers, no memory) nothing is moved: `gathered` false, `why` says why, and the
+// batch resolves each light over its own rectangle as before. False with `error` only
+// when a map's view of the array fails (that map then holds nothing and is never reused).
 bool gather_cube_maps(const GladGLContext& gl, const std::vector<CubeShadowMap*>& maps,
-                      const std::vector<bool>& queued, gl::PassProfiler& profiler, std::string& error);
+                      const std::vector<bool>& queued, gl::PassProfiler& profiler, bool& gathered, std::string& why,
+                      std::string& error);
 
 }  // namespace antumbra::shadow

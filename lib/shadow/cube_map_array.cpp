@@ -11,10 +11,18 @@ bool CubeMapArray::allocate(const GladGLContext& gl, int resolution, int cubes, 
                 " layers; GL_MAX_ARRAY_TEXTURE_LAYERS is " + std::to_string(max_layers);
         return false;
     }
-    // A storage GL could not make shows when a map's view of it is attached
-    // (CubeShadowMap::use_layer checks the framebuffer), as for ShadowMapArray.
-    texture_ = gl::make_texture(gl, GL_TEXTURE_CUBE_MAP_ARRAY);
-    gl.TextureStorage3D(texture_.get(), 1, depth_format_info(format).internal_format, resolution, resolution, 6 * cubes);
+    gl::Texture texture = gl::make_texture(gl, GL_TEXTURE_CUBE_MAP_ARRAY);
+    gl.TextureStorage3D(texture.get(), 1, depth_format_info(format).internal_format, resolution, resolution, 6 * cubes);
+    // Storage GL could not make (out of memory) leaves the texture mutable and empty: asked
+    // of the texture itself, so no error of the host's is read or cleared.
+    GLint immutable = GL_FALSE;
+    gl.GetTextureParameteriv(texture.get(), GL_TEXTURE_IMMUTABLE_FORMAT, &immutable);
+    if (immutable != GL_TRUE) {
+        error = "GL could not allocate a cube-map array of " + std::to_string(cubes) + " x 6 x " +
+                std::to_string(resolution) + "^2";
+        return false;
+    }
+    texture_ = std::move(texture);
     resolution_ = resolution;
     cubes_ = cubes;
     format_ = format;

@@ -24,7 +24,7 @@ namespace antumbra::shadow {
 class CubeMapArray {
 public:
     // Allocates `cubes` cube maps of resolution^2 per face. False with `error` when GL
-    // cannot make them (6 * cubes layers beyond GL_MAX_ARRAY_TEXTURE_LAYERS).
+    // cannot make them (6 * cubes layers beyond GL_MAX_ARRAY_TEXTURE_LAYERS, or no memory).
     bool allocate(const GladGLContext& gl, int resolution, int cubes, DepthFormat format, std::string& error);
 
     GLuint texture() const { return texture_.get(); }

@@ -126,7 +126,12 @@ protected:
     }
     antumbra_status gather_maps_in_array(const std::vector<shadow::CubeShadowMap*>& maps,
                                          const std::vector<bool>& queued, std::string& error) override {
-        return shadow::gather_cube_maps(gl(), maps, queued, profiler(), error) ? ANTUMBRA_OK : ANTUMBRA_ERROR_GL;
+        bool gathered = false;
+        std::string why;
+        if (!shadow::gather_cube_maps(gl(), maps, queued, profiler(), gathered, why, error)) return ANTUMBRA_ERROR_GL;
+        // Without the array the batch is still right: each light over its own rectangle.
+        if (!gathered) log(ANTUMBRA_LOG_WARNING, "render_lights: " + why + " (each point light resolved alone)");
+        return ANTUMBRA_OK;
     }
 
     // A batch's program has no horizon band (glsl.cpp): a light whose map has one is
