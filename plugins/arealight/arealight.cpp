@@ -28,6 +28,7 @@
 #include "plugin/technique_base.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <optional>
@@ -123,7 +124,7 @@ private:
         if (antumbra_status st = bind_output(*call.frame, false)) return st;
         upload_layers(call);
         const int* vp = call.frame->viewport;
-        unsure_.reset(gl(), vp[2], vp[3]);
+        unsure_.reset(gl(), vp);
         unsure_.bind(gl());
         arealight::ResolveRange range{0, n, n, true, false, coarse_};
         range.stage = arealight::ResolveRange::Stage::classify;
@@ -177,7 +178,9 @@ private:
     }
 
     // Per sample: count its volumes in the host's stencil, then add the sample's conditions
-    // into the float target where the count is 0; one pass divides at the end.
+    // into the float target where the count is 0; one pass divides at the end. Adaptive:
+    // the coarse samples so for the whole viewport, a pass that flags where their exact
+    // counts disagree, then the other samples only there (render_volume_refinement).
     antumbra_status render_volumes(const antumbra_call& call) {
         const antumbra_plugin_frame& frame = *call.frame;
         if (antumbra_status st = require_stencil(frame)) return st;
@@ -187,6 +190,8 @@ private:
         if (antumbra_status st = ensure_accumulator(frame)) return st;
         if (antumbra_status st = bind_counting_target(frame)) return st;
         const int n = int(layers_.size());
+        // With nothing casting, every sample's conditions are exact already: no refinement.
+        const int whole = casts_ && coarse_ > 0 ? coarse_ : n;
         layer_buffer_.upload(gl(), layers_, plugin::to_dmat4(frame.view));
         const bool sphere = call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE;
         // A sphere divides by the samples facing p, whatever occludes them (green), or by its
@@ -195,41 +200,97 @@ private:
         if (sphere || !casts_) {
             const GLboolean visible = casts_ ? GL_FALSE : GL_TRUE;
             gl().ColorMaski(0, visible, GL_TRUE, visible, GL_TRUE);
-            if (antumbra_status st = add_conditions(call, 0, n, "facing")) return st;
+            if (antumbra_status st = add_conditions(call, 0, whole, "facing")) return st;
         }
-        for (int i = 0; casts_ && i < n; ++i) {
-            volume_samples_.count(gl(), profiler(), call, layers_[size_t(i)].origin, bits);
-            gl().Disable(GL_DEPTH_TEST);
-            gl().StencilMask(0);
-            gl().StencilFunc(GL_EQUAL, 0, bits);
-            gl().StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-            gl().ColorMaski(0, GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);  // lit as facing or as stand-in
-            if (antumbra_status st = add_conditions(call, i, 1, "sample_add")) return st;
-        }
+        for (int i = 0; casts_ && i < whole; ++i)
+            if (antumbra_status st = add_counted_sample(call, i, bits, false)) return st;
+        if (whole < n)
+            if (antumbra_status st = render_volume_refinement(call, bits)) return st;
         gl().Disable(GL_STENCIL_TEST);
         gl().Disablei(GL_BLEND, 0);
-        return normalize_pass(call, n);
+        return normalize_pass(call, n, whole < n ? whole : 0);
+    }
+
+    // Sample i's volumes counted in the stencil (inside the current scissor box), then its
+    // conditions added where the count is 0: over the whole viewport, or (`refine`) only at
+    // the pixels the unsure-region buffer flags, drawn as its listed tiles.
+    antumbra_status add_counted_sample(const antumbra_call& call, int i, uint32_t bits, bool refine) {
+        volume_samples_.count(gl(), profiler(), call, layers_[size_t(i)].origin, bits);
+        gl().Disable(GL_DEPTH_TEST);
+        gl().StencilMask(0);
+        gl().StencilFunc(GL_EQUAL, 0, bits);
+        gl().StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        gl().ColorMaski(0, GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);  // lit as facing or as stand-in
+        return add_conditions(call, i, 1, refine ? "refine_add" : "sample_add", refine);
+    }
+
+    // Adaptive with volumes. Each coarse sample's count is exact, so where they agree (all
+    // see the light or none does) the pixel is final; the classify pass flags the rest and
+    // lists their 16 x 16 tiles. The other N - coarse samples are then counted inside the
+    // listed tiles' bounding box only (the scissor: a volume's cost is its fill) and added
+    // at the flagged pixels only (the tiles' quads), so their cost follows the penumbra's
+    // screen area, not the screen's. The normalize pass divides a flagged pixel by N, the
+    // others by the coarse count (a sphere's estimate is a ratio of its own sums).
+    antumbra_status render_volume_refinement(const antumbra_call& call, uint32_t bits) {
+        const antumbra_plugin_frame& frame = *call.frame;
+        const int n = int(layers_.size());
+        unsure_.reset(gl(), frame.viewport);
+        unsure_.bind(gl());
+        // The classify pass reads the sums the samples' passes wrote into the bound target;
+        // it writes no colour, and the barrier makes the earlier writes visible to it.
+        gl().Disable(GL_STENCIL_TEST);
+        gl().ColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        gl().TextureBarrier();
+        std::string error;
+        profiler().begin_pass("classify");
+        const bool classified = resolve_.classify_sums(gl(), call, accumulator_.texture(), coarse_, error);
+        profiler().count_draw(1);
+        profiler().end_pass();
+        if (!classified) return fail(ANTUMBRA_ERROR_GL, error);
+        const arealight::UnsureRegion region = unsure_.read(gl());
+        if (region.tiles == 0) return ANTUMBRA_OK;
+        gl().MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        const std::array<int, 4>& box = region.tile_box;
+        gl().ScissorIndexed(0, box[0], box[1], box[2], box[3]);
+        if (call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE) {
+            gl().ColorMaski(0, GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE);
+            if (antumbra_status st = add_conditions(call, coarse_, n - coarse_, "refine_facing", true)) return st;
+        }
+        for (int i = coarse_; i < n; ++i)
+            if (antumbra_status st = add_counted_sample(call, i, bits, true)) return st;
+        const int* vp = frame.viewport;
+        gl().ScissorIndexed(0, vp[0], vp[1], vp[2], vp[3]);
+        return ANTUMBRA_OK;
     }
 
     // The accumulated sums divided into the host's output.
-    antumbra_status normalize_pass(const antumbra_call& call, int total_samples) {
+    // Adaptive (`coarse_samples` > 0): unflagged pixels summed only the coarse samples.
+    antumbra_status normalize_pass(const antumbra_call& call, int total_samples, int coarse_samples = 0) {
         if (antumbra_status st = bind_output(*call.frame, false)) return st;
         std::string error;
+        if (coarse_samples > 0) unsure_.bind(gl());
         profiler().begin_pass("normalize");
-        const bool ok = resolve_.normalize(gl(), call, accumulator_.texture(), total_samples, error);
+        const bool ok = resolve_.normalize(gl(), call, accumulator_.texture(), total_samples, error, coarse_samples);
         profiler().count_draw(1);
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
         return ANTUMBRA_OK;
     }
 
-    // Adds the sums (resolve.hpp) of layers [first, first + count) without maps.
-    antumbra_status add_conditions(const antumbra_call& call, int first, int count, const char* pass) {
+    // Adds the sums (resolve.hpp) of layers [first, first + count) without maps; `refine`:
+    // only at the pixels the unsure-region buffer flags.
+    antumbra_status add_conditions(const antumbra_call& call, int first, int count, const char* pass,
+                                   bool refine = false) {
         std::string error;
         layer_buffer_.bind(gl());  // the volume draws use the same binding slot
+        if (refine) unsure_.bind(gl());
+        arealight::ResolveRange range{first, count, int(layers_.size()), false, true, 0};
+        if (refine) {
+            range.stage = arealight::ResolveRange::Stage::refine;
+            range.whole_tiles = true;
+        }
         profiler().begin_pass(pass);
-        const bool ok = resolve_.draw(gl(), call, settings_, {first, count, int(layers_.size()), false, true, 0}, reach_,
-                                      may_cast_, error);
+        const bool ok = resolve_.draw(gl(), call, settings_, range, reach_, may_cast_, error, &unsure_);
         profiler().count_draw(1);
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
@@ -270,8 +331,8 @@ private:
         samples_.pattern = param(call, kParamPattern);
         samples_.seed = uint32_t(param(call, kParamSeed));
         volumes_ = param(call, kParamSampleTechnique) == SampleTechnique::volumes;
-        // Adaptive refines where the maps of a coarse prefix disagree: maps only.
-        const bool adaptive = param(call, kParamAdaptive) && !volumes_;
+        // Adaptive refines where a coarse prefix of the samples disagrees (maps or volumes).
+        const bool adaptive = param(call, kParamAdaptive);
         samples_.coarse_first = adaptive;
         coarse_ = adaptive ? std::min(param(call, kParamCoarseSamples), samples_.count) : 0;
         if (coarse_ >= samples_.count) coarse_ = 0;
@@ -462,7 +523,8 @@ const std::vector<antumbra_param_info>& params() {
                                  "its stencil shadow volumes (exact; the error left is the light's sampling). "
                                  "volumes counts in the host's stencil: the frame must grant stencil bits from bit 0 "
                                  "and a depth_stencil image, else render returns ANTUMBRA_ERROR_MISSING_TARGET. "
-                                 "adaptive applies to shadow_map only.",
+                                 "adaptive applies to both: with volumes the other samples are counted only in the "
+                                 "screen tiles where the coarse ones disagree.",
                                  kSampleTechniqueLabels, uint32_t(SampleTechnique::shadow_map), ANTUMBRA_PARAM_SWEEP,
                                  kBoolSweep));
         return all;

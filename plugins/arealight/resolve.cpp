@@ -34,6 +34,7 @@ uniform int u_has_maps;
 uniform int u_accumulate;
 uniform float u_range;        // 0 = unlimited
 uniform int u_coarse;         // adaptive: layers of the coarse estimate, 0 = off
+uniform int u_whole_tiles;    // refine: every pixel of the listed tiles, not only the flagged
 uniform vec4 u_light_ball;    // view space: the light's centre, and the radius holding it
 uniform vec3 u_light_normal;  // view space, rect and disc: the side they emit to
 
@@ -55,7 +56,10 @@ vec4 row(mat4 m, int r) { return vec4(m[0][r], m[1][r], m[2][r], m[3][r]); }
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
 #if STAGE == 2
-    if (!is_unsure(px)) discard;  // the classify pass's value stands
+    // The classify pass's value stands. Volumes refine whole listed tiles (their counts
+    // cover the tiles anyway): pixels beside a flagged one that the coarse samples
+    // wrongly settled are then refined too.
+    if (u_whole_tiles != 0 ? !in_listed_tile(px) : !is_unsure(px)) discard;
 #elif STAGE == 1
     set_unsure(px, 0u);
 #endif
@@ -144,6 +148,7 @@ const char* const kNormalizeMain = R"(
 layout(binding = 4) uniform sampler2D u_accumulated;
 layout(location = 0) out vec4 o_visibility;
 uniform float u_total_samples;
+uniform float u_coarse_samples;  // adaptive: the samples an unflagged pixel summed
 uniform int u_sphere;
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
@@ -152,9 +157,45 @@ void main() {
         return;
     }
     vec4 s = texelFetch(u_accumulated, px, 0);
-    o_visibility = vec4(u_sphere != 0 ? sphere_estimate(s) : s.r / u_total_samples, 0.0, 0.0, 1.0);
+    float samples = u_total_samples;
+#if ADAPTIVE
+    if (!in_listed_tile(px)) samples = u_coarse_samples;  // as the refinement drew
+#endif
+    o_visibility = vec4(u_sphere != 0 ? sphere_estimate(s) : s.r / samples, 0.0, 0.0, 1.0);
 }
 )";
+
+// Adaptive with volumes: the float target holds the coarse samples' sums (exact visibility
+// each); where they are unanimous (and p's horizon does not cut the light, the same rule
+// as the maps' classify stage) they stand, elsewhere the pixel is flagged for the rest.
+const char* const kClassifySumsMain = R"(
+layout(binding = 4) uniform sampler2D u_accumulated;
+uniform float u_coarse_samples;
+uniform int u_sphere;
+uniform vec4 u_light_ball;  // view space: the light's centre, and the radius holding it
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    set_unsure(px, 0u);
+    float depth = scene_depth(px);
+    if (is_background(depth)) return;
+    vec4 s = texelFetch(u_accumulated, px, 0);
+    bool stand_in = u_sphere != 0 && s.g == 0.0;
+    float lit = stand_in ? s.b : s.r;
+    float seen = u_sphere != 0 ? (stand_in ? s.a : s.g) : u_coarse_samples;
+    vec3 p = view_position(gl_FragCoord.xy, depth);
+    vec3 n = geometric_normal(px, p);
+    bool horizon_cuts_light = abs(dot(n, u_light_ball.xyz - p)) <= u_light_ball.w;
+    if ((lit == 0.0 || lit == seen) && !horizon_cuts_light && !stand_in) return;
+    flag_unsure(px, p, false);
+}
+)";
+
+void set_light_ball(const GladGLContext& gl, GLuint program, const antumbra_call& call) {
+    const shadow::AreaLight light = shadow::AreaLight::from(call.light->desc);
+    const glm::dvec3 centre = glm::dvec3(plugin::to_dmat4(call.frame->view) * glm::dvec4(light.centre, 1.0));
+    const GLint ball = gl.GetUniformLocation(program, "u_light_ball");
+    gl.ProgramUniform4f(program, ball, float(centre.x), float(centre.y), float(centre.z), float(light.extent() * 1.0001));
+}
 
 }  // namespace
 
@@ -202,12 +243,10 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     set_uniform(gl, program, "u_coarse",
                 range.accumulate || range.stage == ResolveRange::Stage::refine ? 0 : range.coarse);
     if (range.stage != ResolveRange::Stage::whole) set_unsure_uniforms(gl, program, call.frame->viewport);
-    const shadow::AreaLight light = shadow::AreaLight::from(call.light->desc);
+    if (range.stage == ResolveRange::Stage::refine) set_uniform(gl, program, "u_whole_tiles", range.whole_tiles ? 1 : 0);
+    set_light_ball(gl, program, call);
     const glm::dmat4 view = plugin::to_dmat4(call.frame->view);
-    const glm::dvec3 centre = glm::dvec3(view * glm::dvec4(light.centre, 1.0));
-    const GLint ball = gl.GetUniformLocation(program, "u_light_ball");
-    gl.ProgramUniform4f(program, ball, float(centre.x), float(centre.y), float(centre.z), float(light.extent() * 1.0001));
-    set_uniform(gl, program, "u_light_normal", glm::dmat3(view) * light.normal);
+    set_uniform(gl, program, "u_light_normal", glm::dmat3(view) * shadow::AreaLight::from(call.light->desc).normal);
     if (range.has_maps)
         shadow::set_caster_reach(gl, program, *call.scene, may_cast, reach, plugin::to_dmat4(call.frame->view));
     if (range.stage == ResolveRange::Stage::refine)
@@ -218,21 +257,53 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
 }
 
 bool Resolve::normalize(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int total_samples,
-                        std::string& error) {
+                        std::string& error, int coarse_samples) {
     using plugin::set_uniform;
-    if (!normalize_) {
-        const std::string fragment = std::string(plugin::kGlslScreenFrame) + kGlslSphereEstimate + kNormalizeMain;
-        normalize_ = gl::build_program(
-            gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, "", error);
-        if (!normalize_) return false;
+    const bool adaptive = coarse_samples > 0;
+    gl::Program& built = normalize_[adaptive ? 1 : 0];
+    if (!built) {
+        const std::string fragment = std::string(plugin::kGlslScreenFrame) + kGlslSphereEstimate +
+                                     (adaptive ? kGlslUnsureRegion : "") + kNormalizeMain;
+        built = gl::build_program(gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}},
+                                  std::string("#define ADAPTIVE ") + (adaptive ? "1\n" : "0\n") +
+                                      (adaptive ? unsure_region_defines() : std::string()),
+                                  error);
+        if (!built) return false;
     }
-    const GLuint program = normalize_.get();
+    const GLuint program = built.get();
     gl.UseProgram(program);
     frame_.bind(gl, program, *call.frame);
     gl.BindTextureUnit(4, accumulated);
     gl.BindSampler(4, 0);
     set_uniform(gl, program, "u_total_samples", double(total_samples));
     set_uniform(gl, program, "u_sphere", call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE ? 1 : 0);
+    if (adaptive) {
+        set_uniform(gl, program, "u_coarse_samples", double(coarse_samples));
+        set_unsure_uniforms(gl, program, call.frame->viewport);
+    }
+    draw_fullscreen(gl);
+    return true;
+}
+
+bool Resolve::classify_sums(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated,
+                            int coarse_samples, std::string& error) {
+    using plugin::set_uniform;
+    if (!classify_sums_) {
+        const std::string fragment = std::string(plugin::kGlslScreenFrame) + kGlslUnsureRegion + kClassifySumsMain;
+        classify_sums_ = gl::build_program(
+            gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}},
+            unsure_region_defines(), error);
+        if (!classify_sums_) return false;
+    }
+    const GLuint program = classify_sums_.get();
+    gl.UseProgram(program);
+    frame_.bind(gl, program, *call.frame);
+    gl.BindTextureUnit(4, accumulated);
+    gl.BindSampler(4, 0);
+    set_uniform(gl, program, "u_coarse_samples", double(coarse_samples));
+    set_uniform(gl, program, "u_sphere", call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE ? 1 : 0);
+    set_light_ball(gl, program, call);
+    set_unsure_uniforms(gl, program, call.frame->viewport);
     draw_fullscreen(gl);
     return true;
 }

@@ -37,6 +37,8 @@ struct ResolveRange {
     // `refine` then reads every layer, only at the flagged pixels (the rest keep the
     // classify pass's value). Both need the unsure-region buffer bound.
     enum class Stage { whole, classify, refine } stage = Stage::whole;
+    // refine: every pixel of the listed tiles (volumes), not only the flagged ones (maps).
+    bool whole_tiles = false;
 };
 
 class Resolve {
@@ -54,15 +56,24 @@ public:
               const ResolveRange& range, const shadow::CasterReach& reach, const std::vector<bool>& may_cast,
               std::string& error, UnsureRegionBuffer* unsure = nullptr);
     // The last pass of accumulation: reads `accumulated` (RGBA32F sums) and writes the fraction
-    // (1 on the background).
+    // (1 on the background). With `coarse_samples` > 0 (adaptive), a pixel outside the tiles
+    // the bound unsure-region buffer lists summed only that many (a rect's or disc's
+    // divisor): the volumes' refinement adds every pixel of the listed tiles.
     bool normalize(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int total_samples,
-                   std::string& error);
+                   std::string& error, int coarse_samples = 0);
+    // Adaptive with volumes: reads the coarse samples' sums in `accumulated` and, in the
+    // bound unsure-region buffer, flags the pixels where they disagree (or p's horizon cuts
+    // the light) and lists their tiles; writes no colour (the caller masks it off; the
+    // target may be `accumulated` itself after a texture barrier).
+    bool classify_sums(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int coarse_samples,
+                       std::string& error);
 
 private:
     void draw_fullscreen(const GladGLContext& gl);
 
     gl::Program resolve_[3];  // per Stage
-    gl::Program normalize_;
+    gl::Program normalize_[2];  // fixed, adaptive
+    gl::Program classify_sums_;
     gl::VertexArray empty_vao_;
     plugin::ScreenFrame frame_;
 };

@@ -1,5 +1,6 @@
 #include "unsure_region.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -9,8 +10,9 @@ namespace antumbra::arealight {
 namespace {
 
 constexpr GLuint kBinding = 2;
-// Bounds min xyz, max xyz, pixels, pixels_with_maps, then the tiles' DrawArraysIndirectCommand.
-constexpr int kHeaderWords = 12;
+// Bounds min xyz, max xyz, pixels, pixels_with_maps, the tiles' DrawArraysIndirectCommand,
+// then the listed tiles' bounds (min column, min row, max column, max row).
+constexpr int kHeaderWords = 16;
 constexpr GLintptr kTileCommandOffset = 8 * 4;
 
 struct TileGrid {
@@ -39,6 +41,7 @@ layout(std430, binding = 2) buffer UnsureRegion {
     uint u_unsure_pixels;
     uint u_unsure_pixels_with_maps;
     uint u_unsure_tile_command[4];  // DrawArraysIndirectCommand: 6 vertices x [1] tiles listed
+    uint u_unsure_tile_bounds[4];   // the listed tiles' min column, min row, max column, max row
     // One flag per tile, then the list of flagged tiles, then one flag per viewport pixel
     // (tiles and pixels row-major from the viewport's corner).
     uint u_unsure[];
@@ -57,8 +60,18 @@ int unsure_index(ivec2 px) {
 void list_tile(ivec2 px) {
     ivec2 cell = (px - u_unsure_viewport.xy) / kUnsureTileSize;
     int tile = cell.y * u_unsure_tiles.x + cell.x;
-    if (atomicExchange(u_unsure[tile], 1u) == 0u)
-        u_unsure[u_unsure_tiles.y + int(atomicAdd(u_unsure_tile_command[1], 1u))] = uint(tile);
+    if (atomicExchange(u_unsure[tile], 1u) != 0u) return;
+    u_unsure[u_unsure_tiles.y + int(atomicAdd(u_unsure_tile_command[1], 1u))] = uint(tile);
+    atomicMin(u_unsure_tile_bounds[0], uint(cell.x));
+    atomicMin(u_unsure_tile_bounds[1], uint(cell.y));
+    atomicMax(u_unsure_tile_bounds[2], uint(cell.x));
+    atomicMax(u_unsure_tile_bounds[3], uint(cell.y));
+}
+// Whether px's tile is listed (some pixel of it was flagged).
+bool in_listed_tile(ivec2 px) {
+    if (unsure_index(px) < 0) return false;
+    ivec2 cell = (px - u_unsure_viewport.xy) / kUnsureTileSize;
+    return u_unsure[cell.y * u_unsure_tiles.x + cell.x] != 0u;
 }
 bool is_unsure(ivec2 px) {
     int i = unsure_index(px);
@@ -107,7 +120,9 @@ void set_unsure_uniforms(const GladGLContext& gl, GLuint program, const int* vie
 
 std::string unsure_region_defines() { return "#define UNSURE_TILE_SIZE " + std::to_string(kUnsureTileSize) + "\n"; }
 
-void UnsureRegionBuffer::reset(const GladGLContext& gl, int width, int height) {
+void UnsureRegionBuffer::reset(const GladGLContext& gl, const int* viewport) {
+    const int width = viewport[2], height = viewport[3];
+    std::copy(viewport, viewport + 4, viewport_);
     const TileGrid grid = tile_grid(width, height);
     tile_columns_ = grid.columns;
     tiles_ = grid.count;
@@ -125,6 +140,7 @@ void UnsureRegionBuffer::reset(const GladGLContext& gl, int width, int height) {
     std::vector<uint32_t> head(size_t(kHeaderWords + tiles_), 0u);
     head[0] = head[1] = head[2] = ~0u;
     head[8] = 6u;  // vertices per tile; [9] instances (tiles), [10] first, [11] base instance
+    head[12] = head[13] = ~0u;  // the listed tiles' bounds: empty
     gl.NamedBufferSubData(buffer_.get(), 0, GLsizeiptr(head.size() * 4u), head.data());
 }
 
@@ -152,6 +168,13 @@ UnsureRegion UnsureRegionBuffer::read(const GladGLContext& gl) const {
     region.pixels = header[6];
     region.pixels_with_maps = header[7];
     region.tiles = header[9];
+    if (region.tiles > 0) {
+        const int* vp = viewport_;
+        const int x0 = int(header[12]) * kUnsureTileSize, y0 = int(header[13]) * kUnsureTileSize;
+        const int x1 = std::min(int(header[14] + 1) * kUnsureTileSize, vp[2]);
+        const int y1 = std::min(int(header[15] + 1) * kUnsureTileSize, vp[3]);
+        region.tile_box = {vp[0] + x0, vp[1] + y0, x1 - x0, y1 - y0};
+    }
     if (region.pixels_with_maps > 0)
         for (int a = 0; a < 3; ++a) {
             region.view_box.min[a] = from_ordered_bits(header[a]);

@@ -25,6 +25,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -35,13 +36,17 @@ struct UnsureRegion {
     uint32_t pixels_with_maps = 0; // of those, the ones some caster may reach (they read maps)
     shadow::Box view_box;          // view-space bounds of the latter (empty when none)
     uint32_t tiles = 0;            // screen tiles listed for the refinement pass
+    // Window x, y, width, height of the listed tiles' bounding rectangle (clipped to the
+    // viewport; all 0 when none is listed): the scissor of passes that only the listed
+    // tiles need.
+    std::array<int, 4> tile_box{};
 };
 
 class UnsureRegionBuffer {
 public:
-    // Sizes the flags for a viewport of width x height and clears the counts and bounds.
-    // Call before the classify pass; every pixel of the viewport is then written by it.
-    void reset(const GladGLContext& gl, int width, int height);
+    // Sizes the flags for `viewport` (window x, y, width, height) and clears the counts and
+    // bounds. Call before the classify pass; every pixel of the viewport is then written by it.
+    void reset(const GladGLContext& gl, const int* viewport);
     void bind(const GladGLContext& gl) const;
     // Draws one quad per listed tile (the classify pass must have finished writing the
     // list: read() waited for it) with the bound program, whose vertex shader is
@@ -57,6 +62,7 @@ private:
     gl::VertexArray empty_vao_;
     uint64_t bytes_ = 0;
     int tile_columns_ = 0, tiles_ = 0;
+    int viewport_[4] = {0, 0, 0, 0};
 };
 
 // The GLSL of the buffer (binding 2) and the helpers the resolve's stages use.

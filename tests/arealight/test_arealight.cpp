@@ -243,7 +243,8 @@ TEST_CASE("rect and disc light over a square: the umbra reads 0 and beyond the p
         const char* name;
         int adaptive, volumes;
     };
-    const Variant variants[] = {{"fixed", 0, 0}, {"adaptive 16 of 64", 1, 0}, {"volumes", 0, 1}};
+    const Variant variants[] = {
+        {"fixed", 0, 0}, {"adaptive 16 of 64", 1, 0}, {"volumes", 0, 1}, {"adaptive volumes 16 of 64", 1, 1}};
     for (const Light& light : lights) {
         World world(floor_with(antumbra::host::make_plane(half), centre,
                                facing_down(light.type, light.size0, light.size1)));
