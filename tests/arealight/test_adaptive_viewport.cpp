@@ -8,12 +8,15 @@
 // Not bit for bit: the G-buffer drawn at an offset rasterises depth a few ulps apart, and a
 // few comparisons of the maps flip. Fixed sampling shows the same (measured at 64 samples:
 // 233-258 pixels differ, mean 1.3-2.4e-5, at most 2 by more than 0.05, the largest 0.078),
-// so the bounds are those, for fixed and adaptive alike.
+// so the bounds are those, for fixed and adaptive alike. Volumes (seventh session): fixed
+// and adaptive alike too, and adaptive's refined pixels equal fixed volumes' exactly.
 //
 // Planted fault (how this test was shown to fail): list_tile taking the tile of the window
 // position instead of the viewport-relative one (`px / kUnsureTileSize`) leaves flagged
 // pixels of the offset render unrefined: mean 5.3e-4 / 8.5e-4 (rect / sphere), 38 / 75
-// pixels more than 0.05 apart, the largest 0.15 / 0.17.
+// pixels more than 0.05 apart, the largest 0.15 / 0.17. Adaptive volumes' scissor box
+// taken viewport-relative instead of in window coordinates fails 8 of the 64 assertions
+// (rect: mean 0.022, 318 pixels apart, 317 refined pixels off fixed volumes').
 #include "harness.hpp"
 #include "scenes.hpp"
 
@@ -61,10 +64,17 @@ TEST_CASE("adaptive in an offset viewport of partial tiles: the whole target's m
           "[arealight][adaptive]") {
     struct Config {
         const char* name;
-        bool adaptive;
+        bool adaptive, volumes;
     };
-    for (antumbra_light_type type : {ANTUMBRA_LIGHT_AREA_RECT, ANTUMBRA_LIGHT_AREA_SPHERE})
-        for (const Config config : {Config{"64 fixed samples", false}, Config{"adaptive 16 of 64", true}}) {
+    // Adaptive volumes also scissor each refinement sample's count to the listed tiles'
+    // bounding box, in window coordinates: the offset must follow there too.
+    const Config configs[] = {{"64 fixed samples", false, false},
+                              {"adaptive 16 of 64", true, false},
+                              {"64 fixed volumes", false, true},
+                              {"adaptive volumes 16 of 64", true, true}};
+    for (antumbra_light_type type : {ANTUMBRA_LIGHT_AREA_RECT, ANTUMBRA_LIGHT_AREA_SPHERE}) {
+        std::vector<float> fixed_volumes_inset;  // the offset render of 64 fixed volumes
+        for (const Config& config : configs) {
             INFO((type == ANTUMBRA_LIGHT_AREA_RECT ? "rect light, " : "sphere light, ") << config.name);
             World world(spot_under(type));
             const double d = world.scene().bounds().radius() / 2.1;
@@ -74,6 +84,7 @@ TEST_CASE("adaptive in an offset viewport of partial tiles: the whole target's m
             cam.height = kHeight;
             Technique t("arealight");
             t.set("samples", 64).set("adaptive", config.adaptive ? 1 : 0).set("coarse_samples", 16);
+            t.set("sample_technique", config.volumes ? 1 : 0);
 
             const int whole[4] = {0, 0, kWidth, kHeight};
             const std::vector<float> plain = render_in(world, t, cam, kWidth, kHeight, whole);
@@ -99,12 +110,26 @@ TEST_CASE("adaptive in an offset viewport of partial tiles: the whole target's m
                     if (!inside) outside_written += inset[size_t(y) * kTargetWidth + size_t(x)] != kSentinel;
                 }
             const double mean = sum / double(kWidth * kHeight);
+            // Volumes count each sample exactly against depth that differs by ulps: a
+            // sample flips at a few more silhouette pixels (fixed volumes, sphere: 7
+            // pixels more than 0.05 apart, the largest 1/15).
+            const size_t far_apart_bound = config.volumes ? 10 : 5;
+            // The refined pixels of adaptive volumes hold fixed volumes' exact sums in the
+            // same offset render: a tile or scissor box off the viewport breaks this.
+            size_t refined_differ = 0;
+            if (config.volumes && !config.adaptive) fixed_volumes_inset = inset;
+            if (config.volumes && config.adaptive)
+                for (size_t i = 0; i < inset.size(); ++i)
+                    refined_differ += inset[i] > 0.0f && inset[i] < 1.0f && inset[i] != fixed_volumes_inset[i];
             INFO(penumbra << " penumbra pixels; offset vs whole: mean " << mean << ", largest " << largest << ", "
-                          << far_apart << " pixels more than 0.05 apart");
+                          << far_apart << " pixels more than 0.05 apart; " << refined_differ
+                          << " refined pixels differ from fixed volumes");
             CHECK(penumbra > 200);
             CHECK(mean <= 1e-4);
-            CHECK(far_apart <= 5);
+            CHECK(far_apart <= far_apart_bound);
             CHECK(largest <= 0.1);
             CHECK(outside_written == 0);
+            CHECK(refined_differ == 0);
         }
+    }
 }
