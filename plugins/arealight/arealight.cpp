@@ -179,7 +179,7 @@ private:
 
     // Per sample: count its volumes in the host's stencil, then add the sample's conditions
     // into the float target where the count is 0; one pass divides at the end. Adaptive:
-    // the coarse samples so for the whole viewport, a pass that flags where their exact
+    // the coarse samples alike over the whole viewport, a pass that flags where their exact
     // counts disagree, then the other samples only there (render_volume_refinement).
     antumbra_status render_volumes(const antumbra_call& call) {
         const antumbra_plugin_frame& frame = *call.frame;
@@ -212,8 +212,8 @@ private:
     }
 
     // Sample i's volumes counted in the stencil (inside the current scissor box), then its
-    // conditions added where the count is 0: over the whole viewport, or (`refine`) only at
-    // the pixels the unsure-region buffer flags, drawn as its listed tiles.
+    // conditions added where the count is 0: over the whole viewport, or (`refine`) only
+    // over the tiles the unsure-region buffer lists.
     antumbra_status add_counted_sample(const antumbra_call& call, int i, uint32_t bits, bool refine) {
         volume_samples_.count(gl(), profiler(), call, layers_[size_t(i)].origin, bits);
         gl().Disable(GL_DEPTH_TEST);
@@ -228,9 +228,10 @@ private:
     // see the light or none does) the pixel is final; the classify pass flags the rest and
     // lists their 16 x 16 tiles. The other N - coarse samples are then counted inside the
     // listed tiles' bounding box only (the scissor: a volume's cost is its fill) and added
-    // at the flagged pixels only (the tiles' quads), so their cost follows the penumbra's
-    // screen area, not the screen's. The normalize pass divides a flagged pixel by N, the
-    // others by the coarse count (a sphere's estimate is a ratio of its own sums).
+    // over every pixel of the listed tiles only (their quads), so their cost follows the
+    // penumbra's screen area, not the screen's. The normalize pass divides a pixel of a
+    // listed tile by N, the others by the coarse count (a sphere's estimate is a ratio of
+    // its own sums).
     antumbra_status render_volume_refinement(const antumbra_call& call, uint32_t bits) {
         const antumbra_plugin_frame& frame = *call.frame;
         const int n = int(layers_.size());
@@ -264,7 +265,8 @@ private:
     }
 
     // The accumulated sums divided into the host's output.
-    // Adaptive (`coarse_samples` > 0): unflagged pixels summed only the coarse samples.
+    // Adaptive (`coarse_samples` > 0): pixels outside the listed tiles summed only the
+    // coarse samples.
     antumbra_status normalize_pass(const antumbra_call& call, int total_samples, int coarse_samples = 0) {
         if (antumbra_status st = bind_output(*call.frame, false)) return st;
         std::string error;
@@ -278,7 +280,7 @@ private:
     }
 
     // Adds the sums (resolve.hpp) of layers [first, first + count) without maps; `refine`:
-    // only at the pixels the unsure-region buffer flags.
+    // only over the tiles the unsure-region buffer lists (every pixel of them).
     antumbra_status add_conditions(const antumbra_call& call, int first, int count, const char* pass,
                                    bool refine = false) {
         std::string error;

@@ -68,8 +68,10 @@ Agreement agreement(const Frame& adaptive, const Frame& fixed) {
 }  // namespace
 
 // Planted fault: a refinement that draws only every other listed tile (the skipped tiles'
-// flagged pixels keep the coarse sums but are divided by N) fails the refined-pixel checks
-// (docs/arealight.md, "Adaptive with volumes").
+// pixels keep the coarse sums but are divided by N) fails 11 of the 20 assertions (every
+// case's refined-pixel and MAE checks). Refining only the flagged pixels of a listed tile,
+// not all of them, fails the bunny + sphere's MAE (0.00607 vs 0.00525 fixed) and the
+// settled-pixel bound on the disc and the bunny (54-137 pixels).
 TEST_CASE("adaptive volumes: fixed N's value at every refined pixel, the coarse samples' 0 or 1 elsewhere",
           "[arealight][volumes][adaptive][reference]") {
     struct Case {
