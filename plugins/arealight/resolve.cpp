@@ -256,6 +256,15 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     return true;
 }
 
+void Resolve::use_reading_sums(const GladGLContext& gl, GLuint program, const antumbra_call& call,
+                               GLuint accumulated) {
+    gl.UseProgram(program);
+    frame_.bind(gl, program, *call.frame);
+    gl.BindTextureUnit(4, accumulated);
+    gl.BindSampler(4, 0);
+    plugin::set_uniform(gl, program, "u_sphere", call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE ? 1 : 0);
+}
+
 bool Resolve::normalize(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int total_samples,
                         std::string& error, int coarse_samples) {
     using plugin::set_uniform;
@@ -271,12 +280,8 @@ bool Resolve::normalize(const GladGLContext& gl, const antumbra_call& call, GLui
         if (!built) return false;
     }
     const GLuint program = built.get();
-    gl.UseProgram(program);
-    frame_.bind(gl, program, *call.frame);
-    gl.BindTextureUnit(4, accumulated);
-    gl.BindSampler(4, 0);
+    use_reading_sums(gl, program, call, accumulated);
     set_uniform(gl, program, "u_total_samples", double(total_samples));
-    set_uniform(gl, program, "u_sphere", call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE ? 1 : 0);
     if (adaptive) {
         set_uniform(gl, program, "u_coarse_samples", double(coarse_samples));
         set_unsure_uniforms(gl, program, call.frame->viewport);
@@ -296,12 +301,8 @@ bool Resolve::classify_sums(const GladGLContext& gl, const antumbra_call& call, 
         if (!classify_sums_) return false;
     }
     const GLuint program = classify_sums_.get();
-    gl.UseProgram(program);
-    frame_.bind(gl, program, *call.frame);
-    gl.BindTextureUnit(4, accumulated);
-    gl.BindSampler(4, 0);
+    use_reading_sums(gl, program, call, accumulated);
     set_uniform(gl, program, "u_coarse_samples", double(coarse_samples));
-    set_uniform(gl, program, "u_sphere", call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE ? 1 : 0);
     set_light_ball(gl, program, call);
     set_unsure_uniforms(gl, program, call.frame->viewport);
     draw_fullscreen(gl);

@@ -70,6 +70,9 @@ public:
 
 private:
     void draw_fullscreen(const GladGLContext& gl);
+    // Binds `program`, the frame, the sums in `accumulated` (unit 4) and the light's type:
+    // what the passes reading the float target share.
+    void use_reading_sums(const GladGLContext& gl, GLuint program, const antumbra_call& call, GLuint accumulated);
 
     gl::Program resolve_[3];  // per Stage
     gl::Program normalize_[2];  // fixed, adaptive

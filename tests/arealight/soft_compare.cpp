@@ -1,11 +1,28 @@
 #include "soft_compare.hpp"
 
+#include "scenes.hpp"
+
+#include "host/default_scene.hpp"
 #include "host/reference_bridge.hpp"
 
 #include <cstdlib>
 #include <cstring>
 
 namespace arealighttest {
+
+Scene model_with_light(const char* model, const char* name, antumbra_light_type type, double size_scale) {
+    Scene s = model_on_ground(model, name);
+    antumbra_light_desc l = antumbra::host::area_light_for(s.bounds(), type);
+    l.size[0] *= size_scale;
+    l.size[1] *= size_scale;
+    s.lights = {l};
+    return s;
+}
+
+Camera close_view(const Scene& s, int size) {
+    const double d = s.bounds().radius() / 2.1;
+    return look_camera({1.1 * d, 0.8 * d, 1.5 * d}, {0.0, 0.25 * d, 0.0}, size, 0.9, 0.01 * d, 20.0 * d);
+}
 
 SoftWorld::SoftWorld(Scene scene)
     : world_(scene),

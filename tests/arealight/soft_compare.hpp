@@ -29,6 +29,13 @@ struct Soft {
     ref::SoftMetrics metrics;
 };
 
+// A model from assets/models standing on a ground plane under the default area light of
+// `type` for its bounds, that light's size scaled by `size_scale`.
+Scene model_with_light(const char* model, const char* name, antumbra_light_type type, double size_scale = 1.0);
+// Close to the model, where its penumbrae cover many pixels (the ground plane is 3 model
+// diagonals wide, so the bounds' radius is about 2.1 diagonals): a square `size` view.
+Camera close_view(const Scene& s, int size);
+
 class SoftWorld {
 public:
     explicit SoftWorld(Scene scene);

@@ -23,19 +23,7 @@ namespace {
 
 constexpr int kImage = 128;
 
-Scene model_with_light(const char* model, const char* name, antumbra_light_type type, double size_scale) {
-    Scene s = model_on_ground(model, name);
-    antumbra_light_desc l = antumbra::host::area_light_for(s.bounds(), type);
-    l.size[0] *= size_scale;
-    l.size[1] *= size_scale;
-    s.lights = {l};
-    return s;
-}
-
-Camera close_view(const Scene& s) {
-    const double d = s.bounds().radius() / 2.1;
-    return look_camera({1.1 * d, 0.8 * d, 1.5 * d}, {0.0, 0.25 * d, 0.0}, kImage, 0.9, 0.01 * d, 20.0 * d);
-}
+Camera close_view(const Scene& s) { return arealighttest::close_view(s, kImage); }
 
 Technique& volumes(Technique& t, int samples, bool adaptive) {
     t.set("samples", samples).set("sample_technique", 1).set("adaptive", adaptive ? 1 : 0).set("coarse_samples", 16);
@@ -125,14 +113,17 @@ TEST_CASE("adaptive volumes: only the granted run of stencil bits is written, GL
     antumbra::host::GBuffer gbuffer(gl, cam.width, cam.height);
     world.renderer().draw_gbuffer(gbuffer, cam);
     // The host keeps its own bits above the granted run (0x0F): 0xA0 everywhere, and 0x05
-    // in the run, which the technique may overwrite.
+    // in the run, which the technique may overwrite. Each render is a fresh adaptive 16 of 64.
     const GLint host_stencil = 0xA5;
-    gl.ClearNamedFramebufferiv(gbuffer.framebuffer(), GL_STENCIL, 0, &host_stencil);
-    Technique t("arealight");
-    volumes(t, 64, true);
-    antumbra_frame_desc frame = gbuffer.frame(cam, 0x0F);
-    REQUIRE(antumbra_technique_render(t.get(), world.handle(), world.light(0), &frame, nullptr) == ANTUMBRA_OK);
-    const std::vector<float> first = antumbra::host::read_red_float(gl, gbuffer.visibility(), cam.width, cam.height);
+    auto render_granting = [&](uint32_t stencil_mask) {
+        gl.ClearNamedFramebufferiv(gbuffer.framebuffer(), GL_STENCIL, 0, &host_stencil);
+        Technique t("arealight");
+        volumes(t, 64, true);
+        antumbra_frame_desc frame = gbuffer.frame(cam, stencil_mask);
+        REQUIRE(antumbra_technique_render(t.get(), world.handle(), world.light(0), &frame, nullptr) == ANTUMBRA_OK);
+        return antumbra::host::read_red_float(gl, gbuffer.visibility(), cam.width, cam.height);
+    };
+    const std::vector<float> first = render_granting(0x0F);
     std::vector<uint8_t> stencil(size_t(cam.width) * cam.height);
     gl.GetTextureImage(gbuffer.depth_stencil(), 0, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, GLsizei(stencil.size()),
                        stencil.data());
@@ -140,13 +131,7 @@ TEST_CASE("adaptive volumes: only the granted run of stencil bits is written, GL
     for (uint8_t s : stencil) outside_run_changed += (s & 0xF0u) != 0xA0u;
     CHECK(outside_run_changed == 0);
     // A 4-bit count is exact up to 15 overlapping volumes: the mask equals the 8-bit one's.
-    gl.ClearNamedFramebufferiv(gbuffer.framebuffer(), GL_STENCIL, 0, &host_stencil);
-    Technique full("arealight");
-    volumes(full, 64, true);
-    antumbra_frame_desc frame8 = gbuffer.frame(cam, 0xFF);
-    REQUIRE(antumbra_technique_render(full.get(), world.handle(), world.light(0), &frame8, nullptr) == ANTUMBRA_OK);
-    const std::vector<float> eight = antumbra::host::read_red_float(gl, gbuffer.visibility(), cam.width, cam.height);
-    CHECK(eight == first);
+    CHECK(render_granting(0xFF) == first);
 
     RenderOptions check_state;
     check_state.check_state = true;

@@ -26,20 +26,10 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kImage = 128;
 
 Scene spot_with_light(antumbra_light_type type, double size_scale = 1.0) {
-    Scene s = model_on_ground("spot/spot.glb", "spot");
-    antumbra_light_desc l = antumbra::host::area_light_for(s.bounds(), type);
-    l.size[0] *= size_scale;
-    l.size[1] *= size_scale;
-    s.lights = {l};
-    return s;
+    return model_with_light("spot/spot.glb", "spot", type, size_scale);
 }
 
-// Close to the model, where its penumbrae cover many pixels (the ground plane is 3 model
-// diagonals wide, so the bounds' radius is about 2.1 diagonals).
-Camera front_view(const Scene& s) {
-    const double d = s.bounds().radius() / 2.1;
-    return look_camera({1.1 * d, 0.8 * d, 1.5 * d}, {0.0, 0.25 * d, 0.0}, kImage, 0.9, 0.01 * d, 20.0 * d);
-}
+Camera front_view(const Scene& s) { return close_view(s, kImage); }
 
 // Halfway-occluder scenes as in tests/reference/test_area_lights.cpp: a 6 x 6 floor, an
 // occluder parallel to it at height 2, the light at height 4 facing down.
