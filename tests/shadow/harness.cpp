@@ -214,6 +214,31 @@ HostBindings::~HostBindings() {
     gl.DeleteBuffers(4, buffers);
 }
 
+BatchTargets::BatchTargets(World& world, const Camera& camera, size_t count, float sentinel)
+    : gbuffer(Gl::get().gl(), camera.width, camera.height), outputs(count), width(camera.width),
+      height(camera.height) {
+    const GladGLContext& gl = Gl::get().gl();
+    world.renderer().draw_gbuffer(gbuffer, camera);
+    frame = gbuffer.frame(camera);
+    frame.output_texture = 0;
+    gl.CreateTextures(GL_TEXTURE_2D, GLsizei(outputs.size()), outputs.data());
+    for (GLuint o : outputs) {
+        gl.TextureStorage2D(o, 1, GL_R32F, width, height);
+        gl.ClearTexImage(o, 0, GL_RED, GL_FLOAT, &sentinel);
+    }
+    out.struct_size = sizeof out;
+    out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURES;
+    out.textures = outputs.data();
+}
+
+BatchTargets::~BatchTargets() {
+    Gl::get().gl().DeleteTextures(GLsizei(outputs.size()), outputs.data());
+}
+
+std::vector<float> BatchTargets::read(size_t i) const {
+    return antumbra::host::read_red_float(Gl::get().gl(), outputs[i], width, height);
+}
+
 antumbra_cache_info cache_info(const Technique& t) {
     antumbra_cache_info info{};
     info.struct_size = sizeof info;

@@ -124,6 +124,22 @@ struct HostBindings {
     GLuint vao = 0, cube_array = 0;
 };
 
+// What a batch renders into: a G-buffer drawn for `camera`, its frame (output_texture 0)
+// and one R32F 2D texture per light, cleared to `sentinel` (so a pixel the batch does not
+// write shows), handed over as `out`. The textures are deleted with it.
+struct BatchTargets {
+    BatchTargets(World& world, const Camera& camera, size_t count, float sentinel = -7.0f);
+    ~BatchTargets();
+    BatchTargets(const BatchTargets&) = delete;
+    BatchTargets& operator=(const BatchTargets&) = delete;
+    std::vector<float> read(size_t i) const;  // output i's red channel
+    antumbra::host::GBuffer gbuffer;
+    antumbra_frame_desc frame{};
+    std::vector<GLuint> outputs;
+    antumbra_light_outputs out{};
+    int width, height;
+};
+
 // What the technique's per-light cache holds now (antumbra_technique_get_cache_info).
 antumbra_cache_info cache_info(const Technique& t);
 

@@ -63,18 +63,7 @@ struct BatchResult {
 BatchResult render_batch(World& world, Technique& t, const std::vector<antumbra_light>& lights,
                          const Camera& camera) {
     const GladGLContext& gl = Gl::get().gl();
-    antumbra::host::GBuffer gbuffer(gl, camera.width, camera.height);
-    world.renderer().draw_gbuffer(gbuffer, camera);
-    antumbra_frame_desc frame = gbuffer.frame(camera);
-    frame.output_texture = 0;
-    std::vector<GLuint> outputs(lights.size());
-    gl.CreateTextures(GL_TEXTURE_2D, GLsizei(outputs.size()), outputs.data());
-    for (GLuint o : outputs) gl.TextureStorage2D(o, 1, GL_R32F, camera.width, camera.height);
-    antumbra_light_outputs out{};
-    out.struct_size = sizeof out;
-    out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURES;
-    out.textures = outputs.data();
-
+    BatchTargets targets(world, camera, lights.size());
     const HostBindings host;
 
     BatchResult r;
@@ -83,15 +72,14 @@ BatchResult render_batch(World& world, Technique& t, const std::vector<antumbra_
     for (auto& s : r.per_light) s.struct_size = sizeof s;
     const auto before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
     const antumbra_status st = antumbra_technique_render_lights(t.get(), world.handle(), lights.data(),
-                                                                uint32_t(lights.size()), &frame, &out, &r.stats,
-                                                                r.per_light.data());
+                                                                uint32_t(lights.size()), &targets.frame,
+                                                                &targets.out, &r.stats, r.per_light.data());
     const auto after = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
     INFO(antumbra_get_error_message(Gl::get().context()));
     REQUIRE(st == ANTUMBRA_OK);
     for (const std::string& d : before.differences(after)) FAIL_CHECK("GL state changed: " << d);
-    for (GLuint o : outputs) r.masks.push_back(antumbra::host::read_red_float(gl, o, camera.width, camera.height));
+    for (size_t l = 0; l < lights.size(); ++l) r.masks.push_back(targets.read(l));
 
-    gl.DeleteTextures(GLsizei(outputs.size()), outputs.data());
     return r;
 }
 

@@ -64,33 +64,17 @@ struct BatchResult {
 };
 
 BatchResult render_batch(World& world, Technique& t, const std::vector<antumbra_light>& lights, const Camera& camera) {
-    const GladGLContext& gl = Gl::get().gl();
-    antumbra::host::GBuffer gbuffer(gl, camera.width, camera.height);
-    world.renderer().draw_gbuffer(gbuffer, camera);
-    antumbra_frame_desc frame = gbuffer.frame(camera);
-    frame.output_texture = 0;
-    std::vector<GLuint> outputs(lights.size());
-    gl.CreateTextures(GL_TEXTURE_2D, GLsizei(outputs.size()), outputs.data());
-    const float sentinel = -7.0f;
-    for (GLuint o : outputs) {
-        gl.TextureStorage2D(o, 1, GL_R32F, camera.width, camera.height);
-        gl.ClearTexImage(o, 0, GL_RED, GL_FLOAT, &sentinel);
-    }
-    antumbra_light_outputs out{};
-    out.struct_size = sizeof out;
-    out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURES;
-    out.textures = outputs.data();
+    BatchTargets targets(world, camera, lights.size(), -7.0f);
     BatchResult r;
     r.per_light.resize(lights.size());
     for (auto& s : r.per_light) s.struct_size = sizeof s;
     r.stats.struct_size = sizeof r.stats;
     const antumbra_status st = antumbra_technique_render_lights(t.get(), world.handle(), lights.data(),
-                                                                uint32_t(lights.size()), &frame, &out, &r.stats,
-                                                                r.per_light.data());
+                                                                uint32_t(lights.size()), &targets.frame,
+                                                                &targets.out, &r.stats, r.per_light.data());
     INFO(antumbra_get_error_message(Gl::get().context()));
     REQUIRE(st == ANTUMBRA_OK);
-    for (GLuint o : outputs) r.masks.push_back(antumbra::host::read_red_float(gl, o, camera.width, camera.height));
-    gl.DeleteTextures(GLsizei(outputs.size()), outputs.data());
+    for (size_t l = 0; l < lights.size(); ++l) r.masks.push_back(targets.read(l));
     return r;
 }
 

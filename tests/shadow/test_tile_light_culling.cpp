@@ -196,17 +196,7 @@ TEST_CASE("a batch resolved over tiles writes the single renders' masks and leav
     for (Technique* t : {&tiled, &untiled, &single}) t->set("resolution", 256).set("filter", 2);
     untiled.set("tile_culling", 0);
 
-    antumbra::host::GBuffer gbuffer(gl, camera.width, camera.height);
-    world.renderer().draw_gbuffer(gbuffer, camera);
-    antumbra_frame_desc frame = gbuffer.frame(camera);
-    frame.output_texture = 0;
-    std::vector<GLuint> outputs(lights.size());
-    gl.CreateTextures(GL_TEXTURE_2D, GLsizei(outputs.size()), outputs.data());
-    for (GLuint o : outputs) gl.TextureStorage2D(o, 1, GL_R32F, camera.width, camera.height);
-    antumbra_light_outputs out{};
-    out.struct_size = sizeof out;
-    out.kind = ANTUMBRA_LIGHT_OUTPUTS_TEXTURES;
-    out.textures = outputs.data();
+    BatchTargets targets(world, camera, lights.size());
 
     // The host's own bindings where the culling binds its buffers (storage slots 0-2, the
     // indirect buffer, a vertex array).
@@ -222,7 +212,8 @@ TEST_CASE("a batch resolved over tiles writes the single renders' masks and leav
         stats.struct_size = sizeof stats;
         const auto before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
         const antumbra_status st = antumbra_technique_render_lights(
-            batched.get(), world.handle(), lights.data(), uint32_t(lights.size()), &frame, &out, &stats, nullptr);
+            batched.get(), world.handle(), lights.data(), uint32_t(lights.size()), &targets.frame, &targets.out, &stats,
+            nullptr);
         INFO(antumbra_get_error_message(Gl::get().context()));
         REQUIRE(st == ANTUMBRA_OK);
         const auto after = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));
@@ -236,7 +227,7 @@ TEST_CASE("a batch resolved over tiles writes the single renders' masks and leav
         size_t lit = 0;
         for (size_t i = 0; i < lights.size(); ++i) {
             INFO("light " << i);
-            const std::vector<float> got = antumbra::host::read_red_float(gl, outputs[i], camera.width, camera.height);
+            const std::vector<float> got = targets.read(i);
             const std::vector<float> want = render(world, single, lights[i], camera).visibility;
             REQUIRE(got.size() == want.size());
             size_t differ = 0;
@@ -248,5 +239,4 @@ TEST_CASE("a batch resolved over tiles writes the single renders' masks and leav
         }
         CHECK(lit > 500);  // the cones light something: the comparison is not of empty masks
     }
-    gl.DeleteTextures(GLsizei(outputs.size()), outputs.data());
 }
