@@ -56,6 +56,10 @@ const antumbra_param_info kParams[] = {
                "the depth-aware upsample, or are computed again at full resolution in one more pass (with the second "
                "layer at full resolution); auto: recompute with two_layer for thesis_disc and horizon, else upsample",
                kOutlines, uint32_t(kDefaults.outlines), ANTUMBRA_PARAM_SWEEP, kOutlineSweep),
+    param_float(kParamThickness, "thickness",
+                "horizon with range_discard or two_layer: the depth a surface is taken to have behind its front where "
+                "no second layer gives its back, as a fraction of the radius (the visibility bitmask's thickness)",
+                0.0, 64.0, kDefaults.thickness),
 };
 
 }  // namespace
@@ -74,6 +78,7 @@ Settings read_settings(const antumbra_call& call) {
     s.min_separation = param(call, kParamMinSeparation);
     s.layer_back_faces = param(call, kParamLayerFaces);
     s.outlines = param(call, kParamOutlines);
+    s.thickness = param(call, kParamThickness);
     return s;
 }
 

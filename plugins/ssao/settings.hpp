@@ -29,6 +29,10 @@ struct Settings {
     double min_separation = 0.25;  // second layer: at least this fraction of the radius behind
     bool layer_back_faces = true;  // second layer: back faces too, which bound the first surface's solid
     Outlines outlines = Outlines::automatic;
+    // horizon with range_discard or two_layer: how deep a surface is taken to be behind its
+    // front, as a fraction of the radius, where no second layer gives its back (the
+    // visibility bitmask's thickness; tuned on the training scenes, docs/ssao.md).
+    double thickness = 1.0;
 
     // Whether outline pixels are computed again at full resolution (half resolution only).
     // Automatic: with two_layer, whose gain is at outlines, for the methods that integrate
@@ -52,6 +56,7 @@ constexpr antumbra::plugin::Param<int> kParamResolutionScale{5};  // 0 full, 1 h
 constexpr antumbra::plugin::Param<double> kParamMinSeparation{6};
 constexpr antumbra::plugin::Param<bool> kParamLayerFaces{7};      // 0 front, 1 front and back
 constexpr antumbra::plugin::Param<Outlines> kParamOutlines{8};
+constexpr antumbra::plugin::Param<double> kParamThickness{9};
 
 antumbra::plugin::ParamList param_table();
 Settings read_settings(const antumbra_call& call);

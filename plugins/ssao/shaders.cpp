@@ -335,10 +335,112 @@ float disc_occlusion(vec3 p, vec3 n, vec2 centre, float noise) {
     return 1.0 - 2.0 * occlusion / max(counted, 1.0);
 }
 
+#if HALO >= 2
+// The visibility bitmask (Therrien et al. 2023, "Screen Space Indirect Lighting with
+// Visibility Bitmasks"): a slice's hemisphere about the projected normal is cut into 32
+// sectors of equal cosine-weighted measure (the bounds are GTAO's analytic inner integral,
+// so a sector stands for one 32nd of the open slice's accessibility), and each step marks
+// the sectors that the surface it finds covers within the radius, from its front point to
+// its back. A horizon maximum instead closes every direction below the highest step, which
+// takes the open space under an overhang (the torus's underside, a figure's belly) as
+// occluded where the reference (binary visibility within r) counts it open.
+uniform float u_thickness;          // the solid's depth behind a surface without known back faces, view units
+const int kSectors = 32;
+
+// The cosine-weighted measure of the slice's arc from its middle (the view vector) to the
+// signed angle h (positive towards the slice's `ortho`): GTAO's inner integral of
+// cos(h - n) |sin h|, with n the projected normal's angle.
+float arc_measure(float h, float n, float cos_n, float sin_n) {
+    return sign(h) * 0.25 * (cos_n - cos(2.0 * h - n) + 2.0 * h * sin_n);
+}
+
+struct Slice {
+    vec3 v, ortho;        // the view vector, and the slice's direction perpendicular to it
+    float n, cos_n, sin_n;
+    float start, total;   // the measure at the hemisphere's edge n - pi/2, and the open slice's
+};
+
+// The sectors between the signed angles h0 and h1 of the slice. The ends are rounded to
+// the nearest sector boundary, so an end on the hemisphere's edge (a plane's own steps)
+// marks nothing.
+uint sectors_between(float h0, float h1, Slice sl) {
+    vec2 h = clamp(vec2(min(h0, h1), max(h0, h1)), sl.n - 0.5 * kPi, sl.n + 0.5 * kPi);
+    vec2 u = (vec2(arc_measure(h.x, sl.n, sl.cos_n, sl.sin_n), arc_measure(h.y, sl.n, sl.cos_n, sl.sin_n)) -
+              sl.start) / sl.total;
+    ivec2 bit = clamp(ivec2(floor(u * float(kSectors) + 0.5)), ivec2(0), ivec2(kSectors));
+    uint below_hi = bit.y >= kSectors ? 0xFFFFFFFFu : (1u << uint(bit.y)) - 1u;
+    uint below_lo = bit.x >= kSectors ? 0xFFFFFFFFu : (1u << uint(bit.x)) - 1u;
+    return below_hi & ~below_lo;
+}
+
+float slice_angle(vec3 d, Slice sl) { return atan(dot(d, sl.ortho), dot(d, sl.v)); }
+
+// The sectors covered by the segment a..b (in the slice plane) where it lies within the
+// radius of p. Along a line the angle seen from p is monotonic, so the covered arc is the
+// one between the ends of the part inside the sphere.
+uint covered_sectors(vec3 a, vec3 b, vec3 p, Slice sl) {
+    vec3 d = b - a, m = a - p;
+    float dd = max(dot(d, d), 1e-30), md = dot(m, d);
+    float disc = md * md - dd * (dot(m, m) - u_radius * u_radius);
+    if (disc < 0.0) return 0u;
+    float root = sqrt(disc);
+    float t0 = max((-md - root) / dd, 0.0), t1 = min((-md + root) / dd, 1.0);
+    if (t0 > t1) return 0u;
+    return sectors_between(slice_angle(m + t0 * d, sl), slice_angle(m + t1 * d, sl), sl);
+}
+
+// One side of a slice: the sectors its steps' surfaces cover. Each surface found covers
+// its own interval, from its front to its back: with two layers the first surface's solid
+// to its back faces (the layer's own thickness, Mara et al. 2016) and the next surface
+// behind it; a surface whose back is not known gets the constant thickness. And two
+// consecutive steps closer together than the thickness are taken as one surface, which
+// covers the arc between them (from the hemisphere's edge for the first step, whose
+// neighbour is p): a wall or a crease reached by a few steps occludes as a height field,
+// while the open space between a receiver and an overhang farther away than the
+// thickness stays open.
+uint side_sectors(vec3 p, vec2 centre, vec2 direction, float r_px, float jitter, int steps, float edge, Slice sl) {
+    uint bits = 0u;
+    vec3 previous = p;
+    bool joined = true;    // whether `previous` is a surface point (p itself at first)
+    for (int j = 0; j < steps; ++j) {
+        float t = (float(j) + jitter) / float(steps);
+        vec2 w = centre + max(t * t * r_px, float((j + 1) * u_scale)) * direction;
+        ivec2 g;
+        vec3 q;
+        if (!grid_pixel(w, g) || !first_layer(w, q)) {
+            joined = false;
+            continue;
+        }
+        vec3 away = u_camera_orthographic != 0 ? vec3(0.0, 0.0, -1.0) : normalize(q);
+#if HALO == 3
+        bool has_back, has_next;
+        vec3 back, next;
+        layers_behind(w, q, has_back, back, has_next, next);
+        bits |= covered_sectors(q, has_back ? back : q + u_thickness * away, p, sl);
+        if (has_next) bits |= covered_sectors(next, next + u_thickness * away, p, sl);
+#else
+        bits |= covered_sectors(q, q + u_thickness * away, p, sl);
+#endif
+        if (joined && distance(previous, q) <= u_thickness) {
+            if (j == 0) {
+                if (distance(q, p) <= u_radius) bits |= sectors_between(edge, slice_angle(q - p, sl), sl);
+            } else {
+                bits |= covered_sectors(previous, q, p, sl);
+            }
+        }
+        previous = q;
+        joined = true;
+    }
+    return bits;
+}
+#endif
+
 // Horizon-based, cosine-weighted (Jimenez et al. 2016, "Practical Real-Time Strategies for
-// Accurate Indirect Occlusion"; the integration as in XeGTAO): per slice, the highest
-// horizon on each side within the radius, and the exact cosine-weighted integral of the
-// visible arc about the normal projected into the slice.
+// Accurate Indirect Occlusion"; the integration as in XeGTAO): per slice, the visible arc
+// about the normal projected into the slice, integrated exactly. With range_discard and
+// two_layer the arc is a visibility bitmask of the surfaces' intervals within the radius
+// (above); with none and attenuate, the highest horizon on each side (a height field,
+// which is what those treatments mean).
 float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) {
     // Fewer steps a side and more slices below 16 samples: with one slice a pixel's
     // estimate scatters far about the mean on tilted planes (training MAE 0.018 at 8
@@ -347,6 +449,10 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
     // pass, 0.0186 -> 0.0107 at blur 2). At 8 one step loses once a blur pass averages
     // the slices (0.0092 -> 0.0100), and at 16 two steps lose a crease's horizon (the wall
     // beside a floor's closed form: 0.049 against 0.03): docs/ssao.md, "Tuning".
+    // The visibility bitmask takes the same split: with its thickness and the arcs between
+    // joined steps, four steps a side at 16 samples read the closed-form wall beside a floor
+    // at 0.024 (the horizon maximum 0.030), while four slices of two steps leave the
+    // crease's arc open between them (0.044; orthographic 0.060).
     int steps = u_samples >= 16 ? 4 : u_samples >= 8 ? 2 : 1;
     int slices = max(1, u_samples / (2 * steps));
     float r_px = u_radius * pixels_per_unit(p);
@@ -372,6 +478,20 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
         if (!(projected_length > 1e-6)) continue;
         float cos_n = clamp(dot(projected, v) / projected_length, -1.0, 1.0);
         float angle_n = (dot(ortho, projected) < 0.0 ? -1.0 : 1.0) * acos(cos_n);
+        float sin_n = sin(angle_n);
+#if HALO >= 2
+        Slice sl;
+        sl.v = v;
+        sl.ortho = ortho;
+        sl.n = angle_n;
+        sl.cos_n = cos_n;
+        sl.sin_n = sin_n;
+        sl.start = arc_measure(angle_n - 0.5 * kPi, angle_n, cos_n, sin_n);
+        sl.total = max(cos_n + angle_n * sin_n, 1e-6);
+        uint occluded = side_sectors(p, centre, omega, r_px, jitter, steps, angle_n + 0.5 * kPi, sl) |
+                        side_sectors(p, centre, -omega, r_px, jitter, steps, angle_n - 0.5 * kPi, sl);
+        visibility += projected_length * sl.total * (1.0 - float(bitCount(occluded)) / float(kSectors));
+#else
         float low0 = cos(angle_n + 0.5 * kPi), low1 = cos(angle_n - 0.5 * kPi);
         float horizon0 = low0, horizon1 = low1;
         for (int j = 0; j < steps; ++j) {
@@ -382,9 +502,6 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
                 vec3 q;
                 float weight;
                 bool hidden;
-                // A hidden step raises no horizon. A horizon is a maximum, so the steps seen
-                // decide it; weighing each side by the share of its steps seen (as the disc
-                // leaves hidden samples out of its mean) measured worse here.
                 if (!occluder(w, p, n, v, q, weight, hidden)) continue;
                 vec3 d = q - p;
                 float len = length(d);
@@ -396,10 +513,10 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
         }
         float h0 = angle_n + clamp(acos(clamp(horizon0, -1.0, 1.0)) - angle_n, -0.5 * kPi, 0.5 * kPi);
         float h1 = angle_n + clamp(-acos(clamp(horizon1, -1.0, 1.0)) - angle_n, -0.5 * kPi, 0.5 * kPi);
-        float sin_n = sin(angle_n);
         float arc0 = (cos_n + 2.0 * h0 * sin_n - cos(2.0 * h0 - angle_n)) * 0.25;
         float arc1 = (cos_n + 2.0 * h1 * sin_n - cos(2.0 * h1 - angle_n)) * 0.25;
         visibility += projected_length * (arc0 + arc1);
+#endif
     }
     return visibility / float(slices);
 }

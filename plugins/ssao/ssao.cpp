@@ -228,6 +228,7 @@ antumbra_status Ssao::render(const antumbra_call& call) {
         set_uniform(gl(), program, "u_layer_scale", layer_scale);
         set_uniform(gl(), program, "u_quad_filter", quad_filter ? 1 : 0);
         set_uniform(gl(), program, "u_rotations", rotations);
+        set_uniform(gl(), program, "u_thickness", s.thickness * s.radius);
         gl().ProgramUniform3fv(program, gl().GetUniformLocation(program, "u_kernel"), GLsizei(kernel_.size()),
                                &kernel_[0][0]);
     };
