@@ -347,61 +347,77 @@ float disc_occlusion(vec3 p, vec3 n, vec2 centre, float noise) {
 uniform float u_thickness;          // the solid's depth behind a surface without known back faces, view units
 const int kSectors = 32;
 
-// The cosine-weighted measure of the slice's arc from its middle (the view vector) to the
-// signed angle h (positive towards the slice's `ortho`): GTAO's inner integral of
-// cos(h - n) |sin h|, with n the projected normal's angle.
-float arc_measure(float h, float n, float cos_n, float sin_n) {
-    return sign(h) * 0.25 * (cos_n - cos(2.0 * h - n) + 2.0 * h * sin_n);
-}
-
 struct Slice {
     vec3 v, ortho;        // the view vector, and the slice's direction perpendicular to it
     float n, cos_n, sin_n;
     float start, total;   // the measure at the hemisphere's edge n - pi/2, and the open slice's
 };
 
-// The sectors between the signed angles h0 and h1 of the slice. The ends are rounded to
-// the nearest sector boundary, so an end on the hemisphere's edge (a plane's own steps)
-// marks nothing.
-uint sectors_between(float h0, float h1, Slice sl) {
-    vec2 h = clamp(vec2(min(h0, h1), max(h0, h1)), sl.n - 0.5 * kPi, sl.n + 0.5 * kPi);
-    vec2 u = (vec2(arc_measure(h.x, sl.n, sl.cos_n, sl.sin_n), arc_measure(h.y, sl.n, sl.cos_n, sl.sin_n)) -
-              sl.start) / sl.total;
-    ivec2 bit = clamp(ivec2(floor(u * float(kSectors) + 0.5)), ivec2(0), ivec2(kSectors));
+// atan(y, x) within 1e-5 rad, in a few multiplies: a sector is 0.1 rad wide, and the
+// library call's range reduction costs more than the rest of a step on llvmpipe.
+float fast_atan2(float y, float x) {
+    float ax = abs(x), ay = abs(y);
+    float a = min(ax, ay) / max(max(ax, ay), 1e-30);
+    float s = a * a;
+    float r = ((-0.0464964749 * s + 0.15931422) * s - 0.327622764) * s * a + a;
+    if (ay > ax) r = 0.5 * kPi - r;
+    if (x < 0.0) r = kPi - r;
+    return y < 0.0 ? -r : r;
+}
+
+// Where direction d (from p, in the slice plane) falls in the slice's sectors: 0 at the
+// hemisphere's edge n - pi/2, 1 at n + pi/2, in equal steps of cosine-weighted measure.
+// The measure from the view vector to the signed angle h (positive towards `ortho`) is
+// GTAO's inner integral of cos(h - n) |sin h|, sign(h) (cos n - cos(2h - n) + 2 h sin n) / 4,
+// with cos(2h - n) taken from d's components instead of from h.
+float sector_position(vec3 d, Slice sl) {
+    float y = dot(d, sl.ortho), x = dot(d, sl.v);
+    float h = fast_atan2(y, x);
+    if (h <= sl.n - 0.5 * kPi) return 0.0;
+    if (h >= sl.n + 0.5 * kPi) return 1.0;
+    float cos_2h_n = ((x * x - y * y) * sl.cos_n + 2.0 * x * y * sl.sin_n) / max(x * x + y * y, 1e-30);
+    float measure = sign(h) * 0.25 * (sl.cos_n - cos_2h_n + 2.0 * h * sl.sin_n);
+    return (measure - sl.start) / sl.total;
+}
+
+// The sectors between positions u0 and u1. The ends are rounded to the nearest sector
+// boundary, so an end on the hemisphere's edge (a plane's own steps) marks nothing.
+uint sectors_between(float u0, float u1) {
+    ivec2 bit = clamp(ivec2(floor(vec2(min(u0, u1), max(u0, u1)) * float(kSectors) + 0.5)), ivec2(0), ivec2(kSectors));
     uint below_hi = bit.y >= kSectors ? 0xFFFFFFFFu : (1u << uint(bit.y)) - 1u;
     uint below_lo = bit.x >= kSectors ? 0xFFFFFFFFu : (1u << uint(bit.x)) - 1u;
     return below_hi & ~below_lo;
 }
 
-float slice_angle(vec3 d, Slice sl) { return atan(dot(d, sl.ortho), dot(d, sl.v)); }
-
-// The sectors covered by the segment a..b (in the slice plane) where it lies within the
-// radius of p. Along a line the angle seen from p is monotonic, so the covered arc is the
-// one between the ends of the part inside the sphere.
-uint covered_sectors(vec3 a, vec3 b, vec3 p, Slice sl) {
+// The sectors covered by the segment a..b (on one eye ray) where it lies within the
+// radius of p, and the sector position of a (`front`; meaningful when a is in reach).
+// Along a line the angle seen from p is monotonic, so the covered arc is the one between
+// the ends of the part inside the sphere.
+uint covered_sectors(vec3 a, vec3 b, vec3 p, Slice sl, out float front) {
     vec3 d = b - a, m = a - p;
     float dd = max(dot(d, d), 1e-30), md = dot(m, d);
     float disc = md * md - dd * (dot(m, m) - u_radius * u_radius);
-    if (disc < 0.0) return 0u;
-    float root = sqrt(disc);
+    float root = sqrt(max(disc, 0.0));
     float t0 = max((-md - root) / dd, 0.0), t1 = min((-md + root) / dd, 1.0);
-    if (t0 > t1) return 0u;
-    return sectors_between(slice_angle(m + t0 * d, sl), slice_angle(m + t1 * d, sl), sl);
+    front = sector_position(m + t0 * d, sl);
+    return disc < 0.0 || t0 > t1 ? 0u : sectors_between(front, sector_position(m + t1 * d, sl));
 }
 
 // One side of a slice: the sectors its steps' surfaces cover. Each surface found covers
 // its own interval, from its front to its back: with two layers the first surface's solid
 // to its back faces (the layer's own thickness, Mara et al. 2016) and the next surface
 // behind it; a surface whose back is not known gets the constant thickness. And two
-// consecutive steps closer together than the thickness are taken as one surface, which
-// covers the arc between them (from the hemisphere's edge for the first step, whose
-// neighbour is p): a wall or a crease reached by a few steps occludes as a height field,
-// while the open space between a receiver and an overhang farther away than the
-// thickness stays open.
+// consecutive steps in reach and closer together than the thickness are taken as one
+// surface, which covers the arc between them (from the hemisphere's edge for the first
+// step, whose neighbour is p): a wall or a crease reached by a few steps occludes as a
+// height field, while the open space between a receiver and an overhang farther away
+// than the thickness stays open. `edge`: the sector position of the hemisphere's edge on
+// this side (0 or 1).
 uint side_sectors(vec3 p, vec2 centre, vec2 direction, float r_px, float jitter, int steps, float edge, Slice sl) {
     uint bits = 0u;
     vec3 previous = p;
-    bool joined = true;    // whether `previous` is a surface point (p itself at first)
+    float previous_position = edge;
+    bool joined = true;    // whether `previous` is a surface point in reach (p itself at first)
     for (int j = 0; j < steps; ++j) {
         float t = (float(j) + jitter) / float(steps);
         vec2 w = centre + max(t * t * r_px, float((j + 1) * u_scale)) * direction;
@@ -412,24 +428,21 @@ uint side_sectors(vec3 p, vec2 centre, vec2 direction, float r_px, float jitter,
             continue;
         }
         vec3 away = u_camera_orthographic != 0 ? vec3(0.0, 0.0, -1.0) : normalize(q);
+        float position, unused;
 #if HALO == 3
         bool has_back, has_next;
         vec3 back, next;
         layers_behind(w, q, has_back, back, has_next, next);
-        bits |= covered_sectors(q, has_back ? back : q + u_thickness * away, p, sl);
-        if (has_next) bits |= covered_sectors(next, next + u_thickness * away, p, sl);
+        bits |= covered_sectors(q, has_back ? back : q + u_thickness * away, p, sl, position);
+        if (has_next) bits |= covered_sectors(next, next + u_thickness * away, p, sl, unused);
 #else
-        bits |= covered_sectors(q, q + u_thickness * away, p, sl);
+        bits |= covered_sectors(q, q + u_thickness * away, p, sl, position);
 #endif
-        if (joined && distance(previous, q) <= u_thickness) {
-            if (j == 0) {
-                if (distance(q, p) <= u_radius) bits |= sectors_between(edge, slice_angle(q - p, sl), sl);
-            } else {
-                bits |= covered_sectors(previous, q, p, sl);
-            }
-        }
+        bool in_reach = distance(q, p) <= u_radius;
+        if (joined && in_reach && distance(previous, q) <= u_thickness) bits |= sectors_between(previous_position, position);
         previous = q;
-        joined = true;
+        previous_position = position;
+        joined = in_reach;
     }
     return bits;
 }
@@ -486,10 +499,10 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
         sl.n = angle_n;
         sl.cos_n = cos_n;
         sl.sin_n = sin_n;
-        sl.start = arc_measure(angle_n - 0.5 * kPi, angle_n, cos_n, sin_n);
+        sl.start = -0.25 * (2.0 * cos_n + (2.0 * angle_n - kPi) * sin_n);   // the measure at n - pi/2
         sl.total = max(cos_n + angle_n * sin_n, 1e-6);
-        uint occluded = side_sectors(p, centre, omega, r_px, jitter, steps, angle_n + 0.5 * kPi, sl) |
-                        side_sectors(p, centre, -omega, r_px, jitter, steps, angle_n - 0.5 * kPi, sl);
+        uint occluded = side_sectors(p, centre, omega, r_px, jitter, steps, 1.0, sl) |
+                        side_sectors(p, centre, -omega, r_px, jitter, steps, 0.0, sl);
         visibility += projected_length * sl.total * (1.0 - float(bitCount(occluded)) / float(kSectors));
 #else
         float low0 = cos(angle_n + 0.5 * kPi), low1 = cos(angle_n - 0.5 * kPi);
