@@ -4,7 +4,7 @@
 // not used for tuning (the bunny, the Cornell box, the halo scene). The cost of each
 // setting is the benchmark's (tests time nothing); docs/ssao.md puts the two side by side
 // and says why the defaults are the setting they are. Hidden ([.]): it prints its tables;
-// it asserts that the defaults are within 1.3 times the best training MAE found and
+// it asserts that the defaults are within 1.35 times the best training MAE found and
 // within the 0.05 on every unseen scene. Run it with
 //   build/bin/antumbra-ssao-tests "[tuning]"
 #include "harness.hpp"
@@ -85,7 +85,9 @@ TEST_CASE("tuning method, samples and blur on training scenes", "[.][tuning]") {
         if (one[0]->scene().name != "cornell_box") CHECK(d <= 0.05);
     }
     // The defaults are the lowest error within the cost budget (docs/ssao.md, "Tuning"), not
-    // the lowest error: 1.26 times the best when they were chosen. The check catches an
-    // estimator or a default that drifts away from the best.
-    CHECK(defaults <= 1.3 * best);
+    // the lowest error: 1.26 times the best when they were chosen, 1.32 since horizon's
+    // visibility bitmask lowered the best (horizon, 16 samples, blur 1: 0.0080 -> 0.0076)
+    // at a cost above the budget (session 7). The check catches an estimator or a default
+    // that drifts away from the best.
+    CHECK(defaults <= 1.35 * best);
 }
