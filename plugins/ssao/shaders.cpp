@@ -453,20 +453,21 @@ uint side_sectors(vec3 p, vec2 centre, vec2 direction, float r_px, float jitter,
 // about the normal projected into the slice, integrated exactly. With range_discard and
 // two_layer the arc is a visibility bitmask of the surfaces' intervals within the radius
 // (above); with none and attenuate, the highest horizon on each side (a height field,
-// which is what those treatments mean).
+// which is what those treatments mean). The estimate is 1 minus the mean of the slices'
+// occluded measure: a slice's open measure (projected normal length x (cos n + n sin n))
+// averages exactly 1 over slices turned evenly, so it is taken at its mean instead of
+// sampled (a control variate). Its scatter about 1 on tilted planes was most of horizon's
+// error with few slices (training MAE at 4 samples, blur 0: 0.0163 -> 0.0095), and an
+// open plane now reads 1 at every pixel.
 float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) {
-    // Fewer steps a side and more slices below 16 samples: with one slice a pixel's
-    // estimate scatters far about the mean on tilted planes (training MAE 0.018 at 8
-    // samples with one slice of four steps, 0.009 with two slices of two), and below 8 two
-    // slices of one step beat one of two at every blur (0.0892 -> 0.0169 without a blur
-    // pass, 0.0186 -> 0.0107 at blur 2). At 8 one step loses once a blur pass averages
-    // the slices (0.0092 -> 0.0100), and at 16 two steps lose a crease's horizon (the wall
-    // beside a floor's closed form: 0.049 against 0.03): docs/ssao.md, "Tuning".
-    // The visibility bitmask takes the same split: with its thickness and the arcs between
-    // joined steps, four steps a side at 16 samples read the closed-form wall beside a floor
-    // at 0.024 (the horizon maximum 0.030), while four slices of two steps leave the
-    // crease's arc open between them (0.044; orthographic 0.060).
-    int steps = u_samples >= 16 ? 4 : u_samples >= 8 ? 2 : 1;
+    // Steps a side: two below 16 samples (one slice at 4, two at 8), four from 16 (two
+    // slices at 16, four at 32). Training MAE at 4 samples, one slice of two steps against
+    // two of one: 0.0094 / 0.0084 against 0.0095 / 0.0095 at blur 0 / 1, and one slice
+    // costs half the per-slice trigonometry; at 8, one slice of four loses (0.0094 against
+    // 0.0078 at blur 0); at 16, four slices of two steps leave a crease's arc open between
+    // them (the closed-form wall beside a floor: 0.044 against 0.024 with two of four).
+    // docs/ssao.md, "Session 7".
+    int steps = u_samples >= 16 ? 4 : 2;
     int slices = max(1, u_samples / (2 * steps));
     float r_px = u_radius * pixels_per_unit(p);
     vec3 v = normalize(towards_camera(p));
@@ -476,7 +477,7 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
     // screen line through p then lies in the slice plane, since it contains the eye ray.
     vec3 t1, t2;
     tangent_frame(v, 0.0, t1, t2);
-    float visibility = 0.0;
+    float occlusion = 0.0;
     for (int s = 0; s < slices; ++s) {
         float phi = (float(s) + noise) * kPi / float(slices);
         vec3 ortho = cos(phi) * t1 + sin(phi) * t2;
@@ -503,7 +504,7 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
         sl.total = max(cos_n + angle_n * sin_n, 1e-6);
         uint occluded = side_sectors(p, centre, omega, r_px, jitter, steps, 1.0, sl) |
                         side_sectors(p, centre, -omega, r_px, jitter, steps, 0.0, sl);
-        visibility += projected_length * sl.total * (1.0 - float(bitCount(occluded)) / float(kSectors));
+        occlusion += projected_length * sl.total * float(bitCount(occluded)) / float(kSectors);
 #else
         float low0 = cos(angle_n + 0.5 * kPi), low1 = cos(angle_n - 0.5 * kPi);
         float horizon0 = low0, horizon1 = low1;
@@ -528,10 +529,10 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
         float h1 = angle_n + clamp(-acos(clamp(horizon1, -1.0, 1.0)) - angle_n, -0.5 * kPi, 0.5 * kPi);
         float arc0 = (cos_n + 2.0 * h0 * sin_n - cos(2.0 * h0 - angle_n)) * 0.25;
         float arc1 = (cos_n + 2.0 * h1 * sin_n - cos(2.0 * h1 - angle_n)) * 0.25;
-        visibility += projected_length * (arc0 + arc1);
+        occlusion += projected_length * (cos_n + angle_n * sin_n - arc0 - arc1);
 #endif
     }
-    return visibility / float(slices);
+    return 1.0 - occlusion / float(slices);
 }
 
 uniform int u_quad_filter;          // 1: average each 2x2 quad of the grid here (half resolution, no blur pass)

@@ -115,8 +115,8 @@ TEST_CASE("two layers cut the halo metric against range_discard, which cuts it a
             CHECK(range < (method >= 2 ? 0.5 : 1.0) * none);
             // Two layers are never worse than the range test. Horizon's range test is a
             // visibility bitmask whose constant thickness already keeps the wall behind the
-            // figure open, so on the wall its two layers read a little above it (0.0195
-            // against 0.0169; the horizon maximum read 0.0233 against 0.0244).
+            // figure open, so on the wall its two layers read a little above it (0.0194
+            // against 0.0168; the horizon maximum read 0.0233 against 0.0244).
             CHECK(two <= range + (method == 3 && v == 0 ? 0.003 : 0.002));
             // In the corner the range test leaves the white halo the thesis describes, and
             // the two layers (next surface and thickness) remove it: for the estimators that
@@ -213,7 +213,7 @@ TEST_CASE("two layers remove at least half of the error the figure adds to its h
         // test leaves a quarter), and two layers add no halo back.
         CHECK(none.excess > 0.1);
         if (method == 2) CHECK(range.excess < 0.25 * range.with_figure);
-        // (Horizon: 0.0080 against 0.0057. The outline pass's full-resolution pixels add
+        // (Horizon: 0.0079 against 0.0056. The outline pass's full-resolution pixels add
         // it, which the range test's upsample does not have; without that pass the corner
         // loses more than the wall gains: docs/ssao.md, "Session 7".)
         CHECK(two.excess <= range.excess + (method == 3 ? 0.003 : 0.001));
@@ -222,7 +222,7 @@ TEST_CASE("two layers remove at least half of the error the figure adds to its h
                               << corner_two.excess);
         // In the corner the figure hides what occludes the planes (the white halo): the
         // issue's cut by half, of what the figure adds.
-        // Horizon's bitmask: 0.0224 of 0.0435 (a 49 % cut; the horizon maximum's was 53 %,
+        // Horizon's bitmask: 0.0226 of 0.0434 (a 48 % cut; the horizon maximum's was 53 %,
         // 0.0203 of 0.0432, with the halo metric at 0.0371 against 0.0379 now).
         CHECK(corner_two.excess <= (method == 3 ? 0.55 : 0.5) * corner_range.excess);
     }
@@ -235,8 +235,8 @@ TEST_CASE("horizon's visibility bitmask keeps the space under an overhang open",
     // samples (docs/ssao.md, "Session 7"). The bitmask marks only each surface's interval,
     // from its front to its thickness behind, so its error falls with the samples. The
     // same bitmask with a thickness of 64 radii (a height field within reach) is the
-    // planted fault: on these front views 0.0153 at 4 samples, 0.0206 at 16, which fails
-    // both checks (the bitmask: 0.0109, 0.0079).
+    // planted fault: on these front views 0.0183 at 4 samples, 0.0201 at 16, which fails
+    // both checks (the bitmask: 0.0089, 0.0073).
     std::vector<std::unique_ptr<AoWorld>> worlds;
     worlds.push_back(std::make_unique<AoWorld>(antumbra::host::default_scene()));
     worlds.push_back(std::make_unique<AoWorld>(shadowtest::model_on_ground("spot/spot.glb", "spot")));
