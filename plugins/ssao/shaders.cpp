@@ -494,14 +494,9 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
         float angle_n = (dot(ortho, projected) < 0.0 ? -1.0 : 1.0) * acos(cos_n);
         float sin_n = sin(angle_n);
 #if HALO >= 2
-        Slice sl;
-        sl.v = v;
-        sl.ortho = ortho;
-        sl.n = angle_n;
-        sl.cos_n = cos_n;
-        sl.sin_n = sin_n;
-        sl.start = -0.25 * (2.0 * cos_n + (2.0 * angle_n - kPi) * sin_n);   // the measure at n - pi/2
-        sl.total = max(cos_n + angle_n * sin_n, 1e-6);
+        // The measure at the hemisphere's edge n - pi/2, and the open slice's.
+        Slice sl = Slice(v, ortho, angle_n, cos_n, sin_n, -0.25 * (2.0 * cos_n + (2.0 * angle_n - kPi) * sin_n),
+                         max(cos_n + angle_n * sin_n, 1e-6));
         uint occluded = side_sectors(p, centre, omega, r_px, jitter, steps, 1.0, sl) |
                         side_sectors(p, centre, -omega, r_px, jitter, steps, 0.0, sl);
         occlusion += projected_length * sl.total * float(bitCount(occluded)) / float(kSectors);
