@@ -37,7 +37,7 @@ const antumbra_param_info kParams[] = {
                 "world distance within which surfaces occlude (the reference's ao_radius)", 1e-6, 1e9,
                 kDefaults.radius),
     param_int(kParamSamples, "samples",
-              "samples per pixel (horizon: slices x steps x 2 sides; 1 step a side below 8 samples, 2 below 16, else 4)", 4,
+              "samples per pixel (horizon: slices x steps x 2 sides; 2 steps a side below 16 samples, else 4)", 4,
               kMaxSamples, kDefaults.samples, ANTUMBRA_PARAM_SWEEP, kSampleSweep),
     param_int(kParamBlur, "blur", "depth-aware bilateral blur radius in AO pixels; 0 = off", 0, 8, kDefaults.blur,
               ANTUMBRA_PARAM_SWEEP, kBlurSweep),

@@ -353,8 +353,11 @@ struct Slice {
     float start, total;   // the measure at the hemisphere's edge n - pi/2, and the open slice's
 };
 
-// atan(y, x) within 1e-5 rad, in a few multiplies: a sector is 0.1 rad wide, and the
-// library call's range reduction costs more than the rest of a step on llvmpipe.
+// atan(y, x) within 1e-5 rad, in a few multiplies (a sector is 0.1 rad wide). With the
+// library's atan and cos per sector position, and the arc to the previous step clipped
+// on its own, horizon range_discard at 4 samples cost 2.89x none on llvmpipe; with this,
+// cos(2h - n) from the direction's components and each step's front position reused,
+// 1.97x (docs/ssao.md, "Session 7").
 float fast_atan2(float y, float x) {
     float ax = abs(x), ay = abs(y);
     float a = min(ax, ay) / max(max(ax, ay), 1e-30);
@@ -465,7 +468,8 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
     // two of one: 0.0094 / 0.0084 against 0.0095 / 0.0095 at blur 0 / 1, and one slice
     // costs half the per-slice trigonometry; at 8, one slice of four loses (0.0094 against
     // 0.0078 at blur 0); at 16, four slices of two steps leave a crease's arc open between
-    // them (the closed-form wall beside a floor: 0.044 against 0.024 with two of four).
+    // them (the closed-form wall beside a floor: 0.044 against 0.024 with two slices of
+    // four, in a first version of the bitmask).
     // docs/ssao.md, "Session 7".
     int steps = u_samples >= 16 ? 4 : 2;
     int slices = max(1, u_samples / (2 * steps));
