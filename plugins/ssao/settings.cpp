@@ -37,7 +37,7 @@ const antumbra_param_info kParams[] = {
                 "world distance within which surfaces occlude (the reference's ao_radius)", 1e-6, 1e9,
                 kDefaults.radius),
     param_int(kParamSamples, "samples",
-              "samples per pixel (horizon: slices x steps x 2 sides; 1 step a side below 8 samples, 2 below 16, else 4)", 4,
+              "samples per pixel (horizon: slices x steps x 2 sides; 2 steps a side below 16 samples, else 4)", 4,
               kMaxSamples, kDefaults.samples, ANTUMBRA_PARAM_SWEEP, kSampleSweep),
     param_int(kParamBlur, "blur", "depth-aware bilateral blur radius in AO pixels; 0 = off", 0, 8, kDefaults.blur,
               ANTUMBRA_PARAM_SWEEP, kBlurSweep),
@@ -56,6 +56,10 @@ const antumbra_param_info kParams[] = {
                "the depth-aware upsample, or are computed again at full resolution in one more pass (with the second "
                "layer at full resolution); auto: recompute with two_layer for thesis_disc and horizon, else upsample",
                kOutlines, uint32_t(kDefaults.outlines), ANTUMBRA_PARAM_SWEEP, kOutlineSweep),
+    param_float(kParamThickness, "thickness",
+                "horizon with range_discard or two_layer: the depth a surface is taken to have behind its front where "
+                "no second layer gives its back, as a fraction of the radius (the visibility bitmask's thickness)",
+                0.0, 64.0, kDefaults.thickness),
 };
 
 }  // namespace
@@ -74,6 +78,7 @@ Settings read_settings(const antumbra_call& call) {
     s.min_separation = param(call, kParamMinSeparation);
     s.layer_back_faces = param(call, kParamLayerFaces);
     s.outlines = param(call, kParamOutlines);
+    s.thickness = param(call, kParamThickness);
     return s;
 }
 
