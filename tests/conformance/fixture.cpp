@@ -143,8 +143,8 @@ std::vector<antumbra_light> Fixture::batch_lights() const {
 
 std::vector<antumbra_light_type> Fixture::supported_light_types() const {
     std::vector<antumbra_light_type> out;
-    for (antumbra_light_type t : light_types_)
-        if (info_.light_types & ANTUMBRA_LIGHT_BIT(t)) out.push_back(t);
+    for (size_t i = 0; i < one_per_type_; ++i)
+        if (info_.light_types & ANTUMBRA_LIGHT_BIT(light_types_[i])) out.push_back(light_types_[i]);
     return out;
 }
 
