@@ -9,6 +9,7 @@ add_library(antumbra_plugin_support STATIC
     frame_math.cpp
     screen_frame.cpp
     screen_frame_glsl.cpp
+    screen_split.cpp
     scene_geometry.cpp
     render_target.cpp
     second_depth_layer.cpp)

@@ -14,6 +14,20 @@ void main() {
 }
 )";
 
+const char* const kGlslVisibilitySortMain = R"(
+layout(location = 0) out vec4 o_visibility;
+LIGHT_UNIFORM int u_has_map;
+// The technique's: false only where surface_visibility() surely returns 0.
+bool surface_in_reach(ivec2 px, float depth);
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    float depth = scene_depth(px);
+    bool background = is_background(depth);
+    o_visibility = vec4(background ? 1.0 : 0.0, 0.0, 0.0, 1.0);
+    mark_full_shading(!background && surface_in_reach(px, depth));
+}
+)";
+
 const char* const kGlslReceiverOffset = R"(
 // Uniforms that belong to one light: plain uniforms, or (in a batch) globals that main
 // loads from per-light arrays before each light (batch_resolve.hpp).

@@ -6,6 +6,10 @@
 //                        (1 on the background) and leaves the surface to the technique's
 //                        `float surface_visibility(ivec2 px, float depth)`; declares
 //                        u_has_map (0: no map, nothing can shadow)
+//   kGlslVisibilitySortMain  main() of the sort pass of a split resolve (screen_split.hpp):
+//                        writes what needs no map (1 on the background, 0 where the
+//                        technique's surface_in_reach() is false) and marks the rest for
+//                        the full pass; needs kGlslScreenSplit
 //   kGlslReceiverOffset  the screen-pass bias (towards the light, along the normal)
 //   kGlslFilterKernels   none / PCF K x K / Poisson, written against `float
 //                        shadow_tap(vec2 texel_position)`, which a lookup below defines
@@ -30,6 +34,7 @@ using plugin::kUnitSceneDepth;
 using plugin::kUnitSceneNormals;
 
 extern const char* const kGlslVisibilityMain;
+extern const char* const kGlslVisibilitySortMain;
 extern const char* const kGlslReceiverOffset;
 extern const char* const kGlslFilterKernels;
 extern const char* const kGlslLookup2D;

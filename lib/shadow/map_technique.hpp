@@ -91,6 +91,10 @@ protected:
     // file bounds them): then the resolve runs only over the reach's screen rectangle and
     // the rest of the viewport is filled without the map (reach_fill.hpp).
     virtual bool resolve_within_reach() const { return false; }
+    // True when the technique's surface GLSL defines surface_in_reach() (batch_resolve.hpp):
+    // then a single render's resolve with a map is split (screen_split.hpp), and its map
+    // lookups run only on the pixels that test may not rule out.
+    virtual bool resolve_split_by_reach() const { return false; }
     // True when a batch must resolve this light's `map` with the single render's program
     // (over the whole viewport when its reach does not bound it): a map with parts the
     // batch program does not read (a cube's horizon band).
@@ -121,8 +125,12 @@ protected:
         return false;
     }
 
-    // Maps that are layers of one array share its storage: it counts once.
-    uint64_t gpu_memory() const override {
+    // What the technique holds: the cache's maps and the split resolve's depth buffer.
+    uint64_t gpu_memory() const override { return map_memory() + screen_.bytes(); }
+
+    // The cache's maps (what its budget bounds). Maps that are layers of one array share
+    // its storage: it counts once.
+    uint64_t map_memory() const {
         uint64_t bytes = 0;
         std::vector<const void*> counted;
         for (const auto& [id, e] : entries_) {
@@ -231,6 +239,15 @@ protected:
         const GLuint program = screen_.begin(gl(), *call.frame, settings, has_map_, error, resolve_variant());
         if (!program) return ANTUMBRA_ERROR_GL;
         set_resolve_uniforms(program, call, settings);
+        if (has_map_ && resolve_split_by_reach() && plugin::param(call, kParamScreenSplit)) {
+            const GLuint sort = screen_.begin_sort(gl(), *call.frame, settings, has_map_, error, resolve_variant());
+            if (!sort) return ANTUMBRA_ERROR_GL;
+            set_resolve_uniforms(sort, call, settings);
+            if (screen_.finish_split(gl(), *call.frame, sort, program, settings)) {
+                profiler().count_draw(1);  // the sort pass; the caller counts the resolve's
+                return ANTUMBRA_OK;
+            }
+        }
         screen_.finish(gl(), program, settings);
         return ANTUMBRA_OK;
     }
@@ -282,7 +299,7 @@ private:
 
     void enforce_budget() {
         if (budget_ == 0) return;
-        while (!entries_.empty() && gpu_memory() > budget_) {
+        while (!entries_.empty() && map_memory() > budget_) {
             auto lru = entries_.begin();
             for (auto it = entries_.begin(); it != entries_.end(); ++it)
                 if (it->second.last_use < lru->second.last_use) lru = it;
@@ -559,7 +576,7 @@ private:
             profiler().end(gpu_memory());
 
             if (b.light_stats)
-                for (uint32_t i = 0; i < n; ++i) b.light_stats[i].cache_bytes = gpu_memory();
+                for (uint32_t i = 0; i < n; ++i) b.light_stats[i].cache_bytes = map_memory();
             if (b.light_stats && n > 0) b.light_stats[n - 1].evictions = uint32_t(evictions_ - evictions_before);
             if (b.stats) {
                 antumbra_plugin_stats& sum = *b.stats;
@@ -614,7 +631,7 @@ private:
         antumbra_plugin_cache_info info{};
         info.struct_size = sizeof info;
         info.entries = uint32_t(t.entries_.size());
-        info.bytes = t.gpu_memory();
+        info.bytes = t.map_memory();
         info.hits = t.hits_;
         info.misses = t.misses_;
         info.evictions = t.evictions_;

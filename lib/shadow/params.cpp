@@ -104,4 +104,13 @@ antumbra_param_info tile_culling_param() {
                               true);
 }
 
+antumbra_param_info screen_split_param() {
+    return plugin::param_bool(kParamScreenSplit, "screen_split",
+                              "Resolve in two passes: a cheap one writes the pixels the map cannot change (the "
+                              "background, those outside the light's cone and range) and marks the rest in a depth "
+                              "buffer of the plugin's own (2 bytes a pixel), then the filtered lookup runs only "
+                              "where marked, rejected before the fragment shader. The mask is the same either way.",
+                              true);
+}
+
 }  // namespace antumbra::shadow

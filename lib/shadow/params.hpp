@@ -35,6 +35,9 @@ inline constexpr plugin::Param<bool> kParamCasterCulling{11};
 // A map technique whose batch resolves its lights' reach by tiles (tile_light_culling.hpp)
 // declares this one (tile_culling_param()).
 inline constexpr plugin::Param<bool> kParamTileCulling{12};
+// A map technique whose single resolve is split by surface_in_reach() (screen_split.hpp,
+// MapTechniqueOf::resolve_split_by_reach) declares this one (screen_split_param()).
+inline constexpr plugin::Param<bool> kParamScreenSplit{13};
 // Ids from here on are a plugin's own.
 inline constexpr uint32_t kFirstPluginParamId = 100;
 
@@ -66,6 +69,11 @@ antumbra_param_info caster_culling_param();
 // light's reach meets (on by default; the masks are the same either way, off is for
 // comparing its cost: the list is then drawn over the union of the lights' rectangles).
 antumbra_param_info tile_culling_param();
+// "screen_split": a single render's resolve first sorts the pixels its map cannot change
+// (the background, those out of the light's reach), then runs the filtered lookup only on
+// the others (on by default; the mask is the same either way, off is for comparing its
+// cost).
+antumbra_param_info screen_split_param();
 
 // Reads the shared parameters of a call.
 MapSettings read_settings(const antumbra_call& call);

@@ -1,6 +1,7 @@
 #include "shadow/screen_programs.hpp"
 
 #include "plugin/frame_math.hpp"
+#include "plugin/screen_split.hpp"
 #include "shadow/glsl.hpp"
 
 #include "gl/shader.hpp"
@@ -11,16 +12,27 @@ namespace antumbra::shadow {
 
 GLuint ScreenPrograms::get(const GladGLContext& gl, const MapSettings& settings, std::string& error,
                            const char* variant) {
+    return get_with(programs_, kGlslVisibilityMain, gl, settings, error, variant);
+}
+
+GLuint ScreenPrograms::get_sort(const GladGLContext& gl, const MapSettings& settings, std::string& error,
+                                const char* variant) {
+    // Only the sort pass writes depth: the full program must keep its early depth test.
+    return get_with(sort_programs_, std::string(plugin::kGlslScreenSplit) + kGlslVisibilitySortMain, gl, settings,
+                    error, variant);
+}
+
+GLuint ScreenPrograms::get_with(std::map<Key, gl::Program>& programs, const std::string& main, const GladGLContext& gl,
+                                const MapSettings& settings, std::string& error, const char* variant) {
     const int samples = settings.filter == Filter::poisson ? settings.poisson_samples : 0;
-    const auto key = std::make_tuple(int(settings.filter), samples, std::string(variant));
-    auto it = programs_.find(key);
-    if (it != programs_.end()) return it->second.get();
-    const std::string fragment =
-        std::string(plugin::kGlslScreenFrame) + kGlslReceiverOffset + lookup_ + kGlslFilterKernels + kGlslVisibilityMain + surface_;
+    const Key key = std::make_tuple(int(settings.filter), samples, std::string(variant));
+    auto it = programs.find(key);
+    if (it != programs.end()) return it->second.get();
+    const std::string fragment = std::string(plugin::kGlslScreenFrame) + kGlslReceiverOffset + lookup_ + kGlslFilterKernels + main + surface_;
     gl::Program program = build(gl, fragment, filter_defines(settings.filter, samples) + variant, samples, error);
     if (!program) return 0;
     const GLuint name = program.get();
-    programs_.emplace(key, std::move(program));
+    programs.emplace(key, std::move(program));
     return name;
 }
 

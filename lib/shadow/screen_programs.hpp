@@ -25,6 +25,9 @@ public:
     // adds for a kind of map: "" for none) before the sources; 0 with `error` set when it
     // does not build.
     GLuint get(const GladGLContext& gl, const MapSettings& settings, std::string& error, const char* variant = "");
+    // The same program's sort pass (kGlslVisibilitySortMain in place of kGlslVisibilityMain,
+    // screen_split.hpp): the technique's surface GLSL must define surface_in_reach().
+    GLuint get_sort(const GladGLContext& gl, const MapSettings& settings, std::string& error, const char* variant = "");
     // Sets the uniforms the shared GLSL reads from the settings (receiver offset, disc radius).
     static void set_settings(const GladGLContext& gl, GLuint program, const MapSettings& settings);
     // Builds a screen-pass program from its fragment source and defines (filter_defines and
@@ -38,7 +41,11 @@ public:
 private:
     const char* lookup_;
     const char* surface_;
-    std::map<std::tuple<int, int, std::string>, gl::Program> programs_;  // by (filter, Poisson samples, variant)
+    using Key = std::tuple<int, int, std::string>;  // filter, Poisson samples, variant
+    GLuint get_with(std::map<Key, gl::Program>& programs, const std::string& main, const GladGLContext& gl,
+                    const MapSettings& settings, std::string& error, const char* variant);
+    std::map<Key, gl::Program> programs_;
+    std::map<Key, gl::Program> sort_programs_;
     gl::VertexArray empty_vao_;
 };
 

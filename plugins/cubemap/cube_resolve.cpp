@@ -44,6 +44,13 @@ float surface_visibility(ivec2 px, float depth) {
     g_center_ref = length(q) / u_far_distance;
     return clamp(shadow_filter(g_center), 0.0, 1.0);
 }
+
+// False only where surface_visibility() surely returns 0: beyond the range by more than
+// float rounding of the same test (the split resolve's sort pass, screen_split.hpp).
+bool surface_in_reach(ivec2 px, float depth) {
+    vec3 p = (u_view_to_light * vec4(view_position(gl_FragCoord.xy, depth), 1.0)).xyz;
+    return !(u_range > 0.0 && length(p) > u_range * 1.0001);
+}
 )";
 
 const std::vector<shadow::LightUniform> kCubeResolveLightUniforms = {{"float", "u_range"}};

@@ -92,6 +92,7 @@ protected:
     }
     // The resolve returns 0 outside the light's range (cube_resolve.cpp).
     bool resolve_within_reach() const override { return true; }
+    bool resolve_split_by_reach() const override { return true; }
 
     void set_batch_uniforms(GLuint program, const antumbra_call& call, const shadow::MapSettings& settings,
                             int index) override {
@@ -155,6 +156,7 @@ const std::vector<antumbra_param_info>& params() {
             "cleared to no occluder). The mask is the same as with all six faces.",
             true));
         v.push_back(shadow::reach_bound_param());
+        v.push_back(shadow::screen_split_param());
         v.push_back(shadow::caster_culling_param());
         return v;
     }();

@@ -89,6 +89,7 @@ protected:
 
     // The resolve returns 0 outside the light's cone and range (resolve_pass.cpp).
     bool resolve_within_reach() const override { return true; }
+    bool resolve_split_by_reach() const override { return true; }
 
     void draw_map(const antumbra_call& call, const shadow::MapSettings& settings) override {
         map().render(gl(), *call.scene, light_, settings.bias, profiler(), may_cast_.empty() ? nullptr : &may_cast_);
@@ -172,6 +173,7 @@ const std::vector<antumbra_param_info>& params() {
         d.resolution_sweep = kResolutionSweep;
         std::vector<antumbra_param_info> v = shadow::common_params(d);
         v.push_back(shadow::reach_bound_param());
+        v.push_back(shadow::screen_split_param());
         v.push_back(shadow::caster_culling_param());
         v.push_back(shadow::tile_culling_param());
         return v;

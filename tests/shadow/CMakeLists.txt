@@ -3,7 +3,7 @@ antumbra_add_test(antumbra-shadow-tests
     SOURCES harness.cpp analytic.cpp test_shadowmap_bias.cpp test_shadowmap_filter.cpp
             test_shadowmap_spot.cpp test_shadowmap_robust.cpp
             test_cubemap.cpp test_cube_block.cpp test_cube_face_culling.cpp test_shadow_map_export.cpp test_light_cache.cpp
-            test_still_frame.cpp test_reach_bound.cpp test_caster_culling.cpp test_plan_memo.cpp test_layered_maps.cpp
+            test_still_frame.cpp test_reach_bound.cpp test_screen_split.cpp test_caster_culling.cpp test_plan_memo.cpp test_layered_maps.cpp
             test_tile_light_culling.cpp
     LIBRARIES antumbra_host antumbra_shadow antumbra_test_support)
 target_compile_definitions(antumbra-shadow-tests PRIVATE

@@ -124,6 +124,7 @@ Frame render(World& world, Technique& technique, antumbra_light light, const Cam
     f.width = camera.width;
     f.height = camera.height;
     f.stats.struct_size = sizeof f.stats;
+    f.stats.flags = options.stats_flags;
     f.prepare_stats.struct_size = sizeof f.prepare_stats;
     std::optional<antumbra::gl::StateSnapshot> before;
     if (options.check_state) before = antumbra::gl::StateSnapshot::capture(gl, antumbra::gl::StateScope::everything(gl));

@@ -97,6 +97,7 @@ struct RenderOptions {
     bool with_normals = true;          // hand frame.normal_texture to the technique
     bool prepare_first = false;        // call prepare, then render
     bool check_state = false;          // record the GL state the technique's calls changed
+    uint32_t stats_flags = 0;          // antumbra_stats::flags of the render call (ANTUMBRA_STATS_*)
 };
 
 // Draws the G-buffer for `camera`, renders the technique's mask and reads everything back.

@@ -179,7 +179,8 @@ TEST_CASE("six passes skip instances outside a face; the fan-out methods draw ea
     CHECK(face_draws > 6 + 10);
     CHECK(face_draws < 6 * 11);
     CHECK(b.stats.passes[0].draw_calls == 11);
-    CHECK(a.stats.gpu_memory_bytes == 6ull * 1024 * 1024 * 4);
+    // The six faces, and the split resolve's depth buffer over the 64x64 viewport.
+    CHECK(a.stats.gpu_memory_bytes == 6ull * 1024 * 1024 * 4 + 64ull * 64 * 2);
 }
 
 TEST_CASE("a light 0.01 above the ground lights and shadows it like the exact answer", "[cubemap][hard]") {

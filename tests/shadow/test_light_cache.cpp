@@ -94,7 +94,9 @@ TEST_CASE("a budget below one map evicts and renders the unbudgeted masks", "[li
         const Frame got = render(world, tight, world.light(light), camera);
         CHECK(got.stats.cached == 0);
         CHECK(differing(expected, got) == 0);
-        CHECK(got.stats.gpu_memory_bytes == 0);  // evicted after its call
+        // The map evicted after its call; the split resolve's depth buffer (2 bytes a pixel of
+        // the viewport) stays, outside the cache's budget.
+        CHECK(got.stats.gpu_memory_bytes == uint64_t(camera.width) * camera.height * 2);
     }
     const antumbra_cache_info info = cache_info(tight);
     CHECK(info.entries == 0);

@@ -302,7 +302,8 @@ TEST_CASE("near light: the horizon band is drawn only for a light near a receive
         INFO("light " << k.height << (k.tilted ? " above a tilted ground" : " above the ground") << ": "
                       << band_passes(f.stats) << " band passes, " << f.stats.gpu_memory_bytes << " bytes");
         CHECK(band_passes(f.stats) == (k.band ? 4 : 0));
-        CHECK(f.stats.gpu_memory_bytes == kCube + (k.band ? kBand : 0));
+        // And the split resolve's depth buffer, 2 bytes a pixel of the 128x128 viewport.
+        CHECK(f.stats.gpu_memory_bytes == kCube + (k.band ? kBand : 0) + 128ull * 128 * 2);
         for (const std::string& change : f.state_changes) FAIL_CHECK("GL state changed: " << change);
     }
 }

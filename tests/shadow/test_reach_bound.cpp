@@ -165,7 +165,8 @@ TEST_CASE("a resolve bounded by the light's reach writes the unbounded mask bit 
                     t->set("filter", filter).set("resolution", 256);
                     REQUIRE(antumbra_technique_set_culling(t->get(), ANTUMBRA_CULLING_OFF) == ANTUMBRA_OK);
                 }
-                whole.set("reach_bound", 0);
+                // The baseline is the plain full-screen resolve: neither bounded nor split.
+                whole.set("reach_bound", 0).set("screen_split", 0);
                 const Frame a = render(world, bounded, world.light(li), view.camera);
                 const Frame b = render(world, whole, world.light(li), view.camera);
                 REQUIRE(a.visibility.size() == b.visibility.size());

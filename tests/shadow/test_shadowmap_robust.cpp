@@ -206,7 +206,8 @@ TEST_CASE("the map's memory is reported and follows resolution and format", "[sh
                          Case{1024, 1, 1024ull * 1024 * 4}}) {
         t.set("resolution", c.resolution).set("depth_format", c.format);
         const Frame f = render(world, t, world.light(), cam);
-        CHECK(f.stats.gpu_memory_bytes == c.bytes);
+        // The map, and the split resolve's depth buffer over the 64x64 viewport (screen_split.hpp).
+        CHECK(f.stats.gpu_memory_bytes == c.bytes + 64ull * 64 * 2);
         REQUIRE(f.stats.pass_count == 2);
         CHECK(std::string(f.stats.passes[0].name) == "shadow_map");
         CHECK(f.stats.passes[0].draw_calls == 3);  // ground, cow, torus
