@@ -108,7 +108,7 @@ protected:
 
     uint64_t gpu_memory() const override {
         return maps_.memory_bytes() + accumulator_.bytes() + volume_samples_.gpu_bytes() + layer_buffer_.gpu_bytes() +
-               unsure_.gpu_bytes();
+               unsure_.gpu_bytes() + resolve_.gpu_bytes();
     }
 
 private:
@@ -355,7 +355,7 @@ private:
         if (range.has_maps) maps_.bind_for_lookup(gl(), shadow::kUnitShadowArray);
         profiler().begin_pass(pass);
         const bool ok = resolve_.draw(gl(), call, settings_, range, reach_, may_cast_, error, &unsure_);
-        profiler().count_draw(1);
+        for (int i = 0; i < resolve_.draws(); ++i) profiler().count_draw(1);
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
         return ANTUMBRA_OK;

@@ -24,16 +24,10 @@ float sphere_estimate(vec4 s) {
 
 )";
 
-const char* const kResolveMain = R"(
-layout(location = 0) out vec4 o_result;
-uniform int u_first_layer;
-uniform int u_layer_count;
-uniform float u_total_samples;
+// What both the resolve and its sort pass read of the light.
+const char* const kGlslLightConditions = R"(
 uniform int u_sphere;         // the denominator is the samples facing the pixel
-uniform int u_has_maps;
-uniform int u_accumulate;
 uniform float u_range;        // 0 = unlimited
-uniform int u_coarse;         // adaptive: layers of the coarse estimate, 0 = off
 uniform vec4 u_light_ball;    // view space: the light's centre, and the radius holding it
 uniform vec3 u_light_normal;  // view space, rect and disc: the side they emit to
 
@@ -47,6 +41,17 @@ bool sees_whole_light(vec3 p, vec3 n) {
     if (!(dot(n, v) > R + margin)) return false;
     return u_range <= 0.0 || L + R < u_range - margin;
 }
+)";
+
+const char* const kResolveMain = R"(
+layout(location = 0) out vec4 o_result;
+uniform int u_first_layer;
+uniform int u_layer_count;
+uniform float u_total_samples;
+uniform int u_has_maps;
+uniform int u_accumulate;
+uniform int u_coarse;         // adaptive: layers of the coarse estimate, 0 = off
+
 
 vec4 row(mat4 m, int r) { return vec4(m[0][r], m[1][r], m[2][r], m[3][r]); }
 
@@ -140,6 +145,36 @@ void main() {
 }
 )";
 
+// The sort pass of a split resolve (plugin/screen_split.hpp), stages whole and classify
+// without accumulation: the pixels kResolveMain decides before its sample loop get the
+// same value here (the background, a whole light seen out of every caster's reach, the back
+// of a rect or disc); the rest are marked for kResolveMain. On llvmpipe the loop costs its
+// every layer's lookups at each pixel the pass covers, whatever the pixel takes.
+const char* const kSortMain = R"(
+layout(location = 0) out vec4 o_result;
+uniform int u_has_maps;
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+#if STAGE == 1
+    set_unsure(px, 0u);
+#endif
+    float depth = scene_depth(px);
+    bool full = false;
+    float value = 1.0;
+    if (!is_background(depth)) {
+        vec3 p = view_position(gl_FragCoord.xy, depth);
+        vec3 n = geometric_normal(px, p);
+        bool read_maps = u_has_maps != 0 && in_casters_reach(p);
+        if (read_maps || !sees_whole_light(p, n)) {
+            value = 0.0;
+            full = u_sphere != 0 || dot(u_light_normal, p - u_light_ball.xyz) > 0.0;
+        }
+    }
+    o_result = vec4(value, 0.0, 0.0, 1.0);
+    mark_full_shading(full);
+}
+)";
+
 const char* const kNormalizeMain = R"(
 layout(binding = 4) uniform sampler2D u_accumulated;
 layout(location = 0) out vec4 o_visibility;
@@ -169,51 +204,78 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
                    std::string& error, UnsureRegionBuffer* unsure) {
     using plugin::set_uniform;
     const int stage = int(range.stage);
+    const bool adaptive = range.stage != ResolveRange::Stage::whole;
+    const std::string shared = std::string(plugin::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
+                               shadow::kGlslLookupArray + shadow::kGlslCasterReach + kGlslSphereEstimate +
+                               (adaptive ? kGlslUnsureRegion : "") + kGlslLightConditions;
+    const std::string defines =
+        "#define STAGE " + std::to_string(stage) + "\n" + (adaptive ? unsure_region_defines() : std::string());
     gl::Program& built = resolve_[stage];
     if (!built) {
-        const bool adaptive = range.stage != ResolveRange::Stage::whole;
-        const std::string fragment = std::string(plugin::kGlslScreenFrame) + shadow::kGlslReceiverOffset +
-                                     shadow::kGlslLookupArray + shadow::kGlslCasterReach + kGlslSphereEstimate +
-                                     (adaptive ? kGlslUnsureRegion : "") + kResolveMain;
         // The refinement draws the flagged tiles only (unsure_region.hpp), the rest the screen.
         const std::string vertex = range.stage == ResolveRange::Stage::refine
                                        ? std::string(kGlslUnsureRegion) + kGlslUnsureTileVertex
                                        : std::string(gl::kFullscreenVertexShader);
-        built = gl::build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}},
-                                  "#define STAGE " + std::to_string(stage) + "\n" +
-                                      (adaptive ? unsure_region_defines() : std::string()),
-                                  error);
+        built = gl::build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, shared + kResolveMain}},
+                                  defines, error);
         if (!built) return false;
     }
-    const GLuint program = built.get();
-    gl.UseProgram(program);
-    frame_.bind(gl, program, *call.frame);
+    // Whole and classify without accumulation are split (plugin/screen_split.hpp): the
+    // pixels decided before the sample loop never run it.
+    const bool split = !range.accumulate && range.stage != ResolveRange::Stage::refine;
+    if (split && !sort_[stage]) {
+        sort_[stage] = gl::build_program(gl,
+                                         {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
+                                          {GL_FRAGMENT_SHADER, shared + plugin::kGlslScreenSplit + kSortMain}},
+                                         defines, error);
+        if (!sort_[stage]) return false;
+    }
     const shadow::ReceiverOffset offset = shadow::receiver_offset(settings.bias);
-    set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
-    set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);
-    set_uniform(gl, program, "u_map_resolution", double(settings.resolution));
-    set_uniform(gl, program, "u_first_layer", range.first_layer);
-    set_uniform(gl, program, "u_layer_count", range.layer_count);
-    set_uniform(gl, program, "u_total_samples", double(range.total_samples));
-    set_uniform(gl, program, "u_sphere", call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE ? 1 : 0);
-    set_uniform(gl, program, "u_has_maps", range.has_maps ? 1 : 0);
-    set_uniform(gl, program, "u_accumulate", range.accumulate ? 1 : 0);
-    set_uniform(gl, program, "u_range", call.light->desc.range);
-    set_uniform(gl, program, "u_coarse",
-                range.accumulate || range.stage == ResolveRange::Stage::refine ? 0 : range.coarse);
-    if (range.stage != ResolveRange::Stage::whole) set_unsure_uniforms(gl, program, call.frame->viewport);
     const shadow::AreaLight light = shadow::AreaLight::from(call.light->desc);
     const glm::dmat4 view = plugin::to_dmat4(call.frame->view);
     const glm::dvec3 centre = glm::dvec3(view * glm::dvec4(light.centre, 1.0));
-    const GLint ball = gl.GetUniformLocation(program, "u_light_ball");
-    gl.ProgramUniform4f(program, ball, float(centre.x), float(centre.y), float(centre.z), float(light.extent() * 1.0001));
-    set_uniform(gl, program, "u_light_normal", glm::dmat3(view) * light.normal);
-    if (range.has_maps)
-        shadow::set_caster_reach(gl, program, *call.scene, may_cast, reach, plugin::to_dmat4(call.frame->view));
-    if (range.stage == ResolveRange::Stage::refine)
+    auto set_uniforms = [&](GLuint program) {
+        frame_.bind(gl, program, *call.frame);
+        set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
+        set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);
+        set_uniform(gl, program, "u_map_resolution", double(settings.resolution));
+        set_uniform(gl, program, "u_first_layer", range.first_layer);
+        set_uniform(gl, program, "u_layer_count", range.layer_count);
+        set_uniform(gl, program, "u_total_samples", double(range.total_samples));
+        set_uniform(gl, program, "u_sphere", call.light->desc.type == ANTUMBRA_LIGHT_AREA_SPHERE ? 1 : 0);
+        set_uniform(gl, program, "u_has_maps", range.has_maps ? 1 : 0);
+        set_uniform(gl, program, "u_accumulate", range.accumulate ? 1 : 0);
+        set_uniform(gl, program, "u_range", call.light->desc.range);
+        set_uniform(gl, program, "u_coarse",
+                    range.accumulate || range.stage == ResolveRange::Stage::refine ? 0 : range.coarse);
+        if (range.stage != ResolveRange::Stage::whole) set_unsure_uniforms(gl, program, call.frame->viewport);
+        const GLint ball = gl.GetUniformLocation(program, "u_light_ball");
+        gl.ProgramUniform4f(program, ball, float(centre.x), float(centre.y), float(centre.z),
+                            float(light.extent() * 1.0001));
+        set_uniform(gl, program, "u_light_normal", glm::dmat3(view) * light.normal);
+        if (range.has_maps) shadow::set_caster_reach(gl, program, *call.scene, may_cast, reach, view);
+    };
+    const GLuint program = built.get();
+    set_uniforms(program);
+    draws_ = 1;
+    if (range.stage == ResolveRange::Stage::refine) {
+        gl.UseProgram(program);
         unsure->draw_flagged_tiles(gl);
-    else
+        return true;
+    }
+    const bool sorted = split && split_.begin_sort(gl, *call.frame);
+    if (sorted) {
+        set_uniforms(sort_[stage].get());
+        gl.UseProgram(sort_[stage].get());
         draw_fullscreen(gl);
+        // The classify pass writes the pixel flags the sort pass cleared.
+        if (range.stage == ResolveRange::Stage::classify) gl.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        split_.begin_full(gl);
+        draws_ = 2;
+    }
+    gl.UseProgram(program);
+    draw_fullscreen(gl);
+    if (sorted) split_.end(gl);
     return true;
 }
 

@@ -9,6 +9,7 @@
 #include "shadow/caster_spheres.hpp"
 #include "shadow/params.hpp"
 #include "plugin/screen_frame.hpp"
+#include "plugin/screen_split.hpp"
 
 #include "gl/objects.hpp"
 
@@ -53,6 +54,10 @@ public:
     bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
               const ResolveRange& range, const shadow::CasterReach& reach, const std::vector<bool>& may_cast,
               std::string& error, UnsureRegionBuffer* unsure = nullptr);
+    // Draws the last draw() issued (2 when split).
+    int draws() const { return draws_; }
+    // GPU memory of the split resolve's depth buffer (plugin/screen_split.hpp).
+    uint64_t gpu_bytes() const { return split_.bytes(); }
     // The last pass of accumulation: reads `accumulated` (RGBA32F sums) and writes the fraction
     // (1 on the background).
     bool normalize(const GladGLContext& gl, const antumbra_call& call, GLuint accumulated, int total_samples,
@@ -62,6 +67,9 @@ private:
     void draw_fullscreen(const GladGLContext& gl);
 
     gl::Program resolve_[3];  // per Stage
+    gl::Program sort_[2];     // the split's sort pass, stages whole and classify
+    plugin::ScreenSplit split_;
+    int draws_ = 0;
     gl::Program normalize_;
     gl::VertexArray empty_vao_;
     plugin::ScreenFrame frame_;
