@@ -70,13 +70,13 @@ protected:
         reach.offset_per_distance =
             (offset.towards_light + offset.along_normal) * 2.0 * layer_.light.tan_half / settings_.resolution;
         const bool ok = resolve_.draw(gl(), call, settings_, pcss, has_map_, reach, may_cast_, error);
-        profiler().count_draw(1);
+        for (int i = 0; i < resolve_.draws(); ++i) profiler().count_draw(1);
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
         return ANTUMBRA_OK;
     }
 
-    uint64_t gpu_memory() const override { return map_.memory_bytes() + layers_.gpu_bytes(); }
+    uint64_t gpu_memory() const override { return map_.memory_bytes() + layers_.gpu_bytes() + resolve_.gpu_bytes(); }
 
 private:
     antumbra_status update_map(const antumbra_call& call) {

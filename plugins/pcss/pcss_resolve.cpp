@@ -55,20 +55,34 @@ float tap_reference(vec2 texel) {
     return g_receiver.z + ((reversed ? delta : -delta) > 0.0 ? delta : 0.0);
 }
 
-float visibility() {
-    ivec2 px = ivec2(gl_FragCoord.xy);
+// What the pixel's visibility is before any map read: false with `value` set where that
+// decides it (the background, the back of the light, beyond its range, out of every
+// caster's reach), true where the blocker search must run. Shared by the resolve and its
+// sort pass (plugin/screen_split.hpp), so both decide alike.
+bool needs_search(ivec2 px, out float value, out vec3 p, out vec3 n, out vec3 d, out float dist) {
     float depth = scene_depth(px);
-    if (is_background(depth)) return 1.0;
-    vec3 p = view_position(gl_FragCoord.xy, depth);
-    vec3 n = geometric_normal(px, p);
-    vec3 d = p - u_light_centre;
-    float dist = length(d);
-    if (u_one_sided != 0 && !(dot(u_light_normal, d) > 0.0)) return 0.0;
-    if (!(dot(n, d) < 0.0)) return 0.0;
-    if (u_range > 0.0 && dist > u_range) return 0.0;
+    value = 1.0;
+    p = vec3(0.0); n = vec3(0.0); d = vec3(0.0); dist = 0.0;
+    if (is_background(depth)) return false;
+    p = view_position(gl_FragCoord.xy, depth);
+    n = geometric_normal(px, p);
+    d = p - u_light_centre;
+    dist = length(d);
+    value = 0.0;
+    if (u_one_sided != 0 && !(dot(u_light_normal, d) > 0.0)) return false;
+    if (!(dot(n, d) < 0.0)) return false;
+    if (u_range > 0.0 && dist > u_range) return false;
     // Out of every drawn caster's reach nothing can block: no search (it finds none, or
     // only the map's own acne).
-    if (u_has_map == 0 || !in_casters_reach(p)) return 1.0;
+    value = 1.0;
+    return u_has_map != 0 && in_casters_reach(p);
+}
+
+float visibility() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    float value, dist;
+    vec3 p, n, d;
+    if (!needs_search(px, value, p, n, d, dist)) return value;
     vec3 to_light = -d / dist;
     vec4 c = layer_clip(0, p);
     float texel = layer_texel_world(0, c);
@@ -109,7 +123,17 @@ float visibility() {
     return sum / float(FILTER_SAMPLES);
 }
 
+#ifdef PCSS_SORT
+void main() {
+    float value, dist;
+    vec3 p, n, d;
+    bool full = needs_search(ivec2(gl_FragCoord.xy), value, p, n, d, dist);
+    o_visibility = vec4(value, 0.0, 0.0, 1.0);
+    mark_full_shading(full);
+}
+#else
 void main() { o_visibility = vec4(clamp(visibility(), 0.0, 1.0), 0.0, 0.0, 1.0); }
+#endif
 )";
 
 
@@ -126,7 +150,16 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
                                      shadow::kGlslLookupArray + shadow::kGlslCasterReach + kPcssMain;
         program_ = gl::build_program(
             gl, {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader}, {GL_FRAGMENT_SHADER, fragment}}, defines, error);
-        if (!program_) return false;
+        // The sort pass of the split (plugin/screen_split.hpp): only it writes depth.
+        sort_ = gl::build_program(gl,
+                                  {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
+                                   {GL_FRAGMENT_SHADER, std::string(plugin::kGlslScreenSplit) + fragment}},
+                                  defines + "#define PCSS_SORT 1\n", error);
+        if (!program_ || !sort_) {
+            program_ = {};
+            sort_ = {};
+            return false;
+        }
         const GLuint p = program_.get();
         const std::vector<glm::vec2> blocker = shadow::poisson_disc(pcss.blocker_samples);
         const std::vector<glm::vec2> filter = shadow::poisson_disc(pcss.filter_samples);
@@ -137,30 +170,43 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
         program_samples_[0] = pcss.blocker_samples;
         program_samples_[1] = pcss.filter_samples;
     }
-    const GLuint program = program_.get();
-    gl.UseProgram(program);
-    frame_.bind(gl, program, *call.frame);
     const antumbra_plugin_light_desc& desc = call.light->desc;
     const shadow::AreaLight light = shadow::AreaLight::from(desc);
     const glm::dmat4 view = plugin::to_dmat4(call.frame->view);
     const shadow::ReceiverOffset offset = shadow::receiver_offset(map.bias);
-    set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
-    set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);
-    set_uniform(gl, program, "u_map_resolution", double(map.resolution));
-    set_uniform(gl, program, "u_has_map", has_map ? 1 : 0);
-    set_uniform(gl, program, "u_one_sided", desc.type == ANTUMBRA_LIGHT_AREA_SPHERE ? 0 : 1);
-    set_uniform(gl, program, "u_light_centre", glm::dvec3(view * glm::dvec4(light.centre, 1.0)));
-    set_uniform(gl, program, "u_light_normal", glm::dmat3(view) * light.normal);
     // One scalar size: the radius of the disc of the same area for a rect.
     const double radius = desc.type == ANTUMBRA_LIGHT_AREA_RECT ? std::sqrt(light.width * light.height / 3.14159265358979)
                                                                 : light.radius;
-    set_uniform(gl, program, "u_light_radius", radius);
-    set_uniform(gl, program, "u_range", desc.range);
-    set_uniform(gl, program, "u_max_filter_texels", pcss.max_filter_texels);
-    if (has_map) shadow::set_caster_reach(gl, program, *call.scene, may_cast, reach, view);
+    auto set_uniforms = [&](GLuint program) {
+        frame_.bind(gl, program, *call.frame);
+        set_uniform(gl, program, "u_offset_towards_light", offset.towards_light);
+        set_uniform(gl, program, "u_offset_along_normal", offset.along_normal);
+        set_uniform(gl, program, "u_map_resolution", double(map.resolution));
+        set_uniform(gl, program, "u_has_map", has_map ? 1 : 0);
+        set_uniform(gl, program, "u_one_sided", desc.type == ANTUMBRA_LIGHT_AREA_SPHERE ? 0 : 1);
+        set_uniform(gl, program, "u_light_centre", glm::dvec3(view * glm::dvec4(light.centre, 1.0)));
+        set_uniform(gl, program, "u_light_normal", glm::dmat3(view) * light.normal);
+        set_uniform(gl, program, "u_light_radius", radius);
+        set_uniform(gl, program, "u_range", desc.range);
+        set_uniform(gl, program, "u_max_filter_texels", pcss.max_filter_texels);
+        if (has_map) shadow::set_caster_reach(gl, program, *call.scene, may_cast, reach, view);
+    };
     if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
     gl.BindVertexArray(empty_vao_.get());
+    // Without a map nothing is searched: one pass.
+    const bool sorted = has_map && split_.begin_sort(gl, *call.frame);
+    draws_ = 1;
+    if (sorted) {
+        set_uniforms(sort_.get());
+        gl.UseProgram(sort_.get());
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
+        split_.begin_full(gl);
+        draws_ = 2;
+    }
+    set_uniforms(program_.get());
+    gl.UseProgram(program_.get());
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    if (sorted) split_.end(gl);
     return true;
 }
 

@@ -9,6 +9,7 @@
 #include "shadow/caster_spheres.hpp"
 #include "shadow/params.hpp"
 #include "plugin/screen_frame.hpp"
+#include "plugin/screen_split.hpp"
 
 #include "gl/objects.hpp"
 
@@ -34,9 +35,17 @@ public:
     bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& map,
               const PcssSettings& pcss, bool has_map, const shadow::CasterReach& reach,
               const std::vector<bool>& may_cast, std::string& error);
+    // Draws the last draw() issued: 2 when split (plugin/screen_split.hpp: a sort pass
+    // writes the pixels decided before the blocker search), else 1.
+    int draws() const { return draws_; }
+    // GPU memory of the split's depth buffer.
+    uint64_t gpu_bytes() const { return split_.bytes(); }
 
 private:
     gl::Program program_;
+    gl::Program sort_;
+    plugin::ScreenSplit split_;
+    int draws_ = 0;
     int program_samples_[2] = {0, 0};
     gl::VertexArray empty_vao_;
     plugin::ScreenFrame frame_;
