@@ -431,6 +431,7 @@ const std::vector<antumbra_param_info>& params() {
         // Resolution is not swept: the benchmark's full sweep covers samples x pattern x
         // adaptive, the axes of the error-vs-cost curve.
         std::vector<antumbra_param_info> all = shadow::area_map_params(d);
+        all.push_back(shadow::screen_split_param());
         using namespace antumbra::plugin;
         all.push_back(param_int(kParamSamples, "samples",
                                 "Point samples on the light, each with its own shadow map (layers of one array).", 1,

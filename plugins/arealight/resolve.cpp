@@ -222,7 +222,8 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     }
     // Whole and classify without accumulation are split (plugin/screen_split.hpp): the
     // pixels decided before the sample loop never run it.
-    const bool split = !range.accumulate && range.stage != ResolveRange::Stage::refine;
+    const bool split = !range.accumulate && range.stage != ResolveRange::Stage::refine &&
+                       plugin::param(call, shadow::kParamScreenSplit);
     if (split && !sort_[stage]) {
         sort_[stage] = gl::build_program(gl,
                                          {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},

@@ -129,6 +129,7 @@ const std::vector<antumbra_param_info>& params() {
         d.resolution = 1024;
         d.resolution_sweep = kResolutionSweep;
         std::vector<antumbra_param_info> all = shadow::area_map_params(d);
+        all.push_back(shadow::screen_split_param());
         using namespace antumbra::plugin;
         const pcss::PcssSettings def;
         all.push_back(param_int(kParamBlockerSamples, "blocker_samples",

@@ -194,7 +194,7 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     if (!empty_vao_) empty_vao_ = gl::make_vertex_array(gl);
     gl.BindVertexArray(empty_vao_.get());
     // Without a map nothing is searched: one pass.
-    const bool sorted = has_map && split_.begin_sort(gl, *call.frame);
+    const bool sorted = has_map && plugin::param(call, shadow::kParamScreenSplit) && split_.begin_sort(gl, *call.frame);
     draws_ = 1;
     if (sorted) {
         set_uniforms(sort_.get());

@@ -5,7 +5,7 @@ if(TARGET antumbra_host_reference)
         SOURCES ${PROJECT_SOURCE_DIR}/tests/shadow/harness.cpp ${PROJECT_SOURCE_DIR}/tests/shadow/scenes.cpp
                 ${PROJECT_SOURCE_DIR}/tests/shadow/raster_surfaces.cpp
                 soft_compare.cpp test_arealight.cpp test_batch_determinism.cpp test_adaptive_viewport.cpp
-                test_caster_cull.cpp test_grazing_faces.cpp
+                test_caster_cull.cpp test_grazing_faces.cpp test_screen_split.cpp
         LIBRARIES antumbra_host_reference antumbra_shadow antumbra_test_support)
     target_include_directories(antumbra-arealight-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/shadow)
     target_compile_definitions(antumbra-arealight-tests PRIVATE
