@@ -145,8 +145,8 @@ void main() {
 }
 )";
 
-// The sort pass of a split resolve (plugin/screen_split.hpp), stages whole and classify
-// without accumulation: the pixels kResolveMain decides before its sample loop get the
+// The sort pass of a split resolve (plugin/screen_split.hpp), the whole stage without
+// accumulation: the pixels kResolveMain decides before its sample loop get the
 // same value here (the background, a whole light seen out of every caster's reach, the back
 // of a rect or disc); the rest are marked for kResolveMain. On llvmpipe the loop costs its
 // every layer's lookups at each pixel the pass covers, whatever the pixel takes.
@@ -155,9 +155,6 @@ layout(location = 0) out vec4 o_result;
 uniform int u_has_maps;
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
-#if STAGE == 1
-    set_unsure(px, 0u);
-#endif
     float depth = scene_depth(px);
     bool full = false;
     float value = 1.0;
@@ -220,16 +217,18 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
                                   defines, error);
         if (!built) return false;
     }
-    // Whole and classify without accumulation are split (plugin/screen_split.hpp): the
-    // pixels decided before the sample loop never run it.
-    const bool split = !range.accumulate && range.stage != ResolveRange::Stage::refine &&
+    // The whole resolve without accumulation is split (plugin/screen_split.hpp): the pixels
+    // decided before the sample loop never run it. Adaptive's classify is not: its sort
+    // pass would clear the pixel flags and need a storage barrier before the classify
+    // draw, and measured slower (docs/screen_pass.md).
+    const bool split = !range.accumulate && range.stage == ResolveRange::Stage::whole &&
                        plugin::param(call, shadow::kParamScreenSplit);
-    if (split && !sort_[stage]) {
-        sort_[stage] = gl::build_program(gl,
+    if (split && !sort_) {
+        sort_ = gl::build_program(gl,
                                          {{GL_VERTEX_SHADER, gl::kFullscreenVertexShader},
                                           {GL_FRAGMENT_SHADER, shared + plugin::kGlslScreenSplit + kSortMain}},
                                          defines, error);
-        if (!sort_[stage]) return false;
+        if (!sort_) return false;
     }
     const shadow::ReceiverOffset offset = shadow::receiver_offset(settings.bias);
     const shadow::AreaLight light = shadow::AreaLight::from(call.light->desc);
@@ -266,11 +265,9 @@ bool Resolve::draw(const GladGLContext& gl, const antumbra_call& call, const sha
     }
     const bool sorted = split && split_.begin_sort(gl, *call.frame);
     if (sorted) {
-        set_uniforms(sort_[stage].get());
-        gl.UseProgram(sort_[stage].get());
+        set_uniforms(sort_.get());
+        gl.UseProgram(sort_.get());
         draw_fullscreen(gl);
-        // The classify pass writes the pixel flags the sort pass cleared.
-        if (range.stage == ResolveRange::Stage::classify) gl.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         split_.begin_full(gl);
         draws_ = 2;
     }

@@ -67,7 +67,7 @@ private:
     void draw_fullscreen(const GladGLContext& gl);
 
     gl::Program resolve_[3];  // per Stage
-    gl::Program sort_[2];     // the split's sort pass, stages whole and classify
+    gl::Program sort_;        // the split's sort pass (stage whole)
     plugin::ScreenSplit split_;
     int draws_ = 0;
     gl::Program normalize_;

@@ -2,9 +2,9 @@
 // what each resolve decides before reading its maps (the background, a light seen whole
 // out of every caster's reach, the back of a rect or disc, beyond the range) and the
 // resolve runs only on the other pixels. The mask must be the unsplit one bit for bit
-// (screen_split 0): arealight fixed and adaptive (whose classify pass is split and whose
-// refinement reads the pixel flags the sort pass cleared), pcss, for rect, disc and sphere
-// lights, with and without host normals; the host's GL state is unchanged.
+// (screen_split 0): arealight fixed, and adaptive (not split: its classify pass runs
+// whole, and the parameter must not change it either), pcss, for rect, disc and sphere
+// lights, with and without range and host normals; the host's GL state is unchanged.
 #include "harness.hpp"
 #include "scenes.hpp"
 
@@ -76,6 +76,7 @@ TEST_CASE("arealight and pcss split resolves write the unsplit masks bit for bit
             }
         }
     }
-    // The test means something: the split ran (one sort draw more) in most configurations.
-    CHECK(split_draws_seen > 24);
+    // The test means something: the split ran (one sort draw more) wherever it applies,
+    // arealight fixed and pcss (24 renders; pcss without a map is not split).
+    CHECK(split_draws_seen >= 20);
 }
