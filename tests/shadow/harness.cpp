@@ -268,4 +268,19 @@ void save_mask(const std::string& name, const Frame& frame) {
     antumbra::host::write_png_gray(std::string(dir) + "/" + name + ".png", frame.width, frame.height, frame.visibility);
 }
 
+uint32_t pass_draws(const Frame& f, const char* name) {
+    for (uint32_t p = 0; p < f.stats.pass_count && p < ANTUMBRA_MAX_PASSES; ++p)
+        if (std::string(f.stats.passes[p].name) == name) return f.stats.passes[p].draw_calls;
+    return 0;
+}
+
+Scene ground_with_three_boxes() {
+    Scene s;
+    s.add_instance(s.add_mesh(antumbra::host::make_plane(6.0, 6)), glm::dmat4(1.0), glm::vec3(0.8f), "ground");
+    const uint32_t box = s.add_mesh(antumbra::host::make_box({0.3, 0.3, 0.3}));
+    for (const glm::dvec3& at : {glm::dvec3(0.0, 0.3, 0.0), glm::dvec3(2.5, 0.3, 1.0), glm::dvec3(-2.0, 0.3, -2.5)})
+        s.add_instance(box, glm::translate(glm::dmat4(1.0), at), glm::vec3(0.7f), "box");
+    return s;
+}
+
 }  // namespace shadowtest

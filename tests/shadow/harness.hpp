@@ -100,6 +100,13 @@ struct RenderOptions {
     uint32_t stats_flags = 0;          // antumbra_stats::flags of the render call (ANTUMBRA_STATS_*)
 };
 
+// A 6 x 6 ground (6 x 6 quads) with three 0.6 boxes standing on it at (0, 0), (2.5, 1) and
+// (-2, -2.5), no lights: the reach-bound and split-resolve tests add their own.
+Scene ground_with_three_boxes();
+
+// The draw calls of the statistics pass named `name` in `f` (0 when there is none).
+uint32_t pass_draws(const Frame& f, const char* name);
+
 // Draws the G-buffer for `camera`, renders the technique's mask and reads everything back.
 // Throws with the library's message when a call fails.
 Frame render(World& world, Technique& technique, antumbra_light light, const Camera& camera,

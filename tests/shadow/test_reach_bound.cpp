@@ -56,18 +56,10 @@ bool inside(const PixelRect& r, std::pair<int, int> px) {
     return px.first >= r.x && px.first < r.x + r.width && px.second >= r.y && px.second < r.y + r.height;
 }
 
-uint32_t resolve_draws(const Frame& f) {
-    for (uint32_t p = 0; p < f.stats.pass_count && p < ANTUMBRA_MAX_PASSES; ++p)
-        if (std::string(f.stats.passes[p].name) == "resolve") return f.stats.passes[p].draw_calls;
-    return 0;
-}
+uint32_t resolve_draws(const Frame& f) { return pass_draws(f, "resolve"); }
 
 Scene reach_scene() {
-    Scene s;
-    s.add_instance(s.add_mesh(antumbra::host::make_plane(6.0, 6)), glm::dmat4(1.0), glm::vec3(0.8f), "ground");
-    const uint32_t box = s.add_mesh(antumbra::host::make_box({0.3, 0.3, 0.3}));
-    for (const glm::dvec3& at : {glm::dvec3(0.0, 0.3, 0.0), glm::dvec3(2.5, 0.3, 1.0), glm::dvec3(-2.0, 0.3, -2.5)})
-        s.add_instance(box, glm::translate(glm::dmat4(1.0), at), glm::vec3(0.7f), "box");
+    Scene s = ground_with_three_boxes();
     // Spots aimed at the boxes, ranges short of the whole ground; one wide, one whose range
     // ends inside the ground plane's lit disc.
     s.lights.push_back(spot_light({0.8, 2.2, 0.6}, {0.0, 0.0, 0.0}, 0.45, 3.5));
