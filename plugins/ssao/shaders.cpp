@@ -335,19 +335,143 @@ float disc_occlusion(vec3 p, vec3 n, vec2 centre, float noise) {
     return 1.0 - 2.0 * occlusion / max(counted, 1.0);
 }
 
+#if HALO >= 2
+// The visibility bitmask (Therrien et al. 2023, "Screen Space Indirect Lighting with
+// Visibility Bitmasks"): a slice's hemisphere about the projected normal is cut into 32
+// sectors of equal cosine-weighted measure (the bounds are GTAO's analytic inner integral,
+// so a sector stands for one 32nd of the open slice's accessibility), and each step marks
+// the sectors that the surface it finds covers within the radius, from its front point to
+// its back. A horizon maximum instead closes every direction below the highest step, which
+// takes the open space under an overhang (the torus's underside, a figure's belly) as
+// occluded where the reference (binary visibility within r) counts it open.
+uniform float u_thickness;          // the solid's depth behind a surface without known back faces, view units
+const int kSectors = 32;
+
+struct Slice {
+    vec3 v, ortho;        // the view vector, and the slice's direction perpendicular to it
+    float n, cos_n, sin_n;
+    float start, total;   // the measure at the hemisphere's edge n - pi/2, and the open slice's
+};
+
+// atan(y, x) within 1e-5 rad, in a few multiplies (a sector is 0.1 rad wide). With the
+// library's atan and cos per sector position, and the arc to the previous step clipped
+// on its own, horizon range_discard at 4 samples cost 2.89x none on llvmpipe; with this,
+// cos(2h - n) from the direction's components and each step's front position reused,
+// 1.97x (docs/ssao.md, "Session 7").
+float fast_atan2(float y, float x) {
+    float ax = abs(x), ay = abs(y);
+    float a = min(ax, ay) / max(max(ax, ay), 1e-30);
+    float s = a * a;
+    float r = ((-0.0464964749 * s + 0.15931422) * s - 0.327622764) * s * a + a;
+    if (ay > ax) r = 0.5 * kPi - r;
+    if (x < 0.0) r = kPi - r;
+    return y < 0.0 ? -r : r;
+}
+
+// Where direction d (from p, in the slice plane) falls in the slice's sectors: 0 at the
+// hemisphere's edge n - pi/2, 1 at n + pi/2, in equal steps of cosine-weighted measure.
+// The measure from the view vector to the signed angle h (positive towards `ortho`) is
+// GTAO's inner integral of cos(h - n) |sin h|, sign(h) (cos n - cos(2h - n) + 2 h sin n) / 4,
+// with cos(2h - n) taken from d's components instead of from h.
+float sector_position(vec3 d, Slice sl) {
+    float y = dot(d, sl.ortho), x = dot(d, sl.v);
+    float h = fast_atan2(y, x);
+    if (h <= sl.n - 0.5 * kPi) return 0.0;
+    if (h >= sl.n + 0.5 * kPi) return 1.0;
+    float cos_2h_n = ((x * x - y * y) * sl.cos_n + 2.0 * x * y * sl.sin_n) / max(x * x + y * y, 1e-30);
+    float measure = sign(h) * 0.25 * (sl.cos_n - cos_2h_n + 2.0 * h * sl.sin_n);
+    return (measure - sl.start) / sl.total;
+}
+
+// The sectors between positions u0 and u1. The ends are rounded to the nearest sector
+// boundary, so an end on the hemisphere's edge (a plane's own steps) marks nothing.
+uint sectors_between(float u0, float u1) {
+    ivec2 bit = clamp(ivec2(floor(vec2(min(u0, u1), max(u0, u1)) * float(kSectors) + 0.5)), ivec2(0), ivec2(kSectors));
+    uint below_hi = bit.y >= kSectors ? 0xFFFFFFFFu : (1u << uint(bit.y)) - 1u;
+    uint below_lo = bit.x >= kSectors ? 0xFFFFFFFFu : (1u << uint(bit.x)) - 1u;
+    return below_hi & ~below_lo;
+}
+
+// The sectors covered by the segment a..b (on one eye ray) where it lies within the
+// radius of p, and the sector position of a (`front`; meaningful when a is in reach).
+// Along a line the angle seen from p is monotonic, so the covered arc is the one between
+// the ends of the part inside the sphere.
+uint covered_sectors(vec3 a, vec3 b, vec3 p, Slice sl, out float front) {
+    vec3 d = b - a, m = a - p;
+    float dd = max(dot(d, d), 1e-30), md = dot(m, d);
+    float disc = md * md - dd * (dot(m, m) - u_radius * u_radius);
+    float root = sqrt(max(disc, 0.0));
+    float t0 = max((-md - root) / dd, 0.0), t1 = min((-md + root) / dd, 1.0);
+    front = sector_position(m + t0 * d, sl);
+    return disc < 0.0 || t0 > t1 ? 0u : sectors_between(front, sector_position(m + t1 * d, sl));
+}
+
+// One side of a slice: the sectors its steps' surfaces cover. Each surface found covers
+// its own interval, from its front to its back: with two layers the first surface's solid
+// to its back faces (the layer's own thickness, Mara et al. 2016) and the next surface
+// behind it; a surface whose back is not known gets the constant thickness. And two
+// consecutive steps in reach and closer together than the thickness are taken as one
+// surface, which covers the arc between them (from the hemisphere's edge for the first
+// step, whose neighbour is p): a wall or a crease reached by a few steps occludes as a
+// height field, while the open space between a receiver and an overhang farther away
+// than the thickness stays open. `edge`: the sector position of the hemisphere's edge on
+// this side (0 or 1).
+uint side_sectors(vec3 p, vec2 centre, vec2 direction, float r_px, float jitter, int steps, float edge, Slice sl) {
+    uint bits = 0u;
+    vec3 previous = p;
+    float previous_position = edge;
+    bool joined = true;    // whether `previous` is a surface point in reach (p itself at first)
+    for (int j = 0; j < steps; ++j) {
+        float t = (float(j) + jitter) / float(steps);
+        vec2 w = centre + max(t * t * r_px, float((j + 1) * u_scale)) * direction;
+        ivec2 g;
+        vec3 q;
+        if (!grid_pixel(w, g) || !first_layer(w, q)) {
+            joined = false;
+            continue;
+        }
+        vec3 away = u_camera_orthographic != 0 ? vec3(0.0, 0.0, -1.0) : normalize(q);
+        float position, unused;
+#if HALO == 3
+        bool has_back, has_next;
+        vec3 back, next;
+        layers_behind(w, q, has_back, back, has_next, next);
+        bits |= covered_sectors(q, has_back ? back : q + u_thickness * away, p, sl, position);
+        if (has_next) bits |= covered_sectors(next, next + u_thickness * away, p, sl, unused);
+#else
+        bits |= covered_sectors(q, q + u_thickness * away, p, sl, position);
+#endif
+        bool in_reach = distance(q, p) <= u_radius;
+        if (joined && in_reach && distance(previous, q) <= u_thickness) bits |= sectors_between(previous_position, position);
+        previous = q;
+        previous_position = position;
+        joined = in_reach;
+    }
+    return bits;
+}
+#endif
+
 // Horizon-based, cosine-weighted (Jimenez et al. 2016, "Practical Real-Time Strategies for
-// Accurate Indirect Occlusion"; the integration as in XeGTAO): per slice, the highest
-// horizon on each side within the radius, and the exact cosine-weighted integral of the
-// visible arc about the normal projected into the slice.
+// Accurate Indirect Occlusion"; the integration as in XeGTAO): per slice, the visible arc
+// about the normal projected into the slice, integrated exactly. With range_discard and
+// two_layer the arc is a visibility bitmask of the surfaces' intervals within the radius
+// (above); with none and attenuate, the highest horizon on each side (a height field,
+// which is what those treatments mean). The estimate is 1 minus the mean of the slices'
+// occluded measure: a slice's open measure (projected normal length x (cos n + n sin n))
+// averages exactly 1 over slices turned evenly, so it is taken at its mean instead of
+// sampled (a control variate). Its scatter about 1 on tilted planes was most of horizon's
+// error with few slices (training MAE at 4 samples, blur 0: 0.0163 -> 0.0095), and an
+// open plane now reads 1 at every pixel.
 float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) {
-    // Fewer steps a side and more slices below 16 samples: with one slice a pixel's
-    // estimate scatters far about the mean on tilted planes (training MAE 0.018 at 8
-    // samples with one slice of four steps, 0.009 with two slices of two), and below 8 two
-    // slices of one step beat one of two at every blur (0.0892 -> 0.0169 without a blur
-    // pass, 0.0186 -> 0.0107 at blur 2). At 8 one step loses once a blur pass averages
-    // the slices (0.0092 -> 0.0100), and at 16 two steps lose a crease's horizon (the wall
-    // beside a floor's closed form: 0.049 against 0.03): docs/ssao.md, "Tuning".
-    int steps = u_samples >= 16 ? 4 : u_samples >= 8 ? 2 : 1;
+    // Steps a side: two below 16 samples (one slice at 4, two at 8), four from 16 (two
+    // slices at 16, four at 32). Training MAE at 4 samples, one slice of two steps against
+    // two of one: 0.0094 / 0.0084 against 0.0095 / 0.0095 at blur 0 / 1, and one slice
+    // costs half the per-slice trigonometry; at 8, one slice of four loses (0.0094 against
+    // 0.0078 at blur 0); at 16, four slices of two steps leave a crease's arc open between
+    // them (the closed-form wall beside a floor: 0.044 against 0.024 with two slices of
+    // four, in a first version of the bitmask).
+    // docs/ssao.md, "Session 7".
+    int steps = u_samples >= 16 ? 4 : 2;
     int slices = max(1, u_samples / (2 * steps));
     float r_px = u_radius * pixels_per_unit(p);
     vec3 v = normalize(towards_camera(p));
@@ -357,7 +481,7 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
     // screen line through p then lies in the slice plane, since it contains the eye ray.
     vec3 t1, t2;
     tangent_frame(v, 0.0, t1, t2);
-    float visibility = 0.0;
+    float occlusion = 0.0;
     for (int s = 0; s < slices; ++s) {
         float phi = (float(s) + noise) * kPi / float(slices);
         vec3 ortho = cos(phi) * t1 + sin(phi) * t2;
@@ -372,6 +496,15 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
         if (!(projected_length > 1e-6)) continue;
         float cos_n = clamp(dot(projected, v) / projected_length, -1.0, 1.0);
         float angle_n = (dot(ortho, projected) < 0.0 ? -1.0 : 1.0) * acos(cos_n);
+        float sin_n = sin(angle_n);
+#if HALO >= 2
+        // The measure at the hemisphere's edge n - pi/2, and the open slice's.
+        Slice sl = Slice(v, ortho, angle_n, cos_n, sin_n, -0.25 * (2.0 * cos_n + (2.0 * angle_n - kPi) * sin_n),
+                         max(cos_n + angle_n * sin_n, 1e-6));
+        uint occluded = side_sectors(p, centre, omega, r_px, jitter, steps, 1.0, sl) |
+                        side_sectors(p, centre, -omega, r_px, jitter, steps, 0.0, sl);
+        occlusion += projected_length * sl.total * float(bitCount(occluded)) / float(kSectors);
+#else
         float low0 = cos(angle_n + 0.5 * kPi), low1 = cos(angle_n - 0.5 * kPi);
         float horizon0 = low0, horizon1 = low1;
         for (int j = 0; j < steps; ++j) {
@@ -382,9 +515,6 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
                 vec3 q;
                 float weight;
                 bool hidden;
-                // A hidden step raises no horizon. A horizon is a maximum, so the steps seen
-                // decide it; weighing each side by the share of its steps seen (as the disc
-                // leaves hidden samples out of its mean) measured worse here.
                 if (!occluder(w, p, n, v, q, weight, hidden)) continue;
                 vec3 d = q - p;
                 float len = length(d);
@@ -396,12 +526,12 @@ float horizon_occlusion(vec3 p, vec3 n, vec2 centre, float noise, float jitter) 
         }
         float h0 = angle_n + clamp(acos(clamp(horizon0, -1.0, 1.0)) - angle_n, -0.5 * kPi, 0.5 * kPi);
         float h1 = angle_n + clamp(-acos(clamp(horizon1, -1.0, 1.0)) - angle_n, -0.5 * kPi, 0.5 * kPi);
-        float sin_n = sin(angle_n);
         float arc0 = (cos_n + 2.0 * h0 * sin_n - cos(2.0 * h0 - angle_n)) * 0.25;
         float arc1 = (cos_n + 2.0 * h1 * sin_n - cos(2.0 * h1 - angle_n)) * 0.25;
-        visibility += projected_length * (arc0 + arc1);
+        occlusion += projected_length * (cos_n + angle_n * sin_n - arc0 - arc1);
+#endif
     }
-    return visibility / float(slices);
+    return 1.0 - occlusion / float(slices);
 }
 
 uniform int u_quad_filter;          // 1: average each 2x2 quad of the grid here (half resolution, no blur pass)
