@@ -109,7 +109,7 @@ protected:
 
     uint64_t gpu_memory() const override {
         return maps_.memory_bytes() + accumulator_.bytes() + volume_samples_.gpu_bytes() + layer_buffer_.gpu_bytes() +
-               unsure_.gpu_bytes();
+               unsure_.gpu_bytes() + resolve_.gpu_bytes();
     }
 
 private:
@@ -418,7 +418,7 @@ private:
         if (range.has_maps) maps_.bind_for_lookup(gl(), shadow::kUnitShadowArray);
         profiler().begin_pass(pass);
         const bool ok = resolve_.draw(gl(), call, settings_, range, reach_, may_cast_, error, &unsure_);
-        profiler().count_draw(1);
+        for (int i = 0; i < resolve_.draws(); ++i) profiler().count_draw(1);
         profiler().end_pass();
         if (!ok) return fail(ANTUMBRA_ERROR_GL, error);
         return ANTUMBRA_OK;
@@ -494,6 +494,7 @@ const std::vector<antumbra_param_info>& params() {
         // Resolution is not swept: the benchmark's full sweep covers samples x pattern x
         // adaptive, the axes of the error-vs-cost curve.
         std::vector<antumbra_param_info> all = shadow::area_map_params(d);
+        all.push_back(shadow::screen_split_param());
         using namespace antumbra::plugin;
         all.push_back(param_int(kParamSamples, "samples",
                                 "Point samples on the light, each with its own shadow map (layers of one array).", 1,

@@ -9,6 +9,7 @@
 #include "shadow/caster_spheres.hpp"
 #include "shadow/params.hpp"
 #include "plugin/screen_frame.hpp"
+#include "plugin/screen_split.hpp"
 
 #include "gl/objects.hpp"
 
@@ -55,6 +56,10 @@ public:
     bool draw(const GladGLContext& gl, const antumbra_call& call, const shadow::MapSettings& settings,
               const ResolveRange& range, const shadow::CasterReach& reach, const std::vector<bool>& may_cast,
               std::string& error, UnsureRegionBuffer* unsure = nullptr);
+    // Draws the last draw() issued (2 when split).
+    int draws() const { return draws_; }
+    // GPU memory of the split resolve's depth buffer (plugin/screen_split.hpp).
+    uint64_t gpu_bytes() const { return split_.bytes(); }
     // The last pass of accumulation: reads `accumulated` (RGBA32F sums) and writes the fraction
     // (1 on the background). With `coarse_samples` > 0 (adaptive), a pixel outside the tiles
     // the bound unsure-region buffer lists summed only that many (a rect's or disc's
@@ -75,6 +80,9 @@ private:
     void use_reading_sums(const GladGLContext& gl, GLuint program, const antumbra_call& call, GLuint accumulated);
 
     gl::Program resolve_[3];  // per Stage
+    gl::Program sort_;        // the split's sort pass (stage whole)
+    plugin::ScreenSplit split_;
+    int draws_ = 0;
     gl::Program normalize_[2];  // fixed, adaptive
     gl::Program classify_sums_;
     gl::VertexArray empty_vao_;

@@ -47,7 +47,8 @@ float surface_visibility(ivec2 px, float depth) {
 
 // False only where surface_visibility() surely returns 0: beyond the range by more than
 // float rounding of the same test (a batch's per-pixel light list, batch_resolve.hpp,
-// leaves such lights out of the pixel's loop).
+// leaves such lights out of the pixel's loop; the split resolve's sort pass,
+// screen_split.hpp, settles such pixels without a map).
 bool surface_in_reach(ivec2 px, float depth) {
     vec3 p_view = view_position(gl_FragCoord.xy, depth);
     float dist = length((u_view_to_light * vec4(p_view, 1.0)).xyz);
