@@ -28,8 +28,14 @@ long rss_kib() {
     return -1;
 }
 
-constexpr int kRendersPerPlugin = 2000;
-constexpr int kWarmup = 100;
+// RSS is read after kWarmup renders and again at the end. The warm-up must outlast the
+// driver's own high-water marks: with the split resolve (two draws into a plugin-owned
+// depth buffer, lib/plugin/screen_split) llvmpipe's RSS rises in steps of about 1 MB over
+// the first 100 to 500 renders of a moving light, the step points differing from run to run
+// (thread timing), and then stays flat to at least 7900 renders (measured, session 7). A
+// leak of 1 KiB a render still fails the 2 MiB bound below over the 2000 measured renders.
+constexpr int kWarmup = 1000;
+constexpr int kRendersPerPlugin = kWarmup + 2000;
 constexpr int kCycles = 100000;
 
 // Under AddressSanitizer freed memory waits in a quarantine (up to 256 MB) before reuse, so
